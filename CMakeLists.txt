@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.20)
+project(lineloc VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LINELOC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LINELOC_BUILD_BENCH "Build lineloc-bench" ON)
+set(LINELOC_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data"
+    CACHE PATH "Default location of the real test data (overridden at run time by LINELOC_DATA)")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Every find_package lives here; targets take what they need PRIVATE.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d line_descriptor ximgproc)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(PCL QUIET COMPONENTS common kdtree search features segmentation filters io surface sample_consensus octree)
+find_package(glfw3 QUIET)
+
+include(cmake/LinelocHelpers.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(LINELOC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(LINELOC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "lineloc/core/status.h"
+
+namespace lineloc::app {
+
+// What a file or folder holds, as readable text (`lineloc info`): a line map, 2D lines, a
+// trajectory (TUM or EuRoC csv), a dataset folder, a camera file or a lineloc config.
+// Bad input returns the reader's Status (file:line: expectation).
+core::Status DescribePath(const std::filesystem::path& path, std::string* text);
+
+}  // namespace lineloc::app

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/options.h"
+
+namespace lineloc::core {
+
+// Every option of every component, with its default; one YAML file serialises all of it
+// (`lineloc config --dump`). Components add their Options struct here and a line to Sections().
+struct LinelocConfig {
+  DatasetLoadOptions dataset;
+
+  std::vector<ConfigSection> Sections();
+  // Loads `path` over the defaults; unknown sections/keys and bad values are errors.
+  Status Load(const std::filesystem::path& path);
+  // Each component's IsValid; the first failure is returned.
+  Status Validate() const;
+};
+
+}  // namespace lineloc::core

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lineloc/core/sensor_yaml.h"
+#include "lineloc/core/status.h"
+#include "lineloc/core/trajectory.h"
+
+namespace lineloc::core {
+
+struct DatasetFrame {
+  int index = 0;
+  std::int64_t timestamp_ns = 0;
+  double time_s = 0.0;
+  std::filesystem::path image_path;  // empty for simulated sequences
+  std::filesystem::path lines_path;  // 2D lines file, when the sequence carries them
+};
+
+// A camera sequence. Two layouts are read:
+//  - EuRoC ASL: DIR/mav0/cam0/{data.csv, data/*.png, sensor.yaml},
+//    DIR/mav0/state_groundtruth_estimate0/data.csv (body in world). DIR may also be mav0 itself.
+//  - lineloc simulated (written by `lineloc simulate`): DIR/{simulation.yaml, camera.yaml,
+//    frames.csv (`timestamp_ns,lines_file`), lines/*.txt, groundtruth.tum, prior.tum}; poses are
+//    body in map.
+struct Dataset {
+  enum class Kind { kEuroc, kSimulated };
+  Kind kind = Kind::kEuroc;
+  std::filesystem::path root;
+  CameraCalibration calibration;
+  std::vector<DatasetFrame> frames;
+  std::optional<Trajectory> groundtruth;  // body in world (EuRoC) or map (simulated)
+  std::optional<Trajectory> prior;        // simulated VIO, body in map
+
+  const Camera& camera() const { return calibration.camera; }
+  const Rigid3d& body_from_cam() const { return calibration.body_from_cam; }
+};
+
+struct DatasetLoadOptions {
+  bool check_images_exist = true;  // every image named in data.csv must exist
+
+  void VisitFields(class FieldVisitor* v);
+};
+
+Status LoadDataset(const std::filesystem::path& path, Dataset* dataset,
+                   const DatasetLoadOptions& options = {});
+// True when `path` looks like a dataset folder of either layout.
+bool IsDatasetFolder(const std::filesystem::path& path);
+
+}  // namespace lineloc::core

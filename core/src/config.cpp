@@ -1,0 +1,27 @@
+#include "lineloc/core/config.h"
+
+namespace lineloc::core {
+
+void DatasetLoadOptions::VisitFields(FieldVisitor* v) {
+  v->Field("check_images_exist", &check_images_exist,
+           "every image named in cam0/data.csv must exist when the dataset is opened");
+}
+
+std::vector<ConfigSection> LinelocConfig::Sections() {
+  return {
+      MakeSection("dataset", "Reading dataset folders.", &dataset),
+  };
+}
+
+Status LinelocConfig::Load(const std::filesystem::path& path) {
+  ConfigFile file;
+  LINELOC_RETURN_IF_ERROR(file.Load(path));
+  const std::vector<ConfigSection> sections = Sections();
+  LINELOC_RETURN_IF_ERROR(file.CheckSections(sections));
+  for (const ConfigSection& section : sections) LINELOC_RETURN_IF_ERROR(file.Apply(section));
+  return Validate().WithContext(path.string() + ": ");
+}
+
+Status LinelocConfig::Validate() const { return Status::Ok(); }
+
+}  // namespace lineloc::core

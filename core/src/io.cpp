@@ -1,0 +1,206 @@
+#include "lineloc/core/io.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "text_parse.h"
+
+namespace lineloc::core {
+namespace {
+
+using internal::LineReader;
+using internal::ParseNumbers;
+
+std::string FormatDouble(double v, int precision = 9) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*g", precision, v);
+  return buffer;
+}
+
+// Frames from a header such as "# body in map: timestamp(s) tx ...".
+void ParseFrameHeader(const std::string& line, Trajectory* trajectory) {
+  const size_t hash = line.find('#');
+  if (hash == std::string::npos) return;
+  std::istringstream in(line.substr(hash + 1));
+  std::string source, in_word, target;
+  in >> source >> in_word >> target;
+  if (in_word != "in" || source.empty() || target.empty()) return;
+  if (!target.empty() && target.back() == ':') target.pop_back();
+  trajectory->source_frame = source;
+  trajectory->target_frame = target;
+}
+
+Status CheckSortedStamp(const LineReader& reader, const Trajectory& trajectory, double t) {
+  if (!trajectory.poses.empty() && t <= trajectory.poses.back().time_s) {
+    return reader.Error("timestamp " + FormatDouble(t, 17) +
+                        " is not after the previous one; expected strictly increasing timestamps");
+  }
+  return Status::Ok();
+}
+
+Status CheckQuaternion(const LineReader& reader, const Eigen::Quaterniond& q) {
+  const double n = q.norm();
+  if (n < 0.5 || n > 1.5) {
+    return reader.Error("quaternion has norm " + FormatDouble(n, 4) + ", expected a unit quaternion");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status ReadFileToString(const std::filesystem::path& path, std::string* content) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return Status::NotFound(path.string() + ": no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::Unavailable(path.string() + ": cannot open for reading");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  *content = buffer.str();
+  return Status::Ok();
+}
+
+Status WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
+  std::error_code ec;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return Status::Unavailable(tmp.string() + ": cannot open for writing");
+    out << content;
+    out.flush();
+    if (!out) return Status::Unavailable(tmp.string() + ": write failed (disk full?)");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) return Status::Unavailable(path.string() + ": rename failed: " + ec.message());
+  return Status::Ok();
+}
+
+Status ReadLineMap(const std::filesystem::path& path, LineMap* map) {
+  LineReader reader(path);
+  LINELOC_RETURN_IF_ERROR(reader.Open());
+  map->segments.clear();
+  std::string line;
+  std::vector<double> v;
+  while (reader.Next(&line)) {
+    LINELOC_RETURN_IF_ERROR(ParseNumbers(reader, line, 6, 6, &v));
+    map->segments.emplace_back(Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Vector3d(v[3], v[4], v[5]));
+  }
+  if (map->segments.empty()) {
+    return Status::ParseError(path, 0, "no line segments; expected `x1 y1 z1 x2 y2 z2` per line");
+  }
+  return Status::Ok();
+}
+
+Status WriteLineMap(const std::filesystem::path& path, const LineMap& map) {
+  std::string out;
+  for (const Segment3d& s : map.segments) {
+    out += FormatDouble(s.p1.x()) + " " + FormatDouble(s.p1.y()) + " " + FormatDouble(s.p1.z()) +
+           " " + FormatDouble(s.p2.x()) + " " + FormatDouble(s.p2.y()) + " " +
+           FormatDouble(s.p2.z()) + "\n";
+  }
+  return WriteFileAtomic(path, out);
+}
+
+Status ReadLines2d(const std::filesystem::path& path, std::vector<Segment2d>* lines) {
+  LineReader reader(path);
+  LINELOC_RETURN_IF_ERROR(reader.Open());
+  lines->clear();
+  std::string line;
+  std::vector<double> v;
+  while (reader.Next(&line)) {
+    LINELOC_RETURN_IF_ERROR(ParseNumbers(reader, line, 4, 4, &v));
+    lines->emplace_back(Eigen::Vector2d(v[0], v[1]), Eigen::Vector2d(v[2], v[3]));
+  }
+  return Status::Ok();
+}
+
+Status WriteLines2d(const std::filesystem::path& path, const std::vector<Segment2d>& lines) {
+  std::string out;
+  for (const Segment2d& s : lines) {
+    out += FormatDouble(s.p1.x(), 8) + " " + FormatDouble(s.p1.y(), 8) + " " +
+           FormatDouble(s.p2.x(), 8) + " " + FormatDouble(s.p2.y(), 8) + "\n";
+  }
+  return WriteFileAtomic(path, out);
+}
+
+Status ReadTumTrajectory(const std::filesystem::path& path, Trajectory* trajectory) {
+  LineReader reader(path);
+  LINELOC_RETURN_IF_ERROR(reader.Open());
+  trajectory->poses.clear();
+  {
+    std::ifstream head(path);
+    std::string first;
+    if (std::getline(head, first) && first.rfind('#', 0) == 0) ParseFrameHeader(first, trajectory);
+  }
+  std::string line;
+  std::vector<double> v;
+  while (reader.Next(&line)) {
+    LINELOC_RETURN_IF_ERROR(ParseNumbers(reader, line, 8, 8, &v));
+    LINELOC_RETURN_IF_ERROR(CheckSortedStamp(reader, *trajectory, v[0]));
+    const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+    LINELOC_RETURN_IF_ERROR(CheckQuaternion(reader, q));
+    trajectory->poses.push_back({v[0], Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3]))});
+  }
+  if (trajectory->poses.empty()) {
+    return Status::ParseError(path, 0, "no poses; expected `t tx ty tz qx qy qz qw` per line");
+  }
+  return Status::Ok();
+}
+
+Status WriteTumTrajectory(const std::filesystem::path& path, const Trajectory& trajectory) {
+  std::string out = "# " + trajectory.source_frame + " in " + trajectory.target_frame +
+                    ": timestamp(s) tx ty tz qx qy qz qw\n";
+  char buffer[256];
+  for (const StampedPose& p : trajectory.poses) {
+    const Eigen::Quaterniond& q = p.pose.rotation;
+    const Eigen::Vector3d& t = p.pose.translation;
+    std::snprintf(buffer, sizeof(buffer), "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", p.time_s,
+                  t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+    out += buffer;
+  }
+  return WriteFileAtomic(path, out);
+}
+
+Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* trajectory) {
+  LineReader reader(path);
+  LINELOC_RETURN_IF_ERROR(reader.Open());
+  trajectory->poses.clear();
+  trajectory->target_frame = "world";
+  trajectory->source_frame = "body";
+  std::string line;
+  std::vector<double> v;
+  while (reader.Next(&line)) {
+    const auto fields = internal::SplitFields(line);
+    long long stamp_ns = 0;
+    if (fields.empty() || !internal::ParseInt64(fields[0], &stamp_ns)) {
+      return reader.Error("expected an integer timestamp in nanoseconds in column 1");
+    }
+    LINELOC_RETURN_IF_ERROR(ParseNumbers(reader, line, 8, static_cast<size_t>(-1), &v));
+    const double t = static_cast<double>(stamp_ns) * 1e-9;
+    LINELOC_RETURN_IF_ERROR(CheckSortedStamp(reader, *trajectory, t));
+    const Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
+    LINELOC_RETURN_IF_ERROR(CheckQuaternion(reader, q));
+    trajectory->poses.push_back({t, Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3]))});
+  }
+  if (trajectory->poses.empty()) {
+    return Status::ParseError(path, 0, "no poses; expected `timestamp_ns, px, py, pz, qw, qx, qy, qz, ...`");
+  }
+  return Status::Ok();
+}
+
+Status ReadTrajectory(const std::filesystem::path& path, Trajectory* trajectory) {
+  LineReader reader(path);
+  LINELOC_RETURN_IF_ERROR(reader.Open());
+  std::string line;
+  if (!reader.Next(&line)) {
+    return Status::ParseError(path, 0, "empty file; expected a TUM or EuRoC trajectory");
+  }
+  const auto fields = internal::SplitFields(line);
+  long long stamp = 0;
+  const bool euroc = line.find(',') != std::string::npos && !fields.empty() &&
+                     internal::ParseInt64(fields[0], &stamp) && stamp > 100000000000LL;
+  return euroc ? ReadEurocGroundTruth(path, trajectory) : ReadTumTrajectory(path, trajectory);
+}
+
+}  // namespace lineloc::core

@@ -1,0 +1,156 @@
+#include "lineloc/core/options.h"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "yaml_util.h"
+
+namespace lineloc::core {
+
+struct ConfigFile::Impl {
+  YAML::Node root;
+};
+
+ConfigFile::ConfigFile() = default;
+ConfigFile::~ConfigFile() = default;
+ConfigFile::ConfigFile(ConfigFile&&) noexcept = default;
+ConfigFile& ConfigFile::operator=(ConfigFile&&) noexcept = default;
+
+Status ConfigFile::Load(const std::filesystem::path& path) {
+  auto impl = std::make_unique<Impl>();
+  LINELOC_RETURN_IF_ERROR(internal::LoadYamlFile(path, &impl->root));
+  for (const auto& entry : impl->root) {
+    if (!entry.second.IsMap()) {
+      return Status::ParseError(path, internal::LineOf(entry.first),
+                                "section '" + entry.first.as<std::string>() +
+                                    "' must be a mapping of option: value");
+    }
+  }
+  impl_ = std::move(impl);
+  path_ = path;
+  return Status::Ok();
+}
+
+bool ConfigFile::loaded() const { return impl_ != nullptr; }
+
+namespace {
+
+// Reads the keys of one YAML section into the visited fields, remembering the first error.
+class YamlReader final : public FieldVisitor {
+ public:
+  YamlReader(const std::filesystem::path& path, const YAML::Node& node, std::string section)
+      : path_(path), node_(node), section_(std::move(section)) {}
+
+  void Field(const char* name, double* value, const char* doc) override {
+    Read(name, [&](const YAML::Node& n) {
+      const double v = n.as<double>();
+      if (!std::isfinite(v)) return false;
+      *value = v;
+      return true;
+    }, "a finite number");
+  }
+  void Field(const char* name, int* value, const char* doc) override {
+    Read(name, [&](const YAML::Node& n) {
+      const double v = n.as<double>();
+      if (v != std::floor(v) || std::abs(v) > 2e9) return false;
+      *value = static_cast<int>(v);
+      return true;
+    }, "an integer");
+  }
+  void Field(const char* name, bool* value, const char* doc) override {
+    Read(name, [&](const YAML::Node& n) { *value = n.as<bool>(); return true; }, "true or false");
+  }
+  void Field(const char* name, std::string* value, const char* doc) override {
+    Read(name, [&](const YAML::Node& n) { *value = n.as<std::string>(); return true; }, "a string");
+  }
+
+  const std::set<std::string>& seen() const { return seen_; }
+  const Status& status() const { return status_; }
+
+ private:
+  template <typename F>
+  void Read(const char* name, F&& parse, const char* expected) {
+    seen_.insert(name);
+    const YAML::Node n = node_[name];
+    if (!n || !status_.ok()) return;
+    bool ok = false;
+    try {
+      ok = n.IsScalar() && parse(n);
+    } catch (const YAML::Exception&) {
+      ok = false;
+    }
+    if (!ok) {
+      status_ = Status::ParseError(path_, internal::LineOf(n),
+                                   section_ + "." + name + " must be " + expected);
+    }
+  }
+
+  const std::filesystem::path& path_;
+  YAML::Node node_;
+  std::string section_;
+  std::set<std::string> seen_;
+  Status status_;
+};
+
+class YamlWriter final : public FieldVisitor {
+ public:
+  explicit YamlWriter(std::string* out) : out_(out) {}
+  void Field(const char* name, double* value, const char* doc) override {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%.10g", *value);
+    std::string text = buffer;
+    if (text.find_first_of(".e") == std::string::npos && text.find("inf") == std::string::npos) {
+      text += ".0";
+    }
+    Emit(name, text, doc);
+  }
+  void Field(const char* name, int* value, const char* doc) override {
+    Emit(name, std::to_string(*value), doc);
+  }
+  void Field(const char* name, bool* value, const char* doc) override {
+    Emit(name, *value ? "true" : "false", doc);
+  }
+  void Field(const char* name, std::string* value, const char* doc) override {
+    Emit(name, "\"" + *value + "\"", doc);
+  }
+
+ private:
+  void Emit(const char* name, const std::string& value, const char* doc) {
+    *out_ += "  " + std::string(name) + ": " + value;
+    if (doc && *doc) *out_ += "  # " + std::string(doc);
+    *out_ += "\n";
+  }
+  std::string* out_;
+};
+
+}  // namespace
+
+Status ConfigFile::Apply(const ConfigSection& section) const {
+  if (!impl_) return Status::Ok();
+  const YAML::Node node = impl_->root[section.name];
+  if (!node) return Status::Ok();
+  YamlReader reader(path_, node, section.name);
+  section.visit(&reader);
+  LINELOC_RETURN_IF_ERROR(reader.status());
+  return internal::CheckKnownKeys(path_, node, reader.seen(), "section '" + section.name + "'");
+}
+
+Status ConfigFile::CheckSections(const std::vector<ConfigSection>& known) const {
+  if (!impl_) return Status::Ok();
+  std::set<std::string> names;
+  for (const ConfigSection& s : known) names.insert(s.name);
+  return internal::CheckKnownKeys(path_, impl_->root, names, "the lineloc config");
+}
+
+std::string DumpSections(const std::vector<ConfigSection>& sections) {
+  std::string out = "# lineloc configuration: every option with its default.\n";
+  for (const ConfigSection& section : sections) {
+    out += "\n# " + section.doc + "\n" + section.name + ":\n";
+    YamlWriter writer(&out);
+    section.visit(&writer);
+  }
+  return out;
+}
+
+}  // namespace lineloc::core

@@ -1,0 +1,173 @@
+#include "lineloc/core/sensor_yaml.h"
+
+#include <cstdio>
+
+#include "lineloc/core/io.h"
+#include "yaml_util.h"
+
+namespace lineloc::core {
+namespace {
+
+using internal::GetDouble;
+using internal::GetMatrix;
+
+Status ReadDistortion(const std::filesystem::path& path, const YAML::Node& root, Camera* camera) {
+  std::string model = "none";
+  if (root["distortion_model"]) {
+    LINELOC_RETURN_IF_ERROR(internal::GetString(path, root, "distortion_model", &model));
+  }
+  if (model == "none") {
+    camera->distortion = DistortionModel::kNone;
+    return Status::Ok();
+  }
+  if (model == "radial-tangential" || model == "radtan" || model == "plumb_bob") {
+    camera->distortion = DistortionModel::kRadTan;
+  } else if (model == "equidistant" || model == "fisheye") {
+    camera->distortion = DistortionModel::kEquidistant;
+  } else {
+    return Status::ParseError(path, internal::LineOf(root["distortion_model"]),
+                              "distortion_model '" + model +
+                                  "' is not supported; expected radial-tangential, equidistant or none");
+  }
+  std::vector<double> d;
+  LINELOC_RETURN_IF_ERROR(internal::GetDoubles(path, root, "distortion_coefficients", 4, &d));
+  for (int i = 0; i < 4; ++i) camera->coeffs[i] = d[i];
+  return Status::Ok();
+}
+
+Rigid3d RigidFromRowMajor(const std::vector<double>& r, const std::vector<double>& t) {
+  Eigen::Matrix<double, 3, 4> m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = r[3 * i + j];
+    m(i, 3) = t[i];
+  }
+  return Rigid3d::FromMatrix(m);
+}
+
+Status ValidateCamera(const std::filesystem::path& path, const CameraCalibration& calibration) {
+  std::string error;
+  Camera camera = calibration.camera;
+  if (!calibration.has_image_size) camera.width = camera.height = 1;
+  if (!camera.IsValid(&error)) return Status::ParseError(path, 0, "invalid camera: " + error);
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status ReadKalibrCamera(const std::filesystem::path& path, CameraCalibration* calibration) {
+  YAML::Node root;
+  LINELOC_RETURN_IF_ERROR(internal::LoadYamlFile(path, &root));
+  LINELOC_RETURN_IF_ERROR(internal::CheckKnownKeys(
+      path, root,
+      {"sensor_type", "comment", "T_BS", "rate_hz", "resolution", "camera_model", "intrinsics",
+       "distortion_model", "distortion_coefficients", "rostopic", "timeshift_cam_imu",
+       "T_cam_imu", "cam_overlaps"},
+      "a Kalibr camera file"));
+  std::string model = "pinhole";
+  if (root["camera_model"]) {
+    LINELOC_RETURN_IF_ERROR(internal::GetString(path, root, "camera_model", &model));
+  }
+  if (model != "pinhole") {
+    return Status::ParseError(path, internal::LineOf(root["camera_model"]),
+                              "camera_model '" + model + "' is not supported; expected pinhole");
+  }
+  std::vector<double> k, size, t_bs;
+  LINELOC_RETURN_IF_ERROR(internal::GetDoubles(path, root, "intrinsics", 4, &k));
+  LINELOC_RETURN_IF_ERROR(internal::GetDoubles(path, root, "resolution", 2, &size));
+  Camera& camera = calibration->camera;
+  camera = Camera();
+  camera.fx = k[0], camera.fy = k[1], camera.cx = k[2], camera.cy = k[3];
+  camera.width = static_cast<int>(size[0]);
+  camera.height = static_cast<int>(size[1]);
+  LINELOC_RETURN_IF_ERROR(ReadDistortion(path, root, &camera));
+  calibration->body_from_cam = Rigid3d();
+  if (root["T_BS"]) {
+    LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "T_BS", 4, 4, &t_bs));
+    Eigen::Matrix<double, 3, 4> m;
+    for (int i = 0; i < 3; ++i) for (int j = 0; j < 4; ++j) m(i, j) = t_bs[4 * i + j];
+    calibration->body_from_cam = Rigid3d::FromMatrix(m);
+  }
+  calibration->has_image_size = true;
+  return ValidateCamera(path, *calibration);
+}
+
+Status ReadPaperSensorYaml(const std::filesystem::path& path, CameraCalibration* calibration,
+                           PaperSettings* settings) {
+  YAML::Node root;
+  LINELOC_RETURN_IF_ERROR(internal::LoadYamlFile(path, &root));
+  LINELOC_RETURN_IF_ERROR(internal::CheckKnownKeys(
+      path, root,
+      {"image_topic", "output_path", "model_type", "camera_name", "image_width", "image_height",
+       "distortion_parameters", "projection_parameters", "initialRotation", "initialTranslation",
+       "extrinsicRotation", "extrinsicTranslation", "iterations", "per_inliers", "savefile",
+       "threshold", "lamda", "show"},
+      "the paper's sensor.yaml"));
+  Camera& camera = calibration->camera;
+  camera = Camera();
+  const YAML::Node proj = root["projection_parameters"];
+  const YAML::Node dist = root["distortion_parameters"];
+  if (!proj) return Status::ParseError(path, 0, "missing key 'projection_parameters'");
+  LINELOC_RETURN_IF_ERROR(GetDouble(path, proj, "fx", &camera.fx));
+  LINELOC_RETURN_IF_ERROR(GetDouble(path, proj, "fy", &camera.fy));
+  LINELOC_RETURN_IF_ERROR(GetDouble(path, proj, "cx", &camera.cx));
+  LINELOC_RETURN_IF_ERROR(GetDouble(path, proj, "cy", &camera.cy));
+  if (dist) {
+    camera.distortion = DistortionModel::kRadTan;
+    const char* names[4] = {"k1", "k2", "p1", "p2"};
+    for (int i = 0; i < 4; ++i) LINELOC_RETURN_IF_ERROR(GetDouble(path, dist, names[i], &camera.coeffs[i]));
+  }
+  calibration->has_image_size = root["image_width"] && root["image_height"];
+  if (calibration->has_image_size) {
+    LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "image_width", &camera.width));
+    LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "image_height", &camera.height));
+  }
+  std::vector<double> r(9, 0.0), t(3, 0.0);
+  r[0] = r[4] = r[8] = 1.0;
+  if (root["extrinsicRotation"]) LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "extrinsicRotation", 3, 3, &r));
+  if (root["extrinsicTranslation"]) LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "extrinsicTranslation", 3, 1, &t));
+  calibration->body_from_cam = RigidFromRowMajor(r, t);
+  if (settings) {
+    std::vector<double> a(9, 0.0), at(3, 0.0);
+    a[0] = a[4] = a[8] = 1.0;
+    if (root["initialRotation"]) LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "initialRotation", 3, 3, &a));
+    if (root["initialTranslation"]) LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "initialTranslation", 3, 1, &at));
+    settings->map_from_gt_world = RigidFromRowMajor(a, at);
+    if (root["iterations"]) LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "iterations", &settings->iterations));
+    if (root["per_inliers"]) LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "per_inliers", &settings->per_inliers));
+    if (root["threshold"]) LINELOC_RETURN_IF_ERROR(GetDouble(path, root, "threshold", &settings->threshold_px));
+    if (root["lamda"]) LINELOC_RETURN_IF_ERROR(GetDouble(path, root, "lamda", &settings->lamda_rad));
+  }
+  return ValidateCamera(path, *calibration);
+}
+
+Status ReadCameraCalibration(const std::filesystem::path& path, CameraCalibration* calibration) {
+  YAML::Node root;
+  LINELOC_RETURN_IF_ERROR(internal::LoadYamlFile(path, &root));
+  if (root["projection_parameters"]) return ReadPaperSensorYaml(path, calibration, nullptr);
+  if (root["intrinsics"]) return ReadKalibrCamera(path, calibration);
+  return Status::ParseError(path, 0,
+                            "not a camera file: expected Kalibr keys (intrinsics, resolution, T_BS) "
+                            "or the paper's (projection_parameters, distortion_parameters)");
+}
+
+Status WriteKalibrCamera(const std::filesystem::path& path, const CameraCalibration& calibration) {
+  const Camera& c = calibration.camera;
+  const Eigen::Matrix4d t = calibration.body_from_cam.Matrix();
+  std::string out = "%YAML:1.0\nsensor_type: camera\ncomment: written by lineloc\nT_BS:\n  cols: 4\n  rows: 4\n  data: [";
+  char buffer[128];
+  for (int i = 0; i < 16; ++i) {
+    std::snprintf(buffer, sizeof(buffer), "%s%.12g", i ? ", " : "", t(i / 4, i % 4));
+    out += buffer;
+  }
+  std::snprintf(buffer, sizeof(buffer), "]\nresolution: [%d, %d]\ncamera_model: pinhole\n", c.width, c.height);
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer), "intrinsics: [%.12g, %.12g, %.12g, %.12g]\n", c.fx, c.fy, c.cx, c.cy);
+  out += buffer;
+  out += std::string("distortion_model: ") + DistortionModelName(c.distortion) + "\n";
+  std::snprintf(buffer, sizeof(buffer), "distortion_coefficients: [%.12g, %.12g, %.12g, %.12g]\n",
+                c.coeffs[0], c.coeffs[1], c.coeffs[2], c.coeffs[3]);
+  out += buffer;
+  return WriteFileAtomic(path, out);
+}
+
+}  // namespace lineloc::core

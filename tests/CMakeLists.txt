@@ -1,0 +1,22 @@
+add_library(lineloc_test_support STATIC support/test_support.cpp)
+target_include_directories(lineloc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(lineloc_test_support PRIVATE
+  LINELOC_DATA_DEFAULT_DIR="${LINELOC_DATA_DEFAULT}")
+target_link_libraries(lineloc_test_support PUBLIC GTest::gtest)
+
+# One test executable per layer (link time on two cores); files are globbed per folder so
+# parallel work on separate components never edits one list.
+file(GLOB LINELOC_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+lineloc_add_test(lineloc_core_tests SOURCES ${LINELOC_CORE_TESTS} DEPS lineloc_core LABELS core)
+target_link_libraries(lineloc_core_tests PRIVATE ${OpenCV_LIBS})
+
+file(GLOB LINELOC_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
+lineloc_add_test(lineloc_app_tests SOURCES ${LINELOC_APP_TESTS} DEPS lineloc_app LABELS app)
+target_compile_definitions(lineloc_app_tests PRIVATE
+  LINELOC_BINARY="$<TARGET_FILE:lineloc>")
+add_dependencies(lineloc_app_tests lineloc)
+
+file(GLOB LINELOC_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
+if(LINELOC_RENDER_TESTS)
+  lineloc_add_test(lineloc_render_tests SOURCES ${LINELOC_RENDER_TESTS} DEPS lineloc_render LABELS render)
+endif()

@@ -1,0 +1,83 @@
+// The lineloc executable end to end: output and exit codes.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+#include "lineloc/app/describe.h"
+#include "test_support.h"
+
+namespace lineloc::app {
+namespace {
+
+using lineloc::testing::DataDir;
+
+struct CommandRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandRun RunLineloc(const std::string& args) {
+  CommandRun run;
+  const std::string command = std::string(LINELOC_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+TEST(Cli, HelpListsCommands) {
+  const CommandRun run = RunLineloc("--help");
+  EXPECT_EQ(run.exit_code, 0);
+  for (const char* name : {"info", "config", "track", "render", "gui"}) {
+    EXPECT_NE(run.output.find(name), std::string::npos) << name;
+  }
+  EXPECT_EQ(RunLineloc("info --help").exit_code, 0);
+}
+
+TEST(Cli, UnknownCommandIsBadInput) {
+  const CommandRun run = RunLineloc("frobnicate");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+}
+
+TEST(Cli, InfoOnTheRealMapAndDataset) {
+  LINELOC_REQUIRE_DATA();
+  CommandRun run = RunLineloc((DataDir() / "euroc/V1_room/line_3d.txt").string());
+  EXPECT_NE(run.exit_code, 0) << "a file without a subcommand is not a command";
+  run = RunLineloc("info " + (DataDir() / "euroc/V1_room/line_3d.txt").string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("891 segments"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("bounding box"), std::string::npos) << run.output;
+  run = RunLineloc("info " + (DataDir() / "euroc_v101_micro").string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("95 frames of 752x480"), std::string::npos) << run.output;
+  run = RunLineloc("info " + (DataDir() / "euroc/V1_02_medium/groundtruth.csv").string());
+  EXPECT_NE(run.output.find("path length"), std::string::npos) << run.output;
+}
+
+TEST(Cli, BrokenMapExitsWithTwoAndNamesTheLine) {
+  const auto dir = lineloc::testing::TempDir("cli_broken");
+  const auto path = lineloc::testing::WriteFile(dir, "line_3d.txt", "1 2 3 4 5 6\n1 2 3 4 5\n");
+  const CommandRun run = RunLineloc("info " + path.string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("line_3d.txt:2: expected 6 numbers, got 5"), std::string::npos)
+      << run.output;
+}
+
+TEST(Cli, ConfigDumpIsValidConfig) {
+  const auto dir = lineloc::testing::TempDir("cli_config");
+  const CommandRun dump = RunLineloc("config --dump");
+  ASSERT_EQ(dump.exit_code, 0);
+  const auto path = lineloc::testing::WriteFile(dir, "c.yaml", dump.output);
+  EXPECT_EQ(RunLineloc("config --check " + path.string()).exit_code, 0);
+  EXPECT_EQ(RunLineloc("info " + path.string()).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace lineloc::app
