@@ -10,6 +10,12 @@ void DatasetLoadOptions::VisitFields(FieldVisitor* v) {
 std::vector<ConfigSection> LinelocConfig::Sections() {
   return {
       MakeSection("dataset", "Reading dataset folders.", &dataset),
+      MakeSection("visibility", "Which map lines the camera sees (frustum clipping).",
+                  &tracker.visibility),
+      MakeSection("matcher", "2D-3D line association gates.", &tracker.matcher),
+      MakeSection("optimizer", "Pose solver (robust point-to-line residuals).", &tracker.optimizer),
+      MakeSection("tracker", "Per-keyframe tracking: window, refinement, guard, solver mode.",
+                  &tracker),
   };
 }
 
@@ -22,6 +28,10 @@ Status LinelocConfig::Load(const std::filesystem::path& path) {
   return Validate().WithContext(path.string() + ": ");
 }
 
-Status LinelocConfig::Validate() const { return Status::Ok(); }
+Status LinelocConfig::Validate() const {
+  std::string error;
+  if (!tracker.IsValid(&error)) return Status::InvalidArgument(error);
+  return Status::Ok();
+}
 
 }  // namespace lineloc::core

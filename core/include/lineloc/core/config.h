@@ -5,6 +5,7 @@
 
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/options.h"
+#include "lineloc/core/tracker.h"
 
 namespace lineloc::core {
 
@@ -12,6 +13,8 @@ namespace lineloc::core {
 // (`lineloc config --dump`). Components add their Options struct here and a line to Sections().
 struct LinelocConfig {
   DatasetLoadOptions dataset;
+  // Sections visibility, matcher, optimizer (nested in the tracker's options) and tracker.
+  TrackerOptions tracker;
 
   std::vector<ConfigSection> Sections();
   // Loads `path` over the defaults; unknown sections/keys and bad values are errors.

@@ -1,0 +1,151 @@
+#pragma once
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lineloc/core/camera.h"
+#include "lineloc/core/lines.h"
+#include "lineloc/core/matcher.h"
+#include "lineloc/core/pose_optimizer.h"
+#include "lineloc/core/rigid3.h"
+#include "lineloc/core/visibility.h"
+
+namespace lineloc::core {
+
+class FieldVisitor;
+
+// The per-keyframe pipeline: prediction -> visibility -> matching -> window optimisation ->
+// refinement -> jump guard (Yu et al. 2020). The component options are nested; the config file
+// has one section each (visibility, matcher, optimizer, tracker).
+struct TrackerOptions {
+  int window_size = 10;            // N: previous keyframes whose pairs join the current frame's
+  int refinement_iterations = 2;   // solve rounds; each is followed by re-matching
+  double refinement_shrink = 0.8;  // theta0 and d0 are multiplied by this after every round
+  int min_pairs = 8;               // fewer pairs in the current frame: take the prediction
+  double max_jump_m = 0.8;         // guard: the solution may differ from the predicted motion by
+  double max_jump_deg = 10.0;      //   at most this much, else the prediction is taken
+  std::string solver = "fast";     // "fast" or "reference" (the original configuration)
+  bool record_candidates = true;   // the trace keeps every candidate pair (for the GUI)
+
+  VisibilityOptions visibility;
+  MatcherOptions matcher;
+  PoseOptimizerOptions optimizer;
+
+  bool IsValid(std::string* error) const;  // this struct's fields and the nested options
+  void VisitFields(FieldVisitor* v);       // this struct's own fields (section `tracker`)
+  SolverMode Mode() const;
+  void SetMode(SolverMode mode) { solver = SolverModeName(mode); }
+};
+
+// One keyframe's input.
+struct FrameInput {
+  double time_s = 0.0;
+  std::vector<Segment2d> lines;  // detected 2D lines, undistorted px
+  // The VIO pose of the body in the VIO's own frame; only relative motion between frames is used.
+  // Without it the tracker predicts with constant velocity.
+  std::optional<Rigid3d> prior_map_from_body;
+};
+
+// One solve round: matching with the round's gates at the round's start pose, then the solver.
+struct RefinementRound {
+  double max_angle_deg = 0.0, max_distance_px = 0.0;  // the round's gates
+  Rigid3d start_map_from_body;
+  std::vector<LineMatch> matches;             // the current frame's pairs
+  std::vector<CandidateRecord> candidates;    // every pair looked at (record_candidates)
+  int window_pairs = 0;                       // pairs in the problem, current frame included
+  PoseOptimizerSummary summary;               // iterates: pose and cost after each iteration
+};
+
+// Everything a frame's result came from, read-only, for the GUI and the stats.
+struct FrameTrace {
+  double time_s = 0.0;
+  SolverMode mode = SolverMode::kFast;
+  Rigid3d predicted_map_from_body;
+  std::string prediction_source;  // "vio", "constant-velocity" or "initial"
+  std::vector<VisibleLine> visible_lines;  // every map line with its state, at the prediction
+  VisibilityCounts visibility;
+  std::vector<RefinementRound> rounds;
+  std::vector<LineMatch> final_matches;  // re-matched at the result: the frame's window pairs
+  std::vector<CandidateRecord> final_candidates;
+  int pairs_before_refinement = 0;  // current-frame pairs of the first round
+  int pairs_after_refinement = 0;   // final_matches.size()
+  int window_frames = 0;            // previous keyframes contributing pairs
+  double final_cost = 0.0;
+  PoseDegeneracy degeneracy;        // of the last solve
+  double jump_m = 0.0, jump_deg = 0.0;  // solution vs predicted motion
+  std::string note;                 // e.g. why refinement stopped early
+};
+
+struct FrameResult {
+  Rigid3d map_from_body;
+  Rigid3d cam_from_map;
+  bool fallback = false;        // the prediction was taken
+  std::string fallback_reason;  // empty unless fallback
+  FrameTrace trace;
+};
+
+// A keyframe kept in the window.
+struct WindowFrame {
+  double time_s = 0.0;
+  Rigid3d map_from_body;                   // the tracker's estimate
+  std::optional<Rigid3d> prior_from_body;  // the VIO pose, in the VIO frame
+  std::vector<LineMatch> matches;          // its final pairs (empty for fallback frames)
+};
+
+// What Track() depends on besides its input and options: copy it to re-run a frame.
+struct TrackerState {
+  bool initialized = false;
+  std::deque<WindowFrame> window;  // oldest first; back() is the last tracked frame
+  // Body velocity for constant-velocity prediction: axis-angle rate (rad/s) and translation rate
+  // (m/s) of body_prev_from_body.
+  Eigen::Vector3d angular_rate = Eigen::Vector3d::Zero();
+  Eigen::Vector3d linear_rate = Eigen::Vector3d::Zero();
+  int frames_tracked = 0;
+};
+
+class Tracker {
+ public:
+  // The map is referenced, not copied: it must outlive the tracker.
+  Tracker(const LineMap& map, const Camera& camera, const Rigid3d& body_from_cam,
+          TrackerOptions options);
+
+  // Starts (or restarts) at a known pose, e.g. ground truth or PnP.
+  void Initialize(double time_s, const Rigid3d& map_from_body,
+                  const std::optional<Rigid3d>& prior_from_body = std::nullopt);
+  bool initialized() const { return state_.initialized; }
+
+  // Tracks one keyframe (frames in time order). Requires Initialize().
+  FrameResult Track(const FrameInput& frame);
+  // Re-runs the last tracked frame with new options from the state before it: the same inputs,
+  // options and state give the same result (the GUI calls this for every slider change).
+  FrameResult Retrack(const FrameInput& frame, const TrackerOptions& options);
+
+  TrackerState SaveState() const { return state_; }
+  void RestoreState(const TrackerState& state) { state_ = state; }
+  const TrackerOptions& options() const { return options_; }
+  void set_options(const TrackerOptions& options) { options_ = options; }
+
+ private:
+  struct Prediction;
+  Prediction Predict(const FrameInput& frame) const;
+  void BuildWindowProblem(const FrameInput& frame, const Prediction& prediction,
+                          PoseProblem* problem) const;
+  void Solve(const FrameInput& frame, const Prediction& prediction, FrameResult* result) const;
+  void Commit(const FrameInput& frame, const FrameResult& result);
+  Rigid3d CamFromMap(const Rigid3d& map_from_body) const;
+  void Match(const FrameInput& frame, const std::vector<VisibleLine>& visible,
+             const Rigid3d& map_from_body, const MatcherOptions& gates,
+             std::vector<LineMatch>* matches, std::vector<CandidateRecord>* candidates) const;
+
+  const LineMap& map_;
+  Camera camera_;
+  Rigid3d body_from_cam_;
+  Rigid3d cam_from_body_;
+  TrackerOptions options_;
+  TrackerState state_;
+  TrackerState state_before_last_;
+};
+
+}  // namespace lineloc::core

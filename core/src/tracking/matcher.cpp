@@ -1,0 +1,217 @@
+#include "lineloc/core/matcher.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lineloc/core/options.h"
+
+namespace lineloc::core {
+namespace {
+
+// Undistorted pixel of a camera-frame point; NaN behind the camera so that every gate fails.
+Eigen::Vector2d ProjectOrNan(const Camera& camera, const Eigen::Vector3d& p_in_cam) {
+  if (!(p_in_cam.z() > 1e-9)) return Eigen::Vector2d::Constant(std::nan(""));
+  return camera.UndistortedPixelFromCam(p_in_cam);
+}
+
+// Clamps the orthogonal projection of p onto the finite segment [a, b].
+Eigen::Vector2d ClampOntoSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                 const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double len2 = d.squaredNorm();
+  if (len2 <= 0) return a;
+  return a + std::clamp((p - a).dot(d) / len2, 0.0, 1.0) * d;
+}
+
+// A 2D line with what every gate needs, computed once.
+struct Observed {
+  Eigen::Vector2d p1, p2, direction;
+  Eigen::Vector3d coefficients;  // a x + b y + c = 0, a^2 + b^2 = 1
+  double length = 0;
+};
+
+Observed MakeObserved(const Segment2d& s) {
+  return {s.p1, s.p2, s.Direction(), s.Coefficients(), s.Length()};
+}
+
+// Evaluates the gates for one (observed, projected) pair; fills the record's values and gate
+// (kAccepted when every gate passes).
+void EvaluatePair(const Observed& o, const Eigen::Vector2d& q1, const Eigen::Vector2d& q2,
+                  double cos_max_angle, const MatcherOptions& options, CandidateRecord* record) {
+  const Eigen::Vector2d dq = q2 - q1;
+  const double q_length = dq.norm();
+  const double cos_angle = q_length > 0 ? std::abs(o.direction.dot(dq)) / q_length : 0.0;
+  record->angle_deg = static_cast<float>(std::acos(std::min(1.0, cos_angle)) * kRadToDeg);
+  if (!(cos_angle >= cos_max_angle)) {  // NaN (a point behind the camera) fails too
+    record->gate = CandidateRecord::kAngle;
+    return;
+  }
+  const Eigen::Vector3d& l = o.coefficients;
+  const double distance = std::abs(l.x() * q1.x() + l.y() * q1.y() + l.z()) +
+                          std::abs(l.x() * q2.x() + l.y() * q2.y() + l.z());
+  record->distance_px = static_cast<float>(distance);
+  if (!(distance < options.max_distance_px)) {
+    record->gate = CandidateRecord::kDistance;
+    return;
+  }
+  if (q_length < options.min_length_ratio * o.length) {
+    record->gate = CandidateRecord::kLength;
+    return;
+  }
+  const double overlap =
+      (ClampOntoSegment(q1, o.p1, o.p2) - ClampOntoSegment(q2, o.p1, o.p2)).norm();
+  record->overlap_px = static_cast<float>(overlap);
+  if (overlap < options.min_overlap_ratio * std::min(q_length, o.length) || overlap <= 0) {
+    record->gate = CandidateRecord::kOverlap;
+    return;
+  }
+  record->gate = CandidateRecord::kAccepted;
+}
+
+// Shared by both matchers: `project(j, &q1, &q2)` gives visible line j's projection.
+template <typename Project>
+void MatchWith(const std::vector<Segment2d>& lines2d, const std::vector<VisibleLine>& visible,
+               const MatcherOptions& options, Project&& project, std::vector<LineMatch>* matches,
+               std::vector<CandidateRecord>* candidates) {
+  matches->clear();
+  if (candidates) candidates->clear();
+  const double cos_max_angle = std::cos(options.max_angle_deg * kDegToRad);
+  std::vector<double> best_distance;
+  for (size_t i = 0; i < lines2d.size(); ++i) {
+    const Observed o = MakeObserved(lines2d[i]);
+    if (o.length <= 0 || o.length < options.min_line_length_px) continue;
+    const size_t first_record = candidates ? candidates->size() : 0;
+    int best = -1;
+    CandidateRecord best_record;
+    for (size_t j = 0; j < visible.size(); ++j) {
+      if (visible[j].state == VisibleLine::kCulled) continue;
+      Eigen::Vector2d q1, q2;
+      project(j, &q1, &q2);
+      CandidateRecord record;
+      record.line2d_index = static_cast<int>(i);
+      record.map_id = visible[j].map_id;
+      EvaluatePair(o, q1, q2, cos_max_angle, options, &record);
+      if (record.gate == CandidateRecord::kAccepted &&
+          (best < 0 || record.distance_px < best_record.distance_px)) {
+        best = static_cast<int>(j);
+        best_record = record;
+      }
+      if (candidates) candidates->push_back(record);
+    }
+    if (candidates) {
+      for (size_t k = first_record; k < candidates->size(); ++k) {
+        CandidateRecord& r = (*candidates)[k];
+        if (r.gate == CandidateRecord::kAccepted && r.map_id != best_record.map_id) {
+          r.gate = CandidateRecord::kNotBest;
+        }
+      }
+    }
+    if (best < 0) continue;
+    matches->push_back({static_cast<int>(i), visible[best].map_id, lines2d[i],
+                        visible[best].clipped_in_map, best_record.angle_deg,
+                        best_record.distance_px, best_record.overlap_px});
+  }
+  std::stable_sort(matches->begin(), matches->end(), [](const LineMatch& a, const LineMatch& b) {
+    return a.overlap_px > b.overlap_px;
+  });
+  if (static_cast<int>(matches->size()) <= options.max_pairs) return;
+  if (candidates) {
+    for (size_t k = options.max_pairs; k < matches->size(); ++k) {
+      for (CandidateRecord& r : *candidates) {
+        if (r.gate == CandidateRecord::kAccepted && r.line2d_index == (*matches)[k].line2d_index) {
+          r.gate = CandidateRecord::kOverBudget;
+        }
+      }
+    }
+  }
+  matches->resize(options.max_pairs);
+}
+
+}  // namespace
+
+bool MatcherOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* what) {
+    if (error) *error = std::string("matcher: ") + what;
+    return false;
+  };
+  if (!(max_angle_deg > 0 && max_angle_deg <= 90)) return fail("max_angle_deg must be in (0, 90]");
+  if (!(max_distance_px > 0)) return fail("max_distance_px must be positive");
+  if (!(min_length_ratio >= 0)) return fail("min_length_ratio must be >= 0");
+  if (!(min_overlap_ratio >= 0 && min_overlap_ratio <= 1)) {
+    return fail("min_overlap_ratio must be in [0, 1]");
+  }
+  if (max_pairs < 1) return fail("max_pairs must be >= 1");
+  if (!(min_line_length_px >= 0)) return fail("min_line_length_px must be >= 0");
+  return true;
+}
+
+void MatcherOptions::VisitFields(FieldVisitor* v) {
+  v->Field("max_angle_deg", &max_angle_deg, "angle gate theta0, degrees");
+  v->Field("max_distance_px", &max_distance_px,
+           "distance gate d0 on d_s + d_e (projected 3D endpoints to the 2D line), px");
+  v->Field("min_length_ratio", &min_length_ratio,
+           "projected 3D length must be at least this times the 2D length");
+  v->Field("min_overlap_ratio", &min_overlap_ratio,
+           "overlap must be at least this times the shorter of the two segments");
+  v->Field("max_pairs", &max_pairs, "M0: pairs kept per frame, largest overlap first");
+  v->Field("min_line_length_px", &min_line_length_px, "2D lines shorter than this are ignored, px");
+}
+
+MatcherOptions MatcherOptions::Shrunk(double factor) const {
+  MatcherOptions shrunk = *this;
+  shrunk.max_angle_deg *= factor;
+  shrunk.max_distance_px *= factor;
+  return shrunk;
+}
+
+const char* GateName(CandidateRecord::Gate gate) {
+  switch (gate) {
+    case CandidateRecord::kAccepted: return "accepted";
+    case CandidateRecord::kAngle: return "angle";
+    case CandidateRecord::kDistance: return "distance";
+    case CandidateRecord::kLength: return "length";
+    case CandidateRecord::kOverlap: return "overlap";
+    case CandidateRecord::kNotBest: return "not-best";
+    case CandidateRecord::kOverBudget: return "over-budget";
+  }
+  return "unknown";
+}
+
+void MatchLines(const std::vector<Segment2d>& lines2d, const std::vector<VisibleLine>& visible,
+                const Camera& camera, const Rigid3d& cam_from_map, const MatcherOptions& options,
+                std::vector<LineMatch>* matches, std::vector<CandidateRecord>* candidates) {
+  // Each visible line is projected once; the pair loop then only does 2D arithmetic.
+  const Eigen::Matrix3d rotation = cam_from_map.RotationMatrix();
+  std::vector<Eigen::Vector4d> projected(visible.size(), Eigen::Vector4d::Zero());
+  for (size_t j = 0; j < visible.size(); ++j) {
+    if (visible[j].state == VisibleLine::kCulled) continue;
+    const Segment3d& s = visible[j].clipped_in_map;
+    projected[j] << ProjectOrNan(camera, rotation * s.p1 + cam_from_map.translation),
+        ProjectOrNan(camera, rotation * s.p2 + cam_from_map.translation);
+  }
+  MatchWith(lines2d, visible, options,
+            [&](size_t j, Eigen::Vector2d* q1, Eigen::Vector2d* q2) {
+              *q1 = projected[j].head<2>();
+              *q2 = projected[j].tail<2>();
+            },
+            matches, candidates);
+}
+
+void MatchLinesBruteForce(const std::vector<Segment2d>& lines2d,
+                          const std::vector<VisibleLine>& visible, const Camera& camera,
+                          const Rigid3d& cam_from_map, const MatcherOptions& options,
+                          std::vector<LineMatch>* matches,
+                          std::vector<CandidateRecord>* candidates) {
+  const Eigen::Matrix3d rotation = cam_from_map.RotationMatrix();
+  MatchWith(lines2d, visible, options,
+            [&](size_t j, Eigen::Vector2d* q1, Eigen::Vector2d* q2) {
+              const Segment3d& s = visible[j].clipped_in_map;
+              const Eigen::Vector3d a = rotation * s.p1 + cam_from_map.translation;
+              const Eigen::Vector3d b = rotation * s.p2 + cam_from_map.translation;
+              *q1 = ProjectOrNan(camera, a);
+              *q2 = ProjectOrNan(camera, b);
+            },
+            matches, candidates);
+}
+
+}  // namespace lineloc::core

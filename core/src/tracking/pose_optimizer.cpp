@@ -1,0 +1,279 @@
+#include "lineloc/core/pose_optimizer.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "lineloc/core/options.h"
+#include "pose_optimizer_internal.h"
+
+namespace lineloc::core {
+namespace {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+// body_from_map <- (Exp(d_theta), d_t) * body_from_map.
+Rigid3d Retract(const Rigid3d& body_from_map, const Vector6d& delta) {
+  return Rigid3d(QuaternionFromAxisAngle(delta.head<3>()), delta.tail<3>()) * body_from_map;
+}
+
+// Robust Gauss-Newton system H = sum w J^T J, g = sum w J^T r at body_from_map; returns the cost.
+double BuildSystem(const PoseProblem& problem, double huber_px, const Rigid3d& body_from_map,
+                   Matrix6d* hessian, Vector6d* gradient) {
+  hessian->setZero();
+  gradient->setZero();
+  double cost = 0.0;
+  Eigen::Matrix<double, 2, 6> jacobian;
+  for (const PoseObservation& observation : problem.observations) {
+    const Eigen::Vector2d r = PoseResiduals(problem, observation, body_from_map, &jacobian);
+    const double s = r.squaredNorm();
+    const double w = internal::HuberWeight(s, huber_px);
+    cost += 0.5 * internal::HuberRho(s, huber_px);
+    hessian->noalias() += w * jacobian.transpose() * jacobian;
+    gradient->noalias() += w * jacobian.transpose() * r;
+  }
+  return cost;
+}
+
+bool AllFinite(const PoseProblem& problem) {
+  for (const PoseObservation& o : problem.observations) {
+    if (!o.line.allFinite() || !o.p1_in_map.allFinite() || !o.p2_in_map.allFinite()) return false;
+    if (o.frame < 0 || o.frame >= static_cast<int>(problem.cam_from_current_body.size())) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Levenberg-Marquardt on the 6x6 normal equations with Marquardt's diagonal damping.
+PoseOptimizerSummary OptimizePoseFast(const PoseProblem& problem,
+                                      const PoseOptimizerOptions& options,
+                                      Rigid3d* map_from_body) {
+  PoseOptimizerSummary summary;
+  summary.mode = SolverMode::kFast;
+  Rigid3d body_from_map = map_from_body->Inverse();
+  Matrix6d hessian;
+  Vector6d gradient;
+  double cost = BuildSystem(problem, options.huber_px, body_from_map, &hessian, &gradient);
+  summary.initial_cost = cost;
+  summary.iterates.push_back({*map_from_body, cost});
+  double lambda = 1e-4;
+  summary.termination = PoseOptimizerSummary::Termination::kMaxIterations;
+  for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+    bool accepted = false;
+    while (!accepted && lambda < 1e12) {
+      Matrix6d damped = hessian;
+      damped.diagonal() += lambda * hessian.diagonal().cwiseMax(1e-9);
+      const Vector6d delta = damped.ldlt().solve(-gradient);
+      if (!delta.allFinite()) break;
+      const Rigid3d candidate = Retract(body_from_map, delta);
+      Matrix6d candidate_hessian;
+      Vector6d candidate_gradient;
+      const double candidate_cost = BuildSystem(problem, options.huber_px, candidate,
+                                                &candidate_hessian, &candidate_gradient);
+      if (candidate_cost <= cost) {
+        accepted = true;
+        const double decrease = cost - candidate_cost;
+        body_from_map = candidate;
+        hessian = candidate_hessian;
+        gradient = candidate_gradient;
+        lambda = std::max(1e-12, lambda * 0.1);
+        const bool small_step = delta.norm() < options.step_tolerance;
+        const bool small_decrease = decrease <= options.function_tolerance * cost;
+        cost = candidate_cost;
+        summary.iterates.push_back({body_from_map.Inverse(), cost});
+        ++summary.num_iterations;
+        if (small_step || small_decrease || cost == 0.0) {
+          summary.termination = PoseOptimizerSummary::Termination::kConverged;
+        }
+      } else {
+        lambda *= 10.0;
+      }
+    }
+    if (!accepted) {  // no downhill step exists at any damping: a minimum to machine precision
+      summary.termination = PoseOptimizerSummary::Termination::kConverged;
+      break;
+    }
+    if (summary.termination == PoseOptimizerSummary::Termination::kConverged) break;
+  }
+  summary.final_cost = cost;
+  summary.message = summary.termination == PoseOptimizerSummary::Termination::kConverged
+                        ? "converged"
+                        : "reached max_iterations";
+  *map_from_body = body_from_map.Inverse();
+  return summary;
+}
+
+}  // namespace
+
+const char* SolverModeName(SolverMode mode) {
+  return mode == SolverMode::kFast ? "fast" : "reference";
+}
+
+bool ParseSolverMode(const std::string& text, SolverMode* mode) {
+  if (text == "fast") *mode = SolverMode::kFast;
+  else if (text == "reference") *mode = SolverMode::kReference;
+  else return false;
+  return true;
+}
+
+void PoseProblem::SetIntrinsics(const Camera& camera) {
+  fx = camera.fx;
+  fy = camera.fy;
+  cx = camera.cx;
+  cy = camera.cy;
+}
+
+bool PoseOptimizerOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* what) {
+    if (error) *error = std::string("optimizer: ") + what;
+    return false;
+  };
+  if (!(huber_px > 0)) return fail("huber_px must be positive");
+  if (max_iterations < 1) return fail("max_iterations must be >= 1");
+  if (num_threads < 1) return fail("num_threads must be >= 1");
+  if (!(step_tolerance >= 0) || !(function_tolerance >= 0)) {
+    return fail("tolerances must be >= 0");
+  }
+  return true;
+}
+
+void PoseOptimizerOptions::VisitFields(FieldVisitor* v) {
+  v->Field("huber_px", &huber_px, "Huber width on each pair's residual norm, px");
+  v->Field("max_iterations", &max_iterations, "solver iterations per refinement round");
+  v->Field("num_threads", &num_threads, "threads of the reference (Ceres) solver");
+  v->Field("step_tolerance", &step_tolerance, "fast solver: stop when the step is below this");
+  v->Field("function_tolerance", &function_tolerance,
+           "fast solver: stop when the relative cost decrease is below this");
+}
+
+const char* TerminationName(PoseOptimizerSummary::Termination termination) {
+  switch (termination) {
+    case PoseOptimizerSummary::Termination::kConverged: return "converged";
+    case PoseOptimizerSummary::Termination::kMaxIterations: return "max-iterations";
+    case PoseOptimizerSummary::Termination::kNoObservations: return "no-observations";
+    case PoseOptimizerSummary::Termination::kFailure: return "failure";
+  }
+  return "unknown";
+}
+
+std::string PoseOptimizerSummary::BriefReport() const {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer),
+                "%s solver: %s (%s), %d pairs, %d iterations, cost %.4g -> %.4g px^2, "
+                "min Hessian eigenvalue %.3g",
+                SolverModeName(mode), TerminationName(termination), message.c_str(),
+                num_observations, num_iterations, initial_cost, final_cost,
+                degeneracy.min_eigenvalue);
+  return buffer;
+}
+
+// r_k = l . pi(K p_k), p_k = A_n (R P_k + t) for k = start, end, where (R, t) = body_from_map,
+// A_n = cam_from_current_body[n], l = (a, b, c) with a^2 + b^2 = 1 and pi the pinhole of undistorted
+// pixels: each r_k is the signed distance, px, of a projected map endpoint to the observed line.
+// Jacobian in [d_theta, d_t] (left perturbation of body_from_map, p_b = R P + t):
+//   dr/dp_cam = [a fx / z, b fy / z, -(a fx x + b fy y) / z^2],  dp_cam/dxi = A_R [-[p_b]x | I].
+Eigen::Vector2d PoseResiduals(const PoseProblem& problem, const PoseObservation& observation,
+                              const Rigid3d& body_from_map, Eigen::Matrix<double, 2, 6>* jacobian) {
+  const Rigid3d& cam_from_body = problem.cam_from_current_body[observation.frame];
+  const Eigen::Matrix3d cam_rotation = cam_from_body.RotationMatrix();
+  const Eigen::Vector3d& l = observation.line;
+  Eigen::Vector2d residuals;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d& p_in_map = k == 0 ? observation.p1_in_map : observation.p2_in_map;
+    const Eigen::Vector3d p_in_body = body_from_map * p_in_map;
+    const Eigen::Vector3d p = cam_rotation * p_in_body + cam_from_body.translation;
+    const double inv_z = 1.0 / p.z();
+    const double u = problem.fx * p.x() * inv_z + problem.cx;
+    const double v = problem.fy * p.y() * inv_z + problem.cy;
+    residuals[k] = l.x() * u + l.y() * v + l.z();
+    if (!jacobian) continue;
+    const Eigen::RowVector3d dr_dp(l.x() * problem.fx * inv_z, l.y() * problem.fy * inv_z,
+                                   -(l.x() * problem.fx * p.x() + l.y() * problem.fy * p.y()) *
+                                       inv_z * inv_z);
+    const Eigen::RowVector3d dr_dpb = dr_dp * cam_rotation;
+    jacobian->block<1, 3>(k, 0) = -dr_dpb * Skew(p_in_body);
+    jacobian->block<1, 3>(k, 3) = dr_dpb;
+  }
+  return residuals;
+}
+
+double PoseCost(const PoseProblem& problem, double huber_px, const Rigid3d& map_from_body) {
+  const Rigid3d body_from_map = map_from_body.Inverse();
+  double cost = 0.0;
+  for (const PoseObservation& observation : problem.observations) {
+    const double s = PoseResiduals(problem, observation, body_from_map).squaredNorm();
+    cost += 0.5 * internal::HuberRho(s, huber_px);
+  }
+  return cost;
+}
+
+PoseDegeneracy ComputePoseDegeneracy(const PoseProblem& problem, double huber_px,
+                                     const Rigid3d& map_from_body) {
+  PoseDegeneracy degeneracy;
+  if (problem.observations.empty()) return degeneracy;
+  Matrix6d hessian;
+  Vector6d gradient;
+  BuildSystem(problem, huber_px, map_from_body.Inverse(), &hessian, &gradient);
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(hessian);
+  degeneracy.min_eigenvalue = eigen.eigenvalues()(0);
+  degeneracy.max_eigenvalue = eigen.eigenvalues()(5);
+  degeneracy.condition = degeneracy.min_eigenvalue > 0
+                             ? degeneracy.max_eigenvalue / degeneracy.min_eigenvalue
+                             : std::numeric_limits<double>::infinity();
+  degeneracy.weakest_direction = eigen.eigenvectors().col(0);
+  Eigen::MatrixXd directions(problem.observations.size(), 3);
+  for (size_t i = 0; i < problem.observations.size(); ++i) {
+    const Eigen::Vector3d d = problem.observations[i].p2_in_map - problem.observations[i].p1_in_map;
+    directions.row(i) = d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
+  }
+  if (directions.rows() >= 3) {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(directions);
+    degeneracy.direction_spread =
+        svd.singularValues()(2) / std::sqrt(static_cast<double>(directions.rows()));
+  }
+  return degeneracy;
+}
+
+PoseOptimizerSummary OptimizePose(const PoseProblem& problem, const PoseOptimizerOptions& options,
+                                  Rigid3d* map_from_body) {
+  PoseOptimizerSummary summary;
+  summary.mode = options.mode;
+  summary.num_observations = static_cast<int>(problem.observations.size());
+  if (problem.observations.empty()) {
+    summary.termination = PoseOptimizerSummary::Termination::kNoObservations;
+    summary.message = "no 2D-3D pairs";
+    summary.iterates.push_back({*map_from_body, 0.0});
+    return summary;
+  }
+  std::string error;
+  if (!AllFinite(problem) || !options.IsValid(&error) || !(problem.fx > 0 && problem.fy > 0)) {
+    summary.termination = PoseOptimizerSummary::Termination::kFailure;
+    summary.message = error.empty() ? "non-finite or inconsistent input" : error;
+    return summary;
+  }
+  const Rigid3d start = *map_from_body;
+  summary = options.mode == SolverMode::kFast
+                ? OptimizePoseFast(problem, options, map_from_body)
+                : internal::OptimizePoseReference(problem, options, map_from_body);
+  summary.num_observations = static_cast<int>(problem.observations.size());
+  if (!map_from_body->translation.allFinite() || !map_from_body->rotation.coeffs().allFinite()) {
+    *map_from_body = start;
+    summary.termination = PoseOptimizerSummary::Termination::kFailure;
+    summary.message = "the solution is not finite";
+  }
+  summary.degeneracy = ComputePoseDegeneracy(problem, options.huber_px, *map_from_body);
+  return summary;
+}
+
+}  // namespace lineloc::core

@@ -1,0 +1,249 @@
+#include "lineloc/core/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "lineloc/core/options.h"
+#include "lineloc/core/status.h"
+
+namespace lineloc::core {
+
+struct Tracker::Prediction {
+  Rigid3d map_from_body;
+  Rigid3d body_prev_from_body;  // the predicted motion since the last frame
+  std::string source;
+};
+
+bool TrackerOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* what) {
+    if (error) *error = std::string("tracker: ") + what;
+    return false;
+  };
+  if (window_size < 0) return fail("window_size must be >= 0");
+  if (refinement_iterations < 1) return fail("refinement_iterations must be >= 1");
+  if (!(refinement_shrink > 0 && refinement_shrink <= 1)) {
+    return fail("refinement_shrink must be in (0, 1]");
+  }
+  if (min_pairs < 1) return fail("min_pairs must be >= 1");
+  if (!(max_jump_m > 0) || !(max_jump_deg > 0)) return fail("max_jump_m, max_jump_deg must be > 0");
+  SolverMode mode;
+  if (!ParseSolverMode(solver, &mode)) return fail("solver must be \"fast\" or \"reference\"");
+  return visibility.IsValid(error) && matcher.IsValid(error) && optimizer.IsValid(error);
+}
+
+void TrackerOptions::VisitFields(FieldVisitor* v) {
+  v->Field("window_size", &window_size,
+           "N: previous keyframes whose pairs reach the current pose through the VIO motion");
+  v->Field("refinement_iterations", &refinement_iterations,
+           "solve rounds per keyframe; each is followed by re-matching with shrunk gates");
+  v->Field("refinement_shrink", &refinement_shrink,
+           "theta0 and d0 are multiplied by this after every round");
+  v->Field("min_pairs", &min_pairs, "fewer current-frame pairs: take the motion prediction");
+  v->Field("max_jump_m", &max_jump_m,
+           "guard: largest difference between solved and predicted motion, metres");
+  v->Field("max_jump_deg", &max_jump_deg,
+           "guard: largest difference between solved and predicted rotation, degrees");
+  v->Field("solver", &solver,
+           "\"fast\" (analytic LM, exact clipping) or \"reference\" (the original configuration: "
+           "Ceres, brute-force matching, 0.1-step clipping)");
+  v->Field("record_candidates", &record_candidates,
+           "keep every candidate pair with its gate values in the trace");
+}
+
+SolverMode TrackerOptions::Mode() const {
+  SolverMode mode = SolverMode::kFast;
+  ParseSolverMode(solver, &mode);
+  return mode;
+}
+
+Tracker::Tracker(const LineMap& map, const Camera& camera, const Rigid3d& body_from_cam,
+                 TrackerOptions options)
+    : map_(map), camera_(camera), body_from_cam_(body_from_cam),
+      cam_from_body_(body_from_cam.Inverse()), options_(std::move(options)) {}
+
+void Tracker::Initialize(double time_s, const Rigid3d& map_from_body,
+                         const std::optional<Rigid3d>& prior_from_body) {
+  state_ = TrackerState();
+  state_.initialized = true;
+  state_.window.push_back({time_s, map_from_body, prior_from_body, {}});
+  state_before_last_ = state_;
+}
+
+Rigid3d Tracker::CamFromMap(const Rigid3d& map_from_body) const {
+  return cam_from_body_ * map_from_body.Inverse();
+}
+
+// VIO motion when both this frame and the last one have a prior; else the last velocity.
+Tracker::Prediction Tracker::Predict(const FrameInput& frame) const {
+  const WindowFrame& last = state_.window.back();
+  Prediction prediction;
+  if (frame.prior_map_from_body && last.prior_from_body) {
+    prediction.body_prev_from_body = last.prior_from_body->Inverse() * *frame.prior_map_from_body;
+    prediction.source = "vio";
+  } else {
+    const double dt = frame.time_s - last.time_s;
+    prediction.body_prev_from_body =
+        Rigid3d(QuaternionFromAxisAngle(state_.angular_rate * dt), state_.linear_rate * dt);
+    prediction.source = "constant-velocity";
+  }
+  prediction.map_from_body = last.map_from_body * prediction.body_prev_from_body;
+  return prediction;
+}
+
+void Tracker::Match(const FrameInput& frame, const std::vector<VisibleLine>& visible,
+                    const Rigid3d& map_from_body, const MatcherOptions& gates,
+                    std::vector<LineMatch>* matches,
+                    std::vector<CandidateRecord>* candidates) const {
+  std::vector<CandidateRecord>* records = options_.record_candidates ? candidates : nullptr;
+  if (options_.Mode() == SolverMode::kReference) {
+    MatchLinesBruteForce(frame.lines, visible, camera_, CamFromMap(map_from_body), gates, matches,
+                         records);
+  } else {
+    MatchLines(frame.lines, visible, camera_, CamFromMap(map_from_body), gates, matches, records);
+  }
+}
+
+// The window's pairs (frames 1..n of the problem). Window frame n reaches the current body through
+// body_n_from_body_t: the VIO relative motion when both have a prior, else the estimates.
+void Tracker::BuildWindowProblem(const FrameInput& frame, const Prediction& prediction,
+                                 PoseProblem* problem) const {
+  problem->SetIntrinsics(camera_);
+  problem->cam_from_current_body.assign(1, cam_from_body_);
+  problem->observations.clear();
+  const int count = static_cast<int>(state_.window.size());
+  for (int i = std::max(0, count - options_.window_size); i < count; ++i) {
+    const WindowFrame& window_frame = state_.window[i];
+    if (window_frame.matches.empty()) continue;
+    const Rigid3d body_n_from_body_t =
+        frame.prior_map_from_body && window_frame.prior_from_body
+            ? window_frame.prior_from_body->Inverse() * *frame.prior_map_from_body
+            : window_frame.map_from_body.Inverse() * prediction.map_from_body;
+    const int index = static_cast<int>(problem->cam_from_current_body.size());
+    problem->cam_from_current_body.push_back(cam_from_body_ * body_n_from_body_t);
+    for (const LineMatch& match : window_frame.matches) {
+      problem->observations.push_back({index, match.observed.Coefficients(),
+                                       match.map_segment.p1, match.map_segment.p2});
+    }
+  }
+}
+
+// Rounds of (match at the current estimate, solve); stops early when a round's re-matching
+// leaves fewer than min_pairs. Fills result->map_from_body (the estimate) and the trace.
+void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
+                    FrameResult* result) const {
+  FrameTrace& trace = result->trace;
+  PoseProblem window_problem;
+  BuildWindowProblem(frame, prediction, &window_problem);
+  trace.window_frames = static_cast<int>(window_problem.cam_from_current_body.size()) - 1;
+  PoseOptimizerOptions optimizer = options_.optimizer;
+  optimizer.mode = options_.Mode();
+  Rigid3d estimate = prediction.map_from_body;
+  double shrink = 1.0;
+  for (int round = 0; round < options_.refinement_iterations; ++round, shrink *= options_.refinement_shrink) {
+    RefinementRound r;
+    const MatcherOptions gates = options_.matcher.Shrunk(shrink);
+    r.max_angle_deg = gates.max_angle_deg;
+    r.max_distance_px = gates.max_distance_px;
+    r.start_map_from_body = estimate;
+    Match(frame, trace.visible_lines, estimate, gates, &r.matches, &r.candidates);
+    if (round == 0) trace.pairs_before_refinement = static_cast<int>(r.matches.size());
+    if (static_cast<int>(r.matches.size()) < options_.min_pairs) {
+      if (round == 0) {
+        result->fallback = true;
+        result->fallback_reason = "too few pairs (" + std::to_string(r.matches.size()) + " < " +
+                                  std::to_string(options_.min_pairs) + ")";
+      } else {
+        trace.note = "refinement stopped at round " + std::to_string(round) + ": " +
+                     std::to_string(r.matches.size()) + " pairs";
+      }
+      trace.rounds.push_back(std::move(r));
+      break;
+    }
+    PoseProblem problem = window_problem;
+    for (const LineMatch& match : r.matches) {
+      problem.observations.push_back(
+          {0, match.observed.Coefficients(), match.map_segment.p1, match.map_segment.p2});
+    }
+    r.window_pairs = static_cast<int>(problem.observations.size());
+    Rigid3d solved = estimate;
+    r.summary = OptimizePose(problem, optimizer, &solved);
+    if (r.summary.IsSolutionUsable()) {
+      estimate = solved;
+      trace.final_cost = r.summary.final_cost;
+      trace.degeneracy = r.summary.degeneracy;
+    } else {
+      trace.note = "solver failed in round " + std::to_string(round) + ": " + r.summary.message;
+    }
+    trace.rounds.push_back(std::move(r));
+  }
+  result->map_from_body = estimate;
+  if (result->fallback) return;
+  Match(frame, trace.visible_lines, estimate, options_.matcher.Shrunk(shrink),
+        &trace.final_matches, &trace.final_candidates);
+  trace.pairs_after_refinement = static_cast<int>(trace.final_matches.size());
+}
+
+FrameResult Tracker::Track(const FrameInput& frame) {
+  LINELOC_CHECK(state_.initialized);
+  state_before_last_ = state_;
+  FrameResult result;
+  FrameTrace& trace = result.trace;
+  trace.time_s = frame.time_s;
+  trace.mode = options_.Mode();
+  const Prediction prediction = Predict(frame);
+  trace.predicted_map_from_body = prediction.map_from_body;
+  trace.prediction_source = prediction.source;
+  VisibilityOptions visibility = options_.visibility;
+  if (trace.mode == SolverMode::kReference) visibility.fixed_step_clipping = true;
+  ComputeVisibleLines(map_, camera_, CamFromMap(prediction.map_from_body), visibility,
+                      &trace.visible_lines);
+  trace.visibility = CountVisibility(trace.visible_lines);
+  Solve(frame, prediction, &result);
+  // Guard: the solved motion since the last frame against the predicted one.
+  const Rigid3d& last = state_.window.back().map_from_body;
+  const Rigid3d solved_motion = last.Inverse() * result.map_from_body;
+  trace.jump_m = TranslationDistance(solved_motion, prediction.body_prev_from_body);
+  trace.jump_deg = RotationDistanceDeg(solved_motion, prediction.body_prev_from_body);
+  if (!result.fallback && (trace.jump_m > options_.max_jump_m ||
+                           trace.jump_deg > options_.max_jump_deg)) {
+    result.fallback = true;
+    char reason[96];
+    std::snprintf(reason, sizeof(reason), "jump guard (%.3f m, %.2f deg from the prediction)",
+                  trace.jump_m, trace.jump_deg);
+    result.fallback_reason = reason;
+  }
+  if (result.fallback) {
+    result.map_from_body = prediction.map_from_body;
+    trace.final_matches.clear();
+    trace.pairs_after_refinement = 0;
+  }
+  result.cam_from_map = CamFromMap(result.map_from_body);
+  Commit(frame, result);
+  return result;
+}
+
+// Appends the frame to the window, drops the oldest beyond window_size, updates the velocity.
+void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
+  const WindowFrame& last = state_.window.back();
+  const double dt = frame.time_s - last.time_s;
+  if (dt > 0) {
+    const Rigid3d motion = last.map_from_body.Inverse() * result.map_from_body;
+    state_.angular_rate = AxisAngleFromQuaternion(motion.rotation) / dt;
+    state_.linear_rate = motion.translation / dt;
+  }
+  state_.window.push_back(
+      {frame.time_s, result.map_from_body, frame.prior_map_from_body, result.trace.final_matches});
+  while (static_cast<int>(state_.window.size()) > std::max(1, options_.window_size)) {
+    state_.window.pop_front();
+  }
+  ++state_.frames_tracked;
+}
+
+FrameResult Tracker::Retrack(const FrameInput& frame, const TrackerOptions& options) {
+  state_ = state_before_last_;
+  options_ = options;
+  return Track(frame);
+}
+
+}  // namespace lineloc::core

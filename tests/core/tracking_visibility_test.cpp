@@ -1,0 +1,193 @@
+// Frustum clipping and the matcher's gates, on hand-made segments with known answers.
+#include <gtest/gtest.h>
+
+#include "lineloc/core/matcher.h"
+#include "lineloc/core/synthetic_scene.h"
+#include "lineloc/core/visibility.h"
+
+namespace lineloc::core {
+namespace {
+
+// The camera at the origin looking along +z of the map (cam_from_map = identity).
+LineMap MapOf(std::vector<Segment3d> segments) {
+  LineMap map;
+  map.segments = std::move(segments);
+  return map;
+}
+
+std::vector<VisibleLine> Visible(const LineMap& map, const VisibilityOptions& options = {}) {
+  std::vector<VisibleLine> lines;
+  ComputeVisibleLines(map, MakeSyntheticCamera(), Rigid3d(), options, &lines);
+  return lines;
+}
+
+TEST(Visibility, KeptClippedAndCulled) {
+  const Camera camera = MakeSyntheticCamera();
+  const LineMap map = MapOf({
+      {{-0.2, 0, 3}, {0.2, 0.1, 3}},    // 0: inside
+      {{0, 0, 3}, {20, 0, 3}},          // 1: leaves the right border
+      {{-20, 0.1, 3}, {20, 0.1, 3}},    // 2: both endpoints outside, crosses the image
+      {{0, 0.01, 2}, {0, 0.01, -2}},    // 3: crosses the near plane
+      {{10, 10, 3}, {12, 10, 3}},       // 4: outside
+      {{0, 0, -3}, {1, 0, -3}},         // 5: behind
+  });
+  const std::vector<VisibleLine> lines = Visible(map);
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_EQ(lines[0].state, VisibleLine::kKept);
+  EXPECT_TRUE(lines[0].clipped_in_map.p2.isApprox(map.segments[0].p2));
+  EXPECT_EQ(lines[1].state, VisibleLine::kClipped);
+  EXPECT_NEAR(lines[1].projected.p2.x(), camera.width, 1e-6);
+  EXPECT_EQ(lines[2].state, VisibleLine::kClipped);
+  EXPECT_NEAR(std::min(lines[2].projected.p1.x(), lines[2].projected.p2.x()), 0.0, 1e-6);
+  EXPECT_NEAR(std::max(lines[2].projected.p1.x(), lines[2].projected.p2.x()), camera.width, 1e-6);
+  EXPECT_EQ(lines[3].state, VisibleLine::kClipped);
+  EXPECT_NEAR(lines[3].clipped_in_map.p2.z(), VisibilityOptions().near_plane_m, 1e-9);
+  EXPECT_EQ(lines[4].state, VisibleLine::kCulled);
+  EXPECT_EQ(lines[5].state, VisibleLine::kCulled);
+  const VisibilityCounts counts = CountVisibility(lines);
+  EXPECT_EQ(counts.kept, 1);
+  EXPECT_EQ(counts.clipped, 3);
+  EXPECT_EQ(counts.culled, 2);
+}
+
+TEST(Visibility, ClippedPartProjectsInsideTheImage) {
+  const Camera camera = MakeSyntheticCamera();
+  const LineMap map = MakeSyntheticRoomMap(3);
+  const Rigid3d map_from_body(QuaternionFromAxisAngle({0, 0, 0.7}), Eigen::Vector3d(0.3, -0.2, 1.4));
+  const Rigid3d cam_from_map = MakeSyntheticBodyFromCam().Inverse() * map_from_body.Inverse();
+  std::vector<VisibleLine> lines;
+  ComputeVisibleLines(map, camera, cam_from_map, {}, &lines);
+  int clipped = 0;
+  for (const VisibleLine& line : lines) {
+    if (line.state == VisibleLine::kCulled) continue;
+    clipped += line.state == VisibleLine::kClipped;
+    for (const Eigen::Vector3d& p : {line.clipped_in_map.p1, line.clipped_in_map.p2}) {
+      const Eigen::Vector3d p_in_cam = cam_from_map * p;
+      EXPECT_GT(p_in_cam.z(), 0.0999);
+      EXPECT_TRUE(camera.InImage(camera.UndistortedPixelFromCam(p_in_cam), 1e-6));
+    }
+  }
+  EXPECT_GT(clipped, 3);
+}
+
+TEST(Visibility, FixedStepClippingIsTheOriginalRule) {
+  VisibilityOptions options;
+  options.fixed_step_clipping = true;
+  const LineMap map = MapOf({
+      {{-0.2, 0, 3}, {0.2, 0.1, 3}},  // inside: kept
+      {{0, 0, 3}, {20, 0, 3}},        // one endpoint in: stepped towards the other
+      {{-20, 0.1, 3}, {20, 0.1, 3}},  // both out: dropped although it crosses the image
+  });
+  const std::vector<VisibleLine> lines = Visible(map, options);
+  EXPECT_EQ(lines[0].state, VisibleLine::kKept);
+  EXPECT_EQ(lines[1].state, VisibleLine::kClipped);
+  // The right border is at x = (752 - 367.2) / 458.7 * 3 = 2.52 m: steps of 2 m reach 2.0.
+  EXPECT_NEAR(lines[1].clipped_in_map.p2.x(), 2.0, 1e-9);
+  EXPECT_EQ(lines[2].state, VisibleLine::kCulled);
+}
+
+TEST(Visibility, OptionsValidate) {
+  VisibilityOptions options;
+  std::string error;
+  EXPECT_TRUE(options.IsValid(&error));
+  options.near_plane_m = 0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("near_plane_m"), std::string::npos);
+}
+
+// The matcher on one projected 3D line at (100, 200)-(300, 200) and hand-made 2D lines.
+class MatcherGates : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const Camera camera = MakeSyntheticCamera();
+    const double z = 4.0;
+    const auto lift = [&](double u, double v) {
+      return Eigen::Vector3d((u - camera.cx) / camera.fx * z, (v - camera.cy) / camera.fy * z, z);
+    };
+    map_ = MapOf({{lift(100, 200), lift(300, 200)}});
+    visible_ = Visible(map_);
+  }
+  CandidateRecord::Gate GateOf(const Segment2d& line) {
+    std::vector<LineMatch> matches;
+    std::vector<CandidateRecord> candidates;
+    MatchLines({line}, visible_, MakeSyntheticCamera(), Rigid3d(), MatcherOptions(), &matches,
+               &candidates);
+    EXPECT_EQ(candidates.size(), 1u);
+    EXPECT_EQ(matches.size(), candidates[0].gate == CandidateRecord::kAccepted ? 1u : 0u);
+    return candidates.empty() ? CandidateRecord::kNotBest : candidates[0].gate;
+  }
+  LineMap map_;
+  std::vector<VisibleLine> visible_;
+};
+
+TEST_F(MatcherGates, EachGateRejectsWhatItShould) {
+  using G = CandidateRecord;
+  EXPECT_EQ(GateOf({{120, 205}, {280, 205}}), G::kAccepted);  // d = 10 px < 25
+  EXPECT_EQ(GateOf({{120, 214}, {280, 214}}), G::kDistance);  // d = 28 px
+  // 15 degrees through the middle: the angle gate (theta0 = 10 degrees).
+  EXPECT_EQ(GateOf({{200 - 77.3, 200 - 20.7}, {200 + 77.3, 200 + 20.7}}), G::kAngle);
+  EXPECT_EQ(GateOf({{-200, 201}, {600, 201}}), G::kLength);   // 200 px < 0.5 x 800 px
+  EXPECT_EQ(GateOf({{190, 201}, {390, 201}}), G::kAccepted);  // overlap 110 px >= 0.5 x 200
+  EXPECT_EQ(GateOf({{290, 201}, {490, 201}}), G::kOverlap);   // overlap 10 px < 0.5 x 200
+}
+
+TEST(Matcher, BestCandidateAndBudget) {
+  const Camera camera = MakeSyntheticCamera();
+  const LineMap map = MakeSyntheticRoomMap(5);
+  const Rigid3d cam_from_map = MakeSyntheticBodyFromCam().Inverse() *
+                               Rigid3d(QuaternionFromAxisAngle({0, 0, 0.3}),
+                                       Eigen::Vector3d(0, 0, 1.5)).Inverse();
+  std::vector<VisibleLine> visible;
+  ComputeVisibleLines(map, camera, cam_from_map, {}, &visible);
+  const std::vector<Segment2d> lines = ObserveMapLines(map, camera, cam_from_map, 20, 0.0, 1);
+  ASSERT_GT(lines.size(), 20u);
+  MatcherOptions options;
+  options.max_pairs = 10;
+  std::vector<LineMatch> matches;
+  std::vector<CandidateRecord> candidates;
+  MatchLines(lines, visible, camera, cam_from_map, options, &matches, &candidates);
+  ASSERT_EQ(matches.size(), 10u);
+  for (size_t i = 1; i < matches.size(); ++i) {
+    EXPECT_GE(matches[i - 1].overlap_px, matches[i].overlap_px);
+  }
+  for (const LineMatch& match : matches) EXPECT_NEAR(match.distance_px, 0.0, 1e-6);
+  int accepted = 0, over_budget = 0;
+  for (const CandidateRecord& c : candidates) {
+    accepted += c.gate == CandidateRecord::kAccepted;
+    over_budget += c.gate == CandidateRecord::kOverBudget;
+  }
+  EXPECT_EQ(accepted, 10);
+  EXPECT_GT(over_budget, 0);
+  // The brute-force (reference) matcher computes the same association.
+  std::vector<LineMatch> brute;
+  std::vector<CandidateRecord> brute_candidates;
+  MatchLinesBruteForce(lines, visible, camera, cam_from_map, options, &brute, &brute_candidates);
+  ASSERT_EQ(brute.size(), matches.size());
+  for (size_t i = 0; i < brute.size(); ++i) {
+    EXPECT_EQ(brute[i].line2d_index, matches[i].line2d_index);
+    EXPECT_EQ(brute[i].map_id, matches[i].map_id);
+  }
+  ASSERT_EQ(brute_candidates.size(), candidates.size());
+  for (size_t i = 0; i < candidates.size(); ++i) EXPECT_EQ(brute_candidates[i].gate, candidates[i].gate);
+}
+
+TEST(Matcher, NotBestWhenAnotherLineIsCloser) {
+  const Camera camera = MakeSyntheticCamera();
+  const auto lift = [&](double u, double v) {
+    return Eigen::Vector3d((u - camera.cx) / camera.fx * 4, (v - camera.cy) / camera.fy * 4, 4);
+  };
+  const LineMap map = MapOf({{lift(100, 200), lift(300, 200)}, {lift(100, 208), lift(300, 208)}});
+  const std::vector<VisibleLine> visible = Visible(map);
+  std::vector<LineMatch> matches;
+  std::vector<CandidateRecord> candidates;
+  MatchLines({Segment2d({110, 207}, {290, 207})}, visible, camera, Rigid3d(), {}, &matches,
+             &candidates);
+  ASSERT_EQ(matches.size(), 1u);
+  EXPECT_EQ(matches[0].map_id, 1);
+  ASSERT_EQ(candidates.size(), 2u);
+  EXPECT_EQ(candidates[0].gate, CandidateRecord::kNotBest);
+  EXPECT_EQ(candidates[1].gate, CandidateRecord::kAccepted);
+}
+
+}  // namespace
+}  // namespace lineloc::core
