@@ -105,7 +105,9 @@ void Tracker::Match(const FrameInput& frame, const std::vector<VisibleLine>& vis
 }
 
 // The window's pairs (frames 1..n of the problem). Window frame n reaches the current body through
-// body_n_from_body_t: the VIO relative motion when both have a prior, else the estimates.
+// body_n_from_body_t, the VIO relative motion; window frames without a prior (and every frame when
+// the current one has none) are left out: relative motion from the estimates would only pull the
+// pose towards its prediction.
 void Tracker::BuildWindowProblem(const FrameInput& frame, const Prediction& prediction,
                                  PoseProblem* problem) const {
   problem->SetIntrinsics(camera_);
@@ -114,11 +116,12 @@ void Tracker::BuildWindowProblem(const FrameInput& frame, const Prediction& pred
   const int count = static_cast<int>(state_.window.size());
   for (int i = std::max(0, count - options_.window_size); i < count; ++i) {
     const WindowFrame& window_frame = state_.window[i];
-    if (window_frame.matches.empty()) continue;
+    if (window_frame.matches.empty() || !window_frame.prior_from_body ||
+        !frame.prior_map_from_body) {
+      continue;
+    }
     const Rigid3d body_n_from_body_t =
-        frame.prior_map_from_body && window_frame.prior_from_body
-            ? window_frame.prior_from_body->Inverse() * *frame.prior_map_from_body
-            : window_frame.map_from_body.Inverse() * prediction.map_from_body;
+        window_frame.prior_from_body->Inverse() * *frame.prior_map_from_body;
     const int index = static_cast<int>(problem->cam_from_current_body.size());
     problem->cam_from_current_body.push_back(cam_from_body_ * body_n_from_body_t);
     for (const LineMatch& match : window_frame.matches) {

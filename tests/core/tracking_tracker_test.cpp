@@ -1,0 +1,228 @@
+// The tracker over synthetic sequences with known answers: drifting VIO prior, no prior,
+// fallbacks, the reference mode and deterministic re-runs.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "lineloc/core/synthetic_scene.h"
+#include "lineloc/core/tracker.h"
+
+namespace lineloc::core {
+namespace {
+
+struct Sequence {
+  LineMap map = MakeSyntheticRoomMap(11);
+  Camera camera = MakeSyntheticCamera();
+  Rigid3d body_from_cam = MakeSyntheticBodyFromCam();
+  Trajectory groundtruth;
+  std::vector<FrameInput> frames;
+
+  // The VIO prior drifts by a translation random walk of `drift_m` per frame and a yaw of
+  // 0.03 degree per frame when drift_m > 0.
+  Sequence(int count, double noise_px, double drift_m, bool with_prior) {
+    groundtruth = MakeSyntheticTrajectory(count, Eigen::Vector3d(0, 0, 1.5), 0.6, 100.0);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> normal(0, 1);
+    Rigid3d drift;
+    for (int k = 0; k < count; ++k) {
+      const Rigid3d& map_from_body = groundtruth.poses[k].pose;
+      FrameInput frame;
+      frame.time_s = groundtruth.poses[k].time_s;
+      const Rigid3d cam_from_map = body_from_cam.Inverse() * map_from_body.Inverse();
+      frame.lines = ObserveMapLines(map, camera, cam_from_map, 20.0, noise_px, 100 + k);
+      drift = Rigid3d(QuaternionFromAxisAngle({0, 0, drift_m > 0 ? 0.0005 : 0.0}),
+                      drift_m * Eigen::Vector3d(normal(rng), normal(rng), 0.3 * normal(rng))) *
+              drift;
+      if (with_prior) frame.prior_map_from_body = drift * map_from_body;
+      frames.push_back(std::move(frame));
+    }
+  }
+  Tracker MakeTracker(const TrackerOptions& options = {}) const {
+    Tracker tracker(map, camera, body_from_cam, options);
+    tracker.Initialize(frames[0].time_s, groundtruth.poses[0].pose, frames[0].prior_map_from_body);
+    return tracker;
+  }
+};
+
+TEST(Tracker, FollowsTheGroundTruthWithNoisyLines) {
+  const Sequence sequence(40, 0.5, 0.0, true);
+  Tracker tracker = sequence.MakeTracker();
+  for (size_t k = 1; k < sequence.frames.size(); ++k) {
+    const FrameResult result = tracker.Track(sequence.frames[k]);
+    const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
+    ASSERT_FALSE(result.fallback) << k << ": " << result.fallback_reason;
+    EXPECT_LT(TranslationDistance(result.map_from_body, truth), 0.005) << k;
+    EXPECT_LT(RotationDistanceDeg(result.map_from_body, truth), 0.15) << k;
+    const FrameTrace& trace = result.trace;
+    EXPECT_EQ(trace.prediction_source, "vio");
+    EXPECT_EQ(trace.visible_lines.size(), sequence.map.size());
+    EXPECT_GT(trace.visibility.kept + trace.visibility.clipped, 20);
+    ASSERT_EQ(trace.rounds.size(), 2u);
+    EXPECT_LT(trace.rounds[1].max_distance_px, trace.rounds[0].max_distance_px);
+    EXPECT_LE(trace.pairs_before_refinement, 40);
+    EXPECT_GE(trace.pairs_after_refinement, 8);
+    EXPECT_EQ(trace.window_frames, std::min<int>(k - 1, 10));
+    EXPECT_LE(trace.rounds[0].window_pairs, 440);
+    EXPECT_GE(trace.rounds[0].summary.iterates.size(), 2u);
+    EXPECT_FALSE(trace.rounds[0].candidates.empty());
+    EXPECT_GT(trace.degeneracy.min_eigenvalue, 0.0);
+    EXPECT_TRUE(result.cam_from_map.translation.isApprox(
+        (sequence.body_from_cam.Inverse() * result.map_from_body.Inverse()).translation));
+  }
+}
+
+TEST(Tracker, StaysBoundedWhileThePriorDrifts) {
+  // The window trusts the VIO relative motions (as the paper does), so their errors bias the
+  // pose; the error stays bounded while the prior's keeps growing.
+  const Sequence sequence(40, 0.5, 0.002, true);
+  Tracker tracker = sequence.MakeTracker();
+  double worst_m = 0.0, worst_deg = 0.0;
+  for (size_t k = 1; k < sequence.frames.size(); ++k) {
+    const FrameResult result = tracker.Track(sequence.frames[k]);
+    ASSERT_FALSE(result.fallback) << k << ": " << result.fallback_reason;
+    const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
+    worst_m = std::max(worst_m, TranslationDistance(result.map_from_body, truth));
+    worst_deg = std::max(worst_deg, RotationDistanceDeg(result.map_from_body, truth));
+  }
+  const Rigid3d prior_end = sequence.groundtruth.poses[0].pose *
+                            sequence.frames[0].prior_map_from_body->Inverse() *
+                            *sequence.frames.back().prior_map_from_body;
+  const double prior_deg = RotationDistanceDeg(prior_end, sequence.groundtruth.poses.back().pose);
+  EXPECT_GT(prior_deg, 1.0);
+  EXPECT_LT(worst_deg, 0.4);
+  EXPECT_LT(worst_m, 0.03);
+}
+
+TEST(Tracker, ConstantVelocityWithoutPrior) {
+  const Sequence sequence(30, 0.5, 0.0, false);
+  Tracker tracker = sequence.MakeTracker();
+  for (size_t k = 1; k < sequence.frames.size(); ++k) {
+    const FrameResult result = tracker.Track(sequence.frames[k]);
+    ASSERT_FALSE(result.fallback) << k << ": " << result.fallback_reason;
+    EXPECT_EQ(result.trace.prediction_source, "constant-velocity");
+    EXPECT_LT(TranslationDistance(result.map_from_body, sequence.groundtruth.poses[k].pose), 0.02);
+    EXPECT_LT(RotationDistanceDeg(result.map_from_body, sequence.groundtruth.poses[k].pose), 0.3);
+    EXPECT_EQ(result.trace.window_frames, 0) << "no VIO motion: the window is not used";
+  }
+}
+
+TEST(Tracker, TooFewPairsTakesThePrediction) {
+  Sequence sequence(5, 0.0, 0.0, true);
+  sequence.frames[3].lines.resize(5);
+  Tracker tracker = sequence.MakeTracker();
+  for (int k = 1; k < 3; ++k) tracker.Track(sequence.frames[k]);
+  const FrameResult result = tracker.Track(sequence.frames[3]);
+  EXPECT_TRUE(result.fallback);
+  EXPECT_NE(result.fallback_reason.find("too few pairs"), std::string::npos) << result.fallback_reason;
+  EXPECT_TRUE(result.map_from_body.translation.isApprox(
+      result.trace.predicted_map_from_body.translation));
+  EXPECT_TRUE(result.trace.final_matches.empty());
+}
+
+TEST(Tracker, JumpGuardRejectsAMotionFarFromThePrediction) {
+  Sequence sequence(5, 0.0, 0.0, true);
+  // The VIO claims the body moved 5 cm more than it did at frame 3: the lines pull it back,
+  // which a guard of 1 cm refuses.
+  for (int k = 3; k < 5; ++k) sequence.frames[k].prior_map_from_body->translation.x() += 0.05;
+  TrackerOptions options;
+  options.max_jump_m = 0.01;
+  options.window_size = 0;  // the current frame alone pulls the pose the full 5 cm back
+  Tracker tracker = sequence.MakeTracker(options);
+  for (int k = 1; k < 3; ++k) EXPECT_FALSE(tracker.Track(sequence.frames[k]).fallback);
+  const FrameResult result = tracker.Track(sequence.frames[3]);
+  EXPECT_TRUE(result.fallback);
+  EXPECT_NE(result.fallback_reason.find("jump guard"), std::string::npos) << result.fallback_reason;
+  EXPECT_NEAR(result.trace.jump_m, 0.05, 0.01);
+}
+
+// From the same state, on the same frame. With consistent inputs (noise-free lines, exact VIO
+// motion, the last estimate off by 3 cm / 0.5 degree so that both solvers have work) both reach
+// the true pose; with noisy lines and a drifting prior the original's 0.1-step clipping keeps
+// other endpoints of border-crossing lines, which moves the optimum slightly.
+class TrackerModes : public ::testing::TestWithParam<double> {};
+
+TEST_P(TrackerModes, ReferenceModeReachesTheSamePoseFromTheSameState) {
+  const double noise_px = GetParam();
+  const bool consistent = noise_px == 0.0;
+  const Sequence sequence(16, noise_px, consistent ? 0.0 : 0.002, true);
+  Tracker tracker = sequence.MakeTracker();
+  TrackerOptions reference = tracker.options();
+  reference.SetMode(SolverMode::kReference);
+  for (size_t k = 1; k < sequence.frames.size(); ++k) {
+    TrackerState before = tracker.SaveState();
+    if (consistent) {
+      Rigid3d& last = before.window.back().map_from_body;
+      last = Rigid3d(QuaternionFromAxisAngle({0, 0.5 * kDegToRad, 0}) * last.rotation,
+                     last.translation + Eigen::Vector3d(0.02, -0.02, 0.01));
+      tracker.RestoreState(before);
+    }
+    const FrameResult fast = tracker.Track(sequence.frames[k]);
+    const TrackerState after_fast = tracker.SaveState();
+    tracker.RestoreState(before);
+    tracker.set_options(reference);
+    const FrameResult slow = tracker.Track(sequence.frames[k]);
+    tracker.set_options(TrackerOptions());
+    tracker.RestoreState(after_fast);
+    EXPECT_EQ(slow.trace.mode, SolverMode::kReference);
+    ASSERT_FALSE(fast.fallback || slow.fallback) << fast.fallback_reason << slow.fallback_reason;
+    EXPECT_LT(TranslationDistance(fast.map_from_body, slow.map_from_body), consistent ? 1e-5 : 2e-3)
+        << k;
+    EXPECT_LT(RotationDistanceDeg(fast.map_from_body, slow.map_from_body), consistent ? 1e-4 : 0.03)
+        << k;
+    if (consistent) {
+      EXPECT_LT(TranslationDistance(fast.map_from_body, sequence.groundtruth.poses[k].pose), 1e-6);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(NoiseFreeAndNoisy, TrackerModes, ::testing::Values(0.0, 0.5));
+
+void ExpectSameResult(const FrameResult& a, const FrameResult& b) {
+  EXPECT_EQ(a.map_from_body.translation, b.map_from_body.translation);
+  EXPECT_EQ(a.map_from_body.rotation.coeffs(), b.map_from_body.rotation.coeffs());
+  EXPECT_EQ(a.fallback, b.fallback);
+  ASSERT_EQ(a.trace.rounds.size(), b.trace.rounds.size());
+  for (size_t r = 0; r < a.trace.rounds.size(); ++r) {
+    EXPECT_EQ(a.trace.rounds[r].matches.size(), b.trace.rounds[r].matches.size());
+    EXPECT_EQ(a.trace.rounds[r].summary.final_cost, b.trace.rounds[r].summary.final_cost);
+  }
+  EXPECT_EQ(a.trace.final_matches.size(), b.trace.final_matches.size());
+}
+
+TEST(Tracker, RetrackIsDeterministic) {
+  const Sequence sequence(12, 0.8, 0.002, true);
+  Tracker tracker = sequence.MakeTracker();
+  for (int k = 1; k < 8; ++k) tracker.Track(sequence.frames[k]);
+  const TrackerOptions options = tracker.options();
+  const FrameResult first = tracker.Track(sequence.frames[8]);
+  const FrameResult again = tracker.Retrack(sequence.frames[8], options);
+  ExpectSameResult(first, again);
+  TrackerOptions tight = options;
+  tight.matcher.max_distance_px = 8.0;
+  tight.refinement_iterations = 3;
+  const FrameResult changed = tracker.Retrack(sequence.frames[8], tight);
+  EXPECT_EQ(changed.trace.rounds.size(), 3u);
+  EXPECT_NE(changed.map_from_body.translation, first.map_from_body.translation);
+  const FrameResult back = tracker.Retrack(sequence.frames[8], options);
+  ExpectSameResult(first, back);
+  // The state after the re-run is the state after the first run: the next frame agrees too.
+  Tracker fresh = sequence.MakeTracker();
+  for (int k = 1; k <= 8; ++k) fresh.Track(sequence.frames[k]);
+  ExpectSameResult(fresh.Track(sequence.frames[9]), tracker.Track(sequence.frames[9]));
+}
+
+TEST(TrackerOptions, ValidateNamesTheField) {
+  TrackerOptions options;
+  std::string error;
+  EXPECT_TRUE(options.IsValid(&error)) << error;
+  options.solver = "quick";
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("solver"), std::string::npos);
+  options = TrackerOptions();
+  options.matcher.max_pairs = 0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("matcher: max_pairs"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lineloc::core
