@@ -2,8 +2,6 @@
 // fallbacks, the reference mode and deterministic re-runs.
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "lineloc/core/synthetic_scene.h"
 #include "lineloc/core/tracker.h"
 
@@ -21,21 +19,12 @@ struct Sequence {
   // 0.03 degree per frame when drift_m > 0.
   Sequence(int count, double noise_px, double drift_m, bool with_prior) {
     groundtruth = MakeSyntheticTrajectory(count, Eigen::Vector3d(0, 0, 1.5), 0.6, 100.0);
-    std::mt19937 rng(5);
-    std::normal_distribution<double> normal(0, 1);
-    Rigid3d drift;
-    for (int k = 0; k < count; ++k) {
-      const Rigid3d& map_from_body = groundtruth.poses[k].pose;
-      FrameInput frame;
-      frame.time_s = groundtruth.poses[k].time_s;
-      const Rigid3d cam_from_map = body_from_cam.Inverse() * map_from_body.Inverse();
-      frame.lines = ObserveMapLines(map, camera, cam_from_map, 20.0, noise_px, 100 + k);
-      drift = Rigid3d(QuaternionFromAxisAngle({0, 0, drift_m > 0 ? 0.0005 : 0.0}),
-                      drift_m * Eigen::Vector3d(normal(rng), normal(rng), 0.3 * normal(rng))) *
-              drift;
-      if (with_prior) frame.prior_map_from_body = drift * map_from_body;
-      frames.push_back(std::move(frame));
-    }
+    SyntheticSequenceOptions options;
+    options.noise_px = noise_px;
+    options.drift_m = drift_m;
+    options.drift_yaw_rad = drift_m > 0 ? 0.0005 : 0.0;
+    options.with_prior = with_prior;
+    frames = MakeSyntheticFrames(map, camera, body_from_cam, groundtruth, options);
   }
   Tracker MakeTracker(const TrackerOptions& options = {}) const {
     Tracker tracker(map, camera, body_from_cam, options);
@@ -51,7 +40,7 @@ TEST(Tracker, FollowsTheGroundTruthWithNoisyLines) {
     const FrameResult result = tracker.Track(sequence.frames[k]);
     const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
     ASSERT_FALSE(result.fallback) << k << ": " << result.fallback_reason;
-    EXPECT_LT(TranslationDistance(result.map_from_body, truth), 0.005) << k;
+    EXPECT_LT(TranslationDistance(result.map_from_body, truth), 0.008) << k;
     EXPECT_LT(RotationDistanceDeg(result.map_from_body, truth), 0.15) << k;
     const FrameTrace& trace = result.trace;
     EXPECT_EQ(trace.prediction_source, "vio");

@@ -112,4 +112,32 @@ std::vector<Segment2d> ObserveMapLines(const LineMap& map, const Camera& camera,
   return lines;
 }
 
+std::vector<FrameInput> MakeSyntheticFrames(const LineMap& map, const Camera& camera,
+                                            const Rigid3d& body_from_cam,
+                                            const Trajectory& map_from_body,
+                                            const SyntheticSequenceOptions& options) {
+  std::mt19937 rng(options.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const Rigid3d cam_from_body = body_from_cam.Inverse();
+  Rigid3d vio_from_map;  // the drift, accumulated
+  std::vector<FrameInput> frames;
+  for (size_t k = 0; k < map_from_body.size(); ++k) {
+    const StampedPose& pose = map_from_body.poses[k];
+    FrameInput frame;
+    frame.time_s = pose.time_s;
+    frame.lines = ObserveMapLines(map, camera, cam_from_body * pose.pose.Inverse(),
+                                  options.min_length_px, options.noise_px,
+                                  options.seed * 7919u + static_cast<std::uint32_t>(k));
+    if (k > 0) {
+      const Eigen::Vector3d step(normal(rng), normal(rng), 0.3 * normal(rng));
+      vio_from_map = Rigid3d(QuaternionFromAxisAngle({0, 0, options.drift_yaw_rad}),
+                             options.drift_m * step) *
+                     vio_from_map;
+    }
+    if (options.with_prior) frame.prior_map_from_body = vio_from_map * pose.pose;
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
 }  // namespace lineloc::core

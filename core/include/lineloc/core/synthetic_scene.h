@@ -6,6 +6,7 @@
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/rigid3.h"
+#include "lineloc/core/tracker.h"
 #include "lineloc/core/trajectory.h"
 
 namespace lineloc::core {
@@ -35,5 +36,21 @@ Trajectory MakeSyntheticTrajectory(int frames, const Eigen::Vector3d& center, do
 std::vector<Segment2d> ObserveMapLines(const LineMap& map, const Camera& camera,
                                        const Rigid3d& cam_from_map, double min_length_px,
                                        double noise_px, std::uint32_t seed);
+
+// A tracking sequence: one frame per trajectory pose with the observed lines (ObserveMapLines,
+// min 20 px) and a VIO prior whose relative motion drifts by a translation random walk of
+// `drift_m` per frame (z at 0.3 of it) and a yaw of `drift_yaw_rad` per frame.
+struct SyntheticSequenceOptions {
+  double noise_px = 0.5;
+  double min_length_px = 20.0;
+  double drift_m = 0.0;
+  double drift_yaw_rad = 0.0;
+  bool with_prior = true;
+  std::uint32_t seed = 5;
+};
+std::vector<FrameInput> MakeSyntheticFrames(const LineMap& map, const Camera& camera,
+                                            const Rigid3d& body_from_cam,
+                                            const Trajectory& map_from_body,
+                                            const SyntheticSequenceOptions& options);
 
 }  // namespace lineloc::core
