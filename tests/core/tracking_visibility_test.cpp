@@ -167,8 +167,42 @@ TEST(Matcher, BestCandidateAndBudget) {
     EXPECT_EQ(brute[i].line2d_index, matches[i].line2d_index);
     EXPECT_EQ(brute[i].map_id, matches[i].map_id);
   }
+  // Without a trace the fast matcher visits only angle buckets: the same association.
+  std::vector<LineMatch> bucketed;
+  MatchLines(lines, visible, camera, cam_from_map, options, &bucketed);
+  ASSERT_EQ(bucketed.size(), matches.size());
+  for (size_t i = 0; i < bucketed.size(); ++i) {
+    EXPECT_EQ(bucketed[i].line2d_index, matches[i].line2d_index);
+    EXPECT_EQ(bucketed[i].map_id, matches[i].map_id);
+  }
   ASSERT_EQ(brute_candidates.size(), candidates.size());
   for (size_t i = 0; i < candidates.size(); ++i) EXPECT_EQ(brute_candidates[i].gate, candidates[i].gate);
+}
+
+TEST(Matcher, BucketedEqualsBruteForceOnNoisyClutteredFrames) {
+  const Camera camera = MakeSyntheticCamera();
+  const LineMap map = MakeSyntheticRoomMap(9, 20);
+  const Trajectory trajectory = MakeSyntheticTrajectory(20, Eigen::Vector3d(0, 0, 1.5), 0.7);
+  const Rigid3d cam_from_body = MakeSyntheticBodyFromCam().Inverse();
+  for (size_t k = 0; k < trajectory.size(); ++k) {
+    const Rigid3d truth = cam_from_body * trajectory.poses[k].pose.Inverse();
+    // Observed with noise from the truth, matched from a pose 2 cm / 0.5 degree off.
+    std::vector<Segment2d> lines = ObserveMapLines(map, camera, truth, 15, 2.0, k);
+    const Rigid3d guess(QuaternionFromAxisAngle({0.005, -0.008, 0.004}) * truth.rotation,
+                        truth.translation + Eigen::Vector3d(0.02, 0.01, -0.01));
+    std::vector<VisibleLine> visible;
+    ComputeVisibleLines(map, camera, guess, {}, &visible);
+    std::vector<LineMatch> bucketed, brute;
+    MatchLines(lines, visible, camera, guess, MatcherOptions(), &bucketed);
+    MatchLinesBruteForce(lines, visible, camera, guess, MatcherOptions(), &brute);
+    ASSERT_EQ(bucketed.size(), brute.size()) << k;
+    ASSERT_GT(bucketed.size(), 8u);
+    for (size_t i = 0; i < brute.size(); ++i) {
+      EXPECT_EQ(bucketed[i].line2d_index, brute[i].line2d_index);
+      EXPECT_EQ(bucketed[i].map_id, brute[i].map_id);
+      EXPECT_EQ(bucketed[i].distance_px, brute[i].distance_px);
+    }
+  }
 }
 
 TEST(Matcher, NotBestWhenAnotherLineIsCloser) {

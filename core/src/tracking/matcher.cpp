@@ -36,13 +36,19 @@ Observed MakeObserved(const Segment2d& s) {
 
 // Evaluates the gates for one (observed, projected) pair; fills the record's values and gate
 // (kAccepted when every gate passes).
+// The angle itself (an acos) is computed only for accepted pairs unless `always_angle` (the
+// trace, and the reference matcher, which computes it for every pair as the original does).
 void EvaluatePair(const Observed& o, const Eigen::Vector2d& q1, const Eigen::Vector2d& q2,
-                  double cos_max_angle, const MatcherOptions& options, CandidateRecord* record) {
+                  double cos_max_angle, const MatcherOptions& options, bool always_angle,
+                  CandidateRecord* record) {
   const Eigen::Vector2d dq = q2 - q1;
   const double q_length = dq.norm();
   const double cos_angle = q_length > 0 ? std::abs(o.direction.dot(dq)) / q_length : 0.0;
-  record->angle_deg = static_cast<float>(std::acos(std::min(1.0, cos_angle)) * kRadToDeg);
-  if (!(cos_angle >= cos_max_angle)) {  // NaN (a point behind the camera) fails too
+  const bool angle_ok = cos_angle >= cos_max_angle;  // NaN (a point behind the camera) fails too
+  if (always_angle) {
+    record->angle_deg = static_cast<float>(std::acos(std::min(1.0, cos_angle)) * kRadToDeg);
+  }
+  if (!angle_ok) {
     record->gate = CandidateRecord::kAngle;
     return;
   }
@@ -66,38 +72,63 @@ void EvaluatePair(const Observed& o, const Eigen::Vector2d& q1, const Eigen::Vec
     return;
   }
   record->gate = CandidateRecord::kAccepted;
+  if (!always_angle) {
+    record->angle_deg = static_cast<float>(std::acos(std::min(1.0, cos_angle)) * kRadToDeg);
+  }
 }
 
-// Shared by both matchers: `project(j, &q1, &q2)` gives visible line j's projection.
-template <typename Project>
+// Keeps the max_pairs matches of largest overlap (stable), marking the rest over budget.
+void ApplyBudget(const MatcherOptions& options, std::vector<LineMatch>* matches,
+                 std::vector<CandidateRecord>* candidates) {
+  std::stable_sort(matches->begin(), matches->end(), [](const LineMatch& a, const LineMatch& b) {
+    return a.overlap_px > b.overlap_px;
+  });
+  if (static_cast<int>(matches->size()) <= options.max_pairs) return;
+  if (candidates) {
+    int max_index = 0;
+    for (const LineMatch& m : *matches) max_index = std::max(max_index, m.line2d_index);
+    std::vector<char> over(max_index + 1, 0);
+    for (size_t k = options.max_pairs; k < matches->size(); ++k) over[(*matches)[k].line2d_index] = 1;
+    for (CandidateRecord& r : *candidates) {
+      if (r.gate == CandidateRecord::kAccepted && r.line2d_index <= max_index &&
+          over[r.line2d_index]) {
+        r.gate = CandidateRecord::kOverBudget;
+      }
+    }
+  }
+  matches->resize(options.max_pairs);
+}
+
+// Shared by both matchers. `for_each_candidate(i, o, visit)` calls visit(j, q1, q2) for the
+// visible lines j worth testing against 2D line i (all of them, or an angle bucket); the best is
+// the smallest distance, ties to the smallest j, as a scan in map order gives.
+template <typename ForEachCandidate>
 void MatchWith(const std::vector<Segment2d>& lines2d, const std::vector<VisibleLine>& visible,
-               const MatcherOptions& options, Project&& project, std::vector<LineMatch>* matches,
+               const MatcherOptions& options, bool always_angle,
+               ForEachCandidate&& for_each_candidate, std::vector<LineMatch>* matches,
                std::vector<CandidateRecord>* candidates) {
   matches->clear();
   if (candidates) candidates->clear();
   const double cos_max_angle = std::cos(options.max_angle_deg * kDegToRad);
-  std::vector<double> best_distance;
   for (size_t i = 0; i < lines2d.size(); ++i) {
     const Observed o = MakeObserved(lines2d[i]);
     if (o.length <= 0 || o.length < options.min_line_length_px) continue;
     const size_t first_record = candidates ? candidates->size() : 0;
     int best = -1;
     CandidateRecord best_record;
-    for (size_t j = 0; j < visible.size(); ++j) {
-      if (visible[j].state == VisibleLine::kCulled) continue;
-      Eigen::Vector2d q1, q2;
-      project(j, &q1, &q2);
+    for_each_candidate(o, [&](size_t j, const Eigen::Vector2d& q1, const Eigen::Vector2d& q2) {
       CandidateRecord record;
       record.line2d_index = static_cast<int>(i);
       record.map_id = visible[j].map_id;
-      EvaluatePair(o, q1, q2, cos_max_angle, options, &record);
+      EvaluatePair(o, q1, q2, cos_max_angle, options, always_angle, &record);
       if (record.gate == CandidateRecord::kAccepted &&
-          (best < 0 || record.distance_px < best_record.distance_px)) {
+          (best < 0 || record.distance_px < best_record.distance_px ||
+           (record.distance_px == best_record.distance_px && static_cast<int>(j) < best))) {
         best = static_cast<int>(j);
         best_record = record;
       }
       if (candidates) candidates->push_back(record);
-    }
+    });
     if (candidates) {
       for (size_t k = first_record; k < candidates->size(); ++k) {
         CandidateRecord& r = (*candidates)[k];
@@ -111,21 +142,49 @@ void MatchWith(const std::vector<Segment2d>& lines2d, const std::vector<VisibleL
                         visible[best].clipped_in_map, best_record.angle_deg,
                         best_record.distance_px, best_record.overlap_px});
   }
-  std::stable_sort(matches->begin(), matches->end(), [](const LineMatch& a, const LineMatch& b) {
-    return a.overlap_px > b.overlap_px;
-  });
-  if (static_cast<int>(matches->size()) <= options.max_pairs) return;
-  if (candidates) {
-    for (size_t k = options.max_pairs; k < matches->size(); ++k) {
-      for (CandidateRecord& r : *candidates) {
-        if (r.gate == CandidateRecord::kAccepted && r.line2d_index == (*matches)[k].line2d_index) {
-          r.gate = CandidateRecord::kOverBudget;
-        }
-      }
-    }
-  }
-  matches->resize(options.max_pairs);
+  ApplyBudget(options, matches, candidates);
 }
+
+// Visible lines sorted by the angle of their projection in [0, pi), to visit only those within
+// theta0 of a 2D line's angle.
+class AngleBuckets {
+ public:
+  AngleBuckets(const std::vector<Eigen::Vector4d>& projected, const std::vector<char>& usable) {
+    for (size_t j = 0; j < projected.size(); ++j) {
+      if (!usable[j]) continue;
+      const Eigen::Vector4d& p = projected[j];
+      const double angle = LineAngle(p[2] - p[0], p[3] - p[1]);
+      if (std::isfinite(angle)) entries_.push_back({angle, static_cast<int>(j)});
+    }
+    std::sort(entries_.begin(), entries_.end());
+  }
+  static double LineAngle(double dx, double dy) {
+    double angle = std::atan2(dy, dx);
+    if (angle < 0) angle += M_PI;
+    return angle >= M_PI ? angle - M_PI : angle;
+  }
+  // Calls visit(j) for every entry with angle in [lo, hi] (radians, may wrap around pi).
+  template <typename Visit>
+  void ForRange(double lo, double hi, Visit&& visit) const {
+    if (lo < 0) {
+      Scan(lo + M_PI, M_PI, visit);
+      lo = 0;
+    }
+    if (hi >= M_PI) {
+      Scan(0, hi - M_PI, visit);
+      hi = M_PI;
+    }
+    Scan(lo, hi, visit);
+  }
+
+ private:
+  template <typename Visit>
+  void Scan(double lo, double hi, Visit& visit) const {
+    auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(lo, -1));
+    for (; it != entries_.end() && it->first <= hi; ++it) visit(static_cast<size_t>(it->second));
+  }
+  std::vector<std::pair<double, int>> entries_;
+};
 
 }  // namespace
 
@@ -180,21 +239,50 @@ const char* GateName(CandidateRecord::Gate gate) {
 void MatchLines(const std::vector<Segment2d>& lines2d, const std::vector<VisibleLine>& visible,
                 const Camera& camera, const Rigid3d& cam_from_map, const MatcherOptions& options,
                 std::vector<LineMatch>* matches, std::vector<CandidateRecord>* candidates) {
-  // Each visible line is projected once; the pair loop then only does 2D arithmetic.
+  // Each visible line is projected once; the pair loop then only does 2D arithmetic. Without a
+  // trace only the lines in the 2D line's angle bucket are visited (the same result: the angle
+  // gate rejects every other one).
   const Eigen::Matrix3d rotation = cam_from_map.RotationMatrix();
   std::vector<Eigen::Vector4d> projected(visible.size(), Eigen::Vector4d::Zero());
+  std::vector<char> usable(visible.size(), 0);
   for (size_t j = 0; j < visible.size(); ++j) {
     if (visible[j].state == VisibleLine::kCulled) continue;
     const Segment3d& s = visible[j].clipped_in_map;
     projected[j] << ProjectOrNan(camera, rotation * s.p1 + cam_from_map.translation),
         ProjectOrNan(camera, rotation * s.p2 + cam_from_map.translation);
+    usable[j] = 1;
   }
-  MatchWith(lines2d, visible, options,
-            [&](size_t j, Eigen::Vector2d* q1, Eigen::Vector2d* q2) {
-              *q1 = projected[j].head<2>();
-              *q2 = projected[j].tail<2>();
+  const auto visit_projected = [&](auto& visit, size_t j) {
+    visit(j, Eigen::Vector2d(projected[j].head<2>()), Eigen::Vector2d(projected[j].tail<2>()));
+  };
+  if (candidates) {
+    MatchWith(lines2d, visible, options, true,
+              [&](const Observed&, auto&& visit) {
+                for (size_t j = 0; j < visible.size(); ++j) {
+                  if (usable[j]) visit_projected(visit, j);
+                }
+              },
+              matches, candidates);
+    return;
+  }
+  // Within the bucket, d = |l.q1| + |l.q2| >= 2 |l.mid| rejects most lines (they are parallel
+  // but elsewhere in the image: map lines are mostly Manhattan) with one dot product.
+  std::vector<Eigen::Vector2d> midpoints(visible.size());
+  for (size_t j = 0; j < visible.size(); ++j) {
+    midpoints[j] = 0.5 * (projected[j].head<2>() + projected[j].tail<2>());
+  }
+  const AngleBuckets buckets(projected, usable);
+  const double margin = options.max_angle_deg * kDegToRad + 1e-6;
+  MatchWith(lines2d, visible, options, false,
+            [&](const Observed& o, auto&& visit) {
+              const double angle = AngleBuckets::LineAngle(o.direction.x(), o.direction.y());
+              const Eigen::Vector3d& l = o.coefficients;
+              buckets.ForRange(angle - margin, angle + margin, [&](size_t j) {
+                const double mid = l.x() * midpoints[j].x() + l.y() * midpoints[j].y() + l.z();
+                if (2.0 * std::abs(mid) < options.max_distance_px) visit_projected(visit, j);
+              });
             },
-            matches, candidates);
+            matches, nullptr);
 }
 
 void MatchLinesBruteForce(const std::vector<Segment2d>& lines2d,
@@ -203,13 +291,15 @@ void MatchLinesBruteForce(const std::vector<Segment2d>& lines2d,
                           std::vector<LineMatch>* matches,
                           std::vector<CandidateRecord>* candidates) {
   const Eigen::Matrix3d rotation = cam_from_map.RotationMatrix();
-  MatchWith(lines2d, visible, options,
-            [&](size_t j, Eigen::Vector2d* q1, Eigen::Vector2d* q2) {
-              const Segment3d& s = visible[j].clipped_in_map;
-              const Eigen::Vector3d a = rotation * s.p1 + cam_from_map.translation;
-              const Eigen::Vector3d b = rotation * s.p2 + cam_from_map.translation;
-              *q1 = ProjectOrNan(camera, a);
-              *q2 = ProjectOrNan(camera, b);
+  MatchWith(lines2d, visible, options, true,
+            [&](const Observed&, auto&& visit) {
+              for (size_t j = 0; j < visible.size(); ++j) {
+                if (visible[j].state == VisibleLine::kCulled) continue;
+                const Segment3d& s = visible[j].clipped_in_map;
+                const Eigen::Vector3d a = rotation * s.p1 + cam_from_map.translation;
+                const Eigen::Vector3d b = rotation * s.p2 + cam_from_map.translation;
+                visit(j, ProjectOrNan(camera, a), ProjectOrNan(camera, b));
+              }
             },
             matches, candidates);
 }

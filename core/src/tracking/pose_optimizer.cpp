@@ -2,7 +2,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -16,31 +15,80 @@ namespace {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
 // body_from_map <- (Exp(d_theta), d_t) * body_from_map.
 Rigid3d Retract(const Rigid3d& body_from_map, const Vector6d& delta) {
   return Rigid3d(QuaternionFromAxisAngle(delta.head<3>()), delta.tail<3>()) * body_from_map;
 }
 
+// The fixed parts of every residual, as matrices, for one evaluation of the whole problem.
+struct Linearization {
+  Eigen::Matrix3d body_from_map_rotation;
+  Eigen::Vector3d body_from_map_translation;
+  std::vector<Eigen::Matrix3d> cam_rotations;
+  std::vector<Eigen::Vector3d> cam_translations;
+
+  Linearization(const PoseProblem& problem, const Rigid3d& body_from_map)
+      : body_from_map_rotation(body_from_map.RotationMatrix()),
+        body_from_map_translation(body_from_map.translation) {
+    for (const Rigid3d& cam_from_body : problem.cam_from_current_body) {
+      cam_rotations.push_back(cam_from_body.RotationMatrix());
+      cam_translations.push_back(cam_from_body.translation);
+    }
+  }
+};
+
+// r_k = l . pi(K p_k), p_k = A_n (R P_k + t) for k = start, end, where (R, t) = body_from_map,
+// A_n = cam_from_current_body[n], l = (a, b, c) with a^2 + b^2 = 1 and pi the pinhole of undistorted
+// pixels: each r_k is the signed distance, px, of a projected map endpoint to the observed line.
+// Jacobian in [d_theta, d_t] (left perturbation of body_from_map, p_b = R P + t):
+//   dr/dp_cam = [a fx / z, b fy / z, -(a fx x + b fy y) / z^2],  dp_cam/dxi = A_R [-[p_b]x | I].
+Eigen::Vector2d Residuals(const PoseProblem& problem, const Linearization& at,
+                          const PoseObservation& observation,
+                          Eigen::Matrix<double, 2, 6>* jacobian) {
+  const Eigen::Matrix3d& cam_rotation = at.cam_rotations[observation.frame];
+  const Eigen::Vector3d& cam_translation = at.cam_translations[observation.frame];
+  const Eigen::Vector3d& l = observation.line;
+  Eigen::Vector2d residuals;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d& p_in_map = k == 0 ? observation.p1_in_map : observation.p2_in_map;
+    const Eigen::Vector3d p_in_body =
+        at.body_from_map_rotation * p_in_map + at.body_from_map_translation;
+    const Eigen::Vector3d p = cam_rotation * p_in_body + cam_translation;
+    const double inv_z = 1.0 / p.z();
+    const double u = problem.fx * p.x() * inv_z + problem.cx;
+    const double v = problem.fy * p.y() * inv_z + problem.cy;
+    residuals[k] = l.x() * u + l.y() * v + l.z();
+    if (!jacobian) continue;
+    const Eigen::RowVector3d dr_dp(l.x() * problem.fx * inv_z, l.y() * problem.fy * inv_z,
+                                   -(l.x() * problem.fx * p.x() + l.y() * problem.fy * p.y()) *
+                                       inv_z * inv_z);
+    const Eigen::RowVector3d dr_dpb = dr_dp * cam_rotation;
+    // -dr_dpb * [p_b]x = (p_b x dr_dpb^T)^T
+    jacobian->block<1, 3>(k, 0) = p_in_body.cross(dr_dpb.transpose()).transpose();
+    jacobian->block<1, 3>(k, 3) = dr_dpb;
+  }
+  return residuals;
+}
+
 // Robust Gauss-Newton system H = sum w J^T J, g = sum w J^T r at body_from_map; returns the cost.
 double BuildSystem(const PoseProblem& problem, double huber_px, const Rigid3d& body_from_map,
                    Matrix6d* hessian, Vector6d* gradient) {
+  const Linearization at(problem, body_from_map);
   hessian->setZero();
   gradient->setZero();
   double cost = 0.0;
   Eigen::Matrix<double, 2, 6> jacobian;
   for (const PoseObservation& observation : problem.observations) {
-    const Eigen::Vector2d r = PoseResiduals(problem, observation, body_from_map, &jacobian);
+    const Eigen::Vector2d r = Residuals(problem, at, observation, &jacobian);
     const double s = r.squaredNorm();
     const double w = internal::HuberWeight(s, huber_px);
     cost += 0.5 * internal::HuberRho(s, huber_px);
-    hessian->noalias() += w * jacobian.transpose() * jacobian;
-    gradient->noalias() += w * jacobian.transpose() * r;
+    // Fixed-size outer products (lazyProduct keeps Eigen off its general GEMM path).
+    for (int k = 0; k < 2; ++k) {
+      const Vector6d row = jacobian.row(k).transpose();
+      hessian->noalias() += (w * row).lazyProduct(row.transpose());
+      *gradient += (w * r[k]) * row;
+    }
   }
   return cost;
 }
@@ -178,41 +226,16 @@ std::string PoseOptimizerSummary::BriefReport() const {
   return buffer;
 }
 
-// r_k = l . pi(K p_k), p_k = A_n (R P_k + t) for k = start, end, where (R, t) = body_from_map,
-// A_n = cam_from_current_body[n], l = (a, b, c) with a^2 + b^2 = 1 and pi the pinhole of undistorted
-// pixels: each r_k is the signed distance, px, of a projected map endpoint to the observed line.
-// Jacobian in [d_theta, d_t] (left perturbation of body_from_map, p_b = R P + t):
-//   dr/dp_cam = [a fx / z, b fy / z, -(a fx x + b fy y) / z^2],  dp_cam/dxi = A_R [-[p_b]x | I].
 Eigen::Vector2d PoseResiduals(const PoseProblem& problem, const PoseObservation& observation,
                               const Rigid3d& body_from_map, Eigen::Matrix<double, 2, 6>* jacobian) {
-  const Rigid3d& cam_from_body = problem.cam_from_current_body[observation.frame];
-  const Eigen::Matrix3d cam_rotation = cam_from_body.RotationMatrix();
-  const Eigen::Vector3d& l = observation.line;
-  Eigen::Vector2d residuals;
-  for (int k = 0; k < 2; ++k) {
-    const Eigen::Vector3d& p_in_map = k == 0 ? observation.p1_in_map : observation.p2_in_map;
-    const Eigen::Vector3d p_in_body = body_from_map * p_in_map;
-    const Eigen::Vector3d p = cam_rotation * p_in_body + cam_from_body.translation;
-    const double inv_z = 1.0 / p.z();
-    const double u = problem.fx * p.x() * inv_z + problem.cx;
-    const double v = problem.fy * p.y() * inv_z + problem.cy;
-    residuals[k] = l.x() * u + l.y() * v + l.z();
-    if (!jacobian) continue;
-    const Eigen::RowVector3d dr_dp(l.x() * problem.fx * inv_z, l.y() * problem.fy * inv_z,
-                                   -(l.x() * problem.fx * p.x() + l.y() * problem.fy * p.y()) *
-                                       inv_z * inv_z);
-    const Eigen::RowVector3d dr_dpb = dr_dp * cam_rotation;
-    jacobian->block<1, 3>(k, 0) = -dr_dpb * Skew(p_in_body);
-    jacobian->block<1, 3>(k, 3) = dr_dpb;
-  }
-  return residuals;
+  return Residuals(problem, Linearization(problem, body_from_map), observation, jacobian);
 }
 
 double PoseCost(const PoseProblem& problem, double huber_px, const Rigid3d& map_from_body) {
-  const Rigid3d body_from_map = map_from_body.Inverse();
+  const Linearization at(problem, map_from_body.Inverse());
   double cost = 0.0;
   for (const PoseObservation& observation : problem.observations) {
-    const double s = PoseResiduals(problem, observation, body_from_map).squaredNorm();
+    const double s = Residuals(problem, at, observation, nullptr).squaredNorm();
     cost += 0.5 * internal::HuberRho(s, huber_px);
   }
   return cost;
@@ -232,15 +255,16 @@ PoseDegeneracy ComputePoseDegeneracy(const PoseProblem& problem, double huber_px
                              ? degeneracy.max_eigenvalue / degeneracy.min_eigenvalue
                              : std::numeric_limits<double>::infinity();
   degeneracy.weakest_direction = eigen.eigenvectors().col(0);
-  Eigen::MatrixXd directions(problem.observations.size(), 3);
-  for (size_t i = 0; i < problem.observations.size(); ++i) {
-    const Eigen::Vector3d d = problem.observations[i].p2_in_map - problem.observations[i].p1_in_map;
-    directions.row(i) = d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
+  // Smallest singular value of the N x 3 matrix D of unit directions = sqrt(min eig(D^T D)).
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const PoseObservation& observation : problem.observations) {
+    const Eigen::Vector3d d = observation.p2_in_map - observation.p1_in_map;
+    if (d.norm() > 0) scatter += d.normalized() * d.normalized().transpose();
   }
-  if (directions.rows() >= 3) {
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(directions);
-    degeneracy.direction_spread =
-        svd.singularValues()(2) / std::sqrt(static_cast<double>(directions.rows()));
+  const double rows = static_cast<double>(problem.observations.size());
+  if (rows >= 3) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> scatter_eigen(scatter);
+    degeneracy.direction_spread = std::sqrt(std::max(0.0, scatter_eigen.eigenvalues()(0)) / rows);
   }
   return degeneracy;
 }
