@@ -10,6 +10,7 @@ void DatasetLoadOptions::VisitFields(FieldVisitor* v) {
 std::vector<ConfigSection> LinelocConfig::Sections() {
   return {
       MakeSection("dataset", "Reading dataset folders.", &dataset),
+      MakeSection("pnp", "Initial pose from labelled 2D-3D point pairs.", &pnp),
   };
 }
 
@@ -22,6 +23,10 @@ Status LinelocConfig::Load(const std::filesystem::path& path) {
   return Validate().WithContext(path.string() + ": ");
 }
 
-Status LinelocConfig::Validate() const { return Status::Ok(); }
+Status LinelocConfig::Validate() const {
+  std::string error;
+  if (!pnp.IsValid(&error)) return Status::InvalidArgument(error);
+  return Status::Ok();
+}
 
 }  // namespace lineloc::core

@@ -81,3 +81,23 @@ TEST(Cli, ConfigDumpIsValidConfig) {
 
 }  // namespace
 }  // namespace lineloc::app
+
+namespace lineloc::app {
+namespace {
+
+TEST(CliPnp, CorridorPairsAndPairsFromAnotherMap) {
+  LINELOC_REQUIRE_DATA();
+  const std::string pairs = (DataDir() / "corridors/init_pnp_correspondences.txt").string();
+  const std::string camera = (DataDir() / "corridors/realsense.yaml").string();
+  CommandRun run = RunLineloc("pnp --pairs " + pairs + " --camera " + camera + " --map " +
+                              (DataDir() / "corridors/line_3d.txt").string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("map lines fully in view: 451 of 1547"), std::string::npos) << run.output;
+  run = RunLineloc("pnp --pairs " + pairs + " --camera " + camera + " --map " +
+                   (DataDir() / "euroc/V1_room/line_3d.txt").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("another map"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace lineloc::app

@@ -5,6 +5,7 @@
 
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/options.h"
+#include "lineloc/core/pnp.h"
 
 namespace lineloc::core {
 
@@ -12,6 +13,7 @@ namespace lineloc::core {
 // (`lineloc config --dump`). Components add their Options struct here and a line to Sections().
 struct LinelocConfig {
   DatasetLoadOptions dataset;
+  PnpOptions pnp;
 
   std::vector<ConfigSection> Sections();
   // Loads `path` over the defaults; unknown sections/keys and bad values are errors.

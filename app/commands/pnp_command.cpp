@@ -1,0 +1,93 @@
+// `lineloc pnp`: the initial pose from labelled 2D-3D point pairs (EPnP + refinement).
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "lineloc/app/command.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/pnp.h"
+#include "lineloc/core/sensor_yaml.h"
+
+namespace lineloc::app {
+namespace {
+
+struct PnpArgs {
+  std::string pairs, camera, map, out;
+  double time_s = 0.0;
+  core::PnpOptions options;
+};
+
+int CountLinesFullyInView(const core::LineMap& map, const core::Camera& camera,
+                          const core::Rigid3d& cam_from_map) {
+  int count = 0;
+  for (const core::Segment3d& s : map.segments) {
+    const Eigen::Vector3d a = cam_from_map * s.p1, b = cam_from_map * s.p2;
+    if (a.z() > 0.1 && b.z() > 0.1 && camera.InImage(camera.UndistortedPixelFromCam(a)) &&
+        camera.InImage(camera.UndistortedPixelFromCam(b))) {
+      ++count;
+    }
+  }
+  return count;
+}
+
+int RunPnp(const PnpArgs& args) {
+  core::CameraCalibration calibration;
+  core::Status status = core::ReadCameraCalibration(args.camera, &calibration);
+  if (!status.ok()) return ReportError(status.message());
+  core::PointPairSet pairs;
+  status = core::ReadPointPairs(args.pairs, &pairs);
+  if (!status.ok()) return ReportError(status.message());
+  core::LineMap map;
+  if (!args.map.empty()) {
+    status = core::ReadLineMap(args.map, &map);
+    if (status.ok()) status = core::CheckPairsAgainstMap(pairs, map, args.pairs, args.options);
+    if (!status.ok()) return ReportError(status.message());
+  }
+  core::Rigid3d cam_from_map;
+  core::PnpSummary summary;
+  status = core::SolvePnp(pairs, calibration.camera, args.options, &cam_from_map, &summary);
+  if (!status.ok()) return ReportError(args.pairs + ": " + status.message());
+  std::printf("%s\n", summary.BriefReport().c_str());
+  for (size_t i = 0; i < summary.errors_px.size(); ++i) {
+    std::printf("  pair %zu: %.2f px\n", i + 1, summary.errors_px[i]);
+  }
+  const core::Rigid3d map_from_cam = cam_from_map.Inverse();
+  const Eigen::Quaterniond& q = map_from_cam.rotation;
+  std::printf("map_from_cam: t %.4f %.4f %.4f  q(xyzw) %.6f %.6f %.6f %.6f\n",
+              map_from_cam.translation.x(), map_from_cam.translation.y(),
+              map_from_cam.translation.z(), q.x(), q.y(), q.z(), q.w());
+  if (!map.empty()) {
+    std::printf("map lines fully in view: %d of %zu\n",
+                CountLinesFullyInView(map, calibration.camera, cam_from_map), map.size());
+  }
+  if (!args.out.empty()) {
+    // Body in map: the camera pose composed with the calibration's body_from_cam.
+    core::Trajectory trajectory;
+    trajectory.poses.push_back({args.time_s, map_from_cam * calibration.body_from_cam.Inverse()});
+    status = core::WriteTumTrajectory(args.out, trajectory);
+    if (!status.ok()) return ReportError(status.message());
+    std::printf("wrote %s (body in map)\n", args.out.c_str());
+  }
+  return kExitOk;
+}
+
+std::function<int()> SetupPnp(CLI::App* sub) {
+  auto args = std::make_shared<PnpArgs>();
+  sub->add_option("--pairs", args->pairs,
+                  "2D-3D point pairs: `X Y Z u v` text (raw pixels) or lineloc pairs JSON")
+      ->required();
+  sub->add_option("--camera", args->camera, "camera file (Kalibr or the paper's sensor.yaml)")
+      ->required();
+  sub->add_option("--map", args->map, "line map: checks the pairs belong to it, counts lines in view");
+  sub->add_option("--out", args->out, "write the pose as a one-line TUM file (body in map)");
+  sub->add_option("--time", args->time_s, "timestamp for --out, seconds");
+  sub->add_option("--max-rms", args->options.max_rms_px, "largest accepted RMS error, pixels");
+  sub->add_flag("!--no-refine", args->options.refine, "skip the iterative refinement after EPnP");
+  return [args] { return RunPnp(*args); };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"pnp", "initial pose from labelled 2D-3D point pairs (EPnP + refinement)", 60, &SetupPnp});
+
+}  // namespace
+}  // namespace lineloc::app

@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include "lineloc/core/io.h"
+#include "lineloc/core/pnp.h"
+#include "lineloc/core/sensor_yaml.h"
+#include "test_support.h"
+
+namespace lineloc::core {
+namespace {
+
+using lineloc::testing::DataDir;
+
+Camera TestCamera() {
+  Camera c;
+  c.width = 752, c.height = 480, c.fx = 458.654, c.fy = 457.296, c.cx = 367.215, c.cy = 248.375;
+  c.distortion = DistortionModel::kRadTan;
+  c.coeffs = {-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05};
+  return c;
+}
+
+TEST(Pnp, RecoversASyntheticPose) {
+  const Camera camera = TestCamera();
+  const Rigid3d cam_from_map(QuaternionFromAxisAngle({0.2, -0.3, 0.1}), Eigen::Vector3d(0.3, -0.2, 4.0));
+  PointPairSet set;
+  const double pts[8][3] = {{-1, -1, 0}, {1, -1, 0.5}, {1, 1, -0.3}, {-1, 1, 0.2},
+                            {0.5, 0, 1}, {-0.5, 0.3, -1}, {0, -0.7, 0.4}, {0.2, 0.8, 0.9}};
+  for (const auto& p : pts) {
+    PointPair pair;
+    pair.point_in_map = {p[0], p[1], p[2]};
+    pair.pixel = camera.PixelFromCam(cam_from_map * pair.point_in_map);
+    set.pairs.push_back(pair);
+  }
+  Rigid3d estimate;
+  PnpSummary summary;
+  ASSERT_TRUE(SolvePnp(set, camera, PnpOptions(), &estimate, &summary).ok()) << summary.termination;
+  EXPECT_LT(TranslationDistance(estimate, cam_from_map), 1e-6);
+  EXPECT_LT(RotationDistanceDeg(estimate, cam_from_map), 1e-5);
+  EXPECT_LT(summary.rms_px_refined, 1e-4);
+  // Too few pairs, and one badly mislabelled pair.
+  PointPairSet few = set;
+  few.pairs.resize(3);
+  EXPECT_FALSE(SolvePnp(few, camera, PnpOptions(), &estimate, &summary).ok());
+  PointPairSet bad = set;
+  bad.pairs[2].pixel += Eigen::Vector2d(80, -60);
+  const Status s = SolvePnp(bad, camera, PnpOptions(), &estimate, &summary);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("worst is pair"), std::string::npos) << s.message();
+}
+
+TEST(Pnp, PairsRoundTripThroughJsonAndCheckTheMap) {
+  const auto dir = lineloc::testing::TempDir("pnp_pairs");
+  LineMap map;
+  map.segments.push_back({{0, 0, 0}, {1, 0, 0}});
+  map.segments.push_back({{0, 0, 0}, {0, 1, 0}});
+  PointPairSet set;
+  set.map_name = "toy";
+  set.map_fingerprint = MapFingerprint(map);
+  set.pairs.push_back({{0.5, 0, 0}, {100, 200}, 0});
+  set.pairs.push_back({{0, 0.25, 0}, {110, 190}, 1});
+  ASSERT_TRUE(WritePointPairs(dir / "pairs.json", set).ok());
+  PointPairSet back;
+  ASSERT_TRUE(ReadPointPairs(dir / "pairs.json", &back).ok());
+  ASSERT_EQ(back.pairs.size(), 2u);
+  EXPECT_EQ(back.pairs[1].map_line_id, 1);
+  EXPECT_EQ(back.map_fingerprint, set.map_fingerprint);
+  EXPECT_TRUE(CheckPairsAgainstMap(back, map, dir / "pairs.json", PnpOptions()).ok());
+  LineMap other = map;
+  other.segments[0].p2.x() = 2.0;
+  Status s = CheckPairsAgainstMap(back, other, dir / "pairs.json", PnpOptions());
+  EXPECT_NE(s.message().find("not on this map"), std::string::npos) << s.message();
+  back.map_fingerprint.clear();
+  back.pairs[0].point_in_map = {5, 5, 5};
+  s = CheckPairsAgainstMap(back, map, dir / "pairs.json", PnpOptions());
+  EXPECT_NE(s.message().find("pair 1's 3D point"), std::string::npos) << s.message();
+  s = ReadPointPairs(lineloc::testing::WriteFile(dir, "bad.txt", "1 2 3 4\n"), &back);
+  EXPECT_NE(s.message().find("bad.txt:1: expected 5 numbers, got 4"), std::string::npos);
+  s = ReadPointPairs(lineloc::testing::WriteFile(dir, "bad.json", "{\"format\": 1}"), &back);
+  EXPECT_NE(s.message().find("format"), std::string::npos);
+}
+
+// BENCHMARKS.md C: the authors' six hand-labelled corridor pairs.
+TEST(Pnp, ReproducesTheAuthorsCorridorPose) {
+  LINELOC_REQUIRE_DATA();
+  CameraCalibration calibration;
+  ASSERT_TRUE(ReadCameraCalibration(DataDir() / "corridors/realsense.yaml", &calibration).ok());
+  PointPairSet set;
+  ASSERT_TRUE(ReadPointPairs(DataDir() / "corridors/init_pnp_correspondences.txt", &set).ok());
+  ASSERT_EQ(set.pairs.size(), 6u);
+  LineMap map;
+  ASSERT_TRUE(ReadLineMap(DataDir() / "corridors/line_3d.txt", &map).ok());
+  PnpOptions options;
+  options.max_map_distance_m = 0.5;
+  const Status on_map = CheckPairsAgainstMap(set, map, "corridors pairs", options);
+  EXPECT_TRUE(on_map.ok()) << on_map.message();
+  Rigid3d cam_from_map;
+  PnpSummary summary;
+  ASSERT_TRUE(SolvePnp(set, calibration.camera, options, &cam_from_map, &summary).ok())
+      << summary.termination;
+  EXPECT_LE(summary.rms_px_refined, 3.0) << summary.BriefReport();
+  EXPECT_LT((summary.camera_center_in_map - Eigen::Vector3d(-2.29, 1.55, 249.65)).norm(), 0.15)
+      << summary.BriefReport();
+  for (double e : summary.errors_px) EXPECT_LT(e, 3.5);
+}
+
+}  // namespace
+}  // namespace lineloc::core
