@@ -11,6 +11,12 @@ std::vector<ConfigSection> LinelocConfig::Sections() {
   return {
       MakeSection("dataset", "Reading dataset folders.", &dataset),
       MakeSection("pnp", "Initial pose from labelled 2D-3D point pairs.", &pnp),
+      MakeSection("visibility", "Which map lines the camera sees (frustum clipping).",
+                  &tracker.visibility),
+      MakeSection("matcher", "2D-3D line association gates.", &tracker.matcher),
+      MakeSection("optimizer", "Pose solver (robust point-to-line residuals).", &tracker.optimizer),
+      MakeSection("tracker", "Per-keyframe tracking: window, refinement, guard, solver mode.",
+                  &tracker),
   };
 }
 
@@ -26,6 +32,7 @@ Status LinelocConfig::Load(const std::filesystem::path& path) {
 Status LinelocConfig::Validate() const {
   std::string error;
   if (!pnp.IsValid(&error)) return Status::InvalidArgument(error);
+  if (!tracker.IsValid(&error)) return Status::InvalidArgument(error);
   return Status::Ok();
 }
 

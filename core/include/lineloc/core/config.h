@@ -6,6 +6,7 @@
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/options.h"
 #include "lineloc/core/pnp.h"
+#include "lineloc/core/tracker.h"
 
 namespace lineloc::core {
 
@@ -14,6 +15,8 @@ namespace lineloc::core {
 struct LinelocConfig {
   DatasetLoadOptions dataset;
   PnpOptions pnp;
+  // Sections visibility, matcher, optimizer (nested in the tracker's options) and tracker.
+  TrackerOptions tracker;
 
   std::vector<ConfigSection> Sections();
   // Loads `path` over the defaults; unknown sections/keys and bad values are errors.
