@@ -1,4 +1,5 @@
 # Writes OUTPUT: a C++ file holding each of FILES as a raw string, looked up by file name.
+string(REPLACE "|" ";" FILES "${FILES}")
 set(body "")
 set(table "")
 set(index 0)

@@ -19,4 +19,11 @@ add_dependencies(lineloc_app_tests lineloc)
 file(GLOB LINELOC_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
 if(LINELOC_RENDER_TESTS)
   lineloc_add_test(lineloc_render_tests SOURCES ${LINELOC_RENDER_TESTS} DEPS lineloc_render LABELS render)
+  # Golden images live in the source tree; the window test re-runs itself under xvfb-run -a
+  # when there is no display (and skips with a message when xvfb-run is missing).
+  find_program(LINELOC_XVFB_RUN xvfb-run)
+  target_compile_definitions(lineloc_render_tests PRIVATE
+    LINELOC_RENDER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/golden"
+    LINELOC_XVFB_RUN="${LINELOC_XVFB_RUN}")
+  target_link_libraries(lineloc_render_tests PRIVATE lineloc_shaders PkgConfig::LINELOC_IMGUI)
 endif()

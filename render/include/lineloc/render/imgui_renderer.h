@@ -1,0 +1,57 @@
+#pragma once
+
+// Dear ImGui on the project's GL loader, so it works in the GLFW window and under OSMesa alike
+// (Debian's prebuilt OpenGL3 backend loads GL through GLX and fails under OSMesa), and a fixed
+// headless platform: fixed display size and time step, scripted mouse and keys, no ini file.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+struct ImDrawData;
+
+namespace lineloc::render {
+
+class ImGuiRenderer {
+ public:
+  // Needs a current context and an ImGui context (ImGui::CreateContext); uploads the font atlas.
+  static std::unique_ptr<ImGuiRenderer> Create(std::string* error);
+  ~ImGuiRenderer();
+  ImGuiRenderer(const ImGuiRenderer&) = delete;
+  ImGuiRenderer& operator=(const ImGuiRenderer&) = delete;
+
+  // Draws ImGui::GetDrawData() into the bound framebuffer of framebuffer_width x height pixels
+  // (alpha blended, scissored; depth test off). Restores no state beyond what the renderer sets.
+  void RenderDrawData(ImDrawData* draw_data, int framebuffer_width, int framebuffer_height);
+
+ private:
+  struct Impl;
+  explicit ImGuiRenderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// One frame of scripted input: the state of the mouse and the keys during that frame.
+struct ScriptedInput {
+  Eigen::Vector2f mouse_px = {-1.0f, -1.0f};  // -1: outside the window
+  bool mouse_down[3] = {false, false, false}; // left, right, middle
+  float wheel = 0.0f;
+  std::vector<int> keys_down;  // ImGuiKey_* values held during this frame
+  std::string text;            // characters typed during this frame
+};
+
+// The platform side of ImGui without a window. Owns the current ImGui context's IO settings.
+class HeadlessImGuiPlatform {
+ public:
+  // Configures ImGui::GetIO(): display size, no ini/log file, key map (identity on ImGuiKey_*).
+  HeadlessImGuiPlatform(int width, int height, float frame_time_s = 1.0f / 60.0f);
+  // Feeds `input` and the fixed time step; call before ImGui::NewFrame().
+  void NewFrame(const ScriptedInput& input) const;
+
+ private:
+  int width_, height_;
+  float frame_time_s_;
+};
+
+}  // namespace lineloc::render

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "lineloc/render/image.h"
+#include "lineloc/render/scene.h"
+#include "lineloc/render/view.h"
+
+namespace lineloc::render {
+
+struct RenderStats {
+  int line_vertices = 0;   // world + overlay GL_LINES vertices
+  size_t points = 0;       // points in the scene
+  size_t points_drawn = 0; // points that landed in the viewport last frame
+};
+
+// Draws a Scene into an offscreen target (colour RGBA8, pick id R32UI, depth) of the current
+// context: the camera image behind everything, then depth-tested thick lines, trajectories,
+// frustums, grid and splatted points, then 2D overlays in image pixels. Works the same in the
+// GLFW, OSMesa and null contexts.
+class Renderer {
+ public:
+  // Needs a current context (CreateContext); nullptr with a message on failure.
+  static std::unique_ptr<Renderer> Create(int width, int height, std::string* error);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  [[nodiscard]] bool Resize(int width, int height, std::string* error);
+  // Uploads the draw lists; call again when they change (not per frame).
+  void SetScene(const Scene& scene);
+  // Renders one frame of the current scene from `view`.
+  void Render(const ViewCamera& view);
+
+  // The colour target as RGB, row 0 at the top.
+  Image ReadColor() const;
+  // The pickable item nearest to pixel (x, y) (top-left origin) within radius_px, if any.
+  std::optional<PickId> Pick(int x, int y, int radius_px = 3) const;
+  // Binds the target with only the colour attachment, viewport set: draw ImGui on top here.
+  void BindColorTarget() const;
+  // Copies the colour target to the window's default framebuffer (glfw), scaled to its size.
+  void PresentToDefaultFramebuffer(int width, int height) const;
+
+  int width() const;
+  int height() const;
+  const RenderStats& stats() const;
+
+ private:
+  struct Impl;
+  explicit Renderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lineloc::render

@@ -1,0 +1,84 @@
+// An interactive window through GLFW. The only file that includes GLFW/glfw3.h. glfwInit is
+// called only when a window is asked for: GLFW cannot start without an X display.
+#include <cstdlib>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "context_backends.h"
+
+namespace lineloc::render {
+namespace {
+
+std::string& LastGlfwError() {
+  static std::string message;
+  return message;
+}
+
+void RecordGlfwError(int code, const char* description) {
+  LastGlfwError() = "GLFW error " + std::to_string(code) + ": " + description;
+}
+
+void* GlfwProcAddress(const char* name) {
+  return reinterpret_cast<void*>(glfwGetProcAddress(name));
+}
+
+class GlfwContext final : public Context {
+ public:
+  explicit GlfwContext(GLFWwindow* window) : window_(window) {}
+  ~GlfwContext() override {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+
+  const char* backend() const override { return "glfw"; }
+  GlProcAddress ProcAddress() const override { return &GlfwProcAddress; }
+  bool MakeCurrent(std::string* error) override {
+    glfwMakeContextCurrent(window_);
+    return LoadGlFunctions(&GlfwProcAddress, error);
+  }
+  void SwapBuffers() override { glfwSwapBuffers(window_); }
+  void PollEvents() override { glfwPollEvents(); }
+  bool ShouldClose() const override { return glfwWindowShouldClose(window_) != 0; }
+  void FramebufferSize(int* width, int* height) const override {
+    glfwGetFramebufferSize(window_, width, height);
+  }
+  void* NativeWindow() const override { return window_; }
+
+ private:
+  GLFWwindow* window_;
+};
+
+}  // namespace
+
+std::unique_ptr<Context> CreateGlfwContext(const ContextOptions& options, std::string* error) {
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0')) {
+    if (error) *error = "no display (DISPLAY is unset): use the osmesa backend or xvfb-run";
+    return nullptr;
+  }
+  glfwSetErrorCallback(&RecordGlfwError);
+  if (!glfwInit()) {
+    if (error) *error = "glfwInit failed: " + LastGlfwError();
+    return nullptr;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_VISIBLE, options.visible ? GLFW_TRUE : GLFW_FALSE);
+  GLFWwindow* window =
+      glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
+  if (!window) {
+    if (error) *error = "cannot open a GL 3.3 core window: " + LastGlfwError();
+    glfwTerminate();
+    return nullptr;
+  }
+  auto context = std::make_unique<GlfwContext>(window);
+  if (!context->MakeCurrent(error)) return nullptr;
+  glfwSwapInterval(0);
+  return context;
+}
+
+}  // namespace lineloc::render

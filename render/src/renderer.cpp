@@ -1,0 +1,232 @@
+#include "lineloc/render/renderer.h"
+
+#include <algorithm>
+#include <climits>
+
+#include "gl_objects.h"
+#include "lineloc/render/program.h"
+#include "point_splat.h"
+#include "scene_geometry.h"
+
+namespace lineloc::render {
+
+struct Renderer::Impl {
+  std::unique_ptr<Program> lines, flat, image, splat;
+  RenderTarget target;
+  LineVertexBuffer world_lines, overlay_lines, overlay_triangles;
+  std::vector<DrawRange> world_ranges, overlay_ranges;
+  Texture image_texture, splat_color, splat_depth, splat_ids;
+  bool has_image = false, grey_image = false;
+  int overlay_width = 0, overlay_height = 0;
+  std::vector<PointCloud> clouds;
+  PointSplat splat_buffers;
+  Rgba background;
+  RenderStats stats;
+
+  void AllocateSplat(int width, int height) {
+    splat_buffers.Resize(width, height);
+    splat_color.Allocate(GL_RGBA8, width, height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    splat_depth.Allocate(GL_R32F, width, height, GL_RED, GL_FLOAT, nullptr);
+    splat_ids.Allocate(GL_R32UI, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+  }
+  void DrawLines(const LineVertexBuffer& buffer, const std::vector<DrawRange>& ranges,
+                 const Eigen::Matrix4f& clip_from_world) const;
+  void DrawImage() const;
+  void DrawPoints(const Eigen::Matrix4f& clip_from_world);
+  void DrawOverlay() const;
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() = default;
+
+std::unique_ptr<Renderer> Renderer::Create(int width, int height, std::string* error) {
+  auto impl = std::make_unique<Impl>();
+  for (auto [program, name] : {std::pair{&impl->lines, "lines"}, std::pair{&impl->flat, "flat"},
+                               std::pair{&impl->image, "image"}, std::pair{&impl->splat, "splat"}}) {
+    *program = Program::Create(BuiltinProgramSpec(name), error);
+    if (!*program) return nullptr;
+  }
+  std::unique_ptr<Renderer> renderer(new Renderer(std::move(impl)));
+  if (!renderer->Resize(width, height, error)) return nullptr;
+  return renderer;
+}
+
+bool Renderer::Resize(int width, int height, std::string* error) {
+  if (!impl_->target.Resize(width, height, error)) return false;
+  impl_->AllocateSplat(width, height);
+  return true;
+}
+
+void Renderer::SetScene(const Scene& scene) {
+  Impl& impl = *impl_;
+  LineBatch world = BuildWorldLines(scene);
+  impl.world_lines.Upload(world.vertices);
+  impl.world_ranges = std::move(world.ranges);
+  LineBatch overlay = BuildOverlayLines(scene.overlay);
+  impl.overlay_lines.Upload(overlay.vertices);
+  impl.overlay_ranges = std::move(overlay.ranges);
+  impl.overlay_triangles.Upload(BuildOverlayTriangles(scene.overlay));
+  impl.has_image = !scene.image.empty();
+  if (impl.has_image) {
+    static constexpr GLenum kFormats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+    const GLenum format = kFormats[std::clamp(scene.image.channels, 1, 4) - 1];
+    impl.grey_image = scene.image.channels == 1;
+    impl.image_texture.Allocate(GL_RGBA8, scene.image.width, scene.image.height, format,
+                                GL_UNSIGNED_BYTE, scene.image.pixels.data(), GL_LINEAR);
+  }
+  impl.overlay_width = scene.overlay.width > 0 ? scene.overlay.width : scene.image.width;
+  impl.overlay_height = scene.overlay.height > 0 ? scene.overlay.height : scene.image.height;
+  impl.clouds = scene.clouds;
+  impl.background = scene.background;
+  impl.stats.line_vertices = impl.world_lines.size() + impl.overlay_lines.size();
+  impl.stats.points = 0;
+  for (const PointCloud& cloud : scene.clouds) impl.stats.points += cloud.points.size();
+}
+
+void Renderer::Impl::DrawLines(const LineVertexBuffer& buffer, const std::vector<DrawRange>& ranges,
+                               const Eigen::Matrix4f& clip_from_world) const {
+  if (ranges.empty()) return;
+  lines->Use();
+  lines->Set("u_clip_from_world", clip_from_world);
+  lines->Set("u_viewport_px", Eigen::Vector2f(target.width(), target.height()));
+  buffer.Bind();
+  for (const DrawRange& range : ranges) {
+    lines->Set("u_width_px", range.width_px);
+    lines->Set("u_endpoint_px", range.pick_endpoints ? 6.0f : 0.0f);
+    gl.DrawArrays(GL_LINES, range.first, range.count);
+  }
+}
+
+void Renderer::Impl::DrawImage() const {
+  image->Use();
+  image_texture.Bind(0);
+  image->Set("u_image", 0);
+  image->Set("u_grey", grey_image ? 1 : 0);
+  overlay_lines.Bind();  // any VAO: the quad comes from gl_VertexID
+  gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+void Renderer::Impl::DrawPoints(const Eigen::Matrix4f& clip_from_world) {
+  splat_buffers.Clear();
+  stats.points_drawn = 0;
+  for (const PointCloud& cloud : clouds) stats.points_drawn += splat_buffers.Draw(cloud, clip_from_world);
+  if (!splat_buffers.touched()) return;
+  splat_color.Upload(GL_RGBA, GL_UNSIGNED_BYTE, splat_buffers.rgba().data());
+  splat_depth.Upload(GL_RED, GL_FLOAT, splat_buffers.depth().data());
+  splat_ids.Upload(GL_RED_INTEGER, GL_UNSIGNED_INT, splat_buffers.ids().data());
+  splat->Use();
+  splat_color.Bind(0);
+  splat_depth.Bind(1);
+  splat_ids.Bind(2);
+  splat->Set("u_color", 0);
+  splat->Set("u_depth", 1);
+  splat->Set("u_id", 2);
+  overlay_lines.Bind();
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void Renderer::Impl::DrawOverlay() const {
+  if (overlay_width <= 0 || overlay_height <= 0) return;
+  const Eigen::Matrix4f clip_from_pixel = OverlayClipFromPixel(overlay_width, overlay_height);
+  DrawLines(overlay_lines, overlay_ranges, clip_from_pixel);
+  if (overlay_triangles.size() == 0) return;
+  flat->Use();
+  flat->Set("u_clip_from_world", clip_from_pixel);
+  flat->Set("u_point_size_px", 1.0f);
+  overlay_triangles.Bind();
+  gl.DrawArrays(GL_TRIANGLES, 0, overlay_triangles.size());
+}
+
+void Renderer::Render(const ViewCamera& view) {
+  Impl& impl = *impl_;
+  impl.target.Bind(true);
+  const float background[4] = {impl.background.r / 255.0f, impl.background.g / 255.0f,
+                               impl.background.b / 255.0f, 1.0f};
+  const GLuint no_id[4] = {0, 0, 0, 0};
+  const float far_depth = 1.0f;
+  gl.ClearBufferfv(GL_COLOR, 0, background);
+  gl.ClearBufferuiv(GL_COLOR, 1, no_id);
+  gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
+  gl.Disable(GL_BLEND);
+  gl.Disable(GL_SCISSOR_TEST);
+  gl.Disable(GL_CULL_FACE);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.DepthMask(GL_FALSE);
+  if (impl.has_image) impl.DrawImage();
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.DepthMask(GL_TRUE);
+  const Eigen::Matrix4f clip_from_world = view.ClipFromWorld();
+  impl.DrawLines(impl.world_lines, impl.world_ranges, clip_from_world);
+  impl.DrawPoints(clip_from_world);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.DepthMask(GL_FALSE);
+  impl.DrawOverlay();
+  gl.DepthMask(GL_TRUE);
+  gl.BindVertexArray(0);
+}
+
+Image Renderer::ReadColor() const {
+  const int w = width(), h = height();
+  std::vector<std::uint8_t> rgba(static_cast<size_t>(w) * h * 4);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, impl_->target.framebuffer());
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  Image image{w, h, 3, std::vector<std::uint8_t>(static_cast<size_t>(w) * h * 3)};
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* src = rgba.data() + static_cast<size_t>(h - 1 - y) * w * 4;
+    std::uint8_t* dst = image.pixels.data() + static_cast<size_t>(y) * w * 3;
+    for (int x = 0; x < w; ++x) {
+      dst[3 * x] = src[4 * x];
+      dst[3 * x + 1] = src[4 * x + 1];
+      dst[3 * x + 2] = src[4 * x + 2];
+    }
+  }
+  return image;
+}
+
+std::optional<PickId> Renderer::Pick(int x, int y, int radius_px) const {
+  const int r = std::max(radius_px, 0);
+  const int x0 = std::max(x - r, 0), x1 = std::min(x + r, width() - 1);
+  const int gl_y = height() - 1 - y;
+  const int y0 = std::max(gl_y - r, 0), y1 = std::min(gl_y + r, height() - 1);
+  if (x0 > x1 || y0 > y1) return std::nullopt;
+  const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+  std::vector<GLuint> ids(static_cast<size_t>(w) * h, 0);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, impl_->target.framebuffer());
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT1);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl.ReadPixels(x0, y0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, ids.data());
+  int best_distance = INT_MAX;
+  std::optional<PickId> best;
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      const GLuint id = ids[static_cast<size_t>(j) * w + i];
+      const int dx = x0 + i - x, dy = y0 + j - gl_y, distance = dx * dx + dy * dy;
+      if (id != 0 && distance < best_distance) {
+        best_distance = distance;
+        best = DecodePickId(id);
+      }
+    }
+  }
+  return best;
+}
+
+void Renderer::BindColorTarget() const { impl_->target.Bind(false); }
+
+void Renderer::PresentToDefaultFramebuffer(int width, int height) const {
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, impl_->target.framebuffer());
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  gl.BlitFramebuffer(0, 0, this->width(), this->height(), 0, 0, width, height,
+                     GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl.Viewport(0, 0, width, height);
+}
+
+int Renderer::width() const { return impl_->target.width(); }
+int Renderer::height() const { return impl_->target.height(); }
+const RenderStats& Renderer::stats() const { return impl_->stats; }
+
+}  // namespace lineloc::render

@@ -1,0 +1,158 @@
+// Headless GL through OSMesa: shader compilation, depth, picking, orientation of read-back.
+#include <cstring>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "lineloc/render/program.h"
+#include "render_fixture.h"
+
+namespace lineloc::render {
+namespace {
+
+using testing::OsmesaTest;
+
+// A camera at the origin looking along +z of the world (world = OpenCV camera frame).
+ViewCamera StraightView(int width, int height) {
+  Intrinsics k;
+  k.fx = k.fy = 100.0;
+  k.cx = 0.5 * width - 0.5;
+  k.cy = 0.5 * height - 0.5;
+  k.width = width;
+  k.height = height;
+  return ThroughTheLensView(k, Eigen::Isometry3d::Identity());
+}
+
+Scene EmptyScene() {
+  Scene scene;
+  scene.grid.visible = false;
+  scene.background = {0, 0, 0, 255};
+  return scene;
+}
+
+Segments3d Segment(const Eigen::Vector3f& a, const Eigen::Vector3f& b, Rgba color, float width,
+                   PickKind pick = PickKind::kMapLine) {
+  Segments3d set;
+  set.endpoints = {a, b};
+  set.color = color;
+  set.width_px = width;
+  set.pick = pick;
+  return set;
+}
+
+TEST_F(OsmesaTest, EveryProgramCompilesAndLinks) {
+  const char* version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+  ASSERT_NE(version, nullptr);
+  EXPECT_GE(std::atof(version), 3.3) << version;
+  for (const ProgramSpec& spec : BuiltinProgramSpecs()) {
+    std::string error;
+    EXPECT_NE(Program::Create(spec, &error), nullptr) << error;
+  }
+  EXPECT_EQ(GlErrorString("linking every program"), "");
+}
+
+TEST_F(OsmesaTest, NearerGeometryWinsTheDepthTest) {
+  auto renderer = MakeRenderer();
+  Scene scene = EmptyScene();
+  scene.segments.push_back(Segment({-1, 0, 4}, {1, 0, 4}, {0, 0, 255, 255}, 9));   // far, blue
+  scene.segments.push_back(Segment({0, -1, 2}, {0, 1, 2}, {255, 0, 0, 255}, 9));   // near, red
+  PointCloud behind;
+  behind.points = {{0.0f, 0.0f, 6.0f}};
+  behind.color = {0, 255, 0, 255};
+  behind.size_px = 15;
+  scene.clouds.push_back(behind);
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  const Image image = renderer->ReadColor();
+  const std::uint8_t* centre = image.At(kWidth / 2, kHeight / 2);
+  EXPECT_EQ(centre[0], 255);
+  EXPECT_EQ(centre[2], 0);
+  const std::uint8_t* on_blue = image.At(kWidth / 2 + 20, kHeight / 2);
+  EXPECT_EQ(on_blue[2], 255);
+  const std::uint8_t* green_corner = image.At(kWidth / 2 + 6, kHeight / 2 + 6);
+  EXPECT_EQ(green_corner[1], 255);  // the splatted point behind shows where nothing covers it
+  EXPECT_EQ(GlErrorString("render"), "");
+}
+
+TEST_F(OsmesaTest, ThickLineHasTheRequestedWidthInPixels) {
+  auto renderer = MakeRenderer();
+  Scene scene = EmptyScene();
+  scene.segments.push_back(Segment({-1, 0, 2}, {1, 0, 2}, {255, 255, 255, 255}, 6));
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  const Image image = renderer->ReadColor();
+  int lit = 0;
+  for (int y = 0; y < kHeight; ++y) lit += image.At(40, y)[0] > 128;
+  EXPECT_EQ(lit, 6);
+}
+
+TEST_F(OsmesaTest, PickingNamesTheLineTheEndpointAndThePoint) {
+  auto renderer = MakeRenderer();
+  Scene scene = EmptyScene();
+  Segments3d lines = Segment({-0.5f, -0.3f, 2}, {0.5f, -0.3f, 2}, {255, 255, 0, 255}, 5);
+  lines.endpoints.push_back({-0.5f, 0.3f, 2});
+  lines.endpoints.push_back({0.5f, 0.3f, 2});
+  lines.pick_indices = {17, 42};
+  scene.segments.push_back(lines);
+  PointCloud cloud;
+  cloud.points = {{0.0f, 0.0f, 2.0f}, {0.7f, 0.0f, 2.0f}};
+  cloud.size_px = 3;
+  scene.clouds.push_back(cloud);
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  // Segment 1 (index 42) runs at v = cy + 100 * 0.3 / 2 = 74.5, u = 54.5 ... 104.5.
+  const auto body = renderer->Pick(80, 74, 2);
+  ASSERT_TRUE(body.has_value());
+  EXPECT_EQ(body->kind, PickKind::kMapLine);
+  EXPECT_EQ(body->index, 42u);
+  EXPECT_EQ(body->part, PickPart::kBody);
+  const auto start = renderer->Pick(56, 74, 2);
+  ASSERT_TRUE(start.has_value());
+  EXPECT_EQ(start->part, PickPart::kStart);
+  const auto end = renderer->Pick(103, 44, 2);
+  ASSERT_TRUE(end.has_value());
+  EXPECT_EQ(end->index, 17u);
+  EXPECT_EQ(end->part, PickPart::kEnd);
+  const auto point = renderer->Pick(80 + 35, 60, 2);
+  ASSERT_TRUE(point.has_value());
+  EXPECT_EQ(point->kind, PickKind::kPoint);
+  EXPECT_EQ(point->index, 1u);
+  EXPECT_FALSE(renderer->Pick(5, 5, 2).has_value());
+}
+
+TEST_F(OsmesaTest, OverlayPixelsAndReadBackRowsAreTopDown) {
+  auto renderer = MakeRenderer();
+  Scene scene = EmptyScene();
+  scene.overlay.width = kWidth;
+  scene.overlay.height = kHeight;
+  Overlay2d::Point point;
+  point.position = {10, 5};
+  point.size_px = 3;
+  point.color = {255, 0, 255, 255};
+  scene.overlay.points.push_back(point);
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  const Image image = renderer->ReadColor();
+  for (int y = 4; y <= 6; ++y) {
+    for (int x = 9; x <= 11; ++x) EXPECT_EQ(image.At(x, y)[0], 255) << x << "," << y;
+  }
+  EXPECT_EQ(image.At(12, 5)[0], 0);
+  EXPECT_EQ(image.At(10, 7)[0], 0);
+  const auto picked = renderer->Pick(10, 5, 0);
+  ASSERT_TRUE(picked.has_value());
+  EXPECT_EQ(picked->kind, PickKind::kOverlayPoint);
+}
+
+TEST_F(OsmesaTest, ResizeChangesTheTargetAndRejectsNonsense) {
+  auto renderer = MakeRenderer();
+  std::string error;
+  ASSERT_TRUE(renderer->Resize(64, 32, &error)) << error;
+  renderer->SetScene(EmptyScene());
+  renderer->Render(StraightView(64, 32));
+  EXPECT_EQ(renderer->ReadColor().height, 32);
+  EXPECT_FALSE(renderer->Resize(0, 10, &error));
+  EXPECT_NE(error.find("0x10"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace lineloc::render
