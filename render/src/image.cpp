@@ -27,7 +27,7 @@ bool WritePng(const std::filesystem::path& path, const Image& image, std::string
   return true;
 }
 
-bool ReadPng(const std::filesystem::path& path, Image* image, std::string* error) {
+bool ReadImageFile(const std::filesystem::path& path, Image* image, std::string* error) {
   int width = 0, height = 0, channels = 0;
   unsigned char* data = stbi_load(path.string().c_str(), &width, &height, &channels, 0);
   if (!data) {

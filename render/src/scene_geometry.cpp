@@ -144,6 +144,12 @@ std::vector<LineVertex> BuildOverlayTriangles(const Overlay2d& overlay) {
     std::string text = label.text;
     const int quads = stb_easy_font_print(0, 0, text.data(), nullptr, glyphs.data(),
                                           static_cast<int>(glyphs.size()));
+    if (label.background.a != 0) {
+      const Eigen::Vector2f size(stb_easy_font_width(text.data()), stb_easy_font_height(text.data()));
+      const Eigen::Vector2f margin(2.0f, 2.0f);
+      add_quad(label.position - label.scale * margin,
+               label.position + label.scale * (size + margin), label.background, 0);
+    }
     // stb_easy_font vertices: x y z float, rgba bytes (16 bytes), four per quad.
     for (int q = 0; q < quads; ++q) {
       const float* v0 = reinterpret_cast<const float*>(glyphs.data() + (4 * q) * 16);

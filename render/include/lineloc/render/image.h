@@ -20,10 +20,11 @@ struct Image {
   }
 };
 
-// PNG through stb_image_write / stb_image; false with a message naming the file on failure.
+// Image files through stb_image_write / stb_image; false with a message naming the file.
 [[nodiscard]] bool WritePng(const std::filesystem::path& path, const Image& image,
                             std::string* error);
-[[nodiscard]] bool ReadPng(const std::filesystem::path& path, Image* image, std::string* error);
+// Reads PNG, JPEG, BMP, PGM... (stb_image), keeping the file's channels.
+[[nodiscard]] bool ReadImageFile(const std::filesystem::path& path, Image* image, std::string* error);
 
 // RGB comparison of two images of equal size: per pixel, the largest channel difference.
 struct ImageDifference {

@@ -112,6 +112,7 @@ struct Overlay2d {
     std::string text;
     Rgba color;
     float scale = 1.0f;  // 1: glyphs about 7 image pixels tall
+    Rgba background = {0, 0, 0, 0};  // alpha 0: none; else an opaque box behind the text
   };
   std::vector<Segment> segments;
   float segment_width_px = 2.0f;  // screen pixels

@@ -1,0 +1,186 @@
+// `lineloc render`: headless screenshots through OSMesa (no display needed) of the map view
+// (orbit, top-down or follow) or the image view (the undistorted camera image with the map
+// lines drawn through the lens of the frame's pose).
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "lineloc/app/command.h"
+#include "lineloc/app/scene_builder.h"
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/io.h"
+#include "lineloc/render/context.h"
+#include "lineloc/render/renderer.h"
+
+namespace lineloc::app {
+namespace {
+
+struct RenderArgs {
+  std::string view = "map";
+  std::string map_path, dataset_path, pose_from = "gt", camera_path, size, out_path;
+  std::vector<std::string> trajectory_paths;
+  int frame = 0;
+  double yaw_deg = -60.0, pitch_deg = 35.0, zoom = 0.0;
+};
+
+bool ParseSize(const std::string& text, int* width, int* height, std::string* error) {
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", width, height, &extra) != 2 || *width < 16 ||
+      *height < 16 || *width > 8192 || *height > 8192) {
+    *error = "--size '" + text + "': expected WxH with 16..8192 pixels each, e.g. 1280x720";
+    return false;
+  }
+  return true;
+}
+
+// The camera's pose in the map at the frame: `gt` uses the dataset's ground truth (body in
+// map, the last row at or before the frame time, identity bias) times body_from_cam; FILE is a
+// trajectory of the body (or, when its header says so, of the camera) in the map.
+core::Status FramePose(const RenderArgs& args, const core::Dataset& dataset,
+                       const core::DatasetFrame& frame, core::Rigid3d* map_from_cam) {
+  core::Trajectory trajectory;
+  if (args.pose_from == "gt") {
+    if (!dataset.groundtruth) {
+      return core::Status::NotFound(dataset.root.string() + ": the dataset has no ground truth");
+    }
+    trajectory = *dataset.groundtruth;
+  } else {
+    LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(args.pose_from, &trajectory));
+  }
+  const std::optional<core::Rigid3d> pose = trajectory.AtOrBefore(frame.time_s);
+  if (!pose) {
+    return core::Status::OutOfRange((args.pose_from == "gt" ? dataset.root.string() : args.pose_from) +
+                                    ": no pose at or within 0.1 s before frame " +
+                                    std::to_string(frame.index) + " (t = " +
+                                    std::to_string(frame.time_s) + " s)");
+  }
+  const bool camera_poses = trajectory.source_frame == "cam" || trajectory.source_frame == "camera";
+  *map_from_cam = camera_poses ? *pose : *pose * dataset.body_from_cam();
+  return core::Status::Ok();
+}
+
+bool RenderToPng(const render::Scene& scene, const render::ViewCamera& view, int width,
+                 int height, const std::string& out_path, std::string* error) {
+  render::ContextOptions options;
+  options.backend = "osmesa";
+  options.width = width;
+  options.height = height;
+  std::unique_ptr<render::Context> context = render::CreateContext(options, error);
+  if (!context) return false;
+  std::unique_ptr<render::Renderer> renderer = render::Renderer::Create(width, height, error);
+  if (!renderer) return false;
+  renderer->SetScene(scene);
+  renderer->Render(view);
+  return render::WritePng(out_path, renderer->ReadColor(), error);
+}
+
+int RunImageView(const RenderArgs& args, const core::LineMap& map) {
+  if (args.dataset_path.empty()) return ReportError("--view image needs --dataset DIR");
+  core::Dataset dataset;
+  core::Status status = core::LoadDataset(args.dataset_path, &dataset);
+  if (!status.ok()) return ReportError(status.message());
+  if (args.frame < 0 || args.frame >= static_cast<int>(dataset.frames.size())) {
+    return ReportError(args.dataset_path + ": --frame " + std::to_string(args.frame) +
+                       " is outside 0.." + std::to_string(dataset.frames.size() - 1));
+  }
+  const core::DatasetFrame& frame = dataset.frames[args.frame];
+  if (frame.image_path.empty()) return ReportError(args.dataset_path + ": the frames have no images");
+  core::Rigid3d map_from_cam;
+  if (status = FramePose(args, dataset, frame, &map_from_cam); !status.ok()) {
+    return ReportError(status.message());
+  }
+  render::Image image;
+  if (status = LoadUndistortedImage(frame.image_path, dataset.camera(), &image); !status.ok()) {
+    return ReportError(status.message());
+  }
+  int width = image.width, height = image.height;
+  std::string error;
+  if (!args.size.empty() && !ParseSize(args.size, &width, &height, &error)) return ReportError(error);
+  const std::string caption = frame.image_path.filename().string() + "  frame " +
+                              std::to_string(args.frame) + "  pose " + args.pose_from + "  " +
+                              std::to_string(map.size()) + " map lines";
+  const render::Scene scene = BuildImageScene(map, image, caption);
+  if (!RenderToPng(scene, ThroughTheLens(dataset.camera(), map_from_cam.Inverse()), width, height,
+                   args.out_path, &error)) {
+    return ReportError(error);
+  }
+  std::printf("wrote %s (%dx%d, image view of frame %d)\n", args.out_path.c_str(), width, height,
+              args.frame);
+  return kExitOk;
+}
+
+int RunMapView(const RenderArgs& args, const core::LineMap& map) {
+  std::vector<core::Trajectory> trajectories(args.trajectory_paths.size());
+  for (size_t i = 0; i < trajectories.size(); ++i) {
+    const core::Status status = core::ReadTrajectory(args.trajectory_paths[i], &trajectories[i]);
+    if (!status.ok()) return ReportError(status.message());
+  }
+  int width = 1280, height = 720;
+  std::string error;
+  if (!args.size.empty() && !ParseSize(args.size, &width, &height, &error)) return ReportError(error);
+  MapScene map_scene = BuildMapScene(map, trajectories);
+  if (!args.camera_path.empty() && !trajectories.empty()) {
+    core::CameraCalibration calibration;
+    const core::Status status = core::ReadCameraCalibration(args.camera_path, &calibration);
+    if (!status.ok()) return ReportError(status.message());
+    const std::vector<core::StampedPose>& poses = trajectories.front().poses;
+    for (size_t i = 0; i < poses.size(); i += std::max<size_t>(poses.size() / 8, 1)) {
+      map_scene.scene.frustums.push_back(FrustumDrawList(
+          calibration.camera, poses[i].pose * calibration.body_from_cam, {255, 255, 255, 255}));
+    }
+  }
+  render::OrbitCamera& orbit = map_scene.orbit;
+  orbit.yaw_deg = args.yaw_deg;
+  orbit.pitch_deg = args.pitch_deg;
+  orbit.Zoom(args.zoom);
+  if (args.view == "top") orbit.SetTopDown();
+  render::ViewCamera view = orbit.View(width, height);
+  if (args.view == "follow") {
+    if (trajectories.empty() || trajectories.front().empty()) {
+      return ReportError("--view follow needs --trajectory FILE (it follows its pose at --frame)");
+    }
+    const auto& poses = trajectories.front().poses;
+    const size_t index = std::min<size_t>(std::max(args.frame, 0), poses.size() - 1);
+    view = render::FollowView(ToIsometry(poses[index].pose), 2.5, 1.2, width, height);
+  }
+  if (!RenderToPng(map_scene.scene, view, width, height, args.out_path, &error)) {
+    return ReportError(error);
+  }
+  std::printf("wrote %s (%dx%d, %s view, %zu lines, %zu trajectories)\n", args.out_path.c_str(),
+              width, height, args.view.c_str(), map.size(), trajectories.size());
+  return kExitOk;
+}
+
+std::function<int()> SetupRender(CLI::App* sub) {
+  auto args = std::make_shared<RenderArgs>();
+  sub->add_option("--view", args->view, "map (orbit), top (top-down), follow, image (through the lens)")
+      ->check(CLI::IsMember({"map", "top", "follow", "image"}));
+  sub->add_option("--map", args->map_path, "3D line map (line_3d.txt)")->required();
+  sub->add_option("--trajectory", args->trajectory_paths, "trajectories to draw (TUM / EuRoC csv)");
+  sub->add_option("--camera", args->camera_path, "camera yaml: draws frustums along the first trajectory");
+  sub->add_option("--dataset", args->dataset_path, "EuRoC or simulated dataset folder (image view)");
+  sub->add_option("--frame", args->frame, "frame index (image view; follow view pose index)");
+  sub->add_option("--pose-from", args->pose_from,
+                  "gt (dataset ground truth) or a trajectory FILE of the body (or camera) in the map");
+  sub->add_option("--size", args->size, "WxH pixels (map: 1280x720, image: the image's size)");
+  sub->add_option("--yaw", args->yaw_deg, "orbit azimuth, degrees");
+  sub->add_option("--pitch", args->pitch_deg, "orbit elevation, degrees");
+  sub->add_option("--zoom", args->zoom, "wheel steps (+ closer, - farther)");
+  sub->add_option("--out", args->out_path, "PNG file to write")->required();
+  return [args] {
+    core::LineMap map;
+    const core::Status status = core::ReadLineMap(args->map_path, &map);
+    if (!status.ok()) return ReportError(status.message());
+    return args->view == "image" ? RunImageView(*args, map) : RunMapView(*args, map);
+  };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"render", "headless screenshots (OSMesa) of the map view or a camera image with the map", 90,
+     &SetupRender});
+
+}  // namespace
+}  // namespace lineloc::app
