@@ -10,6 +10,7 @@ void DatasetLoadOptions::VisitFields(FieldVisitor* v) {
 std::vector<ConfigSection> LinelocConfig::Sections() {
   return {
       MakeSection("dataset", "Reading dataset folders.", &dataset),
+      MakeSection("detector", "2D line detection and post-processing.", &detector),
   };
 }
 
@@ -22,6 +23,10 @@ Status LinelocConfig::Load(const std::filesystem::path& path) {
   return Validate().WithContext(path.string() + ": ");
 }
 
-Status LinelocConfig::Validate() const { return Status::Ok(); }
+Status LinelocConfig::Validate() const {
+  std::string error;
+  if (!detector.IsValid(&error)) return Status::InvalidArgument(error);
+  return Status::Ok();
+}
 
 }  // namespace lineloc::core

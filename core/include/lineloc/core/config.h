@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "lineloc/core/dataset.h"
+#include "lineloc/core/line_detector.h"
 #include "lineloc/core/options.h"
 
 namespace lineloc::core {
@@ -12,6 +13,7 @@ namespace lineloc::core {
 // (`lineloc config --dump`). Components add their Options struct here and a line to Sections().
 struct LinelocConfig {
   DatasetLoadOptions dataset;
+  LineDetectorOptions detector;
 
   std::vector<ConfigSection> Sections();
   // Loads `path` over the defaults; unknown sections/keys and bad values are errors.
