@@ -225,6 +225,8 @@ Status LineDetector::Detect(const GrayImageView& image, std::vector<Segment2d>* 
   return Status::Ok();
 }
 
+void SetOpenCvThreads(int threads) { cv::setNumThreads(threads); }
+
 Status ReadGrayImage(const std::filesystem::path& path, GrayImage* image) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {

@@ -30,13 +30,39 @@ bool WithinOffset(const Segment2d& line, const Segment2d& other, double max_offs
          std::abs(line.SignedDistanceToLine(other.p2)) <= max_offset_px;
 }
 
-bool CanMerge(const Segment2d& longer, const Segment2d& shorter,
+// A segment with its derived quantities cached for the pairwise tests.
+struct Fragment {
+  Segment2d segment;
+  Eigen::Vector2d direction = Eigen::Vector2d::Zero();
+  double length = 0.0;
+  double angle_deg = 0.0;  // undirected, in [0, 180)
+  bool alive = true;
+
+  explicit Fragment(const Segment2d& s) { Set(s); }
+  void Set(const Segment2d& s) {
+    segment = s;
+    length = s.Length();
+    direction = s.Direction();
+    angle_deg = std::atan2(direction.y(), direction.x()) * 180.0 / M_PI;
+    if (angle_deg < 0.0) angle_deg += 180.0;
+    if (angle_deg >= 180.0) angle_deg -= 180.0;
+  }
+  double Offset(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d r = p - segment.p1;
+    return std::abs(direction.x() * r.y() - direction.y() * r.x());
+  }
+};
+
+bool CanMerge(const Fragment& longer, const Fragment& shorter, double min_cos,
               const LinePostprocessOptions& options) {
-  if (longer.AngleToDeg(shorter) > options.merge_max_angle_deg) return false;
-  if (!WithinOffset(longer, shorter, options.merge_max_offset_px)) return false;
-  double t_min = 0.0, t_max = 0.0;
-  ProjectedInterval(longer, shorter, &t_min, &t_max);
-  const double gap = std::max({0.0, t_min - longer.Length(), -t_max});
+  if (std::abs(longer.direction.dot(shorter.direction)) < min_cos) return false;
+  if (longer.Offset(shorter.segment.p1) > options.merge_max_offset_px ||
+      longer.Offset(shorter.segment.p2) > options.merge_max_offset_px) {
+    return false;
+  }
+  const double t1 = longer.direction.dot(shorter.segment.p1 - longer.segment.p1);
+  const double t2 = longer.direction.dot(shorter.segment.p2 - longer.segment.p1);
+  const double gap = std::max({0.0, std::min(t1, t2) - longer.length, -std::max(t1, t2)});
   return gap <= options.merge_max_gap_px;
 }
 
@@ -59,33 +85,66 @@ Segment2d MergePair(const Segment2d& a, const Segment2d& b) {
   return Segment2d(centre + t_min * direction, centre + t_max * direction);
 }
 
+// Tries to merge fragment `i` with `j`; the longer one absorbs the shorter. True on a merge.
+bool TryMerge(std::vector<Fragment>* fragments, size_t i, size_t j, double min_cos,
+              const LinePostprocessOptions& options) {
+  Fragment& a = (*fragments)[i];
+  Fragment& b = (*fragments)[j];
+  if (!a.alive || !b.alive) return false;
+  Fragment& longer = a.length >= b.length ? a : b;
+  Fragment& shorter = a.length >= b.length ? b : a;
+  if (!CanMerge(longer, shorter, min_cos, options)) return false;
+  longer.Set(MergePair(longer.segment, shorter.segment));
+  shorter.alive = false;
+  return true;
+}
+
+// One pass over the pairs whose angles lie within the threshold (fragments sorted by angle,
+// with the wrap-around at 180 degrees). Returns the number of merges.
+int MergePass(std::vector<Fragment>* fragments, const LinePostprocessOptions& options) {
+  std::vector<size_t> order(fragments->size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return (*fragments)[a].angle_deg < (*fragments)[b].angle_deg;
+  });
+  // A little slack on the window: merged fragments turn slightly within the pass.
+  const double window = options.merge_max_angle_deg + 0.5;
+  const double min_cos = std::cos(options.merge_max_angle_deg * M_PI / 180.0);
+  int merges = 0;
+  for (size_t p = 0; p < order.size(); ++p) {
+    const double angle = (*fragments)[order[p]].angle_deg;
+    for (size_t q = p + 1; q < order.size(); ++q) {
+      if ((*fragments)[order[q]].angle_deg - angle > window) break;
+      merges += TryMerge(fragments, order[p], order[q], min_cos, options);
+    }
+    if (angle + window < 180.0) continue;
+    for (size_t q = 0; q < p; ++q) {
+      if ((*fragments)[order[q]].angle_deg + 180.0 - angle > window) break;
+      merges += TryMerge(fragments, order[p], order[q], min_cos, options);
+    }
+  }
+  return merges;
+}
+
 }  // namespace
 
 std::vector<Segment2d> MergeCollinearSegments(std::vector<Segment2d> segments,
                                               const LinePostprocessOptions& options) {
   SortLongestFirst(&segments);
-  std::vector<bool> alive(segments.size(), true);
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    for (size_t i = 0; i < segments.size(); ++i) {
-      if (!alive[i]) continue;
-      for (size_t j = 0; j < segments.size(); ++j) {
-        if (j == i || !alive[j]) continue;
-        const bool i_longer = segments[i].Length() >= segments[j].Length();
-        const Segment2d& longer = i_longer ? segments[i] : segments[j];
-        const Segment2d& shorter = i_longer ? segments[j] : segments[i];
-        if (!CanMerge(longer, shorter, options)) continue;
-        segments[i] = MergePair(longer, shorter);
-        alive[j] = false;
-        changed = true;
-      }
-    }
+  std::vector<Fragment> fragments;
+  fragments.reserve(segments.size());
+  for (const Segment2d& s : segments) {
+    if (s.Length() > 0.0) fragments.emplace_back(s);
+  }
+  while (MergePass(&fragments, options) > 0) {
+    fragments.erase(std::remove_if(fragments.begin(), fragments.end(),
+                                   [](const Fragment& f) { return !f.alive; }),
+                    fragments.end());
   }
   std::vector<Segment2d> merged;
-  for (size_t i = 0; i < segments.size(); ++i) {
-    if (alive[i]) merged.push_back(segments[i]);
-  }
+  merged.reserve(fragments.size());
+  for (const Fragment& f : fragments) merged.push_back(f.segment);
+  SortLongestFirst(&merged);
   return merged;
 }
 

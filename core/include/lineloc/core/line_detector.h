@@ -138,6 +138,9 @@ std::vector<Segment2d> DropShortSegments(std::vector<Segment2d> segments, double
 std::vector<Segment2d> SuppressParallelDuplicates(std::vector<Segment2d> segments,
                                                   const LinePostprocessOptions& options);
 
+// OpenCV's internal worker threads (cv::setNumThreads); benchmarks pin it to 1.
+void SetOpenCvThreads(int threads);
+
 // Points along a segment given in undistorted pixels, mapped to raw pixels: the curve the line
 // makes on the distorted image (for overlays). `step_px` is the spacing before distortion.
 std::vector<Eigen::Vector2d> DistortedPolyline(const Camera& camera, const Segment2d& undistorted,
