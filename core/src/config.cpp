@@ -17,6 +17,7 @@ std::vector<ConfigSection> LinelocConfig::Sections() {
       MakeSection("optimizer", "Pose solver (robust point-to-line residuals).", &tracker.optimizer),
       MakeSection("tracker", "Per-keyframe tracking: window, refinement, guard, solver mode.",
                   &tracker),
+      MakeSection("detector", "2D line detection and post-processing.", &detector),
   };
 }
 
@@ -33,6 +34,7 @@ Status LinelocConfig::Validate() const {
   std::string error;
   if (!pnp.IsValid(&error)) return Status::InvalidArgument(error);
   if (!tracker.IsValid(&error)) return Status::InvalidArgument(error);
+  if (!detector.IsValid(&error)) return Status::InvalidArgument(error);
   return Status::Ok();
 }
 
