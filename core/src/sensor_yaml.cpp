@@ -98,6 +98,7 @@ Status ReadPaperSensorYaml(const std::filesystem::path& path, CameraCalibration*
   LINELOC_RETURN_IF_ERROR(internal::CheckKnownKeys(
       path, root,
       {"image_topic", "output_path", "model_type", "camera_name", "image_width", "image_height",
+       "width", "height",
        "distortion_parameters", "projection_parameters", "initialRotation", "initialTranslation",
        "extrinsicRotation", "extrinsicTranslation", "iterations", "per_inliers", "savefile",
        "threshold", "lamda", "show"},
@@ -116,10 +117,13 @@ Status ReadPaperSensorYaml(const std::filesystem::path& path, CameraCalibration*
     const char* names[4] = {"k1", "k2", "p1", "p2"};
     for (int i = 0; i < 4; ++i) LINELOC_RETURN_IF_ERROR(GetDouble(path, dist, names[i], &camera.coeffs[i]));
   }
-  calibration->has_image_size = root["image_width"] && root["image_height"];
-  if (calibration->has_image_size) {
-    LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "image_width", &camera.width));
-    LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "image_height", &camera.height));
+  // VINS-Mono names the size image_width/image_height; some of the paper's files width/height.
+  for (const auto& [w, h] : {std::pair{"image_width", "image_height"}, std::pair{"width", "height"}}) {
+    calibration->has_image_size = root[w] && root[h];
+    if (!calibration->has_image_size) continue;
+    LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, w, &camera.width));
+    LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, h, &camera.height));
+    break;
   }
   std::vector<double> r(9, 0.0), t(3, 0.0);
   r[0] = r[4] = r[8] = 1.0;
