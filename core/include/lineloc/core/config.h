@@ -4,7 +4,9 @@
 #include <vector>
 
 #include "lineloc/core/dataset.h"
+#include "lineloc/core/line_detector.h"
 #include "lineloc/core/options.h"
+#include "lineloc/core/pnp.h"
 #include "lineloc/core/tracker.h"
 
 namespace lineloc::core {
@@ -13,8 +15,10 @@ namespace lineloc::core {
 // (`lineloc config --dump`). Components add their Options struct here and a line to Sections().
 struct LinelocConfig {
   DatasetLoadOptions dataset;
+  PnpOptions pnp;
   // Sections visibility, matcher, optimizer (nested in the tracker's options) and tracker.
   TrackerOptions tracker;
+  LineDetectorOptions detector;
 
   std::vector<ConfigSection> Sections();
   // Loads `path` over the defaults; unknown sections/keys and bad values are errors.
