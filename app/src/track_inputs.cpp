@@ -1,0 +1,185 @@
+#include "lineloc/app/track_inputs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "lineloc/core/config.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/pnp.h"
+#include "lineloc/core/sensor_yaml.h"
+
+namespace lineloc::app {
+namespace {
+
+namespace fs = std::filesystem;
+using core::Status;
+
+// The prior may lag or lead a frame by up to this much at the sequence ends (VIO at camera rate).
+constexpr double kPriorTimeToleranceS = 0.02;
+constexpr double kPriorMaxGapS = 0.5;
+
+Status LoadConfig(const TrackArgs& args, TrackInputs* inputs) {
+  core::LinelocConfig config;
+  if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args.config));
+  inputs->options = config.tracker;
+  inputs->options.record_candidates = false;  // nobody reads them headless
+  if (!args.solver.empty()) {
+    core::SolverMode mode;
+    if (!core::ParseSolverMode(args.solver, &mode)) {
+      return Status::InvalidArgument("--solver '" + args.solver + "': expected fast or reference");
+    }
+    inputs->options.SetMode(mode);
+  }
+  return Status::Ok();
+}
+
+Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
+  core::DatasetLoadOptions load_options;
+  load_options.check_images_exist = false;  // tracking reads lines, not images
+  LINELOC_RETURN_IF_ERROR(core::LoadDataset(args.dataset, &inputs->dataset, load_options));
+  inputs->frames = inputs->dataset.frames;
+  if (args.max_frames > 0 && static_cast<int>(inputs->frames.size()) > args.max_frames) {
+    inputs->frames.resize(args.max_frames);
+  }
+  const bool simulated = inputs->dataset.kind == core::Dataset::Kind::kSimulated;
+  if (args.lines_dir.empty() && !simulated) {
+    return Status::InvalidArgument(args.dataset +
+                                   ": an EuRoC folder carries no 2D lines; give --lines DIR with "
+                                   "<timestamp_ns>.txt per frame");
+  }
+  for (const core::DatasetFrame& frame : inputs->frames) {
+    const fs::path file = args.lines_dir.empty()
+                              ? frame.lines_path
+                              : fs::path(args.lines_dir) / (std::to_string(frame.timestamp_ns) + ".txt");
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) {
+      return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
+                              std::to_string(frame.timestamp_ns) + "): lines file " +
+                              file.string() + " does not exist; expected one file per frame");
+    }
+    inputs->line_files.push_back(file);
+  }
+  return Status::Ok();
+}
+
+Status LoadPrior(const TrackArgs& args, TrackInputs* inputs) {
+  if (!args.prior.empty()) {
+    core::Trajectory prior;
+    LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(args.prior, &prior));
+    inputs->prior = std::move(prior);
+    inputs->prior_source = args.prior;
+  } else if (inputs->dataset.prior) {
+    inputs->prior = inputs->dataset.prior;
+    inputs->prior_source = (inputs->dataset.root / "prior.tum").string();
+  }
+  if (!inputs->prior) return Status::Ok();
+  if (inputs->prior->empty()) return Status::InvalidArgument(inputs->prior_source + ": no poses");
+  for (const core::DatasetFrame& frame : inputs->frames) {
+    const double t = std::clamp(frame.time_s, inputs->prior->StartTime(), inputs->prior->EndTime());
+    const bool near = std::abs(t - frame.time_s) <= kPriorTimeToleranceS;
+    if (!near || !inputs->prior->Interpolated(t, kPriorMaxGapS)) {
+      char text[320];
+      std::snprintf(text, sizeof(text),
+                    "%s: the prior covers %.3f .. %.3f s but frame %d is at %.3f s; expected a "
+                    "prior covering every frame (or use --max-frames)",
+                    inputs->prior_source.c_str(), inputs->prior->StartTime(),
+                    inputs->prior->EndTime(), frame.index, frame.time_s);
+      return Status::OutOfRange(text);
+    }
+  }
+  return Status::Ok();
+}
+
+Status LoadGroundTruth(const TrackArgs& args, TrackInputs* inputs) {
+  if (!inputs->dataset.groundtruth) return Status::Ok();
+  if (inputs->dataset.kind == core::Dataset::Kind::kSimulated) {
+    inputs->groundtruth_in_map = inputs->dataset.groundtruth;
+    return Status::Ok();
+  }
+  core::Rigid3d map_from_gt_world;
+  if (!args.bias.empty()) {
+    core::CameraCalibration unused;
+    core::PaperSettings settings;
+    LINELOC_RETURN_IF_ERROR(core::ReadPaperSensorYaml(args.bias, &unused, &settings));
+    map_from_gt_world = settings.map_from_gt_world;
+  }
+  inputs->groundtruth_in_map = inputs->dataset.groundtruth->Transformed(
+      map_from_gt_world, core::Rigid3d(), "map", "body");
+  return Status::Ok();
+}
+
+// A pose of `trajectory` at time t: interpolated, else the last one at or before (as the
+// original code did), else the nearest within 50 ms.
+std::optional<core::Rigid3d> PoseAt(const core::Trajectory& trajectory, double t) {
+  if (auto pose = trajectory.Interpolated(t, kPriorMaxGapS)) return pose;
+  if (auto pose = trajectory.AtOrBefore(t, 0.05)) return pose;
+  const int nearest = trajectory.NearestIndex(t, 0.05);
+  if (nearest >= 0) return trajectory.poses[nearest].pose;
+  return std::nullopt;
+}
+
+Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
+  const double t0 = inputs->frames.front().time_s;
+  const std::string& init = args.init;
+  if (init == "gt") {
+    if (!inputs->groundtruth_in_map) {
+      return Status::InvalidArgument("--init gt: " + args.dataset + " has no ground truth");
+    }
+    const auto pose = PoseAt(*inputs->groundtruth_in_map, t0);
+    if (!pose) return Status::OutOfRange("--init gt: the ground truth has no pose at the first frame");
+    inputs->initial_map_from_body = *pose;
+    inputs->init_description = "ground truth at the first frame";
+    return Status::Ok();
+  }
+  if (init.rfind("tum:", 0) == 0) {
+    core::Trajectory trajectory;
+    LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(init.substr(4), &trajectory));
+    const auto pose = PoseAt(trajectory, t0);
+    if (!pose) {
+      return Status::OutOfRange(init.substr(4) + ": no pose within 50 ms of the first frame (" +
+                                std::to_string(t0) + " s); expected body in map");
+    }
+    inputs->initial_map_from_body = *pose;
+    inputs->init_description = init.substr(4);
+    return Status::Ok();
+  }
+  if (init.rfind("pnp:", 0) == 0) {
+    core::PointPairSet pairs;
+    LINELOC_RETURN_IF_ERROR(core::ReadPointPairs(init.substr(4), &pairs));
+    const core::PnpOptions pnp_options;
+    LINELOC_RETURN_IF_ERROR(
+        core::CheckPairsAgainstMap(pairs, inputs->map, init.substr(4), pnp_options));
+    core::Rigid3d cam_from_map;
+    core::PnpSummary summary;
+    LINELOC_RETURN_IF_ERROR(core::SolvePnp(pairs, inputs->dataset.camera(), pnp_options,
+                                           &cam_from_map, &summary)
+                                .WithContext(init.substr(4) + ": "));
+    inputs->initial_map_from_body =
+        cam_from_map.Inverse() * inputs->dataset.body_from_cam().Inverse();
+    inputs->init_description = "PnP on " + init.substr(4) + " (" + summary.BriefReport() + ")";
+    return Status::Ok();
+  }
+  return Status::InvalidArgument("--init '" + init + "': expected gt, pnp:FILE or tum:FILE");
+}
+
+}  // namespace
+
+Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs) {
+  LINELOC_RETURN_IF_ERROR(LoadConfig(args, inputs));
+  LINELOC_RETURN_IF_ERROR(core::ReadLineMap(args.map, &inputs->map));
+  if (inputs->map.empty()) {
+    return Status::InvalidArgument(args.map + ": the line map has no segments; expected "
+                                   "`x1 y1 z1 x2 y2 z2` lines");
+  }
+  LINELOC_RETURN_IF_ERROR(LoadFrames(args, inputs));
+  std::string error;
+  if (!inputs->dataset.camera().IsValid(&error)) {
+    return Status::InvalidArgument(args.dataset + ": camera: " + error);
+  }
+  LINELOC_RETURN_IF_ERROR(LoadPrior(args, inputs));
+  LINELOC_RETURN_IF_ERROR(LoadGroundTruth(args, inputs));
+  return LoadInitialPose(args, inputs);
+}
+
+}  // namespace lineloc::app
