@@ -1,0 +1,161 @@
+// `lineloc track` end to end on a synthetic sequence written in the simulated layout, and its
+// bad inputs: missing frames, a prior that does not cover the sequence, an empty map.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "command_runner.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/sensor_yaml.h"
+#include "lineloc/core/synthetic_scene.h"
+#include "test_support.h"
+
+namespace lineloc::app {
+namespace {
+
+namespace fs = std::filesystem;
+using lineloc::testing::CommandRun;
+
+CommandRun Track(const std::string& args) {
+  return lineloc::testing::RunCommand(LINELOC_BINARY, "track " + args);
+}
+
+int CountLines(const fs::path& path) {
+  std::ifstream in(path);
+  int count = 0;
+  std::string line;
+  while (std::getline(in, line)) count += !line.empty() && line[0] != '#';
+  return count;
+}
+
+// DIR/{camera.yaml, frames.csv, lines/<ts>.txt, groundtruth.tum, prior.tum} and DIR/map.txt.
+struct SimulatedFolder {
+  fs::path dir;
+  fs::path map_path;
+  core::Trajectory groundtruth;
+
+  SimulatedFolder(const std::string& name, const core::LineMap& map, int frames) {
+    dir = lineloc::testing::TempDir(name);
+    map_path = dir / "map.txt";
+    EXPECT_TRUE(core::WriteLineMap(map_path, map).ok());
+    core::CameraCalibration calibration;
+    calibration.camera = core::MakeSyntheticCamera();
+    calibration.body_from_cam = core::MakeSyntheticBodyFromCam();
+    EXPECT_TRUE(core::WriteKalibrCamera(dir / "camera.yaml", calibration).ok());
+    const Eigen::Vector3d center = map.Bounds().center();
+    groundtruth = core::MakeSyntheticTrajectory(frames, {center.x(), center.y(), map.Bounds().min().z() + 1.4},
+                                                0.5, 1000.0);
+    core::SyntheticSequenceOptions options;
+    options.drift_m = 0.002;
+    options.drift_yaw_rad = 0.0005;
+    const std::vector<core::FrameInput> inputs = core::MakeSyntheticFrames(
+        map, calibration.camera, calibration.body_from_cam, groundtruth, options);
+    fs::create_directories(dir / "lines");
+    std::ostringstream csv;
+    core::Trajectory prior;
+    for (const core::FrameInput& input : inputs) {
+      const long long stamp = static_cast<long long>(std::llround(input.time_s * 1e9));
+      csv << stamp << "," << stamp << ".txt\n";
+      EXPECT_TRUE(core::WriteLines2d(dir / "lines" / (std::to_string(stamp) + ".txt"), input.lines).ok());
+      prior.poses.push_back({input.time_s, *input.prior_map_from_body});
+    }
+    lineloc::testing::WriteFile(dir, "frames.csv", csv.str());
+    EXPECT_TRUE(core::WriteTumTrajectory(dir / "groundtruth.tum", groundtruth).ok());
+    EXPECT_TRUE(core::WriteTumTrajectory(dir / "prior.tum", prior).ok());
+  }
+  std::string Args() const { return "--dataset " + dir.string() + " --map " + map_path.string(); }
+};
+
+TEST(TrackCli, TracksASyntheticSequenceAndWritesTrajectoryAndStats) {
+  const SimulatedFolder folder("track_cli_ok", core::MakeSyntheticRoomMap(3, 12), 40);
+  const fs::path out = folder.dir / "traj.tum", stats = folder.dir / "stats.csv";
+  const CommandRun run = Track(folder.Args() + " --init gt --out " + out.string() + " --stats " +
+                               stats.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("tracked 40 frames"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("fallbacks 0"), std::string::npos) << run.output;
+  core::Trajectory tracked;
+  ASSERT_TRUE(core::ReadTumTrajectory(out, &tracked).ok());
+  EXPECT_EQ(tracked.target_frame, "map");
+  EXPECT_EQ(tracked.source_frame, "body");
+  ASSERT_EQ(tracked.size(), 40u);
+  for (size_t k = 0; k < tracked.size(); ++k) {
+    EXPECT_LT(core::TranslationDistance(tracked.poses[k].pose, folder.groundtruth.poses[k].pose), 0.03);
+  }
+  EXPECT_EQ(CountLines(stats), 41);
+  std::ifstream in(stats);
+  std::string header;
+  std::getline(in, header);
+  for (const char* column : {"pairs_before_refinement", "pairs_after_refinement", "cost_px2",
+                             "fallback_reason", "time_ms"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
+}
+
+TEST(TrackCli, InitialPoseFromATumFileAndMaxFrames) {
+  const SimulatedFolder folder("track_cli_tum", core::MakeSyntheticRoomMap(4, 12), 20);
+  const CommandRun run = Track(folder.Args() + " --max-frames 8 --init tum:" +
+                               (folder.dir / "groundtruth.tum").string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("tracked 8 frames"), std::string::npos) << run.output;
+}
+
+TEST(TrackCli, MissingFrameIsBadInput) {
+  const SimulatedFolder folder("track_cli_missing", core::MakeSyntheticRoomMap(3, 12), 10);
+  std::string missing;
+  for (const auto& entry : fs::directory_iterator(folder.dir / "lines")) {
+    missing = entry.path().filename().string();
+    fs::remove(entry.path());
+    break;
+  }
+  const CommandRun run = Track(folder.Args());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(missing), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("does not exist"), std::string::npos) << run.output;
+}
+
+TEST(TrackCli, PriorThatDoesNotCoverTheSequenceIsBadInput) {
+  const SimulatedFolder folder("track_cli_prior", core::MakeSyntheticRoomMap(3, 12), 20);
+  core::Trajectory prior;
+  ASSERT_TRUE(core::ReadTumTrajectory(folder.dir / "prior.tum", &prior).ok());
+  prior.poses.resize(10);
+  const fs::path short_prior = folder.dir / "short_prior.tum";
+  ASSERT_TRUE(core::WriteTumTrajectory(short_prior, prior).ok());
+  const CommandRun run = Track(folder.Args() + " --prior " + short_prior.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("short_prior.tum: the prior covers"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("frame 10"), std::string::npos) << run.output;
+}
+
+TEST(TrackCli, EmptyMapAndBadOptionsAreBadInput) {
+  const SimulatedFolder folder("track_cli_empty", core::MakeSyntheticRoomMap(3, 12), 5);
+  const fs::path empty = lineloc::testing::WriteFile(folder.dir, "empty_map.txt", "");
+  CommandRun run = Track("--dataset " + folder.dir.string() + " --map " + empty.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("empty_map.txt"), std::string::npos) << run.output;
+  run = Track(folder.Args() + " --init guess");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("expected gt, pnp:FILE or tum:FILE"), std::string::npos) << run.output;
+  run = Track(folder.Args() + " --init pnp:" + (folder.dir / "no_pairs.txt").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("no_pairs.txt"), std::string::npos) << run.output;
+  const fs::path config = lineloc::testing::WriteFile(folder.dir, "bad.yaml", "matcher:\n  max_pairs: 0\n");
+  run = Track(folder.Args() + " --config " + config.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("max_pairs"), std::string::npos) << run.output;
+}
+
+TEST(TrackCli, RealMapWithASyntheticTrajectory) {
+  LINELOC_REQUIRE_DATA();
+  core::LineMap map;
+  ASSERT_TRUE(core::ReadLineMap(lineloc::testing::DataDir() / "euroc/V1_room/line_3d.txt", &map).ok());
+  const SimulatedFolder folder("track_cli_real", map, 30);
+  const CommandRun run = Track(folder.Args() + " --solver reference --max-frames 12");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("tracked 12 frames (reference solver"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("translation RMSE"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace lineloc::app
