@@ -104,6 +104,16 @@ ScenarioResult RunScenario(const core::LineMap& map, const core::Trajectory& tra
   return result;
 }
 
+// The 1-minute load average: the reference mode's 2 Ceres threads suffer most on a busy machine.
+double LoadAverage() {
+  double load = -1.0;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
+    std::fclose(f);
+  }
+  return load;
+}
+
 void PrintRow(const char* name, const ScenarioResult& r) {
   const double speedup = Percentile(r.reference_ms, 50) / std::max(1e-9, Percentile(r.fast_ms, 50));
   std::printf("%-12s %8.3f %8.3f %8.3f %8.3f %7.1fx %10.2e %10.2e %6.0f %4d %3d\n", name,
@@ -141,7 +151,9 @@ int RunTrack(int argc, char** argv) {
   const Scenario noisy{"noisy", 0.5, 0.002, false};
   const ScenarioResult a = RunScenario(map, trajectory, consistent, 11);
   const ScenarioResult b = RunScenario(map, trajectory, noisy, 11);
-  std::printf("map: %s (%zu lines), %d keyframes, window 10\n", map_name.c_str(), map.size(), frames);
+  const double load = LoadAverage();
+  std::printf("map: %s (%zu lines), %d keyframes, window 10, load average %.2f\n",
+              map_name.c_str(), map.size(), frames, load);
   std::printf("%-12s %8s %8s %8s %8s %8s %10s %10s %6s %4s %3s\n", "scenario", "fast50", "fast99",
               "ref50", "ref99", "speedup", "diff_m", "diff_deg", "pairs", "max", "fb");
   PrintRow(consistent.name, a);
@@ -149,6 +161,7 @@ int RunTrack(int argc, char** argv) {
   const nlohmann::json json = {
       {"map", map_name},
       {"keyframes", frames},
+      {"load_average_1m", load},
       {"fast_ms_p50", Percentile(a.fast_ms, 50)},
       {"fast_ms_p99", Percentile(a.fast_ms, 99)},
       {"reference_ms_p50", Percentile(a.reference_ms, 50)},
