@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <memory>
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -71,13 +72,25 @@ core::Status WriteStats(const std::string& path, const std::vector<FrameStats>& 
 core::Status TrackFrames(const TrackInputs& inputs, std::vector<FrameStats>* stats) {
   core::Tracker tracker(inputs.map, inputs.dataset.camera(), inputs.dataset.body_from_cam(),
                         inputs.options);
+  std::unique_ptr<core::LineDetector> detector;
+  if (inputs.detect) {
+    LINELOC_RETURN_IF_ERROR(core::LineDetector::Create(inputs.detector_options,
+                                                       &inputs.dataset.camera(), &detector));
+  }
   ProgressBar progress(static_cast<int>(inputs.frames.size()));
   int fallbacks = 0;
   for (size_t k = 0; k < inputs.frames.size(); ++k) {
     const core::DatasetFrame& frame = inputs.frames[k];
     core::FrameInput input;
     input.time_s = frame.time_s;
-    LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input.lines));
+    if (detector) {
+      core::GrayImage image;
+      LINELOC_RETURN_IF_ERROR(core::ReadGrayImage(frame.image_path, &image));
+      LINELOC_RETURN_IF_ERROR(detector->Detect(image.View(), &input.lines)
+                                  .WithContext(frame.image_path.string() + ": "));
+    } else {
+      LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input.lines));
+    }
     if (inputs.prior) input.prior_map_from_body = inputs.prior->Interpolated(
         std::clamp(frame.time_s, inputs.prior->StartTime(), inputs.prior->EndTime()), 0.5);
     if (k == 0) tracker.Initialize(frame.time_s, inputs.initial_map_from_body, input.prior_map_from_body);
@@ -169,6 +182,8 @@ std::function<int()> SetupTrack(CLI::App* sub) {
                   "is used); default: the dataset's prior.tum; none: constant velocity");
   sub->add_option("--lines", args->lines_dir,
                   "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
+  sub->add_flag("--detect", args->detect,
+               "detect the 2D lines on the dataset's images (config section detector)");
   sub->add_option("--init", args->init, "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
       ->capture_default_str();
   sub->add_option("--config", args->config, "lineloc config (see `lineloc config --dump`)");

@@ -23,6 +23,7 @@ Status LoadConfig(const TrackArgs& args, TrackInputs* inputs) {
   core::LinelocConfig config;
   if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args.config));
   inputs->options = config.tracker;
+  inputs->detector_options = config.detector;
   inputs->options.record_candidates = false;  // nobody reads them headless
   if (!args.solver.empty()) {
     core::SolverMode mode;
@@ -31,6 +32,26 @@ Status LoadConfig(const TrackArgs& args, TrackInputs* inputs) {
     }
     inputs->options.SetMode(mode);
   }
+  return Status::Ok();
+}
+
+// --detect: every frame's image must exist (lines come from the detector).
+Status CheckImages(const TrackArgs& args, TrackInputs* inputs) {
+  if (!args.lines_dir.empty()) {
+    return Status::InvalidArgument("give either --lines DIR or --detect, not both");
+  }
+  for (const core::DatasetFrame& frame : inputs->frames) {
+    std::error_code ec;
+    if (frame.image_path.empty() || !fs::is_regular_file(frame.image_path, ec)) {
+      return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
+                              std::to_string(frame.timestamp_ns) + "): image " +
+                              (frame.image_path.empty() ? std::string("(none: the dataset has no images)")
+                                                        : frame.image_path.string()) +
+                              " does not exist; --detect needs one image per frame");
+    }
+  }
+  inputs->detect = true;
+  inputs->line_files.assign(inputs->frames.size(), fs::path());
   return Status::Ok();
 }
 
@@ -43,10 +64,11 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
     inputs->frames.resize(args.max_frames);
   }
   const bool simulated = inputs->dataset.kind == core::Dataset::Kind::kSimulated;
+  if (args.detect) return CheckImages(args, inputs);
   if (args.lines_dir.empty() && !simulated) {
     return Status::InvalidArgument(args.dataset +
                                    ": an EuRoC folder carries no 2D lines; give --lines DIR with "
-                                   "<timestamp_ns>.txt per frame");
+                                   "<timestamp_ns>.txt per frame, or --detect");
   }
   for (const core::DatasetFrame& frame : inputs->frames) {
     const fs::path file = args.lines_dir.empty()

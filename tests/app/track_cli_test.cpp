@@ -157,5 +157,40 @@ TEST(TrackCli, RealMapWithASyntheticTrajectory) {
   EXPECT_NE(run.output.find("translation RMSE"), std::string::npos) << run.output;
 }
 
+TEST(TrackCli, DetectsLinesOnRealEurocImages) {
+  LINELOC_REQUIRE_DATA();
+  const fs::path data = lineloc::testing::DataDir();
+  const fs::path dir = lineloc::testing::TempDir("track_cli_detect");
+  // The MAV sits still in these frames: a static VIO prior (identity relative motion).
+  std::ostringstream prior;
+  prior << "# body in vio: timestamp(s) tx ty tz qx qy qz qw\n";
+  std::ifstream frames(data / "euroc_v101_micro/mav0/cam0/data.csv");
+  std::string line;
+  while (std::getline(frames, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    prior << std::fixed << std::stoll(line.substr(0, line.find(','))) * 1e-9 << " 0 0 0 0 0 0 1\n";
+  }
+  const fs::path prior_path = lineloc::testing::WriteFile(dir, "static.tum", prior.str());
+  const std::string common = "--dataset " + (data / "euroc_v101_micro").string() + " --map " +
+                             (data / "euroc/V1_room/line_3d.txt").string();
+  const CommandRun run = Track(common + " --detect --max-frames 10 --prior " + prior_path.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("tracked 10 frames"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("fallbacks 0"), std::string::npos) << run.output;
+  const CommandRun both = Track(common + " --detect --lines " + dir.string());
+  EXPECT_EQ(both.exit_code, 2) << both.output;
+  EXPECT_NE(both.output.find("either --lines DIR or --detect"), std::string::npos) << both.output;
+  const CommandRun none = Track(common);
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_NE(none.output.find("--lines DIR"), std::string::npos) << none.output;
+}
+
+TEST(TrackCli, DetectNeedsImages) {
+  const SimulatedFolder folder("track_cli_noimages", core::MakeSyntheticRoomMap(3, 12), 5);
+  const CommandRun run = Track(folder.Args() + " --detect");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("the dataset has no images"), std::string::npos) << run.output;
+}
+
 }  // namespace
 }  // namespace lineloc::app

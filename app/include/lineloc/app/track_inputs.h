@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lineloc/core/dataset.h"
+#include "lineloc/core/line_detector.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/status.h"
 #include "lineloc/core/tracker.h"
@@ -19,6 +20,7 @@ struct TrackArgs {
   std::string map;         // line_3d.txt
   std::string prior;       // TUM, VIO body poses in the VIO frame; default: the dataset's prior
   std::string lines_dir;   // <timestamp_ns>.txt per frame; default: the dataset's lines
+  bool detect = false;     // detect 2D lines on the dataset's images (config section detector)
   std::string init = "gt"; // gt | pnp:FILE | tum:FILE
   std::string config;      // lineloc config (sections visibility, matcher, optimizer, tracker)
   std::string bias;        // paper sensor_original.yaml: EuRoC ground-truth world -> map
@@ -33,7 +35,9 @@ struct TrackInputs {
   core::LineMap map;
   core::TrackerOptions options;
   std::vector<core::DatasetFrame> frames;             // the frames to track (max_frames applied)
-  std::vector<std::filesystem::path> line_files;      // one per frame
+  std::vector<std::filesystem::path> line_files;      // one per frame, unless detect
+  bool detect = false;                                // lines from the images instead
+  core::LineDetectorOptions detector_options;
   std::optional<core::Trajectory> prior;              // body in the VIO frame
   std::string prior_source;                           // file name or "dataset"
   std::optional<core::Trajectory> groundtruth_in_map; // body in map, when known
