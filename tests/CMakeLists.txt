@@ -11,7 +11,8 @@ lineloc_add_test(lineloc_core_tests SOURCES ${LINELOC_CORE_TESTS} DEPS lineloc_c
 target_link_libraries(lineloc_core_tests PRIVATE ${OpenCV_LIBS})
 
 file(GLOB LINELOC_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
-lineloc_add_test(lineloc_app_tests SOURCES ${LINELOC_APP_TESTS} DEPS lineloc_app LABELS app)
+lineloc_add_test(lineloc_app_tests SOURCES ${LINELOC_APP_TESTS} support/run_lineloc.cpp
+  DEPS lineloc_app LABELS app)
 target_compile_definitions(lineloc_app_tests PRIVATE
   LINELOC_BINARY="$<TARGET_FILE:lineloc>")
 add_dependencies(lineloc_app_tests lineloc)

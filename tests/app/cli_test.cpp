@@ -1,12 +1,10 @@
 // The lineloc executable end to end: output and exit codes.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 #include "lineloc/app/describe.h"
+#include "run_lineloc.h"
 #include "test_support.h"
 
 namespace lineloc::app {
@@ -14,23 +12,8 @@ namespace {
 
 using lineloc::testing::DataDir;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandRun RunLineloc(const std::string& args) {
-  CommandRun run;
-  const std::string command = std::string(LINELOC_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using lineloc::testing::CommandRun;
+using lineloc::testing::RunLineloc;
 
 TEST(Cli, HelpListsCommands) {
   const CommandRun run = RunLineloc("--help");

@@ -1,13 +1,12 @@
 // `lineloc detect` end to end on a real EuRoC frame, and its bad-input errors.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 
 #include "lineloc/core/io.h"
+#include "run_lineloc.h"
 #include "test_support.h"
 
 namespace lineloc::app {
@@ -17,23 +16,9 @@ namespace fs = std::filesystem;
 using lineloc::testing::DataDir;
 using lineloc::testing::TempDir;
 
-struct DetectRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using DetectRun = lineloc::testing::CommandRun;
 
-DetectRun RunDetect(const std::string& args) {
-  DetectRun run;
-  const std::string command = std::string(LINELOC_BINARY) + " detect " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+DetectRun RunDetect(const std::string& args) { return lineloc::testing::RunLineloc("detect " + args); }
 
 fs::path MicroCam0() { return DataDir() / "euroc_v101_micro/mav0/cam0"; }
 
