@@ -1,0 +1,216 @@
+#include "plane_segmentation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <Eigen/Eigenvalues>
+
+namespace lineloc::core::internal {
+namespace {
+
+constexpr int kUnlabelled = -1;
+
+// Running least-squares plane of points, about a reference point for numerical safety.
+struct PlaneAccumulator {
+  Eigen::Vector3d reference = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  double count = 0.0;
+
+  void Add(const Eigen::Vector3d& p) {
+    const Eigen::Vector3d d = p - reference;
+    sum += d;
+    outer.noalias() += d * d.transpose();
+    count += 1.0;
+  }
+  void Add(const PlaneAccumulator& other) {
+    const Eigen::Vector3d shift = other.reference - reference;
+    // sum over (d' + shift) and (d' + shift)(d' + shift)^T
+    outer += other.outer + other.sum * shift.transpose() + shift * other.sum.transpose() +
+             other.count * shift * shift.transpose();
+    sum += other.sum + other.count * shift;
+    count += other.count;
+  }
+  Eigen::Vector3d Mean() const { return reference + sum / count; }
+  Eigen::Vector3d Normal() const {
+    const Eigen::Vector3d mean = sum / count;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(outer / count - mean * mean.transpose());
+    return solver.eigenvectors().col(0).normalized();
+  }
+};
+
+std::vector<Eigen::Vector3i> NeighbourOffsets() {
+  std::vector<Eigen::Vector3i> offsets;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dx || dy || dz) offsets.emplace_back(dx, dy, dz);
+  return offsets;
+}
+
+struct GrowState {
+  const LineExtractionOptions& options;
+  const VoxelCloud& voxels;
+  std::vector<int> labels;
+  std::vector<Eigen::Vector3i> offsets = NeighbourOffsets();
+};
+
+// Grows one region from `seed` with id `id`; returns its accumulator (members in *members).
+PlaneAccumulator GrowRegion(int seed, int id, GrowState* state, std::vector<int>* members) {
+  const VoxelCloud& voxels = state->voxels;
+  const double cos_angle = std::cos(state->options.max_normal_angle_deg * M_PI / 180.0);
+  const double max_distance = state->options.max_plane_distance_m;
+  PlaneAccumulator plane;
+  plane.reference = voxels.centroids[seed].cast<double>();
+  plane.Add(plane.reference);
+  Eigen::Vector3d normal = voxels.normals[seed].cast<double>();
+  Eigen::Vector3d point = plane.reference;
+  size_t next_refit = 16;
+  members->assign(1, seed);
+  state->labels[seed] = id;
+  for (size_t head = 0; head < members->size(); ++head) {
+    const Eigen::Vector3i cell = voxels.cells[(*members)[head]];
+    for (const Eigen::Vector3i& offset : state->offsets) {
+      const int j = voxels.Find(cell + offset);
+      if (j < 0 || state->labels[j] != kUnlabelled || voxels.curvature[j] >= 1.0f) continue;
+      const Eigen::Vector3d c = voxels.centroids[j].cast<double>();
+      if (std::abs(normal.dot(voxels.normals[j].cast<double>())) < cos_angle) continue;
+      if (std::abs(normal.dot(c - point)) > max_distance) continue;
+      state->labels[j] = id;
+      members->push_back(j);
+      plane.Add(c);
+    }
+    if (members->size() >= next_refit) {
+      normal = plane.Normal();
+      point = plane.Mean();
+      next_refit *= 2;
+    }
+  }
+  return plane;
+}
+
+// Voxels left over join the adjacent plane they are nearest to (within max_plane_distance_m).
+void AbsorbVoxels(const LineExtractionOptions& options, const VoxelCloud& voxels,
+                  const std::vector<PlaneRegion>& planes, const std::vector<Eigen::Vector3i>& offsets,
+                  std::vector<int>* labels) {
+  for (int pass = 0; pass < options.absorb_passes; ++pass) {
+    std::vector<int> next = *labels;
+    for (size_t i = 0; i < voxels.size(); ++i) {
+      if ((*labels)[i] != kUnlabelled) continue;
+      const Eigen::Vector3d c = voxels.centroids[i].cast<double>();
+      double best = options.max_plane_distance_m;
+      for (const Eigen::Vector3i& offset : offsets) {
+        const int j = voxels.Find(voxels.cells[i] + offset);
+        if (j < 0 || (*labels)[j] == kUnlabelled) continue;
+        const double distance = std::abs(planes[(*labels)[j]].SignedDistance(c));
+        if (distance <= best) {
+          best = distance;
+          next[i] = (*labels)[j];
+        }
+      }
+    }
+    labels->swap(next);
+  }
+}
+
+int FindRoot(std::vector<int>* parent, int i) {
+  while ((*parent)[i] != i) i = (*parent)[i] = (*parent)[(*parent)[i]];
+  return i;
+}
+
+// Regions with nearly equal planes become one (they are one surface split by a gap).
+std::vector<int> CoplanarGroups(const LineExtractionOptions& options,
+                                const std::vector<PlaneRegion>& planes) {
+  const double cos_angle = std::cos(options.coplanar_angle_deg * M_PI / 180.0);
+  std::vector<int> parent(planes.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (size_t a = 0; a < planes.size(); ++a) {
+    for (size_t b = a + 1; b < planes.size(); ++b) {
+      if (std::abs(planes[a].normal.dot(planes[b].normal)) < cos_angle) continue;
+      if (std::abs(planes[a].SignedDistance(planes[b].centroid)) > options.max_plane_distance_m ||
+          std::abs(planes[b].SignedDistance(planes[a].centroid)) > options.max_plane_distance_m) {
+        continue;
+      }
+      parent[FindRoot(&parent, static_cast<int>(a))] = FindRoot(&parent, static_cast<int>(b));
+    }
+  }
+  for (size_t i = 0; i < planes.size(); ++i) parent[i] = FindRoot(&parent, static_cast<int>(i));
+  return parent;
+}
+
+void SetPlane(const PlaneAccumulator& fit, PlaneRegion* plane) {
+  plane->normal = fit.Normal();
+  plane->centroid = fit.Mean();
+  plane->offset = -plane->normal.dot(plane->centroid);
+}
+
+// Seeds in order of flatness; regions smaller than min_voxels give their voxels back and those
+// voxels never seed again.
+void GrowAllRegions(size_t min_voxels, GrowState* state, std::vector<PlaneAccumulator>* fits) {
+  const VoxelCloud& voxels = state->voxels;
+  std::vector<int> order;
+  for (size_t i = 0; i < voxels.size(); ++i) {
+    if (voxels.curvature[i] <= state->options.max_seed_curvature) {
+      order.push_back(static_cast<int>(i));
+    }
+  }
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return voxels.curvature[a] < voxels.curvature[b]; });
+  std::vector<char> may_seed(voxels.size(), 1);
+  std::vector<int> members;
+  for (const int seed : order) {
+    if (state->labels[seed] != kUnlabelled || !may_seed[seed]) continue;
+    const int id = static_cast<int>(fits->size());
+    const PlaneAccumulator fit = GrowRegion(seed, id, state, &members);
+    if (members.size() < min_voxels) {
+      for (const int m : members) {
+        state->labels[m] = kUnlabelled;
+        may_seed[m] = 0;
+      }
+      continue;
+    }
+    fits->push_back(fit);
+  }
+}
+
+}  // namespace
+
+std::vector<PlaneRegion> SegmentPlanes(const LineExtractionOptions& options,
+                                       const VoxelCloud& voxels) {
+  GrowState state{options, voxels, std::vector<int>(voxels.size(), kUnlabelled)};
+  const double voxel_area = voxels.voxel_size * voxels.voxel_size;
+  const size_t min_voxels =
+      std::max<size_t>(10, static_cast<size_t>(0.25 * options.min_plane_area_m2 / voxel_area));
+  std::vector<PlaneAccumulator> fits;
+  GrowAllRegions(min_voxels, &state, &fits);
+  std::vector<PlaneRegion> grown(fits.size());
+  for (size_t i = 0; i < fits.size(); ++i) SetPlane(fits[i], &grown[i]);
+  // Merge coplanar regions before absorbing, so that absorption sees the merged planes.
+  const std::vector<int> group = CoplanarGroups(options, grown);
+  std::vector<int> merged_id(fits.size(), -1);
+  std::vector<PlaneAccumulator> merged_fits;
+  for (size_t i = 0; i < fits.size(); ++i) {
+    const int root = group[i];
+    if (merged_id[root] < 0) {
+      merged_id[root] = static_cast<int>(merged_fits.size());
+      merged_fits.push_back(fits[root]);
+    }
+  }
+  for (size_t i = 0; i < fits.size(); ++i) {
+    if (group[i] != static_cast<int>(i)) merged_fits[merged_id[group[i]]].Add(fits[i]);
+  }
+  std::vector<PlaneRegion> planes(merged_fits.size());
+  for (size_t i = 0; i < merged_fits.size(); ++i) SetPlane(merged_fits[i], &planes[i]);
+  for (int& label : state.labels) {
+    if (label != kUnlabelled) label = merged_id[group[label]];
+  }
+  AbsorbVoxels(options, voxels, planes, state.offsets, &state.labels);
+  for (size_t i = 0; i < voxels.size(); ++i) {
+    if (state.labels[i] != kUnlabelled) planes[state.labels[i]].voxels.push_back(static_cast<int>(i));
+  }
+  return planes;
+}
+
+}  // namespace lineloc::core::internal

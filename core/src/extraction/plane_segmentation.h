@@ -1,0 +1,28 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lineloc/core/line_extraction.h"
+#include "voxel_grid.h"
+
+namespace lineloc::core::internal {
+
+// A planar region: the plane normal . x + offset = 0 (unit normal, metres) and its voxels.
+struct PlaneRegion {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double offset = 0.0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  std::vector<int> voxels;
+
+  double SignedDistance(const Eigen::Vector3d& p) const { return normal.dot(p) + offset; }
+};
+
+// Region growing over the voxel 26-neighbourhood from the flattest seeds (a voxel joins when its
+// normal and centroid agree with the region's refitted plane), then absorption of the remaining
+// voxels next to a plane towards creases, then merging of coplanar regions.
+std::vector<PlaneRegion> SegmentPlanes(const LineExtractionOptions& options,
+                                       const VoxelCloud& voxels);
+
+}  // namespace lineloc::core::internal

@@ -1,0 +1,12 @@
+#pragma once
+
+#include <filesystem>
+
+#include "lineloc/core/point_cloud.h"
+
+namespace lineloc::core::internal {
+
+// x y z of the PLY vertex element (ascii or binary, any scalar type); see ReadPointCloud.
+Status ReadPly(const std::filesystem::path& path, PointCloud* cloud);
+
+}  // namespace lineloc::core::internal

@@ -1,0 +1,89 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace lineloc::core::internal {
+
+// Integer voxel coordinates packed into 64 bits: 21 bits per axis, offset by 2^20.
+constexpr int kVoxelAxisBits = 21;
+constexpr int64_t kVoxelAxisOffset = int64_t{1} << 20;
+
+inline uint64_t PackVoxel(int64_t ix, int64_t iy, int64_t iz) {
+  const uint64_t mask = (uint64_t{1} << kVoxelAxisBits) - 1;
+  return (static_cast<uint64_t>(ix + kVoxelAxisOffset) & mask) |
+         ((static_cast<uint64_t>(iy + kVoxelAxisOffset) & mask) << kVoxelAxisBits) |
+         ((static_cast<uint64_t>(iz + kVoxelAxisOffset) & mask) << (2 * kVoxelAxisBits));
+}
+
+inline Eigen::Vector3i UnpackVoxel(uint64_t key) {
+  const uint64_t mask = (uint64_t{1} << kVoxelAxisBits) - 1;
+  return {static_cast<int>(static_cast<int64_t>(key & mask) - kVoxelAxisOffset),
+          static_cast<int>(static_cast<int64_t>((key >> kVoxelAxisBits) & mask) - kVoxelAxisOffset),
+          static_cast<int>(static_cast<int64_t>(key >> (2 * kVoxelAxisBits)) - kVoxelAxisOffset)};
+}
+
+// Open-addressing hash map from packed voxel key to voxel index (linear probing).
+class VoxelHash {
+ public:
+  void Reserve(size_t expected);
+  // Index of `key`, inserting `next_index` if absent; *inserted says which.
+  int FindOrInsert(uint64_t key, int next_index, bool* inserted);
+  // Index of `key` or -1.
+  int Find(uint64_t key) const {
+    size_t slot = Slot(key);
+    while (true) {
+      const uint64_t k = keys_[slot];
+      if (k == key) return values_[slot];
+      if (k == kEmpty) return -1;
+      slot = (slot + 1) & mask_;
+    }
+  }
+
+ private:
+  static constexpr uint64_t kEmpty = ~uint64_t{0};
+  size_t Slot(uint64_t key) const {
+    return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_) & mask_;
+  }
+  void Grow();
+  std::vector<uint64_t> keys_;
+  std::vector<int> values_;
+  size_t mask_ = 0;
+  int shift_ = 64;
+  size_t size_ = 0;
+};
+
+// The down-sampled cloud: one centroid per occupied voxel, with its normal from the voxels
+// around it.
+struct VoxelCloud {
+  double voxel_size = 0.0;
+  std::vector<Eigen::Vector3i> cells;
+  std::vector<Eigen::Vector3f> centroids;
+  std::vector<int> counts;
+  VoxelHash index;  // packed cell -> voxel index
+  // Filled by ComputeVoxelNormals: unit normal (zero when too few neighbours) and surface
+  // variation lambda0 / (lambda0 + lambda1 + lambda2) in [0, 1/3] (1 when no normal).
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<float> curvature;
+
+  size_t size() const { return centroids.size(); }
+  int Find(const Eigen::Vector3i& cell) const {
+    return index.Find(PackVoxel(cell.x(), cell.y(), cell.z()));
+  }
+};
+
+// Centroids of the finite points per voxel of edge `voxel_size` (metres). The cloud must fit in
+// 2^21 voxels per axis (checked by the caller).
+void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_size,
+                     VoxelCloud* voxels);
+
+// PCA normals over the voxels within `radius` cells (sphere-clipped cube), `num_threads` threads.
+void ComputeVoxelNormals(int radius, int min_neighbours, int num_threads, VoxelCloud* voxels);
+
+// Runs body(begin, end) on `num_threads` threads over [0, n) in contiguous chunks.
+void ParallelFor(size_t n, int num_threads, const std::function<void(size_t, size_t)>& body);
+
+}  // namespace lineloc::core::internal
