@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <thread>
 
 #include "plane_contours.h"
@@ -18,18 +19,24 @@ using internal::PlaneGrid;
 using internal::PlaneRegion;
 using internal::VoxelCloud;
 
-// Times one stage and reports its progress (0 at the start, 1 at the end).
+double ProcessCpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+// Times one stage (wall and CPU) and reports its progress (0 at the start, 1 at the end).
 class StageTimer {
  public:
   StageTimer(const char* name, LineExtractionSummary* summary, const ProgressCallback& progress)
       : name_(name), summary_(summary), progress_(progress),
-        start_(std::chrono::steady_clock::now()) {
+        start_(std::chrono::steady_clock::now()), cpu_start_(ProcessCpuSeconds()) {
     if (progress_) progress_(name_, 0.0);
   }
   ~StageTimer() {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    summary_->stages.push_back({name_, seconds});
+    summary_->stages.push_back({name_, seconds, ProcessCpuSeconds() - cpu_start_});
     if (progress_) progress_(name_, 1.0);
   }
 
@@ -38,6 +45,7 @@ class StageTimer {
   LineExtractionSummary* summary_;
   const ProgressCallback& progress_;
   std::chrono::steady_clock::time_point start_;
+  double cpu_start_;
 };
 
 int ThreadCount(const LineExtractionOptions& options) {
@@ -131,7 +139,7 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
   summary->voxels = voxels.size();
   {
     StageTimer timer("normals", summary, progress);
-    internal::ComputeVoxelNormals(options.normal_radius_voxels, options.min_normal_neighbours,
+    internal::ComputeVoxelNormals(options.normal_cell_voxels, options.min_normal_neighbours,
                                   ThreadCount(options), &voxels);
   }
   std::vector<PlaneRegion> planes;

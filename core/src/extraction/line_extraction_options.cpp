@@ -9,7 +9,8 @@ namespace lineloc::core {
 
 void LineExtractionOptions::VisitFields(FieldVisitor* v) {
   v->Field("voxel_size_m", &voxel_size_m, "voxel edge for down-sampling, metres (>= point spacing)");
-  v->Field("normal_radius_voxels", &normal_radius_voxels, "normal PCA neighbourhood, voxels");
+  v->Field("normal_cell_voxels", &normal_cell_voxels,
+           "normals: PCA over the 3x3x3 block of cubes of this many voxels");
   v->Field("min_normal_neighbours", &min_normal_neighbours, "fewer voxels around: no normal");
   v->Field("max_normal_angle_deg", &max_normal_angle_deg,
            "region growing: voxel normal vs plane normal, degrees");
@@ -44,8 +45,8 @@ bool LineExtractionOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!(voxel_size_m > 0)) return fail("voxel_size_m must be > 0");
-  if (normal_radius_voxels < 1 || normal_radius_voxels > 6)
-    return fail("normal_radius_voxels must be in [1, 6]");
+  if (normal_cell_voxels < 1 || normal_cell_voxels > 8)
+    return fail("normal_cell_voxels must be in [1, 8]");
   if (min_normal_neighbours < 3) return fail("min_normal_neighbours must be >= 3");
   if (!(max_normal_angle_deg > 0 && max_normal_angle_deg < 90))
     return fail("max_normal_angle_deg must be in (0, 90)");
@@ -76,17 +77,23 @@ double LineExtractionSummary::TotalSeconds() const {
   return total;
 }
 
+double LineExtractionSummary::TotalCpuSeconds() const {
+  double total = 0.0;
+  for (const Stage& stage : stages) total += stage.cpu_seconds;
+  return total;
+}
+
 std::string LineExtractionSummary::BriefReport() const {
   char text[512];
   std::snprintf(text, sizeof(text),
                 "%zu points (%zu non-finite dropped), %zu voxels, %d planes, %d contour + %d "
-                "intersection segments -> %d segments in %.2f s\n",
+                "intersection segments -> %d segments in %.2f s (CPU %.2f s)\n",
                 points_in, points_dropped_nonfinite, voxels, planes, contour_segments,
-                intersection_segments, segments_out, TotalSeconds());
+                intersection_segments, segments_out, TotalSeconds(), TotalCpuSeconds());
   std::string report = text;
   for (size_t i = 0; i < stages.size(); ++i) {
-    std::snprintf(text, sizeof(text), "%s%s %.3f s", i ? ", " : "stages: ", stages[i].name.c_str(),
-                  stages[i].seconds);
+    std::snprintf(text, sizeof(text), "%s%s %.3f s (CPU %.3f)", i ? ", " : "stages: ",
+                  stages[i].name.c_str(), stages[i].seconds, stages[i].cpu_seconds);
     report += text;
   }
   report += "\n";

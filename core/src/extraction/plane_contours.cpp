@@ -21,22 +21,30 @@ void PlaneAxes(const Eigen::Vector3d& normal, Eigen::Vector3d* u, Eigen::Vector3
   *v = normal.cross(*u).normalized();
 }
 
-// Contour cell centres in plane coordinates.
-std::vector<Eigen::Vector2d> ContourPoints(const PlaneGrid& grid,
-                                           const std::vector<cv::Point>& contour) {
+// A closed contour in plane coordinates: per contour cell the mean of its voxels (measured) or,
+// for a cell filled by the closing, its centre (not measured; never used to fit lines).
+struct ContourRing {
   std::vector<Eigen::Vector2d> points;
+  std::vector<char> measured;
+};
+
+ContourRing ContourPoints(const PlaneGrid& grid, const std::vector<cv::Point>& contour) {
+  ContourRing ring;
+  std::vector<Eigen::Vector2d>& points = ring.points;
   points.reserve(contour.size());
   for (const cv::Point& p : contour) {
     const int col = p.x - kPad, row = p.y - kPad;
     const size_t cell = static_cast<size_t>(row) * grid.cols + col;
     if (col >= 0 && row >= 0 && col < grid.cols && row < grid.rows && grid.counts[cell] > 0) {
       points.push_back((grid.sums[cell] / grid.counts[cell]).cast<double>());
-    } else {  // a cell filled by the closing
+      ring.measured.push_back(1);
+    } else {
       points.emplace_back(grid.min.x() + (col + 0.5) * grid.cell,
                           grid.min.y() + (row + 0.5) * grid.cell);
+      ring.measured.push_back(0);
     }
   }
-  return points;
+  return ring;
 }
 
 double DistanceToChord(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
@@ -97,39 +105,59 @@ bool PrincipalLine(const std::vector<Eigen::Vector2d>& points, int first, int la
   return true;
 }
 
-// Least-squares line through points[first..last], refitted twice on the points within `band`
-// of it (corners rounded by the closing and staircase outliers drop out). Endpoints are the
-// extreme inlier projections. False when under 70% of the points are inliers (a piece cutting
-// a corner).
-bool FitPiece(const std::vector<Eigen::Vector2d>& points, int first, int last, double band,
-              Eigen::Vector2d* p1, Eigen::Vector2d* p2) {
+// Robust least-squares line through the measured points of ring[first..last]: fitted, then
+// refitted twice on the points within `band` of it (rounded corners and notches of sparse
+// spots drop out). Endpoints are the extreme inlier projections. False when fewer than
+// min_inlier_fraction of the measured points are inliers.
+bool FitPiece(const ContourRing& ring, int first, int last, double band,
+              double min_inlier_fraction, Eigen::Vector2d* p1, Eigen::Vector2d* p2) {
+  const std::vector<Eigen::Vector2d>& points = ring.points;
   Eigen::Vector2d mean, direction;
+  auto measured = [&](int k) { return ring.measured[k] != 0; };
   auto inlier = [&](int k) {
     const Eigen::Vector2d d = points[k] - mean;
-    return std::abs(direction.x() * d.y() - direction.y() * d.x()) <= band;
+    return measured(k) && std::abs(direction.x() * d.y() - direction.y() * d.x()) <= band;
   };
-  if (!PrincipalLine(points, first, last, [](int) { return true; }, &mean, &direction)) {
-    return false;
-  }
-  for (int iteration = 0; iteration < 2; ++iteration) {
+  if (!PrincipalLine(points, first, last, measured, &mean, &direction)) return false;
+  for (int iteration = 0; iteration < 3; ++iteration) {
     Eigen::Vector2d new_mean, new_direction;
     if (!PrincipalLine(points, first, last, inlier, &new_mean, &new_direction)) return false;
     mean = new_mean;
     direction = new_direction;
   }
-  int inliers = 0;
+  int inliers = 0, measured_count = 0;
   double t_min = 1e300, t_max = -1e300;
   for (int k = first; k <= last; ++k) {
+    measured_count += measured(k);
     if (!inlier(k)) continue;
     ++inliers;
     const double t = direction.dot(points[k] - mean);
     t_min = std::min(t_min, t);
     t_max = std::max(t_max, t);
   }
-  if (inliers < 0.7 * (last - first + 1)) return false;
+  if (inliers < min_inlier_fraction * measured_count) return false;
   *p1 = mean + t_min * direction;
   *p2 = mean + t_max * direction;
   return true;
+}
+
+// The merge half of split-and-merge: neighbouring pieces whose union has a robust line with 90%
+// of its points within `tolerance` become one (the split compares with chords between noisy
+// endpoints, which cuts straight noisy edges at notches).
+void MergePieces(const ContourRing& ring, double tolerance,
+                 std::vector<std::pair<int, int>>* pieces) {
+  bool merged = true;
+  Eigen::Vector2d p1, p2;
+  while (merged && pieces->size() > 1) {
+    merged = false;
+    for (size_t k = 0; k + 1 < pieces->size(); ++k) {
+      const int first = (*pieces)[k].first, last = (*pieces)[k + 1].second;
+      if (!FitPiece(ring, first, last, tolerance, 0.9, &p1, &p2)) continue;
+      (*pieces)[k].second = last;
+      pieces->erase(pieces->begin() + k + 1);
+      merged = true;
+    }
+  }
 }
 
 }  // namespace
@@ -142,10 +170,13 @@ PlaneGrid BuildPlaneGrid(const PlaneRegion& plane, const VoxelCloud& voxels, dou
   std::vector<Eigen::Vector2d> st;
   st.reserve(plane.voxels.size());
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
-  for (const int i : plane.voxels) {
-    st.push_back(grid.ToPlane(voxels.centroids[i].cast<double>()));
-    lo = lo.cwiseMin(st.back());
-    hi = hi.cwiseMax(st.back());
+  for (const std::vector<int>* list : {&plane.voxels, &plane.shared_voxels}) {
+    for (const int i : *list) {
+      // Projected onto the plane: shared voxels lie up to max_plane_distance_m off it.
+      st.push_back(grid.ToPlane(voxels.centroids[i].cast<double>()));
+      lo = lo.cwiseMin(st.back());
+      hi = hi.cwiseMax(st.back());
+    }
   }
   const Eigen::Vector2d extent = (hi - lo).cwiseMax(0.0);
   const double cells = (extent.x() / cell + 1) * (extent.y() / cell + 1);
@@ -191,7 +222,8 @@ void ContourSegments(const PlaneGrid& grid, double split_tolerance_m, double min
   const int min_cells = static_cast<int>(min_length_m / grid.cell);
   for (const std::vector<cv::Point>& contour : contours) {
     if (static_cast<int>(contour.size()) < 2 * min_cells) continue;
-    std::vector<Eigen::Vector2d> ring = ContourPoints(grid, contour);
+    ContourRing contour_ring = ContourPoints(grid, contour);
+    std::vector<Eigen::Vector2d>& ring = contour_ring.points;
     // Start the closed contour at the point farthest from its first point, then close it.
     int far = 0;
     double far_distance = -1.0;
@@ -203,14 +235,21 @@ void ContourSegments(const PlaneGrid& grid, double split_tolerance_m, double min
       }
     }
     std::rotate(ring.begin(), ring.begin() + far, ring.end());
+    std::rotate(contour_ring.measured.begin(), contour_ring.measured.begin() + far,
+                contour_ring.measured.end());
     ring.push_back(ring.front());
+    contour_ring.measured.push_back(contour_ring.measured.front());
     std::vector<std::pair<int, int>> pieces;
     const int n = static_cast<int>(ring.size()) - 1;
     SplitPieces(ring, 0, n - far, split_tolerance_m, &pieces);
     SplitPieces(ring, n - far, n, split_tolerance_m, &pieces);
+    MergePieces(contour_ring, split_tolerance_m, &pieces);
     for (const auto& [first, last] : pieces) {
       Eigen::Vector2d p1, p2;
-      if (!FitPiece(ring, first, last, 0.75 * grid.cell, &p1, &p2) || (p2 - p1).norm() < min_length_m) continue;
+      if (!FitPiece(contour_ring, first, last, 0.5 * grid.cell, 0.7, &p1, &p2) ||
+          (p2 - p1).norm() < min_length_m) {
+        continue;
+      }
       segments->emplace_back(grid.ToWorld(p1), grid.ToWorld(p2));
     }
   }

@@ -92,23 +92,33 @@ PlaneAccumulator GrowRegion(int seed, int id, GrowState* state, std::vector<int>
 }
 
 // Voxels left over join the adjacent plane they are nearest to (within max_plane_distance_m).
+// Every other adjacent plane within that distance shares the voxel for its contour (creases and
+// wall crossings then leave no gap in either plane's grid): pairs (voxel, plane) in *shared.
 void AbsorbVoxels(const LineExtractionOptions& options, const VoxelCloud& voxels,
                   const std::vector<PlaneRegion>& planes, const std::vector<Eigen::Vector3i>& offsets,
-                  std::vector<int>* labels) {
+                  std::vector<int>* labels, std::vector<std::pair<int, int>>* shared) {
+  std::vector<int> near;
   for (int pass = 0; pass < options.absorb_passes; ++pass) {
     std::vector<int> next = *labels;
     for (size_t i = 0; i < voxels.size(); ++i) {
       if ((*labels)[i] != kUnlabelled) continue;
       const Eigen::Vector3d c = voxels.centroids[i].cast<double>();
       double best = options.max_plane_distance_m;
+      near.clear();
       for (const Eigen::Vector3i& offset : offsets) {
         const int j = voxels.Find(voxels.cells[i] + offset);
         if (j < 0 || (*labels)[j] == kUnlabelled) continue;
-        const double distance = std::abs(planes[(*labels)[j]].SignedDistance(c));
+        const int plane = (*labels)[j];
+        const double distance = std::abs(planes[plane].SignedDistance(c));
+        if (distance > options.max_plane_distance_m) continue;
+        if (std::find(near.begin(), near.end(), plane) == near.end()) near.push_back(plane);
         if (distance <= best) {
           best = distance;
-          next[i] = (*labels)[j];
+          next[i] = plane;
         }
+      }
+      for (const int plane : near) {
+        if (plane != next[i]) shared->emplace_back(static_cast<int>(i), plane);
       }
     }
     labels->swap(next);
@@ -206,9 +216,16 @@ std::vector<PlaneRegion> SegmentPlanes(const LineExtractionOptions& options,
   for (int& label : state.labels) {
     if (label != kUnlabelled) label = merged_id[group[label]];
   }
-  AbsorbVoxels(options, voxels, planes, state.offsets, &state.labels);
+  std::vector<std::pair<int, int>> shared;
+  AbsorbVoxels(options, voxels, planes, state.offsets, &state.labels, &shared);
   for (size_t i = 0; i < voxels.size(); ++i) {
     if (state.labels[i] != kUnlabelled) planes[state.labels[i]].voxels.push_back(static_cast<int>(i));
+  }
+  for (const auto& [voxel, plane] : shared) planes[plane].shared_voxels.push_back(voxel);
+  for (PlaneRegion& plane : planes) {
+    std::sort(plane.shared_voxels.begin(), plane.shared_voxels.end());
+    plane.shared_voxels.erase(std::unique(plane.shared_voxels.begin(), plane.shared_voxels.end()),
+                              plane.shared_voxels.end());
   }
   return planes;
 }

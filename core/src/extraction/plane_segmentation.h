@@ -15,6 +15,8 @@ struct PlaneRegion {
   double offset = 0.0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   std::vector<int> voxels;
+  // Voxels of a neighbouring plane near this one too (at creases); they count for the contour.
+  std::vector<int> shared_voxels;
 
   double SignedDistance(const Eigen::Vector3d& p) const { return normal.dot(p) + offset; }
 };

@@ -112,53 +112,85 @@ void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_si
 
 namespace {
 
-std::vector<Eigen::Vector3i> SphereOffsets(int radius) {
-  std::vector<Eigen::Vector3i> offsets;
-  const int limit = radius * radius + radius;  // a little rounder than the cube, fuller than r^2
-  for (int dz = -radius; dz <= radius; ++dz) {
-    for (int dy = -radius; dy <= radius; ++dy) {
-      for (int dx = -radius; dx <= radius; ++dx) {
-        if (dx * dx + dy * dy + dz * dz <= limit) offsets.emplace_back(dx, dy, dz);
-      }
-    }
+// Zeroth, first and second moments of points about a reference point.
+struct Moments {
+  double count = 0.0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+
+  void Add(const Eigen::Vector3d& d) {
+    count += 1.0;
+    sum += d;
+    outer.noalias() += d * d.transpose();
   }
-  return offsets;
-}
+  // Adds moments taken about a reference `shift` away from this one's.
+  void AddShifted(const Moments& other, const Eigen::Vector3d& shift) {
+    outer += other.outer + other.sum * shift.transpose() + shift * other.sum.transpose() +
+             other.count * shift * shift.transpose();
+    sum += other.sum + other.count * shift;
+    count += other.count;
+  }
+};
+
+int FloorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 }  // namespace
 
-void ComputeVoxelNormals(int radius, int min_neighbours, int num_threads, VoxelCloud* voxels) {
+void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads,
+                         VoxelCloud* voxels) {
   const size_t n = voxels->size();
-  voxels->normals.assign(n, Eigen::Vector3f::Zero());
-  voxels->curvature.assign(n, 1.0f);
-  const std::vector<Eigen::Vector3i> offsets = SphereOffsets(radius);
-  ParallelFor(n, num_threads, [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i) {
-      // Covariance about the voxel's own centroid (numerically safe; shifted to the mean below).
-      const Eigen::Vector3f origin = voxels->centroids[i];
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-      int count = 0;
-      for (const Eigen::Vector3i& offset : offsets) {
-        const int j = voxels->Find(voxels->cells[i] + offset);
-        if (j < 0) continue;
-        const Eigen::Vector3d d = (voxels->centroids[j] - origin).cast<double>();
-        sum += d;
-        outer.noalias() += d * d.transpose();
-        ++count;
+  // Moments of the voxel centroids per normal cell, about the cell's corner.
+  VoxelHash cell_index;
+  cell_index.Reserve(n / 2);
+  std::vector<Eigen::Vector3i> cells;
+  std::vector<Moments> moments;
+  std::vector<int> cell_of_voxel(n);
+  const double cell_size = cell_voxels * voxels->voxel_size;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3i& v = voxels->cells[i];
+    const Eigen::Vector3i c(FloorDiv(v.x(), cell_voxels), FloorDiv(v.y(), cell_voxels),
+                            FloorDiv(v.z(), cell_voxels));
+    bool inserted;
+    const int k = cell_index.FindOrInsert(PackVoxel(c.x(), c.y(), c.z()),
+                                          static_cast<int>(cells.size()), &inserted);
+    if (inserted) {
+      cells.push_back(c);
+      moments.emplace_back();
+    }
+    cell_of_voxel[i] = k;
+    moments[k].Add(voxels->centroids[i].cast<double>() - c.cast<double>() * cell_size);
+  }
+  // PCA over the 3 x 3 x 3 cells around each cell.
+  std::vector<Eigen::Vector3f> cell_normals(cells.size(), Eigen::Vector3f::Zero());
+  std::vector<float> cell_curvature(cells.size(), 1.0f);
+  ParallelFor(cells.size(), num_threads, [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      Moments total;
+      for (int dz = -1; dz <= 1; ++dz) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const Eigen::Vector3i c = cells[k] + Eigen::Vector3i(dx, dy, dz);
+            const int j = cell_index.Find(PackVoxel(c.x(), c.y(), c.z()));
+            if (j >= 0) total.AddShifted(moments[j], Eigen::Vector3d(dx, dy, dz) * cell_size);
+          }
+        }
       }
-      if (count < min_neighbours) continue;
-      const Eigen::Vector3d mean = sum / count;
-      const Eigen::Matrix3d covariance = outer / count - mean * mean.transpose();
+      if (total.count < min_neighbours) continue;
+      const Eigen::Vector3d mean = total.sum / total.count;
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-      solver.computeDirect(covariance);
+      solver.computeDirect(total.outer / total.count - mean * mean.transpose());
       const Eigen::Vector3d lambda = solver.eigenvalues().cwiseMax(0.0);
-      const double total = lambda.sum();
-      if (total <= 0.0) continue;
-      voxels->normals[i] = solver.eigenvectors().col(0).normalized().cast<float>();
-      voxels->curvature[i] = static_cast<float>(lambda(0) / total);
+      if (lambda.sum() <= 0.0) continue;
+      cell_normals[k] = solver.eigenvectors().col(0).normalized().cast<float>();
+      cell_curvature[k] = static_cast<float>(lambda(0) / lambda.sum());
     }
   });
+  voxels->normals.resize(n);
+  voxels->curvature.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    voxels->normals[i] = cell_normals[cell_of_voxel[i]];
+    voxels->curvature[i] = cell_curvature[cell_of_voxel[i]];
+  }
 }
 
 }  // namespace lineloc::core::internal

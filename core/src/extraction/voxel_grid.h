@@ -80,8 +80,11 @@ struct VoxelCloud {
 void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_size,
                      VoxelCloud* voxels);
 
-// PCA normals over the voxels within `radius` cells (sphere-clipped cube), `num_threads` threads.
-void ComputeVoxelNormals(int radius, int min_neighbours, int num_threads, VoxelCloud* voxels);
+// PCA normals of the voxel centroids in the 3 x 3 x 3 block of normal cells (cubes of
+// cell_voxels voxels) around each voxel's cell; every voxel of a cell shares its normal. Needs at
+// least min_neighbours voxels in the block. Moments are summed once per cell, so a normal costs
+// 27 lookups however many voxels the block holds.
+void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads, VoxelCloud* voxels);
 
 // Runs body(begin, end) on `num_threads` threads over [0, n) in contiguous chunks.
 void ParallelFor(size_t n, int num_threads, const std::function<void(size_t, size_t)>& body);

@@ -22,8 +22,9 @@ struct LineExtractionOptions {
   // Voxel down-sampling: one point (the centroid) per cube of this edge, metres. Should be about
   // the point spacing or larger.
   double voxel_size_m = 0.02;
-  // Normals: PCA of the voxels within this many voxels (cube half-width, sphere-clipped).
-  int normal_radius_voxels = 2;
+  // Normals: PCA of the voxels in the 3 x 3 x 3 block of cubes of this many voxels around each
+  // voxel's cube (2: a 12 cm block at 2 cm voxels).
+  int normal_cell_voxels = 2;
   // Fewer neighbours than this: no normal (the voxel can still join a plane afterwards).
   int min_normal_neighbours = 6;
   // Region growing: a voxel joins a plane when its normal is within this angle of the plane's
@@ -71,7 +72,8 @@ struct LineExtractionOptions {
 struct LineExtractionSummary {
   struct Stage {
     std::string name;
-    double seconds = 0.0;
+    double seconds = 0.0;      // wall clock
+    double cpu_seconds = 0.0;  // CPU time of the whole process (all threads) during the stage
   };
   size_t points_in = 0;
   size_t points_dropped_nonfinite = 0;
@@ -86,6 +88,7 @@ struct LineExtractionSummary {
   std::vector<std::string> warnings;
 
   double TotalSeconds() const;
+  double TotalCpuSeconds() const;
   // One line: points, planes, segments, total time; then one line of stage times.
   std::string BriefReport() const;
 };
