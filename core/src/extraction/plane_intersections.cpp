@@ -101,9 +101,11 @@ void IntersectionSegments(const std::vector<PlaneRegion>& planes,
       std::vector<std::pair<double, double>> runs;
       const double step = 0.5 * std::min(grids[i].cell, grids[j].cell);
       SupportedRuns(in_a, in_b, t0, t1, step, max_gap_m, &runs);
+      // A cell is occupied up to a cell beyond its last point: runs end half a cell early.
+      const double trim = 0.25 * (grids[i].cell + grids[j].cell);
       for (const auto& [start, end] : runs) {
-        if (end - start < min_length_m) continue;
-        segments->emplace_back(point + start * direction, point + end * direction);
+        if (end - start - 2 * trim < min_length_m) continue;
+        segments->emplace_back(point + (start + trim) * direction, point + (end - trim) * direction);
       }
     }
   }

@@ -44,6 +44,9 @@ bool TryAbsorb(const Segment3d& s, int priority, const MergeOptions& options, do
   }
   const double lo = std::min(t[0], t[1]), hi = std::max(t[0], t[1]);
   if (lo > line->t1 + max_gap || hi < line->t0 - max_gap) return false;
+  // An intersection line's extent comes from both planes' support; a contour segment along it is
+  // a duplicate and does not stretch it (contour ends overshoot corners by about a cell).
+  if (anchored) return true;
   line->t0 = std::min(line->t0, lo);
   line->t1 = std::max(line->t1, hi);
   return true;

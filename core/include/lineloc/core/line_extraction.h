@@ -37,7 +37,7 @@ struct LineExtractionOptions {
   double min_plane_area_m2 = 0.05;
   // Unassigned voxels next to a plane join the nearest one within max_plane_distance_m; passes of
   // that (each reaches one voxel further towards creases).
-  int absorb_passes = 2;
+  int absorb_passes = 4;
   // Planes this close in normal (degrees) and offset (max_plane_distance_m) are one plane.
   double coplanar_angle_deg = 3.0;
   // Occupancy-grid cell for contours, metres; 0 = 2 * voxel_size_m.
