@@ -4,8 +4,10 @@
 #include <vector>
 
 #include "lineloc/core/dataset.h"
+#include "lineloc/core/line_detector.h"
 #include "lineloc/core/options.h"
 #include "lineloc/core/pnp.h"
+#include "lineloc/core/tracker.h"
 
 namespace lineloc::core {
 
@@ -14,6 +16,9 @@ namespace lineloc::core {
 struct LinelocConfig {
   DatasetLoadOptions dataset;
   PnpOptions pnp;
+  // Sections visibility, matcher, optimizer (nested in the tracker's options) and tracker.
+  TrackerOptions tracker;
+  LineDetectorOptions detector;
 
   std::vector<ConfigSection> Sections();
   // Loads `path` over the defaults; unknown sections/keys and bad values are errors.
