@@ -1,0 +1,192 @@
+// `lineloc-bench register`: protocol B of BENCHMARKS.md on the real EuRoC micro frames. For every
+// frame and detector: detect, register from ground truth (the frame's optimum) and from ground
+// truth perturbed by a seeded random rotation / translation of fixed size; then the 95 frames as
+// a sequence (identity motion prior) from one perturbed start.
+#include <cstdio>
+#include <random>
+
+#include <CLI/CLI.hpp>
+
+#include "bench.h"
+#include "lineloc/core/config.h"
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/line_detector.h"
+#include "lineloc/core/registration.h"
+
+namespace lineloc::bench {
+namespace {
+
+struct RegisterArgs {
+  std::string dataset, map, json;
+  std::vector<std::string> detectors = {"edlines", "lsd", "fld", "edgedrawing"};
+  int seed = 1;
+  double rot_deg = 3.0, trans_m = 0.1;
+  int frame_step = 1;
+  bool coarse = true;
+  bool verbose = false;
+};
+
+struct Frame {
+  core::Rigid3d cam_from_map_gt;
+  core::GrayImage image;
+};
+
+// map_from_cam_gt rotated by exactly rot_deg about a random axis (about the camera centre) and
+// its centre moved by exactly trans_m in a random direction; returned as cam_from_map.
+core::Rigid3d Perturbed(const core::Rigid3d& cam_from_map, double rot_deg, double trans_m,
+                        std::mt19937* rng) {
+  std::normal_distribution<double> normal;
+  const Eigen::Vector3d axis = Eigen::Vector3d(normal(*rng), normal(*rng), normal(*rng)).normalized();
+  const Eigen::Vector3d shift =
+      Eigen::Vector3d(normal(*rng), normal(*rng), normal(*rng)).normalized() * trans_m;
+  const core::Rigid3d map_from_cam = cam_from_map.Inverse();
+  const core::Rigid3d perturbed(
+      core::QuaternionFromAxisAngle(axis * rot_deg * core::kDegToRad) * map_from_cam.rotation,
+      map_from_cam.translation + shift);
+  return perturbed.Inverse();
+}
+
+struct Errors {
+  std::vector<double> t_m, r_deg, opt_t_m, opt_r_deg;
+  int converged = 0, success = 0, runs = 0;
+  std::vector<double> ms;
+};
+
+void Score(const core::Rigid3d& result, const core::Rigid3d& optimum, const core::Rigid3d& gt,
+           Errors* e) {
+  const core::Rigid3d r = result.Inverse(), o = optimum.Inverse(), g = gt.Inverse();
+  const double t = core::TranslationDistance(r, g), rd = core::RotationDistanceDeg(r, g);
+  e->t_m.push_back(t);
+  e->r_deg.push_back(rd);
+  e->opt_t_m.push_back(core::TranslationDistance(o, g));
+  e->opt_r_deg.push_back(core::RotationDistanceDeg(o, g));
+  e->converged += core::TranslationDistance(r, o) < 0.01 && core::RotationDistanceDeg(r, o) < 0.2;
+  e->success += t < 0.05 && rd < 1.0;
+  ++e->runs;
+}
+
+nlohmann::json Fields(const Errors& e) {
+  const double n = std::max(1, e.runs);
+  return {{"converged_rate", e.converged / n},        {"success_rate", e.success / n},
+          {"t_err_median_m", Percentile(e.t_m, 50)},  {"t_err_p90_m", Percentile(e.t_m, 90)},
+          {"r_err_median_deg", Percentile(e.r_deg, 50)}, {"r_err_p90_deg", Percentile(e.r_deg, 90)},
+          {"optimum_t_err_median_m", Percentile(e.opt_t_m, 50)},
+          {"optimum_r_err_median_deg", Percentile(e.opt_r_deg, 50)},
+          {"register_ms_p50", Percentile(e.ms, 50)}, {"frames", e.runs}};
+}
+
+core::Status LoadFrames(const RegisterArgs& args, core::Dataset* dataset, core::LineMap* map,
+                        std::vector<Frame>* frames) {
+  LINELOC_RETURN_IF_ERROR(core::LoadDataset(args.dataset, dataset));
+  LINELOC_RETURN_IF_ERROR(core::ReadLineMap(args.map, map));
+  if (!dataset->groundtruth) {
+    return core::Status::InvalidArgument(args.dataset + ": no ground truth to register against");
+  }
+  for (size_t i = 0; i < dataset->frames.size(); i += args.frame_step) {
+    const core::DatasetFrame& f = dataset->frames[i];
+    // data/README.md: V1_01 vicon2gt ground truth with the identity bias is body in map.
+    const auto map_from_body = dataset->groundtruth->AtOrBefore(f.time_s);
+    if (!map_from_body) {
+      return core::Status::OutOfRange(f.image_path.string() + ": no ground truth at its time");
+    }
+    Frame frame;
+    frame.cam_from_map_gt = (*map_from_body * dataset->body_from_cam()).Inverse();
+    LINELOC_RETURN_IF_ERROR(core::ReadGrayImage(f.image_path, &frame.image));
+    frames->push_back(std::move(frame));
+  }
+  return core::Status::Ok();
+}
+
+struct DetectorRun {
+  Errors single, sequence;
+  double lines_per_frame = 0;
+};
+
+core::Status RunDetector(const RegisterArgs& args, const core::Camera& camera,
+                         const core::LineMap& map, const std::vector<Frame>& frames,
+                         const std::string& detector_name, DetectorRun* run) {
+  core::LinelocConfig config;
+  config.detector.detector = detector_name;
+  core::RegistrationOptions options;
+  options.chamfer.enabled = args.coarse;
+  std::unique_ptr<core::LineDetector> detector;
+  LINELOC_RETURN_IF_ERROR(core::LineDetector::Create(config.detector, &camera, &detector));
+  std::mt19937 rng(args.seed);
+  core::Rigid3d sequence_pose;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    std::vector<core::Segment2d> lines;
+    LINELOC_RETURN_IF_ERROR(detector->Detect(frames[i].image.View(), &lines));
+    run->lines_per_frame += static_cast<double>(lines.size()) / frames.size();
+    const core::Rigid3d& gt = frames[i].cam_from_map_gt;
+    core::Rigid3d optimum = gt;
+    core::RegistrationSummary summary;
+    LINELOC_RETURN_IF_ERROR(core::RegisterFrame(map, camera, lines, options, &optimum, &summary));
+    if (args.verbose) std::printf("frame %zu from gt: %s\n", i, summary.BriefReport().c_str());
+    core::Rigid3d result = Perturbed(gt, args.rot_deg, args.trans_m, &rng);
+    if (i == 0) sequence_pose = result;
+    Stopwatch watch;
+    LINELOC_RETURN_IF_ERROR(core::RegisterFrame(map, camera, lines, options, &result));
+    run->single.ms.push_back(watch.ElapsedMs());
+    Score(result, optimum, gt, &run->single);
+    // The sequence: identity motion prior, each frame starts from the previous result.
+    LINELOC_RETURN_IF_ERROR(core::RegisterFrame(map, camera, lines, options, &sequence_pose));
+    Score(sequence_pose, optimum, gt, &run->sequence);
+  }
+  return core::Status::Ok();
+}
+
+int RunRegister(int argc, char** argv) {
+  CLI::App app{"protocol B: registration on the real EuRoC frames", "lineloc-bench register"};
+  RegisterArgs args;
+  app.add_option("--dataset", args.dataset, "EuRoC folder with ground truth")->required();
+  app.add_option("--map", args.map, "line map (line_3d.txt)")->required();
+  app.add_option("--seed", args.seed, "seed of the perturbations");
+  app.add_option("--rot-deg", args.rot_deg, "perturbation rotation, degrees");
+  app.add_option("--trans-m", args.trans_m, "perturbation translation, metres");
+  app.add_option("--detectors", args.detectors, "detectors to run (default: all)");
+  app.add_option("--frame-step", args.frame_step, "every n-th frame")->check(CLI::PositiveNumber);
+  app.add_flag("!--no-coarse", args.coarse, "skip the chamfer alignment (the paper's scheme)");
+  app.add_flag("--verbose", args.verbose, "print each frame's registration summary");
+  app.add_option("--json", args.json, "write the named fields here");
+  CLI11_PARSE(app, argc, argv);
+  core::SetOpenCvThreads(1);
+  core::Dataset dataset;
+  core::LineMap map;
+  std::vector<Frame> frames;
+  core::Status status = LoadFrames(args, &dataset, &map, &frames);
+  nlohmann::json json = {{"seed", args.seed}, {"rot_deg", args.rot_deg},
+                         {"trans_m", args.trans_m}, {"frames", frames.size()},
+                         {"coarse_alignment", args.coarse}};
+  std::printf("%-12s %6s %6s %8s %8s %8s %8s %8s %8s %7s %7s\n", "detector", "conv", "succ",
+              "t_med_m", "t_p90_m", "r_med", "r_p90", "opt_t_m", "opt_r", "seq_ok", "lines");
+  for (const std::string& name : args.detectors) {
+    DetectorRun run;
+    if (status.ok()) status = RunDetector(args, dataset.camera(), map, frames, name, &run);
+    if (!status.ok()) {
+      std::fprintf(stderr, "lineloc-bench: error: %s\n", status.message().c_str());
+      return 2;
+    }
+    nlohmann::json fields = Fields(run.single);
+    fields["lines_per_frame"] = run.lines_per_frame;
+    fields["sequence"] = Fields(run.sequence);
+    fields["sequence"]["final_t_err_m"] = run.sequence.t_m.back();
+    fields["sequence"]["final_r_err_deg"] = run.sequence.r_deg.back();
+    json[name] = fields;
+    std::printf("%-12s %6.3f %6.3f %8.4f %8.4f %8.3f %8.3f %8.4f %8.3f %7.3f %7.1f\n", name.c_str(),
+                fields["converged_rate"].get<double>(), fields["success_rate"].get<double>(),
+                fields["t_err_median_m"].get<double>(), fields["t_err_p90_m"].get<double>(),
+                fields["r_err_median_deg"].get<double>(), fields["r_err_p90_deg"].get<double>(),
+                fields["optimum_t_err_median_m"].get<double>(),
+                fields["optimum_r_err_median_deg"].get<double>(),
+                fields["sequence"]["success_rate"].get<double>(), run.lines_per_frame);
+  }
+  if (!args.json.empty() && !WriteJson(args.json, json)) return 1;
+  return 0;
+}
+
+const bool kRegistered =
+    RegisterBench({"register", "protocol B: registration from perturbed poses", &RunRegister});
+
+}  // namespace
+}  // namespace lineloc::bench

@@ -1,0 +1,109 @@
+#pragma once
+
+// Single-frame registration of a camera against the line map from a rough pose: the tracker's
+// first frame and its recovery after a loss. Two stages:
+//
+//  1. Coarse: directional chamfer alignment. The detected 2D lines are rasterised into
+//     orientation bins and a distance field is computed per bin; points sampled along the visible
+//     map lines are projected, and the pose minimises the truncated squared distances to detected
+//     lines of similar direction (Gauss-Newton on the field, truncation shrinking coarse to fine).
+//     No explicit correspondences, so no early commitment to the nearest wrong line: this is what
+//     widens the capture basin.
+//  2. Fine: the paper's point-to-line scheme (nearest line within gates, Huber, gates shrinking by
+//     0.8), which gives the accurate optimum.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lineloc/core/camera.h"
+#include "lineloc/core/lines.h"
+#include "lineloc/core/rigid3.h"
+#include "lineloc/core/status.h"
+
+namespace lineloc::core {
+
+class FieldVisitor;
+
+struct ChamferAlignmentOptions {
+  bool enabled = true;
+  int orientation_bins = 8;         // of 180 / bins degrees; lines also fill the nearest neighbour
+  double field_scale = 0.5;         // distance field resolution, field px per image px
+  double field_margin_px = 150.0;   // field extends this far beyond the image (undistorted px)
+  double sample_spacing_px = 6.0;   // spacing of map line samples at the start pose, px
+  double start_truncation_px = 40.0;  // distances above this are outliers in the first stage
+  double end_truncation_px = 8.0;     // ... and in the last one
+  double truncation_shrink = 0.7;     // factor between stages
+  int iterations_per_stage = 8;
+  double near_plane_m = 0.2;          // samples closer than this to the camera are skipped
+
+  void VisitFields(FieldVisitor* v);
+  bool IsValid(std::string* error) const;
+};
+
+struct ChamferStageReport {
+  double truncation_px = 0.0;
+  int samples = 0;        // samples projected into the image
+  int inliers = 0;        // of them, closer than the truncation to a detected line
+  double rms_px = 0.0;    // RMS distance of the inliers
+};
+
+struct ChamferAlignmentSummary {
+  ChamferStageReport start;  // the start pose scored at the last stage's truncation
+  std::vector<ChamferStageReport> stages;
+  int iterations = 0;
+  double field_ms = 0.0;
+  double align_ms = 0.0;
+  std::string BriefReport() const;
+};
+
+// The direction-binned distance field of a frame's detected lines (undistorted px). Built once
+// per frame; the alignment reads it from any pose.
+class LineDistanceField {
+ public:
+  LineDistanceField(const Camera& camera, const std::vector<Segment2d>& lines,
+                    const ChamferAlignmentOptions& options);
+  ~LineDistanceField();
+  LineDistanceField(const LineDistanceField&) = delete;
+  LineDistanceField& operator=(const LineDistanceField&) = delete;
+
+  // Distance (undistorted px) from `pixel` to the nearest detected line whose direction falls
+  // in the bin of `direction_deg` (undirected, any value); its gradient when asked. False when
+  // the pixel lies outside the field.
+  bool Distance(const Eigen::Vector2d& pixel, double direction_deg, double* distance,
+                Eigen::Vector2d* gradient = nullptr) const;
+  int bins() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Aligns cam_from_map (in: start, out: result) to the field by directional chamfer matching.
+// Only map points whose raw pixel falls inside the real image are used (detections exist only
+// there). The pose is left unchanged when too few samples are in view.
+ChamferAlignmentSummary AlignToLineField(const LineMap& map, const Camera& camera,
+                                         const LineDistanceField& field,
+                                         const ChamferAlignmentOptions& options,
+                                         Rigid3d* cam_from_map);
+
+struct RegistrationOptions {
+  ChamferAlignmentOptions chamfer;
+
+  void VisitFields(FieldVisitor* v);
+  bool IsValid(std::string* error) const;
+};
+
+struct RegistrationSummary {
+  ChamferAlignmentSummary chamfer;
+  double total_ms = 0.0;
+  std::string BriefReport() const;
+};
+
+// Registers one frame: `lines` are its detected 2D lines in undistorted pixels, cam_from_map the
+// rough pose in, the registered pose out.
+Status RegisterFrame(const LineMap& map, const Camera& camera, const std::vector<Segment2d>& lines,
+                     const RegistrationOptions& options, Rigid3d* cam_from_map,
+                     RegistrationSummary* summary = nullptr);
+
+}  // namespace lineloc::core

@@ -1,0 +1,225 @@
+// Directional chamfer alignment of a camera pose to the detected lines' distance field.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/Dense>
+
+#include "lineloc/core/options.h"
+#include "lineloc/core/registration.h"
+
+namespace lineloc::core {
+namespace {
+
+// A point on a map line, with the line's direction (both map frame).
+struct MapSample {
+  Eigen::Vector3d p_in_map;
+  Eigen::Vector3d direction_in_map;
+};
+
+// Samples along every map line in front of the camera whose projection meets the field area,
+// spaced about `sample_spacing_px` apart at the pose cam_from_map.
+std::vector<MapSample> SampleMapLines(const LineMap& map, const Camera& camera,
+                                      const Rigid3d& cam_from_map,
+                                      const ChamferAlignmentOptions& options) {
+  std::vector<MapSample> samples;
+  const double near = options.near_plane_m;
+  for (const Segment3d& s : map.segments) {
+    Eigen::Vector3d a = cam_from_map * s.p1, b = cam_from_map * s.p2;
+    if (a.z() < near && b.z() < near) continue;
+    // Clip to the near plane in 3D (camera frame), then map back.
+    if (a.z() < near) a = b + (a - b) * (b.z() - near) / (b.z() - a.z());
+    if (b.z() < near) b = a + (b - a) * (a.z() - near) / (a.z() - b.z());
+    const Eigen::Vector2d ua = camera.UndistortedPixelFromCam(a);
+    const Eigen::Vector2d ub = camera.UndistortedPixelFromCam(b);
+    const double margin = options.field_margin_px;
+    if (std::max(ua.x(), ub.x()) < -margin || std::min(ua.x(), ub.x()) > camera.width + margin ||
+        std::max(ua.y(), ub.y()) < -margin || std::min(ua.y(), ub.y()) > camera.height + margin) {
+      continue;
+    }
+    const int n = std::clamp(static_cast<int>(std::ceil((ua - ub).norm() /
+                                                        options.sample_spacing_px)), 2, 400);
+    const Rigid3d map_from_cam = cam_from_map.Inverse();
+    const Eigen::Vector3d a_map = map_from_cam * a, b_map = map_from_cam * b;
+    const Eigen::Vector3d direction = (b_map - a_map).normalized();
+    for (int k = 0; k < n; ++k) {
+      const double t = (k + 0.5) / n;
+      samples.push_back({(1 - t) * a_map + t * b_map, direction});
+    }
+  }
+  return samples;
+}
+
+// The truncated cost of a pose and, when asked, its Gauss-Newton system in the left
+// perturbation cam_from_map <- (Exp(w), v) * cam_from_map, tangent [w, v].
+struct ChamferSystem {
+  double cost = 0.0;  // sum of min(d, tau)^2 over the samples in view, tau^2 for the rest
+  int in_view = 0, inliers = 0;
+  double inlier_sq = 0.0;
+  Eigen::Matrix<double, 6, 6> h = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+ChamferSystem Evaluate(const std::vector<MapSample>& samples, const Camera& camera,
+                       const LineDistanceField& field, const Rigid3d& cam_from_map, double tau,
+                       double near, bool with_system) {
+  ChamferSystem sys;
+  const Eigen::Matrix3d r = cam_from_map.RotationMatrix();
+  for (const MapSample& s : samples) {
+    const Eigen::Vector3d p = r * s.p_in_map + cam_from_map.translation;
+    const Eigen::Vector3d q = p + 0.05 * (r * s.direction_in_map);
+    if (p.z() < near || q.z() < near) {
+      sys.cost += tau * tau;
+      continue;
+    }
+    const Eigen::Vector2d u = camera.UndistortedPixelFromCam(p);
+    const Eigen::Vector2d du = camera.UndistortedPixelFromCam(q) - u;
+    double d = 0.0;
+    Eigen::Vector2d grad;
+    if (!camera.InImage(camera.DistortPixel(u), -1.0) ||
+        !field.Distance(u, std::atan2(du.y(), du.x()) * kRadToDeg, &d, &grad)) {
+      sys.cost += tau * tau;
+      continue;
+    }
+    ++sys.in_view;
+    sys.cost += std::min(d, tau) * std::min(d, tau);
+    if (d >= tau) continue;
+    ++sys.inliers;
+    sys.inlier_sq += d * d;
+    if (!with_system) continue;
+    Eigen::Matrix<double, 2, 3> j_proj;
+    j_proj << camera.fx / p.z(), 0, -camera.fx * p.x() / (p.z() * p.z()), 0, camera.fy / p.z(),
+        -camera.fy * p.y() / (p.z() * p.z());
+    Eigen::Matrix<double, 3, 6> j_point;
+    j_point << 0, p.z(), -p.y(), 1, 0, 0, -p.z(), 0, p.x(), 0, 1, 0, p.y(), -p.x(), 0, 0, 0, 1;
+    const Eigen::Matrix<double, 1, 6> j = grad.transpose() * j_proj * j_point;
+    sys.h += j.transpose() * j;
+    sys.g += j.transpose() * d;
+  }
+  return sys;
+}
+
+Rigid3d ApplyStep(const Eigen::Matrix<double, 6, 1>& step, const Rigid3d& cam_from_map) {
+  const Rigid3d delta(QuaternionFromAxisAngle(step.head<3>()), step.tail<3>());
+  return delta * cam_from_map;
+}
+
+// Levenberg-Marquardt on the truncated cost at one truncation; returns the iterations used.
+int AlignStage(const std::vector<MapSample>& samples, const Camera& camera,
+               const LineDistanceField& field, double tau, const ChamferAlignmentOptions& options,
+               Rigid3d* cam_from_map) {
+  double lambda = 1e-3;
+  ChamferSystem sys =
+      Evaluate(samples, camera, field, *cam_from_map, tau, options.near_plane_m, true);
+  int iterations = 0;
+  for (; iterations < options.iterations_per_stage; ++iterations) {
+    if (sys.inliers < 12) break;
+    bool improved = false;
+    for (int attempt = 0; attempt < 6 && !improved; ++attempt) {
+      Eigen::Matrix<double, 6, 6> damped = sys.h;
+      damped.diagonal() += lambda * sys.h.diagonal() + Eigen::Matrix<double, 6, 1>::Constant(1e-9);
+      const Eigen::Matrix<double, 6, 1> step = -damped.ldlt().solve(sys.g);
+      if (!step.allFinite()) return iterations;
+      const Rigid3d candidate = ApplyStep(step, *cam_from_map);
+      const ChamferSystem next =
+          Evaluate(samples, camera, field, candidate, tau, options.near_plane_m, true);
+      if (next.cost < sys.cost) {
+        *cam_from_map = candidate;
+        sys = next;
+        lambda = std::max(1e-6, lambda / 3.0);
+        improved = true;
+      } else {
+        lambda *= 4.0;
+      }
+    }
+    if (!improved) break;
+  }
+  return iterations;
+}
+
+double MsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
+ChamferAlignmentSummary AlignToLineField(const LineMap& map, const Camera& camera,
+                                         const LineDistanceField& field,
+                                         const ChamferAlignmentOptions& options,
+                                         Rigid3d* cam_from_map) {
+  ChamferAlignmentSummary summary;
+  const auto start = std::chrono::steady_clock::now();
+  {
+    const std::vector<MapSample> samples = SampleMapLines(map, camera, *cam_from_map, options);
+    const double tau = options.end_truncation_px;
+    const ChamferSystem sys =
+        Evaluate(samples, camera, field, *cam_from_map, tau, options.near_plane_m, false);
+    summary.start = {tau, sys.in_view, sys.inliers,
+                     sys.inliers ? std::sqrt(sys.inlier_sq / sys.inliers) : 0.0};
+  }
+  for (double tau = options.start_truncation_px; tau >= options.end_truncation_px - 1e-9;
+       tau *= options.truncation_shrink) {
+    const std::vector<MapSample> samples = SampleMapLines(map, camera, *cam_from_map, options);
+    summary.iterations += AlignStage(samples, camera, field, tau, options, cam_from_map);
+    const ChamferSystem sys =
+        Evaluate(samples, camera, field, *cam_from_map, tau, options.near_plane_m, false);
+    summary.stages.push_back({tau, sys.in_view, sys.inliers,
+                              sys.inliers ? std::sqrt(sys.inlier_sq / sys.inliers) : 0.0});
+    if (options.truncation_shrink >= 1.0) break;
+  }
+  summary.align_ms = MsSince(start);
+  return summary;
+}
+
+std::string ChamferAlignmentSummary::BriefReport() const {
+  char head[96];
+  std::snprintf(head, sizeof(head), "chamfer: start %d/%d in, rms %.1f px;", start.inliers,
+                start.samples, start.rms_px);
+  std::string text = head;
+  for (const ChamferStageReport& s : stages) {
+    char stage[96];
+    std::snprintf(stage, sizeof(stage), " [tau %.0f px: %d/%d in, rms %.1f px]", s.truncation_px,
+                  s.inliers, s.samples, s.rms_px);
+    text += stage;
+  }
+  char tail[96];
+  std::snprintf(tail, sizeof(tail), " %d iterations, field %.1f ms, align %.1f ms", iterations,
+                field_ms, align_ms);
+  return text + tail;
+}
+
+void ChamferAlignmentOptions::VisitFields(FieldVisitor* v) {
+  v->Field("enabled", &enabled, "coarse directional chamfer alignment before the refinement");
+  v->Field("orientation_bins", &orientation_bins, "direction bins of 180/bins degrees");
+  v->Field("field_scale", &field_scale, "distance field resolution, field px per image px");
+  v->Field("field_margin_px", &field_margin_px, "field margin beyond the image, px");
+  v->Field("sample_spacing_px", &sample_spacing_px, "map line sample spacing, px");
+  v->Field("start_truncation_px", &start_truncation_px, "first stage outlier distance, px");
+  v->Field("end_truncation_px", &end_truncation_px, "last stage outlier distance, px");
+  v->Field("truncation_shrink", &truncation_shrink, "truncation factor between stages");
+  v->Field("iterations_per_stage", &iterations_per_stage, "Levenberg-Marquardt iterations");
+  v->Field("near_plane_m", &near_plane_m, "samples closer than this are skipped, m");
+}
+
+bool ChamferAlignmentOptions::IsValid(std::string* error) const {
+  auto fail = [error](const char* what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (orientation_bins < 1 || orientation_bins > 36) return fail("chamfer.orientation_bins: 1..36");
+  if (!(field_scale > 0.05 && field_scale <= 2.0)) return fail("chamfer.field_scale: (0.05, 2]");
+  if (!(field_margin_px >= 0)) return fail("chamfer.field_margin_px must be >= 0");
+  if (!(sample_spacing_px >= 1)) return fail("chamfer.sample_spacing_px must be >= 1");
+  if (!(end_truncation_px > 0 && start_truncation_px >= end_truncation_px)) {
+    return fail("chamfer: need start_truncation_px >= end_truncation_px > 0");
+  }
+  if (!(truncation_shrink > 0.1 && truncation_shrink <= 1.0)) {
+    return fail("chamfer.truncation_shrink must lie in (0.1, 1]");
+  }
+  if (iterations_per_stage < 1) return fail("chamfer.iterations_per_stage must be >= 1");
+  if (!(near_plane_m > 0)) return fail("chamfer.near_plane_m must be > 0");
+  return true;
+}
+
+}  // namespace lineloc::core
