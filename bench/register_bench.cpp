@@ -25,6 +25,7 @@ struct RegisterArgs {
   int frame_step = 1;
   bool coarse = true;
   bool verbose = false;
+  bool search = true, local = true;
 };
 
 struct Frame {
@@ -110,6 +111,8 @@ core::Status RunDetector(const RegisterArgs& args, const core::Camera& camera,
   config.detector.detector = detector_name;
   core::RegistrationOptions options;
   options.chamfer.enabled = args.coarse;
+  options.chamfer.rotation_search = args.search;
+  options.chamfer.local_alignment = args.local;
   std::unique_ptr<core::LineDetector> detector;
   LINELOC_RETURN_IF_ERROR(core::LineDetector::Create(config.detector, &camera, &detector));
   std::mt19937 rng(args.seed);
@@ -144,9 +147,11 @@ int RunRegister(int argc, char** argv) {
   app.add_option("--seed", args.seed, "seed of the perturbations");
   app.add_option("--rot-deg", args.rot_deg, "perturbation rotation, degrees");
   app.add_option("--trans-m", args.trans_m, "perturbation translation, metres");
-  app.add_option("--detectors", args.detectors, "detectors to run (default: all)");
+  app.add_option("--detectors", args.detectors, "detectors to run (default: all)")->delimiter(',');
   app.add_option("--frame-step", args.frame_step, "every n-th frame")->check(CLI::PositiveNumber);
   app.add_flag("!--no-coarse", args.coarse, "skip the chamfer alignment (the paper's scheme)");
+  app.add_flag("!--no-search", args.search, "skip the rotation search");
+  app.add_flag("!--no-local", args.local, "skip the chamfer Levenberg-Marquardt");
   app.add_flag("--verbose", args.verbose, "print each frame's registration summary");
   app.add_option("--json", args.json, "write the named fields here");
   CLI11_PARSE(app, argc, argv);

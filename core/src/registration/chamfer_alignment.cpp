@@ -7,48 +7,15 @@
 
 #include "lineloc/core/options.h"
 #include "lineloc/core/registration.h"
+#include "map_samples.h"
+#include "rotation_search.h"
 
 namespace lineloc::core {
 namespace {
 
-// A point on a map line, with the line's direction (both map frame).
-struct MapSample {
-  Eigen::Vector3d p_in_map;
-  Eigen::Vector3d direction_in_map;
-};
-
-// Samples along every map line in front of the camera whose projection meets the field area,
-// spaced about `sample_spacing_px` apart at the pose cam_from_map.
-std::vector<MapSample> SampleMapLines(const LineMap& map, const Camera& camera,
-                                      const Rigid3d& cam_from_map,
-                                      const ChamferAlignmentOptions& options) {
-  std::vector<MapSample> samples;
-  const double near = options.near_plane_m;
-  for (const Segment3d& s : map.segments) {
-    Eigen::Vector3d a = cam_from_map * s.p1, b = cam_from_map * s.p2;
-    if (a.z() < near && b.z() < near) continue;
-    // Clip to the near plane in 3D (camera frame), then map back.
-    if (a.z() < near) a = b + (a - b) * (b.z() - near) / (b.z() - a.z());
-    if (b.z() < near) b = a + (b - a) * (a.z() - near) / (a.z() - b.z());
-    const Eigen::Vector2d ua = camera.UndistortedPixelFromCam(a);
-    const Eigen::Vector2d ub = camera.UndistortedPixelFromCam(b);
-    const double margin = options.field_margin_px;
-    if (std::max(ua.x(), ub.x()) < -margin || std::min(ua.x(), ub.x()) > camera.width + margin ||
-        std::max(ua.y(), ub.y()) < -margin || std::min(ua.y(), ub.y()) > camera.height + margin) {
-      continue;
-    }
-    const int n = std::clamp(static_cast<int>(std::ceil((ua - ub).norm() /
-                                                        options.sample_spacing_px)), 2, 400);
-    const Rigid3d map_from_cam = cam_from_map.Inverse();
-    const Eigen::Vector3d a_map = map_from_cam * a, b_map = map_from_cam * b;
-    const Eigen::Vector3d direction = (b_map - a_map).normalized();
-    for (int k = 0; k < n; ++k) {
-      const double t = (k + 0.5) / n;
-      samples.push_back({(1 - t) * a_map + t * b_map, direction});
-    }
-  }
-  return samples;
-}
+using internal::MapSample;
+using internal::ProjectSample;
+using internal::SampleMapLines;
 
 // The truncated cost of a pose and, when asked, its Gauss-Newton system in the left
 // perturbation cam_from_map <- (Exp(w), v) * cam_from_map, tangent [w, v].
@@ -67,17 +34,12 @@ ChamferSystem Evaluate(const std::vector<MapSample>& samples, const Camera& came
   const Eigen::Matrix3d r = cam_from_map.RotationMatrix();
   for (const MapSample& s : samples) {
     const Eigen::Vector3d p = r * s.p_in_map + cam_from_map.translation;
-    const Eigen::Vector3d q = p + 0.05 * (r * s.direction_in_map);
-    if (p.z() < near || q.z() < near) {
-      sys.cost += tau * tau;
-      continue;
-    }
-    const Eigen::Vector2d u = camera.UndistortedPixelFromCam(p);
-    const Eigen::Vector2d du = camera.UndistortedPixelFromCam(q) - u;
+    Eigen::Vector2d u;
+    double direction_deg = 0.0;
     double d = 0.0;
     Eigen::Vector2d grad;
-    if (!camera.InImage(camera.DistortPixel(u), -1.0) ||
-        !field.Distance(u, std::atan2(du.y(), du.x()) * kRadToDeg, &d, &grad)) {
+    if (!ProjectSample(camera, p, r * s.direction_in_map, near, &u, &direction_deg) ||
+        !field.InFootprint(u) || !field.Distance(u, direction_deg, &d, &grad)) {
       sys.cost += tau * tau;
       continue;
     }
@@ -151,16 +113,19 @@ ChamferAlignmentSummary AlignToLineField(const LineMap& map, const Camera& camer
   ChamferAlignmentSummary summary;
   const auto start = std::chrono::steady_clock::now();
   {
-    const std::vector<MapSample> samples = SampleMapLines(map, camera, *cam_from_map, options);
+    const std::vector<MapSample> samples = SampleMapLines(map, camera, *cam_from_map, options.sample_spacing_px, options);
     const double tau = options.end_truncation_px;
     const ChamferSystem sys =
         Evaluate(samples, camera, field, *cam_from_map, tau, options.near_plane_m, false);
     summary.start = {tau, sys.in_view, sys.inliers,
                      sys.inliers ? std::sqrt(sys.inlier_sq / sys.inliers) : 0.0};
   }
-  for (double tau = options.start_truncation_px; tau >= options.end_truncation_px - 1e-9;
+  if (options.rotation_search) {
+    internal::SearchRotation(map, camera, field, options, cam_from_map, &summary);
+  }
+  for (double tau = options.start_truncation_px; options.local_alignment && tau >= options.end_truncation_px - 1e-9;
        tau *= options.truncation_shrink) {
-    const std::vector<MapSample> samples = SampleMapLines(map, camera, *cam_from_map, options);
+    const std::vector<MapSample> samples = SampleMapLines(map, camera, *cam_from_map, options.sample_spacing_px, options);
     summary.iterations += AlignStage(samples, camera, field, tau, options, cam_from_map);
     const ChamferSystem sys =
         Evaluate(samples, camera, field, *cam_from_map, tau, options.near_plane_m, false);
@@ -174,8 +139,10 @@ ChamferAlignmentSummary AlignToLineField(const LineMap& map, const Camera& camer
 
 std::string ChamferAlignmentSummary::BriefReport() const {
   char head[96];
-  std::snprintf(head, sizeof(head), "chamfer: start %d/%d in, rms %.1f px;", start.inliers,
-                start.samples, start.rms_px);
+  std::snprintf(head, sizeof(head),
+                "chamfer: start %d/%d in, rms %.1f px; search %.0f -> %.0f (%.1f deg, %.0f ms);",
+                start.inliers, start.samples, start.rms_px, search_start_score, search_best_score,
+                search_rotation_deg, search_ms);
   std::string text = head;
   for (const ChamferStageReport& s : stages) {
     char stage[96];
@@ -191,6 +158,14 @@ std::string ChamferAlignmentSummary::BriefReport() const {
 
 void ChamferAlignmentOptions::VisitFields(FieldVisitor* v) {
   v->Field("enabled", &enabled, "coarse directional chamfer alignment before the refinement");
+  v->Field("rotation_search", &rotation_search, "grid search over rotations first");
+  v->Field("search_range_deg", &search_range_deg, "rotation search range, +- degrees");
+  v->Field("search_step_deg", &search_step_deg, "rotation search grid step, degrees");
+  v->Field("search_refine_levels", &search_refine_levels, "finer grids around the best");
+  v->Field("search_truncation_px", &search_truncation_px, "rotation search score truncation, px");
+  v->Field("search_sample_spacing_px", &search_sample_spacing_px,
+           "rotation search map sample spacing, px");
+  v->Field("local_alignment", &local_alignment, "chamfer Levenberg-Marquardt after the search");
   v->Field("orientation_bins", &orientation_bins, "direction bins of 180/bins degrees");
   v->Field("field_scale", &field_scale, "distance field resolution, field px per image px");
   v->Field("field_margin_px", &field_margin_px, "field margin beyond the image, px");
@@ -216,6 +191,16 @@ bool ChamferAlignmentOptions::IsValid(std::string* error) const {
   }
   if (!(truncation_shrink > 0.1 && truncation_shrink <= 1.0)) {
     return fail("chamfer.truncation_shrink must lie in (0.1, 1]");
+  }
+  if (!(search_range_deg >= 0 && search_step_deg > 0 && search_range_deg <= 30)) {
+    return fail("chamfer: search_range_deg in [0, 30], search_step_deg > 0");
+  }
+  if (search_range_deg / search_step_deg > 20) return fail("chamfer: search grid too fine");
+  if (search_refine_levels < 0 || search_refine_levels > 4) {
+    return fail("chamfer.search_refine_levels: 0..4");
+  }
+  if (!(search_truncation_px > 0) || !(search_sample_spacing_px >= 1)) {
+    return fail("chamfer: search_truncation_px > 0, search_sample_spacing_px >= 1");
   }
   if (iterations_per_stage < 1) return fail("chamfer.iterations_per_stage must be >= 1");
   if (!(near_plane_m > 0)) return fail("chamfer.near_plane_m must be > 0");

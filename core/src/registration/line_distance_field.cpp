@@ -22,6 +22,7 @@ struct LineDistanceField::Impl {
   double margin_px = 150.0;
   double bin_width_deg = 22.5;
   std::vector<cv::Mat> distance;  // per bin, CV_32F, field px
+  cv::Mat footprint;              // CV_8U, 1 where the field pixel maps inside the raw image
 
   int Bin(double direction_deg) const {
     const int bins = static_cast<int>(distance.size());
@@ -70,12 +71,26 @@ LineDistanceField::LineDistanceField(const Camera& camera, const std::vector<Seg
                kShift);
     }
   }
+  impl_->footprint = cv::Mat(rows, cols, CV_8UC1, cv::Scalar(0));
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const Eigen::Vector2d u(c / impl_->scale - impl_->margin_px, r / impl_->scale - impl_->margin_px);
+      impl_->footprint.at<std::uint8_t>(r, c) = camera.InImage(camera.DistortPixel(u), -1.0);
+    }
+  }
   for (int b = 0; b < bins; ++b) {
     cv::distanceTransform(masks[b], impl_->distance[b], cv::DIST_L2, cv::DIST_MASK_PRECISE);
   }
 }
 
 LineDistanceField::~LineDistanceField() = default;
+
+bool LineDistanceField::InFootprint(const Eigen::Vector2d& pixel) const {
+  const int c = cvRound((pixel.x() + impl_->margin_px) * impl_->scale);
+  const int r = cvRound((pixel.y() + impl_->margin_px) * impl_->scale);
+  if (c < 0 || r < 0 || c >= impl_->footprint.cols || r >= impl_->footprint.rows) return false;
+  return impl_->footprint.at<std::uint8_t>(r, c) != 0;
+}
 
 int LineDistanceField::bins() const { return static_cast<int>(impl_->distance.size()); }
 

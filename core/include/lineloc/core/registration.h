@@ -27,12 +27,24 @@ class FieldVisitor;
 
 struct ChamferAlignmentOptions {
   bool enabled = true;
+  // Rotation search first: a grid of camera rotations about the start (+-range, step), then
+  // finer grids around the best; each scored by sum(max(0, 1 - d / truncation)) over sparse
+  // samples. Pixel motion under a rotation does not depend on depth, so this absorbs most of a
+  // start error of a few degrees and decimetres before the local alignment.
+  bool rotation_search = true;
+  double search_range_deg = 6.0;
+  double search_step_deg = 1.5;
+  int search_refine_levels = 2;          // each: step / 3 over +-2 steps around the best
+  double search_truncation_px = 10.0;
+  double search_sample_spacing_px = 15.0;
+  // Then Levenberg-Marquardt on the truncated squared distances, truncation shrinking.
+  bool local_alignment = true;
   int orientation_bins = 8;         // of 180 / bins degrees; lines also fill the nearest neighbour
   double field_scale = 0.5;         // distance field resolution, field px per image px
   double field_margin_px = 150.0;   // field extends this far beyond the image (undistorted px)
   double sample_spacing_px = 6.0;   // spacing of map line samples at the start pose, px
-  double start_truncation_px = 40.0;  // distances above this are outliers in the first stage
-  double end_truncation_px = 8.0;     // ... and in the last one
+  double start_truncation_px = 16.0;  // distances above this are outliers in the first stage
+  double end_truncation_px = 4.0;     // ... and in the last one
   double truncation_shrink = 0.7;     // factor between stages
   int iterations_per_stage = 8;
   double near_plane_m = 0.2;          // samples closer than this to the camera are skipped
@@ -50,6 +62,10 @@ struct ChamferStageReport {
 
 struct ChamferAlignmentSummary {
   ChamferStageReport start;  // the start pose scored at the last stage's truncation
+  double search_start_score = 0.0;  // rotation search score of the start and the best rotation
+  double search_best_score = 0.0;
+  double search_rotation_deg = 0.0;  // angle of the rotation the search applied
+  double search_ms = 0.0;
   std::vector<ChamferStageReport> stages;
   int iterations = 0;
   double field_ms = 0.0;
@@ -72,6 +88,8 @@ class LineDistanceField {
   // the pixel lies outside the field.
   bool Distance(const Eigen::Vector2d& pixel, double direction_deg, double* distance,
                 Eigen::Vector2d* gradient = nullptr) const;
+  // True when the undistorted pixel maps inside the raw image, where detections can exist.
+  bool InFootprint(const Eigen::Vector2d& pixel) const;
   int bins() const;
 
  private:
