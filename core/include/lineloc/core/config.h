@@ -6,6 +6,8 @@
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/line_detector.h"
 #include "lineloc/core/options.h"
+#include "lineloc/core/pnp.h"
+#include "lineloc/core/tracker.h"
 
 namespace lineloc::core {
 
@@ -13,6 +15,9 @@ namespace lineloc::core {
 // (`lineloc config --dump`). Components add their Options struct here and a line to Sections().
 struct LinelocConfig {
   DatasetLoadOptions dataset;
+  PnpOptions pnp;
+  // Sections visibility, matcher, optimizer (nested in the tracker's options) and tracker.
+  TrackerOptions tracker;
   LineDetectorOptions detector;
 
   std::vector<ConfigSection> Sections();
