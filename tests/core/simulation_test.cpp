@@ -1,4 +1,4 @@
-// lineloc simulate: exact clipping, determinism, noise statistics, the written layout.
+// lineloc simulate: determinism, noise statistics, the prior, the written layout, real data.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,38 +11,6 @@
 
 namespace lineloc::core {
 namespace {
-
-Camera SmallCamera() {
-  Camera c;
-  c.width = 100, c.height = 100, c.fx = 100, c.fy = 100, c.cx = 50, c.cy = 50;
-  return c;
-}
-
-TEST(SimulationClipping, ImageBorderCutsTheSegmentExactly) {
-  // x from -2 to 2 at depth 1 projects to u = 100 x + 50: the image keeps x in [-0.5, 0.5].
-  const auto clipped = ClipSegmentToView(Segment3d({-2, 0, 1}, {2, 0, 1}), Rigid3d(), SmallCamera(), 0.1);
-  ASSERT_TRUE(clipped.has_value());
-  EXPECT_NEAR(clipped->pixels.p1.x(), 0.0, 1e-9);
-  EXPECT_NEAR(clipped->pixels.p2.x(), 100.0, 1e-9);
-  EXPECT_NEAR(clipped->visible_in_map.p1.x(), -0.5, 1e-9);
-  EXPECT_NEAR(clipped->visible_in_map.p2.x(), 0.5, 1e-9);
-}
-
-TEST(SimulationClipping, NearPlaneThenImageAlongADepthVaryingSegment) {
-  // (0.1, 0, -1) -> (0.1, 0, 1): the near plane keeps z >= 0.1 (u = 150, outside), the image
-  // border u = 100 is reached where 0.1 / z = 0.5, z = 0.2; the far end projects to u = 60.
-  const auto clipped =
-      ClipSegmentToView(Segment3d({0.1, 0, -1}, {0.1, 0, 1}), Rigid3d(), SmallCamera(), 0.1);
-  ASSERT_TRUE(clipped.has_value());
-  EXPECT_NEAR(clipped->visible_in_map.p1.z(), 0.2, 1e-9);
-  EXPECT_NEAR(clipped->visible_in_map.p2.z(), 1.0, 1e-9);
-  EXPECT_NEAR(clipped->pixels.p1.x(), 100.0, 1e-9);
-  EXPECT_NEAR(clipped->pixels.p2.x(), 60.0, 1e-9);
-  EXPECT_FALSE(ClipSegmentToView(Segment3d({0, 0, -2}, {1, 0, -1}), Rigid3d(), SmallCamera(), 0.1))
-      << "behind the camera";
-  EXPECT_FALSE(ClipSegmentToView(Segment3d({5, 0, 1}, {6, 0, 1}), Rigid3d(), SmallCamera(), 0.1))
-      << "beside the image";
-}
 
 // A static camera looking down +z at a grid of lines 4 m away (none clipped by the border).
 struct StaticScene {
@@ -97,7 +65,9 @@ TEST(SimulationObservations, NoiseStatisticsMatchTheParameters) {
   const SimulationOptions options;
   Simulation sim;
   ASSERT_TRUE(Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &sim).ok());
-  const Rigid3d cam_from_map = scene.calibration.body_from_cam.Inverse();
+  std::vector<VisibleLine> exact;  // the tracker's exact clipping, as the simulator uses it
+  ComputeVisibleLines(scene.map, scene.calibration.camera, scene.calibration.body_from_cam.Inverse(),
+                      SimulationVisibility(options), &exact);
   double observed = 0, visible = 0, fragmented = 0, lines = 0, clutter = 0, truth = 0;
   double across2 = 0, along2 = 0;
   int endpoints = 0;
@@ -111,17 +81,15 @@ TEST(SimulationObservations, NoiseStatisticsMatchTheParameters) {
       const bool is_clutter = o.kind == ObservationKind::kParallelClutter || o.kind == ObservationKind::kRandomClutter;
       (is_clutter ? clutter : truth) += 1;
       if (o.kind == ObservationKind::kParallelClutter) {
-        const Segment2d parent = ClipSegmentToView(scene.map.segments[o.map_id], cam_from_map,
-                                                   scene.calibration.camera, 0.1)->pixels;
+        const Segment2d& parent = exact[o.map_id].projected;
         const double offset = std::abs(parent.SignedDistanceToLine(o.segment.Midpoint()));
         EXPECT_GT(offset, 5.0 - 4.0);  // 5..15 px, plus endpoint noise
         EXPECT_LT(offset, 15.0 + 4.0);
       }
       if (o.kind != ObservationKind::kLine) continue;
-      const Segment2d exact = ClipSegmentToView(scene.map.segments[o.map_id], cam_from_map,
-                                                scene.calibration.camera, 0.1)->pixels;
-      const Eigen::Vector2d d = exact.Direction(), n(-d.y(), d.x());
-      for (const auto& [p, q] : {std::pair{o.segment.p1, exact.p1}, std::pair{o.segment.p2, exact.p2}}) {
+      const Segment2d& truth_px = exact[o.map_id].projected;
+      const Eigen::Vector2d d = truth_px.Direction(), n(-d.y(), d.x());
+      for (const auto& [p, q] : {std::pair{o.segment.p1, truth_px.p1}, std::pair{o.segment.p2, truth_px.p2}}) {
         across2 += std::pow((p - q).dot(n), 2);
         along2 += std::pow((p - q).dot(d), 2);
         ++endpoints;

@@ -107,7 +107,7 @@ int StochasticRound(double x, FrameSampler* sampler) {
   return static_cast<int>(base) + (sampler->Chance(x - base) ? 1 : 0);
 }
 
-void AddClutter(const std::vector<ClippedLine>& observed, int true_segments,
+void AddClutter(const std::vector<VisibleLine>& observed, int true_segments,
                 const SimulationOptions& o, FrameSampler* sampler, SimulatedFrame* frame) {
   const int count = StochasticRound(o.clutter_ratio * true_segments, sampler);
   for (int k = 0; k < count; ++k) {
@@ -116,8 +116,8 @@ void AddClutter(const std::vector<ClippedLine>& observed, int true_segments,
       SimulatedObservation obs;
       std::optional<Segment2d> s;
       if (parallel) {
-        const ClippedLine& parent = observed[sampler->UniformInt(0, int(observed.size()) - 1)];
-        s = sampler->ParallelCopy(parent.pixels);
+        const VisibleLine& parent = observed[sampler->UniformInt(0, int(observed.size()) - 1)];
+        s = sampler->ParallelCopy(parent.projected);
         obs.kind = ObservationKind::kParallelClutter;
         obs.map_id = parent.map_id;
       } else {
@@ -133,6 +133,15 @@ void AddClutter(const std::vector<ClippedLine>& observed, int true_segments,
 }
 
 }  // namespace
+
+VisibilityOptions SimulationVisibility(const SimulationOptions& options) {
+  VisibilityOptions visibility;
+  visibility.near_plane_m = options.near_plane_m;
+  visibility.image_margin_px = 0.0;
+  visibility.min_projected_length_px = options.min_length_px;
+  visibility.fixed_step_clipping = false;
+  return visibility;
+}
 
 const char* ObservationKindName(ObservationKind kind) {
   switch (kind) {
@@ -153,20 +162,19 @@ SimulatedFrame SimulateFrame(const LineMap& map, const CameraCalibration& calibr
   SimulatedFrame frame;
   frame.timestamp_ns = timestamp_ns;
   const Rigid3d cam_from_map = (map_from_body * calibration.body_from_cam).Inverse();
-  std::vector<ClippedLine> observed;
-  for (size_t id = 0; id < map.size(); ++id) {
-    auto clipped = ClipSegmentToView(map.segments[id], cam_from_map, calibration.camera, o.near_plane_m);
-    if (!clipped || clipped->pixels.Length() < o.min_length_px) continue;
+  std::vector<VisibleLine> lines, observed;
+  ComputeVisibleLines(map, calibration.camera, cam_from_map, SimulationVisibility(o), &lines);
+  for (const VisibleLine& line : lines) {
+    if (line.state == VisibleLine::kCulled) continue;
     ++frame.visible_lines;
     if (!sampler.Chance(o.observation_probability)) continue;
-    clipped->map_id = static_cast<int>(id);
-    observed.push_back(*clipped);
+    observed.push_back(line);
     if (sampler.Chance(o.fragment_probability)) {
-      for (const Segment2d& piece : sampler.Fragments(clipped->pixels)) {
-        frame.observations.push_back({piece, ObservationKind::kFragment, clipped->map_id});
+      for (const Segment2d& piece : sampler.Fragments(line.projected)) {
+        frame.observations.push_back({piece, ObservationKind::kFragment, line.map_id});
       }
-    } else if (auto s = sampler.Noisy(clipped->pixels, o.min_fragment_length_px)) {
-      frame.observations.push_back({*s, ObservationKind::kLine, clipped->map_id});
+    } else if (auto s = sampler.Noisy(line.projected, o.min_fragment_length_px)) {
+      frame.observations.push_back({*s, ObservationKind::kLine, line.map_id});
     }
   }
   frame.observed_lines = static_cast<int>(observed.size());

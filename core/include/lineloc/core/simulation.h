@@ -13,6 +13,7 @@
 #include "lineloc/core/sensor_yaml.h"
 #include "lineloc/core/status.h"
 #include "lineloc/core/trajectory.h"
+#include "lineloc/core/visibility.h"
 
 namespace lineloc::core {
 
@@ -25,7 +26,8 @@ struct SimulationOptions {
   int keyframe_every = 1;
   double start_s = 0.0;            // skip this much of the ground truth, seconds
   double duration_s = 0.0;         // 0 = to the end of the ground truth
-  // Visibility: exact clipping to z > near_plane_m, then to the image rectangle.
+  // Visibility: exact clipping to z > near_plane_m and the image rectangle (visibility.h, the
+  // tracker's own ComputeVisibleLines).
   double near_plane_m = 0.1;
   double min_length_px = 20.0;     // projected (clipped) length to count as visible
   // 2D observations of visible lines.
@@ -59,18 +61,6 @@ struct SimulationOptions {
   void VisitFields(FieldVisitor* v);
   bool IsValid(std::string* error) const;
 };
-
-// A map segment clipped to the view of one camera: 3D part in view and its 2D projection.
-struct ClippedLine {
-  int map_id = -1;
-  Segment3d visible_in_map;   // the part of the map segment that projects inside the image
-  Segment2d pixels;           // undistorted pixels
-};
-
-// Exact clipping of `segment` (map frame) to z > near_plane_m in the camera, then to the image
-// rectangle [0, width] x [0, height] of undistorted pixels. nullopt when nothing is left.
-std::optional<ClippedLine> ClipSegmentToView(const Segment3d& segment, const Rigid3d& cam_from_map,
-                                             const Camera& camera, double near_plane_m);
 
 // Where an observed 2D segment comes from (written beside the lines as lines_truth/*.txt).
 enum class ObservationKind { kLine, kFragment, kParallelClutter, kRandomClutter };
@@ -119,6 +109,8 @@ Status SelectKeyframes(const Trajectory& world_from_body, const Rigid3d& map_fro
                        std::vector<std::int64_t>* timestamps_ns);
 // The VIO prior from the keyframe ground truth (deterministic for a seed).
 Trajectory SimulatePrior(const Trajectory& groundtruth, const SimulationOptions& options);
+// The tracker's visibility settings for the simulation's near plane and minimum length.
+VisibilityOptions SimulationVisibility(const SimulationOptions& options);
 // The observations of one keyframe (deterministic for seed and frame index).
 SimulatedFrame SimulateFrame(const LineMap& map, const CameraCalibration& calibration,
                              const Rigid3d& map_from_body, std::int64_t timestamp_ns,
