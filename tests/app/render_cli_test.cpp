@@ -1,0 +1,119 @@
+// `lineloc render` end to end: screenshots without a display, and exit 2 on bad input.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "lineloc/core/io.h"
+#include "lineloc/core/sensor_yaml.h"
+#include "lineloc/render/image.h"
+#include "test_support.h"
+
+namespace lineloc::app {
+namespace {
+
+using lineloc::testing::DataDir;
+
+// Runs `lineloc render ARGS` with DISPLAY unset; returns the exit code, output in `output`.
+int RunRender(const std::string& args, std::string* output) {
+  const std::string command = "env -u DISPLAY " + std::string(LINELOC_BINARY) + " render " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return -1;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output->append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string Quote(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
+TEST(RenderCli, BadInputIsExitTwoWithAMessage) {
+  const auto dir = lineloc::testing::TempDir("render_cli_bad");
+  const auto map = lineloc::testing::WriteFile(dir, "map.txt", "0 0 0 1 0 0\n0 0 0 0 1 0\n");
+  const auto broken = lineloc::testing::WriteFile(dir, "broken.txt", "0 0 0 1 0\n");
+  struct Case {
+    std::string args, expected;
+  };
+  const Case cases[] = {
+      {"--map " + Quote(dir / "missing.txt") + " --out " + Quote(dir / "a.png"), "missing.txt"},
+      {"--map " + Quote(broken) + " --out " + Quote(dir / "a.png"), "broken.txt"},
+      {"--map " + Quote(map) + " --size 12xfoo --out " + Quote(dir / "a.png"), "--size"},
+      {"--map " + Quote(map) + " --view image --out " + Quote(dir / "a.png"), "--dataset"},
+      {"--map " + Quote(map) + " --view follow --out " + Quote(dir / "a.png"), "--trajectory"},
+      {"--map " + Quote(map) + " --trajectory " + Quote(broken) + " --out " + Quote(dir / "a.png"),
+       "broken.txt"},
+  };
+  for (const Case& c : cases) {
+    std::string output;
+    EXPECT_EQ(RunRender(c.args, &output), 2) << c.args << "\n" << output;
+    EXPECT_NE(output.find(c.expected), std::string::npos) << c.args << "\n" << output;
+  }
+}
+
+TEST(RenderCli, MapViewWithTrajectoryAndFrustumsWithoutADisplay) {
+  const auto dir = lineloc::testing::TempDir("render_cli_map");
+  const auto map = lineloc::testing::WriteFile(dir, "map.txt", "-2 -2 0 2 -2 0\n-2 -2 0 -2 -2 2\n");
+  core::Trajectory trajectory;
+  for (int i = 0; i < 20; ++i) {
+    trajectory.poses.push_back({0.05 * i, core::Rigid3d(Eigen::Quaterniond::Identity(),
+                                                        Eigen::Vector3d(0.1 * i, 0, 1))});
+  }
+  ASSERT_TRUE(core::WriteTumTrajectory(dir / "body.tum", trajectory).ok());
+  core::CameraCalibration calibration;
+  calibration.camera.width = 640;
+  calibration.camera.height = 480;
+  calibration.camera.fx = calibration.camera.fy = 400;
+  calibration.camera.cx = 319.5;
+  calibration.camera.cy = 239.5;
+  ASSERT_TRUE(core::WriteKalibrCamera(dir / "camera.yaml", calibration).ok());
+  for (const char* view : {"map", "top", "follow"}) {
+    std::string output;
+    const std::string args = "--view " + std::string(view) + " --map " + Quote(map) +
+                             " --trajectory " + Quote(dir / "body.tum") + " --camera " +
+                             Quote(dir / "camera.yaml") + " --size 320x200 --out " +
+                             Quote(dir / (std::string(view) + ".png"));
+    ASSERT_EQ(RunRender(args, &output), 0) << output;
+    render::Image image;
+    std::string error;
+    ASSERT_TRUE(render::ReadImageFile(dir / (std::string(view) + ".png"), &image, &error)) << error;
+    EXPECT_EQ(image.width, 320);
+    EXPECT_EQ(image.height, 200);
+  }
+}
+
+TEST(RenderCli, ImageViewOfARealFrame) {
+  LINELOC_REQUIRE_DATA();
+  const auto dir = lineloc::testing::TempDir("render_cli_image");
+  std::string output;
+  const std::string dataset = "--view image --dataset " + Quote(DataDir() / "euroc_v101_micro");
+  const std::string args = dataset + " --frame 40 --map " + Quote(DataDir() / "euroc/V1_room/line_3d.txt") +
+                           " --pose-from gt --out " + Quote(dir / "frame40.png");
+  ASSERT_EQ(RunRender(args, &output), 0) << output;
+  render::Image image;
+  std::string error;
+  ASSERT_TRUE(render::ReadImageFile(dir / "frame40.png", &image, &error)) << error;
+  EXPECT_EQ(image.width, 752);
+  EXPECT_EQ(image.height, 480);
+  // Map lines (pure green overlay) are drawn over the grey image.
+  int green = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.At(x, y);
+      green += p[1] == 255 && p[0] == 40 && p[2] == 90;
+    }
+  }
+  EXPECT_GT(green, 2000);
+  output.clear();
+  const std::string bad_frame = dataset + " --frame 95 --map " +
+                                Quote(DataDir() / "euroc/V1_room/line_3d.txt") + " --out " +
+                                Quote(dir / "never.png");
+  EXPECT_EQ(RunRender(bad_frame, &output), 2) << output;
+  EXPECT_NE(output.find("--frame 95"), std::string::npos) << output;
+}
+
+}  // namespace
+}  // namespace lineloc::app
