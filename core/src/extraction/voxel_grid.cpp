@@ -1,0 +1,196 @@
+#include "voxel_grid.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <thread>
+
+#include <Eigen/Eigenvalues>
+
+namespace lineloc::core::internal {
+
+void VoxelHash::Reserve(size_t expected) {
+  const size_t capacity = std::bit_ceil(std::max<size_t>(16, 2 * expected));
+  keys_.assign(capacity, kEmpty);
+  values_.assign(capacity, -1);
+  mask_ = capacity - 1;
+  shift_ = 64 - std::countr_zero(capacity);
+  size_ = 0;
+}
+
+void VoxelHash::Grow() {
+  std::vector<uint64_t> old_keys = std::move(keys_);
+  std::vector<int> old_values = std::move(values_);
+  Reserve(old_keys.size());
+  for (size_t i = 0; i < old_keys.size(); ++i) {
+    if (old_keys[i] == kEmpty) continue;
+    bool inserted;
+    FindOrInsert(old_keys[i], old_values[i], &inserted);
+  }
+}
+
+int VoxelHash::FindOrInsert(uint64_t key, int next_index, bool* inserted) {
+  if (keys_.empty() || 2 * (size_ + 1) > keys_.size()) Grow();
+  size_t slot = Slot(key);
+  while (true) {
+    const uint64_t k = keys_[slot];
+    if (k == key) {
+      *inserted = false;
+      return values_[slot];
+    }
+    if (k == kEmpty) {
+      keys_[slot] = key;
+      values_[slot] = next_index;
+      ++size_;
+      *inserted = true;
+      return next_index;
+    }
+    slot = (slot + 1) & mask_;
+  }
+}
+
+void ParallelFor(size_t n, int num_threads, const std::function<void(size_t, size_t)>& body) {
+  const size_t threads = std::clamp<size_t>(num_threads, 1, std::max<size_t>(1, n / 1024));
+  if (threads <= 1) {
+    body(0, n);
+    return;
+  }
+  std::vector<std::thread> workers;
+  const size_t chunk = (n + threads - 1) / threads;
+  for (size_t t = 0; t < threads; ++t) {
+    const size_t begin = t * chunk, end = std::min(n, begin + chunk);
+    if (begin < end) workers.emplace_back(body, begin, end);
+  }
+  for (std::thread& worker : workers) worker.join();
+}
+
+void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_size,
+                     VoxelCloud* voxels) {
+  voxels->voxel_size = voxel_size;
+  voxels->index.Reserve(points.size() / 4);
+  std::vector<Eigen::Vector3d> sums;
+  const double inverse = 1.0 / voxel_size;
+  for (const Eigen::Vector3f& p : points) {
+    const Eigen::Vector3i cell(static_cast<int>(std::floor(p.x() * inverse)),
+                               static_cast<int>(std::floor(p.y() * inverse)),
+                               static_cast<int>(std::floor(p.z() * inverse)));
+    bool inserted;
+    const int index = voxels->index.FindOrInsert(PackVoxel(cell.x(), cell.y(), cell.z()),
+                                                 static_cast<int>(sums.size()), &inserted);
+    if (inserted) {
+      sums.push_back(p.cast<double>());
+      voxels->cells.push_back(cell);
+      voxels->counts.push_back(1);
+    } else {
+      sums[index] += p.cast<double>();
+      ++voxels->counts[index];
+    }
+  }
+  // Voxels in key order (x fastest, then y, then z): neighbourhood queries of consecutive voxels
+  // then touch the same hash slots and nearby centroids, which keeps them in cache.
+  std::vector<std::pair<uint64_t, int>> order(sums.size());
+  for (size_t i = 0; i < sums.size(); ++i) {
+    const Eigen::Vector3i& c = voxels->cells[i];
+    order[i] = {PackVoxel(c.x(), c.y(), c.z()), static_cast<int>(i)};
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<Eigen::Vector3i> cells(sums.size());
+  std::vector<int> counts(sums.size());
+  voxels->centroids.resize(sums.size());
+  voxels->index.Reserve(sums.size());
+  for (size_t k = 0; k < order.size(); ++k) {
+    const int i = order[k].second;
+    cells[k] = voxels->cells[i];
+    counts[k] = voxels->counts[i];
+    voxels->centroids[k] = (sums[i] / counts[k]).cast<float>();
+    bool inserted;
+    voxels->index.FindOrInsert(order[k].first, static_cast<int>(k), &inserted);
+  }
+  voxels->cells.swap(cells);
+  voxels->counts.swap(counts);
+}
+
+namespace {
+
+// Zeroth, first and second moments of points about a reference point.
+struct Moments {
+  double count = 0.0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+
+  void Add(const Eigen::Vector3d& d) {
+    count += 1.0;
+    sum += d;
+    outer.noalias() += d * d.transpose();
+  }
+  // Adds moments taken about a reference `shift` away from this one's.
+  void AddShifted(const Moments& other, const Eigen::Vector3d& shift) {
+    outer += other.outer + other.sum * shift.transpose() + shift * other.sum.transpose() +
+             other.count * shift * shift.transpose();
+    sum += other.sum + other.count * shift;
+    count += other.count;
+  }
+};
+
+int FloorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+}  // namespace
+
+void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads,
+                         VoxelCloud* voxels) {
+  const size_t n = voxels->size();
+  // Moments of the voxel centroids per normal cell, about the cell's corner.
+  VoxelHash cell_index;
+  cell_index.Reserve(n / 2);
+  std::vector<Eigen::Vector3i> cells;
+  std::vector<Moments> moments;
+  std::vector<int> cell_of_voxel(n);
+  const double cell_size = cell_voxels * voxels->voxel_size;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3i& v = voxels->cells[i];
+    const Eigen::Vector3i c(FloorDiv(v.x(), cell_voxels), FloorDiv(v.y(), cell_voxels),
+                            FloorDiv(v.z(), cell_voxels));
+    bool inserted;
+    const int k = cell_index.FindOrInsert(PackVoxel(c.x(), c.y(), c.z()),
+                                          static_cast<int>(cells.size()), &inserted);
+    if (inserted) {
+      cells.push_back(c);
+      moments.emplace_back();
+    }
+    cell_of_voxel[i] = k;
+    moments[k].Add(voxels->centroids[i].cast<double>() - c.cast<double>() * cell_size);
+  }
+  // PCA over the 3 x 3 x 3 cells around each cell.
+  std::vector<Eigen::Vector3f> cell_normals(cells.size(), Eigen::Vector3f::Zero());
+  std::vector<float> cell_curvature(cells.size(), 1.0f);
+  ParallelFor(cells.size(), num_threads, [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      Moments total;
+      for (int dz = -1; dz <= 1; ++dz) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const Eigen::Vector3i c = cells[k] + Eigen::Vector3i(dx, dy, dz);
+            const int j = cell_index.Find(PackVoxel(c.x(), c.y(), c.z()));
+            if (j >= 0) total.AddShifted(moments[j], Eigen::Vector3d(dx, dy, dz) * cell_size);
+          }
+        }
+      }
+      if (total.count < min_neighbours) continue;
+      const Eigen::Vector3d mean = total.sum / total.count;
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+      solver.computeDirect(total.outer / total.count - mean * mean.transpose());
+      const Eigen::Vector3d lambda = solver.eigenvalues().cwiseMax(0.0);
+      if (lambda.sum() <= 0.0) continue;
+      cell_normals[k] = solver.eigenvectors().col(0).normalized().cast<float>();
+      cell_curvature[k] = static_cast<float>(lambda(0) / lambda.sum());
+    }
+  });
+  voxels->normals.resize(n);
+  voxels->curvature.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    voxels->normals[i] = cell_normals[cell_of_voxel[i]];
+    voxels->curvature[i] = cell_curvature[cell_of_voxel[i]];
+  }
+}
+
+}  // namespace lineloc::core::internal
