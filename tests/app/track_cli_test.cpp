@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "command_runner.h"
+#include "run_lineloc.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/sensor_yaml.h"
 #include "lineloc/core/synthetic_scene.h"
@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 using lineloc::testing::CommandRun;
 
 CommandRun Track(const std::string& args) {
-  return lineloc::testing::RunCommand(LINELOC_BINARY, "track " + args);
+  return lineloc::testing::RunLineloc("track " + args);
 }
 
 int CountLines(const fs::path& path) {
