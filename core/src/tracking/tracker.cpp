@@ -131,6 +131,25 @@ void Tracker::BuildWindowProblem(const FrameInput& frame, const Prediction& pred
   }
 }
 
+// The window's pairs plus the round's current-frame pairs (problem frame 0), solved from
+// *estimate; *estimate moves only when the solution is usable.
+bool Tracker::SolveRound(const PoseProblem& window_problem, RefinementRound* round,
+                         Rigid3d* estimate) const {
+  PoseProblem problem = window_problem;
+  for (const LineMatch& match : round->matches) {
+    problem.observations.push_back(
+        {0, match.observed.Coefficients(), match.map_segment.p1, match.map_segment.p2});
+  }
+  round->window_pairs = static_cast<int>(problem.observations.size());
+  PoseOptimizerOptions optimizer = options_.optimizer;
+  optimizer.mode = options_.Mode();
+  Rigid3d solved = *estimate;
+  round->summary = OptimizePose(problem, optimizer, &solved);
+  if (!round->summary.IsSolutionUsable()) return false;
+  *estimate = solved;
+  return true;
+}
+
 // Rounds of (match at the current estimate, solve); stops early when a round's re-matching
 // leaves fewer than min_pairs. Fills result->map_from_body (the estimate) and the trace.
 void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
@@ -139,49 +158,40 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
   PoseProblem window_problem;
   BuildWindowProblem(frame, prediction, &window_problem);
   trace.window_frames = static_cast<int>(window_problem.cam_from_current_body.size()) - 1;
-  PoseOptimizerOptions optimizer = options_.optimizer;
-  optimizer.mode = options_.Mode();
   Rigid3d estimate = prediction.map_from_body;
   double shrink = 1.0;
-  for (int round = 0; round < options_.refinement_iterations; ++round, shrink *= options_.refinement_shrink) {
-    RefinementRound r;
+  int solved_rounds = 0;
+  for (int index = 0; index < options_.refinement_iterations; ++index) {
+    RefinementRound& round = trace.rounds.emplace_back();
     const MatcherOptions gates = options_.matcher.Shrunk(shrink);
-    r.max_angle_deg = gates.max_angle_deg;
-    r.max_distance_px = gates.max_distance_px;
-    r.start_map_from_body = estimate;
-    Match(frame, trace.visible_lines, estimate, gates, &r.matches, &r.candidates);
-    if (round == 0) trace.pairs_before_refinement = static_cast<int>(r.matches.size());
-    if (static_cast<int>(r.matches.size()) < options_.min_pairs) {
-      if (round == 0) {
-        result->fallback = true;
-        result->fallback_reason = "too few pairs (" + std::to_string(r.matches.size()) + " < " +
-                                  std::to_string(options_.min_pairs) + ")";
-      } else {
-        trace.note = "refinement stopped at round " + std::to_string(round) + ": " +
-                     std::to_string(r.matches.size()) + " pairs";
-      }
-      trace.rounds.push_back(std::move(r));
+    shrink *= options_.refinement_shrink;
+    round.max_angle_deg = gates.max_angle_deg;
+    round.max_distance_px = gates.max_distance_px;
+    round.start_map_from_body = estimate;
+    Match(frame, trace.visible_lines, estimate, gates, &round.matches, &round.candidates);
+    const int pairs = static_cast<int>(round.matches.size());
+    if (index == 0) trace.pairs_before_refinement = pairs;
+    if (pairs < options_.min_pairs) {
+      trace.note = "round " + std::to_string(index) + " has " + std::to_string(pairs) + " < " +
+                   std::to_string(options_.min_pairs) + " pairs";
       break;
     }
-    PoseProblem problem = window_problem;
-    for (const LineMatch& match : r.matches) {
-      problem.observations.push_back(
-          {0, match.observed.Coefficients(), match.map_segment.p1, match.map_segment.p2});
-    }
-    r.window_pairs = static_cast<int>(problem.observations.size());
-    Rigid3d solved = estimate;
-    r.summary = OptimizePose(problem, optimizer, &solved);
-    if (r.summary.IsSolutionUsable()) {
-      estimate = solved;
-      trace.final_cost = r.summary.final_cost;
-      trace.degeneracy = r.summary.degeneracy;
+    if (SolveRound(window_problem, &round, &estimate)) {
+      ++solved_rounds;
+      trace.final_cost = round.summary.final_cost;
+      trace.degeneracy = round.summary.degeneracy;
     } else {
-      trace.note = "solver failed in round " + std::to_string(round) + ": " + r.summary.message;
+      trace.note = "solver failed in round " + std::to_string(index) + ": " + round.summary.message;
     }
-    trace.rounds.push_back(std::move(r));
   }
   result->map_from_body = estimate;
-  if (result->fallback) return;
+  if (solved_rounds == 0) {
+    result->fallback = true;
+    result->fallback_reason = trace.pairs_before_refinement < options_.min_pairs
+                                  ? "too few pairs (" + trace.note + ")"
+                                  : trace.note;
+    return;
+  }
   Match(frame, trace.visible_lines, estimate, options_.matcher.Shrunk(shrink),
         &trace.final_matches, &trace.final_candidates);
   trace.pairs_after_refinement = static_cast<int>(trace.final_matches.size());

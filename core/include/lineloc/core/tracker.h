@@ -133,6 +133,8 @@ class Tracker {
   void BuildWindowProblem(const FrameInput& frame, const Prediction& prediction,
                           PoseProblem* problem) const;
   void Solve(const FrameInput& frame, const Prediction& prediction, FrameResult* result) const;
+  bool SolveRound(const PoseProblem& window_problem, RefinementRound* round,
+                  Rigid3d* estimate) const;
   void Commit(const FrameInput& frame, const FrameResult& result);
   Rigid3d CamFromMap(const Rigid3d& map_from_body) const;
   void Match(const FrameInput& frame, const std::vector<VisibleLine>& visible,
