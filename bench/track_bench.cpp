@@ -44,6 +44,7 @@ struct Scenario {
 
 struct ScenarioResult {
   std::vector<double> fast_ms, reference_ms;
+  std::vector<double> reference_1thread_ms;  // the same with 1 Ceres thread (load-insensitive)
   double pose_diff_m = 0.0, pose_diff_deg = 0.0;
   double mean_pairs = 0.0;
   int max_pairs = 0, fallbacks = 0;
@@ -63,6 +64,8 @@ ScenarioResult RunScenario(const core::LineMap& map, const core::Trajectory& tra
   fast_options.record_candidates = false;  // the GUI's trace of every pair, off in both modes
   core::TrackerOptions reference_options = fast_options;
   reference_options.SetMode(core::SolverMode::kReference);
+  core::TrackerOptions reference_1thread_options = reference_options;
+  reference_1thread_options.optimizer.num_threads = 1;
   core::Tracker tracker(map, camera, body_from_cam, fast_options);
   tracker.Initialize(frames[0].time_s, trajectory.poses[0].pose, frames[0].prior_map_from_body);
   ScenarioResult result;
@@ -86,10 +89,16 @@ ScenarioResult RunScenario(const core::LineMap& map, const core::Trajectory& tra
     Stopwatch reference_watch;
     const core::FrameResult reference = tracker.Track(frames[k]);
     const double reference_ms = reference_watch.ElapsedMs();
+    tracker.RestoreState(before);
+    tracker.set_options(reference_1thread_options);
+    Stopwatch reference_1thread_watch;
+    tracker.Track(frames[k]);
+    const double reference_1thread_ms = reference_1thread_watch.ElapsedMs();
     tracker.RestoreState(after_fast);
     if (static_cast<int>(k) <= warmup) continue;  // the window fills first
     result.fast_ms.push_back(fast_ms);
     result.reference_ms.push_back(reference_ms);
+    result.reference_1thread_ms.push_back(reference_1thread_ms);
     result.pose_diff_m = std::max(result.pose_diff_m, core::TranslationDistance(
                                                           fast.map_from_body, reference.map_from_body));
     result.pose_diff_deg = std::max(
@@ -158,6 +167,9 @@ int RunTrack(int argc, char** argv) {
               "ref50", "ref99", "speedup", "diff_m", "diff_deg", "pairs", "max", "fb");
   PrintRow(consistent.name, a);
   PrintRow(noisy.name, b);
+  std::printf("reference with 1 Ceres thread (consistent): p50 %.3f ms, speedup %.1fx\n",
+              Percentile(a.reference_1thread_ms, 50),
+              Percentile(a.reference_1thread_ms, 50) / std::max(1e-9, Percentile(a.fast_ms, 50)));
   const nlohmann::json json = {
       {"map", map_name},
       {"keyframes", frames},
@@ -171,6 +183,9 @@ int RunTrack(int argc, char** argv) {
       {"pose_diff_deg", a.pose_diff_deg},
       {"mean_window_pairs", a.mean_pairs},
       {"max_window_pairs", a.max_pairs},
+      {"reference_1thread_ms_p50", Percentile(a.reference_1thread_ms, 50)},
+      {"speedup_1thread_p50",
+       Percentile(a.reference_1thread_ms, 50) / std::max(1e-9, Percentile(a.fast_ms, 50))},
       {"noisy_fast_ms_p50", Percentile(b.fast_ms, 50)},
       {"noisy_reference_ms_p50", Percentile(b.reference_ms, 50)},
       {"noisy_speedup_p50", Percentile(b.reference_ms, 50) / std::max(1e-9, Percentile(b.fast_ms, 50))},
