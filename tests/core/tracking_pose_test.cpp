@@ -8,6 +8,8 @@
 #include "lineloc/core/synthetic_scene.h"
 #include "lineloc/core/visibility.h"
 
+#include <unsupported/Eigen/AutoDiff>  // after Eigen/Core, which the headers above include
+
 namespace lineloc::core {
 namespace {
 
@@ -82,6 +84,44 @@ TEST(PoseOptimizer, AnalyticJacobianMatchesNumeric) {
     worst = std::max(worst, (analytic - numeric).cwiseAbs().maxCoeff() / scale);
   }
   EXPECT_LT(worst, 1e-6);
+}
+
+// The residual written again with forward-mode autodiff in the tangent xi = [d_theta, d_t] at 0:
+// p_b = (I + [d_theta]x) (R P + t) + d_t is exact to first order, which is all a Jacobian at 0 sees.
+TEST(PoseOptimizer, AnalyticJacobianMatchesAutodiff) {
+  using Jet = Eigen::AutoDiffScalar<Vector6d>;
+  using Vector3j = Eigen::Matrix<Jet, 3, 1>;
+  const Scene scene;
+  PoseProblem problem;
+  problem.SetIntrinsics(scene.camera);
+  AddFrame(scene, scene.map_from_body, scene.map_from_body, 0.5, 4, nullptr, &problem);
+  AddFrame(scene, Perturbed(scene.map_from_body, 0.3, 10), scene.map_from_body, 0.5, 5, nullptr,
+           &problem);
+  const Rigid3d body_from_map = Perturbed(scene.map_from_body, 0.08, 2.5).Inverse();
+  Vector3j d_theta, d_t;
+  for (int i = 0; i < 3; ++i) {
+    d_theta[i] = Jet(0.0, 6, i);
+    d_t[i] = Jet(0.0, 6, 3 + i);
+  }
+  double worst = 0.0;
+  for (const PoseObservation& observation : problem.observations) {
+    Eigen::Matrix<double, 2, 6> analytic;
+    PoseResiduals(problem, observation, body_from_map, &analytic);
+    const Rigid3d& cam_from_body = problem.cam_from_current_body[observation.frame];
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector3d p_b0 = body_from_map * (k == 0 ? observation.p1_in_map : observation.p2_in_map);
+      const Vector3j p_b = p_b0.cast<Jet>() + d_theta.cross(p_b0.cast<Jet>()) + d_t;
+      const Vector3j p = cam_from_body.RotationMatrix().cast<Jet>() * p_b +
+                         cam_from_body.translation.cast<Jet>();
+      const Jet u = problem.fx * p.x() / p.z() + problem.cx;
+      const Jet v = problem.fy * p.y() / p.z() + problem.cy;
+      const Jet r = observation.line.x() * u + observation.line.y() * v + observation.line.z();
+      const Vector6d autodiff = r.derivatives();
+      const double scale = std::max(1.0, autodiff.cwiseAbs().maxCoeff());
+      worst = std::max(worst, (analytic.row(k).transpose() - autodiff).cwiseAbs().maxCoeff() / scale);
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
 }
 
 TEST(PoseOptimizer, RecoversAPerturbedPoseWithNoiseFreeLines) {

@@ -104,7 +104,7 @@ PoseOptimizerSummary OptimizePoseReference(const PoseProblem& problem,
   summary.initial_cost = ceres_summary.initial_cost;
   summary.iterates.front().cost = ceres_summary.initial_cost;
   summary.final_cost = ceres_summary.final_cost;
-  summary.num_iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
+  summary.num_iterations = static_cast<int>(summary.iterates.size()) - 1;  // accepted steps
   summary.message = ceres_summary.message;
   switch (ceres_summary.termination_type) {
     case ceres::CONVERGENCE:

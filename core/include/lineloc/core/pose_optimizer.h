@@ -76,7 +76,7 @@ struct PoseOptimizerSummary {
   Termination termination = Termination::kFailure;
   std::string message;
   int num_observations = 0;
-  int num_iterations = 0;
+  int num_iterations = 0;  // accepted steps: iterates.size() - 1
   double initial_cost = 0.0;
   double final_cost = 0.0;
   std::vector<PoseIterate> iterates;  // the start, then the pose after each iteration
