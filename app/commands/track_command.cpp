@@ -179,7 +179,8 @@ std::function<int()> SetupTrack(CLI::App* sub) {
   sub->add_option("--map", args->map, "line map (line_3d.txt)")->required();
   sub->add_option("--prior", args->prior,
                   "VIO poses of the body (TUM or EuRoC csv, its own frame: only relative motion "
-                  "is used); default: the dataset's prior.tum; none: constant velocity");
+                  "is used); default: the dataset's prior.tum; `none` (or no prior at all): "
+                  "constant velocity");
   sub->add_option("--lines", args->lines_dir,
                   "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
   sub->add_flag("--detect", args->detect,

@@ -86,6 +86,7 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
 }
 
 Status LoadPrior(const TrackArgs& args, TrackInputs* inputs) {
+  if (args.prior == "none") return Status::Ok();  // constant velocity, even on a simulated folder
   if (!args.prior.empty()) {
     core::Trajectory prior;
     LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(args.prior, &prior));

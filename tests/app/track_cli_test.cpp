@@ -99,6 +99,10 @@ TEST(TrackCli, InitialPoseFromATumFileAndMaxFrames) {
                                (folder.dir / "groundtruth.tum").string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("tracked 8 frames"), std::string::npos) << run.output;
+  const CommandRun no_prior = Track(folder.Args() + " --max-frames 8 --prior none");
+  EXPECT_EQ(no_prior.exit_code, 0) << no_prior.output;
+  EXPECT_NE(no_prior.output.find("prior: none, constant velocity"), std::string::npos)
+      << no_prior.output;
 }
 
 TEST(TrackCli, MissingFrameIsBadInput) {

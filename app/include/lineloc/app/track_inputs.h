@@ -18,7 +18,8 @@ namespace lineloc::app {
 struct TrackArgs {
   std::string dataset;     // EuRoC folder or a `lineloc simulate` folder
   std::string map;         // line_3d.txt
-  std::string prior;       // TUM, VIO body poses in the VIO frame; default: the dataset's prior
+  std::string prior;       // TUM, VIO body poses in the VIO frame; default: the dataset's prior;
+                           // "none": constant velocity
   std::string lines_dir;   // <timestamp_ns>.txt per frame; default: the dataset's lines
   bool detect = false;     // detect 2D lines on the dataset's images (config section detector)
   std::string init = "gt"; // gt | pnp:FILE | tum:FILE
