@@ -2,18 +2,17 @@
 // window optimisation + refinement, window 10, up to 440 pairs) of the fast mode against the
 // reference mode (the original configuration) on identical inputs in one run: every frame is
 // tracked by both modes from the same tracker state.
+#include "lineloc/core/io.h"
+#include "lineloc/core/synthetic_scene.h"
+#include "lineloc/core/tracker.h"
+
+#include "bench.h"
+#include <CLI/CLI.hpp>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-
-#include <CLI/CLI.hpp>
-
-#include "bench.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/synthetic_scene.h"
-#include "lineloc/core/tracker.h"
 
 namespace lineloc::bench {
 namespace {
@@ -29,7 +28,8 @@ fs::path FindV1Map() {
   }
   fs::path dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
   for (int up = 0; up < 6 && !dir.empty(); ++up, dir = dir.parent_path()) {
-    if (fs::exists(dir / "shared" / "data" / relative, ec)) return dir / "shared" / "data" / relative;
+    if (fs::exists(dir / "shared" / "data" / relative, ec))
+      return dir / "shared" / "data" / relative;
     if (dir == dir.parent_path()) break;
   }
   return {};
@@ -74,9 +74,9 @@ ScenarioResult RunScenario(const core::LineMap& map, const core::Trajectory& tra
     core::TrackerState before = tracker.SaveState();
     if (scenario.perturb_last) {
       core::Rigid3d& last = before.window.back().map_from_body;
-      last = core::Rigid3d(core::QuaternionFromAxisAngle({0, 0.5 * core::kDegToRad, 0}) *
-                               last.rotation,
-                           last.translation + Eigen::Vector3d(0.02, -0.02, 0.01));
+      last = core::Rigid3d(
+          core::QuaternionFromAxisAngle({0, 0.5 * core::kDegToRad, 0}) * last.rotation,
+          last.translation + Eigen::Vector3d(0.02, -0.02, 0.01));
     }
     tracker.RestoreState(before);
     tracker.set_options(fast_options);
@@ -99,10 +99,11 @@ ScenarioResult RunScenario(const core::LineMap& map, const core::Trajectory& tra
     result.fast_ms.push_back(fast_ms);
     result.reference_ms.push_back(reference_ms);
     result.reference_1thread_ms.push_back(reference_1thread_ms);
-    result.pose_diff_m = std::max(result.pose_diff_m, core::TranslationDistance(
-                                                          fast.map_from_body, reference.map_from_body));
-    result.pose_diff_deg = std::max(
-        result.pose_diff_deg, core::RotationDistanceDeg(fast.map_from_body, reference.map_from_body));
+    result.pose_diff_m = std::max(
+        result.pose_diff_m, core::TranslationDistance(fast.map_from_body, reference.map_from_body));
+    result.pose_diff_deg =
+        std::max(result.pose_diff_deg,
+                 core::RotationDistanceDeg(fast.map_from_body, reference.map_from_body));
     const int pairs = fast.trace.rounds.empty() ? 0 : fast.trace.rounds.back().window_pairs;
     result.mean_pairs += pairs;
     result.max_pairs = std::max(result.max_pairs, pairs);
@@ -161,8 +162,8 @@ int RunTrack(int argc, char** argv) {
   const ScenarioResult a = RunScenario(map, trajectory, consistent, 11);
   const ScenarioResult b = RunScenario(map, trajectory, noisy, 11);
   const double load = LoadAverage();
-  std::printf("map: %s (%zu lines), %d keyframes, window 10, load average %.2f\n",
-              map_name.c_str(), map.size(), frames, load);
+  std::printf("map: %s (%zu lines), %d keyframes, window 10, load average %.2f\n", map_name.c_str(),
+              map.size(), frames, load);
   std::printf("%-12s %8s %8s %8s %8s %8s %10s %10s %6s %4s %3s\n", "scenario", "fast50", "fast99",
               "ref50", "ref99", "speedup", "diff_m", "diff_deg", "pairs", "max", "fb");
   PrintRow(consistent.name, a);
@@ -188,7 +189,8 @@ int RunTrack(int argc, char** argv) {
        Percentile(a.reference_1thread_ms, 50) / std::max(1e-9, Percentile(a.fast_ms, 50))},
       {"noisy_fast_ms_p50", Percentile(b.fast_ms, 50)},
       {"noisy_reference_ms_p50", Percentile(b.reference_ms, 50)},
-      {"noisy_speedup_p50", Percentile(b.reference_ms, 50) / std::max(1e-9, Percentile(b.fast_ms, 50))},
+      {"noisy_speedup_p50",
+       Percentile(b.reference_ms, 50) / std::max(1e-9, Percentile(b.fast_ms, 50))},
       {"noisy_pose_diff_m", b.pose_diff_m},
       {"noisy_pose_diff_deg", b.pose_diff_deg},
   };

@@ -1,17 +1,16 @@
 // `lineloc track`: runs the tracker over a sequence headless; writes the trajectory (body in map)
 // and per-frame statistics.
-#include <unistd.h>
-
-#include <chrono>
-#include <memory>
-#include <cstdio>
-
-#include <CLI/CLI.hpp>
-
 #include "lineloc/app/command.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/tracker.h"
+
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
 
 namespace lineloc::app {
 namespace {
@@ -57,12 +56,11 @@ core::Status WriteStats(const std::string& path, const std::vector<FrameStats>& 
   for (const FrameStats& f : frames) {
     const core::FrameTrace& trace = f.result.trace;
     const int window_pairs = trace.rounds.empty() ? 0 : trace.rounds.back().window_pairs;
-    std::snprintf(row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%d,%s,%.3f\n",
-                  f.index, static_cast<long long>(f.timestamp_ns), trace.pairs_before_refinement,
-                  trace.pairs_after_refinement, trace.window_frames, window_pairs,
-                  trace.final_cost, trace.degeneracy.min_eigenvalue, trace.jump_m,
-                  trace.jump_deg, f.result.fallback ? 1 : 0,
-                  CsvField(f.result.fallback_reason).c_str(), f.time_ms);
+    std::snprintf(row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%d,%s,%.3f\n", f.index,
+                  static_cast<long long>(f.timestamp_ns), trace.pairs_before_refinement,
+                  trace.pairs_after_refinement, trace.window_frames, window_pairs, trace.final_cost,
+                  trace.degeneracy.min_eigenvalue, trace.jump_m, trace.jump_deg,
+                  f.result.fallback ? 1 : 0, CsvField(f.result.fallback_reason).c_str(), f.time_ms);
     csv += row;
   }
   return core::WriteFileAtomic(path, csv);
@@ -74,8 +72,8 @@ core::Status TrackFrames(const TrackInputs& inputs, std::vector<FrameStats>* sta
                         inputs.options);
   std::unique_ptr<core::LineDetector> detector;
   if (inputs.detect) {
-    LINELOC_RETURN_IF_ERROR(core::LineDetector::Create(inputs.detector_options,
-                                                       &inputs.dataset.camera(), &detector));
+    LINELOC_RETURN_IF_ERROR(
+        core::LineDetector::Create(inputs.detector_options, &inputs.dataset.camera(), &detector));
   }
   ProgressBar progress(static_cast<int>(inputs.frames.size()));
   int fallbacks = 0;
@@ -91,9 +89,11 @@ core::Status TrackFrames(const TrackInputs& inputs, std::vector<FrameStats>* sta
     } else {
       LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input.lines));
     }
-    if (inputs.prior) input.prior_map_from_body = inputs.prior->Interpolated(
-        std::clamp(frame.time_s, inputs.prior->StartTime(), inputs.prior->EndTime()), 0.5);
-    if (k == 0) tracker.Initialize(frame.time_s, inputs.initial_map_from_body, input.prior_map_from_body);
+    if (inputs.prior)
+      input.prior_map_from_body = inputs.prior->Interpolated(
+          std::clamp(frame.time_s, inputs.prior->StartTime(), inputs.prior->EndTime()), 0.5);
+    if (k == 0)
+      tracker.Initialize(frame.time_s, inputs.initial_map_from_body, input.prior_map_from_body);
     const auto start = std::chrono::steady_clock::now();
     FrameStats frame_stats;
     frame_stats.result = tracker.Track(input);
@@ -175,7 +175,8 @@ int RunTrack(const TrackArgs& args) {
 std::function<int()> SetupTrack(CLI::App* sub) {
   auto args = std::make_shared<TrackArgs>();
   sub->add_option("--dataset", args->dataset,
-                  "EuRoC folder (then --lines) or a `lineloc simulate` folder")->required();
+                  "EuRoC folder (then --lines) or a `lineloc simulate` folder")
+      ->required();
   sub->add_option("--map", args->map, "line map (line_3d.txt)")->required();
   sub->add_option("--prior", args->prior,
                   "VIO poses of the body (TUM or EuRoC csv, its own frame: only relative motion "
@@ -184,8 +185,9 @@ std::function<int()> SetupTrack(CLI::App* sub) {
   sub->add_option("--lines", args->lines_dir,
                   "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
   sub->add_flag("--detect", args->detect,
-               "detect the 2D lines on the dataset's images (config section detector)");
-  sub->add_option("--init", args->init, "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
+                "detect the 2D lines on the dataset's images (config section detector)");
+  sub->add_option("--init", args->init,
+                  "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
       ->capture_default_str();
   sub->add_option("--config", args->config, "lineloc config (see `lineloc config --dump`)");
   sub->add_option("--bias", args->bias,

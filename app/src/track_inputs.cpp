@@ -1,13 +1,13 @@
 #include "lineloc/app/track_inputs.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-
 #include "lineloc/core/config.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp.h"
 #include "lineloc/core/sensor_yaml.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace lineloc::app {
 namespace {
@@ -45,8 +45,9 @@ Status CheckImages(const TrackArgs& args, TrackInputs* inputs) {
     if (frame.image_path.empty() || !fs::is_regular_file(frame.image_path, ec)) {
       return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
                               std::to_string(frame.timestamp_ns) + "): image " +
-                              (frame.image_path.empty() ? std::string("(none: the dataset has no images)")
-                                                        : frame.image_path.string()) +
+                              (frame.image_path.empty()
+                                   ? std::string("(none: the dataset has no images)")
+                                   : frame.image_path.string()) +
                               " does not exist; --detect needs one image per frame");
     }
   }
@@ -71,9 +72,10 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
                                    "<timestamp_ns>.txt per frame, or --detect");
   }
   for (const core::DatasetFrame& frame : inputs->frames) {
-    const fs::path file = args.lines_dir.empty()
-                              ? frame.lines_path
-                              : fs::path(args.lines_dir) / (std::to_string(frame.timestamp_ns) + ".txt");
+    const fs::path file =
+        args.lines_dir.empty()
+            ? frame.lines_path
+            : fs::path(args.lines_dir) / (std::to_string(frame.timestamp_ns) + ".txt");
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) {
       return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
@@ -127,8 +129,8 @@ Status LoadGroundTruth(const TrackArgs& args, TrackInputs* inputs) {
     LINELOC_RETURN_IF_ERROR(core::ReadPaperSensorYaml(args.bias, &unused, &settings));
     map_from_gt_world = settings.map_from_gt_world;
   }
-  inputs->groundtruth_in_map = inputs->dataset.groundtruth->Transformed(
-      map_from_gt_world, core::Rigid3d(), "map", "body");
+  inputs->groundtruth_in_map =
+      inputs->dataset.groundtruth->Transformed(map_from_gt_world, core::Rigid3d(), "map", "body");
   return Status::Ok();
 }
 
@@ -150,7 +152,8 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
       return Status::InvalidArgument("--init gt: " + args.dataset + " has no ground truth");
     }
     const auto pose = PoseAt(*inputs->groundtruth_in_map, t0);
-    if (!pose) return Status::OutOfRange("--init gt: the ground truth has no pose at the first frame");
+    if (!pose)
+      return Status::OutOfRange("--init gt: the ground truth has no pose at the first frame");
     inputs->initial_map_from_body = *pose;
     inputs->init_description = "ground truth at the first frame";
     return Status::Ok();
@@ -175,9 +178,9 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
         core::CheckPairsAgainstMap(pairs, inputs->map, init.substr(4), pnp_options));
     core::Rigid3d cam_from_map;
     core::PnpSummary summary;
-    LINELOC_RETURN_IF_ERROR(core::SolvePnp(pairs, inputs->dataset.camera(), pnp_options,
-                                           &cam_from_map, &summary)
-                                .WithContext(init.substr(4) + ": "));
+    LINELOC_RETURN_IF_ERROR(
+        core::SolvePnp(pairs, inputs->dataset.camera(), pnp_options, &cam_from_map, &summary)
+            .WithContext(init.substr(4) + ": "));
     inputs->initial_map_from_body =
         cam_from_map.Inverse() * inputs->dataset.body_from_cam().Inverse();
     inputs->init_description = "PnP on " + init.substr(4) + " (" + summary.BriefReport() + ")";
@@ -192,7 +195,8 @@ Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs) {
   LINELOC_RETURN_IF_ERROR(LoadConfig(args, inputs));
   LINELOC_RETURN_IF_ERROR(core::ReadLineMap(args.map, &inputs->map));
   if (inputs->map.empty()) {
-    return Status::InvalidArgument(args.map + ": the line map has no segments; expected "
+    return Status::InvalidArgument(args.map +
+                                   ": the line map has no segments; expected "
                                    "`x1 y1 z1 x2 y2 z2` lines");
   }
   LINELOC_RETURN_IF_ERROR(LoadFrames(args, inputs));

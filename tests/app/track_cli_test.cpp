@@ -1,15 +1,15 @@
 // `lineloc track` end to end on a synthetic sequence written in the simulated layout, and its
 // bad inputs: missing frames, a prior that does not cover the sequence, an empty map.
+#include "lineloc/core/io.h"
+#include "lineloc/core/sensor_yaml.h"
+#include "lineloc/core/synthetic_scene.h"
+
+#include "run_lineloc.h"
+#include "test_support.h"
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
-
-#include "run_lineloc.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/sensor_yaml.h"
-#include "lineloc/core/synthetic_scene.h"
-#include "test_support.h"
 
 namespace lineloc::app {
 namespace {
@@ -17,9 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using lineloc::testing::CommandRun;
 
-CommandRun Track(const std::string& args) {
-  return lineloc::testing::RunLineloc("track " + args);
-}
+CommandRun Track(const std::string& args) { return lineloc::testing::RunLineloc("track " + args); }
 
 int CountLines(const fs::path& path) {
   std::ifstream in(path);
@@ -44,8 +42,8 @@ struct SimulatedFolder {
     calibration.body_from_cam = core::MakeSyntheticBodyFromCam();
     EXPECT_TRUE(core::WriteKalibrCamera(dir / "camera.yaml", calibration).ok());
     const Eigen::Vector3d center = map.Bounds().center();
-    groundtruth = core::MakeSyntheticTrajectory(frames, {center.x(), center.y(), map.Bounds().min().z() + 1.4},
-                                                0.5, 1000.0);
+    groundtruth = core::MakeSyntheticTrajectory(
+        frames, {center.x(), center.y(), map.Bounds().min().z() + 1.4}, 0.5, 1000.0);
     core::SyntheticSequenceOptions options;
     options.drift_m = 0.002;
     options.drift_yaw_rad = 0.0005;
@@ -57,7 +55,8 @@ struct SimulatedFolder {
     for (const core::FrameInput& input : inputs) {
       const long long stamp = static_cast<long long>(std::llround(input.time_s * 1e9));
       csv << stamp << "," << stamp << ".txt\n";
-      EXPECT_TRUE(core::WriteLines2d(dir / "lines" / (std::to_string(stamp) + ".txt"), input.lines).ok());
+      EXPECT_TRUE(
+          core::WriteLines2d(dir / "lines" / (std::to_string(stamp) + ".txt"), input.lines).ok());
       prior.poses.push_back({input.time_s, *input.prior_map_from_body});
     }
     lineloc::testing::WriteFile(dir, "frames.csv", csv.str());
@@ -70,8 +69,8 @@ struct SimulatedFolder {
 TEST(TrackCli, TracksASyntheticSequenceAndWritesTrajectoryAndStats) {
   const SimulatedFolder folder("track_cli_ok", core::MakeSyntheticRoomMap(3, 12), 40);
   const fs::path out = folder.dir / "traj.tum", stats = folder.dir / "stats.csv";
-  const CommandRun run = Track(folder.Args() + " --init gt --out " + out.string() + " --stats " +
-                               stats.string());
+  const CommandRun run =
+      Track(folder.Args() + " --init gt --out " + out.string() + " --stats " + stats.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("tracked 40 frames"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("fallbacks 0"), std::string::npos) << run.output;
@@ -81,7 +80,8 @@ TEST(TrackCli, TracksASyntheticSequenceAndWritesTrajectoryAndStats) {
   EXPECT_EQ(tracked.source_frame, "body");
   ASSERT_EQ(tracked.size(), 40u);
   for (size_t k = 0; k < tracked.size(); ++k) {
-    EXPECT_LT(core::TranslationDistance(tracked.poses[k].pose, folder.groundtruth.poses[k].pose), 0.03);
+    EXPECT_LT(core::TranslationDistance(tracked.poses[k].pose, folder.groundtruth.poses[k].pose),
+              0.03);
   }
   EXPECT_EQ(CountLines(stats), 41);
   std::ifstream in(stats);
@@ -95,8 +95,8 @@ TEST(TrackCli, TracksASyntheticSequenceAndWritesTrajectoryAndStats) {
 
 TEST(TrackCli, InitialPoseFromATumFileAndMaxFrames) {
   const SimulatedFolder folder("track_cli_tum", core::MakeSyntheticRoomMap(4, 12), 20);
-  const CommandRun run = Track(folder.Args() + " --max-frames 8 --init tum:" +
-                               (folder.dir / "groundtruth.tum").string());
+  const CommandRun run = Track(
+      folder.Args() + " --max-frames 8 --init tum:" + (folder.dir / "groundtruth.tum").string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("tracked 8 frames"), std::string::npos) << run.output;
   const CommandRun no_prior = Track(folder.Args() + " --max-frames 8 --prior none");
@@ -144,7 +144,8 @@ TEST(TrackCli, EmptyMapAndBadOptionsAreBadInput) {
   run = Track(folder.Args() + " --init pnp:" + (folder.dir / "no_pairs.txt").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("no_pairs.txt"), std::string::npos) << run.output;
-  const fs::path config = lineloc::testing::WriteFile(folder.dir, "bad.yaml", "matcher:\n  max_pairs: 0\n");
+  const fs::path config =
+      lineloc::testing::WriteFile(folder.dir, "bad.yaml", "matcher:\n  max_pairs: 0\n");
   run = Track(folder.Args() + " --config " + config.string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("max_pairs"), std::string::npos) << run.output;
@@ -153,11 +154,13 @@ TEST(TrackCli, EmptyMapAndBadOptionsAreBadInput) {
 TEST(TrackCli, RealMapWithASyntheticTrajectory) {
   LINELOC_REQUIRE_DATA();
   core::LineMap map;
-  ASSERT_TRUE(core::ReadLineMap(lineloc::testing::DataDir() / "euroc/V1_room/line_3d.txt", &map).ok());
+  ASSERT_TRUE(
+      core::ReadLineMap(lineloc::testing::DataDir() / "euroc/V1_room/line_3d.txt", &map).ok());
   const SimulatedFolder folder("track_cli_real", map, 30);
   const CommandRun run = Track(folder.Args() + " --solver reference --max-frames 12");
   EXPECT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("tracked 12 frames (reference solver"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("tracked 12 frames (reference solver"), std::string::npos)
+      << run.output;
   EXPECT_NE(run.output.find("translation RMSE"), std::string::npos) << run.output;
 }
 

@@ -1,14 +1,13 @@
 // The pose optimiser: analytic Jacobians, recovery of a perturbed pose, fast vs reference, and a
 // window that constrains what a single degenerate frame cannot.
-#include <gtest/gtest.h>
-
-#include <random>
-
 #include "lineloc/core/pose_optimizer.h"
 #include "lineloc/core/synthetic_scene.h"
 #include "lineloc/core/visibility.h"
 
+#include <gtest/gtest.h>
 #include <unsupported/Eigen/AutoDiff>  // after Eigen/Core, which the headers above include
+
+#include <random>
 
 namespace lineloc::core {
 namespace {
@@ -19,7 +18,8 @@ struct Scene {
   LineMap map = MakeSyntheticRoomMap(7);
   Camera camera = MakeSyntheticCamera();
   Rigid3d body_from_cam = MakeSyntheticBodyFromCam();
-  Rigid3d map_from_body{QuaternionFromAxisAngle({0.02, 0.05, 0.4}), Eigen::Vector3d(0.4, -0.3, 1.5)};
+  Rigid3d map_from_body{QuaternionFromAxisAngle({0.02, 0.05, 0.4}),
+                        Eigen::Vector3d(0.4, -0.3, 1.5)};
 };
 
 // True correspondences of the lines seen from map_from_body, as problem frame `frame` whose camera
@@ -87,7 +87,8 @@ TEST(PoseOptimizer, AnalyticJacobianMatchesNumeric) {
 }
 
 // The residual written again with forward-mode autodiff in the tangent xi = [d_theta, d_t] at 0:
-// p_b = (I + [d_theta]x) (R P + t) + d_t is exact to first order, which is all a Jacobian at 0 sees.
+// p_b = (I + [d_theta]x) (R P + t) + d_t is exact to first order, which is all a Jacobian at 0
+// sees.
 TEST(PoseOptimizer, AnalyticJacobianMatchesAutodiff) {
   using Jet = Eigen::AutoDiffScalar<Vector6d>;
   using Vector3j = Eigen::Matrix<Jet, 3, 1>;
@@ -109,16 +110,18 @@ TEST(PoseOptimizer, AnalyticJacobianMatchesAutodiff) {
     PoseResiduals(problem, observation, body_from_map, &analytic);
     const Rigid3d& cam_from_body = problem.cam_from_current_body[observation.frame];
     for (int k = 0; k < 2; ++k) {
-      const Eigen::Vector3d p_b0 = body_from_map * (k == 0 ? observation.p1_in_map : observation.p2_in_map);
+      const Eigen::Vector3d p_b0 =
+          body_from_map * (k == 0 ? observation.p1_in_map : observation.p2_in_map);
       const Vector3j p_b = p_b0.cast<Jet>() + d_theta.cross(p_b0.cast<Jet>()) + d_t;
-      const Vector3j p = cam_from_body.RotationMatrix().cast<Jet>() * p_b +
-                         cam_from_body.translation.cast<Jet>();
+      const Vector3j p =
+          cam_from_body.RotationMatrix().cast<Jet>() * p_b + cam_from_body.translation.cast<Jet>();
       const Jet u = problem.fx * p.x() / p.z() + problem.cx;
       const Jet v = problem.fy * p.y() / p.z() + problem.cy;
       const Jet r = observation.line.x() * u + observation.line.y() * v + observation.line.z();
       const Vector6d autodiff = r.derivatives();
       const double scale = std::max(1.0, autodiff.cwiseAbs().maxCoeff());
-      worst = std::max(worst, (analytic.row(k).transpose() - autodiff).cwiseAbs().maxCoeff() / scale);
+      worst =
+          std::max(worst, (analytic.row(k).transpose() - autodiff).cwiseAbs().maxCoeff() / scale);
     }
   }
   EXPECT_LT(worst, 1e-12);
@@ -169,7 +172,8 @@ TEST(PoseOptimizer, FastAndReferenceReachTheSamePose) {
   EXPECT_LE(fast_summary.final_cost, reference_summary.final_cost * (1 + 1e-12));
   EXPECT_NEAR(fast_summary.final_cost, reference_summary.final_cost,
               1e-5 * reference_summary.final_cost);
-  EXPECT_NEAR(PoseCost(problem, 3.0, fast), fast_summary.final_cost, 1e-9 * fast_summary.final_cost);
+  EXPECT_NEAR(PoseCost(problem, 3.0, fast), fast_summary.final_cost,
+              1e-9 * fast_summary.final_cost);
 }
 
 bool IsVertical(const Eigen::Vector3d& d) { return std::abs(d.z()) > 0.99; }
@@ -186,18 +190,21 @@ TEST(PoseOptimizer, WindowConstrainsADegenerateFrame) {
   start.translation.z() += 0.05;
   Rigid3d single_solution = start;
   const PoseOptimizerSummary single_summary = OptimizePose(single, {}, &single_solution);
-  EXPECT_LT(single_summary.degeneracy.min_eigenvalue, 1e-8 * single_summary.degeneracy.max_eigenvalue);
+  EXPECT_LT(single_summary.degeneracy.min_eigenvalue,
+            1e-8 * single_summary.degeneracy.max_eigenvalue);
   EXPECT_LT(single_summary.degeneracy.direction_spread, 1e-6);
   // The weak direction is a translation along the map's vertical, expressed in the body frame.
-  const Eigen::Vector3d map_up_in_body = scene.map_from_body.rotation.conjugate() * Eigen::Vector3d::UnitZ();
-  EXPECT_GT(std::abs(single_summary.degeneracy.weakest_direction.tail<3>().dot(map_up_in_body)), 0.999);
+  const Eigen::Vector3d map_up_in_body =
+      scene.map_from_body.rotation.conjugate() * Eigen::Vector3d::UnitZ();
+  EXPECT_GT(std::abs(single_summary.degeneracy.weakest_direction.tail<3>().dot(map_up_in_body)),
+            0.999);
   EXPECT_GT(TranslationDistance(single_solution, scene.map_from_body), 0.04);
   // Earlier keyframes, turned away, saw horizontal lines; the VIO motion brings them in.
   PoseProblem window = single;
   for (int n = 1; n <= 3; ++n) {
-    const Rigid3d map_from_body_n(QuaternionFromAxisAngle({0, 0, -0.25 * n}) *
-                                      scene.map_from_body.rotation,
-                                  scene.map_from_body.translation + Eigen::Vector3d(0.05 * n, 0, 0));
+    const Rigid3d map_from_body_n(
+        QuaternionFromAxisAngle({0, 0, -0.25 * n}) * scene.map_from_body.rotation,
+        scene.map_from_body.translation + Eigen::Vector3d(0.05 * n, 0, 0));
     AddFrame(scene, map_from_body_n, scene.map_from_body, 0.0, 10 + n, &IsHorizontal, &window);
   }
   Rigid3d window_solution = start;
@@ -205,7 +212,8 @@ TEST(PoseOptimizer, WindowConstrainsADegenerateFrame) {
   SCOPED_TRACE(window_summary.BriefReport());
   EXPECT_LT(TranslationDistance(window_solution, scene.map_from_body), 1e-4);
   EXPECT_LT(RotationDistanceDeg(window_solution, scene.map_from_body), 0.01);
-  EXPECT_GT(window_summary.degeneracy.min_eigenvalue, 1e3 * single_summary.degeneracy.min_eigenvalue);
+  EXPECT_GT(window_summary.degeneracy.min_eigenvalue,
+            1e3 * single_summary.degeneracy.min_eigenvalue);
   EXPECT_GT(window_summary.degeneracy.direction_spread, 0.1);
 }
 

@@ -1,9 +1,9 @@
 // The tracker over synthetic sequences with known answers: drifting VIO prior, no prior,
 // fallbacks, the reference mode and deterministic re-runs.
-#include <gtest/gtest.h>
-
 #include "lineloc/core/synthetic_scene.h"
 #include "lineloc/core/tracker.h"
+
+#include <gtest/gtest.h>
 
 namespace lineloc::core {
 namespace {
@@ -102,9 +102,10 @@ TEST(Tracker, TooFewPairsTakesThePrediction) {
   for (int k = 1; k < 3; ++k) tracker.Track(sequence.frames[k]);
   const FrameResult result = tracker.Track(sequence.frames[3]);
   EXPECT_TRUE(result.fallback);
-  EXPECT_NE(result.fallback_reason.find("too few pairs"), std::string::npos) << result.fallback_reason;
-  EXPECT_TRUE(result.map_from_body.translation.isApprox(
-      result.trace.predicted_map_from_body.translation));
+  EXPECT_NE(result.fallback_reason.find("too few pairs"), std::string::npos)
+      << result.fallback_reason;
+  EXPECT_TRUE(
+      result.map_from_body.translation.isApprox(result.trace.predicted_map_from_body.translation));
   EXPECT_TRUE(result.trace.final_matches.empty());
 }
 

@@ -1,9 +1,9 @@
 // Frustum clipping and the matcher's gates, on hand-made segments with known answers.
-#include <gtest/gtest.h>
-
 #include "lineloc/core/matcher.h"
 #include "lineloc/core/synthetic_scene.h"
 #include "lineloc/core/visibility.h"
+
+#include <gtest/gtest.h>
 
 namespace lineloc::core {
 namespace {
@@ -24,12 +24,12 @@ std::vector<VisibleLine> Visible(const LineMap& map, const VisibilityOptions& op
 TEST(Visibility, KeptClippedAndCulled) {
   const Camera camera = MakeSyntheticCamera();
   const LineMap map = MapOf({
-      {{-0.2, 0, 3}, {0.2, 0.1, 3}},    // 0: inside
-      {{0, 0, 3}, {20, 0, 3}},          // 1: leaves the right border
-      {{-20, 0.1, 3}, {20, 0.1, 3}},    // 2: both endpoints outside, crosses the image
-      {{0, 0.01, 2}, {0, 0.01, -2}},    // 3: crosses the near plane
-      {{10, 10, 3}, {12, 10, 3}},       // 4: outside
-      {{0, 0, -3}, {1, 0, -3}},         // 5: behind
+      {{-0.2, 0, 3}, {0.2, 0.1, 3}},  // 0: inside
+      {{0, 0, 3}, {20, 0, 3}},        // 1: leaves the right border
+      {{-20, 0.1, 3}, {20, 0.1, 3}},  // 2: both endpoints outside, crosses the image
+      {{0, 0.01, 2}, {0, 0.01, -2}},  // 3: crosses the near plane
+      {{10, 10, 3}, {12, 10, 3}},     // 4: outside
+      {{0, 0, -3}, {1, 0, -3}},       // 5: behind
   });
   const std::vector<VisibleLine> lines = Visible(map);
   ASSERT_EQ(lines.size(), 6u);
@@ -53,7 +53,8 @@ TEST(Visibility, KeptClippedAndCulled) {
 TEST(Visibility, ClippedPartProjectsInsideTheImage) {
   const Camera camera = MakeSyntheticCamera();
   const LineMap map = MakeSyntheticRoomMap(3);
-  const Rigid3d map_from_body(QuaternionFromAxisAngle({0, 0, 0.7}), Eigen::Vector3d(0.3, -0.2, 1.4));
+  const Rigid3d map_from_body(QuaternionFromAxisAngle({0, 0, 0.7}),
+                              Eigen::Vector3d(0.3, -0.2, 1.4));
   const Rigid3d cam_from_map = MakeSyntheticBodyFromCam().Inverse() * map_from_body.Inverse();
   std::vector<VisibleLine> lines;
   ComputeVisibleLines(map, camera, cam_from_map, {}, &lines);
@@ -134,9 +135,9 @@ TEST_F(MatcherGates, EachGateRejectsWhatItShould) {
 TEST(Matcher, BestCandidateAndBudget) {
   const Camera camera = MakeSyntheticCamera();
   const LineMap map = MakeSyntheticRoomMap(5);
-  const Rigid3d cam_from_map = MakeSyntheticBodyFromCam().Inverse() *
-                               Rigid3d(QuaternionFromAxisAngle({0, 0, 0.3}),
-                                       Eigen::Vector3d(0, 0, 1.5)).Inverse();
+  const Rigid3d cam_from_map =
+      MakeSyntheticBodyFromCam().Inverse() *
+      Rigid3d(QuaternionFromAxisAngle({0, 0, 0.3}), Eigen::Vector3d(0, 0, 1.5)).Inverse();
   std::vector<VisibleLine> visible;
   ComputeVisibleLines(map, camera, cam_from_map, {}, &visible);
   const std::vector<Segment2d> lines = ObserveMapLines(map, camera, cam_from_map, 20, 0.0, 1);
@@ -176,7 +177,8 @@ TEST(Matcher, BestCandidateAndBudget) {
     EXPECT_EQ(bucketed[i].map_id, matches[i].map_id);
   }
   ASSERT_EQ(brute_candidates.size(), candidates.size());
-  for (size_t i = 0; i < candidates.size(); ++i) EXPECT_EQ(brute_candidates[i].gate, candidates[i].gate);
+  for (size_t i = 0; i < candidates.size(); ++i)
+    EXPECT_EQ(brute_candidates[i].gate, candidates[i].gate);
 }
 
 TEST(Matcher, BucketedEqualsBruteForceOnNoisyClutteredFrames) {

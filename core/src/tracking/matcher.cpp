@@ -1,9 +1,9 @@
 #include "lineloc/core/matcher.h"
 
+#include "lineloc/core/options.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "lineloc/core/options.h"
 
 namespace lineloc::core {
 namespace {
@@ -88,7 +88,8 @@ void ApplyBudget(const MatcherOptions& options, std::vector<LineMatch>* matches,
     int max_index = 0;
     for (const LineMatch& m : *matches) max_index = std::max(max_index, m.line2d_index);
     std::vector<char> over(max_index + 1, 0);
-    for (size_t k = options.max_pairs; k < matches->size(); ++k) over[(*matches)[k].line2d_index] = 1;
+    for (size_t k = options.max_pairs; k < matches->size(); ++k)
+      over[(*matches)[k].line2d_index] = 1;
     for (CandidateRecord& r : *candidates) {
       if (r.gate == CandidateRecord::kAccepted && r.line2d_index <= max_index &&
           over[r.line2d_index]) {
@@ -225,13 +226,20 @@ MatcherOptions MatcherOptions::Shrunk(double factor) const {
 
 const char* GateName(CandidateRecord::Gate gate) {
   switch (gate) {
-    case CandidateRecord::kAccepted: return "accepted";
-    case CandidateRecord::kAngle: return "angle";
-    case CandidateRecord::kDistance: return "distance";
-    case CandidateRecord::kLength: return "length";
-    case CandidateRecord::kOverlap: return "overlap";
-    case CandidateRecord::kNotBest: return "not-best";
-    case CandidateRecord::kOverBudget: return "over-budget";
+    case CandidateRecord::kAccepted:
+      return "accepted";
+    case CandidateRecord::kAngle:
+      return "angle";
+    case CandidateRecord::kDistance:
+      return "distance";
+    case CandidateRecord::kLength:
+      return "length";
+    case CandidateRecord::kOverlap:
+      return "overlap";
+    case CandidateRecord::kNotBest:
+      return "not-best";
+    case CandidateRecord::kOverBudget:
+      return "over-budget";
   }
   return "unknown";
 }
@@ -256,13 +264,14 @@ void MatchLines(const std::vector<Segment2d>& lines2d, const std::vector<Visible
     visit(j, Eigen::Vector2d(projected[j].head<2>()), Eigen::Vector2d(projected[j].tail<2>()));
   };
   if (candidates) {
-    MatchWith(lines2d, visible, options, true,
-              [&](const Observed&, auto&& visit) {
-                for (size_t j = 0; j < visible.size(); ++j) {
-                  if (usable[j]) visit_projected(visit, j);
-                }
-              },
-              matches, candidates);
+    MatchWith(
+        lines2d, visible, options, true,
+        [&](const Observed&, auto&& visit) {
+          for (size_t j = 0; j < visible.size(); ++j) {
+            if (usable[j]) visit_projected(visit, j);
+          }
+        },
+        matches, candidates);
     return;
   }
   // Within the bucket, d = |l.q1| + |l.q2| >= 2 |l.mid| rejects most lines (they are parallel
@@ -273,16 +282,17 @@ void MatchLines(const std::vector<Segment2d>& lines2d, const std::vector<Visible
   }
   const AngleBuckets buckets(projected, usable);
   const double margin = options.max_angle_deg * kDegToRad + 1e-6;
-  MatchWith(lines2d, visible, options, false,
-            [&](const Observed& o, auto&& visit) {
-              const double angle = AngleBuckets::LineAngle(o.direction.x(), o.direction.y());
-              const Eigen::Vector3d& l = o.coefficients;
-              buckets.ForRange(angle - margin, angle + margin, [&](size_t j) {
-                const double mid = l.x() * midpoints[j].x() + l.y() * midpoints[j].y() + l.z();
-                if (2.0 * std::abs(mid) < options.max_distance_px) visit_projected(visit, j);
-              });
-            },
-            matches, nullptr);
+  MatchWith(
+      lines2d, visible, options, false,
+      [&](const Observed& o, auto&& visit) {
+        const double angle = AngleBuckets::LineAngle(o.direction.x(), o.direction.y());
+        const Eigen::Vector3d& l = o.coefficients;
+        buckets.ForRange(angle - margin, angle + margin, [&](size_t j) {
+          const double mid = l.x() * midpoints[j].x() + l.y() * midpoints[j].y() + l.z();
+          if (2.0 * std::abs(mid) < options.max_distance_px) visit_projected(visit, j);
+        });
+      },
+      matches, nullptr);
 }
 
 void MatchLinesBruteForce(const std::vector<Segment2d>& lines2d,
@@ -291,17 +301,18 @@ void MatchLinesBruteForce(const std::vector<Segment2d>& lines2d,
                           std::vector<LineMatch>* matches,
                           std::vector<CandidateRecord>* candidates) {
   const Eigen::Matrix3d rotation = cam_from_map.RotationMatrix();
-  MatchWith(lines2d, visible, options, true,
-            [&](const Observed&, auto&& visit) {
-              for (size_t j = 0; j < visible.size(); ++j) {
-                if (visible[j].state == VisibleLine::kCulled) continue;
-                const Segment3d& s = visible[j].clipped_in_map;
-                const Eigen::Vector3d a = rotation * s.p1 + cam_from_map.translation;
-                const Eigen::Vector3d b = rotation * s.p2 + cam_from_map.translation;
-                visit(j, ProjectOrNan(camera, a), ProjectOrNan(camera, b));
-              }
-            },
-            matches, candidates);
+  MatchWith(
+      lines2d, visible, options, true,
+      [&](const Observed&, auto&& visit) {
+        for (size_t j = 0; j < visible.size(); ++j) {
+          if (visible[j].state == VisibleLine::kCulled) continue;
+          const Segment3d& s = visible[j].clipped_in_map;
+          const Eigen::Vector3d a = rotation * s.p1 + cam_from_map.translation;
+          const Eigen::Vector3d b = rotation * s.p2 + cam_from_map.translation;
+          visit(j, ProjectOrNan(camera, a), ProjectOrNan(camera, b));
+        }
+      },
+      matches, candidates);
 }
 
 }  // namespace lineloc::core

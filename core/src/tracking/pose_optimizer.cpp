@@ -1,13 +1,14 @@
 #include "lineloc/core/pose_optimizer.h"
 
+#include "lineloc/core/options.h"
+
+#include "pose_optimizer_internal.h"
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
-
-#include "lineloc/core/options.h"
-#include "pose_optimizer_internal.h"
 
 namespace lineloc::core {
 namespace {
@@ -38,9 +39,9 @@ struct Linearization {
 };
 
 // r_k = l . pi(K p_k), p_k = A_n (R P_k + t) for k = start, end, where (R, t) = body_from_map,
-// A_n = cam_from_current_body[n], l = (a, b, c) with a^2 + b^2 = 1 and pi the pinhole of undistorted
-// pixels: each r_k is the signed distance, px, of a projected map endpoint to the observed line.
-// Jacobian in [d_theta, d_t] (left perturbation of body_from_map, p_b = R P + t):
+// A_n = cam_from_current_body[n], l = (a, b, c) with a^2 + b^2 = 1 and pi the pinhole of
+// undistorted pixels: each r_k is the signed distance, px, of a projected map endpoint to the
+// observed line. Jacobian in [d_theta, d_t] (left perturbation of body_from_map, p_b = R P + t):
 //   dr/dp_cam = [a fx / z, b fy / z, -(a fx x + b fy y) / z^2],  dp_cam/dxi = A_R [-[p_b]x | I].
 Eigen::Vector2d Residuals(const PoseProblem& problem, const Linearization& at,
                           const PoseObservation& observation,
@@ -59,9 +60,9 @@ Eigen::Vector2d Residuals(const PoseProblem& problem, const Linearization& at,
     const double v = problem.fy * p.y() * inv_z + problem.cy;
     residuals[k] = l.x() * u + l.y() * v + l.z();
     if (!jacobian) continue;
-    const Eigen::RowVector3d dr_dp(l.x() * problem.fx * inv_z, l.y() * problem.fy * inv_z,
-                                   -(l.x() * problem.fx * p.x() + l.y() * problem.fy * p.y()) *
-                                       inv_z * inv_z);
+    const Eigen::RowVector3d dr_dp(
+        l.x() * problem.fx * inv_z, l.y() * problem.fy * inv_z,
+        -(l.x() * problem.fx * p.x() + l.y() * problem.fy * p.y()) * inv_z * inv_z);
     const Eigen::RowVector3d dr_dpb = dr_dp * cam_rotation;
     // -dr_dpb * [p_b]x = (p_b x dr_dpb^T)^T
     jacobian->block<1, 3>(k, 0) = p_in_body.cross(dr_dpb.transpose()).transpose();
@@ -105,8 +106,7 @@ bool AllFinite(const PoseProblem& problem) {
 
 // Levenberg-Marquardt on the 6x6 normal equations with Marquardt's diagonal damping.
 PoseOptimizerSummary OptimizePoseFast(const PoseProblem& problem,
-                                      const PoseOptimizerOptions& options,
-                                      Rigid3d* map_from_body) {
+                                      const PoseOptimizerOptions& options, Rigid3d* map_from_body) {
   PoseOptimizerSummary summary;
   summary.mode = SolverMode::kFast;
   Rigid3d body_from_map = map_from_body->Inverse();
@@ -169,9 +169,12 @@ const char* SolverModeName(SolverMode mode) {
 }
 
 bool ParseSolverMode(const std::string& text, SolverMode* mode) {
-  if (text == "fast") *mode = SolverMode::kFast;
-  else if (text == "reference") *mode = SolverMode::kReference;
-  else return false;
+  if (text == "fast")
+    *mode = SolverMode::kFast;
+  else if (text == "reference")
+    *mode = SolverMode::kReference;
+  else
+    return false;
   return true;
 }
 
@@ -207,10 +210,14 @@ void PoseOptimizerOptions::VisitFields(FieldVisitor* v) {
 
 const char* TerminationName(PoseOptimizerSummary::Termination termination) {
   switch (termination) {
-    case PoseOptimizerSummary::Termination::kConverged: return "converged";
-    case PoseOptimizerSummary::Termination::kMaxIterations: return "max-iterations";
-    case PoseOptimizerSummary::Termination::kNoObservations: return "no-observations";
-    case PoseOptimizerSummary::Termination::kFailure: return "failure";
+    case PoseOptimizerSummary::Termination::kConverged:
+      return "converged";
+    case PoseOptimizerSummary::Termination::kMaxIterations:
+      return "max-iterations";
+    case PoseOptimizerSummary::Termination::kNoObservations:
+      return "no-observations";
+    case PoseOptimizerSummary::Termination::kFailure:
+      return "failure";
   }
   return "unknown";
 }

@@ -1,11 +1,10 @@
 // The reference solver: the original code's configuration, for speed and accuracy comparisons on
 // identical inputs (Ceres autodiff, a quaternion manifold, Huber 3.0, SPARSE_SCHUR, 30 iterations,
 // 2 threads). The caller builds a new problem per refinement round, as the original did.
+#include "pose_optimizer_internal.h"
 #include <ceres/ceres.h>
 
 #include <memory>
-
-#include "pose_optimizer_internal.h"
 
 namespace lineloc::core::internal {
 namespace {
@@ -16,8 +15,13 @@ namespace {
 // undistorted pixels. Parameter order: quaternion[4], translation[3]; 2 residuals.
 struct LineReprojectionCost {
   LineReprojectionCost(const PoseProblem& problem, const PoseObservation& observation)
-      : fx(problem.fx), fy(problem.fy), cx(problem.cx), cy(problem.cy), line(observation.line),
-        p1(observation.p1_in_map), p2(observation.p2_in_map),
+      : fx(problem.fx),
+        fy(problem.fy),
+        cx(problem.cx),
+        cy(problem.cy),
+        line(observation.line),
+        p1(observation.p1_in_map),
+        p2(observation.p2_in_map),
         cam_from_body_rotation(problem.cam_from_current_body[observation.frame].RotationMatrix()),
         cam_from_body_translation(problem.cam_from_current_body[observation.frame].translation) {}
 
@@ -81,10 +85,9 @@ PoseOptimizerSummary OptimizePoseReference(const PoseProblem& problem,
   // One loss object shared by every residual block, as the original; the problem owns it.
   ceres::LossFunction* loss = new ceres::HuberLoss(options.huber_px);
   for (const PoseObservation& observation : problem.observations) {
-    ceres_problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<LineReprojectionCost, 2, 4, 3>(
-            new LineReprojectionCost(problem, observation)),
-        loss, quaternion, translation);
+    ceres_problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LineReprojectionCost, 2, 4, 3>(
+                                       new LineReprojectionCost(problem, observation)),
+                                   loss, quaternion, translation);
   }
   ceres_problem.SetManifold(quaternion, new ceres::EigenQuaternionManifold);
 

@@ -1,9 +1,9 @@
 #include "lineloc/core/synthetic_scene.h"
 
+#include "lineloc/core/visibility.h"
+
 #include <cmath>
 #include <random>
-
-#include "lineloc/core/visibility.h"
 
 namespace lineloc::core {
 namespace {
@@ -15,10 +15,14 @@ constexpr double kHeight = 3.0;
 // s in [-3, 3] along the wall and height h.
 Eigen::Vector3d WallPoint(int wall, double s, double h) {
   switch (wall) {
-    case 0: return {kHalfWidth, s, h};
-    case 1: return {-s, kHalfWidth, h};
-    case 2: return {-kHalfWidth, -s, h};
-    default: return {s, -kHalfWidth, h};
+    case 0:
+      return {kHalfWidth, s, h};
+    case 1:
+      return {-s, kHalfWidth, h};
+    case 2:
+      return {-kHalfWidth, -s, h};
+    default:
+      return {s, -kHalfWidth, h};
   }
 }
 
@@ -32,7 +36,8 @@ LineMap MakeSyntheticRoomMap(std::uint32_t seed, int rectangles_per_wall) {
     const Eigen::Vector3d& a = corners[i];
     const Eigen::Vector3d& b = corners[(i + 1) % 4];
     map.segments.push_back({a, b});
-    map.segments.push_back({a + Eigen::Vector3d(0, 0, kHeight), b + Eigen::Vector3d(0, 0, kHeight)});
+    map.segments.push_back(
+        {a + Eigen::Vector3d(0, 0, kHeight), b + Eigen::Vector3d(0, 0, kHeight)});
     map.segments.push_back({a, a + Eigen::Vector3d(0, 0, kHeight)});
   }
   std::mt19937 rng(seed);
@@ -125,14 +130,14 @@ std::vector<FrameInput> MakeSyntheticFrames(const LineMap& map, const Camera& ca
     const StampedPose& pose = map_from_body.poses[k];
     FrameInput frame;
     frame.time_s = pose.time_s;
-    frame.lines = ObserveMapLines(map, camera, cam_from_body * pose.pose.Inverse(),
-                                  options.min_length_px, options.noise_px,
-                                  options.seed * 7919u + static_cast<std::uint32_t>(k));
+    frame.lines =
+        ObserveMapLines(map, camera, cam_from_body * pose.pose.Inverse(), options.min_length_px,
+                        options.noise_px, options.seed * 7919u + static_cast<std::uint32_t>(k));
     if (k > 0) {
       const Eigen::Vector3d step(normal(rng), normal(rng), 0.3 * normal(rng));
-      vio_from_map = Rigid3d(QuaternionFromAxisAngle({0, 0, options.drift_yaw_rad}),
-                             options.drift_m * step) *
-                     vio_from_map;
+      vio_from_map =
+          Rigid3d(QuaternionFromAxisAngle({0, 0, options.drift_yaw_rad}), options.drift_m * step) *
+          vio_from_map;
     }
     if (options.with_prior) frame.prior_map_from_body = vio_from_map * pose.pose;
     frames.push_back(std::move(frame));

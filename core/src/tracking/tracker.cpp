@@ -1,11 +1,11 @@
 #include "lineloc/core/tracker.h"
 
+#include "lineloc/core/options.h"
+#include "lineloc/core/status.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
-#include "lineloc/core/options.h"
-#include "lineloc/core/status.h"
 
 namespace lineloc::core {
 
@@ -59,8 +59,11 @@ SolverMode TrackerOptions::Mode() const {
 
 Tracker::Tracker(const LineMap& map, const Camera& camera, const Rigid3d& body_from_cam,
                  TrackerOptions options)
-    : map_(map), camera_(camera), body_from_cam_(body_from_cam),
-      cam_from_body_(body_from_cam.Inverse()), options_(std::move(options)) {}
+    : map_(map),
+      camera_(camera),
+      body_from_cam_(body_from_cam),
+      cam_from_body_(body_from_cam.Inverse()),
+      options_(std::move(options)) {}
 
 void Tracker::Initialize(double time_s, const Rigid3d& map_from_body,
                          const std::optional<Rigid3d>& prior_from_body) {
@@ -125,8 +128,8 @@ void Tracker::BuildWindowProblem(const FrameInput& frame, const Prediction& pred
     const int index = static_cast<int>(problem->cam_from_current_body.size());
     problem->cam_from_current_body.push_back(cam_from_body_ * body_n_from_body_t);
     for (const LineMatch& match : window_frame.matches) {
-      problem->observations.push_back({index, match.observed.Coefficients(),
-                                       match.map_segment.p1, match.map_segment.p2});
+      problem->observations.push_back(
+          {index, match.observed.Coefficients(), match.map_segment.p1, match.map_segment.p2});
     }
   }
 }
@@ -192,8 +195,8 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
                                   : trace.note;
     return;
   }
-  Match(frame, trace.visible_lines, estimate, options_.matcher.Shrunk(shrink),
-        &trace.final_matches, &trace.final_candidates);
+  Match(frame, trace.visible_lines, estimate, options_.matcher.Shrunk(shrink), &trace.final_matches,
+        &trace.final_candidates);
   trace.pairs_after_refinement = static_cast<int>(trace.final_matches.size());
 }
 
@@ -218,8 +221,8 @@ FrameResult Tracker::Track(const FrameInput& frame) {
   const Rigid3d solved_motion = last.Inverse() * result.map_from_body;
   trace.jump_m = TranslationDistance(solved_motion, prediction.body_prev_from_body);
   trace.jump_deg = RotationDistanceDeg(solved_motion, prediction.body_prev_from_body);
-  if (!result.fallback && (trace.jump_m > options_.max_jump_m ||
-                           trace.jump_deg > options_.max_jump_deg)) {
+  if (!result.fallback &&
+      (trace.jump_m > options_.max_jump_m || trace.jump_deg > options_.max_jump_deg)) {
     result.fallback = true;
     char reason[96];
     std::snprintf(reason, sizeof(reason), "jump guard (%.3f m, %.2f deg from the prediction)",

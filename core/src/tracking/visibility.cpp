@@ -1,10 +1,10 @@
 #include "lineloc/core/visibility.h"
 
+#include "lineloc/core/options.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-
-#include "lineloc/core/options.h"
 
 namespace lineloc::core {
 namespace {
@@ -42,7 +42,8 @@ Interval ClipExact(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Cam
   return interval;
 }
 
-bool InView(const Eigen::Vector3d& p_in_cam, const Camera& camera, const VisibilityOptions& options) {
+bool InView(const Eigen::Vector3d& p_in_cam, const Camera& camera,
+            const VisibilityOptions& options) {
   return p_in_cam.z() > options.near_plane_m &&
          camera.InImage(camera.UndistortedPixelFromCam(p_in_cam), options.image_margin_px);
 }
@@ -91,9 +92,12 @@ void VisibilityOptions::VisitFields(FieldVisitor* v) {
 
 const char* VisibleLineStateName(VisibleLine::State state) {
   switch (state) {
-    case VisibleLine::kKept: return "kept";
-    case VisibleLine::kClipped: return "clipped";
-    case VisibleLine::kCulled: return "culled";
+    case VisibleLine::kKept:
+      return "kept";
+    case VisibleLine::kClipped:
+      return "clipped";
+    case VisibleLine::kCulled:
+      return "culled";
   }
   return "unknown";
 }
@@ -116,10 +120,12 @@ void ComputeVisibleLines(const LineMap& map, const Camera& camera, const Rigid3d
     if (interval.empty()) continue;
     const Eigen::Vector3d ca = a + interval.s_min * (b - a);
     const Eigen::Vector3d cb = a + interval.s_max * (b - a);
-    const Segment2d projected(camera.UndistortedPixelFromCam(ca), camera.UndistortedPixelFromCam(cb));
+    const Segment2d projected(camera.UndistortedPixelFromCam(ca),
+                              camera.UndistortedPixelFromCam(cb));
     if (projected.Length() < options.min_projected_length_px) continue;
     const Eigen::Vector3d d = segment.p2 - segment.p1;
-    line.clipped_in_map = Segment3d(segment.p1 + interval.s_min * d, segment.p1 + interval.s_max * d);
+    line.clipped_in_map =
+        Segment3d(segment.p1 + interval.s_min * d, segment.p1 + interval.s_max * d);
     line.projected = projected;
     const bool whole = interval.s_min <= 0.0 && interval.s_max >= 1.0;
     line.state = whole ? VisibleLine::kKept : VisibleLine::kClipped;

@@ -1,10 +1,5 @@
 #pragma once
 
-#include <filesystem>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/line_detector.h"
 #include "lineloc/core/lines.h"
@@ -12,22 +7,27 @@
 #include "lineloc/core/tracker.h"
 #include "lineloc/core/trajectory.h"
 
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
 namespace lineloc::app {
 
 // The command line of `lineloc track`.
 struct TrackArgs {
-  std::string dataset;     // EuRoC folder or a `lineloc simulate` folder
-  std::string map;         // line_3d.txt
-  std::string prior;       // TUM, VIO body poses in the VIO frame; default: the dataset's prior;
-                           // "none": constant velocity
-  std::string lines_dir;   // <timestamp_ns>.txt per frame; default: the dataset's lines
-  bool detect = false;     // detect 2D lines on the dataset's images (config section detector)
-  std::string init = "gt"; // gt | pnp:FILE | tum:FILE
-  std::string config;      // lineloc config (sections visibility, matcher, optimizer, tracker)
-  std::string bias;        // paper sensor_original.yaml: EuRoC ground-truth world -> map
-  std::string solver;      // overrides tracker.solver when set
+  std::string dataset;      // EuRoC folder or a `lineloc simulate` folder
+  std::string map;          // line_3d.txt
+  std::string prior;        // TUM, VIO body poses in the VIO frame; default: the dataset's prior;
+                            // "none": constant velocity
+  std::string lines_dir;    // <timestamp_ns>.txt per frame; default: the dataset's lines
+  bool detect = false;      // detect 2D lines on the dataset's images (config section detector)
+  std::string init = "gt";  // gt | pnp:FILE | tum:FILE
+  std::string config;       // lineloc config (sections visibility, matcher, optimizer, tracker)
+  std::string bias;         // paper sensor_original.yaml: EuRoC ground-truth world -> map
+  std::string solver;       // overrides tracker.solver when set
   std::string out, stats;
-  int max_frames = 0;      // 0 = all
+  int max_frames = 0;  // 0 = all
 };
 
 // Everything a run needs, checked before the first frame is tracked.
@@ -35,13 +35,13 @@ struct TrackInputs {
   core::Dataset dataset;
   core::LineMap map;
   core::TrackerOptions options;
-  std::vector<core::DatasetFrame> frames;             // the frames to track (max_frames applied)
-  std::vector<std::filesystem::path> line_files;      // one per frame, unless detect
-  bool detect = false;                                // lines from the images instead
+  std::vector<core::DatasetFrame> frames;         // the frames to track (max_frames applied)
+  std::vector<std::filesystem::path> line_files;  // one per frame, unless detect
+  bool detect = false;                            // lines from the images instead
   core::LineDetectorOptions detector_options;
-  std::optional<core::Trajectory> prior;              // body in the VIO frame
-  std::string prior_source;                           // file name or "dataset"
-  std::optional<core::Trajectory> groundtruth_in_map; // body in map, when known
+  std::optional<core::Trajectory> prior;               // body in the VIO frame
+  std::string prior_source;                            // file name or "dataset"
+  std::optional<core::Trajectory> groundtruth_in_map;  // body in map, when known
   core::Rigid3d initial_map_from_body;
   std::string init_description;
 };

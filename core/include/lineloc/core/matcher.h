@@ -1,12 +1,12 @@
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/rigid3.h"
 #include "lineloc/core/visibility.h"
+
+#include <string>
+#include <vector>
 
 namespace lineloc::core {
 
@@ -14,12 +14,12 @@ class FieldVisitor;
 
 // The paper's 2D-3D line association (Yu et al. 2020, Sec. III-B, and its code's gates).
 struct MatcherOptions {
-  double max_angle_deg = 10.0;     // theta0: angle between the 2D line and the projected 3D line
-  double max_distance_px = 25.0;   // d0: d_s + d_e, projected 3D endpoints to the infinite 2D line
-  double min_length_ratio = 0.5;   // projected 3D length >= ratio x 2D length
-  double min_overlap_ratio = 0.5;  // overlap >= ratio x the shorter of the two, px
-  int max_pairs = 40;              // M0: pairs kept per frame, largest overlap first
-  double min_line_length_px = 0.0; // 2D lines shorter than this are not matched
+  double max_angle_deg = 10.0;      // theta0: angle between the 2D line and the projected 3D line
+  double max_distance_px = 25.0;    // d0: d_s + d_e, projected 3D endpoints to the infinite 2D line
+  double min_length_ratio = 0.5;    // projected 3D length >= ratio x 2D length
+  double min_overlap_ratio = 0.5;   // overlap >= ratio x the shorter of the two, px
+  int max_pairs = 40;               // M0: pairs kept per frame, largest overlap first
+  double min_line_length_px = 0.0;  // 2D lines shorter than this are not matched
 
   bool IsValid(std::string* error) const;
   void VisitFields(FieldVisitor* v);
@@ -29,10 +29,10 @@ struct MatcherOptions {
 
 // One accepted 2D-3D pair.
 struct LineMatch {
-  int line2d_index = -1;   // index into the frame's 2D lines
-  int map_id = -1;         // map line id
-  Segment2d observed;      // the 2D line, undistorted px
-  Segment3d map_segment;   // the visible (clipped) part of the map line, map frame, metres
+  int line2d_index = -1;  // index into the frame's 2D lines
+  int map_id = -1;        // map line id
+  Segment2d observed;     // the 2D line, undistorted px
+  Segment3d map_segment;  // the visible (clipped) part of the map line, map frame, metres
   double angle_deg = 0.0;
   double distance_px = 0.0;  // d_s + d_e
   double overlap_px = 0.0;
@@ -56,7 +56,8 @@ const char* GateName(CandidateRecord::Gate gate);
 // projected with cam_from_map. `candidates` (optional) receives every pair looked at.
 void MatchLines(const std::vector<Segment2d>& lines2d, const std::vector<VisibleLine>& visible,
                 const Camera& camera, const Rigid3d& cam_from_map, const MatcherOptions& options,
-                std::vector<LineMatch>* matches, std::vector<CandidateRecord>* candidates = nullptr);
+                std::vector<LineMatch>* matches,
+                std::vector<CandidateRecord>* candidates = nullptr);
 
 // The same association computed as the original code does (reference mode): for every pair the
 // 3D segment is transformed and projected again. Same results as MatchLines, slower.

@@ -1,12 +1,12 @@
 #pragma once
 
-#include <string>
-#include <vector>
+#include "lineloc/core/camera.h"
+#include "lineloc/core/rigid3.h"
 
 #include <Eigen/Core>
 
-#include "lineloc/core/camera.h"
-#include "lineloc/core/rigid3.h"
+#include <string>
+#include <vector>
 
 namespace lineloc::core {
 
@@ -22,8 +22,8 @@ bool ParseSolverMode(const std::string& text, SolverMode* mode);
 
 // One 2D-3D line pair of a window frame: the observed infinite line and the map segment.
 struct PoseObservation {
-  int frame = 0;                  // index into PoseProblem::cam_from_current_body
-  Eigen::Vector3d line;           // a u + b v + c = 0 in undistorted px, a^2 + b^2 = 1
+  int frame = 0;         // index into PoseProblem::cam_from_current_body
+  Eigen::Vector3d line;  // a u + b v + c = 0 in undistorted px, a^2 + b^2 = 1
   Eigen::Vector3d p1_in_map, p2_in_map;
 };
 
@@ -41,9 +41,9 @@ struct PoseProblem {
 
 struct PoseOptimizerOptions {
   SolverMode mode = SolverMode::kFast;
-  double huber_px = 3.0;      // Huber width on the pair's residual norm, px (Ceres HuberLoss(3))
+  double huber_px = 3.0;  // Huber width on the pair's residual norm, px (Ceres HuberLoss(3))
   int max_iterations = 30;
-  int num_threads = 2;        // reference mode only
+  int num_threads = 2;  // reference mode only
   // Fast mode stops when the step is below this (radians / metres) or the relative cost
   // decrease is below function_tolerance.
   double step_tolerance = 1e-10;

@@ -1,13 +1,13 @@
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/rigid3.h"
 #include "lineloc/core/tracker.h"
 #include "lineloc/core/trajectory.h"
+
+#include <cstdint>
+#include <vector>
 
 namespace lineloc::core {
 

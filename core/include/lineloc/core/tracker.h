@@ -1,16 +1,16 @@
 #pragma once
 
-#include <deque>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/matcher.h"
 #include "lineloc/core/pose_optimizer.h"
 #include "lineloc/core/rigid3.h"
 #include "lineloc/core/visibility.h"
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace lineloc::core {
 
@@ -52,10 +52,10 @@ struct FrameInput {
 struct RefinementRound {
   double max_angle_deg = 0.0, max_distance_px = 0.0;  // the round's gates
   Rigid3d start_map_from_body;
-  std::vector<LineMatch> matches;             // the current frame's pairs
-  std::vector<CandidateRecord> candidates;    // every pair looked at (record_candidates)
-  int window_pairs = 0;                       // pairs in the problem, current frame included
-  PoseOptimizerSummary summary;               // iterates: pose and cost after each iteration
+  std::vector<LineMatch> matches;           // the current frame's pairs
+  std::vector<CandidateRecord> candidates;  // every pair looked at (record_candidates)
+  int window_pairs = 0;                     // pairs in the problem, current frame included
+  PoseOptimizerSummary summary;             // iterates: pose and cost after each iteration
 };
 
 // Everything a frame's result came from, read-only, for the GUI and the stats.
@@ -63,7 +63,7 @@ struct FrameTrace {
   double time_s = 0.0;
   SolverMode mode = SolverMode::kFast;
   Rigid3d predicted_map_from_body;
-  std::string prediction_source;  // "vio", "constant-velocity" or "initial"
+  std::string prediction_source;           // "vio", "constant-velocity" or "initial"
   std::vector<VisibleLine> visible_lines;  // every map line with its state, at the prediction
   VisibilityCounts visibility;
   std::vector<RefinementRound> rounds;
@@ -73,9 +73,9 @@ struct FrameTrace {
   int pairs_after_refinement = 0;   // final_matches.size()
   int window_frames = 0;            // previous keyframes contributing pairs
   double final_cost = 0.0;
-  PoseDegeneracy degeneracy;        // of the last solve
+  PoseDegeneracy degeneracy;            // of the last solve
   double jump_m = 0.0, jump_deg = 0.0;  // solution vs predicted motion
-  std::string note;                 // e.g. why refinement stopped early
+  std::string note;                     // e.g. why refinement stopped early
 };
 
 struct FrameResult {
