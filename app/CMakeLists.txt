@@ -3,12 +3,16 @@
 file(GLOB_RECURSE LINELOC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 lineloc_add_library(lineloc_app
   SOURCES ${LINELOC_APP_SOURCES}
-  PUBLIC_DEPS lineloc_core lineloc_render)
+  PUBLIC_DEPS lineloc_core lineloc_render
+  PRIVATE_DEPS CLI11::CLI11 PkgConfig::LINELOC_IMGUI)
 
 # Each subcommand lives in its own file under commands/ and registers itself; they are compiled
 # into the executable (not a static library) so the registrations are never dropped.
 file(GLOB LINELOC_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_executable(lineloc main.cpp ${LINELOC_COMMAND_SOURCES})
 target_link_libraries(lineloc PRIVATE lineloc_app CLI11::CLI11)
+# Where `lineloc gui` finds the bundled sample when run without arguments (LINELOC_ASSETS
+# overrides it at run time).
+target_compile_definitions(lineloc PRIVATE LINELOC_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 lineloc_set_warnings(lineloc)
 set_target_properties(lineloc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

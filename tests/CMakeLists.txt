@@ -14,7 +14,7 @@ file(GLOB LINELOC_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_
 lineloc_add_test(lineloc_app_tests SOURCES ${LINELOC_APP_TESTS} support/run_lineloc.cpp
   DEPS lineloc_app LABELS app)
 target_compile_definitions(lineloc_app_tests PRIVATE
-  LINELOC_BINARY="$<TARGET_FILE:lineloc>")
+  LINELOC_BINARY="$<TARGET_FILE:lineloc>" LINELOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(lineloc_app_tests lineloc)
 
 file(GLOB LINELOC_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)

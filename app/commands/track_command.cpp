@@ -76,10 +76,7 @@ core::Status TrackFrames(const TrackInputs& inputs, std::vector<FrameStats>* sta
   for (size_t k = 0; k < inputs.frames.size(); ++k) {
     const core::DatasetFrame& frame = inputs.frames[k];
     core::FrameInput input;
-    input.time_s = frame.time_s;
-    LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input.lines));
-    if (inputs.prior) input.prior_map_from_body = inputs.prior->Interpolated(
-        std::clamp(frame.time_s, inputs.prior->StartTime(), inputs.prior->EndTime()), 0.5);
+    LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs, k, &input));
     if (k == 0) tracker.Initialize(frame.time_s, inputs.initial_map_from_body, input.prior_map_from_body);
     const auto start = std::chrono::steady_clock::now();
     FrameStats frame_stats;
@@ -161,24 +158,9 @@ int RunTrack(const TrackArgs& args) {
 
 std::function<int()> SetupTrack(CLI::App* sub) {
   auto args = std::make_shared<TrackArgs>();
-  sub->add_option("--dataset", args->dataset,
-                  "EuRoC folder (then --lines) or a `lineloc simulate` folder")->required();
-  sub->add_option("--map", args->map, "line map (line_3d.txt)")->required();
-  sub->add_option("--prior", args->prior,
-                  "VIO poses of the body (TUM or EuRoC csv, its own frame: only relative motion "
-                  "is used); default: the dataset's prior.tum; none: constant velocity");
-  sub->add_option("--lines", args->lines_dir,
-                  "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
-  sub->add_option("--init", args->init, "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
-      ->capture_default_str();
-  sub->add_option("--config", args->config, "lineloc config (see `lineloc config --dump`)");
-  sub->add_option("--bias", args->bias,
-                  "the paper's sensor_original.yaml: maps EuRoC ground truth into the map");
-  sub->add_option("--solver", args->solver, "fast | reference (overrides tracker.solver)");
+  AddTrackInputOptions(sub, args.get(), true);
   sub->add_option("--out", args->out, "write the trajectory here (TUM, body in map)");
   sub->add_option("--stats", args->stats, "write per-frame statistics here (CSV)");
-  sub->add_option("--max-frames", args->max_frames, "track only the first N frames")
-      ->check(CLI::NonNegativeNumber);
   return [args] { return RunTrack(*args); };
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+
 #include "lineloc/core/config.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp.h"
@@ -180,6 +182,49 @@ Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs) {
   LINELOC_RETURN_IF_ERROR(LoadPrior(args, inputs));
   LINELOC_RETURN_IF_ERROR(LoadGroundTruth(args, inputs));
   return LoadInitialPose(args, inputs);
+}
+
+}  // namespace lineloc::app
+
+namespace lineloc::app {
+
+core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::FrameInput* input) {
+  if (k >= inputs.frames.size()) {
+    return core::Status::OutOfRange("frame " + std::to_string(k) + " is past the sequence's " +
+                                    std::to_string(inputs.frames.size()) + " frames");
+  }
+  const core::DatasetFrame& frame = inputs.frames[k];
+  *input = core::FrameInput();
+  input->time_s = frame.time_s;
+  LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input->lines));
+  if (inputs.prior) {
+    input->prior_map_from_body = inputs.prior->Interpolated(
+        std::clamp(frame.time_s, inputs.prior->StartTime(), inputs.prior->EndTime()), 0.5);
+  }
+  return core::Status::Ok();
+}
+
+void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required) {
+  auto* dataset = sub->add_option("--dataset", args->dataset,
+                                  "EuRoC folder (then --lines) or a `lineloc simulate` folder");
+  auto* map = sub->add_option("--map", args->map, "line map (line_3d.txt)");
+  if (required) {
+    dataset->required();
+    map->required();
+  }
+  sub->add_option("--prior", args->prior,
+                  "VIO poses of the body (TUM or EuRoC csv, its own frame: only relative motion "
+                  "is used); default: the dataset's prior.tum; none: constant velocity");
+  sub->add_option("--lines", args->lines_dir,
+                  "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
+  sub->add_option("--init", args->init, "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
+      ->capture_default_str();
+  sub->add_option("--config", args->config, "lineloc config (see `lineloc config --dump`)");
+  sub->add_option("--bias", args->bias,
+                  "the paper's sensor_original.yaml: maps EuRoC ground truth into the map");
+  sub->add_option("--solver", args->solver, "fast | reference (overrides tracker.solver)");
+  sub->add_option("--max-frames", args->max_frames, "track only the first N frames")
+      ->check(CLI::NonNegativeNumber);
 }
 
 }  // namespace lineloc::app

@@ -11,6 +11,10 @@
 #include "lineloc/core/tracker.h"
 #include "lineloc/core/trajectory.h"
 
+namespace CLI {
+class App;
+}
+
 namespace lineloc::app {
 
 // The command line of `lineloc track`.
@@ -44,5 +48,12 @@ struct TrackInputs {
 // Reads and cross-checks every input: a missing lines file, a prior that does not cover every
 // frame, an empty map, an unknown --init all fail here with the file and the expectation named.
 core::Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs);
+
+// Frame k's tracker input: its 2D lines (read from inputs.line_files[k]) and its VIO prior.
+core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::FrameInput* input);
+
+// The input options shared by `lineloc track` and `lineloc gui` (--dataset, --map, --prior,
+// --lines, --init, --config, --bias, --solver, --max-frames). `required` marks --dataset/--map.
+void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required);
 
 }  // namespace lineloc::app

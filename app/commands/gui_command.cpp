@@ -1,0 +1,69 @@
+// `lineloc gui`: the interactive debugger. Without --dataset it opens the bundled sample
+// (assets/sample: a synthetic room, its simulated line observations and VIO prior).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <CLI/CLI.hpp>
+
+#include "lineloc/app/command.h"
+#include "lineloc/app/gui/gui_app.h"
+#include "lineloc/app/track_inputs.h"
+
+namespace lineloc::app {
+namespace {
+
+struct GuiArgs {
+  TrackArgs track;
+  gui::GuiOptions gui;
+  std::string size;
+};
+
+std::filesystem::path AssetsDir() {
+  const char* env = std::getenv("LINELOC_ASSETS");
+  return env && *env ? std::filesystem::path(env) : std::filesystem::path(LINELOC_ASSETS_DIR);
+}
+
+int RunGuiCommand(GuiArgs args) {
+  if (args.track.dataset.empty() != args.track.map.empty()) {
+    return ReportError("lineloc gui: give both --dataset and --map, or neither for the sample");
+  }
+  if (args.track.dataset.empty()) {
+    const std::filesystem::path sample = AssetsDir() / "sample";
+    args.track.dataset = (sample / "sequence").string();
+    args.track.map = (sample / "room_lines.txt").string();
+    std::printf("opening the bundled sample %s\n", args.track.dataset.c_str());
+  }
+  if (!args.size.empty() &&
+      std::sscanf(args.size.c_str(), "%dx%d", &args.gui.width, &args.gui.height) != 2) {
+    return ReportError("--size: expected WIDTHxHEIGHT, got '" + args.size + "'");
+  }
+  if (args.gui.width < 320 || args.gui.height < 240) {
+    return ReportError("--size: at least 320x240");
+  }
+  TrackInputs inputs;
+  const core::Status status = LoadTrackInputs(args.track, &inputs);
+  if (!status.ok()) return ReportError(status.message());
+  return gui::RunGui(std::move(inputs), args.gui);
+}
+
+std::function<int()> SetupGui(CLI::App* sub) {
+  auto args = std::make_shared<GuiArgs>();
+  AddTrackInputOptions(sub, &args->track, false);
+  sub->add_option("--backend", args->gui.backend,
+                  "auto (window when there is a display, else headless) | glfw | osmesa")
+      ->capture_default_str();
+  sub->add_option("--size", args->size, "window or screenshot size WIDTHxHEIGHT (1600x900)");
+  sub->add_option("--frame", args->gui.start_frame, "frame shown first (tracked up to it)");
+  sub->add_option("--frames", args->gui.frames,
+                  "GUI frames to run, then quit (headless default 2; window 0 = until closed)");
+  sub->add_option("--screenshot", args->gui.screenshot, "write a PNG of the whole GUI at the end");
+  return [args] { return RunGuiCommand(*args); };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"gui", "the interactive debugger (default; the bundled sample without arguments)", 1,
+     &SetupGui});
+
+}  // namespace
+}  // namespace lineloc::app

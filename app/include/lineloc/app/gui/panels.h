@@ -1,0 +1,38 @@
+#pragma once
+
+// The GUI's ImGui panels. Each is a function of read-only session state plus the panel's own UI
+// state; what the user asks for comes back as UiActions, applied by the app loop afterwards.
+// Panels do no I/O, no GL and no tracking.
+
+#include <optional>
+#include <string>
+
+#include "lineloc/app/gui/debug_session.h"
+#include "lineloc/app/gui/gui_scenes.h"
+
+namespace lineloc::app::gui {
+
+struct PanelState {
+  core::TrackerOptions edited;   // the options as the sliders show them
+  bool live_rerun = true;        // re-run the frame while a slider moves
+  bool playing = false;
+  int gate_filter = -1;          // match inspector: -1 all, else a CandidateRecord::Gate
+  ViewToggles toggles;
+  std::string message;           // last error or note, shown in the status line
+};
+
+struct UiActions {
+  std::optional<int> goto_frame;
+  bool rerun = false;            // re-run the current frame with PanelState::edited
+  bool reset_options = false;    // back to the options the session was opened with
+  bool frame_map_view = false;   // re-centre the map view
+  bool top_down = false;
+};
+
+void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions* actions);
+void DrawOptionsPanel(PanelState* state, UiActions* actions);
+void DrawFramePanel(const DebugSession& session, const PanelState& state);
+void DrawMatchInspector(const DebugSession& session, PanelState* state);
+void DrawLegend();
+
+}  // namespace lineloc::app::gui

@@ -1,0 +1,329 @@
+#include "lineloc/app/gui/gui_app.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+
+#include "lineloc/app/gui/debug_session.h"
+#include "lineloc/app/gui/panels.h"
+#include "lineloc/app/scene_builder.h"
+#include "lineloc/render/context.h"
+#include "lineloc/render/display_texture.h"
+#include "lineloc/render/imgui_renderer.h"
+#include "lineloc/render/renderer.h"
+
+namespace lineloc::app::gui {
+namespace {
+
+constexpr float kPanelWidth = 430.0f;
+
+// One 3D/2D view rendered offscreen and shown in ImGui as a texture.
+struct ViewPane {
+  std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<render::DisplayTexture> texture;
+  bool dirty = true;
+  ImVec2 item_min, item_size;  // where the texture was drawn last frame, screen pixels
+
+  bool Resize(int width, int height, std::string* error) {
+    if (renderer->width() == width && renderer->height() == height) return true;
+    dirty = true;
+    return renderer->Resize(width, height, error);
+  }
+  // Pixel of the renderer under the mouse, if the mouse is over the pane.
+  std::optional<Eigen::Vector2i> MousePixel() const {
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    const float u = (m.x - item_min.x) / item_size.x, v = (m.y - item_min.y) / item_size.y;
+    if (item_size.x <= 0 || u < 0 || v < 0 || u >= 1 || v >= 1) return std::nullopt;
+    return Eigen::Vector2i(static_cast<int>(u * renderer->width()), static_cast<int>(v * renderer->height()));
+  }
+};
+
+class GuiApp {
+ public:
+  GuiApp(TrackInputs inputs, const GuiOptions& options)
+      : session_(std::move(inputs)), options_(options) {
+    panel_.edited = session_.options();
+  }
+  ~GuiApp() {
+    if (glfw_platform_) ImGui_ImplGlfw_Shutdown();
+    if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
+  }
+
+  int Run();
+
+ private:
+  bool Init(std::string* error);
+  bool CreateViews(std::string* error);
+  void Frame(const render::ScriptedInput& input);
+  void DrawImageWindow();
+  void DrawMapWindow();
+  void Apply(const UiActions& actions);
+  void RefreshScenes();
+  void LoadFrameImage(int k);
+  bool WriteScreenshot();
+
+  DebugSession session_;
+  GuiOptions options_;
+  PanelState panel_;
+  std::unique_ptr<render::Context> context_;
+  std::unique_ptr<render::ImGuiRenderer> imgui_renderer_;
+  std::unique_ptr<render::HeadlessImGuiPlatform> headless_;
+  bool glfw_platform_ = false;
+  ViewPane image_pane_, map_pane_;
+  std::unique_ptr<render::Renderer> ui_target_;
+  render::OrbitCamera orbit_;
+  render::Image frame_image_;
+  int frame_image_index_ = -1;
+  int scene_frame_ = -2;       // the frame the views' scenes were built for
+  bool scenes_dirty_ = true;
+};
+
+bool GuiApp::Init(std::string* error) {
+  std::string backend = options_.backend;
+  if (backend == "auto") {
+    const char* display = std::getenv("DISPLAY");
+    backend = (display && *display && options_.frames == 0 && options_.screenshot.empty())
+                  ? "glfw" : "osmesa";
+  }
+  render::ContextOptions context_options;
+  context_options.backend = backend;
+  context_options.width = options_.width;
+  context_options.height = options_.height;
+  context_options.title = "lineloc";
+  context_ = render::CreateContext(context_options, error);
+  if (!context_) return false;
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::StyleColorsDark();
+  ImGui::GetIO().IniFilename = nullptr;
+  if (backend == "glfw") {
+    glfw_platform_ = ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(context_->NativeWindow()), true);
+    if (!glfw_platform_) return *error = "ImGui GLFW platform failed to start", false;
+  } else {
+    headless_ = std::make_unique<render::HeadlessImGuiPlatform>(options_.width, options_.height);
+  }
+  imgui_renderer_ = render::ImGuiRenderer::Create(error);
+  return imgui_renderer_ && CreateViews(error);
+}
+
+bool GuiApp::CreateViews(std::string* error) {
+  const core::Camera& camera = session_.inputs().dataset.camera();
+  image_pane_.renderer = render::Renderer::Create(camera.width, camera.height, error);
+  map_pane_.renderer = render::Renderer::Create(640, 400, error);
+  ui_target_ = render::Renderer::Create(options_.width, options_.height, error);
+  if (!image_pane_.renderer || !map_pane_.renderer || !ui_target_) return false;
+  image_pane_.texture = std::make_unique<render::DisplayTexture>();
+  map_pane_.texture = std::make_unique<render::DisplayTexture>();
+  const Eigen::AlignedBox3d box = session_.inputs().map.Bounds();
+  orbit_.Frame(box.min(), box.max());
+  const core::Status status = session_.GoTo(options_.start_frame);
+  if (!status.ok()) panel_.message = status.message();
+  return true;
+}
+
+void GuiApp::LoadFrameImage(int k) {
+  if (k == frame_image_index_) return;
+  frame_image_index_ = k;
+  frame_image_ = render::Image();
+  const auto& frames = session_.inputs().frames;
+  if (k < 0 || k >= static_cast<int>(frames.size()) || frames[k].image_path.empty()) return;
+  const core::Status status =
+      LoadUndistortedImage(frames[k].image_path, session_.inputs().dataset.camera(), &frame_image_);
+  if (!status.ok()) panel_.message = status.message();
+}
+
+void GuiApp::RefreshScenes() {
+  const int k = session_.current();
+  if (!scenes_dirty_ && k == scene_frame_) return;
+  LoadFrameImage(k);
+  image_pane_.renderer->SetScene(BuildImageViewScene(session_, k, frame_image_, panel_.toggles));
+  map_pane_.renderer->SetScene(BuildMapViewScene(session_, k, panel_.toggles));
+  image_pane_.dirty = map_pane_.dirty = true;
+  scenes_dirty_ = false;
+  scene_frame_ = k;
+}
+
+void GuiApp::Apply(const UiActions& actions) {
+  if (actions.reset_options) {
+    panel_.edited = session_.inputs().options;
+    session_.Rerun(panel_.edited);
+    scenes_dirty_ = true;
+  }
+  if (actions.rerun) {
+    std::string error;
+    if (panel_.edited.IsValid(&error)) {
+      session_.Rerun(panel_.edited);
+      scenes_dirty_ = true;
+    } else {
+      panel_.message = error;
+    }
+  }
+  if (actions.goto_frame && *actions.goto_frame != session_.current()) {
+    const core::Status status = session_.GoTo(*actions.goto_frame);
+    if (!status.ok()) {
+      panel_.message = status.message();
+      panel_.playing = false;
+    }
+    scenes_dirty_ = true;
+  }
+  if (actions.frame_map_view) {
+    const Eigen::AlignedBox3d box = session_.inputs().map.Bounds();
+    orbit_.Frame(box.min(), box.max());
+    map_pane_.dirty = true;
+  }
+  if (actions.top_down) {
+    orbit_.SetTopDown();
+    map_pane_.dirty = true;
+  }
+}
+
+void GuiApp::DrawImageWindow() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImGuiCond cond = headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  const float right_w = io.DisplaySize.x - kPanelWidth;
+  ImGui::SetNextWindowPos(ImVec2(kPanelWidth, 0), cond);
+  ImGui::SetNextWindowSize(ImVec2(right_w, io.DisplaySize.y * 0.55f), cond);
+  ImGui::Begin("camera image: 2D lines and map lines at the result");
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float aspect = static_cast<float>(image_pane_.renderer->width()) / image_pane_.renderer->height();
+  const float w = std::max(16.0f, std::min(avail.x, avail.y * aspect));
+  image_pane_.item_min = ImGui::GetCursorScreenPos();
+  image_pane_.item_size = ImVec2(w, w / aspect);
+  ImGui::Image(image_pane_.texture->ImGuiId(), image_pane_.item_size);
+  if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    if (const auto px = image_pane_.MousePixel()) {
+      const auto pick = image_pane_.renderer->Pick(px->x(), px->y(), 4);
+      if (pick && pick->index >= kMapPickOffset) {
+        panel_.toggles.selected_map_id = static_cast<int>(pick->index - kMapPickOffset);
+      } else if (pick) {
+        panel_.toggles.selected_line2d = static_cast<int>(pick->index);
+      }
+      scenes_dirty_ = true;
+    }
+  }
+  ImGui::End();
+}
+
+void GuiApp::DrawMapWindow() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImGuiCond cond = headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  ImGui::SetNextWindowPos(ImVec2(kPanelWidth, io.DisplaySize.y * 0.55f), cond);
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - kPanelWidth, io.DisplaySize.y * 0.45f), cond);
+  ImGui::Begin("map: drag rotate, right-drag pan, wheel zoom, click a line");
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  std::string error;
+  if (!map_pane_.Resize(std::max(16, static_cast<int>(avail.x)), std::max(16, static_cast<int>(avail.y)), &error)) {
+    panel_.message = error;
+  }
+  map_pane_.item_min = ImGui::GetCursorScreenPos();
+  map_pane_.item_size = ImVec2(static_cast<float>(map_pane_.renderer->width()),
+                               static_cast<float>(map_pane_.renderer->height()));
+  ImGui::Image(map_pane_.texture->ImGuiId(), map_pane_.item_size);
+  if (ImGui::IsItemHovered()) {
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) orbit_.Rotate(io.MouseDelta.x, io.MouseDelta.y);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
+      orbit_.Pan(io.MouseDelta.x, io.MouseDelta.y, map_pane_.renderer->height());
+    }
+    if (io.MouseWheel != 0.0f) orbit_.Zoom(io.MouseWheel);
+    if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0) map_pane_.dirty = true;
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && ImGui::GetMouseDragDelta(0).x == 0) {
+      if (const auto px = map_pane_.MousePixel()) {
+        const auto pick = map_pane_.renderer->Pick(px->x(), px->y(), 4);
+        if (pick && pick->kind == render::PickKind::kMapLine) {
+          panel_.toggles.selected_map_id = static_cast<int>(pick->index);
+          scenes_dirty_ = true;
+        }
+      }
+    }
+  }
+  ImGui::End();
+}
+
+void GuiApp::Frame(const render::ScriptedInput& input) {
+  if (headless_) headless_->NewFrame(input);
+  if (glfw_platform_) ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  UiActions actions;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0, 0), headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y), headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+  ImGui::Begin("lineloc");
+  const ViewToggles before = panel_.toggles;
+  if (ImGui::CollapsingHeader("sequence", ImGuiTreeNodeFlags_DefaultOpen)) DrawSequencePanel(session_, &panel_, &actions);
+  if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen)) DrawFramePanel(session_, panel_);
+  if (ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen)) DrawOptionsPanel(&panel_, &actions);
+  if (ImGui::CollapsingHeader("legend")) DrawLegend();
+  if (ImGui::CollapsingHeader("match inspector", ImGuiTreeNodeFlags_DefaultOpen)) DrawMatchInspector(session_, &panel_);
+  ImGui::End();
+  DrawImageWindow();
+  DrawMapWindow();
+  if (!(before == panel_.toggles)) scenes_dirty_ = true;
+  ImGui::Render();
+  Apply(actions);
+  RefreshScenes();
+  for (ViewPane* pane : {&image_pane_, &map_pane_}) {
+    if (!pane->dirty) continue;
+    const render::ViewCamera view =
+        pane == &map_pane_ ? orbit_.View(pane->renderer->width(), pane->renderer->height())
+                           : render::ViewCamera();
+    pane->renderer->Render(view);
+    pane->texture->Upload(pane->renderer->ReadColor());
+    pane->dirty = false;
+  }
+  int fb_w = options_.width, fb_h = options_.height;
+  context_->FramebufferSize(&fb_w, &fb_h);
+  std::string error;
+  if (ui_target_->width() != fb_w || ui_target_->height() != fb_h) {
+    if (!ui_target_->Resize(fb_w, fb_h, &error)) panel_.message = error;
+  }
+  ui_target_->Render(render::ViewCamera());
+  ui_target_->BindColorTarget();
+  imgui_renderer_->RenderDrawData(ImGui::GetDrawData(), ui_target_->width(), ui_target_->height());
+}
+
+bool GuiApp::WriteScreenshot() {
+  std::string error;
+  if (!render::WritePng(options_.screenshot, ui_target_->ReadColor(), &error)) {
+    std::fprintf(stderr, "lineloc: error: %s\n", error.c_str());
+    return false;
+  }
+  std::printf("wrote %s (%dx%d, GUI at frame %d)\n", options_.screenshot.c_str(), ui_target_->width(),
+              ui_target_->height(), session_.current());
+  return true;
+}
+
+int GuiApp::Run() {
+  std::string error;
+  if (!Init(&error)) {
+    std::fprintf(stderr, "lineloc: error: cannot start the GUI: %s\n", error.c_str());
+    return 1;
+  }
+  const render::ScriptedInput idle;
+  if (headless_) {
+    for (int i = 0; i < std::max(2, options_.frames); ++i) Frame(idle);
+    return options_.screenshot.empty() || WriteScreenshot() ? 0 : 1;
+  }
+  for (int i = 0; !context_->ShouldClose() && (options_.frames == 0 || i < options_.frames); ++i) {
+    context_->PollEvents();
+    Frame(idle);
+    int fb_w = 0, fb_h = 0;
+    context_->FramebufferSize(&fb_w, &fb_h);
+    ui_target_->PresentToDefaultFramebuffer(fb_w, fb_h);
+    context_->SwapBuffers();
+    if (!panel_.playing) std::this_thread::sleep_for(std::chrono::milliseconds(15));
+  }
+  return options_.screenshot.empty() || WriteScreenshot() ? 0 : 1;
+}
+
+}  // namespace
+
+int RunGui(TrackInputs inputs, const GuiOptions& options) {
+  GuiApp app(std::move(inputs), options);
+  return app.Run();
+}
+
+}  // namespace lineloc::app::gui

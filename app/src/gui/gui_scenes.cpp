@@ -1,0 +1,158 @@
+#include "lineloc/app/gui/gui_scenes.h"
+
+#include <string>
+
+#include "lineloc/app/scene_builder.h"
+
+namespace lineloc::app::gui {
+namespace {
+
+Eigen::Vector2f ToF(const Eigen::Vector2d& p) { return p.cast<float>(); }
+
+void AddSegment(const core::Segment2d& s, render::Rgba color, std::uint32_t pick,
+                render::Overlay2d* overlay) {
+  overlay->segments.push_back({ToF(s.p1), ToF(s.p2), color, pick});
+}
+
+// Map lines projected with an arbitrary pose (ground truth), undistorted px, clipped in front.
+void AddProjectedMap(const core::LineMap& map, const core::Camera& camera,
+                     const core::Rigid3d& cam_from_map, render::Rgba color,
+                     render::Overlay2d* overlay) {
+  for (const core::Segment3d& s : map.segments) {
+    Eigen::Vector3d a = cam_from_map * s.p1, b = cam_from_map * s.p2;
+    constexpr double kNear = 0.1;
+    if (a.z() < kNear && b.z() < kNear) continue;
+    if (a.z() < kNear) a = b + (a - b) * ((b.z() - kNear) / (b.z() - a.z()));
+    if (b.z() < kNear) b = a + (b - a) * ((a.z() - kNear) / (a.z() - b.z()));
+    const core::Segment2d p(camera.UndistortedPixelFromCam(a), camera.UndistortedPixelFromCam(b));
+    if (!camera.InImage(p.p1, 2000) || !camera.InImage(p.p2, 2000)) continue;
+    AddSegment(p, color, 0, overlay);
+  }
+}
+
+void AddCaption(const DebugSession& session, int k, const core::FrameResult& result,
+                render::Overlay2d* overlay) {
+  char text[256];
+  std::snprintf(text, sizeof(text), "frame %d/%d  pairs %d->%d  %s", k, session.frame_count() - 1,
+                result.trace.pairs_before_refinement, result.trace.pairs_after_refinement,
+                result.fallback ? ("FALLBACK: " + result.fallback_reason).c_str() : "tracked");
+  overlay->labels.push_back({{6, 6}, text, {255, 255, 255, 255}, 1.5f, {0, 0, 0, 170}});
+}
+
+}  // namespace
+
+const std::vector<core::LineMatch>& SelectedMatches(const core::FrameResult& result,
+                                                    const ViewToggles& toggles) {
+  const auto& rounds = result.trace.rounds;
+  if (toggles.round >= 0 && toggles.round < static_cast<int>(rounds.size())) {
+    return rounds[toggles.round].matches;
+  }
+  return result.trace.final_matches;
+}
+
+render::Scene BuildImageViewScene(const DebugSession& session, int k, const render::Image& image,
+                                  const ViewToggles& toggles) {
+  render::Scene scene;
+  scene.grid.visible = false;
+  scene.background = {16, 16, 20, 255};
+  scene.image = image;
+  const core::Camera& camera = session.inputs().dataset.camera();
+  render::Overlay2d& overlay = scene.overlay;
+  overlay.width = camera.width;
+  overlay.height = camera.height;
+  const core::FrameResult* result = session.Result(k);
+  const core::FrameInput* input = session.Input(k);
+  if (!result || !input) return scene;
+  const core::FrameTrace& trace = result->trace;
+  if (toggles.show_groundtruth_projection) {
+    if (const auto gt = session.GroundTruthCamFromMap(k)) {
+      AddProjectedMap(session.inputs().map, camera, *gt, colors::kGroundTruthProjection, &overlay);
+    }
+  }
+  if (toggles.show_visible) {
+    // The visibility step ran at the prediction; show the map at the result instead, through the
+    // final matches' 3D segments, plus every visible line re-projected at the result.
+    for (const core::VisibleLine& v : trace.visible_lines) {
+      if (v.state == core::VisibleLine::kCulled && !toggles.show_culled) continue;
+      const core::Segment3d& s = v.clipped_in_map;
+      const Eigen::Vector3d a = result->cam_from_map * s.p1, b = result->cam_from_map * s.p2;
+      if (a.z() <= 0.05 || b.z() <= 0.05) continue;
+      const render::Rgba color = v.state == core::VisibleLine::kCulled ? colors::kMapCulled
+                                                                       : colors::kMapVisible;
+      AddSegment({camera.UndistortedPixelFromCam(a), camera.UndistortedPixelFromCam(b)}, color,
+                 kMapPickOffset + v.map_id, &overlay);
+    }
+  }
+  std::vector<bool> matched(input->lines.size(), false);
+  for (const core::LineMatch& m : SelectedMatches(*result, toggles)) {
+    if (m.line2d_index >= 0 && m.line2d_index < static_cast<int>(matched.size())) {
+      matched[m.line2d_index] = true;
+    }
+    if (!toggles.show_matches) continue;
+    const Eigen::Vector3d a = result->cam_from_map * m.map_segment.p1;
+    const Eigen::Vector3d b = result->cam_from_map * m.map_segment.p2;
+    if (a.z() <= 0.05 || b.z() <= 0.05) continue;
+    const bool selected = m.line2d_index == toggles.selected_line2d || m.map_id == toggles.selected_map_id;
+    AddSegment({camera.UndistortedPixelFromCam(a), camera.UndistortedPixelFromCam(b)},
+               selected ? colors::kSelected : colors::kMapMatched, kMapPickOffset + m.map_id, &overlay);
+  }
+  if (toggles.show_lines2d) {
+    for (size_t i = 0; i < input->lines.size(); ++i) {
+      const bool selected = static_cast<int>(i) == toggles.selected_line2d;
+      AddSegment(input->lines[i],
+                 selected ? colors::kSelected
+                          : (matched[i] ? colors::kLine2dMatched : colors::kLine2dUnmatched),
+                 static_cast<std::uint32_t>(i), &overlay);
+    }
+  }
+  AddCaption(session, k, *result, &overlay);
+  return scene;
+}
+
+render::Scene BuildMapViewScene(const DebugSession& session, int k, const ViewToggles& toggles) {
+  std::vector<core::Trajectory> none;
+  MapScene map_scene = BuildMapScene(session.inputs().map, none);
+  render::Scene scene = std::move(map_scene.scene);
+  // The base map in one dim colour, so the frame's matched lines stand out.
+  for (render::Segments3d& segments : scene.segments) {
+    segments.colors.clear();
+    segments.color = colors::kMapCulled;
+  }
+  const core::Camera& camera = session.inputs().dataset.camera();
+  const core::FrameResult* result = session.Result(k);
+  if (result) {
+    render::Segments3d matched;
+    matched.color = colors::kMapMatched;
+    matched.width_px = 4.0f;
+    matched.pick = render::PickKind::kMapLine;
+    for (const core::LineMatch& m : SelectedMatches(*result, toggles)) {
+      matched.endpoints.push_back(m.map_segment.p1.cast<float>());
+      matched.endpoints.push_back(m.map_segment.p2.cast<float>());
+      matched.pick_indices.push_back(static_cast<std::uint32_t>(m.map_id));
+      matched.colors.push_back(m.map_id == toggles.selected_map_id ? colors::kSelected
+                                                                   : colors::kMapMatched);
+    }
+    scene.segments.push_back(std::move(matched));
+    scene.frustums.push_back(
+        FrustumDrawList(camera, result->cam_from_map.Inverse(), colors::kTracked, 0.35f));
+  }
+  if (const auto gt = session.GroundTruthCamFromMap(k)) {
+    scene.frustums.push_back(FrustumDrawList(camera, gt->Inverse(), colors::kGroundTruth, 0.3f));
+  }
+  if (toggles.show_groundtruth) {
+    if (const auto gt = session.GroundTruthTrajectory()) {
+      scene.polylines.push_back(TrajectoryDrawList(*gt, colors::kGroundTruth));
+    }
+  }
+  if (toggles.show_prior) {
+    if (const auto prior = session.PriorInMap()) {
+      scene.polylines.push_back(TrajectoryDrawList(*prior, colors::kPrior));
+    }
+  }
+  if (toggles.show_tracked && session.tracked() > 1) {
+    scene.polylines.push_back(TrajectoryDrawList(session.TrackedTrajectory(), colors::kTracked));
+  }
+  return scene;
+}
+
+}  // namespace lineloc::app::gui
