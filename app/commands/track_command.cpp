@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <memory>
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -71,12 +72,14 @@ core::Status WriteStats(const std::string& path, const std::vector<FrameStats>& 
 core::Status TrackFrames(const TrackInputs& inputs, std::vector<FrameStats>* stats) {
   core::Tracker tracker(inputs.map, inputs.dataset.camera(), inputs.dataset.body_from_cam(),
                         inputs.options);
+  std::unique_ptr<core::LineDetector> detector;
+  LINELOC_RETURN_IF_ERROR(MakeFrameDetector(inputs, &detector));
   ProgressBar progress(static_cast<int>(inputs.frames.size()));
   int fallbacks = 0;
   for (size_t k = 0; k < inputs.frames.size(); ++k) {
     const core::DatasetFrame& frame = inputs.frames[k];
     core::FrameInput input;
-    LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs, k, &input));
+    LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs, k, detector.get(), &input));
     if (k == 0) tracker.Initialize(frame.time_s, inputs.initial_map_from_body, input.prior_map_from_body);
     const auto start = std::chrono::steady_clock::now();
     FrameStats frame_stats;

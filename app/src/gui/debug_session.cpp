@@ -18,12 +18,15 @@ TrackInputs WithCandidates(TrackInputs inputs) {
 DebugSession::DebugSession(TrackInputs inputs)
     : inputs_(WithCandidates(std::move(inputs))),
       options_(inputs_.options),
-      tracker_(inputs_.map, inputs_.dataset.camera(), inputs_.dataset.body_from_cam(), options_) {}
+      tracker_(inputs_.map, inputs_.dataset.camera(), inputs_.dataset.body_from_cam(), options_) {
+  detector_status_ = MakeFrameDetector(inputs_, &detector_);
+}
 
 core::Status DebugSession::TrackNext() {
   const int k = tracked();
   Record record;
-  LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs_, k, &record.input));
+  LINELOC_RETURN_IF_ERROR(detector_status_);
+  LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs_, k, detector_.get(), &record.input));
   if (k == 0) {
     tracker_.Initialize(record.input.time_s, inputs_.initial_map_from_body,
                         record.input.prior_map_from_body);

@@ -54,6 +54,8 @@ class DebugSession {
   [[nodiscard]] core::Status TrackNext();
 
   TrackInputs inputs_;
+  std::unique_ptr<core::LineDetector> detector_;  // when the lines come from the images
+  core::Status detector_status_;
   core::TrackerOptions options_;
   core::Tracker tracker_;
   std::vector<Record> records_;
