@@ -2,39 +2,90 @@
 
 #include <algorithm>
 #include <cstring>
+#include <numeric>
 
 namespace lineloc::render {
+namespace {
+
+constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+
+// Spreads the low 10 bits of v to every third bit.
+std::uint32_t SpreadBits(std::uint32_t v) {
+  v &= 0x3ff;
+  v = (v | (v << 16)) & 0x030000ff;
+  v = (v | (v << 8)) & 0x0300f00f;
+  v = (v | (v << 4)) & 0x030c30c3;
+  v = (v | (v << 2)) & 0x09249249;
+  return v;
+}
+
+std::uint32_t Pack(Rgba color) {
+  std::uint32_t packed;
+  std::memcpy(&packed, &color, 4);
+  return packed;
+}
+
+}  // namespace
+
+void PointSplat::SetClouds(const std::vector<PointCloud>& clouds) {
+  positions_.clear();
+  rgba_.clear();
+  ids_.clear();
+  ranges_.clear();
+  for (const PointCloud& cloud : clouds) {
+    if (cloud.points.empty()) continue;
+    Eigen::AlignedBox3f bounds;
+    for (const Eigen::Vector3f& p : cloud.points) bounds.extend(p);
+    const Eigen::Vector3f scale =
+        (1023.0f / bounds.sizes().array().max(1e-6f)).matrix();
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> order(cloud.points.size());
+    for (size_t i = 0; i < cloud.points.size(); ++i) {
+      const Eigen::Vector3f cell = (cloud.points[i] - bounds.min()).cwiseProduct(scale);
+      const std::uint32_t code = SpreadBits(static_cast<std::uint32_t>(cell.x())) |
+                                 (SpreadBits(static_cast<std::uint32_t>(cell.y())) << 1) |
+                                 (SpreadBits(static_cast<std::uint32_t>(cell.z())) << 2);
+      order[i] = {code, static_cast<std::uint32_t>(i)};
+    }
+    std::sort(order.begin(), order.end());
+    const bool per_point_color = cloud.colors.size() == cloud.points.size();
+    const Range range{positions_.size(), positions_.size() + order.size(),
+                      std::clamp(cloud.size_px, 1, 16)};
+    for (const auto& [code, index] : order) {
+      positions_.push_back(cloud.points[index]);
+      rgba_.push_back(Pack(per_point_color ? cloud.colors[index] : cloud.color));
+      ids_.push_back(EncodePickId(cloud.pick, index));
+    }
+    ranges_.push_back(range);
+  }
+}
 
 void PointSplat::Resize(int width, int height) {
   width_ = width;
   height_ = height;
   const size_t pixels = static_cast<size_t>(width) * height;
-  rgba_.assign(pixels, 0);
+  keys_.assign(pixels, kEmpty);
   depth_.assign(pixels, 1.0f);
-  ids_.assign(pixels, 0);
-  touched_ = false;
+  color_and_id_.assign(2 * pixels, 0);
 }
 
-void PointSplat::Clear() {
-  if (!touched_) return;
-  std::fill(depth_.begin(), depth_.end(), 1.0f);
-  std::fill(ids_.begin(), ids_.end(), 0u);
-  touched_ = false;
+size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world) {
+  std::fill(keys_.begin(), keys_.end(), kEmpty);
+  size_t drawn = 0;
+  for (const Range& range : ranges_) drawn += SplatRange(range, clip_from_world);
+  Resolve();
+  return drawn;
 }
 
 // Per point: clip = M (x, y, z, 1); inside when |x|, |y|, |z| <= w; window pixel
 // ((x/w + 1) W / 2, (y/w + 1) H / 2), depth (z/w + 1) / 2; a size x size square centred there.
-size_t PointSplat::Draw(const PointCloud& cloud, const Eigen::Matrix4f& clip_from_world) {
+size_t PointSplat::SplatRange(const Range& range, const Eigen::Matrix4f& clip_from_world) {
   const float* m = clip_from_world.data();  // column-major
   const float half_w = 0.5f * width_, half_h = 0.5f * height_;
-  const int size = std::clamp(cloud.size_px, 1, 16);
+  const int size = range.size_px;
   const int lo = -(size - 1) / 2;
-  const bool per_point_color = cloud.colors.size() == cloud.points.size();
-  std::uint32_t uniform_rgba;
-  std::memcpy(&uniform_rgba, &cloud.color, 4);
   size_t drawn = 0;
-  for (size_t i = 0; i < cloud.points.size(); ++i) {
-    const Eigen::Vector3f& p = cloud.points[i];
+  for (size_t i = range.begin; i < range.end; ++i) {
+    const Eigen::Vector3f& p = positions_[i];
     const float w = m[3] * p.x() + m[7] * p.y() + m[11] * p.z() + m[15];
     if (!(w > 1e-6f)) continue;
     const float inv_w = 1.0f / w;
@@ -45,27 +96,38 @@ size_t PointSplat::Draw(const PointCloud& cloud, const Eigen::Matrix4f& clip_fro
     const int px = static_cast<int>((x + 1.0f) * half_w);
     const int py = static_cast<int>((y + 1.0f) * half_h);
     const float depth = 0.5f * z + 0.5f;
-    std::uint32_t rgba = uniform_rgba;
-    if (per_point_color) std::memcpy(&rgba, &cloud.colors[i], 4);
-    const std::uint32_t id = EncodePickId(cloud.pick, static_cast<std::uint32_t>(i));
+    std::uint32_t depth_bits;  // positive floats order like their bit patterns
+    std::memcpy(&depth_bits, &depth, 4);
+    const std::uint64_t key = (std::uint64_t{depth_bits} << 32) | i;
     ++drawn;
-    for (int dy = lo; dy < lo + size; ++dy) {
-      const int yy = py + dy;
-      if (yy < 0 || yy >= height_) continue;
-      for (int dx = lo; dx < lo + size; ++dx) {
-        const int xx = px + dx;
-        if (xx < 0 || xx >= width_) continue;
-        const size_t k = static_cast<size_t>(yy) * width_ + xx;
-        if (depth < depth_[k]) {
-          depth_[k] = depth;
-          rgba_[k] = rgba;
-          ids_[k] = id;
-        }
+    if (size == 1) {
+      std::uint64_t& slot = keys_[static_cast<size_t>(py) * width_ + px];
+      slot = std::min(slot, key);
+      continue;
+    }
+    for (int yy = std::max(py + lo, 0); yy < std::min(py + lo + size, height_); ++yy) {
+      for (int xx = std::max(px + lo, 0); xx < std::min(px + lo + size, width_); ++xx) {
+        std::uint64_t& slot = keys_[static_cast<size_t>(yy) * width_ + xx];
+        slot = std::min(slot, key);
       }
     }
   }
-  touched_ = touched_ || drawn > 0;
   return drawn;
+}
+
+void PointSplat::Resolve() {
+  for (size_t k = 0; k < keys_.size(); ++k) {
+    const std::uint64_t key = keys_[k];
+    if (key == kEmpty) {
+      depth_[k] = 1.0f;
+      continue;
+    }
+    const std::uint32_t depth_bits = static_cast<std::uint32_t>(key >> 32);
+    const std::uint32_t point = static_cast<std::uint32_t>(key);
+    std::memcpy(&depth_[k], &depth_bits, 4);
+    color_and_id_[2 * k] = rgba_[point];
+    color_and_id_[2 * k + 1] = ids_[point];
+  }
 }
 
 }  // namespace lineloc::render

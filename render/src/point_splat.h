@@ -9,32 +9,42 @@
 
 namespace lineloc::render {
 
-// Draws point clouds on the CPU into colour / depth / id buffers of the viewport, with a depth
-// test; the renderer composites them with depth, so points and GL geometry occlude each other.
-// On llvmpipe this is ~20x cheaper than GL_POINTS (0.35-0.65 us per point, DESIGN.md).
+// Draws point clouds on the CPU with a depth test; the renderer composites the result with
+// gl_FragDepth, so points and GL geometry occlude each other. On llvmpipe this is far cheaper
+// than GL_POINTS (0.35-0.65 us per point, DESIGN.md).
 //
-// Buffers are in GL window convention: pixel (x, y) from the bottom-left, depth in [0, 1] with
-// 1 = empty, exactly what the viewport transform of clip space gives.
+// SetClouds stores the points in Morton (Z-curve) order of a 1024^3 grid over their bounds, so
+// consecutive points land on nearby pixels. Each pixel keeps one 64-bit key, window depth bits
+// << 32 | point number: the nearest point wins with one integer compare. Resolve then writes,
+// in GL window convention (pixel (x, y) from the bottom-left), depth in [0, 1] (1 = empty) and
+// (packed RGBA8 colour, pick id) pairs.
 class PointSplat {
  public:
+  void SetClouds(const std::vector<PointCloud>& clouds);
   void Resize(int width, int height);
-  void Clear();
-  // Returns the number of points that landed in the viewport.
-  size_t Draw(const PointCloud& cloud, const Eigen::Matrix4f& clip_from_world);
+  // Splats every cloud and resolves; returns the number of points inside the view volume.
+  size_t Draw(const Eigen::Matrix4f& clip_from_world);
 
-  int width() const { return width_; }
-  int height() const { return height_; }
-  bool touched() const { return touched_; }
-  const std::vector<std::uint32_t>& rgba() const { return rgba_; }  // RGBA8 packed, memory order
+  size_t size() const { return positions_.size(); }
   const std::vector<float>& depth() const { return depth_; }
-  const std::vector<std::uint32_t>& ids() const { return ids_; }
+  const std::vector<std::uint32_t>& color_and_id() const { return color_and_id_; }
 
  private:
+  struct Range {
+    size_t begin, end;
+    int size_px;
+  };
+  size_t SplatRange(const Range& range, const Eigen::Matrix4f& clip_from_world);
+  void Resolve();
+
   int width_ = 0, height_ = 0;
-  bool touched_ = false;
-  std::vector<std::uint32_t> rgba_;
+  std::vector<Eigen::Vector3f> positions_;  // all clouds, each in Morton order
+  std::vector<std::uint32_t> rgba_;         // per point, packed Rgba
+  std::vector<std::uint32_t> ids_;          // per point, EncodePickId(kind, original index)
+  std::vector<Range> ranges_;
+  std::vector<std::uint64_t> keys_;         // per pixel
   std::vector<float> depth_;
-  std::vector<std::uint32_t> ids_;
+  std::vector<std::uint32_t> color_and_id_;
 };
 
 }  // namespace lineloc::render

@@ -15,25 +15,26 @@ struct Renderer::Impl {
   RenderTarget target;
   LineVertexBuffer world_lines, overlay_lines, overlay_triangles;
   std::vector<DrawRange> world_ranges, overlay_ranges;
-  Texture image_texture, splat_color, splat_depth, splat_ids;
+  Texture image_texture, splat_color_id, splat_depth;
   bool has_image = false, grey_image = false;
   int overlay_width = 0, overlay_height = 0;
-  std::vector<PointCloud> clouds;
   PointSplat splat_buffers;
   Rgba background;
   RenderStats stats;
+  ViewCamera last_view;
+  bool ids_current = false;  // the ID attachment holds the last frame's ids
 
   void AllocateSplat(int width, int height) {
     splat_buffers.Resize(width, height);
-    splat_color.Allocate(GL_RGBA8, width, height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    splat_color_id.Allocate(GL_RG32UI, width, height, GL_RG_INTEGER, GL_UNSIGNED_INT, nullptr);
     splat_depth.Allocate(GL_R32F, width, height, GL_RED, GL_FLOAT, nullptr);
-    splat_ids.Allocate(GL_R32UI, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
   }
   void DrawLines(const LineVertexBuffer& buffer, const std::vector<DrawRange>& ranges,
                  const Eigen::Matrix4f& clip_from_world) const;
   void DrawImage() const;
   void DrawPoints(const Eigen::Matrix4f& clip_from_world);
   void DrawOverlay() const;
+  void DrawFrame(const ViewCamera& view, bool with_ids);
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -76,7 +77,7 @@ void Renderer::SetScene(const Scene& scene) {
   }
   impl.overlay_width = scene.overlay.width > 0 ? scene.overlay.width : scene.image.width;
   impl.overlay_height = scene.overlay.height > 0 ? scene.overlay.height : scene.image.height;
-  impl.clouds = scene.clouds;
+  impl.splat_buffers.SetClouds(scene.clouds);
   impl.background = scene.background;
   impl.stats.line_vertices = impl.world_lines.size() + impl.overlay_lines.size();
   impl.stats.points = 0;
@@ -107,20 +108,15 @@ void Renderer::Impl::DrawImage() const {
 }
 
 void Renderer::Impl::DrawPoints(const Eigen::Matrix4f& clip_from_world) {
-  splat_buffers.Clear();
-  stats.points_drawn = 0;
-  for (const PointCloud& cloud : clouds) stats.points_drawn += splat_buffers.Draw(cloud, clip_from_world);
-  if (!splat_buffers.touched()) return;
-  splat_color.Upload(GL_RGBA, GL_UNSIGNED_BYTE, splat_buffers.rgba().data());
+  stats.points_drawn = splat_buffers.size() == 0 ? 0 : splat_buffers.Draw(clip_from_world);
+  if (stats.points_drawn == 0) return;
+  splat_color_id.Upload(GL_RG_INTEGER, GL_UNSIGNED_INT, splat_buffers.color_and_id().data());
   splat_depth.Upload(GL_RED, GL_FLOAT, splat_buffers.depth().data());
-  splat_ids.Upload(GL_RED_INTEGER, GL_UNSIGNED_INT, splat_buffers.ids().data());
   splat->Use();
-  splat_color.Bind(0);
+  splat_color_id.Bind(0);
   splat_depth.Bind(1);
-  splat_ids.Bind(2);
-  splat->Set("u_color", 0);
+  splat->Set("u_color_id", 0);
   splat->Set("u_depth", 1);
-  splat->Set("u_id", 2);
   overlay_lines.Bind();
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
@@ -137,33 +133,40 @@ void Renderer::Impl::DrawOverlay() const {
   gl.DrawArrays(GL_TRIANGLES, 0, overlay_triangles.size());
 }
 
-void Renderer::Render(const ViewCamera& view) {
-  Impl& impl = *impl_;
-  impl.target.Bind(true);
-  const float background[4] = {impl.background.r / 255.0f, impl.background.g / 255.0f,
-                               impl.background.b / 255.0f, 1.0f};
+void Renderer::Impl::DrawFrame(const ViewCamera& view, bool with_ids) {
+  target.Bind(with_ids);
+  const float clear_color[4] = {background.r / 255.0f, background.g / 255.0f,
+                                background.b / 255.0f, 1.0f};
   const GLuint no_id[4] = {0, 0, 0, 0};
   const float far_depth = 1.0f;
-  gl.ClearBufferfv(GL_COLOR, 0, background);
-  gl.ClearBufferuiv(GL_COLOR, 1, no_id);
+  gl.ClearBufferfv(GL_COLOR, 0, clear_color);
+  if (with_ids) gl.ClearBufferuiv(GL_COLOR, 1, no_id);
   gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
   gl.Disable(GL_BLEND);
   gl.Disable(GL_SCISSOR_TEST);
   gl.Disable(GL_CULL_FACE);
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
-  if (impl.has_image) impl.DrawImage();
+  if (has_image) DrawImage();
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
   gl.DepthMask(GL_TRUE);
   const Eigen::Matrix4f clip_from_world = view.ClipFromWorld();
-  impl.DrawLines(impl.world_lines, impl.world_ranges, clip_from_world);
-  impl.DrawPoints(clip_from_world);
+  DrawLines(world_lines, world_ranges, clip_from_world);
+  DrawPoints(clip_from_world);
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
-  impl.DrawOverlay();
+  DrawOverlay();
   gl.DepthMask(GL_TRUE);
   gl.BindVertexArray(0);
+}
+
+// Frames draw colour only; the ID buffer is drawn on demand by the first Pick() of a frame, so
+// interactive frames do not pay for it.
+void Renderer::Render(const ViewCamera& view) {
+  impl_->DrawFrame(view, false);
+  impl_->last_view = view;
+  impl_->ids_current = false;
 }
 
 Image Renderer::ReadColor() const {
@@ -186,7 +189,11 @@ Image Renderer::ReadColor() const {
   return image;
 }
 
-std::optional<PickId> Renderer::Pick(int x, int y, int radius_px) const {
+std::optional<PickId> Renderer::Pick(int x, int y, int radius_px) {
+  if (!impl_->ids_current) {
+    impl_->DrawFrame(impl_->last_view, true);
+    impl_->ids_current = true;
+  }
   const int r = std::max(radius_px, 0);
   const int x0 = std::max(x - r, 0), x1 = std::min(x + r, width() - 1);
   const int gl_y = height() - 1 - y;

@@ -36,8 +36,9 @@ class Renderer {
 
   // The colour target as RGB, row 0 at the top.
   Image ReadColor() const;
-  // The pickable item nearest to pixel (x, y) (top-left origin) within radius_px, if any.
-  std::optional<PickId> Pick(int x, int y, int radius_px = 3) const;
+  // The pickable item nearest to pixel (x, y) (top-left origin) within radius_px, if any, in
+  // the last rendered frame. The first pick after a frame draws that frame's ID buffer.
+  std::optional<PickId> Pick(int x, int y, int radius_px = 3);
   // Binds the target with only the colour attachment, viewport set: draw ImGui on top here.
   void BindColorTarget() const;
   // Copies the colour target to the window's default framebuffer (glfw), scaled to its size.
