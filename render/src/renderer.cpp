@@ -94,6 +94,7 @@ void Renderer::Impl::DrawLines(const LineVertexBuffer& buffer, const std::vector
   for (const DrawRange& range : ranges) {
     lines->Set("u_width_px", range.width_px);
     lines->Set("u_endpoint_px", range.pick_endpoints ? 6.0f : 0.0f);
+    gl.DepthMask(range.depth_write ? GL_TRUE : GL_FALSE);
     gl.DrawArrays(GL_LINES, range.first, range.count);
   }
 }
@@ -153,6 +154,7 @@ void Renderer::Impl::DrawFrame(const ViewCamera& view, bool with_ids) {
   gl.DepthMask(GL_TRUE);
   const Eigen::Matrix4f clip_from_world = view.ClipFromWorld();
   DrawLines(world_lines, world_ranges, clip_from_world);
+  gl.DepthMask(GL_TRUE);
   DrawPoints(clip_from_world);
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);

@@ -28,6 +28,10 @@ void AddRange(float width_px, bool pick_endpoints, LineBatch* batch, AddVertices
   if (range.count > 0) batch->ranges.push_back(range);
 }
 
+void MarkLastRangeUnderlay(LineBatch* batch) {
+  if (!batch->ranges.empty()) batch->ranges.back().depth_write = false;
+}
+
 void AddGrid(const Grid& grid, LineBatch* batch) {
   if (!grid.visible) return;
   const float extent = grid.spacing_m * grid.half_count;
@@ -38,6 +42,7 @@ void AddGrid(const Grid& grid, LineBatch* batch) {
       AddSegment({-extent, s, grid.z_m}, {extent, s, grid.z_m}, grid.color, 0, out);
     }
   });
+  MarkLastRangeUnderlay(batch);
   if (!grid.axes) return;
   AddRange(3.0f, false, batch, [&](std::vector<LineVertex>* out) {
     const float l = grid.axes_length_m;
@@ -46,6 +51,7 @@ void AddGrid(const Grid& grid, LineBatch* batch) {
     AddSegment(o, o + Eigen::Vector3f(0, l, 0), {60, 210, 60, 255}, 0, out);
     AddSegment(o, o + Eigen::Vector3f(0, 0, l), {70, 110, 255, 255}, 0, out);
   });
+  MarkLastRangeUnderlay(batch);
 }
 
 void AddSegments(const Segments3d& set, LineBatch* batch) {

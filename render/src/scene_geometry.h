@@ -23,6 +23,7 @@ struct DrawRange {
   int count = 0;
   float width_px = 1.0f;
   bool pick_endpoints = false;
+  bool depth_write = true;  // false: depth-tested but never hides later geometry (the grid)
 };
 
 struct LineBatch {
