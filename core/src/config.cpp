@@ -10,6 +10,14 @@ void DatasetLoadOptions::VisitFields(FieldVisitor* v) {
 std::vector<ConfigSection> LinelocConfig::Sections() {
   return {
       MakeSection("dataset", "Reading dataset folders.", &dataset),
+      MakeSection("pnp", "Initial pose from labelled 2D-3D point pairs.", &pnp),
+      MakeSection("visibility", "Which map lines the camera sees (frustum clipping).",
+                  &tracker.visibility),
+      MakeSection("matcher", "2D-3D line association gates.", &tracker.matcher),
+      MakeSection("optimizer", "Pose solver (robust point-to-line residuals).", &tracker.optimizer),
+      MakeSection("tracker", "Per-keyframe tracking: window, refinement, guard, solver mode.",
+                  &tracker),
+      MakeSection("detector", "2D line detection and post-processing.", &detector),
   };
 }
 
@@ -22,6 +30,12 @@ Status LinelocConfig::Load(const std::filesystem::path& path) {
   return Validate().WithContext(path.string() + ": ");
 }
 
-Status LinelocConfig::Validate() const { return Status::Ok(); }
+Status LinelocConfig::Validate() const {
+  std::string error;
+  if (!pnp.IsValid(&error)) return Status::InvalidArgument(error);
+  if (!tracker.IsValid(&error)) return Status::InvalidArgument(error);
+  if (!detector.IsValid(&error)) return Status::InvalidArgument(error);
+  return Status::Ok();
+}
 
 }  // namespace lineloc::core

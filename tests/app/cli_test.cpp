@@ -1,12 +1,10 @@
 // The lineloc executable end to end: output and exit codes.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 #include "lineloc/app/describe.h"
+#include "run_lineloc.h"
 #include "test_support.h"
 
 namespace lineloc::app {
@@ -14,23 +12,8 @@ namespace {
 
 using lineloc::testing::DataDir;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandRun RunLineloc(const std::string& args) {
-  CommandRun run;
-  const std::string command = std::string(LINELOC_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using lineloc::testing::CommandRun;
+using lineloc::testing::RunLineloc;
 
 TEST(Cli, HelpListsCommands) {
   const CommandRun run = RunLineloc("--help");
@@ -77,6 +60,26 @@ TEST(Cli, ConfigDumpIsValidConfig) {
   const auto path = lineloc::testing::WriteFile(dir, "c.yaml", dump.output);
   EXPECT_EQ(RunLineloc("config --check " + path.string()).exit_code, 0);
   EXPECT_EQ(RunLineloc("info " + path.string()).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace lineloc::app
+
+namespace lineloc::app {
+namespace {
+
+TEST(CliPnp, CorridorPairsAndPairsFromAnotherMap) {
+  LINELOC_REQUIRE_DATA();
+  const std::string pairs = (DataDir() / "corridors/init_pnp_correspondences.txt").string();
+  const std::string camera = (DataDir() / "corridors/realsense.yaml").string();
+  CommandRun run = RunLineloc("pnp --pairs " + pairs + " --camera " + camera + " --map " +
+                              (DataDir() / "corridors/line_3d.txt").string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("map lines fully in view: 451 of 1547"), std::string::npos) << run.output;
+  run = RunLineloc("pnp --pairs " + pairs + " --camera " + camera + " --map " +
+                   (DataDir() / "euroc/V1_room/line_3d.txt").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("another map"), std::string::npos) << run.output;
 }
 
 }  // namespace
