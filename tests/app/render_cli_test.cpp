@@ -1,8 +1,5 @@
 // `lineloc render` end to end: screenshots without a display, and exit 2 on bad input.
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -10,6 +7,7 @@
 #include "lineloc/core/io.h"
 #include "lineloc/core/sensor_yaml.h"
 #include "lineloc/render/image.h"
+#include "run_lineloc.h"
 #include "test_support.h"
 
 namespace lineloc::app {
@@ -17,16 +15,12 @@ namespace {
 
 using lineloc::testing::DataDir;
 
-// Runs `lineloc render ARGS` with DISPLAY unset; returns the exit code, output in `output`.
+// Runs `lineloc render ARGS` without a display (the child inherits the unset DISPLAY).
 int RunRender(const std::string& args, std::string* output) {
-  const std::string command = "env -u DISPLAY " + std::string(LINELOC_BINARY) + " render " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return -1;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output->append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  unsetenv("DISPLAY");
+  const lineloc::testing::CommandRun run = lineloc::testing::RunLineloc("render " + args);
+  *output += run.output;
+  return run.exit_code;
 }
 
 std::string Quote(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
