@@ -108,8 +108,12 @@ void Renderer::Impl::DrawImage() const {
   gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }
 
+// The GL work queued so far is flushed first: llvmpipe's threads rasterise it while this
+// thread splats the points.
 void Renderer::Impl::DrawPoints(const Eigen::Matrix4f& clip_from_world) {
-  stats.points_drawn = splat_buffers.size() == 0 ? 0 : splat_buffers.Draw(clip_from_world);
+  if (splat_buffers.size() == 0) return;
+  gl.Flush();
+  stats.points_drawn = splat_buffers.Draw(clip_from_world);
   if (stats.points_drawn == 0) return;
   splat_color_id.Upload(GL_RG_INTEGER, GL_UNSIGNED_INT, splat_buffers.color_and_id().data());
   splat_depth.Upload(GL_RED, GL_FLOAT, splat_buffers.depth().data());

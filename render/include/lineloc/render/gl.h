@@ -35,6 +35,7 @@ using GlProcAddress = void* (*)(const char* name);
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                       \
   X(PFNGLREADPIXELSPROC, ReadPixels)                         \
   X(PFNGLFINISHPROC, Finish)                                 \
+  X(PFNGLFLUSHPROC, Flush)                                   \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                         \
   X(PFNGLDRAWELEMENTSBASEVERTEXPROC, DrawElementsBaseVertex) \
   X(PFNGLGENBUFFERSPROC, GenBuffers)                         \
