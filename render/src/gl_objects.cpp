@@ -88,10 +88,11 @@ bool RenderTarget::Resize(int width, int height, std::string* error) {
   return true;
 }
 
-void RenderTarget::Bind(bool with_ids) const {
+void RenderTarget::Bind(Pass pass) const {
   gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-  const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  gl.DrawBuffers(with_ids ? 2 : 1, both);
+  const GLenum color[] = {GL_COLOR_ATTACHMENT0, GL_NONE};
+  const GLenum ids[] = {GL_NONE, GL_COLOR_ATTACHMENT1};
+  gl.DrawBuffers(2, pass == Pass::kColor ? color : ids);
   gl.Viewport(0, 0, width(), height());
 }
 

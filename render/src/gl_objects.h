@@ -57,8 +57,10 @@ class RenderTarget {
   RenderTarget& operator=(const RenderTarget&) = delete;
 
   [[nodiscard]] bool Resize(int width, int height, std::string* error);
-  // Binds with both attachments drawn (true) or the colour only (false); sets the viewport.
-  void Bind(bool with_ids) const;
+  enum class Pass { kColor, kIds };
+  // Binds with only the colour (kColor) or only the pick-id (kIds) attachment drawn; sets the
+  // viewport. Both share the depth attachment.
+  void Bind(Pass pass) const;
   GLuint framebuffer() const { return framebuffer_; }
   int width() const { return color_.width(); }
   int height() const { return color_.height(); }

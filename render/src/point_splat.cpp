@@ -64,15 +64,14 @@ void PointSplat::Resize(int width, int height) {
   height_ = height;
   const size_t pixels = static_cast<size_t>(width) * height;
   keys_.assign(pixels, kEmpty);
-  depth_.assign(pixels, 1.0f);
-  color_and_id_.assign(2 * pixels, 0);
+  resolved_.assign(2 * pixels, 0);
 }
 
-size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world) {
+size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world, bool ids) {
   std::fill(keys_.begin(), keys_.end(), kEmpty);
   size_t drawn = 0;
   for (const Range& range : ranges_) drawn += SplatRange(range, clip_from_world);
-  Resolve();
+  Resolve(ids);
   return drawn;
 }
 
@@ -115,18 +114,17 @@ size_t PointSplat::SplatRange(const Range& range, const Eigen::Matrix4f& clip_fr
   return drawn;
 }
 
-void PointSplat::Resolve() {
+void PointSplat::Resolve(bool ids) {
+  constexpr std::uint32_t kOneBits = 0x3f800000u;  // 1.0f
+  const std::vector<std::uint32_t>& values = ids ? ids_ : rgba_;
   for (size_t k = 0; k < keys_.size(); ++k) {
     const std::uint64_t key = keys_[k];
     if (key == kEmpty) {
-      depth_[k] = 1.0f;
+      resolved_[2 * k + 1] = kOneBits;
       continue;
     }
-    const std::uint32_t depth_bits = static_cast<std::uint32_t>(key >> 32);
-    const std::uint32_t point = static_cast<std::uint32_t>(key);
-    std::memcpy(&depth_[k], &depth_bits, 4);
-    color_and_id_[2 * k] = rgba_[point];
-    color_and_id_[2 * k + 1] = ids_[point];
+    resolved_[2 * k] = values[static_cast<std::uint32_t>(key)];
+    resolved_[2 * k + 1] = static_cast<std::uint32_t>(key >> 32);
   }
 }
 

@@ -16,18 +16,18 @@ namespace lineloc::render {
 // SetClouds stores the points in Morton (Z-curve) order of a 1024^3 grid over their bounds, so
 // consecutive points land on nearby pixels. Each pixel keeps one 64-bit key, window depth bits
 // << 32 | point number: the nearest point wins with one integer compare. Resolve then writes,
-// in GL window convention (pixel (x, y) from the bottom-left), depth in [0, 1] (1 = empty) and
-// (packed RGBA8 colour, pick id) pairs.
+// in GL window convention (pixel (x, y) from the bottom-left), one (value, depth bits) pair per
+// pixel: value = the packed RGBA8 colour, or the pick id for the ID pass; depth 1.0 = empty.
 class PointSplat {
  public:
   void SetClouds(const std::vector<PointCloud>& clouds);
   void Resize(int width, int height);
-  // Splats every cloud and resolves; returns the number of points inside the view volume.
-  size_t Draw(const Eigen::Matrix4f& clip_from_world);
+  // Splats every cloud and resolves colours (or pick ids); returns the number of points inside
+  // the view volume.
+  size_t Draw(const Eigen::Matrix4f& clip_from_world, bool ids);
 
   size_t size() const { return positions_.size(); }
-  const std::vector<float>& depth() const { return depth_; }
-  const std::vector<std::uint32_t>& color_and_id() const { return color_and_id_; }
+  const std::vector<std::uint32_t>& resolved() const { return resolved_; }
 
  private:
   struct Range {
@@ -35,7 +35,7 @@ class PointSplat {
     int size_px;
   };
   size_t SplatRange(const Range& range, const Eigen::Matrix4f& clip_from_world);
-  void Resolve();
+  void Resolve(bool ids);
 
   int width_ = 0, height_ = 0;
   std::vector<Eigen::Vector3f> positions_;  // all clouds, each in Morton order
@@ -43,8 +43,7 @@ class PointSplat {
   std::vector<std::uint32_t> ids_;          // per point, EncodePickId(kind, original index)
   std::vector<Range> ranges_;
   std::vector<std::uint64_t> keys_;         // per pixel
-  std::vector<float> depth_;
-  std::vector<std::uint32_t> color_and_id_;
+  std::vector<std::uint32_t> resolved_;  // per pixel: value, depth bits
 };
 
 }  // namespace lineloc::render

@@ -39,7 +39,7 @@ const std::vector<ProgramSpec>& BuiltinProgramSpecs() {
        {"u_clip_from_world", "u_viewport_px", "u_width_px", "u_endpoint_px"}},
       {"flat", "flat.vert", "", "flat.frag", {"u_clip_from_world", "u_point_size_px"}},
       {"image", "image.vert", "", "image.frag", {"u_image", "u_grey"}},
-      {"splat", "splat.vert", "", "splat.frag", {"u_color_id", "u_depth"}},
+      {"splat", "splat.vert", "", "splat.frag", {"u_splat"}},
       {"imgui", "imgui.vert", "", "imgui.frag", {"u_clip_from_screen", "u_texture"}},
   };
   return specs;

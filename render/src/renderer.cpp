@@ -15,7 +15,7 @@ struct Renderer::Impl {
   RenderTarget target;
   LineVertexBuffer world_lines, overlay_lines, overlay_triangles;
   std::vector<DrawRange> world_ranges, overlay_ranges;
-  Texture image_texture, splat_color_id, splat_depth;
+  Texture image_texture, splat_texture;
   bool has_image = false, grey_image = false;
   int overlay_width = 0, overlay_height = 0;
   PointSplat splat_buffers;
@@ -26,15 +26,14 @@ struct Renderer::Impl {
 
   void AllocateSplat(int width, int height) {
     splat_buffers.Resize(width, height);
-    splat_color_id.Allocate(GL_RG32UI, width, height, GL_RG_INTEGER, GL_UNSIGNED_INT, nullptr);
-    splat_depth.Allocate(GL_R32F, width, height, GL_RED, GL_FLOAT, nullptr);
+    splat_texture.Allocate(GL_RG32UI, width, height, GL_RG_INTEGER, GL_UNSIGNED_INT, nullptr);
   }
   void DrawLines(const LineVertexBuffer& buffer, const std::vector<DrawRange>& ranges,
                  const Eigen::Matrix4f& clip_from_world) const;
   void DrawImage() const;
-  void DrawPoints(const Eigen::Matrix4f& clip_from_world);
+  void DrawPoints(const Eigen::Matrix4f& clip_from_world, bool ids);
   void DrawOverlay() const;
-  void DrawFrame(const ViewCamera& view, bool with_ids);
+  void DrawFrame(const ViewCamera& view, RenderTarget::Pass pass);
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -110,18 +109,15 @@ void Renderer::Impl::DrawImage() const {
 
 // The GL work queued so far is flushed first: llvmpipe's threads rasterise it while this
 // thread splats the points.
-void Renderer::Impl::DrawPoints(const Eigen::Matrix4f& clip_from_world) {
+void Renderer::Impl::DrawPoints(const Eigen::Matrix4f& clip_from_world, bool ids) {
   if (splat_buffers.size() == 0) return;
   gl.Flush();
-  stats.points_drawn = splat_buffers.Draw(clip_from_world);
+  stats.points_drawn = splat_buffers.Draw(clip_from_world, ids);
   if (stats.points_drawn == 0) return;
-  splat_color_id.Upload(GL_RG_INTEGER, GL_UNSIGNED_INT, splat_buffers.color_and_id().data());
-  splat_depth.Upload(GL_RED, GL_FLOAT, splat_buffers.depth().data());
+  splat_texture.Upload(GL_RG_INTEGER, GL_UNSIGNED_INT, splat_buffers.resolved().data());
   splat->Use();
-  splat_color_id.Bind(0);
-  splat_depth.Bind(1);
-  splat->Set("u_color_id", 0);
-  splat->Set("u_depth", 1);
+  splat_texture.Bind(0);
+  splat->Set("u_splat", 0);
   overlay_lines.Bind();
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
@@ -138,14 +134,20 @@ void Renderer::Impl::DrawOverlay() const {
   gl.DrawArrays(GL_TRIANGLES, 0, overlay_triangles.size());
 }
 
-void Renderer::Impl::DrawFrame(const ViewCamera& view, bool with_ids) {
-  target.Bind(with_ids);
+// The colour pass writes colour and depth; the pick pass draws the same frame into the id
+// attachment and depth only, so the colour image stays as it was.
+void Renderer::Impl::DrawFrame(const ViewCamera& view, RenderTarget::Pass pass) {
+  const bool ids = pass == RenderTarget::Pass::kIds;
+  target.Bind(pass);
   const float clear_color[4] = {background.r / 255.0f, background.g / 255.0f,
                                 background.b / 255.0f, 1.0f};
   const GLuint no_id[4] = {0, 0, 0, 0};
   const float far_depth = 1.0f;
-  gl.ClearBufferfv(GL_COLOR, 0, clear_color);
-  if (with_ids) gl.ClearBufferuiv(GL_COLOR, 1, no_id);
+  if (ids) {
+    gl.ClearBufferuiv(GL_COLOR, 1, no_id);
+  } else {
+    gl.ClearBufferfv(GL_COLOR, 0, clear_color);
+  }
   gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
   gl.Disable(GL_BLEND);
   gl.Disable(GL_SCISSOR_TEST);
@@ -159,7 +161,7 @@ void Renderer::Impl::DrawFrame(const ViewCamera& view, bool with_ids) {
   const Eigen::Matrix4f clip_from_world = view.ClipFromWorld();
   DrawLines(world_lines, world_ranges, clip_from_world);
   gl.DepthMask(GL_TRUE);
-  DrawPoints(clip_from_world);
+  DrawPoints(clip_from_world, ids);
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
   DrawOverlay();
@@ -170,7 +172,7 @@ void Renderer::Impl::DrawFrame(const ViewCamera& view, bool with_ids) {
 // Frames draw colour only; the ID buffer is drawn on demand by the first Pick() of a frame, so
 // interactive frames do not pay for it.
 void Renderer::Render(const ViewCamera& view) {
-  impl_->DrawFrame(view, false);
+  impl_->DrawFrame(view, RenderTarget::Pass::kColor);
   impl_->last_view = view;
   impl_->ids_current = false;
 }
@@ -197,7 +199,7 @@ Image Renderer::ReadColor() const {
 
 std::optional<PickId> Renderer::Pick(int x, int y, int radius_px) {
   if (!impl_->ids_current) {
-    impl_->DrawFrame(impl_->last_view, true);
+    impl_->DrawFrame(impl_->last_view, RenderTarget::Pass::kIds);
     impl_->ids_current = true;
   }
   const int r = std::max(radius_px, 0);
@@ -226,7 +228,7 @@ std::optional<PickId> Renderer::Pick(int x, int y, int radius_px) {
   return best;
 }
 
-void Renderer::BindColorTarget() const { impl_->target.Bind(false); }
+void Renderer::BindColorTarget() const { impl_->target.Bind(RenderTarget::Pass::kColor); }
 
 void Renderer::PresentToDefaultFramebuffer(int width, int height) const {
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, impl_->target.framebuffer());

@@ -100,6 +100,7 @@ TEST_F(OsmesaTest, PickingNamesTheLineTheEndpointAndThePoint) {
   scene.clouds.push_back(cloud);
   renderer->SetScene(scene);
   renderer->Render(StraightView(kWidth, kHeight));
+  const Image before_picking = renderer->ReadColor();
   // Segment 1 (index 42) runs at v = cy + 100 * 0.3 / 2 = 74.5, u = 54.5 ... 104.5.
   const auto body = renderer->Pick(80, 74, 2);
   ASSERT_TRUE(body.has_value());
@@ -118,6 +119,8 @@ TEST_F(OsmesaTest, PickingNamesTheLineTheEndpointAndThePoint) {
   EXPECT_EQ(point->kind, PickKind::kPoint);
   EXPECT_EQ(point->index, 1u);
   EXPECT_FALSE(renderer->Pick(5, 5, 2).has_value());
+  // The ID pass draws into the id attachment only: the colour image is untouched.
+  EXPECT_EQ(CompareRgb(renderer->ReadColor(), before_picking, 0).max_abs, 0);
 }
 
 TEST_F(OsmesaTest, OverlayPixelsAndReadBackRowsAreTopDown) {
