@@ -122,10 +122,13 @@ int RunMapView(const RenderArgs& args, const core::LineMap& map) {
   std::string error;
   if (!args.size.empty() && !ParseSize(args.size, &width, &height, &error)) return ReportError(error);
   MapScene map_scene = BuildMapScene(map, trajectories);
-  if (!args.camera_path.empty() && !trajectories.empty()) {
-    core::CameraCalibration calibration;
+  core::CameraCalibration calibration;
+  const bool has_camera = !args.camera_path.empty();
+  if (has_camera) {
     const core::Status status = core::ReadCameraCalibration(args.camera_path, &calibration);
     if (!status.ok()) return ReportError(status.message());
+  }
+  if (has_camera && !trajectories.empty()) {
     const std::vector<core::StampedPose>& poses = trajectories.front().poses;
     for (size_t i = 0; i < poses.size(); i += std::max<size_t>(poses.size() / 8, 1)) {
       map_scene.scene.frustums.push_back(FrustumDrawList(
@@ -142,9 +145,16 @@ int RunMapView(const RenderArgs& args, const core::LineMap& map) {
     if (trajectories.empty() || trajectories.front().empty()) {
       return ReportError("--view follow needs --trajectory FILE (it follows its pose at --frame)");
     }
+    // The camera of the pose: body pose * body_from_cam with --camera, else the pose itself.
     const auto& poses = trajectories.front().poses;
     const size_t index = std::min<size_t>(std::max(args.frame, 0), poses.size() - 1);
-    view = render::FollowView(ToIsometry(poses[index].pose), 2.5, 1.2, width, height);
+    const core::Rigid3d map_from_cam =
+        has_camera ? poses[index].pose * calibration.body_from_cam : poses[index].pose;
+    view = render::FollowView(ToIsometry(map_from_cam), 2.5, 1.2, width, height);
+    if (has_camera) {
+      map_scene.scene.frustums.push_back(
+          FrustumDrawList(calibration.camera, map_from_cam, {255, 230, 60, 255}, 0.5f));
+    }
   }
   if (!RenderToPng(map_scene.scene, view, width, height, args.out_path, &error)) {
     return ReportError(error);
@@ -160,9 +170,9 @@ std::function<int()> SetupRender(CLI::App* sub) {
       ->check(CLI::IsMember({"map", "top", "follow", "image"}));
   sub->add_option("--map", args->map_path, "3D line map (line_3d.txt)")->required();
   sub->add_option("--trajectory", args->trajectory_paths, "trajectories to draw (TUM / EuRoC csv)");
-  sub->add_option("--camera", args->camera_path, "camera yaml: draws frustums along the first trajectory");
+  sub->add_option("--camera", args->camera_path, "camera yaml (body_from_cam, K): frustums along the first trajectory; the follow view follows that camera");
   sub->add_option("--dataset", args->dataset_path, "EuRoC or simulated dataset folder (image view)");
-  sub->add_option("--frame", args->frame, "frame index (image view; follow view pose index)");
+  sub->add_option("--frame", args->frame, "frame index (image view) or pose index (follow view)");
   sub->add_option("--pose-from", args->pose_from,
                   "gt (dataset ground truth) or a trajectory FILE of the body (or camera) in the map");
   sub->add_option("--size", args->size, "WxH pixels (map: 1280x720, image: the image's size)");
