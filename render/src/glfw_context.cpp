@@ -19,6 +19,16 @@ void RecordGlfwError(int code, const char* description) {
   LastGlfwError() = "GLFW error " + std::to_string(code) + ": " + description;
 }
 
+// Windows alive in this process: GLFW is terminated with the last one.
+int& OpenWindows() {
+  static int count = 0;
+  return count;
+}
+
+void ReleaseGlfw() {
+  if (--OpenWindows() == 0) glfwTerminate();
+}
+
 void* GlfwProcAddress(const char* name) {
   return reinterpret_cast<void*>(glfwGetProcAddress(name));
 }
@@ -28,7 +38,7 @@ class GlfwContext final : public Context {
   explicit GlfwContext(GLFWwindow* window) : window_(window) {}
   ~GlfwContext() override {
     glfwDestroyWindow(window_);
-    glfwTerminate();
+    ReleaseGlfw();
   }
 
   const char* backend() const override { return "glfw"; }
@@ -63,6 +73,7 @@ std::unique_ptr<Context> CreateGlfwContext(const ContextOptions& options, std::s
     if (error) *error = "glfwInit failed: " + LastGlfwError();
     return nullptr;
   }
+  ++OpenWindows();
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -72,7 +83,7 @@ std::unique_ptr<Context> CreateGlfwContext(const ContextOptions& options, std::s
       glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (!window) {
     if (error) *error = "cannot open a GL 3.3 core window: " + LastGlfwError();
-    glfwTerminate();
+    ReleaseGlfw();
     return nullptr;
   }
   auto context = std::make_unique<GlfwContext>(window);
