@@ -27,7 +27,32 @@ std::uint32_t Pack(Rgba color) {
 
 }  // namespace
 
+// FNV-1a over the clouds' points, colours, sizes and pick kinds: SetClouds skips the Morton
+// sort when the GUI re-sends an unchanged cloud with a changed scene.
+static std::uint64_t Fingerprint(const std::vector<PointCloud>& clouds) {
+  std::uint64_t hash = 1469598103934665603ull;
+  auto mix = [&hash](const void* data, size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; i += 8) {
+      std::uint64_t word = 0;
+      std::memcpy(&word, p + i, std::min<size_t>(8, bytes - i));
+      hash = (hash ^ word) * 1099511628211ull;
+    }
+  };
+  for (const PointCloud& cloud : clouds) {
+    mix(cloud.points.data(), cloud.points.size() * sizeof(Eigen::Vector3f));
+    mix(cloud.colors.data(), cloud.colors.size() * sizeof(Rgba));
+    const int header[3] = {cloud.size_px, static_cast<int>(cloud.pick), static_cast<int>(cloud.points.size())};
+    mix(header, sizeof(header));
+    mix(&cloud.color, sizeof(Rgba));
+  }
+  return hash;
+}
+
 void PointSplat::SetClouds(const std::vector<PointCloud>& clouds) {
+  const std::uint64_t fingerprint = Fingerprint(clouds);
+  if (fingerprint == fingerprint_ && !ranges_.empty()) return;
+  fingerprint_ = fingerprint;
   positions_.clear();
   rgba_.clear();
   ids_.clear();

@@ -146,6 +146,29 @@ TEST_F(OsmesaTest, OverlayPixelsAndReadBackRowsAreTopDown) {
   EXPECT_EQ(picked->kind, PickKind::kOverlayPoint);
 }
 
+TEST_F(OsmesaTest, ANewSceneReplacesTheOldPoints) {
+  auto renderer = MakeRenderer();
+  Scene scene = EmptyScene();
+  PointCloud cloud;
+  cloud.points = {{0.0f, 0.0f, 2.0f}};
+  cloud.size_px = 3;
+  scene.clouds.push_back(cloud);
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  EXPECT_EQ(renderer->ReadColor().At(80, 60)[0], 255);
+  scene.clouds[0].points[0].x() = 0.4f;  // 20 px to the right
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  const Image moved = renderer->ReadColor();
+  EXPECT_EQ(moved.At(80, 60)[0], 0);
+  EXPECT_EQ(moved.At(100, 60)[0], 255);
+  scene.clouds.clear();
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  EXPECT_EQ(renderer->ReadColor().At(100, 60)[0], 0);
+  EXPECT_EQ(renderer->stats().points, 0u);
+}
+
 TEST_F(OsmesaTest, ResizeChangesTheTargetAndRejectsNonsense) {
   auto renderer = MakeRenderer();
   std::string error;
