@@ -15,5 +15,7 @@ mkdir -p "$root/out"
 echo "no display: headless screenshots in $root/out"
 "$bin" gui --frame 60 --screenshot "$root/out/gui_sample.png"
 "$bin" track --dataset "$sample/sequence" --map "$sample/room_lines.txt" --out "$root/out/sample_tracked.tum"
-"$bin" render --view map --map "$sample/room_lines.txt" --trajectory "$root/out/sample_tracked.tum" \
-  --out "$root/out/sample_map.png"
+"$bin" render --view map --map "$sample/room_lines.txt" --trajectory "$sample/sequence/groundtruth.tum" \
+  --trajectory "$root/out/sample_tracked.tum" --camera "$sample/camera.yaml" --out "$root/out/sample_map.png"
+"$bin" render --view top --map "$sample/room_lines.txt" --trajectory "$root/out/sample_tracked.tum" \
+  --camera "$sample/camera.yaml" --out "$root/out/sample_top.png"

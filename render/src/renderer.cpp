@@ -15,25 +15,25 @@ struct Renderer::Impl {
   RenderTarget target;
   LineVertexBuffer world_lines, overlay_lines, overlay_triangles;
   std::vector<DrawRange> world_ranges, overlay_ranges;
-  Texture image_texture, splat_color, splat_depth, splat_ids;
+  Texture image_texture, splat_texture;
   bool has_image = false, grey_image = false;
   int overlay_width = 0, overlay_height = 0;
-  std::vector<PointCloud> clouds;
   PointSplat splat_buffers;
   Rgba background;
   RenderStats stats;
+  ViewCamera last_view;
+  bool ids_current = false;  // the ID attachment holds the last frame's ids
 
   void AllocateSplat(int width, int height) {
     splat_buffers.Resize(width, height);
-    splat_color.Allocate(GL_RGBA8, width, height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    splat_depth.Allocate(GL_R32F, width, height, GL_RED, GL_FLOAT, nullptr);
-    splat_ids.Allocate(GL_R32UI, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+    splat_texture.Allocate(GL_RG32UI, width, height, GL_RG_INTEGER, GL_UNSIGNED_INT, nullptr);
   }
   void DrawLines(const LineVertexBuffer& buffer, const std::vector<DrawRange>& ranges,
                  const Eigen::Matrix4f& clip_from_world) const;
   void DrawImage() const;
-  void DrawPoints(const Eigen::Matrix4f& clip_from_world);
+  void DrawPoints(const Eigen::Matrix4f& clip_from_world, bool ids);
   void DrawOverlay() const;
+  void DrawFrame(const ViewCamera& view, RenderTarget::Pass pass);
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -76,7 +76,7 @@ void Renderer::SetScene(const Scene& scene) {
   }
   impl.overlay_width = scene.overlay.width > 0 ? scene.overlay.width : scene.image.width;
   impl.overlay_height = scene.overlay.height > 0 ? scene.overlay.height : scene.image.height;
-  impl.clouds = scene.clouds;
+  impl.splat_buffers.SetClouds(scene.clouds);
   impl.background = scene.background;
   impl.stats.line_vertices = impl.world_lines.size() + impl.overlay_lines.size();
   impl.stats.points = 0;
@@ -93,6 +93,7 @@ void Renderer::Impl::DrawLines(const LineVertexBuffer& buffer, const std::vector
   for (const DrawRange& range : ranges) {
     lines->Set("u_width_px", range.width_px);
     lines->Set("u_endpoint_px", range.pick_endpoints ? 6.0f : 0.0f);
+    gl.DepthMask(range.depth_write ? GL_TRUE : GL_FALSE);
     gl.DrawArrays(GL_LINES, range.first, range.count);
   }
 }
@@ -106,21 +107,17 @@ void Renderer::Impl::DrawImage() const {
   gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }
 
-void Renderer::Impl::DrawPoints(const Eigen::Matrix4f& clip_from_world) {
-  splat_buffers.Clear();
-  stats.points_drawn = 0;
-  for (const PointCloud& cloud : clouds) stats.points_drawn += splat_buffers.Draw(cloud, clip_from_world);
-  if (!splat_buffers.touched()) return;
-  splat_color.Upload(GL_RGBA, GL_UNSIGNED_BYTE, splat_buffers.rgba().data());
-  splat_depth.Upload(GL_RED, GL_FLOAT, splat_buffers.depth().data());
-  splat_ids.Upload(GL_RED_INTEGER, GL_UNSIGNED_INT, splat_buffers.ids().data());
+// The GL work queued so far is flushed first: llvmpipe's threads rasterise it while this
+// thread splats the points.
+void Renderer::Impl::DrawPoints(const Eigen::Matrix4f& clip_from_world, bool ids) {
+  if (splat_buffers.size() == 0) return;
+  gl.Flush();
+  stats.points_drawn = splat_buffers.Draw(clip_from_world, ids);
+  if (stats.points_drawn == 0) return;
+  splat_texture.Upload(GL_RG_INTEGER, GL_UNSIGNED_INT, splat_buffers.resolved().data());
   splat->Use();
-  splat_color.Bind(0);
-  splat_depth.Bind(1);
-  splat_ids.Bind(2);
-  splat->Set("u_color", 0);
-  splat->Set("u_depth", 1);
-  splat->Set("u_id", 2);
+  splat_texture.Bind(0);
+  splat->Set("u_splat", 0);
   overlay_lines.Bind();
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
@@ -137,33 +134,47 @@ void Renderer::Impl::DrawOverlay() const {
   gl.DrawArrays(GL_TRIANGLES, 0, overlay_triangles.size());
 }
 
-void Renderer::Render(const ViewCamera& view) {
-  Impl& impl = *impl_;
-  impl.target.Bind(true);
-  const float background[4] = {impl.background.r / 255.0f, impl.background.g / 255.0f,
-                               impl.background.b / 255.0f, 1.0f};
+// The colour pass writes colour and depth; the pick pass draws the same frame into the id
+// attachment and depth only, so the colour image stays as it was.
+void Renderer::Impl::DrawFrame(const ViewCamera& view, RenderTarget::Pass pass) {
+  const bool ids = pass == RenderTarget::Pass::kIds;
+  target.Bind(pass);
+  const float clear_color[4] = {background.r / 255.0f, background.g / 255.0f,
+                                background.b / 255.0f, 1.0f};
   const GLuint no_id[4] = {0, 0, 0, 0};
   const float far_depth = 1.0f;
-  gl.ClearBufferfv(GL_COLOR, 0, background);
-  gl.ClearBufferuiv(GL_COLOR, 1, no_id);
+  if (ids) {
+    gl.ClearBufferuiv(GL_COLOR, 1, no_id);
+  } else {
+    gl.ClearBufferfv(GL_COLOR, 0, clear_color);
+  }
   gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
   gl.Disable(GL_BLEND);
   gl.Disable(GL_SCISSOR_TEST);
   gl.Disable(GL_CULL_FACE);
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
-  if (impl.has_image) impl.DrawImage();
+  if (has_image) DrawImage();
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
   gl.DepthMask(GL_TRUE);
   const Eigen::Matrix4f clip_from_world = view.ClipFromWorld();
-  impl.DrawLines(impl.world_lines, impl.world_ranges, clip_from_world);
-  impl.DrawPoints(clip_from_world);
+  DrawLines(world_lines, world_ranges, clip_from_world);
+  gl.DepthMask(GL_TRUE);
+  DrawPoints(clip_from_world, ids);
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
-  impl.DrawOverlay();
+  DrawOverlay();
   gl.DepthMask(GL_TRUE);
   gl.BindVertexArray(0);
+}
+
+// Frames draw colour only; the ID buffer is drawn on demand by the first Pick() of a frame, so
+// interactive frames do not pay for it.
+void Renderer::Render(const ViewCamera& view) {
+  impl_->DrawFrame(view, RenderTarget::Pass::kColor);
+  impl_->last_view = view;
+  impl_->ids_current = false;
 }
 
 Image Renderer::ReadColor() const {
@@ -186,7 +197,11 @@ Image Renderer::ReadColor() const {
   return image;
 }
 
-std::optional<PickId> Renderer::Pick(int x, int y, int radius_px) const {
+std::optional<PickId> Renderer::Pick(int x, int y, int radius_px) {
+  if (!impl_->ids_current) {
+    impl_->DrawFrame(impl_->last_view, RenderTarget::Pass::kIds);
+    impl_->ids_current = true;
+  }
   const int r = std::max(radius_px, 0);
   const int x0 = std::max(x - r, 0), x1 = std::min(x + r, width() - 1);
   const int gl_y = height() - 1 - y;
@@ -213,7 +228,7 @@ std::optional<PickId> Renderer::Pick(int x, int y, int radius_px) const {
   return best;
 }
 
-void Renderer::BindColorTarget() const { impl_->target.Bind(false); }
+void Renderer::BindColorTarget() const { impl_->target.Bind(RenderTarget::Pass::kColor); }
 
 void Renderer::PresentToDefaultFramebuffer(int width, int height) const {
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, impl_->target.framebuffer());
