@@ -18,6 +18,8 @@ std::vector<ConfigSection> LinelocConfig::Sections() {
       MakeSection("tracker", "Per-keyframe tracking: window, refinement, guard, solver mode.",
                   &tracker),
       MakeSection("detector", "2D line detection and post-processing.", &detector),
+      MakeSection("extraction", "3D line extraction from point clouds (extract-lines).",
+                  &extraction),
   };
 }
 
@@ -35,6 +37,7 @@ Status LinelocConfig::Validate() const {
   if (!pnp.IsValid(&error)) return Status::InvalidArgument(error);
   if (!tracker.IsValid(&error)) return Status::InvalidArgument(error);
   if (!detector.IsValid(&error)) return Status::InvalidArgument(error);
+  if (!extraction.IsValid(&error)) return Status::InvalidArgument("extraction: " + error);
   return Status::Ok();
 }
 

@@ -7,6 +7,7 @@
 
 #include "lineloc/core/io.h"
 #include "lineloc/core/point_cloud.h"
+#include "pcd_header.h"
 #include "ply_reader.h"
 
 #ifdef LINELOC_HAVE_PCL
@@ -40,6 +41,8 @@ class QuietPcl {
 };
 
 Status ReadPcd(const std::filesystem::path& path, PointCloud* cloud) {
+  // PCL's reader crashes on some malformed headers: check the header before handing it over.
+  LINELOC_RETURN_IF_ERROR(internal::CheckPcdHeader(path));
   pcl::PCLPointCloud2 blob;
   int result = -1;
   try {
