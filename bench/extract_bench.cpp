@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench.h"
+#include "lineloc/core/io.h"
 #include "lineloc/core/line_extraction.h"
 #include "lineloc/core/synthetic_cloud.h"
 
@@ -90,18 +91,35 @@ void PrintTable(const std::vector<SizeResult>& results) {
   }
 }
 
+int WriteCloud(size_t points, double density, const std::string& path) {
+  const core::SyntheticScene scene = core::MakeBuildingSceneForPoints(points, density);
+  core::Status status = core::WritePointCloud(path, core::SampleScene(scene, points, {}));
+  if (status.ok()) status = core::WriteLineMap(path + ".edges.txt", scene.true_edges);
+  if (!status.ok()) {
+    std::fprintf(stderr, "lineloc-bench: error: %s\n", status.message().c_str());
+    return 2;
+  }
+  std::printf("%s: %zu points, %zu true edges in %s.edges.txt\n", path.c_str(), points,
+              scene.true_edges.size(), path.c_str());
+  return 0;
+}
+
 int RunExtract(int argc, char** argv) {
   CLI::App app{"P3: 3D line extraction speed, memory and accuracy on building clouds",
                "lineloc-bench extract"};
   std::vector<size_t> sizes = {1000000, 5000000};
   int repeats = 1;
   double density = 3000.0;
-  std::string json_path;
+  std::string json_path, cloud_path;
   app.add_option("--points", sizes, "cloud sizes, points");
+  app.add_option("--write-cloud", cloud_path,
+                 "only write the first size's cloud here (.pcd/.ply) and its true edges beside it "
+                 "(<file>.edges.txt, line_3d.txt format), then exit");
   app.add_option("--repeats", repeats, "timed runs per size (median reported)")->check(CLI::PositiveNumber);
   app.add_option("--density", density, "area density of the generated clouds, points per m^2");
   app.add_option("--json", json_path, "write the named fields here");
   CLI11_PARSE(app, argc, argv);
+  if (!cloud_path.empty()) return WriteCloud(sizes.front(), density, cloud_path);
   std::vector<SizeResult> results(sizes.size());
   for (size_t i = 0; i < sizes.size(); ++i) {
     if (!RunSize(sizes[i], repeats, density, &results[i])) return 2;

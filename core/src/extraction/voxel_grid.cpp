@@ -49,6 +49,17 @@ int VoxelHash::FindOrInsert(uint64_t key, int next_index, bool* inserted) {
   }
 }
 
+int VoxelIndex::FindOrInsert(const Eigen::Vector3i& cell, int next_index, bool* inserted) {
+  bool new_block;
+  const int block = blocks_.FindOrInsert(BlockKey(cell), static_cast<int>(slots_.size() / 64),
+                                         &new_block);
+  if (new_block) slots_.resize(slots_.size() + 64, -1);
+  int& slot = slots_[static_cast<size_t>(block) * 64 + Local(cell)];
+  *inserted = slot < 0;
+  if (*inserted) slot = next_index;
+  return slot;
+}
+
 void ParallelFor(size_t n, int num_threads, const std::function<void(size_t, size_t)>& body) {
   const size_t threads = std::clamp<size_t>(num_threads, 1, std::max<size_t>(1, n / 1024));
   if (threads <= 1) {
@@ -75,8 +86,8 @@ void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_si
                                static_cast<int>(std::floor(p.y() * inverse)),
                                static_cast<int>(std::floor(p.z() * inverse)));
     bool inserted;
-    const int index = voxels->index.FindOrInsert(PackVoxel(cell.x(), cell.y(), cell.z()),
-                                                 static_cast<int>(sums.size()), &inserted);
+    const int index =
+        voxels->index.FindOrInsert(cell, static_cast<int>(sums.size()), &inserted);
     if (inserted) {
       sums.push_back(p.cast<double>());
       voxels->cells.push_back(cell);
@@ -104,7 +115,7 @@ void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_si
     counts[k] = voxels->counts[i];
     voxels->centroids[k] = (sums[i] / counts[k]).cast<float>();
     bool inserted;
-    voxels->index.FindOrInsert(order[k].first, static_cast<int>(k), &inserted);
+    voxels->index.FindOrInsert(cells[k], static_cast<int>(k), &inserted);
   }
   voxels->cells.swap(cells);
   voxels->counts.swap(counts);
@@ -140,7 +151,7 @@ void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads,
                          VoxelCloud* voxels) {
   const size_t n = voxels->size();
   // Moments of the voxel centroids per normal cell, about the cell's corner.
-  VoxelHash cell_index;
+  VoxelIndex cell_index;
   cell_index.Reserve(n / 2);
   std::vector<Eigen::Vector3i> cells;
   std::vector<Moments> moments;
@@ -151,8 +162,7 @@ void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads,
     const Eigen::Vector3i c(FloorDiv(v.x(), cell_voxels), FloorDiv(v.y(), cell_voxels),
                             FloorDiv(v.z(), cell_voxels));
     bool inserted;
-    const int k = cell_index.FindOrInsert(PackVoxel(c.x(), c.y(), c.z()),
-                                          static_cast<int>(cells.size()), &inserted);
+    const int k = cell_index.FindOrInsert(c, static_cast<int>(cells.size()), &inserted);
     if (inserted) {
       cells.push_back(c);
       moments.emplace_back();
@@ -170,7 +180,7 @@ void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads,
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
             const Eigen::Vector3i c = cells[k] + Eigen::Vector3i(dx, dy, dz);
-            const int j = cell_index.Find(PackVoxel(c.x(), c.y(), c.z()));
+            const int j = cell_index.Find(c);
             if (j >= 0) total.AddShifted(moments[j], Eigen::Vector3d(dx, dy, dz) * cell_size);
           }
         }

@@ -56,6 +56,33 @@ class VoxelHash {
   size_t size_ = 0;
 };
 
+// Cell -> index map: a hash of 4 x 4 x 4 blocks of cells, each block a dense array of 64
+// indices. Neighbouring cells share blocks, so neighbourhood queries stay in cache (a flat hash
+// of cells scatters them over a table far larger than the cache).
+class VoxelIndex {
+ public:
+  void Reserve(size_t expected_cells) {
+    blocks_.Reserve(expected_cells / 8);
+    slots_.clear();
+  }
+  int FindOrInsert(const Eigen::Vector3i& cell, int next_index, bool* inserted);
+  int Find(const Eigen::Vector3i& cell) const {
+    const int block = blocks_.Find(BlockKey(cell));
+    if (block < 0) return -1;
+    return slots_[static_cast<size_t>(block) * 64 + Local(cell)];
+  }
+
+ private:
+  static uint64_t BlockKey(const Eigen::Vector3i& c) {
+    return PackVoxel(c.x() >> 2, c.y() >> 2, c.z() >> 2);  // arithmetic shift: floor(c / 4)
+  }
+  static int Local(const Eigen::Vector3i& c) {
+    return (c.x() & 3) | ((c.y() & 3) << 2) | ((c.z() & 3) << 4);
+  }
+  VoxelHash blocks_;
+  std::vector<int> slots_;
+};
+
 // The down-sampled cloud: one centroid per occupied voxel, with its normal from the voxels
 // around it.
 struct VoxelCloud {
@@ -63,7 +90,7 @@ struct VoxelCloud {
   std::vector<Eigen::Vector3i> cells;
   std::vector<Eigen::Vector3f> centroids;
   std::vector<int> counts;
-  VoxelHash index;  // packed cell -> voxel index
+  VoxelIndex index;  // cell -> voxel index
   // Filled by ComputeVoxelNormals: unit normal (zero when too few neighbours) and surface
   // variation lambda0 / (lambda0 + lambda1 + lambda2) in [0, 1/3] (1 when no normal).
   std::vector<Eigen::Vector3f> normals;
@@ -71,7 +98,7 @@ struct VoxelCloud {
 
   size_t size() const { return centroids.size(); }
   int Find(const Eigen::Vector3i& cell) const {
-    return index.Find(PackVoxel(cell.x(), cell.y(), cell.z()));
+    return index.Find(cell);
   }
 };
 
