@@ -1,6 +1,7 @@
 // `lineloc extract-lines`: the 3D line map of a point cloud (PCD or PLY), written as line_3d.txt.
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -15,9 +16,9 @@ namespace {
 
 struct ExtractArgs {
   std::string cloud, out, config;
-  double voxel_size_m = 0.0;
-  double min_length_m = 0.0;
-  int threads = -1;
+  std::optional<double> voxel_size_m;
+  std::optional<double> min_length_m;
+  std::optional<int> threads;
   bool no_intersections = false;
   bool quiet = false;
 };
@@ -27,9 +28,9 @@ core::Status ResolveOptions(const ExtractArgs& args, core::LineExtractionOptions
   core::LinelocConfig config;
   if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args.config));
   *options = config.extraction;
-  if (args.voxel_size_m > 0) options->voxel_size_m = args.voxel_size_m;
-  if (args.min_length_m > 0) options->min_segment_length_m = args.min_length_m;
-  if (args.threads >= 0) options->num_threads = args.threads;
+  if (args.voxel_size_m) options->voxel_size_m = *args.voxel_size_m;
+  if (args.min_length_m) options->min_segment_length_m = *args.min_length_m;
+  if (args.threads) options->num_threads = *args.threads;
   if (args.no_intersections) options->intersect_planes = false;
   std::string error;
   if (!options->IsValid(&error)) return core::Status::InvalidArgument("extraction options: " + error);
