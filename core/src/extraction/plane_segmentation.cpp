@@ -160,14 +160,21 @@ void SetPlane(const PlaneAccumulator& fit, PlaneRegion* plane) {
 // voxels never seed again.
 void GrowAllRegions(size_t min_voxels, GrowState* state, std::vector<PlaneAccumulator>* fits) {
   const VoxelCloud& voxels = state->voxels;
-  std::vector<int> order;
+  // Counting sort into 256 curvature bins: flattest first, O(n).
+  constexpr int kBins = 256;
+  const float max_curvature = static_cast<float>(state->options.max_seed_curvature);
+  auto bin_of = [&](size_t i) {
+    return std::min(kBins - 1, static_cast<int>(voxels.curvature[i] / max_curvature * kBins));
+  };
+  std::vector<int> bin_start(kBins + 1, 0);
   for (size_t i = 0; i < voxels.size(); ++i) {
-    if (voxels.curvature[i] <= state->options.max_seed_curvature) {
-      order.push_back(static_cast<int>(i));
-    }
+    if (voxels.curvature[i] <= max_curvature) ++bin_start[bin_of(i) + 1];
   }
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return voxels.curvature[a] < voxels.curvature[b]; });
+  for (int b = 0; b < kBins; ++b) bin_start[b + 1] += bin_start[b];
+  std::vector<int> order(bin_start[kBins]);
+  for (size_t i = 0; i < voxels.size(); ++i) {
+    if (voxels.curvature[i] <= max_curvature) order[bin_start[bin_of(i)]++] = static_cast<int>(i);
+  }
   std::vector<char> may_seed(voxels.size(), 1);
   std::vector<int> members;
   for (const int seed : order) {

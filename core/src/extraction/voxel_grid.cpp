@@ -53,11 +53,29 @@ int VoxelIndex::FindOrInsert(const Eigen::Vector3i& cell, int next_index, bool* 
   bool new_block;
   const int block = blocks_.FindOrInsert(BlockKey(cell), static_cast<int>(slots_.size() / 64),
                                          &new_block);
-  if (new_block) slots_.resize(slots_.size() + 64, -1);
+  if (new_block) {
+    slots_.resize(slots_.size() + 64, -1);
+    block_keys_.push_back(BlockKey(cell));
+  }
   int& slot = slots_[static_cast<size_t>(block) * 64 + Local(cell)];
   *inserted = slot < 0;
   if (*inserted) slot = next_index;
   return slot;
+}
+
+void VoxelIndex::RenumberInBlockOrder(std::vector<int>* new_of_old) {
+  std::vector<std::pair<uint64_t, int>> order(block_keys_.size());
+  for (size_t b = 0; b < block_keys_.size(); ++b) order[b] = {block_keys_[b], static_cast<int>(b)};
+  std::sort(order.begin(), order.end());
+  int next = 0;
+  for (const auto& [key, block] : order) {
+    for (int local = 0; local < 64; ++local) {
+      int& slot = slots_[static_cast<size_t>(block) * 64 + local];
+      if (slot < 0) continue;
+      (*new_of_old)[slot] = next;
+      slot = next++;
+    }
+  }
 }
 
 void ParallelFor(size_t n, int num_threads, const std::function<void(size_t, size_t)>& body) {
@@ -97,25 +115,19 @@ void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_si
       ++voxels->counts[index];
     }
   }
-  // Voxels in key order (x fastest, then y, then z): neighbourhood queries of consecutive voxels
-  // then touch the same hash slots and nearby centroids, which keeps them in cache.
-  std::vector<std::pair<uint64_t, int>> order(sums.size());
-  for (size_t i = 0; i < sums.size(); ++i) {
-    const Eigen::Vector3i& c = voxels->cells[i];
-    order[i] = {PackVoxel(c.x(), c.y(), c.z()), static_cast<int>(i)};
-  }
-  std::sort(order.begin(), order.end());
-  std::vector<Eigen::Vector3i> cells(sums.size());
-  std::vector<int> counts(sums.size());
-  voxels->centroids.resize(sums.size());
-  voxels->index.Reserve(sums.size());
-  for (size_t k = 0; k < order.size(); ++k) {
-    const int i = order[k].second;
+  // Voxels numbered block by block: neighbourhood queries of consecutive voxels then touch the
+  // same blocks and nearby centroids, which keeps them in cache.
+  const size_t n = sums.size();
+  std::vector<int> new_of_old(n);
+  voxels->index.RenumberInBlockOrder(&new_of_old);
+  std::vector<Eigen::Vector3i> cells(n);
+  std::vector<int> counts(n);
+  voxels->centroids.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int k = new_of_old[i];
     cells[k] = voxels->cells[i];
     counts[k] = voxels->counts[i];
     voxels->centroids[k] = (sums[i] / counts[k]).cast<float>();
-    bool inserted;
-    voxels->index.FindOrInsert(cells[k], static_cast<int>(k), &inserted);
   }
   voxels->cells.swap(cells);
   voxels->counts.swap(counts);
