@@ -133,7 +133,7 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
   VoxelCloud voxels;
   {
     StageTimer timer("voxels", summary, progress);
-    internal::BuildVoxelCloud(finite, options.voxel_size_m, &voxels);
+    internal::BuildVoxelCloud(finite, options.voxel_size_m, ThreadCount(options), &voxels);
     std::vector<Eigen::Vector3f>().swap(finite);
   }
   summary->voxels = voxels.size();

@@ -93,16 +93,52 @@ void ParallelFor(size_t n, int num_threads, const std::function<void(size_t, siz
   for (std::thread& worker : workers) worker.join();
 }
 
+namespace {
+
+Eigen::Vector3i CellOf(const Eigen::Vector3f& p, double inverse_size) {
+  return {static_cast<int>(std::floor(p.x() * inverse_size)),
+          static_cast<int>(std::floor(p.y() * inverse_size)),
+          static_cast<int>(std::floor(p.z() * inverse_size))};
+}
+
+// Point indices ordered by their 4 x 4 x 4 voxel block (x fastest): inserting them in this order
+// touches each block's memory in one go whatever the file's point order (synthetic clouds and
+// merged maps come shuffled). Keys in parallel, halves sorted in parallel, then merged.
+std::vector<std::pair<uint64_t, uint32_t>> BlockOrder(const std::vector<Eigen::Vector3f>& points,
+                                                      double inverse_size, int num_threads) {
+  std::vector<std::pair<uint64_t, uint32_t>> order(points.size());
+  ParallelFor(points.size(), num_threads, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3i c = CellOf(points[i], inverse_size);
+      order[i] = {PackVoxel(c.x() >> 2, c.y() >> 2, c.z() >> 2), static_cast<uint32_t>(i)};
+    }
+  });
+  const size_t middle = order.size() / 2;
+  auto half = [&](size_t begin, size_t end) {
+    std::sort(order.begin() + begin, order.begin() + end);
+  };
+  if (num_threads > 1 && order.size() > 4096) {
+    std::thread first(half, 0, middle);
+    half(middle, order.size());
+    first.join();
+    std::inplace_merge(order.begin(), order.begin() + middle, order.end());
+  } else {
+    half(0, order.size());
+  }
+  return order;
+}
+
+}  // namespace
+
 void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_size,
-                     VoxelCloud* voxels) {
+                     int num_threads, VoxelCloud* voxels) {
   voxels->voxel_size = voxel_size;
   voxels->index.Reserve(points.size() / 4);
   std::vector<Eigen::Vector3d> sums;
   const double inverse = 1.0 / voxel_size;
-  for (const Eigen::Vector3f& p : points) {
-    const Eigen::Vector3i cell(static_cast<int>(std::floor(p.x() * inverse)),
-                               static_cast<int>(std::floor(p.y() * inverse)),
-                               static_cast<int>(std::floor(p.z() * inverse)));
+  for (const auto& [key, point_index] : BlockOrder(points, inverse, num_threads)) {
+    const Eigen::Vector3f& p = points[point_index];
+    const Eigen::Vector3i cell = CellOf(p, inverse);
     bool inserted;
     const int index =
         voxels->index.FindOrInsert(cell, static_cast<int>(sums.size()), &inserted);

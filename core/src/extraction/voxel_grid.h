@@ -110,7 +110,7 @@ struct VoxelCloud {
 // Centroids of the finite points per voxel of edge `voxel_size` (metres). The cloud must fit in
 // 2^21 voxels per axis (checked by the caller).
 void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_size,
-                     VoxelCloud* voxels);
+                     int num_threads, VoxelCloud* voxels);
 
 // PCA normals of the voxel centroids in the 3 x 3 x 3 block of normal cells (cubes of
 // cell_voxels voxels) around each voxel's cell; every voxel of a cell shares its normal. Needs at
