@@ -1,0 +1,221 @@
+// The runs of `lineloc-bench euroc` (see euroc_bench.cpp).
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "bench.h"
+#include "euroc_bench_internal.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/pnp.h"
+#include "lineloc/core/sensor_yaml.h"
+
+namespace lineloc::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+core::EvaluationOptions EvalOptions(bool se3_first_200) {
+  core::EvaluationOptions options;
+  options.max_time_diff_s = 1e-3;
+  if (se3_first_200) {
+    options.alignment = core::AlignmentMode::kSe3;
+    options.align_first = 200;
+    options.rpe_lengths_m = {};
+  }
+  return options;
+}
+
+core::StatusOr<core::Rigid3d> StartPose(const core::Simulation& sim, const std::string& start) {
+  if (start == "gt") return sim.groundtruth.poses.front().pose;
+  if (start != "pnp") return core::Status::InvalidArgument("start '" + start + "': expected gt or pnp");
+  core::Rigid3d cam_from_map;
+  core::PnpSummary summary;
+  LINELOC_RETURN_IF_ERROR(core::SolvePnp(sim.pnp_pairs, sim.calibration.camera, core::PnpOptions(),
+                                         &cam_from_map, &summary));
+  return cam_from_map.Inverse() * sim.calibration.body_from_cam.Inverse();
+}
+
+// Counts the final matches whose 2D line was simulated from that map line, or from clutter.
+void ScoreMatches(const core::SimulatedFrame& frame, const core::FrameResult& result,
+                  double* correct, double* clutter, double* total) {
+  for (const core::LineMatch& m : result.trace.final_matches) {
+    const core::SimulatedObservation& o = frame.observations[m.line2d_index];
+    const bool is_clutter = o.kind == core::ObservationKind::kParallelClutter ||
+                            o.kind == core::ObservationKind::kRandomClutter;
+    *clutter += is_clutter;
+    *correct += !is_clutter && o.map_id == m.map_id;
+    *total += 1;
+  }
+}
+
+core::Status Score(const core::Simulation& sim, const core::Trajectory& tracked, RunResult* run) {
+  const auto evaluate = [&](const core::Trajectory& est, bool se3) {
+    return core::EvaluateTrajectory(est, sim.groundtruth, EvalOptions(se3));
+  };
+  const auto prior = evaluate(sim.prior, false), prior200 = evaluate(sim.prior, true);
+  const auto track = evaluate(tracked, false), track200 = evaluate(tracked, true);
+  for (const auto* r : {&prior, &prior200, &track, &track200}) LINELOC_RETURN_IF_ERROR(r->status());
+  run->prior_ate_m = prior->ate_translation_m.rmse;
+  run->prior_ate_se3_200_m = prior200->ate_translation_m.rmse;
+  run->tracked_ate_m = track->ate_translation_m.rmse;
+  run->tracked_ate_max_m = track->ate_translation_m.max;
+  run->tracked_rot_rmse_deg = track->ate_rotation_deg.rmse;
+  run->tracked_ate_se3_200_m = track200->ate_translation_m.rmse;
+  for (size_t i = 0; i < track->rpe.size(); ++i) {
+    run->rpe_lengths_m.push_back(track->rpe[i].segment_length_m);
+    run->tracked_rpe_m.push_back(track->rpe[i].translation_m.rmse);
+    run->prior_rpe_m.push_back(prior->rpe[i].translation_m.rmse);
+  }
+  run->diverged = run->tracked_ate_m > run->prior_ate_m || run->tracked_ate_max_m > 1.0;
+  return core::Status::Ok();
+}
+
+core::Status WriteRun(const std::string& out_dir, const SequenceInputs& inputs,
+                      const core::Simulation& sim, const core::SimulationOptions& options,
+                      const core::Trajectory& tracked, const RunResult& run) {
+  const fs::path dir = fs::path(out_dir) / (run.sequence + "_seed" + std::to_string(run.seed));
+  LINELOC_RETURN_IF_ERROR(core::WriteSimulation(dir, sim, options, {inputs.name, "", "", ""},
+                                                inputs.map_from_gt_world));
+  return core::WriteTumTrajectory(dir / ("tracked_" + run.start + ".tum"), tracked);
+}
+
+}  // namespace
+
+core::Status LoadSequenceInputs(const std::string& data_dir, const std::string& sequence,
+                                SequenceInputs* inputs) {
+  const fs::path euroc = fs::path(data_dir) / "euroc";
+  inputs->name = sequence;
+  const std::string room = sequence.rfind("V1", 0) == 0 ? "V1_room" : "V2_room";
+  LINELOC_RETURN_IF_ERROR(core::ReadLineMap(euroc / room / "line_3d.txt", &inputs->map));
+  LINELOC_RETURN_IF_ERROR(core::ReadKalibrCamera(euroc / "cam0_sensor.yaml", &inputs->calibration));
+  inputs->map_from_gt_world = core::Rigid3d();
+  if (sequence == "V1_01_easy") {
+    return core::ReadTrajectory(euroc / sequence / "groundtruth_vicon2gt.csv", &inputs->world_from_body);
+  }
+  LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(euroc / sequence / "groundtruth.csv", &inputs->world_from_body));
+  core::CameraCalibration unused;
+  core::PaperSettings settings;
+  LINELOC_RETURN_IF_ERROR(core::ReadPaperSensorYaml(euroc / sequence / "sensor_original.yaml", &unused, &settings));
+  inputs->map_from_gt_world = settings.map_from_gt_world;
+  return core::Status::Ok();
+}
+
+core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
+                                      const core::SimulationOptions& simulation,
+                                      const core::TrackerOptions& tracker_options,
+                                      const std::string& start, const std::string& out_dir) {
+  core::Simulation sim;
+  LINELOC_RETURN_IF_ERROR(core::Simulate(inputs.map, inputs.calibration, inputs.world_from_body,
+                                         inputs.map_from_gt_world, simulation, &sim));
+  const core::StatusOr<core::Rigid3d> start_pose = StartPose(sim, start);
+  LINELOC_RETURN_IF_ERROR(start_pose.status());
+  RunResult run;
+  run.sequence = inputs.name, run.start = start, run.seed = simulation.seed;
+  run.frames = static_cast<int>(sim.frames.size());
+  run.path_length_m = sim.statistics.path_length_m;
+  run.start_error_m = core::TranslationDistance(*start_pose, sim.groundtruth.poses[0].pose);
+  run.start_error_deg = core::RotationDistanceDeg(*start_pose, sim.groundtruth.poses[0].pose);
+  core::Tracker tracker(inputs.map, inputs.calibration.camera, inputs.calibration.body_from_cam,
+                        tracker_options);
+  tracker.Initialize(sim.groundtruth.poses[0].time_s, *start_pose, sim.prior.poses[0].pose);
+  core::Trajectory tracked;
+  tracked.poses.push_back({sim.groundtruth.poses[0].time_s, *start_pose});
+  double correct = 0, clutter = 0, matches = 0, fallbacks = 0;
+  Stopwatch watch;
+  for (size_t k = 1; k < sim.frames.size(); ++k) {
+    core::FrameInput input;
+    input.time_s = sim.groundtruth.poses[k].time_s;
+    for (const core::SimulatedObservation& o : sim.frames[k].observations) input.lines.push_back(o.segment);
+    input.prior_map_from_body = sim.prior.poses[k].pose;
+    const core::FrameResult result = tracker.Track(input);
+    fallbacks += result.fallback;
+    ScoreMatches(sim.frames[k], result, &correct, &clutter, &matches);
+    tracked.poses.push_back({input.time_s, result.map_from_body});
+  }
+  run.ms_per_frame = watch.ElapsedMs() / std::max<size_t>(1, sim.frames.size() - 1);
+  run.fallback_rate = fallbacks / std::max<size_t>(1, sim.frames.size() - 1);
+  run.match_precision = matches > 0 ? correct / matches : 0.0;
+  run.clutter_match_rate = matches > 0 ? clutter / matches : 0.0;
+  run.mean_matches = matches / std::max<size_t>(1, sim.frames.size() - 1);
+  LINELOC_RETURN_IF_ERROR(Score(sim, tracked, &run));
+  if (!out_dir.empty()) LINELOC_RETURN_IF_ERROR(WriteRun(out_dir, inputs, sim, simulation, tracked, run));
+  return run;
+}
+
+void PrintRun(const RunResult& r) {
+  std::printf("%-16s seed %d %-3s: %d frames, start %.3f m / %.2f deg; prior ATE %.3f m; tracked ATE "
+              "%.4f m (max %.3f, rot %.3f deg), fallback %.1f %%, %.1f matches/frame, precision "
+              "%.1f %%, clutter %.1f %%, %.2f ms/frame%s\n",
+              r.sequence.c_str(), r.seed, r.start.c_str(), r.frames, r.start_error_m,
+              r.start_error_deg, r.prior_ate_m, r.tracked_ate_m, r.tracked_ate_max_m,
+              r.tracked_rot_rmse_deg, 100 * r.fallback_rate, r.mean_matches,
+              100 * r.match_precision, 100 * r.clutter_match_rate, r.ms_per_frame,
+              r.diverged ? "  DIVERGED" : "");
+  std::fflush(stdout);
+}
+
+std::vector<SequenceSummary> Summarise(const std::vector<RunResult>& runs) {
+  std::vector<SequenceSummary> rows;
+  for (const RunResult& r : runs) {
+    auto it = std::find_if(rows.begin(), rows.end(), [&](const SequenceSummary& s) {
+      return s.sequence == r.sequence && s.start == r.start;
+    });
+    if (it == rows.end()) {
+      rows.push_back({r.sequence, r.start});
+      rows.back().pass = true;
+      it = rows.end() - 1;
+    }
+    SequenceSummary& s = *it;
+    ++s.seeds;
+    s.prior_ate_m += r.prior_ate_m, s.prior_ate_se3_200_m += r.prior_ate_se3_200_m;
+    s.tracked_ate_m += r.tracked_ate_m, s.tracked_ate_se3_200_m += r.tracked_ate_se3_200_m;
+    s.tracked_ate_worst_m = std::max(s.tracked_ate_worst_m, r.tracked_ate_m);
+    s.tracked_rpe7_m += r.tracked_rpe_m.empty() ? 0 : r.tracked_rpe_m.front();
+    s.tracked_rpe37_m += r.tracked_rpe_m.empty() ? 0 : r.tracked_rpe_m.back();
+    s.fallback_rate += r.fallback_rate, s.match_precision += r.match_precision;
+    s.clutter_match_rate += r.clutter_match_rate;
+    s.pass &= !r.diverged;
+  }
+  for (SequenceSummary& s : rows) {
+    for (double* v : {&s.prior_ate_m, &s.prior_ate_se3_200_m, &s.tracked_ate_m,
+                      &s.tracked_ate_se3_200_m, &s.tracked_rpe7_m, &s.tracked_rpe37_m,
+                      &s.fallback_rate, &s.match_precision, &s.clutter_match_rate}) {
+      *v /= s.seeds;
+    }
+    s.pass &= s.tracked_ate_m <= 0.05 && 5.0 * s.tracked_ate_m <= s.prior_ate_m;
+  }
+  return rows;
+}
+
+nlohmann::json ToJson(const std::vector<RunResult>& runs, const std::vector<SequenceSummary>& rows,
+                      double total_s) {
+  nlohmann::json json = {{"total_s", total_s}, {"occlusion_modelled", false}};
+  for (const RunResult& r : runs) {
+    json["runs"].push_back({{"sequence", r.sequence}, {"seed", r.seed}, {"start", r.start},
+                            {"frames", r.frames}, {"path_length_m", r.path_length_m},
+                            {"start_error_m", r.start_error_m}, {"start_error_deg", r.start_error_deg},
+                            {"prior_ate_m", r.prior_ate_m}, {"prior_ate_se3_200_m", r.prior_ate_se3_200_m},
+                            {"tracked_ate_m", r.tracked_ate_m}, {"tracked_ate_max_m", r.tracked_ate_max_m},
+                            {"tracked_ate_se3_200_m", r.tracked_ate_se3_200_m},
+                            {"tracked_rot_rmse_deg", r.tracked_rot_rmse_deg},
+                            {"rpe_lengths_m", r.rpe_lengths_m}, {"tracked_rpe_m", r.tracked_rpe_m},
+                            {"prior_rpe_m", r.prior_rpe_m}, {"fallback_rate", r.fallback_rate},
+                            {"match_precision", r.match_precision},
+                            {"clutter_match_rate", r.clutter_match_rate},
+                            {"mean_matches", r.mean_matches}, {"ms_per_frame", r.ms_per_frame},
+                            {"diverged", r.diverged}});
+  }
+  for (const SequenceSummary& s : rows) {
+    json["table"].push_back({{"sequence", s.sequence}, {"start", s.start}, {"seeds", s.seeds},
+                             {"prior_ate_m", s.prior_ate_m}, {"prior_ate_se3_200_m", s.prior_ate_se3_200_m},
+                             {"tracked_ate_m", s.tracked_ate_m}, {"tracked_ate_worst_m", s.tracked_ate_worst_m},
+                             {"tracked_ate_se3_200_m", s.tracked_ate_se3_200_m},
+                             {"tracked_rpe7_m", s.tracked_rpe7_m}, {"tracked_rpe37_m", s.tracked_rpe37_m},
+                             {"fallback_rate", s.fallback_rate}, {"match_precision", s.match_precision},
+                             {"clutter_match_rate", s.clutter_match_rate}, {"pass", s.pass}});
+  }
+  return json;
+}
+
+}  // namespace lineloc::bench
