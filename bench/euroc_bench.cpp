@@ -2,9 +2,13 @@
 // (lineloc simulate's core) -> track (core Tracker) -> evaluate (lineloc eval's core), and print
 // prior vs tracked ATE (no alignment; SE3 on the first 200 poses), RPE, fallback rate.
 // Occlusion is not modelled by the simulation.
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -30,8 +34,56 @@ struct EurocArgs {
   std::string sequences = "V1_01_easy,V1_02_medium,V1_03_difficult,V2_01_easy,V2_02_medium,V2_03_difficult";
   std::string seeds = "1,2,3";
   std::string starts = "gt,pnp";
-  core::SimulationOptions simulation;
+  std::string simulation_config;  // a `simulation:` section, e.g. a written simulation.yaml
+  int threads = 2;
 };
+
+core::Status LoadSimulationOptions(const std::string& path, core::SimulationOptions* options) {
+  if (path.empty()) return core::Status::Ok();
+  core::ConfigFile file;
+  LINELOC_RETURN_IF_ERROR(file.Load(path));
+  LINELOC_RETURN_IF_ERROR(file.Apply(core::MakeSection("simulation", "", options)));
+  std::string error;
+  if (!options->IsValid(&error)) return core::Status::InvalidArgument(path + ": " + error);
+  return core::Status::Ok();
+}
+
+struct Job {
+  const SequenceInputs* inputs = nullptr;
+  int seed = 0;
+  std::string start;
+};
+
+// Runs the jobs on `threads` threads (each run is independent); results in job order.
+core::Status RunJobs(const std::vector<Job>& jobs, const core::SimulationOptions& base,
+                     const core::TrackerOptions& tracker,
+                     const std::string& out_dir, int threads, std::vector<RunResult>* runs) {
+  runs->assign(jobs.size(), RunResult());
+  std::vector<core::Status> statuses(jobs.size());
+  std::atomic<size_t> next{0};
+  std::mutex print;
+  auto worker = [&] {
+    for (size_t i; (i = next++) < jobs.size();) {
+      core::SimulationOptions simulation = base;
+      simulation.seed = jobs[i].seed;
+      core::StatusOr<RunResult> run =
+          RunSequence(*jobs[i].inputs, simulation, tracker, jobs[i].start, out_dir);
+      std::lock_guard<std::mutex> lock(print);
+      if (!run.ok()) {
+        statuses[i] = run.status().WithContext(jobs[i].inputs->name + " seed " +
+                                               std::to_string(jobs[i].seed) + " " + jobs[i].start + ": ");
+        continue;
+      }
+      PrintRun(*run);
+      (*runs)[i] = *run;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  for (const core::Status& s : statuses) LINELOC_RETURN_IF_ERROR(s);
+  return core::Status::Ok();
+}
 
 void PrintTable(const std::vector<SequenceSummary>& rows) {
   std::printf("\n%-16s %-5s %8s %8s | %8s %8s %8s %8s %8s %7s %7s %7s | %s\n", "sequence", "start",
@@ -62,6 +114,10 @@ int RunEuroc(int argc, char** argv) {
   app.add_option("--starts", args.starts, "gt and/or pnp")->capture_default_str();
   app.add_option("--config", args.config_path, "lineloc config for the tracker's options");
   app.add_option("--out-dir", args.out_dir, "also write each run's simulated sequence and tracked trajectory here");
+  app.add_option("--sim-config", args.simulation_config,
+                 "YAML with a `simulation:` section overriding the noise models (a simulation.yaml "
+                 "written by lineloc simulate works); the seeds come from --seeds");
+  app.add_option("--threads", args.threads, "runs in parallel")->capture_default_str();
   app.add_option("--json", args.json_path, "write the named fields here");
   CLI11_PARSE(app, argc, argv);
   core::LinelocConfig config;
@@ -72,31 +128,30 @@ int RunEuroc(int argc, char** argv) {
     }
   }
   config.tracker.record_candidates = false;
+  core::SimulationOptions simulation;
+  if (const core::Status s = LoadSimulationOptions(args.simulation_config, &simulation); !s.ok()) {
+    std::fprintf(stderr, "lineloc-bench: error: %s\n", s.message().c_str());
+    return 2;
+  }
   std::vector<int> seeds;
   for (const std::string& s : SplitList(args.seeds)) seeds.push_back(std::atoi(s.c_str()));
   Stopwatch total;
-  std::vector<RunResult> runs;
+  std::vector<std::unique_ptr<SequenceInputs>> inputs;
+  std::vector<Job> jobs;
   for (const std::string& sequence : SplitList(args.sequences)) {
-    SequenceInputs inputs;
-    if (const core::Status s = LoadSequenceInputs(args.data_dir, sequence, &inputs); !s.ok()) {
+    inputs.push_back(std::make_unique<SequenceInputs>());
+    if (const core::Status s = LoadSequenceInputs(args.data_dir, sequence, inputs.back().get()); !s.ok()) {
       std::fprintf(stderr, "lineloc-bench: error: %s\n", s.message().c_str());
       return 2;
     }
     for (int seed : seeds) {
-      for (const std::string& start : SplitList(args.starts)) {
-        core::SimulationOptions simulation = args.simulation;
-        simulation.seed = seed;
-        const core::StatusOr<RunResult> run =
-            RunSequence(inputs, simulation, config.tracker, start, args.out_dir);
-        if (!run.ok()) {
-          std::fprintf(stderr, "lineloc-bench: error: %s seed %d %s: %s\n", sequence.c_str(), seed,
-                       start.c_str(), run.status().message().c_str());
-          return 2;
-        }
-        PrintRun(*run);
-        runs.push_back(*run);
-      }
+      for (const std::string& start : SplitList(args.starts)) jobs.push_back({inputs.back().get(), seed, start});
     }
+  }
+  std::vector<RunResult> runs;
+  if (const core::Status s = RunJobs(jobs, simulation, config.tracker, args.out_dir, args.threads, &runs); !s.ok()) {
+    std::fprintf(stderr, "lineloc-bench: error: %s\n", s.message().c_str());
+    return 2;
   }
   const std::vector<SequenceSummary> rows = Summarise(runs);
   PrintTable(rows);

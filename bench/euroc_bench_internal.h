@@ -38,6 +38,7 @@ struct RunResult {
   double fallback_rate = 0;
   double match_precision = 0;      // final matches whose 2D line comes from that map line
   double clutter_match_rate = 0;   // final matches whose 2D line is clutter
+  double parallel_match_rate = 0;  // ... a near-parallel copy of a map line
   double mean_matches = 0;
   double ms_per_frame = 0;
   bool diverged = false;           // tracked worse than the prior, or an error above 1 m

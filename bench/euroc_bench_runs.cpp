@@ -38,12 +38,13 @@ core::StatusOr<core::Rigid3d> StartPose(const core::Simulation& sim, const std::
 
 // Counts the final matches whose 2D line was simulated from that map line, or from clutter.
 void ScoreMatches(const core::SimulatedFrame& frame, const core::FrameResult& result,
-                  double* correct, double* clutter, double* total) {
+                  double* correct, double* clutter, double* parallel, double* total) {
   for (const core::LineMatch& m : result.trace.final_matches) {
     const core::SimulatedObservation& o = frame.observations[m.line2d_index];
     const bool is_clutter = o.kind == core::ObservationKind::kParallelClutter ||
                             o.kind == core::ObservationKind::kRandomClutter;
     *clutter += is_clutter;
+    *parallel += o.kind == core::ObservationKind::kParallelClutter;
     *correct += !is_clutter && o.map_id == m.map_id;
     *total += 1;
   }
@@ -121,7 +122,7 @@ core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
   tracker.Initialize(sim.groundtruth.poses[0].time_s, *start_pose, sim.prior.poses[0].pose);
   core::Trajectory tracked;
   tracked.poses.push_back({sim.groundtruth.poses[0].time_s, *start_pose});
-  double correct = 0, clutter = 0, matches = 0, fallbacks = 0;
+  double correct = 0, clutter = 0, parallel = 0, matches = 0, fallbacks = 0;
   Stopwatch watch;
   for (size_t k = 1; k < sim.frames.size(); ++k) {
     core::FrameInput input;
@@ -130,13 +131,14 @@ core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
     input.prior_map_from_body = sim.prior.poses[k].pose;
     const core::FrameResult result = tracker.Track(input);
     fallbacks += result.fallback;
-    ScoreMatches(sim.frames[k], result, &correct, &clutter, &matches);
+    ScoreMatches(sim.frames[k], result, &correct, &clutter, &parallel, &matches);
     tracked.poses.push_back({input.time_s, result.map_from_body});
   }
   run.ms_per_frame = watch.ElapsedMs() / std::max<size_t>(1, sim.frames.size() - 1);
   run.fallback_rate = fallbacks / std::max<size_t>(1, sim.frames.size() - 1);
   run.match_precision = matches > 0 ? correct / matches : 0.0;
   run.clutter_match_rate = matches > 0 ? clutter / matches : 0.0;
+  run.parallel_match_rate = matches > 0 ? parallel / matches : 0.0;
   run.mean_matches = matches / std::max<size_t>(1, sim.frames.size() - 1);
   LINELOC_RETURN_IF_ERROR(Score(sim, tracked, &run));
   if (!out_dir.empty()) LINELOC_RETURN_IF_ERROR(WriteRun(out_dir, inputs, sim, simulation, tracked, run));
@@ -146,11 +148,12 @@ core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
 void PrintRun(const RunResult& r) {
   std::printf("%-16s seed %d %-3s: %d frames, start %.3f m / %.2f deg; prior ATE %.3f m; tracked ATE "
               "%.4f m (max %.3f, rot %.3f deg), fallback %.1f %%, %.1f matches/frame, precision "
-              "%.1f %%, clutter %.1f %%, %.2f ms/frame%s\n",
+              "%.1f %%, clutter %.1f %% (parallel %.1f %%), %.2f ms/frame%s\n",
               r.sequence.c_str(), r.seed, r.start.c_str(), r.frames, r.start_error_m,
               r.start_error_deg, r.prior_ate_m, r.tracked_ate_m, r.tracked_ate_max_m,
               r.tracked_rot_rmse_deg, 100 * r.fallback_rate, r.mean_matches,
-              100 * r.match_precision, 100 * r.clutter_match_rate, r.ms_per_frame,
+              100 * r.match_precision, 100 * r.clutter_match_rate, 100 * r.parallel_match_rate,
+              r.ms_per_frame,
               r.diverged ? "  DIVERGED" : "");
   std::fflush(stdout);
 }
@@ -203,6 +206,7 @@ nlohmann::json ToJson(const std::vector<RunResult>& runs, const std::vector<Sequ
                             {"prior_rpe_m", r.prior_rpe_m}, {"fallback_rate", r.fallback_rate},
                             {"match_precision", r.match_precision},
                             {"clutter_match_rate", r.clutter_match_rate},
+                            {"parallel_match_rate", r.parallel_match_rate},
                             {"mean_matches", r.mean_matches}, {"ms_per_frame", r.ms_per_frame},
                             {"diverged", r.diverged}});
   }
