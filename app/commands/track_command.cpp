@@ -1,16 +1,17 @@
 // `lineloc track`: runs the tracker over a sequence headless; writes the trajectory (body in map)
 // and per-frame statistics.
+#include <unistd.h>
+
+#include <chrono>
+#include <memory>
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
 #include "lineloc/app/command.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/tracker.h"
-
-#include <CLI/CLI.hpp>
-#include <unistd.h>
-
-#include <chrono>
-#include <cstdio>
-#include <memory>
 
 namespace lineloc::app {
 namespace {
@@ -56,11 +57,12 @@ core::Status WriteStats(const std::string& path, const std::vector<FrameStats>& 
   for (const FrameStats& f : frames) {
     const core::FrameTrace& trace = f.result.trace;
     const int window_pairs = trace.rounds.empty() ? 0 : trace.rounds.back().window_pairs;
-    std::snprintf(row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%d,%s,%.3f\n", f.index,
-                  static_cast<long long>(f.timestamp_ns), trace.pairs_before_refinement,
-                  trace.pairs_after_refinement, trace.window_frames, window_pairs, trace.final_cost,
-                  trace.degeneracy.min_eigenvalue, trace.jump_m, trace.jump_deg,
-                  f.result.fallback ? 1 : 0, CsvField(f.result.fallback_reason).c_str(), f.time_ms);
+    std::snprintf(row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%d,%s,%.3f\n",
+                  f.index, static_cast<long long>(f.timestamp_ns), trace.pairs_before_refinement,
+                  trace.pairs_after_refinement, trace.window_frames, window_pairs,
+                  trace.final_cost, trace.degeneracy.min_eigenvalue, trace.jump_m,
+                  trace.jump_deg, f.result.fallback ? 1 : 0,
+                  CsvField(f.result.fallback_reason).c_str(), f.time_ms);
     csv += row;
   }
   return core::WriteFileAtomic(path, csv);
@@ -71,29 +73,14 @@ core::Status TrackFrames(const TrackInputs& inputs, std::vector<FrameStats>* sta
   core::Tracker tracker(inputs.map, inputs.dataset.camera(), inputs.dataset.body_from_cam(),
                         inputs.options);
   std::unique_ptr<core::LineDetector> detector;
-  if (inputs.detect) {
-    LINELOC_RETURN_IF_ERROR(
-        core::LineDetector::Create(inputs.detector_options, &inputs.dataset.camera(), &detector));
-  }
+  LINELOC_RETURN_IF_ERROR(MakeFrameDetector(inputs, &detector));
   ProgressBar progress(static_cast<int>(inputs.frames.size()));
   int fallbacks = 0;
   for (size_t k = 0; k < inputs.frames.size(); ++k) {
     const core::DatasetFrame& frame = inputs.frames[k];
     core::FrameInput input;
-    input.time_s = frame.time_s;
-    if (detector) {
-      core::GrayImage image;
-      LINELOC_RETURN_IF_ERROR(core::ReadGrayImage(frame.image_path, &image));
-      LINELOC_RETURN_IF_ERROR(detector->Detect(image.View(), &input.lines)
-                                  .WithContext(frame.image_path.string() + ": "));
-    } else {
-      LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input.lines));
-    }
-    if (inputs.prior)
-      input.prior_map_from_body = inputs.prior->Interpolated(
-          std::clamp(frame.time_s, inputs.prior->StartTime(), inputs.prior->EndTime()), 0.5);
-    if (k == 0)
-      tracker.Initialize(frame.time_s, inputs.initial_map_from_body, input.prior_map_from_body);
+    LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs, k, detector.get(), &input));
+    if (k == 0) tracker.Initialize(frame.time_s, inputs.initial_map_from_body, input.prior_map_from_body);
     const auto start = std::chrono::steady_clock::now();
     FrameStats frame_stats;
     frame_stats.result = tracker.Track(input);
@@ -174,29 +161,9 @@ int RunTrack(const TrackArgs& args) {
 
 std::function<int()> SetupTrack(CLI::App* sub) {
   auto args = std::make_shared<TrackArgs>();
-  sub->add_option("--dataset", args->dataset,
-                  "EuRoC folder (then --lines) or a `lineloc simulate` folder")
-      ->required();
-  sub->add_option("--map", args->map, "line map (line_3d.txt)")->required();
-  sub->add_option("--prior", args->prior,
-                  "VIO poses of the body (TUM or EuRoC csv, its own frame: only relative motion "
-                  "is used); default: the dataset's prior.tum; `none` (or no prior at all): "
-                  "constant velocity");
-  sub->add_option("--lines", args->lines_dir,
-                  "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
-  sub->add_flag("--detect", args->detect,
-                "detect the 2D lines on the dataset's images (config section detector)");
-  sub->add_option("--init", args->init,
-                  "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
-      ->capture_default_str();
-  sub->add_option("--config", args->config, "lineloc config (see `lineloc config --dump`)");
-  sub->add_option("--bias", args->bias,
-                  "the paper's sensor_original.yaml: maps EuRoC ground truth into the map");
-  sub->add_option("--solver", args->solver, "fast | reference (overrides tracker.solver)");
+  AddTrackInputOptions(sub, args.get(), true);
   sub->add_option("--out", args->out, "write the trajectory here (TUM, body in map)");
   sub->add_option("--stats", args->stats, "write per-frame statistics here (CSV)");
-  sub->add_option("--max-frames", args->max_frames, "track only the first N frames")
-      ->check(CLI::NonNegativeNumber);
   return [args] { return RunTrack(*args); };
 }
 

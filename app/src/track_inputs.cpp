@@ -1,13 +1,15 @@
 #include "lineloc/app/track_inputs.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
 #include "lineloc/core/config.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp.h"
 #include "lineloc/core/sensor_yaml.h"
-
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 
 namespace lineloc::app {
 namespace {
@@ -45,9 +47,8 @@ Status CheckImages(const TrackArgs& args, TrackInputs* inputs) {
     if (frame.image_path.empty() || !fs::is_regular_file(frame.image_path, ec)) {
       return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
                               std::to_string(frame.timestamp_ns) + "): image " +
-                              (frame.image_path.empty()
-                                   ? std::string("(none: the dataset has no images)")
-                                   : frame.image_path.string()) +
+                              (frame.image_path.empty() ? std::string("(none: the dataset has no images)")
+                                                        : frame.image_path.string()) +
                               " does not exist; --detect needs one image per frame");
     }
   }
@@ -72,10 +73,9 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
                                    "<timestamp_ns>.txt per frame, or --detect");
   }
   for (const core::DatasetFrame& frame : inputs->frames) {
-    const fs::path file =
-        args.lines_dir.empty()
-            ? frame.lines_path
-            : fs::path(args.lines_dir) / (std::to_string(frame.timestamp_ns) + ".txt");
+    const fs::path file = args.lines_dir.empty()
+                              ? frame.lines_path
+                              : fs::path(args.lines_dir) / (std::to_string(frame.timestamp_ns) + ".txt");
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) {
       return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
@@ -129,8 +129,8 @@ Status LoadGroundTruth(const TrackArgs& args, TrackInputs* inputs) {
     LINELOC_RETURN_IF_ERROR(core::ReadPaperSensorYaml(args.bias, &unused, &settings));
     map_from_gt_world = settings.map_from_gt_world;
   }
-  inputs->groundtruth_in_map =
-      inputs->dataset.groundtruth->Transformed(map_from_gt_world, core::Rigid3d(), "map", "body");
+  inputs->groundtruth_in_map = inputs->dataset.groundtruth->Transformed(
+      map_from_gt_world, core::Rigid3d(), "map", "body");
   return Status::Ok();
 }
 
@@ -152,8 +152,7 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
       return Status::InvalidArgument("--init gt: " + args.dataset + " has no ground truth");
     }
     const auto pose = PoseAt(*inputs->groundtruth_in_map, t0);
-    if (!pose)
-      return Status::OutOfRange("--init gt: the ground truth has no pose at the first frame");
+    if (!pose) return Status::OutOfRange("--init gt: the ground truth has no pose at the first frame");
     inputs->initial_map_from_body = *pose;
     inputs->init_description = "ground truth at the first frame";
     return Status::Ok();
@@ -178,9 +177,9 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
         core::CheckPairsAgainstMap(pairs, inputs->map, init.substr(4), pnp_options));
     core::Rigid3d cam_from_map;
     core::PnpSummary summary;
-    LINELOC_RETURN_IF_ERROR(
-        core::SolvePnp(pairs, inputs->dataset.camera(), pnp_options, &cam_from_map, &summary)
-            .WithContext(init.substr(4) + ": "));
+    LINELOC_RETURN_IF_ERROR(core::SolvePnp(pairs, inputs->dataset.camera(), pnp_options,
+                                           &cam_from_map, &summary)
+                                .WithContext(init.substr(4) + ": "));
     inputs->initial_map_from_body =
         cam_from_map.Inverse() * inputs->dataset.body_from_cam().Inverse();
     inputs->init_description = "PnP on " + init.substr(4) + " (" + summary.BriefReport() + ")";
@@ -195,8 +194,7 @@ Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs) {
   LINELOC_RETURN_IF_ERROR(LoadConfig(args, inputs));
   LINELOC_RETURN_IF_ERROR(core::ReadLineMap(args.map, &inputs->map));
   if (inputs->map.empty()) {
-    return Status::InvalidArgument(args.map +
-                                   ": the line map has no segments; expected "
+    return Status::InvalidArgument(args.map + ": the line map has no segments; expected "
                                    "`x1 y1 z1 x2 y2 z2` lines");
   }
   LINELOC_RETURN_IF_ERROR(LoadFrames(args, inputs));
@@ -207,6 +205,68 @@ Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs) {
   LINELOC_RETURN_IF_ERROR(LoadPrior(args, inputs));
   LINELOC_RETURN_IF_ERROR(LoadGroundTruth(args, inputs));
   return LoadInitialPose(args, inputs);
+}
+
+}  // namespace lineloc::app
+
+namespace lineloc::app {
+
+core::Status MakeFrameDetector(const TrackInputs& inputs,
+                               std::unique_ptr<core::LineDetector>* detector) {
+  detector->reset();
+  if (!inputs.detect) return core::Status::Ok();
+  return core::LineDetector::Create(inputs.detector_options, &inputs.dataset.camera(), detector);
+}
+
+core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetector* detector,
+                            core::FrameInput* input) {
+  if (k >= inputs.frames.size()) {
+    return core::Status::OutOfRange("frame " + std::to_string(k) + " is past the sequence's " +
+                                    std::to_string(inputs.frames.size()) + " frames");
+  }
+  const core::DatasetFrame& frame = inputs.frames[k];
+  *input = core::FrameInput();
+  input->time_s = frame.time_s;
+  if (inputs.detect) {
+    if (!detector) return core::Status::Internal("LoadFrameInput: --detect without a detector");
+    core::GrayImage image;
+    LINELOC_RETURN_IF_ERROR(core::ReadGrayImage(frame.image_path, &image));
+    LINELOC_RETURN_IF_ERROR(
+        detector->Detect(image.View(), &input->lines).WithContext(frame.image_path.string() + ": "));
+  } else {
+    LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input->lines));
+  }
+  if (inputs.prior) {
+    input->prior_map_from_body = inputs.prior->Interpolated(
+        std::clamp(frame.time_s, inputs.prior->StartTime(), inputs.prior->EndTime()), 0.5);
+  }
+  return core::Status::Ok();
+}
+
+void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required) {
+  auto* dataset = sub->add_option("--dataset", args->dataset,
+                                  "EuRoC folder (then --lines) or a `lineloc simulate` folder");
+  auto* map = sub->add_option("--map", args->map, "line map (line_3d.txt)");
+  if (required) {
+    dataset->required();
+    map->required();
+  }
+  sub->add_option("--prior", args->prior,
+                  "VIO poses of the body (TUM or EuRoC csv, its own frame: only relative motion "
+                  "is used); default: the dataset's prior.tum; `none` (or no prior at all): "
+                  "constant velocity");
+  sub->add_option("--lines", args->lines_dir,
+                  "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
+  sub->add_flag("--detect", args->detect,
+                "detect the 2D lines on the dataset's images (config section detector)");
+  sub->add_option("--init", args->init, "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
+      ->capture_default_str();
+  sub->add_option("--config", args->config, "lineloc config (see `lineloc config --dump`)");
+  sub->add_option("--bias", args->bias,
+                  "the paper's sensor_original.yaml: maps EuRoC ground truth into the map");
+  sub->add_option("--solver", args->solver, "fast | reference (overrides tracker.solver)");
+  sub->add_option("--max-frames", args->max_frames, "track only the first N frames")
+      ->check(CLI::NonNegativeNumber);
 }
 
 }  // namespace lineloc::app

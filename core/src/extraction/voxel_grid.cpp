@@ -49,6 +49,35 @@ int VoxelHash::FindOrInsert(uint64_t key, int next_index, bool* inserted) {
   }
 }
 
+int VoxelIndex::FindOrInsert(const Eigen::Vector3i& cell, int next_index, bool* inserted) {
+  bool new_block;
+  const int block = blocks_.FindOrInsert(BlockKey(cell), static_cast<int>(slots_.size() / 64),
+                                         &new_block);
+  if (new_block) {
+    slots_.resize(slots_.size() + 64, -1);
+    block_keys_.push_back(BlockKey(cell));
+  }
+  int& slot = slots_[static_cast<size_t>(block) * 64 + Local(cell)];
+  *inserted = slot < 0;
+  if (*inserted) slot = next_index;
+  return slot;
+}
+
+void VoxelIndex::RenumberInBlockOrder(std::vector<int>* new_of_old) {
+  std::vector<std::pair<uint64_t, int>> order(block_keys_.size());
+  for (size_t b = 0; b < block_keys_.size(); ++b) order[b] = {block_keys_[b], static_cast<int>(b)};
+  std::sort(order.begin(), order.end());
+  int next = 0;
+  for (const auto& [key, block] : order) {
+    for (int local = 0; local < 64; ++local) {
+      int& slot = slots_[static_cast<size_t>(block) * 64 + local];
+      if (slot < 0) continue;
+      (*new_of_old)[slot] = next;
+      slot = next++;
+    }
+  }
+}
+
 void ParallelFor(size_t n, int num_threads, const std::function<void(size_t, size_t)>& body) {
   const size_t threads = std::clamp<size_t>(num_threads, 1, std::max<size_t>(1, n / 1024));
   if (threads <= 1) {
@@ -64,19 +93,55 @@ void ParallelFor(size_t n, int num_threads, const std::function<void(size_t, siz
   for (std::thread& worker : workers) worker.join();
 }
 
+namespace {
+
+Eigen::Vector3i CellOf(const Eigen::Vector3f& p, double inverse_size) {
+  return {static_cast<int>(std::floor(p.x() * inverse_size)),
+          static_cast<int>(std::floor(p.y() * inverse_size)),
+          static_cast<int>(std::floor(p.z() * inverse_size))};
+}
+
+// Point indices ordered by their 4 x 4 x 4 voxel block (x fastest): inserting them in this order
+// touches each block's memory in one go whatever the file's point order (synthetic clouds and
+// merged maps come shuffled). Keys in parallel, halves sorted in parallel, then merged.
+std::vector<std::pair<uint64_t, uint32_t>> BlockOrder(const std::vector<Eigen::Vector3f>& points,
+                                                      double inverse_size, int num_threads) {
+  std::vector<std::pair<uint64_t, uint32_t>> order(points.size());
+  ParallelFor(points.size(), num_threads, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3i c = CellOf(points[i], inverse_size);
+      order[i] = {PackVoxel(c.x() >> 2, c.y() >> 2, c.z() >> 2), static_cast<uint32_t>(i)};
+    }
+  });
+  const size_t middle = order.size() / 2;
+  auto half = [&](size_t begin, size_t end) {
+    std::sort(order.begin() + begin, order.begin() + end);
+  };
+  if (num_threads > 1 && order.size() > 4096) {
+    std::thread first(half, 0, middle);
+    half(middle, order.size());
+    first.join();
+    std::inplace_merge(order.begin(), order.begin() + middle, order.end());
+  } else {
+    half(0, order.size());
+  }
+  return order;
+}
+
+}  // namespace
+
 void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_size,
-                     VoxelCloud* voxels) {
+                     int num_threads, VoxelCloud* voxels) {
   voxels->voxel_size = voxel_size;
   voxels->index.Reserve(points.size() / 4);
   std::vector<Eigen::Vector3d> sums;
   const double inverse = 1.0 / voxel_size;
-  for (const Eigen::Vector3f& p : points) {
-    const Eigen::Vector3i cell(static_cast<int>(std::floor(p.x() * inverse)),
-                               static_cast<int>(std::floor(p.y() * inverse)),
-                               static_cast<int>(std::floor(p.z() * inverse)));
+  for (const auto& [key, point_index] : BlockOrder(points, inverse, num_threads)) {
+    const Eigen::Vector3f& p = points[point_index];
+    const Eigen::Vector3i cell = CellOf(p, inverse);
     bool inserted;
-    const int index = voxels->index.FindOrInsert(PackVoxel(cell.x(), cell.y(), cell.z()),
-                                                 static_cast<int>(sums.size()), &inserted);
+    const int index =
+        voxels->index.FindOrInsert(cell, static_cast<int>(sums.size()), &inserted);
     if (inserted) {
       sums.push_back(p.cast<double>());
       voxels->cells.push_back(cell);
@@ -86,25 +151,19 @@ void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_si
       ++voxels->counts[index];
     }
   }
-  // Voxels in key order (x fastest, then y, then z): neighbourhood queries of consecutive voxels
-  // then touch the same hash slots and nearby centroids, which keeps them in cache.
-  std::vector<std::pair<uint64_t, int>> order(sums.size());
-  for (size_t i = 0; i < sums.size(); ++i) {
-    const Eigen::Vector3i& c = voxels->cells[i];
-    order[i] = {PackVoxel(c.x(), c.y(), c.z()), static_cast<int>(i)};
-  }
-  std::sort(order.begin(), order.end());
-  std::vector<Eigen::Vector3i> cells(sums.size());
-  std::vector<int> counts(sums.size());
-  voxels->centroids.resize(sums.size());
-  voxels->index.Reserve(sums.size());
-  for (size_t k = 0; k < order.size(); ++k) {
-    const int i = order[k].second;
+  // Voxels numbered block by block: neighbourhood queries of consecutive voxels then touch the
+  // same blocks and nearby centroids, which keeps them in cache.
+  const size_t n = sums.size();
+  std::vector<int> new_of_old(n);
+  voxels->index.RenumberInBlockOrder(&new_of_old);
+  std::vector<Eigen::Vector3i> cells(n);
+  std::vector<int> counts(n);
+  voxels->centroids.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int k = new_of_old[i];
     cells[k] = voxels->cells[i];
     counts[k] = voxels->counts[i];
     voxels->centroids[k] = (sums[i] / counts[k]).cast<float>();
-    bool inserted;
-    voxels->index.FindOrInsert(order[k].first, static_cast<int>(k), &inserted);
   }
   voxels->cells.swap(cells);
   voxels->counts.swap(counts);
@@ -140,7 +199,7 @@ void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads,
                          VoxelCloud* voxels) {
   const size_t n = voxels->size();
   // Moments of the voxel centroids per normal cell, about the cell's corner.
-  VoxelHash cell_index;
+  VoxelIndex cell_index;
   cell_index.Reserve(n / 2);
   std::vector<Eigen::Vector3i> cells;
   std::vector<Moments> moments;
@@ -151,8 +210,7 @@ void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads,
     const Eigen::Vector3i c(FloorDiv(v.x(), cell_voxels), FloorDiv(v.y(), cell_voxels),
                             FloorDiv(v.z(), cell_voxels));
     bool inserted;
-    const int k = cell_index.FindOrInsert(PackVoxel(c.x(), c.y(), c.z()),
-                                          static_cast<int>(cells.size()), &inserted);
+    const int k = cell_index.FindOrInsert(c, static_cast<int>(cells.size()), &inserted);
     if (inserted) {
       cells.push_back(c);
       moments.emplace_back();
@@ -170,7 +228,7 @@ void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads,
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
             const Eigen::Vector3i c = cells[k] + Eigen::Vector3i(dx, dy, dz);
-            const int j = cell_index.Find(PackVoxel(c.x(), c.y(), c.z()));
+            const int j = cell_index.Find(c);
             if (j >= 0) total.AddShifted(moments[j], Eigen::Vector3d(dx, dy, dz) * cell_size);
           }
         }
