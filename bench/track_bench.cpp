@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 
@@ -35,6 +36,22 @@ fs::path FindV1Map() {
   return {};
 }
 
+// CPU time of the calling thread, ms: insensitive to other processes on a loaded machine, and
+// exact for single-threaded work (the fast mode, the reference mode with 1 Ceres thread).
+class ThreadCpuStopwatch {
+ public:
+  ThreadCpuStopwatch() : start_(Now()) {}
+  double ElapsedMs() const { return Now() - start_; }
+
+ private:
+  static double Now() {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+  }
+  double start_;
+};
+
 struct Scenario {
   const char* name;
   double noise_px;
@@ -44,7 +61,8 @@ struct Scenario {
 
 struct ScenarioResult {
   std::vector<double> fast_ms, reference_ms;
-  std::vector<double> reference_1thread_ms;  // the same with 1 Ceres thread (load-insensitive)
+  std::vector<double> reference_1thread_ms;  // the same with 1 Ceres thread
+  std::vector<double> fast_cpu_ms, reference_1thread_cpu_ms;  // thread CPU time
   double pose_diff_m = 0.0, pose_diff_deg = 0.0;
   double mean_pairs = 0.0;
   int max_pairs = 0, fallbacks = 0;
@@ -81,8 +99,10 @@ ScenarioResult RunScenario(const core::LineMap& map, const core::Trajectory& tra
     tracker.RestoreState(before);
     tracker.set_options(fast_options);
     Stopwatch fast_watch;
+    ThreadCpuStopwatch fast_cpu_watch;
     const core::FrameResult fast = tracker.Track(frames[k]);
     const double fast_ms = fast_watch.ElapsedMs();
+    const double fast_cpu_ms = fast_cpu_watch.ElapsedMs();
     const core::TrackerState after_fast = tracker.SaveState();
     tracker.RestoreState(before);
     tracker.set_options(reference_options);
@@ -92,13 +112,17 @@ ScenarioResult RunScenario(const core::LineMap& map, const core::Trajectory& tra
     tracker.RestoreState(before);
     tracker.set_options(reference_1thread_options);
     Stopwatch reference_1thread_watch;
+    ThreadCpuStopwatch reference_1thread_cpu_watch;
     tracker.Track(frames[k]);
     const double reference_1thread_ms = reference_1thread_watch.ElapsedMs();
+    const double reference_1thread_cpu_ms = reference_1thread_cpu_watch.ElapsedMs();
     tracker.RestoreState(after_fast);
     if (static_cast<int>(k) <= warmup) continue;  // the window fills first
     result.fast_ms.push_back(fast_ms);
     result.reference_ms.push_back(reference_ms);
     result.reference_1thread_ms.push_back(reference_1thread_ms);
+    result.fast_cpu_ms.push_back(fast_cpu_ms);
+    result.reference_1thread_cpu_ms.push_back(reference_1thread_cpu_ms);
     result.pose_diff_m = std::max(
         result.pose_diff_m, core::TranslationDistance(fast.map_from_body, reference.map_from_body));
     result.pose_diff_deg =
@@ -171,6 +195,11 @@ int RunTrack(int argc, char** argv) {
   std::printf("reference with 1 Ceres thread (consistent): p50 %.3f ms, speedup %.1fx\n",
               Percentile(a.reference_1thread_ms, 50),
               Percentile(a.reference_1thread_ms, 50) / std::max(1e-9, Percentile(a.fast_ms, 50)));
+  std::printf("thread CPU time (consistent): fast p50 %.3f ms, reference 1 thread p50 %.3f ms, "
+              "speedup %.1fx\n",
+              Percentile(a.fast_cpu_ms, 50), Percentile(a.reference_1thread_cpu_ms, 50),
+              Percentile(a.reference_1thread_cpu_ms, 50) /
+                  std::max(1e-9, Percentile(a.fast_cpu_ms, 50)));
   const nlohmann::json json = {
       {"map", map_name},
       {"keyframes", frames},
@@ -187,6 +216,10 @@ int RunTrack(int argc, char** argv) {
       {"reference_1thread_ms_p50", Percentile(a.reference_1thread_ms, 50)},
       {"speedup_1thread_p50",
        Percentile(a.reference_1thread_ms, 50) / std::max(1e-9, Percentile(a.fast_ms, 50))},
+      {"fast_cpu_ms_p50", Percentile(a.fast_cpu_ms, 50)},
+      {"reference_1thread_cpu_ms_p50", Percentile(a.reference_1thread_cpu_ms, 50)},
+      {"speedup_1thread_cpu_p50", Percentile(a.reference_1thread_cpu_ms, 50) /
+                                      std::max(1e-9, Percentile(a.fast_cpu_ms, 50))},
       {"noisy_fast_ms_p50", Percentile(b.fast_ms, 50)},
       {"noisy_reference_ms_p50", Percentile(b.reference_ms, 50)},
       {"noisy_speedup_p50",
