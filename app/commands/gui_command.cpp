@@ -58,6 +58,10 @@ std::function<int()> SetupGui(CLI::App* sub) {
   sub->add_option("--frames", args->gui.frames,
                   "GUI frames to run, then quit (headless default 2; window 0 = until closed)");
   sub->add_option("--screenshot", args->gui.screenshot, "write a PNG of the whole GUI at the end");
+  sub->add_option("--pairs", args->gui.pairs_path,
+                  "labelled 2D-3D pairs: loaded at start if present, autosaved after every change")
+      ->capture_default_str();
+  sub->add_flag("--label", args->gui.labelling, "start in pair-labelling mode (initial pose by PnP)");
   return [args] { return RunGuiCommand(*args); };
 }
 

@@ -192,6 +192,7 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
 Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs) {
   LINELOC_RETURN_IF_ERROR(LoadConfig(args, inputs));
   LINELOC_RETURN_IF_ERROR(core::ReadLineMap(args.map, &inputs->map));
+  inputs->map_path = args.map;
   if (inputs->map.empty()) {
     return Status::InvalidArgument(args.map + ": the line map has no segments; expected "
                                    "`x1 y1 z1 x2 y2 z2` lines");

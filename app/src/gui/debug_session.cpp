@@ -64,6 +64,23 @@ void DebugSession::Rerun(const core::TrackerOptions& options) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+core::Status DebugSession::Reinitialize(const core::Rigid3d& map_from_body) {
+  const int k = std::max(0, current_);
+  records_.resize(k);
+  core::FrameInput input;
+  LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs_, k, detector_.get(), &input));
+  tracker_.Initialize(input.time_s, map_from_body, input.prior_map_from_body);
+  // TrackNext initialises at frame 0 from the inputs; here the new pose must win.
+  Record record;
+  record.input = std::move(input);
+  tracker_.set_options(options_);
+  record.state_before = tracker_.SaveState();
+  record.result = tracker_.Track(record.input);
+  records_.push_back(std::move(record));
+  current_ = k;
+  return core::Status::Ok();
+}
+
 const core::FrameInput* DebugSession::Input(int k) const {
   return k >= 0 && k < tracked() ? &records_[k].input : nullptr;
 }

@@ -47,6 +47,7 @@ class GuiApp {
   GuiApp(TrackInputs inputs, const GuiOptions& options)
       : session_(std::move(inputs)), options_(options) {
     panel_.edited = session_.options();
+    panel_.labelling = options.labelling;
   }
   ~GuiApp() {
     if (glfw_platform_) ImGui_ImplGlfw_Shutdown();
@@ -64,6 +65,8 @@ class GuiApp {
   void Apply(const UiActions& actions);
   void RefreshScenes();
   void LoadFrameImage(int k);
+  void HandleImageClick(const Eigen::Vector2i& px);
+  void ApplyPnp(const UiActions& actions);
   bool WriteScreenshot();
 
   DebugSession session_;
@@ -74,6 +77,7 @@ class GuiApp {
   std::unique_ptr<render::HeadlessImGuiPlatform> headless_;
   bool glfw_platform_ = false;
   ViewPane image_pane_, map_pane_;
+  std::unique_ptr<PairLabeller> labeller_;
   std::unique_ptr<render::Renderer> ui_target_;
   render::OrbitCamera orbit_;
   render::Image frame_image_;
@@ -120,7 +124,11 @@ bool GuiApp::CreateViews(std::string* error) {
   map_pane_.texture = std::make_unique<render::DisplayTexture>();
   const Eigen::AlignedBox3d box = session_.inputs().map.Bounds();
   orbit_.Frame(box.min(), box.max());
-  const core::Status status = session_.GoTo(options_.start_frame);
+  labeller_ = std::make_unique<PairLabeller>(session_.inputs().map, camera, options_.pairs_path,
+                                             session_.inputs().map_path.filename().string());
+  core::Status status = labeller_->Load();
+  if (!status.ok()) panel_.message = status.message();
+  status = session_.GoTo(options_.start_frame);
   if (!status.ok()) panel_.message = status.message();
   return true;
 }
@@ -140,7 +148,11 @@ void GuiApp::RefreshScenes() {
   const int k = session_.current();
   if (!scenes_dirty_ && k == scene_frame_) return;
   LoadFrameImage(k);
-  image_pane_.renderer->SetScene(BuildImageViewScene(session_, k, frame_image_, panel_.toggles));
+  render::Scene image_scene = BuildImageViewScene(session_, k, frame_image_, panel_.toggles);
+  if (const core::FrameResult* result = session_.Result(k)) {
+    AddLabelledPairs(*labeller_, result->cam_from_map, &image_scene.overlay);
+  }
+  image_pane_.renderer->SetScene(image_scene);
   map_pane_.renderer->SetScene(BuildMapViewScene(session_, k, panel_.toggles));
   image_pane_.dirty = map_pane_.dirty = true;
   scenes_dirty_ = false;
@@ -170,6 +182,7 @@ void GuiApp::Apply(const UiActions& actions) {
     }
     scenes_dirty_ = true;
   }
+  ApplyPnp(actions);
   if (actions.frame_map_view) {
     const Eigen::AlignedBox3d box = session_.inputs().map.Bounds();
     orbit_.Frame(box.min(), box.max());
@@ -179,6 +192,54 @@ void GuiApp::Apply(const UiActions& actions) {
     orbit_.SetTopDown();
     map_pane_.dirty = true;
   }
+}
+
+void GuiApp::ApplyPnp(const UiActions& actions) {
+  core::Status status;
+  if (actions.undo_pair) status = labeller_->RemoveLast();
+  if (actions.solve_pnp || actions.use_pnp_pose) {
+    core::Rigid3d cam_from_map;
+    core::PnpSummary summary;
+    status = labeller_->Solve(&cam_from_map, &summary);
+    panel_.pnp_report = status.ok() ? summary.BriefReport() : status.message();
+    if (status.ok() && actions.use_pnp_pose) {
+      const core::Rigid3d map_from_body =
+          cam_from_map.Inverse() * session_.inputs().dataset.body_from_cam().Inverse();
+      status = session_.Reinitialize(map_from_body);
+    }
+  }
+  if (!status.ok()) panel_.message = status.message();
+  if (actions.undo_pair || actions.solve_pnp || actions.use_pnp_pose) scenes_dirty_ = true;
+}
+
+// Labelling: a click on a map line picks its nearer end; the next click places that point.
+// Otherwise a click selects the 2D or map line under the cursor.
+void GuiApp::HandleImageClick(const Eigen::Vector2i& px) {
+  const auto pick = image_pane_.renderer->Pick(px.x(), px.y(), 4);
+  const core::FrameResult* result = session_.Result(session_.current());
+  scenes_dirty_ = true;
+  if (panel_.labelling && labeller_->pending()) {
+    const double time_s = result ? result->trace.time_s : 0.0;
+    const core::Status status = labeller_->PlacePixel(px.cast<double>(), time_s);
+    if (!status.ok()) panel_.message = status.message();
+    return;
+  }
+  if (!pick) return;
+  if (pick->index < kMapPickOffset) {
+    panel_.toggles.selected_line2d = static_cast<int>(pick->index);
+    return;
+  }
+  const int map_id = static_cast<int>(pick->index - kMapPickOffset);
+  panel_.toggles.selected_map_id = map_id;
+  if (!panel_.labelling || !result || map_id >= static_cast<int>(session_.inputs().map.size())) return;
+  // The end whose projection at the current pose lies nearer to the click.
+  const core::Segment3d& s = session_.inputs().map.segments[map_id];
+  const core::Camera& camera = session_.inputs().dataset.camera();
+  auto pixel_distance = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d c = result->cam_from_map * p;
+    return c.z() > 0.05 ? (camera.UndistortedPixelFromCam(c) - px.cast<double>()).norm() : 1e9;
+  };
+  labeller_->PickMapLineEnd(map_id, pixel_distance(s.p1) <= pixel_distance(s.p2) ? s.p1 : s.p2);
 }
 
 void GuiApp::DrawImageWindow() {
@@ -195,15 +256,7 @@ void GuiApp::DrawImageWindow() {
   image_pane_.item_size = ImVec2(w, w / aspect);
   ImGui::Image(image_pane_.texture->ImGuiId(), image_pane_.item_size);
   if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    if (const auto px = image_pane_.MousePixel()) {
-      const auto pick = image_pane_.renderer->Pick(px->x(), px->y(), 4);
-      if (pick && pick->index >= kMapPickOffset) {
-        panel_.toggles.selected_map_id = static_cast<int>(pick->index - kMapPickOffset);
-      } else if (pick) {
-        panel_.toggles.selected_line2d = static_cast<int>(pick->index);
-      }
-      scenes_dirty_ = true;
-    }
+    if (const auto px = image_pane_.MousePixel()) HandleImageClick(*px);
   }
   ImGui::End();
 }
@@ -252,10 +305,13 @@ void GuiApp::Frame(const render::ScriptedInput& input) {
   ImGui::SetNextWindowPos(ImVec2(0, 0), headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y), headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
   ImGui::Begin("lineloc");
+  panel_.toggles.labelling = panel_.labelling;
   const ViewToggles before = panel_.toggles;
   if (ImGui::CollapsingHeader("sequence", ImGuiTreeNodeFlags_DefaultOpen)) DrawSequencePanel(session_, &panel_, &actions);
   if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen)) DrawFramePanel(session_, panel_);
   if (ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen)) DrawOptionsPanel(&panel_, &actions);
+  ImGui::SetNextItemOpen(options_.labelling, ImGuiCond_Once);
+  if (ImGui::CollapsingHeader("initial pose (PnP labelling)")) DrawLabellingPanel(*labeller_, &panel_, &actions);
   if (ImGui::CollapsingHeader("legend")) DrawLegend();
   if (ImGui::CollapsingHeader("match inspector", ImGuiTreeNodeFlags_DefaultOpen)) DrawMatchInspector(session_, &panel_);
   ImGui::End();
@@ -304,7 +360,19 @@ int GuiApp::Run() {
   }
   const render::ScriptedInput idle;
   if (headless_) {
-    for (int i = 0; i < std::max(2, options_.frames); ++i) Frame(idle);
+    GuiProbe probe;
+    probe.session = &session_;
+    probe.screen_from_image = [this](const Eigen::Vector2d& px) -> std::optional<Eigen::Vector2f> {
+      const ViewPane& pane = image_pane_;
+      if (pane.item_size.x <= 0) return std::nullopt;
+      return Eigen::Vector2f(
+          pane.item_min.x + (px.x() + 0.5f) / pane.renderer->width() * pane.item_size.x,
+          pane.item_min.y + (px.y() + 0.5f) / pane.renderer->height() * pane.item_size.y);
+    };
+    for (int i = 0; i < std::max(2, options_.frames); ++i) {
+      probe.frame = i;
+      Frame(options_.script ? options_.script(probe) : idle);
+    }
     return options_.screenshot.empty() || WriteScreenshot() ? 0 : 1;
   }
   for (int i = 0; !context_->ShouldClose() && (options_.frames == 0 || i < options_.frames); ++i) {

@@ -38,6 +38,7 @@ struct TrackArgs {
 struct TrackInputs {
   core::Dataset dataset;
   core::LineMap map;
+  std::filesystem::path map_path;
   core::TrackerOptions options;
   std::vector<core::DatasetFrame> frames;             // the frames to track (max_frames applied)
   std::vector<std::filesystem::path> line_files;      // one per frame, unless detect

@@ -28,6 +28,9 @@ class DebugSession {
   [[nodiscard]] core::Status GoTo(int k);
   // Re-runs the current frame with `options` from the state before it; drops later frames.
   void Rerun(const core::TrackerOptions& options);
+  // Restarts tracking at the current frame from `map_from_body` (e.g. a labelled PnP pose):
+  // frames from the current one on are dropped and the current one is tracked again.
+  [[nodiscard]] core::Status Reinitialize(const core::Rigid3d& map_from_body);
 
   const TrackInputs& inputs() const { return inputs_; }
   const core::TrackerOptions& options() const { return options_; }

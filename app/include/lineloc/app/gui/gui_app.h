@@ -1,11 +1,28 @@
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/status.h"
+#include "lineloc/render/imgui_renderer.h"
 
 namespace lineloc::app::gui {
+
+class DebugSession;
+
+// What a scripted (headless) run can see of the GUI to decide its next input: where an image
+// pixel of the camera view is on screen, and the session's state.
+struct GuiProbe {
+  int frame = 0;  // GUI frames run so far
+  const DebugSession* session = nullptr;
+  // Screen position of an (undistorted) camera-image pixel; nullopt before the view is laid out.
+  std::function<std::optional<Eigen::Vector2f>(const Eigen::Vector2d& image_px)> screen_from_image;
+};
+using GuiScript = std::function<render::ScriptedInput(const GuiProbe& probe)>;
 
 struct GuiOptions {
   // "auto": a GLFW window when there is a display, else headless (OSMesa); or "glfw"/"osmesa".
@@ -16,6 +33,11 @@ struct GuiOptions {
   // after that many frames (smoke tests).
   int frames = 0;
   std::string screenshot;          // PNG of the whole GUI after the last frame (any backend)
+  // Labelled 2D-3D pairs: read at start when the file exists, rewritten (atomically) after every
+  // change, so nothing labelled is lost.
+  std::string pairs_path = "lineloc_pairs.json";
+  bool labelling = false;          // start with pair labelling on
+  GuiScript script;                // headless: the input of every GUI frame (tests)
 };
 
 // Runs the debugger on the inputs; returns a process exit code. Errors inside (a frame that

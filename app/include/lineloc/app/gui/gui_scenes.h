@@ -4,6 +4,7 @@
 // lines, matches, in undistorted pixels) and the map view (map, trajectories, frustums).
 
 #include "lineloc/app/gui/debug_session.h"
+#include "lineloc/app/gui/pair_labeller.h"
 #include "lineloc/render/scene.h"
 
 namespace lineloc::app::gui {
@@ -19,6 +20,7 @@ struct ViewToggles {
   int round = -1;                // refinement round whose matches are shown; -1: the final ones
   int selected_line2d = -1;      // highlighted 2D line (match inspector)
   int selected_map_id = -1;      // highlighted map line (picking)
+  bool labelling = false;        // pair labelling: 2D lines hidden so clicks reach map lines
 
   bool operator==(const ViewToggles&) const = default;
 };
@@ -46,6 +48,11 @@ const std::vector<core::LineMatch>& SelectedMatches(const core::FrameResult& res
 render::Scene BuildImageViewScene(const DebugSession& session, int k, const render::Image& image,
                                   const ViewToggles& toggles);
 constexpr std::uint32_t kMapPickOffset = 100000;
+
+// The labelled pairs over the image view: each pixel (green, numbered) joined to its map point
+// projected at `cam_from_map` (magenta); the pending map point as a larger magenta square.
+void AddLabelledPairs(const PairLabeller& labeller, const core::Rigid3d& cam_from_map,
+                      render::Overlay2d* overlay);
 
 // Map view: the line map (matched lines of frame k highlighted), trajectories, frustums of the
 // tracked and ground-truth cameras at frame k.

@@ -9,6 +9,7 @@
 
 #include "lineloc/app/gui/debug_session.h"
 #include "lineloc/app/gui/gui_scenes.h"
+#include "lineloc/app/gui/pair_labeller.h"
 
 namespace lineloc::app::gui {
 
@@ -19,6 +20,8 @@ struct PanelState {
   int gate_filter = -1;          // match inspector: -1 all, else a CandidateRecord::Gate
   ViewToggles toggles;
   std::string message;           // last error or note, shown in the status line
+  bool labelling = false;        // clicks in the image view label 2D-3D pairs
+  std::string pnp_report;        // the last PnP result
 };
 
 struct UiActions {
@@ -27,6 +30,9 @@ struct UiActions {
   bool reset_options = false;    // back to the options the session was opened with
   bool frame_map_view = false;   // re-centre the map view
   bool top_down = false;
+  bool undo_pair = false;        // remove the last labelled pair
+  bool solve_pnp = false;        // EPnP on the labelled pairs (shows the result)
+  bool use_pnp_pose = false;     // restart tracking at this frame from the PnP pose
 };
 
 void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions* actions);
@@ -34,5 +40,6 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions);
 void DrawFramePanel(const DebugSession& session, const PanelState& state);
 void DrawMatchInspector(const DebugSession& session, PanelState* state);
 void DrawLegend();
+void DrawLabellingPanel(const PairLabeller& labeller, PanelState* state, UiActions* actions);
 
 }  // namespace lineloc::app::gui
