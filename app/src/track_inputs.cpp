@@ -88,6 +88,7 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
 }
 
 Status LoadPrior(const TrackArgs& args, TrackInputs* inputs) {
+  if (args.prior == "none") return Status::Ok();  // constant velocity, even on a simulated folder
   if (!args.prior.empty()) {
     core::Trajectory prior;
     LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(args.prior, &prior));
@@ -253,7 +254,8 @@ void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required) {
   }
   sub->add_option("--prior", args->prior,
                   "VIO poses of the body (TUM or EuRoC csv, its own frame: only relative motion "
-                  "is used); default: the dataset's prior.tum; none: constant velocity");
+                  "is used); default: the dataset's prior.tum; `none` (or no prior at all): "
+                  "constant velocity");
   sub->add_option("--lines", args->lines_dir,
                   "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
   sub->add_flag("--detect", args->detect,
