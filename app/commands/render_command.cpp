@@ -20,7 +20,7 @@ namespace {
 
 struct RenderArgs {
   std::string view = "map";
-  std::string map_path, dataset_path, pose_from = "gt", camera_path, size, out_path;
+  std::string map_path, dataset_path, pose_from = "gt", camera_path, size, out_path, lines2d_path;
   std::vector<std::string> trajectory_paths;
   int frame = 0;
   double yaw_deg = -60.0, pitch_deg = 35.0, zoom = 0.0;
@@ -102,7 +102,20 @@ int RunImageView(const RenderArgs& args, const core::LineMap& map) {
   const std::string caption = frame.image_path.filename().string() + "  frame " +
                               std::to_string(args.frame) + "  pose " + args.pose_from + "  " +
                               std::to_string(map.size()) + " map lines";
-  const render::Scene scene = BuildImageScene(map, image, caption);
+  render::Scene scene = BuildImageScene(map, image, caption);
+  // 2D lines (undistorted pixels): --lines2d, else the frame's own lines file if it has one.
+  const std::filesystem::path lines2d =
+      !args.lines2d_path.empty() ? std::filesystem::path(args.lines2d_path) : frame.lines_path;
+  if (!lines2d.empty()) {
+    std::vector<core::Segment2d> segments;
+    if (status = core::ReadLines2d(lines2d, &segments); !status.ok()) {
+      return ReportError(status.message());
+    }
+    for (size_t i = 0; i < segments.size(); ++i) {
+      scene.overlay.segments.push_back({segments[i].p1.cast<float>(), segments[i].p2.cast<float>(),
+                                        {255, 60, 220, 255}, static_cast<std::uint32_t>(i)});
+    }
+  }
   if (!RenderToPng(scene, ThroughTheLens(dataset.camera(), map_from_cam.Inverse()), width, height,
                    args.out_path, &error)) {
     return ReportError(error);
@@ -173,6 +186,8 @@ std::function<int()> SetupRender(CLI::App* sub) {
   sub->add_option("--camera", args->camera_path, "camera yaml (body_from_cam, K): frustums along the first trajectory; the follow view follows that camera");
   sub->add_option("--dataset", args->dataset_path, "EuRoC or simulated dataset folder (image view)");
   sub->add_option("--frame", args->frame, "frame index (image view) or pose index (follow view)");
+  sub->add_option("--lines2d", args->lines2d_path,
+                  "2D lines (x1 y1 x2 y2, undistorted pixels) drawn over the image view");
   sub->add_option("--pose-from", args->pose_from,
                   "gt (dataset ground truth) or a trajectory FILE of the body (or camera) in the map");
   sub->add_option("--size", args->size, "WxH pixels (map: 1280x720, image: the image's size)");

@@ -107,6 +107,13 @@ TEST(RenderCli, ImageViewOfARealFrame) {
                                 Quote(dir / "never.png");
   EXPECT_EQ(RunRender(bad_frame, &output), 2) << output;
   EXPECT_NE(output.find("--frame 95"), std::string::npos) << output;
+  const auto lines2d = lineloc::testing::WriteFile(dir, "lines.txt", "100 100 600 120\n");
+  const auto broken2d = lineloc::testing::WriteFile(dir, "broken2d.txt", "100 100 600\n");
+  output.clear();
+  ASSERT_EQ(RunRender(args + " --lines2d " + Quote(lines2d), &output), 0) << output;
+  output.clear();
+  EXPECT_EQ(RunRender(args + " --lines2d " + Quote(broken2d), &output), 2) << output;
+  EXPECT_NE(output.find("broken2d.txt:1"), std::string::npos) << output;
 }
 
 }  // namespace
