@@ -62,6 +62,7 @@ class RenderTarget {
   // viewport. Both share the depth attachment.
   void Bind(Pass pass) const;
   GLuint framebuffer() const { return framebuffer_; }
+  GLuint color_texture() const { return color_.id(); }
   int width() const { return color_.width(); }
   int height() const { return color_.height(); }
 

@@ -240,6 +240,7 @@ void Renderer::PresentToDefaultFramebuffer(int width, int height) const {
   gl.Viewport(0, 0, width, height);
 }
 
+unsigned int Renderer::ColorTexture() const { return impl_->target.color_texture(); }
 int Renderer::width() const { return impl_->target.width(); }
 int Renderer::height() const { return impl_->target.height(); }
 const RenderStats& Renderer::stats() const { return impl_->stats; }

@@ -44,6 +44,10 @@ class Renderer {
   // Copies the colour target to the window's default framebuffer (glfw), scaled to its size.
   void PresentToDefaultFramebuffer(int width, int height) const;
 
+  // GL name of the colour target, e.g. for ImGui::Image(id, size, ImVec2(0, 1), ImVec2(1, 0))
+  // (GL rows run bottom-up, hence the flipped v).
+  unsigned int ColorTexture() const;
+
   int width() const;
   int height() const;
   const RenderStats& stats() const;
