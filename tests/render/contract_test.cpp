@@ -95,6 +95,7 @@ TEST(NullContext, RendererRunsAFrameWithoutAGpu) {
   EXPECT_EQ(renderer->stats().points, 2u);
   EXPECT_EQ(renderer->stats().points_drawn, 2u);
   EXPECT_EQ(renderer->ReadColor().width, 64);
+  EXPECT_NE(renderer->ColorTexture(), 0u);
   EXPECT_FALSE(renderer->Pick(10, 10).has_value());  // the null GL reads back zeros
 }
 
