@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+
 #include "lineloc/core/config.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp.h"
@@ -23,6 +25,7 @@ Status LoadConfig(const TrackArgs& args, TrackInputs* inputs) {
   core::LinelocConfig config;
   if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args.config));
   inputs->options = config.tracker;
+  inputs->detector_options = config.detector;
   inputs->options.record_candidates = false;  // nobody reads them headless
   if (!args.solver.empty()) {
     core::SolverMode mode;
@@ -31,6 +34,26 @@ Status LoadConfig(const TrackArgs& args, TrackInputs* inputs) {
     }
     inputs->options.SetMode(mode);
   }
+  return Status::Ok();
+}
+
+// --detect: every frame's image must exist (lines come from the detector).
+Status CheckImages(const TrackArgs& args, TrackInputs* inputs) {
+  if (!args.lines_dir.empty()) {
+    return Status::InvalidArgument("give either --lines DIR or --detect, not both");
+  }
+  for (const core::DatasetFrame& frame : inputs->frames) {
+    std::error_code ec;
+    if (frame.image_path.empty() || !fs::is_regular_file(frame.image_path, ec)) {
+      return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
+                              std::to_string(frame.timestamp_ns) + "): image " +
+                              (frame.image_path.empty() ? std::string("(none: the dataset has no images)")
+                                                        : frame.image_path.string()) +
+                              " does not exist; --detect needs one image per frame");
+    }
+  }
+  inputs->detect = true;
+  inputs->line_files.assign(inputs->frames.size(), fs::path());
   return Status::Ok();
 }
 
@@ -43,10 +66,11 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
     inputs->frames.resize(args.max_frames);
   }
   const bool simulated = inputs->dataset.kind == core::Dataset::Kind::kSimulated;
+  if (args.detect) return CheckImages(args, inputs);
   if (args.lines_dir.empty() && !simulated) {
     return Status::InvalidArgument(args.dataset +
                                    ": an EuRoC folder carries no 2D lines; give --lines DIR with "
-                                   "<timestamp_ns>.txt per frame");
+                                   "<timestamp_ns>.txt per frame, or --detect");
   }
   for (const core::DatasetFrame& frame : inputs->frames) {
     const fs::path file = args.lines_dir.empty()
@@ -180,6 +204,67 @@ Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs) {
   LINELOC_RETURN_IF_ERROR(LoadPrior(args, inputs));
   LINELOC_RETURN_IF_ERROR(LoadGroundTruth(args, inputs));
   return LoadInitialPose(args, inputs);
+}
+
+}  // namespace lineloc::app
+
+namespace lineloc::app {
+
+core::Status MakeFrameDetector(const TrackInputs& inputs,
+                               std::unique_ptr<core::LineDetector>* detector) {
+  detector->reset();
+  if (!inputs.detect) return core::Status::Ok();
+  return core::LineDetector::Create(inputs.detector_options, &inputs.dataset.camera(), detector);
+}
+
+core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetector* detector,
+                            core::FrameInput* input) {
+  if (k >= inputs.frames.size()) {
+    return core::Status::OutOfRange("frame " + std::to_string(k) + " is past the sequence's " +
+                                    std::to_string(inputs.frames.size()) + " frames");
+  }
+  const core::DatasetFrame& frame = inputs.frames[k];
+  *input = core::FrameInput();
+  input->time_s = frame.time_s;
+  if (inputs.detect) {
+    if (!detector) return core::Status::Internal("LoadFrameInput: --detect without a detector");
+    core::GrayImage image;
+    LINELOC_RETURN_IF_ERROR(core::ReadGrayImage(frame.image_path, &image));
+    LINELOC_RETURN_IF_ERROR(
+        detector->Detect(image.View(), &input->lines).WithContext(frame.image_path.string() + ": "));
+  } else {
+    LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input->lines));
+  }
+  if (inputs.prior) {
+    input->prior_map_from_body = inputs.prior->Interpolated(
+        std::clamp(frame.time_s, inputs.prior->StartTime(), inputs.prior->EndTime()), 0.5);
+  }
+  return core::Status::Ok();
+}
+
+void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required) {
+  auto* dataset = sub->add_option("--dataset", args->dataset,
+                                  "EuRoC folder (then --lines) or a `lineloc simulate` folder");
+  auto* map = sub->add_option("--map", args->map, "line map (line_3d.txt)");
+  if (required) {
+    dataset->required();
+    map->required();
+  }
+  sub->add_option("--prior", args->prior,
+                  "VIO poses of the body (TUM or EuRoC csv, its own frame: only relative motion "
+                  "is used); default: the dataset's prior.tum; none: constant velocity");
+  sub->add_option("--lines", args->lines_dir,
+                  "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
+  sub->add_flag("--detect", args->detect,
+                "detect the 2D lines on the dataset's images (config section detector)");
+  sub->add_option("--init", args->init, "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
+      ->capture_default_str();
+  sub->add_option("--config", args->config, "lineloc config (see `lineloc config --dump`)");
+  sub->add_option("--bias", args->bias,
+                  "the paper's sensor_original.yaml: maps EuRoC ground truth into the map");
+  sub->add_option("--solver", args->solver, "fast | reference (overrides tracker.solver)");
+  sub->add_option("--max-frames", args->max_frames, "track only the first N frames")
+      ->check(CLI::NonNegativeNumber);
 }
 
 }  // namespace lineloc::app
