@@ -8,12 +8,16 @@
 namespace lineloc::render {
 namespace {
 
-GLuint CompileStage(GLenum stage, const std::string& file, std::string* error) {
-  const std::string_view source = shaders::Find(file);
-  if (source.empty()) {
+GLuint CompileStage(GLenum stage, const std::string& file, const std::string& defines,
+                    std::string* error) {
+  const std::string_view embedded = shaders::Find(file);
+  if (embedded.empty()) {
     *error = "no embedded shader named '" + file + "'";
     return 0;
   }
+  // The defines go right after the #version line (the first line of every shader file).
+  std::string source(embedded);
+  source.insert(source.find('\n') + 1, defines);
   const GLuint shader = gl.CreateShader(stage);
   const GLchar* text = source.data();
   const GLint length = static_cast<GLint>(source.size());
@@ -36,7 +40,10 @@ GLuint CompileStage(GLenum stage, const std::string& file, std::string* error) {
 const std::vector<ProgramSpec>& BuiltinProgramSpecs() {
   static const std::vector<ProgramSpec> specs = {
       {"lines", "lines.vert", "lines.geom", "lines.frag",
-       {"u_clip_from_world", "u_viewport_px", "u_width_px", "u_endpoint_px"}},
+       {"u_clip_from_world", "u_viewport_px", "u_width_px"}, "#define LINELOC_PICK 0\n"},
+      {"lines_pick", "lines.vert", "lines.geom", "lines.frag",
+       {"u_clip_from_world", "u_viewport_px", "u_width_px", "u_endpoint_px"},
+       "#define LINELOC_PICK 1\n"},
       {"flat", "flat.vert", "", "flat.frag", {"u_clip_from_world", "u_point_size_px"}},
       {"image", "image.vert", "", "image.frag", {"u_image", "u_grey"}},
       {"splat", "splat.vert", "", "splat.frag", {"u_splat"}},
@@ -62,7 +69,7 @@ std::unique_ptr<Program> Program::Create(const ProgramSpec& spec, std::string* e
                                                          {GL_FRAGMENT_SHADER, &spec.fragment}};
   for (const auto& [stage, file] : files) {
     if (file->empty()) continue;
-    const GLuint shader = CompileStage(stage, *file, &message);
+    const GLuint shader = CompileStage(stage, *file, spec.defines, &message);
     if (shader == 0) break;
     stages.push_back(shader);
   }

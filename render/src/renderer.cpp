@@ -11,7 +11,7 @@
 namespace lineloc::render {
 
 struct Renderer::Impl {
-  std::unique_ptr<Program> lines, flat, image, splat;
+  std::unique_ptr<Program> lines, lines_pick, flat, image, splat;
   RenderTarget target;
   LineVertexBuffer world_lines, overlay_lines, overlay_triangles;
   std::vector<DrawRange> world_ranges, overlay_ranges;
@@ -29,10 +29,10 @@ struct Renderer::Impl {
     splat_texture.Allocate(GL_RG32UI, width, height, GL_RG_INTEGER, GL_UNSIGNED_INT, nullptr);
   }
   void DrawLines(const LineVertexBuffer& buffer, const std::vector<DrawRange>& ranges,
-                 const Eigen::Matrix4f& clip_from_world) const;
+                 const Eigen::Matrix4f& clip_from_world, bool ids) const;
   void DrawImage() const;
   void DrawPoints(const Eigen::Matrix4f& clip_from_world, bool ids);
-  void DrawOverlay() const;
+  void DrawOverlay(bool ids) const;
   void DrawFrame(const ViewCamera& view, RenderTarget::Pass pass);
 };
 
@@ -41,8 +41,10 @@ Renderer::~Renderer() = default;
 
 std::unique_ptr<Renderer> Renderer::Create(int width, int height, std::string* error) {
   auto impl = std::make_unique<Impl>();
-  for (auto [program, name] : {std::pair{&impl->lines, "lines"}, std::pair{&impl->flat, "flat"},
-                               std::pair{&impl->image, "image"}, std::pair{&impl->splat, "splat"}}) {
+  for (auto [program, name] :
+       {std::pair{&impl->lines, "lines"}, std::pair{&impl->lines_pick, "lines_pick"},
+        std::pair{&impl->flat, "flat"}, std::pair{&impl->image, "image"},
+        std::pair{&impl->splat, "splat"}}) {
     *program = Program::Create(BuiltinProgramSpec(name), error);
     if (!*program) return nullptr;
   }
@@ -84,15 +86,16 @@ void Renderer::SetScene(const Scene& scene) {
 }
 
 void Renderer::Impl::DrawLines(const LineVertexBuffer& buffer, const std::vector<DrawRange>& ranges,
-                               const Eigen::Matrix4f& clip_from_world) const {
+                               const Eigen::Matrix4f& clip_from_world, bool ids) const {
   if (ranges.empty()) return;
-  lines->Use();
-  lines->Set("u_clip_from_world", clip_from_world);
-  lines->Set("u_viewport_px", Eigen::Vector2f(target.width(), target.height()));
+  const Program& program = ids ? *lines_pick : *lines;
+  program.Use();
+  program.Set("u_clip_from_world", clip_from_world);
+  program.Set("u_viewport_px", Eigen::Vector2f(target.width(), target.height()));
   buffer.Bind();
   for (const DrawRange& range : ranges) {
-    lines->Set("u_width_px", range.width_px);
-    lines->Set("u_endpoint_px", range.pick_endpoints ? 6.0f : 0.0f);
+    program.Set("u_width_px", range.width_px);
+    if (ids) program.Set("u_endpoint_px", range.pick_endpoints ? 6.0f : 0.0f);
     gl.DepthMask(range.depth_write ? GL_TRUE : GL_FALSE);
     gl.DrawArrays(GL_LINES, range.first, range.count);
   }
@@ -122,10 +125,10 @@ void Renderer::Impl::DrawPoints(const Eigen::Matrix4f& clip_from_world, bool ids
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void Renderer::Impl::DrawOverlay() const {
+void Renderer::Impl::DrawOverlay(bool ids) const {
   if (overlay_width <= 0 || overlay_height <= 0) return;
   const Eigen::Matrix4f clip_from_pixel = OverlayClipFromPixel(overlay_width, overlay_height);
-  DrawLines(overlay_lines, overlay_ranges, clip_from_pixel);
+  DrawLines(overlay_lines, overlay_ranges, clip_from_pixel, ids);
   if (overlay_triangles.size() == 0) return;
   flat->Use();
   flat->Set("u_clip_from_world", clip_from_pixel);
@@ -159,12 +162,12 @@ void Renderer::Impl::DrawFrame(const ViewCamera& view, RenderTarget::Pass pass) 
   gl.DepthFunc(GL_LESS);
   gl.DepthMask(GL_TRUE);
   const Eigen::Matrix4f clip_from_world = view.ClipFromWorld();
-  DrawLines(world_lines, world_ranges, clip_from_world);
+  DrawLines(world_lines, world_ranges, clip_from_world, ids);
   gl.DepthMask(GL_TRUE);
   DrawPoints(clip_from_world, ids);
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
-  DrawOverlay();
+  DrawOverlay(ids);
   gl.DepthMask(GL_TRUE);
   gl.BindVertexArray(0);
 }

@@ -20,9 +20,10 @@ struct ProgramSpec {
   std::string geometry;  // empty: no geometry stage
   std::string fragment;
   std::vector<std::string> uniforms;
+  std::string defines;  // GLSL lines inserted after #version, e.g. "#define LINELOC_PICK 1\n"
 };
 
-// Every program the renderer uses (lines, flat, image, splat, imgui).
+// Every program the renderer uses (lines, lines_pick, flat, image, splat, imgui).
 const std::vector<ProgramSpec>& BuiltinProgramSpecs();
 const ProgramSpec& BuiltinProgramSpec(std::string_view name);
 
