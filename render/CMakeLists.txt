@@ -7,4 +7,4 @@ file(GLOB_RECURSE LINELOC_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 lineloc_add_library(lineloc_render
   SOURCES ${LINELOC_RENDER_SOURCES}
   PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS lineloc_shaders glfw PkgConfig::LINELOC_IMGUI ${CMAKE_DL_LIBS})
+  PRIVATE_DEPS lineloc_shaders glfw PkgConfig::LINELOC_IMGUI Threads::Threads ${CMAKE_DL_LIBS})

@@ -1,8 +1,9 @@
 #include "point_splat.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
-#include <numeric>
+#include <thread>
 
 namespace lineloc::render {
 namespace {
@@ -17,6 +18,16 @@ std::uint32_t SpreadBits(std::uint32_t v) {
   v = (v | (v << 4)) & 0x030c30c3;
   v = (v | (v << 2)) & 0x09249249;
   return v;
+}
+
+// *slot = min(*slot, key), safe against other splat threads (relaxed: only the final minimum
+// matters, read after the threads are joined).
+void AtomicMin(std::uint64_t* slot, std::uint64_t key) {
+  std::atomic_ref<std::uint64_t> value(*slot);
+  std::uint64_t current = value.load(std::memory_order_relaxed);
+  while (key < current &&
+         !value.compare_exchange_weak(current, key, std::memory_order_relaxed)) {
+  }
 }
 
 std::uint32_t Pack(Rgba color) {
@@ -92,12 +103,32 @@ void PointSplat::Resize(int width, int height) {
   resolved_.assign(2 * pixels, 0);
 }
 
+// Large clouds are split into contiguous (Morton-ordered, so spatially compact) chunks, one per
+// hardware thread; the per-pixel minimum is an atomic compare-and-swap, so the result is the
+// same as a single thread's.
 size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world, bool ids) {
   std::fill(keys_.begin(), keys_.end(), kEmpty);
-  size_t drawn = 0;
-  for (const Range& range : ranges_) drawn += SplatRange(range, clip_from_world);
+  constexpr size_t kMinPointsPerThread = 200000;
+  const size_t threads = std::clamp<size_t>(
+      std::min<size_t>(std::thread::hardware_concurrency(), 4), 1,
+      std::max<size_t>(positions_.size() / kMinPointsPerThread, 1));
+  std::vector<size_t> drawn(threads, 0);
+  auto work = [&](size_t t) {
+    for (const Range& range : ranges_) {
+      const size_t n = range.end - range.begin;
+      const Range chunk{range.begin + n * t / threads, range.begin + n * (t + 1) / threads,
+                        range.size_px};
+      drawn[t] += SplatRange(chunk, clip_from_world);
+    }
+  };
+  std::vector<std::thread> workers;
+  for (size_t t = 1; t < threads; ++t) workers.emplace_back(work, t);
+  work(0);
+  for (std::thread& worker : workers) worker.join();
   Resolve(ids);
-  return drawn;
+  size_t total = 0;
+  for (size_t n : drawn) total += n;
+  return total;
 }
 
 // Per point: clip = M (x, y, z, 1); inside when |x|, |y|, |z| <= w; window pixel
@@ -125,14 +156,12 @@ size_t PointSplat::SplatRange(const Range& range, const Eigen::Matrix4f& clip_fr
     const std::uint64_t key = (std::uint64_t{depth_bits} << 32) | i;
     ++drawn;
     if (size == 1) {
-      std::uint64_t& slot = keys_[static_cast<size_t>(py) * width_ + px];
-      slot = std::min(slot, key);
+      AtomicMin(&keys_[static_cast<size_t>(py) * width_ + px], key);
       continue;
     }
     for (int yy = std::max(py + lo, 0); yy < std::min(py + lo + size, height_); ++yy) {
       for (int xx = std::max(px + lo, 0); xx < std::min(px + lo + size, width_); ++xx) {
-        std::uint64_t& slot = keys_[static_cast<size_t>(yy) * width_ + xx];
-        slot = std::min(slot, key);
+        AtomicMin(&keys_[static_cast<size_t>(yy) * width_ + xx], key);
       }
     }
   }
