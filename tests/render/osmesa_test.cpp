@@ -169,6 +169,30 @@ TEST_F(OsmesaTest, ANewSceneReplacesTheOldPoints) {
   EXPECT_EQ(renderer->stats().points, 0u);
 }
 
+// 500k points on one ray (split over the splat threads): the nearest one wins its pixel.
+TEST_F(OsmesaTest, TheNearestOfManyPointsOnOnePixelWins) {
+  auto renderer = MakeRenderer();
+  Scene scene = EmptyScene();
+  PointCloud cloud;
+  const int count = 500000;
+  const int nearest = 123457;
+  for (int i = 0; i < count; ++i) {
+    const float z = i == nearest ? 1.5f : 2.0f + 1e-5f * i;
+    cloud.points.push_back({0.005f * z, 0.005f * z, z});  // pixel centre (80, 60)
+    cloud.colors.push_back(i == nearest ? Rgba{255, 0, 0, 255} : Rgba{0, 0, 255, 255});
+  }
+  scene.clouds.push_back(cloud);
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  EXPECT_EQ(renderer->stats().points_drawn, static_cast<size_t>(count));
+  const std::uint8_t* centre = renderer->ReadColor().At(80, 60);
+  EXPECT_EQ(centre[0], 255);
+  EXPECT_EQ(centre[2], 0);
+  const auto picked = renderer->Pick(80, 60, 0);
+  ASSERT_TRUE(picked.has_value());
+  EXPECT_EQ(picked->index, static_cast<std::uint32_t>(nearest));
+}
+
 TEST_F(OsmesaTest, ResizeChangesTheTargetAndRejectsNonsense) {
   auto renderer = MakeRenderer();
   std::string error;
