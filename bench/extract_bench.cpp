@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -23,6 +24,14 @@ constexpr double kLuSecondsPerMpts = 13.7;
 void ResetPeakRss() {
   std::ofstream clear("/proc/self/clear_refs");
   clear << "5";
+}
+
+// 1-minute load average: the machine is shared, and wall times depend on it.
+double LoadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double load = 0.0;
+  in >> load;
+  return load;
 }
 
 struct SizeResult {
@@ -69,6 +78,7 @@ nlohmann::json SizeJson(const SizeResult& r) {
           {"seconds_p50", median},
           {"seconds_p99", Percentile(r.seconds, 99)},
           {"sec_per_mpts", median / (r.points * 1e-6)},
+          {"cpu_sec_per_mpts", r.summary.TotalCpuSeconds() / (r.points * 1e-6)},
           {"voxels", r.summary.voxels},
           {"planes", r.summary.planes},
           {"segments", r.summary.segments_out},
@@ -145,14 +155,16 @@ int RunExtract(int argc, char** argv) {
   json["precision"] = worst_precision;
   json["rate_growth_largest_vs_smallest"] = growth;
   json["linear"] = growth < 1.25;
+  json["load_average_1min"] = LoadAverage();
   json["baseline_lu_sec_per_mpts"] = kLuSecondsPerMpts;
   json["speedup_vs_lu"] = kLuSecondsPerMpts / worst_rate;
   std::printf("sec_per_mpts %.2f (worst size), rate growth %.2fx from smallest to largest (%s)\n",
               worst_rate, growth, growth < 1.25 ? "linear" : "not linear");
   std::printf("Lu et al. 2019 code on this kind of machine: %.1f s/Mpts -> %.1fx faster\n",
               kLuSecondsPerMpts, kLuSecondsPerMpts / worst_rate);
-  std::printf("recall %.3f precision %.3f (worst size), peak RSS %.0f MB\n", worst_recall,
-              worst_precision, peak);
+  std::printf("recall %.3f precision %.3f (worst size), peak RSS %.0f MB, load average %.1f on "
+              "%u cores\n", worst_recall, worst_precision, peak, LoadAverage(),
+              std::thread::hardware_concurrency());
   if (!json_path.empty() && !WriteJson(json_path, json)) return 1;
   return 0;
 }

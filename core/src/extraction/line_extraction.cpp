@@ -53,24 +53,34 @@ int ThreadCount(const LineExtractionOptions& options) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-// Finite points, their extent, and the warnings about them.
+// The finite points (copied into *finite only when some are not), their extent, and the
+// warnings about them; *points is the array to use.
 Status FilterPoints(const PointCloud& cloud, const LineExtractionOptions& options,
-                    std::vector<Eigen::Vector3f>* finite, LineExtractionSummary* summary) {
+                    std::vector<Eigen::Vector3f>* finite,
+                    const std::vector<Eigen::Vector3f>** points, LineExtractionSummary* summary) {
   if (cloud.empty()) return Status::InvalidArgument("the cloud has no points");
-  finite->reserve(cloud.size());
   Eigen::AlignedBox3f box;
+  size_t dropped = 0;
   for (const Eigen::Vector3f& p : cloud.points) {
-    if (!p.allFinite()) continue;
-    finite->push_back(p);
-    box.extend(p);
+    if (p.allFinite()) {
+      box.extend(p);
+    } else {
+      ++dropped;
+    }
   }
-  summary->points_dropped_nonfinite = cloud.size() - finite->size();
-  if (finite->empty()) {
+  summary->points_dropped_nonfinite = dropped;
+  if (dropped == cloud.size()) {
     return Status::InvalidArgument("all " + std::to_string(cloud.size()) +
                                    " points are NaN or Inf");
   }
-  if (summary->points_dropped_nonfinite > 0) {
-    summary->warnings.push_back("dropped " + std::to_string(summary->points_dropped_nonfinite) +
+  *points = &cloud.points;
+  if (dropped > 0) {
+    finite->reserve(cloud.size() - dropped);
+    for (const Eigen::Vector3f& p : cloud.points) {
+      if (p.allFinite()) finite->push_back(p);
+    }
+    *points = finite;
+    summary->warnings.push_back("dropped " + std::to_string(dropped) +
                                 " points with NaN or Inf coordinates");
   }
   summary->extent_m = box.diagonal().norm();
@@ -126,14 +136,15 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
   if (!options.IsValid(&error)) return Status::InvalidArgument("extraction options: " + error);
   summary->points_in = cloud.size();
   std::vector<Eigen::Vector3f> finite;
+  const std::vector<Eigen::Vector3f>* points = nullptr;
   {
     StageTimer timer("check", summary, progress);
-    LINELOC_RETURN_IF_ERROR(FilterPoints(cloud, options, &finite, summary));
+    LINELOC_RETURN_IF_ERROR(FilterPoints(cloud, options, &finite, &points, summary));
   }
   VoxelCloud voxels;
   {
     StageTimer timer("voxels", summary, progress);
-    internal::BuildVoxelCloud(finite, options.voxel_size_m, ThreadCount(options), &voxels);
+    internal::BuildVoxelCloud(*points, options.voxel_size_m, ThreadCount(options), &voxels);
     std::vector<Eigen::Vector3f>().swap(finite);
   }
   summary->voxels = voxels.size();
