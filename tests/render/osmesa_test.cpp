@@ -100,6 +100,7 @@ TEST_F(OsmesaTest, PickingNamesTheLineTheEndpointAndThePoint) {
   scene.clouds.push_back(cloud);
   renderer->SetScene(scene);
   renderer->Render(StraightView(kWidth, kHeight));
+  const Image before_picking = renderer->ReadColor();
   // Segment 1 (index 42) runs at v = cy + 100 * 0.3 / 2 = 74.5, u = 54.5 ... 104.5.
   const auto body = renderer->Pick(80, 74, 2);
   ASSERT_TRUE(body.has_value());
@@ -118,6 +119,8 @@ TEST_F(OsmesaTest, PickingNamesTheLineTheEndpointAndThePoint) {
   EXPECT_EQ(point->kind, PickKind::kPoint);
   EXPECT_EQ(point->index, 1u);
   EXPECT_FALSE(renderer->Pick(5, 5, 2).has_value());
+  // The ID pass draws into the id attachment only: the colour image is untouched.
+  EXPECT_EQ(CompareRgb(renderer->ReadColor(), before_picking, 0).max_abs, 0);
 }
 
 TEST_F(OsmesaTest, OverlayPixelsAndReadBackRowsAreTopDown) {
@@ -141,6 +144,29 @@ TEST_F(OsmesaTest, OverlayPixelsAndReadBackRowsAreTopDown) {
   const auto picked = renderer->Pick(10, 5, 0);
   ASSERT_TRUE(picked.has_value());
   EXPECT_EQ(picked->kind, PickKind::kOverlayPoint);
+}
+
+TEST_F(OsmesaTest, ANewSceneReplacesTheOldPoints) {
+  auto renderer = MakeRenderer();
+  Scene scene = EmptyScene();
+  PointCloud cloud;
+  cloud.points = {{0.0f, 0.0f, 2.0f}};
+  cloud.size_px = 3;
+  scene.clouds.push_back(cloud);
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  EXPECT_EQ(renderer->ReadColor().At(80, 60)[0], 255);
+  scene.clouds[0].points[0].x() = 0.4f;  // 20 px to the right
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  const Image moved = renderer->ReadColor();
+  EXPECT_EQ(moved.At(80, 60)[0], 0);
+  EXPECT_EQ(moved.At(100, 60)[0], 255);
+  scene.clouds.clear();
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  EXPECT_EQ(renderer->ReadColor().At(100, 60)[0], 0);
+  EXPECT_EQ(renderer->stats().points, 0u);
 }
 
 TEST_F(OsmesaTest, ResizeChangesTheTargetAndRejectsNonsense) {
