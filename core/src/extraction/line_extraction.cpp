@@ -104,20 +104,27 @@ Status FilterPoints(const PointCloud& cloud, const LineExtractionOptions& option
   return Status::Ok();
 }
 
+constexpr double kMinFillRatio = 0.9;
+
 // Grids and contour lines of every plane, planes in parallel (largest first).
 void ContourStage(const LineExtractionOptions& options, const VoxelCloud& voxels,
                   const std::vector<PlaneRegion>& planes, double cell,
                   std::vector<PlaneGrid>* grids, std::vector<std::vector<Segment3d>>* lines) {
-  const double tolerance = options.split_tolerance_m > 0 ? options.split_tolerance_m : cell;
+  const double tolerance = options.split_tolerance_m;  // 0: the grid's cell
   grids->assign(planes.size(), {});
   lines->assign(planes.size(), {});
   std::atomic<size_t> next{0};
   auto worker = [&] {
     for (size_t i = next++; i < planes.size(); i = next++) {
-      (*grids)[i] = internal::BuildPlaneGrid(planes[i], voxels, cell, options.closing_cells);
-      if ((*grids)[i].area_m2 < options.min_plane_area_m2) continue;
-      internal::ContourSegments((*grids)[i], tolerance, options.min_segment_length_m,
-                                &(*lines)[i]);
+      PlaneGrid& grid = (*grids)[i];
+      grid = internal::BuildPlaneGrid(planes[i], voxels, cell, options.closing_cells);
+      // A sparse plane (many cells filled only by the closing) gets coarser cells, at most 2.25x.
+      for (int coarser = 0; coarser < 2 && grid.fill_ratio < kMinFillRatio; ++coarser) {
+        grid = internal::BuildPlaneGrid(planes[i], voxels, 1.5 * grid.cell, options.closing_cells);
+      }
+      if (grid.area_m2 < options.min_plane_area_m2) continue;
+      internal::ContourSegments(grid, tolerance > 0 ? tolerance : grid.cell,
+                                options.min_segment_length_m, &(*lines)[i]);
     }
   };
   std::vector<std::thread> threads;

@@ -206,7 +206,11 @@ PlaneGrid BuildPlaneGrid(const PlaneRegion& plane, const VoxelCloud& voxels, dou
     const uint8_t* source = image.ptr<uint8_t>(row + kPad) + kPad;
     std::copy(source, source + grid.cols, grid.occupied.begin() + static_cast<size_t>(row) * grid.cols);
   }
-  grid.area_m2 = cv::countNonZero(image) * cell * cell;
+  const int occupied = cv::countNonZero(image);
+  grid.area_m2 = occupied * cell * cell;
+  const auto measured = std::count_if(grid.counts.begin(), grid.counts.end(),
+                                      [](uint16_t c) { return c > 0; });
+  grid.fill_ratio = occupied > 0 ? static_cast<double>(measured) / occupied : 0.0;
   return grid;
 }
 

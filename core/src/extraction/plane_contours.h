@@ -24,6 +24,7 @@ struct PlaneGrid {
   int rows = 0;
   std::vector<uint8_t> occupied;  // row-major, 0 or 255, after closing
   double area_m2 = 0.0;           // occupied cells * cell^2
+  double fill_ratio = 0.0;        // cells with voxels / occupied cells (the rest: closing)
   // Per cell: sum and number of the voxel centroids in it (plane coordinates). Contours use the
   // mean rather than the cell centre, which gives lines sub-cell accuracy.
   std::vector<Eigen::Vector2f> sums;
