@@ -1,6 +1,7 @@
 #include "voxel_grid.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <thread>
@@ -53,29 +54,11 @@ int VoxelIndex::FindOrInsert(const Eigen::Vector3i& cell, int next_index, bool* 
   bool new_block;
   const int block = blocks_.FindOrInsert(BlockKey(cell), static_cast<int>(slots_.size() / 64),
                                          &new_block);
-  if (new_block) {
-    slots_.resize(slots_.size() + 64, -1);
-    block_keys_.push_back(BlockKey(cell));
-  }
+  if (new_block) slots_.resize(slots_.size() + 64, -1);
   int& slot = slots_[static_cast<size_t>(block) * 64 + Local(cell)];
   *inserted = slot < 0;
   if (*inserted) slot = next_index;
   return slot;
-}
-
-void VoxelIndex::RenumberInBlockOrder(std::vector<int>* new_of_old) {
-  std::vector<std::pair<uint64_t, int>> order(block_keys_.size());
-  for (size_t b = 0; b < block_keys_.size(); ++b) order[b] = {block_keys_[b], static_cast<int>(b)};
-  std::sort(order.begin(), order.end());
-  int next = 0;
-  for (const auto& [key, block] : order) {
-    for (int local = 0; local < 64; ++local) {
-      int& slot = slots_[static_cast<size_t>(block) * 64 + local];
-      if (slot < 0) continue;
-      (*new_of_old)[slot] = next;
-      slot = next++;
-    }
-  }
 }
 
 void ParallelFor(size_t n, int num_threads, const std::function<void(size_t, size_t)>& body) {
@@ -134,39 +117,40 @@ void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_si
                      int num_threads, VoxelCloud* voxels) {
   voxels->voxel_size = voxel_size;
   voxels->index.Reserve(points.size() / 4);
-  std::vector<Eigen::Vector3d> sums;
   const double inverse = 1.0 / voxel_size;
-  for (const auto& [key, point_index] : BlockOrder(points, inverse, num_threads)) {
-    const Eigen::Vector3f& p = points[point_index];
-    const Eigen::Vector3i cell = CellOf(p, inverse);
-    bool inserted;
-    const int index =
-        voxels->index.FindOrInsert(cell, static_cast<int>(sums.size()), &inserted);
-    if (inserted) {
-      sums.push_back(p.cast<double>());
-      voxels->cells.push_back(cell);
-      voxels->counts.push_back(1);
-    } else {
-      sums[index] += p.cast<double>();
-      ++voxels->counts[index];
+  const std::vector<std::pair<uint64_t, uint32_t>> order = BlockOrder(points, inverse, num_threads);
+  // Points of one block are consecutive: accumulate its 64 cells locally, then emit its voxels.
+  // Voxels are thus numbered block by block in key order, so that neighbourhood queries of
+  // consecutive voxels touch the same blocks and nearby centroids (cache).
+  std::array<Eigen::Vector3d, 64> sums;
+  std::array<int, 64> counts;
+  std::array<Eigen::Vector3i, 64> cells;
+  counts.fill(0);
+  for (size_t begin = 0; begin < order.size();) {
+    size_t end = begin;
+    for (; end < order.size() && order[end].first == order[begin].first; ++end) {
+      const Eigen::Vector3f& p = points[order[end].second];
+      const Eigen::Vector3i cell = CellOf(p, inverse);
+      const int local = VoxelIndex::Local(cell);
+      if (counts[local]++ == 0) {
+        sums[local] = p.cast<double>();
+        cells[local] = cell;
+      } else {
+        sums[local] += p.cast<double>();
+      }
     }
+    for (int local = 0; local < 64; ++local) {
+      if (counts[local] == 0) continue;
+      bool inserted;
+      voxels->index.FindOrInsert(cells[local], static_cast<int>(voxels->centroids.size()),
+                                 &inserted);
+      voxels->centroids.push_back((sums[local] / counts[local]).cast<float>());
+      voxels->cells.push_back(cells[local]);
+      voxels->counts.push_back(counts[local]);
+      counts[local] = 0;
+    }
+    begin = end;
   }
-  // Voxels numbered block by block: neighbourhood queries of consecutive voxels then touch the
-  // same blocks and nearby centroids, which keeps them in cache.
-  const size_t n = sums.size();
-  std::vector<int> new_of_old(n);
-  voxels->index.RenumberInBlockOrder(&new_of_old);
-  std::vector<Eigen::Vector3i> cells(n);
-  std::vector<int> counts(n);
-  voxels->centroids.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const int k = new_of_old[i];
-    cells[k] = voxels->cells[i];
-    counts[k] = voxels->counts[i];
-    voxels->centroids[k] = (sums[i] / counts[k]).cast<float>();
-  }
-  voxels->cells.swap(cells);
-  voxels->counts.swap(counts);
 }
 
 namespace {

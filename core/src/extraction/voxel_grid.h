@@ -63,28 +63,24 @@ class VoxelIndex {
  public:
   void Reserve(size_t expected_cells) {
     blocks_.Reserve(expected_cells / 8);
-    block_keys_.clear();
     slots_.clear();
   }
   int FindOrInsert(const Eigen::Vector3i& cell, int next_index, bool* inserted);
-  // Renumbers the stored indices 0..n-1 block by block, blocks in key order (x fastest), so that
-  // cells of a block and of neighbouring blocks get close indices; (*new_of_old)[old] = new.
-  void RenumberInBlockOrder(std::vector<int>* new_of_old);
   int Find(const Eigen::Vector3i& cell) const {
     const int block = blocks_.Find(BlockKey(cell));
     if (block < 0) return -1;
     return slots_[static_cast<size_t>(block) * 64 + Local(cell)];
+  }
+  // Position of a cell in its block, 0..63.
+  static int Local(const Eigen::Vector3i& c) {
+    return (c.x() & 3) | ((c.y() & 3) << 2) | ((c.z() & 3) << 4);
   }
 
  private:
   static uint64_t BlockKey(const Eigen::Vector3i& c) {
     return PackVoxel(c.x() >> 2, c.y() >> 2, c.z() >> 2);  // arithmetic shift: floor(c / 4)
   }
-  static int Local(const Eigen::Vector3i& c) {
-    return (c.x() & 3) | ((c.y() & 3) << 2) | ((c.z() & 3) << 4);
-  }
   VoxelHash blocks_;
-  std::vector<uint64_t> block_keys_;
   std::vector<int> slots_;
 };
 
