@@ -25,28 +25,44 @@ MergedLine FromSegment(const Segment3d& s, int priority) {
   return line;
 }
 
+constexpr double kMaxDuplicateAngleDeg = 10.0;
+
+// A lower-priority segment along a higher-priority (intersection) line is a duplicate of it when
+// it overlaps the line's extent and either both its endpoints are within anchored_distance_m of
+// the line (the distance bounds the angle) or its midpoint is and it is within 10 degrees
+// (contour lines of short or sparse edges are tilted by the grid). Duplicates do not stretch the
+// line: its extent comes from both planes' support, contour ends overshoot corners by a cell.
+bool IsDuplicateOfAnchor(const Segment3d& s, const MergeOptions& options,
+                         const MergedLine& line) {
+  double t[3], distance[3];
+  const Eigen::Vector3d points[3] = {s.p1, s.p2, s.Midpoint()};
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d d = points[k] - line.point;
+    t[k] = d.dot(line.direction);
+    distance[k] = (d - t[k] * line.direction).norm();
+  }
+  const double lo = std::min(t[0], t[1]), hi = std::max(t[0], t[1]);
+  if (lo > line.t1 + options.max_gap_m || hi < line.t0 - options.max_gap_m) return false;
+  const double limit = options.anchored_distance_m;
+  if (distance[0] <= limit && distance[1] <= limit) return true;
+  const double cos_duplicate = std::cos(kMaxDuplicateAngleDeg * M_PI / 180.0);
+  return distance[2] <= limit && std::abs(s.Direction().dot(line.direction)) >= cos_duplicate;
+}
+
 // Extends `line` by `s` when they are one line; false otherwise.
-// A lower-priority segment lying along a higher-priority line within max_distance is absorbed
-// whatever its direction (the distance bounds the angle; contour lines of short edges are
-// tilted by the grid).
 bool TryAbsorb(const Segment3d& s, int priority, const MergeOptions& options, double cos_angle,
                MergedLine* line) {
-  const bool anchored = line->priority > priority;
-  if (!anchored && std::abs(s.Direction().dot(line->direction)) < cos_angle) return false;
-  const double max_distance = anchored ? options.anchored_distance_m : options.max_distance_m;
-  const double max_gap = options.max_gap_m;
+  if (line->priority > priority) return IsDuplicateOfAnchor(s, options, *line);
+  if (std::abs(s.Direction().dot(line->direction)) < cos_angle) return false;
   double t[2];
   const Eigen::Vector3d* ends[2] = {&s.p1, &s.p2};
   for (int k = 0; k < 2; ++k) {
     const Eigen::Vector3d d = *ends[k] - line->point;
     t[k] = d.dot(line->direction);
-    if ((d - t[k] * line->direction).norm() > max_distance) return false;
+    if ((d - t[k] * line->direction).norm() > options.max_distance_m) return false;
   }
   const double lo = std::min(t[0], t[1]), hi = std::max(t[0], t[1]);
-  if (lo > line->t1 + max_gap || hi < line->t0 - max_gap) return false;
-  // An intersection line's extent comes from both planes' support; a contour segment along it is
-  // a duplicate and does not stretch it (contour ends overshoot corners by about a cell).
-  if (anchored) return true;
+  if (lo > line->t1 + options.max_gap_m || hi < line->t0 - options.max_gap_m) return false;
   line->t0 = std::min(line->t0, lo);
   line->t1 = std::max(line->t1, hi);
   return true;
