@@ -1,6 +1,7 @@
 // `lineloc-bench detect`: P2 of BENCHMARKS.md. Per-frame time of every detector plus the
 // post-processing on the real 752x480 frames, one thread, against OpenCV LSD
 // (cv::createLineSegmentDetector, default refinement) run in the same process on the same frames.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -79,10 +80,11 @@ void AddFields(const Variant& v, nlohmann::json* json) {
 
 int RunDetect(int argc, char** argv) {
   CLI::App app{"P2: 2D line detection per frame, one thread, vs OpenCV LSD", "lineloc-bench detect"};
-  std::string dataset_path, json_path;
+  std::string dataset_path, json_path, config_path;
   int repeats = 3;
   app.add_option("--dataset", dataset_path, "EuRoC folder (e.g. euroc_v101_micro)")->required();
   app.add_option("--repeats", repeats, "passes over all frames")->check(CLI::PositiveNumber);
+  app.add_option("--config", config_path, "lineloc config (its detector section is the default)");
   app.add_option("--json", json_path, "write the named fields here");
   CLI11_PARSE(app, argc, argv);
   core::SetOpenCvThreads(1);
@@ -92,7 +94,9 @@ int RunDetect(int argc, char** argv) {
   for (size_t i = 0; status.ok() && i < images.size(); ++i) {
     status = core::ReadGrayImage(dataset.frames[i].image_path, &images[i]);
   }
-  const core::LineDetectorOptions defaults = core::LinelocConfig().detector;
+  core::LinelocConfig config;
+  if (status.ok() && !config_path.empty()) status = config.Load(config_path);
+  const core::LineDetectorOptions defaults = config.detector;
   std::vector<Variant> variants = MakeVariants(defaults);
   for (Variant& v : variants) {
     if (status.ok()) status = core::LineDetector::Create(v.options, &dataset.camera(), &v.detector);
@@ -120,11 +124,13 @@ int RunDetect(int argc, char** argv) {
                 Percentile(v.total_ms, 99), Percentile(v.detect_ms, 50), Percentile(v.post_ms, 50),
                 v.runs ? v.segments / v.runs : 0.0);
   }
-  const double lsd_p50 = Percentile(variants.back().total_ms, 50);
-  const double default_p50 = Percentile(variants.front().total_ms, 50);
-  json["speedup_vs_lsd"] = lsd_p50 / std::max(1e-9, default_p50);
+  const Variant& lsd = variants.back();
+  const Variant& chosen = *std::find_if(variants.begin(), variants.end(),
+                                        [&](const Variant& v) { return v.name == defaults.detector; });
+  json["speedup_vs_lsd"] =
+      Percentile(lsd.total_ms, 50) / std::max(1e-9, Percentile(chosen.total_ms, 50));
   json["speedup_vs_lsd_p99"] =
-      Percentile(variants.back().total_ms, 99) / std::max(1e-9, Percentile(variants.front().total_ms, 99));
+      Percentile(lsd.total_ms, 99) / std::max(1e-9, Percentile(chosen.total_ms, 99));
   std::printf("speedup_vs_lsd (%s + post-processing vs raw LSD, p50): %.2f\n",
               defaults.detector.c_str(), json["speedup_vs_lsd"].get<double>());
   if (!json_path.empty() && !WriteJson(json_path, json)) return 1;

@@ -25,7 +25,12 @@ struct RegisterArgs {
   int frame_step = 1;
   bool coarse = true;
   bool verbose = false;
-  bool search = true, local = true;
+  bool search = true, local = true, refine = true;
+  double d0_px = 25.0;
+  int rounds = 4;
+  int max_pairs = 40;
+  std::string config;
+  double huber_px = 3.0;
 };
 
 struct Frame {
@@ -108,11 +113,17 @@ core::Status RunDetector(const RegisterArgs& args, const core::Camera& camera,
                          const core::LineMap& map, const std::vector<Frame>& frames,
                          const std::string& detector_name, DetectorRun* run) {
   core::LinelocConfig config;
+  if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args.config));
   config.detector.detector = detector_name;
-  core::RegistrationOptions options;
-  options.chamfer.enabled = args.coarse;
-  options.chamfer.rotation_search = args.search;
-  options.chamfer.local_alignment = args.local;
+  core::RegistrationOptions options = config.registration;
+  options.chamfer.enabled &= args.coarse;
+  options.chamfer.rotation_search &= args.search;
+  options.chamfer.local_alignment &= args.local;
+  options.refinement.enabled &= args.refine;
+  if (args.d0_px >= 0) options.refinement.matcher.max_distance_px = args.d0_px;
+  if (args.rounds >= 0) options.refinement.rounds = args.rounds;
+  if (args.max_pairs >= 0) options.refinement.matcher.max_pairs = args.max_pairs;
+  if (args.huber_px >= 0) options.refinement.optimizer.huber_px = args.huber_px;
   std::unique_ptr<core::LineDetector> detector;
   LINELOC_RETURN_IF_ERROR(core::LineDetector::Create(config.detector, &camera, &detector));
   std::mt19937 rng(args.seed);
@@ -152,6 +163,12 @@ int RunRegister(int argc, char** argv) {
   app.add_flag("!--no-coarse", args.coarse, "skip the chamfer alignment (the paper's scheme)");
   app.add_flag("!--no-search", args.search, "skip the rotation search");
   app.add_flag("!--no-local", args.local, "skip the chamfer Levenberg-Marquardt");
+  app.add_flag("!--no-refine", args.refine, "skip the point-to-line refinement");
+  app.add_option("--d0", args.d0_px, "refinement: first distance gate, px");
+  app.add_option("--rounds", args.rounds, "refinement rounds");
+  app.add_option("--config", args.config, "lineloc config (its detector section is used)");
+  app.add_option("--max-pairs", args.max_pairs, "refinement: pairs kept per round (M0)");
+  app.add_option("--huber", args.huber_px, "refinement: Huber width, px");
   app.add_flag("--verbose", args.verbose, "print each frame's registration summary");
   app.add_option("--json", args.json, "write the named fields here");
   CLI11_PARSE(app, argc, argv);

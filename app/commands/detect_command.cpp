@@ -145,7 +145,7 @@ std::function<int()> SetupDetect(CLI::App* sub) {
   auto* image = sub->add_option("--image", args->image, "one image file");
   auto* dataset = sub->add_option("--dataset", args->dataset, "a dataset folder (EuRoC ASL)");
   image->excludes(dataset);
-  sub->add_option("--detector", args->detector, "edlines (default) | lsd | fld | edgedrawing");
+  sub->add_option("--detector", args->detector, "fld (default) | edlines | lsd | edgedrawing");
   sub->add_option("--camera", args->camera,
                   "camera file (Kalibr or paper sensor.yaml) to undistort with; a dataset's own "
                   "camera is used otherwise");
@@ -167,7 +167,7 @@ std::function<int()> SetupDetect(CLI::App* sub) {
 }
 
 const bool kRegistered = RegisterCommand(
-    {"detect", "2D line detection on an image or a dataset (EDLines, LSD, FLD)", 40,
+    {"detect", "2D line detection on an image or a dataset (FLD, EDLines, LSD)", 40,
      &SetupDetect});
 
 }  // namespace

@@ -18,6 +18,7 @@ std::vector<ConfigSection> LinelocConfig::Sections() {
       MakeSection("tracker", "Per-keyframe tracking: window, refinement, guard, solver mode.",
                   &tracker),
       MakeSection("detector", "2D line detection and post-processing.", &detector),
+      MakeSection("registration", "Single-frame registration from a rough pose.", &registration),
   };
 }
 
@@ -35,6 +36,7 @@ Status LinelocConfig::Validate() const {
   if (!pnp.IsValid(&error)) return Status::InvalidArgument(error);
   if (!tracker.IsValid(&error)) return Status::InvalidArgument(error);
   if (!detector.IsValid(&error)) return Status::InvalidArgument(error);
+  if (!registration.IsValid(&error)) return Status::InvalidArgument(error);
   return Status::Ok();
 }
 

@@ -214,6 +214,11 @@ Status LineDetector::Detect(const GrayImageView& image, std::vector<Segment2d>* 
     }
   }
   const LinePostprocessOptions& post = options_.postprocess;
+  if (impl_->mode == UndistortionMode::kEndpoints && post.clip_margin_px >= 0.0) {
+    const double m = post.clip_margin_px;
+    segments = ClipSegmentsToBox(segments, -m, -m, impl_->camera.width + m,
+                                 impl_->camera.height + m);
+  }
   if (post.merge_fragments) segments = MergeCollinearSegments(std::move(segments), post);
   s.after_merge = static_cast<int>(segments.size());
   segments = DropShortSegments(std::move(segments), post.min_length_px);

@@ -38,6 +38,8 @@ void LinePostprocessOptions::VisitFields(FieldVisitor* v) {
   v->Field("merge_max_gap_px", &merge_max_gap_px, "merge: max gap along the line, px");
   v->Field("merge_max_offset_px", &merge_max_offset_px,
            "merge: max lateral offset of the shorter fragment's endpoints, px");
+  v->Field("clip_margin_px", &clip_margin_px,
+           "endpoint mode: clip segments to the undistorted image grown by this, px (< 0: off)");
   v->Field("min_length_px", &min_length_px, "drop segments shorter than this (after merging), px");
   v->Field("suppress_parallel", &suppress_parallel, "drop near-duplicate parallel segments");
   v->Field("nms_max_angle_deg", &nms_max_angle_deg, "suppression: max direction difference, deg");

@@ -148,6 +148,31 @@ std::vector<Segment2d> MergeCollinearSegments(std::vector<Segment2d> segments,
   return merged;
 }
 
+std::vector<Segment2d> ClipSegmentsToBox(const std::vector<Segment2d>& segments, double x_min,
+                                         double y_min, double x_max, double y_max) {
+  std::vector<Segment2d> clipped;
+  clipped.reserve(segments.size());
+  for (const Segment2d& s : segments) {
+    const Eigen::Vector2d d = s.p2 - s.p1;
+    double t0 = 0.0, t1 = 1.0;
+    // p1 + t d inside each half-plane: -d.x t <= p1.x - x_min, d.x t <= x_max - p1.x, ...
+    const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+    const double q[4] = {s.p1.x() - x_min, x_max - s.p1.x(), s.p1.y() - y_min, y_max - s.p1.y()};
+    bool inside = true;
+    for (int k = 0; k < 4 && inside; ++k) {
+      if (p[k] == 0.0) {
+        inside = q[k] >= 0.0;
+      } else if (p[k] < 0.0) {
+        t0 = std::max(t0, q[k] / p[k]);
+      } else {
+        t1 = std::min(t1, q[k] / p[k]);
+      }
+    }
+    if (inside && t0 < t1) clipped.emplace_back(s.p1 + t0 * d, s.p1 + t1 * d);
+  }
+  return clipped;
+}
+
 std::vector<Segment2d> DropShortSegments(std::vector<Segment2d> segments, double min_length_px) {
   segments.erase(std::remove_if(segments.begin(), segments.end(),
                                 [&](const Segment2d& s) { return s.Length() < min_length_px; }),

@@ -157,7 +157,7 @@ std::string ChamferAlignmentSummary::BriefReport() const {
 }
 
 void ChamferAlignmentOptions::VisitFields(FieldVisitor* v) {
-  v->Field("enabled", &enabled, "coarse directional chamfer alignment before the refinement");
+  v->Field("coarse", &enabled, "coarse directional chamfer alignment before the refinement");
   v->Field("rotation_search", &rotation_search, "grid search over rotations first");
   v->Field("search_range_deg", &search_range_deg, "rotation search range, +- degrees");
   v->Field("search_step_deg", &search_step_deg, "rotation search grid step, degrees");

@@ -1,16 +1,31 @@
 // RegisterFrame: coarse directional chamfer alignment, then the point-to-line refinement.
 #include <chrono>
+#include <cstdio>
 
 #include "lineloc/core/options.h"
 #include "lineloc/core/registration.h"
 
 namespace lineloc::core {
 
-void RegistrationOptions::VisitFields(FieldVisitor* v) { chamfer.VisitFields(v); }
+void RegistrationOptions::VisitFields(FieldVisitor* v) {
+  chamfer.VisitFields(v);
+  refinement.VisitFields(v);
+}
 
-bool RegistrationOptions::IsValid(std::string* error) const { return chamfer.IsValid(error); }
+bool RegistrationOptions::IsValid(std::string* error) const {
+  return chamfer.IsValid(error) && refinement.IsValid(error);
+}
 
-std::string RegistrationSummary::BriefReport() const { return chamfer.BriefReport(); }
+std::string RegistrationSummary::BriefReport() const {
+  std::string text = chamfer.BriefReport() + "; refinement:";
+  for (const LineRefinementRound& r : refinement) {
+    char round[64];
+    std::snprintf(round, sizeof(round), " [d0 %.1f px: %d pairs%s]", r.max_distance_px, r.pairs,
+                  r.solved ? "" : ", not solved");
+    text += round;
+  }
+  return text;
+}
 
 Status RegisterFrame(const LineMap& map, const Camera& camera, const std::vector<Segment2d>& lines,
                      const RegistrationOptions& options, Rigid3d* cam_from_map,
@@ -29,6 +44,9 @@ Status RegisterFrame(const LineMap& map, const Camera& camera, const std::vector
                                 .count();
     s.chamfer = AlignToLineField(map, camera, field, options.chamfer, cam_from_map);
     s.chamfer.field_ms = field_ms;
+  }
+  if (options.refinement.enabled) {
+    RefineWithLineMatches(map, camera, lines, options.refinement, cam_from_map, &s);
   }
   s.total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

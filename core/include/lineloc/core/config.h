@@ -7,6 +7,7 @@
 #include "lineloc/core/line_detector.h"
 #include "lineloc/core/options.h"
 #include "lineloc/core/pnp.h"
+#include "lineloc/core/registration.h"
 #include "lineloc/core/tracker.h"
 
 namespace lineloc::core {
@@ -19,6 +20,7 @@ struct LinelocConfig {
   // Sections visibility, matcher, optimizer (nested in the tracker's options) and tracker.
   TrackerOptions tracker;
   LineDetectorOptions detector;
+  RegistrationOptions registration;
 
   std::vector<ConfigSection> Sections();
   // Loads `path` over the defaults; unknown sections/keys and bad values are errors.

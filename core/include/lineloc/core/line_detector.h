@@ -67,6 +67,10 @@ struct LinePostprocessOptions {
   double merge_max_angle_deg = 3.0;   // fragments' directions differ by at most this
   double merge_max_gap_px = 12.0;     // gap along the line between the fragments
   double merge_max_offset_px = 2.0;   // lateral offset of either fragment's endpoints
+  // Endpoint undistortion maps the raw image's periphery beyond the pinhole frame, where the
+  // distortion model extrapolates and straight raw fits of curved edges are poor: segments are
+  // clipped to the undistorted image grown by this margin (px); negative keeps everything.
+  double clip_margin_px = 0.0;
   double min_length_px = 25.0;        // segments shorter than this are dropped (after merging)
   bool suppress_parallel = false;     // non-maximum suppression of near-duplicate parallels
   double nms_max_angle_deg = 3.0;
@@ -78,12 +82,14 @@ struct LinePostprocessOptions {
 };
 
 struct LineDetectorOptions {
-  std::string detector = "edlines";       // edlines | lsd | fld | edgedrawing
+  // FLD with Canny 80/160 is the default: 7x faster than LSD here and the best registration
+  // (docs/detection.md has the measurements).
+  std::string detector = "fld";           // edlines | lsd | fld | edgedrawing
   std::string undistortion = "endpoints";  // endpoints | image | none
-  // FLD: minimum raw segment length (px) and Canny thresholds.
-  double fld_length_threshold_px = 10.0;
-  double fld_canny_low = 50.0;
-  double fld_canny_high = 50.0;
+  // FLD: minimum raw segment length (px) and Canny thresholds (OpenCV's defaults: 10, 50, 50).
+  double fld_length_threshold_px = 20.0;
+  double fld_canny_low = 80.0;
+  double fld_canny_high = 160.0;
   // EdgeDrawing: gradient and anchor thresholds (grey levels), minimum raw line length (px).
   int edgedrawing_gradient_threshold = 40;
   int edgedrawing_anchor_threshold = 8;
@@ -132,6 +138,9 @@ class LineDetector {
 // the line overlaps or leaves a gap below the threshold; repeated until nothing merges.
 std::vector<Segment2d> MergeCollinearSegments(std::vector<Segment2d> segments,
                                               const LinePostprocessOptions& options);
+// Each segment clipped to [x_min, x_max] x [y_min, y_max] (Liang-Barsky); those outside vanish.
+std::vector<Segment2d> ClipSegmentsToBox(const std::vector<Segment2d>& segments, double x_min,
+                                         double y_min, double x_max, double y_max);
 std::vector<Segment2d> DropShortSegments(std::vector<Segment2d> segments, double min_length_px);
 // Keeps the longer of two near-parallel segments that lie within nms_max_distance_px of each
 // other and overlap by nms_min_overlap of the shorter one.

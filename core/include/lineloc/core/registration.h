@@ -18,8 +18,11 @@
 
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
+#include "lineloc/core/matcher.h"
+#include "lineloc/core/pose_optimizer.h"
 #include "lineloc/core/rigid3.h"
 #include "lineloc/core/status.h"
+#include "lineloc/core/visibility.h"
 
 namespace lineloc::core {
 
@@ -105,8 +108,31 @@ ChamferAlignmentSummary AlignToLineField(const LineMap& map, const Camera& camer
                                          const ChamferAlignmentOptions& options,
                                          Rigid3d* cam_from_map);
 
+// The fine stage: rounds of (visibility, the tracker's MatchLines, OptimizePose) at the current
+// pose, gates multiplied by gate_shrink after every round (the paper's scheme on one frame).
+struct LineRefinementOptions {
+  bool enabled = true;
+  int rounds = 2;  // the paper's 2-3; more rounds drift along the weak direction here
+  double gate_shrink = 0.8;
+  int min_pairs = 8;  // fewer pairs: the round's pose is kept and refinement stops
+  VisibilityOptions visibility;
+  MatcherOptions matcher;
+  PoseOptimizerOptions optimizer;
+
+  void VisitFields(FieldVisitor* v);  // this struct's own fields
+  bool IsValid(std::string* error) const;
+};
+
+struct LineRefinementRound {
+  double max_distance_px = 0.0;
+  int pairs = 0;
+  double final_cost = 0.0;
+  bool solved = false;
+};
+
 struct RegistrationOptions {
   ChamferAlignmentOptions chamfer;
+  LineRefinementOptions refinement;
 
   void VisitFields(FieldVisitor* v);
   bool IsValid(std::string* error) const;
@@ -114,9 +140,17 @@ struct RegistrationOptions {
 
 struct RegistrationSummary {
   ChamferAlignmentSummary chamfer;
+  std::vector<LineRefinementRound> refinement;
+  int final_pairs = 0;  // pairs of the last solved round
   double total_ms = 0.0;
   std::string BriefReport() const;
 };
+
+// The fine stage alone (cam_from_map in: start, out: result).
+void RefineWithLineMatches(const LineMap& map, const Camera& camera,
+                           const std::vector<Segment2d>& lines,
+                           const LineRefinementOptions& options, Rigid3d* cam_from_map,
+                           RegistrationSummary* summary);
 
 // Registers one frame: `lines` are its detected 2D lines in undistorted pixels, cam_from_map the
 // rough pose in, the registered pose out.
