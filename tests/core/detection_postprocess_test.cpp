@@ -108,3 +108,19 @@ TEST(DetectionOptions, ConfigDumpHasTheDetectorSection) {
 
 }  // namespace
 }  // namespace lineloc::core
+
+namespace lineloc::core {
+namespace {
+
+TEST(DetectionPostprocess, ClipsSegmentsToTheImageBox) {
+  const std::vector<Segment2d> clipped = ClipSegmentsToBox(
+      {Segment2d({-50, 10}, {50, 10}), Segment2d({-10, -10}, {-5, -1}), Segment2d({5, 5}, {20, 30})},
+      0, 0, 100, 100);
+  ASSERT_EQ(clipped.size(), 2u);
+  EXPECT_NEAR(clipped[0].p1.x(), 0.0, 1e-12);
+  EXPECT_NEAR(clipped[0].p2.x(), 50.0, 1e-12);
+  EXPECT_NEAR(clipped[1].Length(), std::hypot(15.0, 25.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace lineloc::core

@@ -1,0 +1,124 @@
+// Single-frame registration (coarse chamfer alignment + point-to-line refinement) on synthetic
+// scenes with known answers.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "lineloc/core/registration.h"
+#include "lineloc/core/synthetic_scene.h"
+
+namespace lineloc::core {
+namespace {
+
+TEST(LineDistanceField, DistancesRespectDirectionBins) {
+  const Camera camera = MakeSyntheticCamera();
+  ChamferAlignmentOptions options;
+  options.field_scale = 1.0;
+  const LineDistanceField field(
+      camera, {Segment2d({100, 200}, {400, 200}), Segment2d({600, 50}, {600, 400})}, options);
+  double d = 0.0;
+  Eigen::Vector2d grad;
+  ASSERT_TRUE(field.Distance({250, 210}, 0.0, &d, &grad));
+  EXPECT_NEAR(d, 10.0, 0.6);
+  EXPECT_NEAR(grad.y(), 1.0, 0.1);  // moving down goes away from the horizontal line
+  ASSERT_TRUE(field.Distance({250, 210}, 180.0, &d));  // undirected: 180 is 0
+  EXPECT_NEAR(d, 10.0, 0.6);
+  // Looking for a vertical line from the same point finds the one at x = 600.
+  ASSERT_TRUE(field.Distance({250, 210}, 90.0, &d));
+  EXPECT_NEAR(d, 350.0, 1.0);
+  EXPECT_FALSE(field.Distance({-1000, 0}, 0.0, &d));
+  EXPECT_TRUE(field.InFootprint({10, 10}));
+  EXPECT_FALSE(field.InFootprint({-20, 10}));
+}
+
+struct Scene {
+  LineMap map;
+  Camera camera;
+  Rigid3d cam_from_map;
+  std::vector<Segment2d> lines;
+};
+
+// The synthetic room seen from the first trajectory pose, with clutter: a near-parallel copy
+// 6-12 px away of every third line, and random segments.
+Scene MakeScene() {
+  Scene s;
+  s.map = MakeSyntheticRoomMap(3);
+  s.camera = MakeSyntheticCamera();
+  const Trajectory trajectory = MakeSyntheticTrajectory(1, Eigen::Vector3d(0, 0, 1.4), 0.8);
+  s.cam_from_map = (trajectory.poses[0].pose * MakeSyntheticBodyFromCam()).Inverse();
+  s.lines = ObserveMapLines(s.map, s.camera, s.cam_from_map, 25.0, 0.5, 7);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> offset(6.0, 12.0), x(0, 752), y(0, 480);
+  const size_t observed = s.lines.size();
+  for (size_t i = 0; i < observed; i += 3) {
+    const Segment2d& l = s.lines[i];
+    const Eigen::Vector2d normal(-l.Direction().y(), l.Direction().x());
+    s.lines.emplace_back(l.p1 + offset(rng) * normal, l.p2 + offset(rng) * normal);
+  }
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::Vector2d a(x(rng), y(rng));
+    s.lines.emplace_back(a, a + Eigen::Vector2d(x(rng) - 376, y(rng) - 240) * 0.3);
+  }
+  return s;
+}
+
+Rigid3d Perturb(const Rigid3d& cam_from_map, double rot_deg, double trans_m, std::mt19937* rng) {
+  std::normal_distribution<double> n;
+  const Eigen::Vector3d axis = Eigen::Vector3d(n(*rng), n(*rng), n(*rng)).normalized();
+  const Eigen::Vector3d shift = Eigen::Vector3d(n(*rng), n(*rng), n(*rng)).normalized() * trans_m;
+  const Rigid3d map_from_cam = cam_from_map.Inverse();
+  return Rigid3d(QuaternionFromAxisAngle(axis * rot_deg * kDegToRad) * map_from_cam.rotation,
+                 map_from_cam.translation + shift)
+      .Inverse();
+}
+
+// From 3 deg / 10 cm every start reaches the pose registered from the truth (the optimum, which
+// the noise and the near-parallel clutter move a little away from the truth).
+TEST(Registration, ConvergesFromThreeDegreesAndTenCentimetres) {
+  const Scene scene = MakeScene();
+  ASSERT_GT(scene.lines.size(), 30u);
+  Rigid3d optimum = scene.cam_from_map;
+  ASSERT_TRUE(
+      RegisterFrame(scene.map, scene.camera, scene.lines, RegistrationOptions(), &optimum).ok());
+  EXPECT_LT(TranslationDistance(optimum.Inverse(), scene.cam_from_map.Inverse()), 0.01);
+  EXPECT_LT(RotationDistanceDeg(optimum.Inverse(), scene.cam_from_map.Inverse()), 0.3);
+  std::mt19937 rng(2);
+  for (int trial = 0; trial < 4; ++trial) {
+    Rigid3d cam_from_map = Perturb(scene.cam_from_map, 3.0, 0.10, &rng);
+    RegistrationSummary summary;
+    ASSERT_TRUE(RegisterFrame(scene.map, scene.camera, scene.lines, RegistrationOptions(),
+                              &cam_from_map, &summary)
+                    .ok());
+    const Rigid3d result = cam_from_map.Inverse(), target = optimum.Inverse();
+    EXPECT_LT(TranslationDistance(result, target), 0.001) << summary.BriefReport();
+    EXPECT_LT(RotationDistanceDeg(result, target), 0.01) << summary.BriefReport();
+    EXPECT_GE(summary.final_pairs, 8);
+    EXPECT_FALSE(summary.chamfer.stages.empty());
+  }
+}
+
+TEST(Registration, RejectsBadOptionsAndCameras) {
+  const Scene scene = MakeScene();
+  Rigid3d pose = scene.cam_from_map;
+  RegistrationOptions options;
+  options.chamfer.end_truncation_px = 50.0;  // above the start truncation
+  EXPECT_FALSE(RegisterFrame(scene.map, scene.camera, scene.lines, options, &pose).ok());
+  options = RegistrationOptions();
+  options.refinement.rounds = 0;
+  EXPECT_FALSE(RegisterFrame(scene.map, scene.camera, scene.lines, options, &pose).ok());
+  Camera broken = scene.camera;
+  broken.fx = 0;
+  EXPECT_FALSE(RegisterFrame(scene.map, broken, scene.lines, RegistrationOptions(), &pose).ok());
+}
+
+TEST(Registration, LeavesThePoseWithoutLines) {
+  const Scene scene = MakeScene();
+  Rigid3d pose = scene.cam_from_map;
+  RegistrationSummary summary;
+  ASSERT_TRUE(RegisterFrame(scene.map, scene.camera, {}, RegistrationOptions(), &pose, &summary).ok());
+  EXPECT_LT(TranslationDistance(pose, scene.cam_from_map), 1e-12);
+  EXPECT_EQ(summary.final_pairs, 0);
+}
+
+}  // namespace
+}  // namespace lineloc::core
