@@ -20,6 +20,7 @@ std::vector<ConfigSection> LinelocConfig::Sections() {
       MakeSection("detector", "2D line detection and post-processing.", &detector),
       MakeSection("extraction", "3D line extraction from point clouds (extract-lines).",
                   &extraction),
+      MakeSection("registration", "Single-frame registration from a rough pose.", &registration),
   };
 }
 
@@ -38,6 +39,7 @@ Status LinelocConfig::Validate() const {
   if (!tracker.IsValid(&error)) return Status::InvalidArgument(error);
   if (!detector.IsValid(&error)) return Status::InvalidArgument(error);
   if (!extraction.IsValid(&error)) return Status::InvalidArgument("extraction: " + error);
+  if (!registration.IsValid(&error)) return Status::InvalidArgument(error);
   return Status::Ok();
 }
 
