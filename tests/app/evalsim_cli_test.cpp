@@ -1,12 +1,14 @@
 // lineloc eval / simulate end to end: outputs and exit codes.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
-#include <sys/wait.h>
+#include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "lineloc/core/dataset.h"
+#include "lineloc/core/io.h"
+#include "run_lineloc.h"
 #include "test_support.h"
 
 namespace lineloc::app {
@@ -16,13 +18,8 @@ using lineloc::testing::DataDir;
 
 // Exit code and stdout + stderr of `lineloc ARGS`.
 std::pair<int, std::string> Lineloc(const std::string& args) {
-  std::string output;
-  FILE* pipe = popen((std::string(LINELOC_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, output};
-  std::array<char, 4096> buffer;
-  for (size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  const lineloc::testing::CommandRun run = lineloc::testing::RunLineloc(args);
+  return {run.exit_code, run.output};
 }
 
 TEST(EvalSimCli, SimulateThenEvalThePriorOnRealData) {
@@ -44,6 +41,21 @@ TEST(EvalSimCli, SimulateThenEvalThePriorOnRealData) {
                                  (out / "groundtruth.tum").string() + " --rpe 5 --json " + json);
   EXPECT_EQ(code, 0) << text;
   EXPECT_NE(text.find("translation (m)"), std::string::npos) << text;
+  // The protocol through the commands: track from the synthetic PnP pairs, score without alignment.
+  const std::string tracked = (out / "tracked.tum").string();
+  std::tie(code, text) = Lineloc("track --dataset " + out.string() + " --map " +
+                                 (euroc / "V1_room/line_3d.txt").string() + " --init pnp:" +
+                                 (out / "pnp_pairs.json").string() + " --out " + tracked);
+  ASSERT_EQ(code, 0) << text;
+  std::tie(code, text) = Lineloc("eval --est " + tracked + " --gt " + (out / "groundtruth.tum").string() +
+                                 " --rpe 5 --json " + json);
+  EXPECT_EQ(code, 0) << text;
+  std::string json_text;
+  ASSERT_TRUE(core::ReadFileToString(json, &json_text).ok());
+  const nlohmann::json result = nlohmann::json::parse(json_text);
+  EXPECT_EQ(result["matched_poses"].get<int>(), 401);
+  EXPECT_LT(result["ate_rmse_m"].get<double>(), 0.05) << text;
+  EXPECT_FALSE(result["frame_mismatch"].get<bool>());
   // The map-frame ground truth scored against the raw Vicon-frame one: a frame mismatch.
   std::tie(code, text) = Lineloc("eval --est " + (out / "groundtruth.tum").string() + " --gt " +
                                  (euroc / "V1_02_medium/groundtruth.csv").string());
