@@ -8,6 +8,7 @@
 #include "lineloc/core/line_extraction.h"
 #include "lineloc/core/options.h"
 #include "lineloc/core/pnp.h"
+#include "lineloc/core/registration.h"
 #include "lineloc/core/tracker.h"
 
 namespace lineloc::core {
@@ -21,6 +22,7 @@ struct LinelocConfig {
   TrackerOptions tracker;
   LineDetectorOptions detector;
   LineExtractionOptions extraction;
+  RegistrationOptions registration;
 
   std::vector<ConfigSection> Sections();
   // Loads `path` over the defaults; unknown sections/keys and bad values are errors.
