@@ -1,6 +1,7 @@
 // The GUI's model: stepping, live re-runs from the saved state, and the headless GUI end to end.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <set>
 
 #include "lineloc/app/gui/debug_session.h"
@@ -92,6 +93,30 @@ TEST(GuiHeadless, ScreenshotOfTheSample) {
   EXPECT_GT(colours.size(), 50u);
   const auto bad = lineloc::testing::RunLineloc("gui --dataset /nonexistent --map /nonexistent --screenshot " + png.string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
+}
+
+}  // namespace
+}  // namespace lineloc::app::gui
+
+namespace lineloc::app::gui {
+namespace {
+
+// The same GUI in a real GLFW window under Xvfb, a few frames, then a screenshot.
+TEST(GuiWindow, RunsUnderXvfb) {
+  const bool have_display = std::getenv("DISPLAY") && *std::getenv("DISPLAY");
+  const bool have_xvfb = std::system("command -v xvfb-run > /dev/null 2>&1") == 0;
+  if (!have_display && !have_xvfb) GTEST_SKIP() << "no display and no xvfb-run";
+  const auto dir = lineloc::testing::TempDir("gui_window");
+  const auto png = dir / "window.png";
+  const std::string args = "gui --backend glfw --frames 4 --size 1024x640 --screenshot " + png.string();
+  const auto run = have_display
+                       ? lineloc::testing::RunLineloc(args)
+                       : lineloc::testing::RunLineloc("__xvfb__ " + args);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  render::Image image;
+  std::string error;
+  ASSERT_TRUE(render::ReadImageFile(png, &image, &error)) << error;
+  EXPECT_EQ(image.width, 1024);
 }
 
 }  // namespace

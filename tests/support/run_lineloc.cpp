@@ -8,7 +8,12 @@ namespace lineloc::testing {
 
 CommandRun RunLineloc(const std::string& args) {
   CommandRun run;
-  const std::string command = std::string(LINELOC_BINARY) + " " + args + " 2>&1";
+  // "__xvfb__ ARGS" runs the binary under a private Xvfb display (xvfb-run -a).
+  const std::string kXvfb = "__xvfb__ ";
+  const bool xvfb = args.rfind(kXvfb, 0) == 0;
+  const std::string command = (xvfb ? "xvfb-run -a -s '-screen 0 1280x800x24' " : "") +
+                              std::string(LINELOC_BINARY) + " " +
+                              (xvfb ? args.substr(kXvfb.size()) : args) + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
   std::array<char, 4096> buffer;

@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <string>
+#include <unistd.h>
 
 namespace lineloc::testing {
 
@@ -18,8 +20,9 @@ std::filesystem::path DataDir() {
 }
 
 std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("lineloc_test_" + name);
+  // The process id keeps concurrent runs (ctest -j, several checkouts) out of each other's way.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("lineloc_test_" + name + "_" + std::to_string(getpid()));
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
   std::filesystem::create_directories(dir);

@@ -9,7 +9,7 @@ namespace lineloc::testing {
 // when neither exists; tests then GTEST_SKIP() with RequireData().
 std::filesystem::path DataDir();
 
-// A fresh, empty folder under the build tree for one test's files.
+// A fresh, empty folder for one test's files (under the temp dir, unique to this process).
 std::filesystem::path TempDir(const std::string& name);
 
 // Writes `content` to `dir/name` and returns the path.

@@ -359,6 +359,9 @@ int GuiApp::Run() {
     return 1;
   }
   const render::ScriptedInput idle;
+  if (headless_ && options_.screenshot.empty() && !options_.script) {
+    std::printf("no display: the GUI runs headless (OSMesa); add --screenshot FILE.png to see it\n");
+  }
   if (headless_) {
     GuiProbe probe;
     probe.session = &session_;
