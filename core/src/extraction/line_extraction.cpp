@@ -163,7 +163,7 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
   std::vector<PlaneRegion> planes;
   {
     StageTimer timer("planes", summary, progress);
-    planes = internal::SegmentPlanes(options, voxels);
+    planes = internal::SegmentPlanes(options, voxels, ThreadCount(options));
   }
   const double cell = options.contour_cell_m > 0 ? options.contour_cell_m : 2 * options.voxel_size_m;
   std::vector<PlaneGrid> grids;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <thread>
 
 #include <Eigen/Eigenvalues>
 
@@ -53,8 +54,16 @@ std::vector<Eigen::Vector3i> NeighbourOffsets() {
 struct GrowState {
   const LineExtractionOptions& options;
   const VoxelCloud& voxels;
-  std::vector<int> labels;
+  std::vector<int>& labels;
   std::vector<Eigen::Vector3i> offsets = NeighbourOffsets();
+  // This state grows only voxels of its part: cell x below split_x (part 0) or not (part 1);
+  // part -1: all voxels.
+  int part = -1;
+  int split_x = 0;
+
+  bool InPart(int voxel) const {
+    return part < 0 || ((voxels.cells[voxel].x() < split_x) == (part == 0));
+  }
 };
 
 // Grows one region from `seed` with id `id`; returns its accumulator (members in *members).
@@ -74,7 +83,10 @@ PlaneAccumulator GrowRegion(int seed, int id, GrowState* state, std::vector<int>
     const Eigen::Vector3i cell = voxels.cells[(*members)[head]];
     for (const Eigen::Vector3i& offset : state->offsets) {
       const int j = voxels.Find(cell + offset);
-      if (j < 0 || state->labels[j] != kUnlabelled || voxels.curvature[j] >= 1.0f) continue;
+      if (j < 0 || !state->InPart(j) || state->labels[j] != kUnlabelled ||
+          voxels.curvature[j] >= 1.0f) {
+        continue;
+      }
       const Eigen::Vector3d c = voxels.centroids[j].cast<double>();
       if (std::abs(normal.dot(voxels.normals[j].cast<double>())) < cos_angle) continue;
       if (std::abs(normal.dot(c - point)) > max_distance) continue;
@@ -168,12 +180,16 @@ void GrowAllRegions(size_t min_voxels, GrowState* state, std::vector<PlaneAccumu
   };
   std::vector<int> bin_start(kBins + 1, 0);
   for (size_t i = 0; i < voxels.size(); ++i) {
-    if (voxels.curvature[i] <= max_curvature) ++bin_start[bin_of(i) + 1];
+    if (voxels.curvature[i] <= max_curvature && state->InPart(static_cast<int>(i))) {
+      ++bin_start[bin_of(i) + 1];
+    }
   }
   for (int b = 0; b < kBins; ++b) bin_start[b + 1] += bin_start[b];
   std::vector<int> order(bin_start[kBins]);
   for (size_t i = 0; i < voxels.size(); ++i) {
-    if (voxels.curvature[i] <= max_curvature) order[bin_start[bin_of(i)]++] = static_cast<int>(i);
+    if (voxels.curvature[i] <= max_curvature && state->InPart(static_cast<int>(i))) {
+      order[bin_start[bin_of(i)]++] = static_cast<int>(i);
+    }
   }
   std::vector<char> may_seed(voxels.size(), 1);
   std::vector<int> members;
@@ -192,16 +208,49 @@ void GrowAllRegions(size_t min_voxels, GrowState* state, std::vector<PlaneAccumu
   }
 }
 
+// With two threads the voxels are split at the median cell x and each half grows on its own
+// (writing labels of its own half only); planes cut by the split are rejoined by the coplanar
+// merge that follows. The result does not depend on thread timing.
+void GrowInParallel(size_t min_voxels, int num_threads, GrowState* state,
+                    std::vector<PlaneAccumulator>* fits) {
+  const VoxelCloud& voxels = state->voxels;
+  if (num_threads < 2 || voxels.size() < 100000) {
+    GrowAllRegions(min_voxels, state, fits);
+    return;
+  }
+  std::vector<int> xs(voxels.size());
+  for (size_t i = 0; i < voxels.size(); ++i) xs[i] = voxels.cells[i].x();
+  std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+  GrowState halves[2] = {*state, *state};
+  std::vector<PlaneAccumulator> half_fits[2];
+  for (int part = 0; part < 2; ++part) {
+    halves[part].part = part;
+    halves[part].split_x = xs[xs.size() / 2];
+  }
+  std::thread other([&] { GrowAllRegions(min_voxels, &halves[1], &half_fits[1]); });
+  GrowAllRegions(min_voxels, &halves[0], &half_fits[0]);
+  other.join();
+  const int offset = static_cast<int>(half_fits[0].size());
+  for (size_t i = 0; i < voxels.size(); ++i) {
+    if (state->labels[i] != kUnlabelled && !halves[0].InPart(static_cast<int>(i))) {
+      state->labels[i] += offset;
+    }
+  }
+  *fits = std::move(half_fits[0]);
+  fits->insert(fits->end(), half_fits[1].begin(), half_fits[1].end());
+}
+
 }  // namespace
 
 std::vector<PlaneRegion> SegmentPlanes(const LineExtractionOptions& options,
-                                       const VoxelCloud& voxels) {
-  GrowState state{options, voxels, std::vector<int>(voxels.size(), kUnlabelled)};
+                                       const VoxelCloud& voxels, int num_threads) {
+  std::vector<int> labels(voxels.size(), kUnlabelled);
+  GrowState state{options, voxels, labels};
   const double voxel_area = voxels.voxel_size * voxels.voxel_size;
   const size_t min_voxels =
       std::max<size_t>(10, static_cast<size_t>(0.25 * options.min_plane_area_m2 / voxel_area));
   std::vector<PlaneAccumulator> fits;
-  GrowAllRegions(min_voxels, &state, &fits);
+  GrowInParallel(min_voxels, num_threads, &state, &fits);
   std::vector<PlaneRegion> grown(fits.size());
   for (size_t i = 0; i < fits.size(); ++i) SetPlane(fits[i], &grown[i]);
   // Merge coplanar regions before absorbing, so that absorption sees the merged planes.

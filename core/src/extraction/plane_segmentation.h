@@ -23,8 +23,9 @@ struct PlaneRegion {
 
 // Region growing over the voxel 26-neighbourhood from the flattest seeds (a voxel joins when its
 // normal and centroid agree with the region's refitted plane), then absorption of the remaining
-// voxels next to a plane towards creases, then merging of coplanar regions.
+// voxels next to a plane towards creases, then merging of coplanar regions. Two threads grow
+// the two halves of the cloud.
 std::vector<PlaneRegion> SegmentPlanes(const LineExtractionOptions& options,
-                                       const VoxelCloud& voxels);
+                                       const VoxelCloud& voxels, int num_threads);
 
 }  // namespace lineloc::core::internal
