@@ -208,6 +208,26 @@ void GrowAllRegions(size_t min_voxels, GrowState* state, std::vector<PlaneAccumu
   }
 }
 
+// The voxel column x (between the 40th and 60th percentile of the voxels' x) with the fewest
+// voxels: the split then cuts as few surfaces as possible (none along a wall).
+int SplitColumn(const VoxelCloud& voxels) {
+  std::vector<int> xs(voxels.size());
+  for (size_t i = 0; i < voxels.size(); ++i) xs[i] = voxels.cells[i].x();
+  std::sort(xs.begin(), xs.end());
+  const int lo = xs[xs.size() * 2 / 5], hi = xs[xs.size() * 3 / 5];
+  int best = xs[xs.size() / 2];
+  size_t best_count = xs.size();
+  for (auto it = std::lower_bound(xs.begin(), xs.end(), lo); it != xs.end() && *it <= hi;) {
+    const auto next = std::upper_bound(it, xs.end(), *it);
+    if (static_cast<size_t>(next - it) < best_count) {
+      best_count = next - it;
+      best = *it;
+    }
+    it = next;
+  }
+  return best;
+}
+
 // With two threads the voxels are split at the median cell x and each half grows on its own
 // (writing labels of its own half only); planes cut by the split are rejoined by the coplanar
 // merge that follows. The result does not depend on thread timing.
@@ -218,14 +238,12 @@ void GrowInParallel(size_t min_voxels, int num_threads, GrowState* state,
     GrowAllRegions(min_voxels, state, fits);
     return;
   }
-  std::vector<int> xs(voxels.size());
-  for (size_t i = 0; i < voxels.size(); ++i) xs[i] = voxels.cells[i].x();
-  std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
   GrowState halves[2] = {*state, *state};
   std::vector<PlaneAccumulator> half_fits[2];
+  const int split_x = SplitColumn(voxels);
   for (int part = 0; part < 2; ++part) {
     halves[part].part = part;
-    halves[part].split_x = xs[xs.size() / 2];
+    halves[part].split_x = split_x;
   }
   std::thread other([&] { GrowAllRegions(min_voxels, &halves[1], &half_fits[1]); });
   GrowAllRegions(min_voxels, &halves[0], &half_fits[0]);
