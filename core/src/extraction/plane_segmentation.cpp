@@ -1,6 +1,7 @@
 #include "plane_segmentation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <thread>
@@ -42,20 +43,10 @@ struct PlaneAccumulator {
   }
 };
 
-std::vector<Eigen::Vector3i> NeighbourOffsets() {
-  std::vector<Eigen::Vector3i> offsets;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-        if (dx || dy || dz) offsets.emplace_back(dx, dy, dz);
-  return offsets;
-}
-
 struct GrowState {
   const LineExtractionOptions& options;
   const VoxelCloud& voxels;
   std::vector<int>& labels;
-  std::vector<Eigen::Vector3i> offsets = NeighbourOffsets();
   // This state grows only voxels of its part: cell x below split_x (part 0) or not (part 1);
   // part -1: all voxels.
   int part = -1;
@@ -79,10 +70,10 @@ PlaneAccumulator GrowRegion(int seed, int id, GrowState* state, std::vector<int>
   size_t next_refit = 16;
   members->assign(1, seed);
   state->labels[seed] = id;
+  std::array<int, 27> around;
   for (size_t head = 0; head < members->size(); ++head) {
-    const Eigen::Vector3i cell = voxels.cells[(*members)[head]];
-    for (const Eigen::Vector3i& offset : state->offsets) {
-      const int j = voxels.Find(cell + offset);
+    voxels.index.Neighbourhood(voxels.cells[(*members)[head]], &around);
+    for (const int j : around) {
       if (j < 0 || !state->InPart(j) || state->labels[j] != kUnlabelled ||
           voxels.curvature[j] >= 1.0f) {
         continue;
@@ -107,9 +98,10 @@ PlaneAccumulator GrowRegion(int seed, int id, GrowState* state, std::vector<int>
 // Every other adjacent plane within that distance shares the voxel for its contour (creases and
 // wall crossings then leave no gap in either plane's grid): pairs (voxel, plane) in *shared.
 void AbsorbVoxels(const LineExtractionOptions& options, const VoxelCloud& voxels,
-                  const std::vector<PlaneRegion>& planes, const std::vector<Eigen::Vector3i>& offsets,
+                  const std::vector<PlaneRegion>& planes,
                   std::vector<int>* labels, std::vector<std::pair<int, int>>* shared) {
   std::vector<int> near;
+  std::array<int, 27> around;
   for (int pass = 0; pass < options.absorb_passes; ++pass) {
     std::vector<int> next = *labels;
     for (size_t i = 0; i < voxels.size(); ++i) {
@@ -117,8 +109,8 @@ void AbsorbVoxels(const LineExtractionOptions& options, const VoxelCloud& voxels
       const Eigen::Vector3d c = voxels.centroids[i].cast<double>();
       double best = options.max_plane_distance_m;
       near.clear();
-      for (const Eigen::Vector3i& offset : offsets) {
-        const int j = voxels.Find(voxels.cells[i] + offset);
+      voxels.index.Neighbourhood(voxels.cells[i], &around);
+      for (const int j : around) {
         if (j < 0 || (*labels)[j] == kUnlabelled) continue;
         const int plane = (*labels)[j];
         const double distance = std::abs(planes[plane].SignedDistance(c));
@@ -291,7 +283,7 @@ std::vector<PlaneRegion> SegmentPlanes(const LineExtractionOptions& options,
     if (label != kUnlabelled) label = merged_id[group[label]];
   }
   std::vector<std::pair<int, int>> shared;
-  AbsorbVoxels(options, voxels, planes, state.offsets, &state.labels, &shared);
+  AbsorbVoxels(options, voxels, planes, &state.labels, &shared);
   for (size_t i = 0; i < voxels.size(); ++i) {
     if (state.labels[i] != kUnlabelled) planes[state.labels[i]].voxels.push_back(static_cast<int>(i));
   }

@@ -206,16 +206,14 @@ void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads,
   std::vector<Eigen::Vector3f> cell_normals(cells.size(), Eigen::Vector3f::Zero());
   std::vector<float> cell_curvature(cells.size(), 1.0f);
   ParallelFor(cells.size(), num_threads, [&](size_t begin, size_t end) {
+    std::array<int, 27> around;
     for (size_t k = begin; k < end; ++k) {
       Moments total;
-      for (int dz = -1; dz <= 1; ++dz) {
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const Eigen::Vector3i c = cells[k] + Eigen::Vector3i(dx, dy, dz);
-            const int j = cell_index.Find(c);
-            if (j >= 0) total.AddShifted(moments[j], Eigen::Vector3d(dx, dy, dz) * cell_size);
-          }
-        }
+      cell_index.Neighbourhood(cells[k], &around);
+      for (int n = 0; n < 27; ++n) {
+        if (around[n] < 0) continue;
+        const Eigen::Vector3d shift(n % 3 - 1, (n / 3) % 3 - 1, n / 9 - 1);
+        total.AddShifted(moments[around[n]], shift * cell_size);
       }
       if (total.count < min_neighbours) continue;
       const Eigen::Vector3d mean = total.sum / total.count;

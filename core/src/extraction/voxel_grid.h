@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -71,6 +72,27 @@ class VoxelIndex {
     if (block < 0) return -1;
     return slots_[static_cast<size_t>(block) * 64 + Local(cell)];
   }
+  // Indices of the 27 cells of the 3 x 3 x 3 neighbourhood of `cell` (-1 where empty), dx
+  // fastest, then dy, then dz; the centre is (*out)[13]. Looks each block up once.
+  void Neighbourhood(const Eigen::Vector3i& cell, std::array<int, 27>* out) const {
+    uint64_t cached_key = ~uint64_t{0};
+    int cached_block = -1;
+    int k = 0;
+    for (int dz = -1; dz <= 1; ++dz) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx, ++k) {
+          const Eigen::Vector3i c = cell + Eigen::Vector3i(dx, dy, dz);
+          const uint64_t key = BlockKey(c);
+          if (key != cached_key) {
+            cached_key = key;
+            cached_block = blocks_.Find(key);
+          }
+          (*out)[k] = cached_block < 0 ? -1 : slots_[static_cast<size_t>(cached_block) * 64 + Local(c)];
+        }
+      }
+    }
+  }
+
   // Position of a cell in its block, 0..63.
   static int Local(const Eigen::Vector3i& c) {
     return (c.x() & 3) | ((c.y() & 3) << 2) | ((c.z() & 3) << 4);
