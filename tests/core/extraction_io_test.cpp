@@ -182,6 +182,20 @@ TEST(ExtractionInput, MillimetreCloudIsFlagged) {
   EXPECT_FALSE(ExtractLines(cloud, tiny, &lines, &summary).ok());
 }
 
+TEST(ExtractionInput, SparseCloudSuggestsALargerVoxel) {
+  // 100k points in the room: about 1100 points/m2, spacing 3-5 cm against 2 cm voxels.
+  const PointCloud cloud = SampleScene(MakeRoomScene(), 100000, {});
+  LineMap lines;
+  LineExtractionSummary summary;
+  ASSERT_TRUE(ExtractLines(cloud, LineExtractionOptions(), &lines, &summary).ok());
+  ASSERT_FALSE(summary.warnings.empty());
+  EXPECT_NE(summary.warnings.back().find("try a larger voxel_size_m"), std::string::npos);
+  LineExtractionOptions coarse;
+  coarse.voxel_size_m = 0.04;
+  ASSERT_TRUE(ExtractLines(cloud, coarse, &lines, &summary).ok());
+  EXPECT_TRUE(summary.warnings.empty()) << summary.warnings.front();
+}
+
 TEST(ExtractionConfig, SectionLoadsAndValidates) {
   const auto dir = TempDir("extraction_config");
   LinelocConfig config;

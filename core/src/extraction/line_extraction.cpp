@@ -105,6 +105,8 @@ Status FilterPoints(const PointCloud& cloud, const LineExtractionOptions& option
 }
 
 constexpr double kMinFillRatio = 0.9;
+// Fewer voxels than this fraction on planes: warn (sparse cloud or no planar structure).
+constexpr double kMinPlanarFraction = 0.8;
 
 // Grids and contour lines of every plane, planes in parallel (largest first).
 void ContourStage(const LineExtractionOptions& options, const VoxelCloud& voxels,
@@ -184,6 +186,15 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
     kept_grids.push_back(std::move(grids[i]));
   }
   summary->planes = static_cast<int>(kept_planes.size());
+  if (summary->voxels_in_planes < kMinPlanarFraction * summary->voxels) {
+    char text[256];
+    std::snprintf(text, sizeof(text),
+                  "only %.0f%% of the voxels lie on planes: if the points are sparser than the "
+                  "%.3f m voxels, try a larger voxel_size_m (--voxel)",
+                  100.0 * summary->voxels_in_planes / std::max<size_t>(1, summary->voxels),
+                  options.voxel_size_m);
+    summary->warnings.push_back(text);
+  }
   if (options.intersect_planes) {
     StageTimer timer("intersections", summary, progress);
     std::vector<Segment3d> crossings;
