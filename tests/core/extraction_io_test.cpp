@@ -176,7 +176,7 @@ TEST(ExtractionInput, MillimetreCloudIsFlagged) {
   LineExtractionSummary summary;
   ASSERT_TRUE(ExtractLines(cloud, LineExtractionOptions(), &lines, &summary).ok());
   ASSERT_FALSE(summary.warnings.empty());
-  EXPECT_NE(summary.warnings.back().find("millimetres"), std::string::npos);
+  EXPECT_NE(summary.warnings.front().find("millimetres"), std::string::npos);
   LineExtractionOptions tiny;
   tiny.voxel_size_m = 0.0001;  // 6.4 km / 0.1 mm: beyond the voxel key range
   EXPECT_FALSE(ExtractLines(cloud, tiny, &lines, &summary).ok());
