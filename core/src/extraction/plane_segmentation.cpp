@@ -1,8 +1,10 @@
 #include "plane_segmentation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
+#include <thread>
 
 #include <Eigen/Eigenvalues>
 
@@ -41,20 +43,18 @@ struct PlaneAccumulator {
   }
 };
 
-std::vector<Eigen::Vector3i> NeighbourOffsets() {
-  std::vector<Eigen::Vector3i> offsets;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-        if (dx || dy || dz) offsets.emplace_back(dx, dy, dz);
-  return offsets;
-}
-
 struct GrowState {
   const LineExtractionOptions& options;
   const VoxelCloud& voxels;
-  std::vector<int> labels;
-  std::vector<Eigen::Vector3i> offsets = NeighbourOffsets();
+  std::vector<int>& labels;
+  // This state grows only voxels of its part: cell x below split_x (part 0) or not (part 1);
+  // part -1: all voxels.
+  int part = -1;
+  int split_x = 0;
+
+  bool InPart(int voxel) const {
+    return part < 0 || ((voxels.cells[voxel].x() < split_x) == (part == 0));
+  }
 };
 
 // Grows one region from `seed` with id `id`; returns its accumulator (members in *members).
@@ -70,11 +70,14 @@ PlaneAccumulator GrowRegion(int seed, int id, GrowState* state, std::vector<int>
   size_t next_refit = 16;
   members->assign(1, seed);
   state->labels[seed] = id;
+  std::array<int, 27> around;
   for (size_t head = 0; head < members->size(); ++head) {
-    const Eigen::Vector3i cell = voxels.cells[(*members)[head]];
-    for (const Eigen::Vector3i& offset : state->offsets) {
-      const int j = voxels.Find(cell + offset);
-      if (j < 0 || state->labels[j] != kUnlabelled || voxels.curvature[j] >= 1.0f) continue;
+    voxels.index.Neighbourhood(voxels.cells[(*members)[head]], &around);
+    for (const int j : around) {
+      if (j < 0 || !state->InPart(j) || state->labels[j] != kUnlabelled ||
+          voxels.curvature[j] >= 1.0f) {
+        continue;
+      }
       const Eigen::Vector3d c = voxels.centroids[j].cast<double>();
       if (std::abs(normal.dot(voxels.normals[j].cast<double>())) < cos_angle) continue;
       if (std::abs(normal.dot(c - point)) > max_distance) continue;
@@ -95,9 +98,10 @@ PlaneAccumulator GrowRegion(int seed, int id, GrowState* state, std::vector<int>
 // Every other adjacent plane within that distance shares the voxel for its contour (creases and
 // wall crossings then leave no gap in either plane's grid): pairs (voxel, plane) in *shared.
 void AbsorbVoxels(const LineExtractionOptions& options, const VoxelCloud& voxels,
-                  const std::vector<PlaneRegion>& planes, const std::vector<Eigen::Vector3i>& offsets,
+                  const std::vector<PlaneRegion>& planes,
                   std::vector<int>* labels, std::vector<std::pair<int, int>>* shared) {
   std::vector<int> near;
+  std::array<int, 27> around;
   for (int pass = 0; pass < options.absorb_passes; ++pass) {
     std::vector<int> next = *labels;
     for (size_t i = 0; i < voxels.size(); ++i) {
@@ -105,8 +109,8 @@ void AbsorbVoxels(const LineExtractionOptions& options, const VoxelCloud& voxels
       const Eigen::Vector3d c = voxels.centroids[i].cast<double>();
       double best = options.max_plane_distance_m;
       near.clear();
-      for (const Eigen::Vector3i& offset : offsets) {
-        const int j = voxels.Find(voxels.cells[i] + offset);
+      voxels.index.Neighbourhood(voxels.cells[i], &around);
+      for (const int j : around) {
         if (j < 0 || (*labels)[j] == kUnlabelled) continue;
         const int plane = (*labels)[j];
         const double distance = std::abs(planes[plane].SignedDistance(c));
@@ -168,12 +172,16 @@ void GrowAllRegions(size_t min_voxels, GrowState* state, std::vector<PlaneAccumu
   };
   std::vector<int> bin_start(kBins + 1, 0);
   for (size_t i = 0; i < voxels.size(); ++i) {
-    if (voxels.curvature[i] <= max_curvature) ++bin_start[bin_of(i) + 1];
+    if (voxels.curvature[i] <= max_curvature && state->InPart(static_cast<int>(i))) {
+      ++bin_start[bin_of(i) + 1];
+    }
   }
   for (int b = 0; b < kBins; ++b) bin_start[b + 1] += bin_start[b];
   std::vector<int> order(bin_start[kBins]);
   for (size_t i = 0; i < voxels.size(); ++i) {
-    if (voxels.curvature[i] <= max_curvature) order[bin_start[bin_of(i)]++] = static_cast<int>(i);
+    if (voxels.curvature[i] <= max_curvature && state->InPart(static_cast<int>(i))) {
+      order[bin_start[bin_of(i)]++] = static_cast<int>(i);
+    }
   }
   std::vector<char> may_seed(voxels.size(), 1);
   std::vector<int> members;
@@ -192,16 +200,67 @@ void GrowAllRegions(size_t min_voxels, GrowState* state, std::vector<PlaneAccumu
   }
 }
 
+// The voxel column x (between the 40th and 60th percentile of the voxels' x) with the fewest
+// voxels: the split then cuts as few surfaces as possible (none along a wall).
+int SplitColumn(const VoxelCloud& voxels) {
+  std::vector<int> xs(voxels.size());
+  for (size_t i = 0; i < voxels.size(); ++i) xs[i] = voxels.cells[i].x();
+  std::sort(xs.begin(), xs.end());
+  const int lo = xs[xs.size() * 2 / 5], hi = xs[xs.size() * 3 / 5];
+  int best = xs[xs.size() / 2];
+  size_t best_count = xs.size();
+  for (auto it = std::lower_bound(xs.begin(), xs.end(), lo); it != xs.end() && *it <= hi;) {
+    const auto next = std::upper_bound(it, xs.end(), *it);
+    if (static_cast<size_t>(next - it) < best_count) {
+      best_count = next - it;
+      best = *it;
+    }
+    it = next;
+  }
+  return best;
+}
+
+// With two threads the voxels are split at the median cell x and each half grows on its own
+// (writing labels of its own half only); planes cut by the split are rejoined by the coplanar
+// merge that follows. The result does not depend on thread timing.
+void GrowInParallel(size_t min_voxels, int num_threads, GrowState* state,
+                    std::vector<PlaneAccumulator>* fits) {
+  const VoxelCloud& voxels = state->voxels;
+  if (num_threads < 2 || voxels.size() < 100000) {
+    GrowAllRegions(min_voxels, state, fits);
+    return;
+  }
+  GrowState halves[2] = {*state, *state};
+  std::vector<PlaneAccumulator> half_fits[2];
+  const int split_x = SplitColumn(voxels);
+  for (int part = 0; part < 2; ++part) {
+    halves[part].part = part;
+    halves[part].split_x = split_x;
+  }
+  std::thread other([&] { GrowAllRegions(min_voxels, &halves[1], &half_fits[1]); });
+  GrowAllRegions(min_voxels, &halves[0], &half_fits[0]);
+  other.join();
+  const int offset = static_cast<int>(half_fits[0].size());
+  for (size_t i = 0; i < voxels.size(); ++i) {
+    if (state->labels[i] != kUnlabelled && !halves[0].InPart(static_cast<int>(i))) {
+      state->labels[i] += offset;
+    }
+  }
+  *fits = std::move(half_fits[0]);
+  fits->insert(fits->end(), half_fits[1].begin(), half_fits[1].end());
+}
+
 }  // namespace
 
 std::vector<PlaneRegion> SegmentPlanes(const LineExtractionOptions& options,
-                                       const VoxelCloud& voxels) {
-  GrowState state{options, voxels, std::vector<int>(voxels.size(), kUnlabelled)};
+                                       const VoxelCloud& voxels, int num_threads) {
+  std::vector<int> labels(voxels.size(), kUnlabelled);
+  GrowState state{options, voxels, labels};
   const double voxel_area = voxels.voxel_size * voxels.voxel_size;
   const size_t min_voxels =
       std::max<size_t>(10, static_cast<size_t>(0.25 * options.min_plane_area_m2 / voxel_area));
   std::vector<PlaneAccumulator> fits;
-  GrowAllRegions(min_voxels, &state, &fits);
+  GrowInParallel(min_voxels, num_threads, &state, &fits);
   std::vector<PlaneRegion> grown(fits.size());
   for (size_t i = 0; i < fits.size(); ++i) SetPlane(fits[i], &grown[i]);
   // Merge coplanar regions before absorbing, so that absorption sees the merged planes.
@@ -224,7 +283,7 @@ std::vector<PlaneRegion> SegmentPlanes(const LineExtractionOptions& options,
     if (label != kUnlabelled) label = merged_id[group[label]];
   }
   std::vector<std::pair<int, int>> shared;
-  AbsorbVoxels(options, voxels, planes, state.offsets, &state.labels, &shared);
+  AbsorbVoxels(options, voxels, planes, &state.labels, &shared);
   for (size_t i = 0; i < voxels.size(); ++i) {
     if (state.labels[i] != kUnlabelled) planes[state.labels[i]].voxels.push_back(static_cast<int>(i));
   }
