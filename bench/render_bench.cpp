@@ -1,7 +1,9 @@
 // `lineloc-bench render` (P4): headless frames per second at 1280x720 under OSMesa for 10k
 // thick lines + 1M points, the lineloc renderer (geometry-shader lines, CPU point splat, ID
 // buffer) vs a naive renderer (one VBO, GL_POINTS + GL_LINES, same flat shader) in the same run.
-// Both see the same scene from the same orbiting camera; every frame ends with glFinish.
+// Both see the same scene from the same orbiting camera, frames interleaved; each frame ends with
+// glFinish.
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -102,21 +104,38 @@ class NaiveRenderer {
   GLsizei points_ = 0, line_vertices_ = 0;
 };
 
-// Milliseconds per frame for `frames` frames after `warmup`, the camera orbiting 3 deg a frame.
-template <typename RenderFrame>
-std::vector<double> TimeFrames(int warmup, int frames, RenderFrame render_frame) {
+// Frames are interleaved, a few of ours then one naive, so that a change of machine load hits
+// both sides alike; the camera orbits 10 degrees of yaw per frame (nothing is reused between
+// frames); the first round is a warm-up. Milliseconds per frame, glFinish included.
+struct FrameTimes {
+  std::vector<double> ours, naive;
+};
+
+template <typename Ours, typename Naive>
+FrameTimes TimeInterleaved(int ours_frames, int naive_frames, Ours render_ours, Naive render_naive) {
   render::OrbitCamera orbit;
   orbit.distance_m = 16.0;
   orbit.target = {0, 0, 1.5};
-  std::vector<double> ms;
-  for (int i = 0; i < warmup + frames; ++i) {
+  const int naive_rounds = std::max(naive_frames, 1);
+  const int ours_per_round = std::max(ours_frames / naive_rounds, 1);
+  FrameTimes times;
+  auto timed = [&orbit](auto render_frame) {
     orbit.Rotate(10.0, 0.0);
     Stopwatch watch;
     render_frame(orbit);
     render::gl.Finish();
-    if (i >= warmup) ms.push_back(watch.ElapsedMs());
+    return watch.ElapsedMs();
+  };
+  for (int round = 0; round <= naive_rounds; ++round) {
+    for (int i = 0; i < ours_per_round; ++i) {
+      const double ms = timed(render_ours);
+      if (round > 0) times.ours.push_back(ms);
+    }
+    if (naive_frames <= 0) continue;
+    const double ms = timed(render_naive);
+    if (round > 0) times.naive.push_back(ms);
   }
-  return ms;
+  return times;
 }
 
 int RunRender(int argc, char** argv) {
@@ -137,13 +156,15 @@ int RunRender(int argc, char** argv) {
   auto renderer = render::Renderer::Create(width, height, &error);
   if (!renderer) return std::fprintf(stderr, "lineloc-bench: error: %s\n", error.c_str()), 2;
   renderer->SetScene(scene);
-  const auto ours = TimeFrames(2, frames, [&](const render::OrbitCamera& orbit) {
-    renderer->Render(orbit.View(width, height));
-  });
   const NaiveRenderer naive(scene);
-  const auto baseline = TimeFrames(1, naive_frames, [&](const render::OrbitCamera& orbit) {
-    naive.Render(orbit.View(width, height), width, height);
-  });
+  const FrameTimes times = TimeInterleaved(
+      frames, naive_frames,
+      [&](const render::OrbitCamera& orbit) { renderer->Render(orbit.View(width, height)); },
+      [&](const render::OrbitCamera& orbit) {
+        naive.Render(orbit.View(width, height), width, height);
+      });
+  const std::vector<double>& ours = times.ours;
+  const std::vector<double>& baseline = times.naive;
   const double ours_fps = 1000.0 / Percentile(ours, 50);
   const double naive_fps = 1000.0 / Percentile(baseline, 50);
   const nlohmann::json json = {
@@ -151,7 +172,7 @@ int RunRender(int argc, char** argv) {
       {"ours_fps", ours_fps}, {"naive_fps", naive_fps}, {"speedup", ours_fps / naive_fps},
       {"ours_ms_p50", Percentile(ours, 50)}, {"ours_ms_p99", Percentile(ours, 99)},
       {"naive_ms_p50", Percentile(baseline, 50)}, {"naive_ms_p99", Percentile(baseline, 99)},
-      {"ours_frames", frames}, {"naive_frames", naive_frames},
+      {"ours_frames", ours.size()}, {"naive_frames", baseline.size()},
       {"gl_renderer", reinterpret_cast<const char*>(render::gl.GetString(GL_RENDERER))},
   };
   std::printf("%-8s %8s %8s %8s\n", "renderer", "fps", "p50 ms", "p99 ms");

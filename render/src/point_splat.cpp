@@ -103,15 +103,15 @@ void PointSplat::Resize(int width, int height) {
   resolved_.assign(2 * pixels, 0);
 }
 
-// Large clouds are split into contiguous (Morton-ordered, so spatially compact) chunks, one per
-// hardware thread; the per-pixel minimum is an atomic compare-and-swap, so the result is the
-// same as a single thread's.
+// Large clouds are split into contiguous (Morton-ordered, so spatially compact) chunks over half
+// the hardware threads (the other half rasterises the lines flushed before, in llvmpipe); the
+// per-pixel minimum is an atomic compare-and-swap, so the result is the same as one thread's.
 size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world, bool ids) {
   std::fill(keys_.begin(), keys_.end(), kEmpty);
   constexpr size_t kMinPointsPerThread = 200000;
-  const size_t threads = std::clamp<size_t>(
-      std::min<size_t>(std::thread::hardware_concurrency(), 4), 1,
-      std::max<size_t>(positions_.size() / kMinPointsPerThread, 1));
+  const size_t wanted = threads_ > 0 ? threads_ : std::min(std::thread::hardware_concurrency() / 2, 4u);
+  const size_t threads =
+      std::clamp<size_t>(wanted, 1, std::max<size_t>(positions_.size() / kMinPointsPerThread, 1));
   std::vector<size_t> drawn(threads, 0);
   auto work = [&](size_t t) {
     for (const Range& range : ranges_) {

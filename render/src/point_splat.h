@@ -26,6 +26,8 @@ class PointSplat {
   // the view volume.
   size_t Draw(const Eigen::Matrix4f& clip_from_world, bool ids);
 
+  // Threads for clouds of more than 200k points; 0: half the hardware threads (at most 4).
+  void set_threads(int threads) { threads_ = threads; }
   size_t size() const { return positions_.size(); }
   const std::vector<std::uint32_t>& resolved() const { return resolved_; }
 
@@ -38,6 +40,7 @@ class PointSplat {
   void Resolve(bool ids);
 
   int width_ = 0, height_ = 0;
+  int threads_ = 0;
   std::vector<Eigen::Vector3f> positions_;  // all clouds, each in Morton order
   std::vector<std::uint32_t> rgba_;         // per point, packed Rgba
   std::vector<std::uint32_t> ids_;          // per point, EncodePickId(kind, original index)

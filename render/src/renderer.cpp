@@ -243,6 +243,7 @@ void Renderer::PresentToDefaultFramebuffer(int width, int height) const {
   gl.Viewport(0, 0, width, height);
 }
 
+void Renderer::SetPointSplatThreads(int threads) { impl_->splat_buffers.set_threads(threads); }
 unsigned int Renderer::ColorTexture() const { return impl_->target.color_texture(); }
 int Renderer::width() const { return impl_->target.width(); }
 int Renderer::height() const { return impl_->target.height(); }

@@ -169,9 +169,10 @@ TEST_F(OsmesaTest, ANewSceneReplacesTheOldPoints) {
   EXPECT_EQ(renderer->stats().points, 0u);
 }
 
-// 500k points on one ray (split over the splat threads): the nearest one wins its pixel.
+// 500k points on one ray, split over 2 splat threads: the nearest one wins its pixel.
 TEST_F(OsmesaTest, TheNearestOfManyPointsOnOnePixelWins) {
   auto renderer = MakeRenderer();
+  renderer->SetPointSplatThreads(2);
   Scene scene = EmptyScene();
   PointCloud cloud;
   const int count = 500000;

@@ -48,6 +48,10 @@ class Renderer {
   // (GL rows run bottom-up, hence the flipped v).
   unsigned int ColorTexture() const;
 
+  // Threads of the CPU point splat for clouds over 200k points; 0 (default): half the hardware
+  // threads, at most 4, leaving the rest to llvmpipe's rasteriser.
+  void SetPointSplatThreads(int threads);
+
   int width() const;
   int height() const;
   const RenderStats& stats() const;
