@@ -3,16 +3,16 @@
 // buffer) vs a naive renderer (one VBO, GL_POINTS + GL_LINES, same flat shader) in the same run.
 // Both see the same scene from the same orbiting camera, frames interleaved; each frame ends with
 // glFinish.
-#include <algorithm>
-#include <cstdio>
-#include <random>
-
-#include <CLI/CLI.hpp>
-
-#include "bench.h"
 #include "lineloc/render/context.h"
 #include "lineloc/render/program.h"
 #include "lineloc/render/renderer.h"
+
+#include "bench.h"
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
 
 namespace lineloc::bench {
 namespace {
@@ -36,9 +36,14 @@ render::Scene BenchScene(int lines, int points, unsigned seed) {
   for (int i = 0; i < points; ++i) {
     Eigen::Vector3f p(x(rng), y(rng), z(rng));
     switch (i % 3) {  // on a wall, the floor, or anywhere inside
-      case 0: p.x() = (i % 2 ? -10.0f : 10.0f); break;
-      case 1: p.z() = 0.0f; break;
-      default: break;
+      case 0:
+        p.x() = (i % 2 ? -10.0f : 10.0f);
+        break;
+      case 1:
+        p.z() = 0.0f;
+        break;
+      default:
+        break;
     }
     cloud.points.push_back(p);
   }
@@ -57,7 +62,8 @@ class NaiveRenderer {
       std::uint32_t id;
     };
     std::vector<Vertex> vertices;
-    for (const auto& p : scene.clouds[0].points) vertices.push_back({p.x(), p.y(), p.z(), scene.clouds[0].color, 0});
+    for (const auto& p : scene.clouds[0].points)
+      vertices.push_back({p.x(), p.y(), p.z(), scene.clouds[0].color, 0});
     points_ = static_cast<GLsizei>(vertices.size());
     const render::Segments3d& set = scene.segments[0];
     for (size_t i = 0; i < set.endpoints.size(); ++i) {
@@ -71,14 +77,16 @@ class NaiveRenderer {
     render::gl.GenBuffers(1, &vbo_);
     render::gl.BindVertexArray(vao_);
     render::gl.BindBuffer(GL_ARRAY_BUFFER, vbo_);
-    render::gl.BufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data(), GL_STATIC_DRAW);
+    render::gl.BufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data(),
+                          GL_STATIC_DRAW);
     render::gl.EnableVertexAttribArray(0);
     render::gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
     render::gl.EnableVertexAttribArray(1);
     render::gl.VertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex),
                                    reinterpret_cast<const void*>(12));
     render::gl.EnableVertexAttribArray(2);
-    render::gl.VertexAttribIPointer(2, 1, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<const void*>(16));
+    render::gl.VertexAttribIPointer(2, 1, GL_UNSIGNED_INT, sizeof(Vertex),
+                                    reinterpret_cast<const void*>(16));
   }
   ~NaiveRenderer() {
     render::gl.DeleteBuffers(1, &vbo_);
@@ -112,7 +120,8 @@ struct FrameTimes {
 };
 
 template <typename Ours, typename Naive>
-FrameTimes TimeInterleaved(int ours_frames, int naive_frames, Ours render_ours, Naive render_naive) {
+FrameTimes TimeInterleaved(int ours_frames, int naive_frames, Ours render_ours,
+                           Naive render_naive) {
   render::OrbitCamera orbit;
   orbit.distance_m = 16.0;
   orbit.target = {0, 0, 1.5};
@@ -168,24 +177,34 @@ int RunRender(int argc, char** argv) {
   const double ours_fps = 1000.0 / Percentile(ours, 50);
   const double naive_fps = 1000.0 / Percentile(baseline, 50);
   const nlohmann::json json = {
-      {"width", width}, {"height", height}, {"lines", lines}, {"points", points},
-      {"ours_fps", ours_fps}, {"naive_fps", naive_fps}, {"speedup", ours_fps / naive_fps},
-      {"ours_ms_p50", Percentile(ours, 50)}, {"ours_ms_p99", Percentile(ours, 99)},
-      {"naive_ms_p50", Percentile(baseline, 50)}, {"naive_ms_p99", Percentile(baseline, 99)},
-      {"ours_frames", ours.size()}, {"naive_frames", baseline.size()},
+      {"width", width},
+      {"height", height},
+      {"lines", lines},
+      {"points", points},
+      {"ours_fps", ours_fps},
+      {"naive_fps", naive_fps},
+      {"speedup", ours_fps / naive_fps},
+      {"ours_ms_p50", Percentile(ours, 50)},
+      {"ours_ms_p99", Percentile(ours, 99)},
+      {"naive_ms_p50", Percentile(baseline, 50)},
+      {"naive_ms_p99", Percentile(baseline, 99)},
+      {"ours_frames", ours.size()},
+      {"naive_frames", baseline.size()},
       {"gl_renderer", reinterpret_cast<const char*>(render::gl.GetString(GL_RENDERER))},
   };
   std::printf("%-8s %8s %8s %8s\n", "renderer", "fps", "p50 ms", "p99 ms");
-  std::printf("%-8s %8.1f %8.1f %8.1f\n", "lineloc", ours_fps, Percentile(ours, 50), Percentile(ours, 99));
-  std::printf("%-8s %8.1f %8.1f %8.1f\n", "naive", naive_fps, Percentile(baseline, 50), Percentile(baseline, 99));
+  std::printf("%-8s %8.1f %8.1f %8.1f\n", "lineloc", ours_fps, Percentile(ours, 50),
+              Percentile(ours, 99));
+  std::printf("%-8s %8.1f %8.1f %8.1f\n", "naive", naive_fps, Percentile(baseline, 50),
+              Percentile(baseline, 99));
   std::printf("speedup %.1fx at %dx%d, %d lines + %d points\n", ours_fps / naive_fps, width, height,
               lines, points);
   if (!json_path.empty() && !WriteJson(json_path, json)) return 1;
   return 0;
 }
 
-const bool kRegistered =
-    RegisterBench({"render", "P4: headless render fps vs a naive GL_POINTS + GL_LINES renderer", &RunRender});
+const bool kRegistered = RegisterBench(
+    {"render", "P4: headless render fps vs a naive GL_POINTS + GL_LINES renderer", &RunRender});
 
 }  // namespace
 }  // namespace lineloc::bench

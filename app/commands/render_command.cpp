@@ -1,19 +1,19 @@
 // `lineloc render`: headless screenshots through OSMesa (no display needed) of the map view
 // (orbit, top-down or follow) or the image view (the undistorted camera image with the map
 // lines drawn through the lens of the frame's pose).
-#include <cstdio>
-#include <memory>
-#include <optional>
-#include <string>
-
-#include <CLI/CLI.hpp>
-
 #include "lineloc/app/command.h"
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/io.h"
 #include "lineloc/render/context.h"
 #include "lineloc/render/renderer.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
 
 namespace lineloc::app {
 namespace {
@@ -52,18 +52,18 @@ core::Status FramePose(const RenderArgs& args, const core::Dataset& dataset,
   }
   const std::optional<core::Rigid3d> pose = trajectory.AtOrBefore(frame.time_s);
   if (!pose) {
-    return core::Status::OutOfRange((args.pose_from == "gt" ? dataset.root.string() : args.pose_from) +
-                                    ": no pose at or within 0.1 s before frame " +
-                                    std::to_string(frame.index) + " (t = " +
-                                    std::to_string(frame.time_s) + " s)");
+    return core::Status::OutOfRange(
+        (args.pose_from == "gt" ? dataset.root.string() : args.pose_from) +
+        ": no pose at or within 0.1 s before frame " + std::to_string(frame.index) +
+        " (t = " + std::to_string(frame.time_s) + " s)");
   }
   const bool camera_poses = trajectory.source_frame == "cam" || trajectory.source_frame == "camera";
   *map_from_cam = camera_poses ? *pose : *pose * dataset.body_from_cam();
   return core::Status::Ok();
 }
 
-bool RenderToPng(const render::Scene& scene, const render::ViewCamera& view, int width,
-                 int height, const std::string& out_path, std::string* error) {
+bool RenderToPng(const render::Scene& scene, const render::ViewCamera& view, int width, int height,
+                 const std::string& out_path, std::string* error) {
   render::ContextOptions options;
   options.backend = "osmesa";
   options.width = width;
@@ -87,7 +87,8 @@ int RunImageView(const RenderArgs& args, const core::LineMap& map) {
                        " is outside 0.." + std::to_string(dataset.frames.size() - 1));
   }
   const core::DatasetFrame& frame = dataset.frames[args.frame];
-  if (frame.image_path.empty()) return ReportError(args.dataset_path + ": the frames have no images");
+  if (frame.image_path.empty())
+    return ReportError(args.dataset_path + ": the frames have no images");
   core::Rigid3d map_from_cam;
   if (status = FramePose(args, dataset, frame, &map_from_cam); !status.ok()) {
     return ReportError(status.message());
@@ -98,7 +99,8 @@ int RunImageView(const RenderArgs& args, const core::LineMap& map) {
   }
   int width = image.width, height = image.height;
   std::string error;
-  if (!args.size.empty() && !ParseSize(args.size, &width, &height, &error)) return ReportError(error);
+  if (!args.size.empty() && !ParseSize(args.size, &width, &height, &error))
+    return ReportError(error);
   const std::string caption = frame.image_path.filename().string() + "  frame " +
                               std::to_string(args.frame) + "  pose " + args.pose_from + "  " +
                               std::to_string(map.size()) + " map lines";
@@ -112,8 +114,10 @@ int RunImageView(const RenderArgs& args, const core::LineMap& map) {
       return ReportError(status.message());
     }
     for (size_t i = 0; i < segments.size(); ++i) {
-      scene.overlay.segments.push_back({segments[i].p1.cast<float>(), segments[i].p2.cast<float>(),
-                                        {255, 60, 220, 255}, static_cast<std::uint32_t>(i)});
+      scene.overlay.segments.push_back({segments[i].p1.cast<float>(),
+                                        segments[i].p2.cast<float>(),
+                                        {255, 60, 220, 255},
+                                        static_cast<std::uint32_t>(i)});
     }
   }
   if (!RenderToPng(scene, ThroughTheLens(dataset.camera(), map_from_cam.Inverse()), width, height,
@@ -133,7 +137,8 @@ int RunMapView(const RenderArgs& args, const core::LineMap& map) {
   }
   int width = 1280, height = 720;
   std::string error;
-  if (!args.size.empty() && !ParseSize(args.size, &width, &height, &error)) return ReportError(error);
+  if (!args.size.empty() && !ParseSize(args.size, &width, &height, &error))
+    return ReportError(error);
   MapScene map_scene = BuildMapScene(map, trajectories);
   core::CameraCalibration calibration;
   const bool has_camera = !args.camera_path.empty();
@@ -179,17 +184,22 @@ int RunMapView(const RenderArgs& args, const core::LineMap& map) {
 
 std::function<int()> SetupRender(CLI::App* sub) {
   auto args = std::make_shared<RenderArgs>();
-  sub->add_option("--view", args->view, "map (orbit), top (top-down), follow, image (through the lens)")
+  sub->add_option("--view", args->view,
+                  "map (orbit), top (top-down), follow, image (through the lens)")
       ->check(CLI::IsMember({"map", "top", "follow", "image"}));
   sub->add_option("--map", args->map_path, "3D line map (line_3d.txt)")->required();
   sub->add_option("--trajectory", args->trajectory_paths, "trajectories to draw (TUM / EuRoC csv)");
-  sub->add_option("--camera", args->camera_path, "camera yaml (body_from_cam, K): frustums along the first trajectory; the follow view follows that camera");
-  sub->add_option("--dataset", args->dataset_path, "EuRoC or simulated dataset folder (image view)");
+  sub->add_option("--camera", args->camera_path,
+                  "camera yaml (body_from_cam, K): frustums along the first trajectory; the follow "
+                  "view follows that camera");
+  sub->add_option("--dataset", args->dataset_path,
+                  "EuRoC or simulated dataset folder (image view)");
   sub->add_option("--frame", args->frame, "frame index (image view) or pose index (follow view)");
   sub->add_option("--lines2d", args->lines2d_path,
                   "2D lines (x1 y1 x2 y2, undistorted pixels) drawn over the image view");
-  sub->add_option("--pose-from", args->pose_from,
-                  "gt (dataset ground truth) or a trajectory FILE of the body (or camera) in the map");
+  sub->add_option(
+      "--pose-from", args->pose_from,
+      "gt (dataset ground truth) or a trajectory FILE of the body (or camera) in the map");
   sub->add_option("--size", args->size, "WxH pixels (map: 1280x720, image: the image's size)");
   sub->add_option("--yaw", args->yaw_deg, "orbit azimuth, degrees");
   sub->add_option("--pitch", args->pitch_deg, "orbit elevation, degrees");

@@ -23,8 +23,7 @@ Eigen::Isometry3d ToIsometry(const core::Rigid3d& target_from_source) {
   return out;
 }
 
-render::Segments3d MapLinesDrawList(const core::LineMap& map, render::Rgba color,
-                                    float width_px) {
+render::Segments3d MapLinesDrawList(const core::LineMap& map, render::Rgba color, float width_px) {
   render::Segments3d set;
   set.endpoints.reserve(2 * map.size());
   for (const core::Segment3d& segment : map.segments) {
@@ -119,15 +118,18 @@ render::Rgba TrajectoryColor(int n) {
   return kColors[n % 4];
 }
 
-MapScene BuildMapScene(const core::LineMap& map, const std::vector<core::Trajectory>& trajectories) {
+MapScene BuildMapScene(const core::LineMap& map,
+                       const std::vector<core::Trajectory>& trajectories) {
   MapScene out;
   Eigen::AlignedBox3d bounds = map.empty() ? Eigen::AlignedBox3d() : map.Bounds();
   for (size_t i = 0; i < trajectories.size(); ++i) {
     out.scene.polylines.push_back(
         TrajectoryDrawList(trajectories[i], TrajectoryColor(static_cast<int>(i))));
-    for (const core::StampedPose& pose : trajectories[i].poses) bounds.extend(pose.pose.translation);
+    for (const core::StampedPose& pose : trajectories[i].poses)
+      bounds.extend(pose.pose.translation);
   }
-  if (bounds.isEmpty()) bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1));
+  if (bounds.isEmpty())
+    bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1));
   out.scene.segments.push_back(MapLinesDrawList(map));
   const double extent = std::max(bounds.sizes().head<2>().maxCoeff(), 1.0);
   out.scene.grid.spacing_m = extent > 40 ? 5.0f : 1.0f;

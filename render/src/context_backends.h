@@ -1,9 +1,9 @@
 #pragma once
 
+#include "lineloc/render/context.h"
+
 #include <memory>
 #include <string>
-
-#include "lineloc/render/context.h"
 
 namespace lineloc::render {
 

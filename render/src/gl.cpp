@@ -20,7 +20,7 @@ const char* const* GlFunctionNames(int* count) {
 bool LoadGlFunctions(GlProcAddress proc_address, std::string* error) {
   GlFunctions loaded;
   std::string missing;
-#define LINELOC_GL_LOAD(type, name)                                \
+#define LINELOC_GL_LOAD(type, name)                               \
   loaded.name = reinterpret_cast<type>(proc_address("gl" #name)); \
   if (loaded.name == nullptr) missing += (missing.empty() ? "gl" : ", gl") + std::string(#name);
   LINELOC_GL_FUNCTIONS(LINELOC_GL_LOAD)

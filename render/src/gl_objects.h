@@ -2,11 +2,12 @@
 
 // Owning wrappers of the few GL objects the painters use.
 
+#include "lineloc/render/gl.h"
+
+#include "scene_geometry.h"
+
 #include <string>
 #include <vector>
-
-#include "lineloc/render/gl.h"
-#include "scene_geometry.h"
 
 namespace lineloc::render {
 

@@ -3,9 +3,8 @@
 #include <cstdlib>
 
 #define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
-
 #include "context_backends.h"
+#include <GLFW/glfw3.h>
 
 namespace lineloc::render {
 namespace {

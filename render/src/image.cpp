@@ -1,10 +1,10 @@
 #include "lineloc/render/image.h"
 
-#include <algorithm>
-#include <cstdlib>
-
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
+
+#include <algorithm>
+#include <cstdlib>
 
 namespace lineloc::render {
 

@@ -1,12 +1,12 @@
 #include "lineloc/render/imgui_renderer.h"
 
-#include <cfloat>
-#include <cstddef>
-
-#include <imgui.h>
+#include "lineloc/render/program.h"
 
 #include "gl_objects.h"
-#include "lineloc/render/program.h"
+#include <imgui.h>
+
+#include <cfloat>
+#include <cstddef>
 
 namespace lineloc::render {
 

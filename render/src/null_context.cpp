@@ -3,13 +3,13 @@
 // from the GLSL sources given to glShaderSource (a uniform is found when a linked shader
 // declares it). Painters run unchanged on it, so contract tests check that the uniform names
 // declared in C++ match the shader files without a GPU or display.
+#include "context_backends.h"
+
 #include <map>
 #include <regex>
 #include <set>
 #include <type_traits>
 #include <vector>
-
-#include "context_backends.h"
 
 namespace lineloc::render {
 namespace {
@@ -40,7 +40,8 @@ void GenNames(GLsizei count, GLuint* names) {
 }
 GLuint CreateName() { return State().next_name++; }
 GLuint CreateShaderName(GLenum) { return CreateName(); }
-void ShaderSource(GLuint shader, GLsizei count, const GLchar* const* strings, const GLint* lengths) {
+void ShaderSource(GLuint shader, GLsizei count, const GLchar* const* strings,
+                  const GLint* lengths) {
   std::string& source = State().shader_sources[shader];
   source.clear();
   for (GLsizei i = 0; i < count; ++i) {
@@ -76,12 +77,18 @@ void* Address(Function function) {
 
 void* NullProcAddress(const char* name) {
   static const std::map<std::string, void*> overrides = {
-      {"glGenBuffers", Address(&GenNames)},        {"glGenVertexArrays", Address(&GenNames)},
-      {"glGenTextures", Address(&GenNames)},       {"glGenFramebuffers", Address(&GenNames)},
-      {"glCreateShader", Address(&CreateShaderName)}, {"glCreateProgram", Address(&CreateName)},
-      {"glShaderSource", Address(&ShaderSource)},  {"glAttachShader", Address(&AttachShader)},
-      {"glGetShaderiv", Address(&ReportSuccess)},  {"glGetProgramiv", Address(&ReportSuccess)},
-      {"glGetShaderInfoLog", Address(&EmptyLog)},  {"glGetProgramInfoLog", Address(&EmptyLog)},
+      {"glGenBuffers", Address(&GenNames)},
+      {"glGenVertexArrays", Address(&GenNames)},
+      {"glGenTextures", Address(&GenNames)},
+      {"glGenFramebuffers", Address(&GenNames)},
+      {"glCreateShader", Address(&CreateShaderName)},
+      {"glCreateProgram", Address(&CreateName)},
+      {"glShaderSource", Address(&ShaderSource)},
+      {"glAttachShader", Address(&AttachShader)},
+      {"glGetShaderiv", Address(&ReportSuccess)},
+      {"glGetProgramiv", Address(&ReportSuccess)},
+      {"glGetShaderInfoLog", Address(&EmptyLog)},
+      {"glGetProgramInfoLog", Address(&EmptyLog)},
       {"glGetUniformLocation", Address(&UniformLocation)},
       {"glCheckFramebufferStatus", Address(&FramebufferComplete)},
       {"glGetString", Address(&NullString)},
@@ -99,9 +106,7 @@ class NullContext final : public Context {
   NullContext(int width, int height) : width_(width), height_(height) {}
   const char* backend() const override { return "null"; }
   GlProcAddress ProcAddress() const override { return &NullProcAddress; }
-  bool MakeCurrent(std::string* error) override {
-    return LoadGlFunctions(&NullProcAddress, error);
-  }
+  bool MakeCurrent(std::string* error) override { return LoadGlFunctions(&NullProcAddress, error); }
   void FramebufferSize(int* width, int* height) const override {
     *width = width_;
     *height = height_;

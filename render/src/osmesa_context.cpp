@@ -3,12 +3,10 @@
 // The only file that includes GL/osmesa.h (it drags in GL/gl.h prototypes).
 // glcorearb.h (through context_backends.h) must come first: GL/gl.h would hide its typedefs.
 #include "context_backends.h"
-
+#include <GL/osmesa.h>
 #include <dlfcn.h>
 
 #include <vector>
-
-#include <GL/osmesa.h>
 
 namespace lineloc::render {
 namespace {
@@ -44,8 +42,8 @@ const OsmesaLibrary* LoadOsmesa(std::string* error) {
           dlsym(library.handle, "OSMesaDestroyContext"));
       library.get_proc_address = reinterpret_cast<decltype(library.get_proc_address)>(
           dlsym(library.handle, "OSMesaGetProcAddress"));
-      if (!library.create_context_attribs || !library.make_current ||
-          !library.destroy_context || !library.get_proc_address) {
+      if (!library.create_context_attribs || !library.make_current || !library.destroy_context ||
+          !library.get_proc_address) {
         load_error = "libOSMesa lacks OSMesaCreateContextAttribs (Mesa >= 11 needed)";
       }
     }
@@ -65,7 +63,10 @@ void* OsmesaProcAddress(const char* name) {
 class OsmesaContext final : public Context {
  public:
   OsmesaContext(const OsmesaLibrary* library, OSMesaContext context, int width, int height)
-      : library_(library), context_(context), width_(width), height_(height),
+      : library_(library),
+        context_(context),
+        width_(width),
+        height_(height),
         buffer_(static_cast<size_t>(width) * height * 4) {}
   ~OsmesaContext() override { library_->destroy_context(context_); }
 
@@ -95,10 +96,21 @@ class OsmesaContext final : public Context {
 std::unique_ptr<Context> CreateOsmesaContext(const ContextOptions& options, std::string* error) {
   const OsmesaLibrary* library = LoadOsmesa(error);
   if (!library) return nullptr;
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                            OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
   OSMesaContext raw = library->create_context_attribs(attributes, nullptr);
   if (!raw) {
     if (error) *error = "OSMesaCreateContextAttribs could not create a GL 3.3 core context";

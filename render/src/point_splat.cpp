@@ -25,8 +25,7 @@ std::uint32_t SpreadBits(std::uint32_t v) {
 void AtomicMin(std::uint64_t* slot, std::uint64_t key) {
   std::atomic_ref<std::uint64_t> value(*slot);
   std::uint64_t current = value.load(std::memory_order_relaxed);
-  while (key < current &&
-         !value.compare_exchange_weak(current, key, std::memory_order_relaxed)) {
+  while (key < current && !value.compare_exchange_weak(current, key, std::memory_order_relaxed)) {
   }
 }
 
@@ -53,7 +52,8 @@ static std::uint64_t Fingerprint(const std::vector<PointCloud>& clouds) {
   for (const PointCloud& cloud : clouds) {
     mix(cloud.points.data(), cloud.points.size() * sizeof(Eigen::Vector3f));
     mix(cloud.colors.data(), cloud.colors.size() * sizeof(Rgba));
-    const int header[3] = {cloud.size_px, static_cast<int>(cloud.pick), static_cast<int>(cloud.points.size())};
+    const int header[3] = {cloud.size_px, static_cast<int>(cloud.pick),
+                           static_cast<int>(cloud.points.size())};
     mix(header, sizeof(header));
     mix(&cloud.color, sizeof(Rgba));
   }
@@ -72,8 +72,7 @@ void PointSplat::SetClouds(const std::vector<PointCloud>& clouds) {
     if (cloud.points.empty()) continue;
     Eigen::AlignedBox3f bounds;
     for (const Eigen::Vector3f& p : cloud.points) bounds.extend(p);
-    const Eigen::Vector3f scale =
-        (1023.0f / bounds.sizes().array().max(1e-6f)).matrix();
+    const Eigen::Vector3f scale = (1023.0f / bounds.sizes().array().max(1e-6f)).matrix();
     std::vector<std::pair<std::uint32_t, std::uint32_t>> order(cloud.points.size());
     for (size_t i = 0; i < cloud.points.size(); ++i) {
       const Eigen::Vector3f cell = (cloud.points[i] - bounds.min()).cwiseProduct(scale);
@@ -109,7 +108,8 @@ void PointSplat::Resize(int width, int height) {
 size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world, bool ids) {
   std::fill(keys_.begin(), keys_.end(), kEmpty);
   constexpr size_t kMinPointsPerThread = 200000;
-  const size_t wanted = threads_ > 0 ? threads_ : std::min(std::thread::hardware_concurrency() / 2, 4u);
+  const size_t wanted =
+      threads_ > 0 ? threads_ : std::min(std::thread::hardware_concurrency() / 2, 4u);
   const size_t threads =
       std::clamp<size_t>(wanted, 1, std::max<size_t>(positions_.size() / kMinPointsPerThread, 1));
   std::vector<size_t> drawn(threads, 0);

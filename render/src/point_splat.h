@@ -1,11 +1,11 @@
 #pragma once
 
-#include <cstdint>
-#include <vector>
+#include "lineloc/render/scene.h"
 
 #include <Eigen/Core>
 
-#include "lineloc/render/scene.h"
+#include <cstdint>
+#include <vector>
 
 namespace lineloc::render {
 
@@ -45,8 +45,8 @@ class PointSplat {
   std::vector<std::uint32_t> rgba_;         // per point, packed Rgba
   std::vector<std::uint32_t> ids_;          // per point, EncodePickId(kind, original index)
   std::vector<Range> ranges_;
-  std::uint64_t fingerprint_ = 0;  // of the clouds last given to SetClouds
-  std::vector<std::uint64_t> keys_;         // per pixel
+  std::uint64_t fingerprint_ = 0;        // of the clouds last given to SetClouds
+  std::vector<std::uint64_t> keys_;      // per pixel
   std::vector<std::uint32_t> resolved_;  // per pixel: value, depth bits
 };
 

@@ -1,9 +1,9 @@
 #include "lineloc/render/program.h"
 
+#include "lineloc/shaders/embedded.h"
+
 #include <cstdio>
 #include <cstdlib>
-
-#include "lineloc/shaders/embedded.h"
 
 namespace lineloc::render {
 namespace {
@@ -39,9 +39,16 @@ GLuint CompileStage(GLenum stage, const std::string& file, const std::string& de
 
 const std::vector<ProgramSpec>& BuiltinProgramSpecs() {
   static const std::vector<ProgramSpec> specs = {
-      {"lines", "lines.vert", "lines.geom", "lines.frag",
-       {"u_clip_from_world", "u_viewport_px", "u_width_px"}, "#define LINELOC_PICK 0\n"},
-      {"lines_pick", "lines.vert", "lines.geom", "lines.frag",
+      {"lines",
+       "lines.vert",
+       "lines.geom",
+       "lines.frag",
+       {"u_clip_from_world", "u_viewport_px", "u_width_px"},
+       "#define LINELOC_PICK 0\n"},
+      {"lines_pick",
+       "lines.vert",
+       "lines.geom",
+       "lines.frag",
        {"u_clip_from_world", "u_viewport_px", "u_width_px", "u_endpoint_px"},
        "#define LINELOC_PICK 1\n"},
       {"flat", "flat.vert", "", "flat.frag", {"u_clip_from_world", "u_point_size_px"}},

@@ -1,12 +1,13 @@
 #include "lineloc/render/renderer.h"
 
-#include <algorithm>
-#include <climits>
+#include "lineloc/render/program.h"
 
 #include "gl_objects.h"
-#include "lineloc/render/program.h"
 #include "point_splat.h"
 #include "scene_geometry.h"
+#include <climits>
+
+#include <algorithm>
 
 namespace lineloc::render {
 
@@ -142,8 +143,8 @@ void Renderer::Impl::DrawOverlay(bool ids) const {
 void Renderer::Impl::DrawFrame(const ViewCamera& view, RenderTarget::Pass pass) {
   const bool ids = pass == RenderTarget::Pass::kIds;
   target.Bind(pass);
-  const float clear_color[4] = {background.r / 255.0f, background.g / 255.0f,
-                                background.b / 255.0f, 1.0f};
+  const float clear_color[4] = {background.r / 255.0f, background.g / 255.0f, background.b / 255.0f,
+                                1.0f};
   const GLuint no_id[4] = {0, 0, 0, 0};
   const float far_depth = 1.0f;
   if (ids) {
@@ -237,8 +238,8 @@ void Renderer::PresentToDefaultFramebuffer(int width, int height) const {
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, impl_->target.framebuffer());
   gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  gl.BlitFramebuffer(0, 0, this->width(), this->height(), 0, 0, width, height,
-                     GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  gl.BlitFramebuffer(0, 0, this->width(), this->height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                     GL_LINEAR);
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
   gl.Viewport(0, 0, width, height);
 }

@@ -1,11 +1,11 @@
 #include "scene_geometry.h"
 
+#include <stb/stb_easy_font.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
-
-#include <stb/stb_easy_font.h>
 
 namespace lineloc::render {
 namespace {
@@ -151,7 +151,8 @@ std::vector<LineVertex> BuildOverlayTriangles(const Overlay2d& overlay) {
     const int quads = stb_easy_font_print(0, 0, text.data(), nullptr, glyphs.data(),
                                           static_cast<int>(glyphs.size()));
     if (label.background.a != 0) {
-      const Eigen::Vector2f size(stb_easy_font_width(text.data()), stb_easy_font_height(text.data()));
+      const Eigen::Vector2f size(stb_easy_font_width(text.data()),
+                                 stb_easy_font_height(text.data()));
       const Eigen::Vector2f margin(2.0f, 2.0f);
       add_quad(label.position - label.scale * margin,
                label.position + label.scale * (size + margin), label.background, 0);
@@ -197,9 +198,12 @@ Rgba ColorMap(float t) {
   const int i = std::min(static_cast<int>(x), 7);
   const float f = x - i;
   Rgba color;
-  color.r = static_cast<std::uint8_t>(std::lround(kStops[i][0] + f * (kStops[i + 1][0] - kStops[i][0])));
-  color.g = static_cast<std::uint8_t>(std::lround(kStops[i][1] + f * (kStops[i + 1][1] - kStops[i][1])));
-  color.b = static_cast<std::uint8_t>(std::lround(kStops[i][2] + f * (kStops[i + 1][2] - kStops[i][2])));
+  color.r =
+      static_cast<std::uint8_t>(std::lround(kStops[i][0] + f * (kStops[i + 1][0] - kStops[i][0])));
+  color.g =
+      static_cast<std::uint8_t>(std::lround(kStops[i][1] + f * (kStops[i + 1][1] - kStops[i][1])));
+  color.b =
+      static_cast<std::uint8_t>(std::lround(kStops[i][2] + f * (kStops[i + 1][2] - kStops[i][2])));
   return color;
 }
 

@@ -2,10 +2,10 @@
 
 // CPU side of the painters: draw lists -> vertex arrays for the GL programs.
 
+#include "lineloc/render/scene.h"
+
 #include <cstdint>
 #include <vector>
-
-#include "lineloc/render/scene.h"
 
 namespace lineloc::render {
 

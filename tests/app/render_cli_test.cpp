@@ -1,14 +1,14 @@
 // `lineloc render` end to end: screenshots without a display, and exit 2 on bad input.
-#include <cstdlib>
-#include <string>
-
-#include <gtest/gtest.h>
-
 #include "lineloc/core/io.h"
 #include "lineloc/core/sensor_yaml.h"
 #include "lineloc/render/image.h"
+
 #include "run_lineloc.h"
 #include "test_support.h"
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
 
 namespace lineloc::app {
 namespace {
@@ -53,8 +53,8 @@ TEST(RenderCli, MapViewWithTrajectoryAndFrustumsWithoutADisplay) {
   const auto map = lineloc::testing::WriteFile(dir, "map.txt", "-2 -2 0 2 -2 0\n-2 -2 0 -2 -2 2\n");
   core::Trajectory trajectory;
   for (int i = 0; i < 20; ++i) {
-    trajectory.poses.push_back({0.05 * i, core::Rigid3d(Eigen::Quaterniond::Identity(),
-                                                        Eigen::Vector3d(0.1 * i, 0, 1))});
+    trajectory.poses.push_back(
+        {0.05 * i, core::Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.1 * i, 0, 1))});
   }
   ASSERT_TRUE(core::WriteTumTrajectory(dir / "body.tum", trajectory).ok());
   core::CameraCalibration calibration;
@@ -84,7 +84,8 @@ TEST(RenderCli, ImageViewOfARealFrame) {
   const auto dir = lineloc::testing::TempDir("render_cli_image");
   std::string output;
   const std::string dataset = "--view image --dataset " + Quote(DataDir() / "euroc_v101_micro");
-  const std::string args = dataset + " --frame 40 --map " + Quote(DataDir() / "euroc/V1_room/line_3d.txt") +
+  const std::string args = dataset + " --frame 40 --map " +
+                           Quote(DataDir() / "euroc/V1_room/line_3d.txt") +
                            " --pose-from gt --out " + Quote(dir / "frame40.png");
   ASSERT_EQ(RunRender(args, &output), 0) << output;
   render::Image image;

@@ -1,18 +1,18 @@
 // Projection consistency: what the renderer draws through the lens lands on the pixels the
 // core camera model predicts, within 1 px; and the image view's undistortion moves raw pixels
 // to the undistorted pixels of the same model, so overlay and image agree.
-#include <cmath>
-#include <string>
-#include <vector>
-
-#include <gtest/gtest.h>
-
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/io.h"
 #include "lineloc/render/context.h"
 #include "lineloc/render/renderer.h"
+
 #include "test_support.h"
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
 
 namespace lineloc::app {
 namespace {
@@ -119,9 +119,10 @@ TEST(ProjectionConsistency, UndistortionPutsRawEdgesOnTheUndistortedProjection) 
   // Draw segment 0 as the sensor sees it: distorted pixels of points along the 3D segment.
   const core::Segment3d& segment = known.map.segments[0];
   for (double t = 0.0; t <= 1.0; t += 1e-4) {
-    const Eigen::Vector2d pixel =
-        known.camera.PixelFromCam(known.cam_from_map * (segment.p1 + t * (segment.p2 - segment.p1)));
-    const int x = static_cast<int>(std::lround(pixel.x())), y = static_cast<int>(std::lround(pixel.y()));
+    const Eigen::Vector2d pixel = known.camera.PixelFromCam(
+        known.cam_from_map * (segment.p1 + t * (segment.p2 - segment.p1)));
+    const int x = static_cast<int>(std::lround(pixel.x())),
+              y = static_cast<int>(std::lround(pixel.y()));
     if (x >= 0 && y >= 0 && x < raw.width && y < raw.height) raw.pixels[y * raw.width + x] = 255;
   }
   const render::Image undistorted = UndistortImage(raw, known.camera);

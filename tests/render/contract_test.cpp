@@ -1,14 +1,14 @@
 // Contract tests on the null context: no GPU, no display.
-#include <cstdlib>
-#include <set>
-#include <string>
-
-#include <gtest/gtest.h>
-
 #include "lineloc/render/context.h"
 #include "lineloc/render/program.h"
 #include "lineloc/render/renderer.h"
 #include "lineloc/shaders/embedded.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <set>
+#include <string>
 
 namespace lineloc::render {
 namespace {

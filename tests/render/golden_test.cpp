@@ -5,16 +5,16 @@
 // difference 0 over 5 runs); a test fails when more than 0.5 % of pixels differ by more than
 // 24 levels or the mean difference exceeds 1 level, which leaves room for rasterisation
 // differences between Mesa versions but catches a moved line, a wrong colour or a lost layer.
-#include <cmath>
-#include <cstdlib>
-#include <string>
+#include "lineloc/render/imgui_renderer.h"
 
+#include "render_fixture.h"
+#include "test_support.h"
 #include <gtest/gtest.h>
 #include <imgui.h>
 
-#include "lineloc/render/imgui_renderer.h"
-#include "render_fixture.h"
-#include "test_support.h"
+#include <cmath>
+#include <cstdlib>
+#include <string>
 
 namespace lineloc::render {
 namespace {
@@ -46,8 +46,8 @@ void ExpectMatchesGolden(const Image& actual, const std::string& name) {
   EXPECT_TRUE(WritePng(dir / (name + "_actual.png"), actual, &error)) << error;
   EXPECT_TRUE(WritePng(dir / (name + "_diff.png"), diff.diff, &error)) << error;
   ADD_FAILURE() << name << " differs from its golden: " << 100.0 * diff.fraction_over
-                << " % of pixels over " << kThreshold << ", mean " << diff.mean_abs
-                << ", max " << diff.max_abs << "; see " << dir.string();
+                << " % of pixels over " << kThreshold << ", mean " << diff.mean_abs << ", max "
+                << diff.max_abs << "; see " << dir.string();
 }
 
 Scene MapScene() {
@@ -55,8 +55,9 @@ Scene MapScene() {
   scene.grid.half_count = 3;
   Segments3d cube;
   const float s = 0.6f;
-  const Eigen::Vector3f corners[8] = {{-s, -s, 0}, {s, -s, 0}, {s, s, 0}, {-s, s, 0},
-                                      {-s, -s, 2 * s}, {s, -s, 2 * s}, {s, s, 2 * s}, {-s, s, 2 * s}};
+  const Eigen::Vector3f corners[8] = {{-s, -s, 0},   {s, -s, 0},      {s, s, 0},
+                                      {-s, s, 0},    {-s, -s, 2 * s}, {s, -s, 2 * s},
+                                      {s, s, 2 * s}, {-s, s, 2 * s}};
   const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                             {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   for (const auto& edge : edges) {
@@ -82,8 +83,8 @@ Scene MapScene() {
   PointCloud cloud;
   for (int i = 0; i < 400; ++i) {
     const float t = i * 0.0157f, p = i * 0.61f;
-    cloud.points.push_back({0.4f * std::sin(t * 2) * std::cos(p), 0.4f * std::sin(t * 2) * std::sin(p),
-                            0.6f + 0.4f * std::cos(t * 2)});
+    cloud.points.push_back({0.4f * std::sin(t * 2) * std::cos(p),
+                            0.4f * std::sin(t * 2) * std::sin(p), 0.6f + 0.4f * std::cos(t * 2)});
   }
   cloud.color = {255, 255, 255, 255};
   cloud.size_px = 2;
@@ -139,8 +140,8 @@ TEST_F(OsmesaTest, GoldenImageWithOverlays) {
   scene.overlay.labels.push_back({{30, 8}, "frame 40", {255, 255, 255, 255}, 1.0f, {0, 0, 0, 255}});
   auto renderer = MakeRenderer();
   renderer->SetScene(scene);
-  renderer->Render(ThroughTheLensView(IntrinsicsFromFov(60, kWidth, kHeight),
-                                      Eigen::Isometry3d::Identity()));
+  renderer->Render(
+      ThroughTheLensView(IntrinsicsFromFov(60, kWidth, kHeight), Eigen::Isometry3d::Identity()));
   ExpectMatchesGolden(renderer->ReadColor(), "image_overlay");
 }
 

@@ -1,11 +1,11 @@
 // Headless GL through OSMesa: shader compilation, depth, picking, orientation of read-back.
-#include <cstring>
-#include <string>
+#include "lineloc/render/program.h"
 
+#include "render_fixture.h"
 #include <gtest/gtest.h>
 
-#include "lineloc/render/program.h"
-#include "render_fixture.h"
+#include <cstring>
+#include <string>
 
 namespace lineloc::render {
 namespace {
@@ -54,8 +54,8 @@ TEST_F(OsmesaTest, EveryProgramCompilesAndLinks) {
 TEST_F(OsmesaTest, NearerGeometryWinsTheDepthTest) {
   auto renderer = MakeRenderer();
   Scene scene = EmptyScene();
-  scene.segments.push_back(Segment({-1, 0, 4}, {1, 0, 4}, {0, 0, 255, 255}, 9));   // far, blue
-  scene.segments.push_back(Segment({0, -1, 2}, {0, 1, 2}, {255, 0, 0, 255}, 9));   // near, red
+  scene.segments.push_back(Segment({-1, 0, 4}, {1, 0, 4}, {0, 0, 255, 255}, 9));  // far, blue
+  scene.segments.push_back(Segment({0, -1, 2}, {0, 1, 2}, {255, 0, 0, 255}, 9));  // near, red
   PointCloud behind;
   behind.points = {{0.0f, 0.0f, 6.0f}};
   behind.color = {0, 255, 0, 255};

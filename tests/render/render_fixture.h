@@ -1,12 +1,12 @@
 #pragma once
 
-#include <memory>
-#include <string>
+#include "lineloc/render/context.h"
+#include "lineloc/render/renderer.h"
 
 #include <gtest/gtest.h>
 
-#include "lineloc/render/context.h"
-#include "lineloc/render/renderer.h"
+#include <memory>
+#include <string>
 
 namespace lineloc::render::testing {
 

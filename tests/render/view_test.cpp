@@ -1,7 +1,7 @@
 // The OpenCV-camera -> GL clip mapping and the view cameras, pinned numerically.
-#include <gtest/gtest.h>
-
 #include "lineloc/render/view.h"
+
+#include <gtest/gtest.h>
 
 namespace lineloc::render {
 namespace {
@@ -76,9 +76,8 @@ TEST(OrbitCamera, TargetProjectsToTheCentreAndControlsMoveTheEye) {
 
 TEST(FollowView, LooksAtTheFollowedCameraFromBehind) {
   Eigen::Isometry3d world_from_cam = Eigen::Isometry3d::Identity();
-  world_from_cam.linear() = CvCamFromWorldLookAt({0, 0, 1}, {1, 0, 1}, Eigen::Vector3d::UnitZ())
-                                .linear()
-                                .transpose();
+  world_from_cam.linear() =
+      CvCamFromWorldLookAt({0, 0, 1}, {1, 0, 1}, Eigen::Vector3d::UnitZ()).linear().transpose();
   world_from_cam.translation() = Eigen::Vector3d(0, 0, 1);
   const ViewCamera view = FollowView(world_from_cam, 2.0, 1.0, 320, 240);
   const Eigen::Vector3d eye = view.cam_from_world.inverse().translation();

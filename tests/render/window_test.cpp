@@ -1,6 +1,12 @@
 // A GLFW window for three frames: scene, blit to the window, ImGui on top, swap. Without a
 // display the test re-runs itself under `xvfb-run -a` (a real X server, llvmpipe GLX); when
 // xvfb-run is missing it is skipped with that reason.
+#include "lineloc/render/context.h"
+#include "lineloc/render/imgui_renderer.h"
+#include "lineloc/render/renderer.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -8,13 +14,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <imgui.h>
-
-#include "lineloc/render/context.h"
-#include "lineloc/render/imgui_renderer.h"
-#include "lineloc/render/renderer.h"
 
 namespace lineloc::render {
 namespace {

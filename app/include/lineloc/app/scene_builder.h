@@ -3,12 +3,6 @@
 // Core data -> render draw lists. The map frame (z up for the EuRoC rooms) is the renderer's
 // world frame. Used by `lineloc render` and the GUI.
 
-#include <filesystem>
-#include <string>
-#include <vector>
-
-#include <Eigen/Geometry>
-
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/rigid3.h"
@@ -16,6 +10,12 @@
 #include "lineloc/core/trajectory.h"
 #include "lineloc/render/scene.h"
 #include "lineloc/render/view.h"
+
+#include <Eigen/Geometry>
+
+#include <filesystem>
+#include <string>
+#include <vector>
 
 namespace lineloc::app {
 

@@ -1,10 +1,10 @@
 #pragma once
 
+#include "lineloc/render/gl.h"
+
 #include <memory>
 #include <string>
 #include <vector>
-
-#include "lineloc/render/gl.h"
 
 namespace lineloc::render {
 

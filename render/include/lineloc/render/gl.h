@@ -6,9 +6,9 @@
 //   if (!LoadGlFunctions(context.ProcAddress(), &error)) return error;
 //   gl.ClearColor(0, 0, 0, 1);
 
-#include <string>
-
 #include <GL/glcorearb.h>
+
+#include <string>
 
 namespace lineloc::render {
 
@@ -16,71 +16,71 @@ namespace lineloc::render {
 using GlProcAddress = void* (*)(const char* name);
 
 // X(type, name): every function of the table, PFNGL...PROC from glcorearb.h.
-#define LINELOC_GL_FUNCTIONS(X)                              \
-  X(PFNGLGETERRORPROC, GetError)                             \
-  X(PFNGLGETSTRINGPROC, GetString)                           \
-  X(PFNGLGETINTEGERVPROC, GetIntegerv)                       \
-  X(PFNGLCLEARCOLORPROC, ClearColor)                         \
-  X(PFNGLCLEARPROC, Clear)                                   \
-  X(PFNGLCLEARBUFFERUIVPROC, ClearBufferuiv)                 \
-  X(PFNGLCLEARBUFFERFVPROC, ClearBufferfv)                   \
-  X(PFNGLVIEWPORTPROC, Viewport)                             \
-  X(PFNGLSCISSORPROC, Scissor)                               \
-  X(PFNGLENABLEPROC, Enable)                                 \
-  X(PFNGLDISABLEPROC, Disable)                               \
-  X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)           \
-  X(PFNGLBLENDEQUATIONPROC, BlendEquation)                   \
-  X(PFNGLDEPTHFUNCPROC, DepthFunc)                           \
-  X(PFNGLDEPTHMASKPROC, DepthMask)                           \
-  X(PFNGLPIXELSTOREIPROC, PixelStorei)                       \
-  X(PFNGLREADPIXELSPROC, ReadPixels)                         \
-  X(PFNGLFINISHPROC, Finish)                                 \
-  X(PFNGLFLUSHPROC, Flush)                                   \
-  X(PFNGLDRAWARRAYSPROC, DrawArrays)                         \
-  X(PFNGLDRAWELEMENTSBASEVERTEXPROC, DrawElementsBaseVertex) \
-  X(PFNGLGENBUFFERSPROC, GenBuffers)                         \
-  X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                   \
-  X(PFNGLBINDBUFFERPROC, BindBuffer)                         \
-  X(PFNGLBUFFERDATAPROC, BufferData)                         \
-  X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)               \
-  X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)         \
-  X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)               \
+#define LINELOC_GL_FUNCTIONS(X)                                \
+  X(PFNGLGETERRORPROC, GetError)                               \
+  X(PFNGLGETSTRINGPROC, GetString)                             \
+  X(PFNGLGETINTEGERVPROC, GetIntegerv)                         \
+  X(PFNGLCLEARCOLORPROC, ClearColor)                           \
+  X(PFNGLCLEARPROC, Clear)                                     \
+  X(PFNGLCLEARBUFFERUIVPROC, ClearBufferuiv)                   \
+  X(PFNGLCLEARBUFFERFVPROC, ClearBufferfv)                     \
+  X(PFNGLVIEWPORTPROC, Viewport)                               \
+  X(PFNGLSCISSORPROC, Scissor)                                 \
+  X(PFNGLENABLEPROC, Enable)                                   \
+  X(PFNGLDISABLEPROC, Disable)                                 \
+  X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)             \
+  X(PFNGLBLENDEQUATIONPROC, BlendEquation)                     \
+  X(PFNGLDEPTHFUNCPROC, DepthFunc)                             \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                             \
+  X(PFNGLPIXELSTOREIPROC, PixelStorei)                         \
+  X(PFNGLREADPIXELSPROC, ReadPixels)                           \
+  X(PFNGLFINISHPROC, Finish)                                   \
+  X(PFNGLFLUSHPROC, Flush)                                     \
+  X(PFNGLDRAWARRAYSPROC, DrawArrays)                           \
+  X(PFNGLDRAWELEMENTSBASEVERTEXPROC, DrawElementsBaseVertex)   \
+  X(PFNGLGENBUFFERSPROC, GenBuffers)                           \
+  X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                     \
+  X(PFNGLBINDBUFFERPROC, BindBuffer)                           \
+  X(PFNGLBUFFERDATAPROC, BufferData)                           \
+  X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                 \
+  X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)           \
+  X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                 \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) \
-  X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)       \
-  X(PFNGLVERTEXATTRIBIPOINTERPROC, VertexAttribIPointer)     \
-  X(PFNGLCREATESHADERPROC, CreateShader)                     \
-  X(PFNGLSHADERSOURCEPROC, ShaderSource)                     \
-  X(PFNGLCOMPILESHADERPROC, CompileShader)                   \
-  X(PFNGLGETSHADERIVPROC, GetShaderiv)                       \
-  X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog)             \
-  X(PFNGLDELETESHADERPROC, DeleteShader)                     \
-  X(PFNGLCREATEPROGRAMPROC, CreateProgram)                   \
-  X(PFNGLATTACHSHADERPROC, AttachShader)                     \
-  X(PFNGLLINKPROGRAMPROC, LinkProgram)                       \
-  X(PFNGLGETPROGRAMIVPROC, GetProgramiv)                     \
-  X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)           \
-  X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                   \
-  X(PFNGLUSEPROGRAMPROC, UseProgram)                         \
-  X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)         \
-  X(PFNGLUNIFORM1IPROC, Uniform1i)                           \
-  X(PFNGLUNIFORM1FPROC, Uniform1f)                           \
-  X(PFNGLUNIFORM2FPROC, Uniform2f)                           \
-  X(PFNGLUNIFORM4FPROC, Uniform4f)                           \
-  X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)             \
-  X(PFNGLGENTEXTURESPROC, GenTextures)                       \
-  X(PFNGLDELETETEXTURESPROC, DeleteTextures)                 \
-  X(PFNGLBINDTEXTUREPROC, BindTexture)                       \
-  X(PFNGLTEXIMAGE2DPROC, TexImage2D)                         \
-  X(PFNGLTEXSUBIMAGE2DPROC, TexSubImage2D)                   \
-  X(PFNGLTEXPARAMETERIPROC, TexParameteri)                   \
-  X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                   \
-  X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)               \
-  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)         \
-  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)               \
-  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)     \
-  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus) \
-  X(PFNGLDRAWBUFFERSPROC, DrawBuffers)                       \
-  X(PFNGLREADBUFFERPROC, ReadBuffer)                         \
+  X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)         \
+  X(PFNGLVERTEXATTRIBIPOINTERPROC, VertexAttribIPointer)       \
+  X(PFNGLCREATESHADERPROC, CreateShader)                       \
+  X(PFNGLSHADERSOURCEPROC, ShaderSource)                       \
+  X(PFNGLCOMPILESHADERPROC, CompileShader)                     \
+  X(PFNGLGETSHADERIVPROC, GetShaderiv)                         \
+  X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog)               \
+  X(PFNGLDELETESHADERPROC, DeleteShader)                       \
+  X(PFNGLCREATEPROGRAMPROC, CreateProgram)                     \
+  X(PFNGLATTACHSHADERPROC, AttachShader)                       \
+  X(PFNGLLINKPROGRAMPROC, LinkProgram)                         \
+  X(PFNGLGETPROGRAMIVPROC, GetProgramiv)                       \
+  X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)             \
+  X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                     \
+  X(PFNGLUSEPROGRAMPROC, UseProgram)                           \
+  X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)           \
+  X(PFNGLUNIFORM1IPROC, Uniform1i)                             \
+  X(PFNGLUNIFORM1FPROC, Uniform1f)                             \
+  X(PFNGLUNIFORM2FPROC, Uniform2f)                             \
+  X(PFNGLUNIFORM4FPROC, Uniform4f)                             \
+  X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)               \
+  X(PFNGLGENTEXTURESPROC, GenTextures)                         \
+  X(PFNGLDELETETEXTURESPROC, DeleteTextures)                   \
+  X(PFNGLBINDTEXTUREPROC, BindTexture)                         \
+  X(PFNGLTEXIMAGE2DPROC, TexImage2D)                           \
+  X(PFNGLTEXSUBIMAGE2DPROC, TexSubImage2D)                     \
+  X(PFNGLTEXPARAMETERIPROC, TexParameteri)                     \
+  X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                     \
+  X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                 \
+  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)           \
+  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                 \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)       \
+  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)   \
+  X(PFNGLDRAWBUFFERSPROC, DrawBuffers)                         \
+  X(PFNGLREADBUFFERPROC, ReadBuffer)                           \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)
 
 struct GlFunctions {

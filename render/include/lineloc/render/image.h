@@ -24,15 +24,16 @@ struct Image {
 [[nodiscard]] bool WritePng(const std::filesystem::path& path, const Image& image,
                             std::string* error);
 // Reads PNG, JPEG, BMP, PGM... (stb_image), keeping the file's channels.
-[[nodiscard]] bool ReadImageFile(const std::filesystem::path& path, Image* image, std::string* error);
+[[nodiscard]] bool ReadImageFile(const std::filesystem::path& path, Image* image,
+                                 std::string* error);
 
 // RGB comparison of two images of equal size: per pixel, the largest channel difference.
 struct ImageDifference {
   bool same_size = false;
-  double mean_abs = 0.0;         // mean over pixels and RGB channels, 0-255
-  int max_abs = 0;               // largest channel difference, 0-255
-  double fraction_over = 0.0;    // fraction of pixels whose difference exceeds `threshold`
-  Image diff;                    // RGB: |a - b| scaled x4, for looking at failures
+  double mean_abs = 0.0;       // mean over pixels and RGB channels, 0-255
+  int max_abs = 0;             // largest channel difference, 0-255
+  double fraction_over = 0.0;  // fraction of pixels whose difference exceeds `threshold`
+  Image diff;                  // RGB: |a - b| scaled x4, for looking at failures
 };
 ImageDifference CompareRgb(const Image& a, const Image& b, int threshold);
 

@@ -4,11 +4,11 @@
 // (Debian's prebuilt OpenGL3 backend loads GL through GLX and fails under OSMesa), and a fixed
 // headless platform: fixed display size and time step, scripted mouse and keys, no ini file.
 
+#include <Eigen/Core>
+
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 struct ImDrawData;
 
@@ -34,8 +34,8 @@ class ImGuiRenderer {
 
 // One frame of scripted input: the state of the mouse and the keys during that frame.
 struct ScriptedInput {
-  Eigen::Vector2f mouse_px = {-1.0f, -1.0f};  // -1: outside the window
-  bool mouse_down[3] = {false, false, false}; // left, right, middle
+  Eigen::Vector2f mouse_px = {-1.0f, -1.0f};   // -1: outside the window
+  bool mouse_down[3] = {false, false, false};  // left, right, middle
   float wheel = 0.0f;
   std::vector<int> keys_down;  // ImGuiKey_* values held during this frame
   std::string text;            // characters typed during this frame

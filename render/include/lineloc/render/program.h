@@ -1,13 +1,13 @@
 #pragma once
 
+#include "lineloc/render/gl.h"
+
+#include <Eigen/Core>
+
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
-
-#include "lineloc/render/gl.h"
 
 namespace lineloc::render {
 

@@ -1,19 +1,19 @@
 #pragma once
 
-#include <memory>
-#include <optional>
-#include <string>
-
 #include "lineloc/render/image.h"
 #include "lineloc/render/scene.h"
 #include "lineloc/render/view.h"
 
+#include <memory>
+#include <optional>
+#include <string>
+
 namespace lineloc::render {
 
 struct RenderStats {
-  int line_vertices = 0;   // world + overlay GL_LINES vertices
-  size_t points = 0;       // points in the scene
-  size_t points_drawn = 0; // points that landed in the viewport last frame
+  int line_vertices = 0;    // world + overlay GL_LINES vertices
+  size_t points = 0;        // points in the scene
+  size_t points_drawn = 0;  // points that landed in the viewport last frame
 };
 
 // Draws a Scene into an offscreen target (colour RGBA8, pick id R32UI, depth) of the current

@@ -4,15 +4,15 @@
 // in one "world" frame chosen by the caller (lineloc: the map frame, z up), metres; 2D overlays
 // are in image pixels (u right, v down, pixel centres at integers).
 
-#include <cstdint>
-#include <string>
-#include <vector>
+#include "lineloc/render/image.h"
+#include "lineloc/render/view.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "lineloc/render/image.h"
-#include "lineloc/render/view.h"
+#include <cstdint>
+#include <string>
+#include <vector>
 
 namespace lineloc::render {
 
@@ -66,7 +66,7 @@ struct PointCloud {
 // A trajectory polyline; coloured by a per-pose scalar (e.g. error) through a colour map.
 struct Polyline {
   std::vector<Eigen::Vector3f> points;
-  std::vector<float> scalars;  // one per point; empty: `color`
+  std::vector<float> scalars;                  // one per point; empty: `color`
   float scalar_min = 0.0f, scalar_max = 0.0f;  // equal: the scalars' own range
   Rgba color;
   float width_px = 2.0f;
@@ -111,7 +111,7 @@ struct Overlay2d {
     Eigen::Vector2f position;  // top-left of the text
     std::string text;
     Rgba color;
-    float scale = 1.0f;  // 1: glyphs about 7 image pixels tall
+    float scale = 1.0f;              // 1: glyphs about 7 image pixels tall
     Rgba background = {0, 0, 0, 0};  // alpha 0: none; else an opaque box behind the text
   };
   std::vector<Segment> segments;
