@@ -20,9 +20,14 @@ std::uint32_t SpreadBits(std::uint32_t v) {
   return v;
 }
 
-// *slot = min(*slot, key), safe against other splat threads (relaxed: only the final minimum
-// matters, read after the threads are joined).
-void AtomicMin(std::uint64_t* slot, std::uint64_t key) {
+// *slot = min(*slot, key); with kShared, safe against other splat threads (relaxed: only the final
+// minimum matters, read after the threads are joined).
+template <bool kShared>
+void KeepMin(std::uint64_t* slot, std::uint64_t key) {
+  if constexpr (!kShared) {
+    *slot = std::min(*slot, key);
+    return;
+  }
   std::atomic_ref<std::uint64_t> value(*slot);
   std::uint64_t current = value.load(std::memory_order_relaxed);
   while (key < current && !value.compare_exchange_weak(current, key, std::memory_order_relaxed)) {
@@ -118,7 +123,8 @@ size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world, bool ids) {
       const size_t n = range.end - range.begin;
       const Range chunk{range.begin + n * t / threads, range.begin + n * (t + 1) / threads,
                         range.size_px};
-      drawn[t] += SplatRange(chunk, clip_from_world);
+      drawn[t] += threads > 1 ? SplatRange<true>(chunk, clip_from_world)
+                              : SplatRange<false>(chunk, clip_from_world);
     }
   };
   std::vector<std::thread> workers;
@@ -133,6 +139,7 @@ size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world, bool ids) {
 
 // Per point: clip = M (x, y, z, 1); inside when |x|, |y|, |z| <= w; window pixel
 // ((x/w + 1) W / 2, (y/w + 1) H / 2), depth (z/w + 1) / 2; a size x size square centred there.
+template <bool kShared>
 size_t PointSplat::SplatRange(const Range& range, const Eigen::Matrix4f& clip_from_world) {
   const float* m = clip_from_world.data();  // column-major
   const float half_w = 0.5f * width_, half_h = 0.5f * height_;
@@ -156,12 +163,12 @@ size_t PointSplat::SplatRange(const Range& range, const Eigen::Matrix4f& clip_fr
     const std::uint64_t key = (std::uint64_t{depth_bits} << 32) | i;
     ++drawn;
     if (size == 1) {
-      AtomicMin(&keys_[static_cast<size_t>(py) * width_ + px], key);
+      KeepMin<kShared>(&keys_[static_cast<size_t>(py) * width_ + px], key);
       continue;
     }
     for (int yy = std::max(py + lo, 0); yy < std::min(py + lo + size, height_); ++yy) {
       for (int xx = std::max(px + lo, 0); xx < std::min(px + lo + size, width_); ++xx) {
-        AtomicMin(&keys_[static_cast<size_t>(yy) * width_ + xx], key);
+        KeepMin<kShared>(&keys_[static_cast<size_t>(yy) * width_ + xx], key);
       }
     }
   }

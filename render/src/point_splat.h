@@ -36,6 +36,8 @@ class PointSplat {
     size_t begin, end;
     int size_px;
   };
+  // kShared: other threads write the same keys (atomic minimum), else a plain minimum.
+  template <bool kShared>
   size_t SplatRange(const Range& range, const Eigen::Matrix4f& clip_from_world);
   void Resolve(bool ids);
 
