@@ -1,35 +1,22 @@
 // `lineloc extract-lines` end to end: output file, summary, exit codes for bad input.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 #include "lineloc/core/io.h"
 #include "lineloc/core/point_cloud.h"
 #include "lineloc/core/synthetic_cloud.h"
+#include "run_lineloc.h"
 #include "test_support.h"
 
 namespace lineloc::app {
 namespace {
 
-struct ExtractRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using ExtractRun = lineloc::testing::CommandRun;
 
 ExtractRun RunExtractLines(const std::string& args) {
-  ExtractRun run;
-  const std::string command = std::string(LINELOC_BINARY) + " extract-lines " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return lineloc::testing::RunLineloc("extract-lines " + args);
 }
 
 TEST(CliExtractLines, RoomCloudGivesALineMapAndASummary) {

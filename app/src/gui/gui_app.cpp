@@ -1,6 +1,7 @@
 #include "lineloc/app/gui/gui_app.h"
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <thread>
@@ -12,7 +13,6 @@
 #include "lineloc/app/gui/panels.h"
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/render/context.h"
-#include "lineloc/render/display_texture.h"
 #include "lineloc/render/imgui_renderer.h"
 #include "lineloc/render/renderer.h"
 
@@ -24,10 +24,14 @@ constexpr float kPanelWidth = 430.0f;
 // One 3D/2D view rendered offscreen and shown in ImGui as a texture.
 struct ViewPane {
   std::unique_ptr<render::Renderer> renderer;
-  std::unique_ptr<render::DisplayTexture> texture;
   bool dirty = true;
   ImVec2 item_min, item_size;  // where the texture was drawn last frame, screen pixels
 
+  // Shows the renderer's colour target (GL rows run bottom-up, hence the flipped v).
+  void Image(const ImVec2& size) const {
+    ImGui::Image(reinterpret_cast<void*>(static_cast<std::intptr_t>(renderer->ColorTexture())), size,
+                 ImVec2(0, 1), ImVec2(1, 0));
+  }
   bool Resize(int width, int height, std::string* error) {
     if (renderer->width() == width && renderer->height() == height) return true;
     dirty = true;
@@ -120,8 +124,6 @@ bool GuiApp::CreateViews(std::string* error) {
   map_pane_.renderer = render::Renderer::Create(640, 400, error);
   ui_target_ = render::Renderer::Create(options_.width, options_.height, error);
   if (!image_pane_.renderer || !map_pane_.renderer || !ui_target_) return false;
-  image_pane_.texture = std::make_unique<render::DisplayTexture>();
-  map_pane_.texture = std::make_unique<render::DisplayTexture>();
   const Eigen::AlignedBox3d box = session_.inputs().map.Bounds();
   orbit_.Frame(box.min(), box.max());
   labeller_ = std::make_unique<PairLabeller>(session_.inputs().map, camera, options_.pairs_path,
@@ -254,7 +256,7 @@ void GuiApp::DrawImageWindow() {
   const float w = std::max(16.0f, std::min(avail.x, avail.y * aspect));
   image_pane_.item_min = ImGui::GetCursorScreenPos();
   image_pane_.item_size = ImVec2(w, w / aspect);
-  ImGui::Image(image_pane_.texture->ImGuiId(), image_pane_.item_size);
+  image_pane_.Image(image_pane_.item_size);
   if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     if (const auto px = image_pane_.MousePixel()) HandleImageClick(*px);
   }
@@ -275,7 +277,7 @@ void GuiApp::DrawMapWindow() {
   map_pane_.item_min = ImGui::GetCursorScreenPos();
   map_pane_.item_size = ImVec2(static_cast<float>(map_pane_.renderer->width()),
                                static_cast<float>(map_pane_.renderer->height()));
-  ImGui::Image(map_pane_.texture->ImGuiId(), map_pane_.item_size);
+  map_pane_.Image(map_pane_.item_size);
   if (ImGui::IsItemHovered()) {
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) orbit_.Rotate(io.MouseDelta.x, io.MouseDelta.y);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
@@ -327,7 +329,6 @@ void GuiApp::Frame(const render::ScriptedInput& input) {
         pane == &map_pane_ ? orbit_.View(pane->renderer->width(), pane->renderer->height())
                            : render::ViewCamera();
     pane->renderer->Render(view);
-    pane->texture->Upload(pane->renderer->ReadColor());
     pane->dirty = false;
   }
   int fb_w = options_.width, fb_h = options_.height;
