@@ -19,6 +19,8 @@ std::vector<ConfigSection> LinelocConfig::Sections() {
                   &tracker),
       MakeSection("detector", "2D line detection and post-processing.", &detector),
       MakeSection("registration", "Single-frame registration from a rough pose.", &registration),
+      MakeSection("extraction", "3D line extraction from point clouds (extract-lines).",
+                  &extraction),
   };
 }
 
@@ -37,6 +39,7 @@ Status LinelocConfig::Validate() const {
   if (!tracker.IsValid(&error)) return Status::InvalidArgument(error);
   if (!detector.IsValid(&error)) return Status::InvalidArgument(error);
   if (!registration.IsValid(&error)) return Status::InvalidArgument(error);
+  if (!extraction.IsValid(&error)) return Status::InvalidArgument("extraction: " + error);
   return Status::Ok();
 }
 

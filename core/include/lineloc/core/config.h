@@ -5,6 +5,7 @@
 
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/line_detector.h"
+#include "lineloc/core/line_extraction.h"
 #include "lineloc/core/options.h"
 #include "lineloc/core/pnp.h"
 #include "lineloc/core/registration.h"
@@ -21,6 +22,7 @@ struct LinelocConfig {
   TrackerOptions tracker;
   LineDetectorOptions detector;
   RegistrationOptions registration;
+  LineExtractionOptions extraction;
 
   std::vector<ConfigSection> Sections();
   // Loads `path` over the defaults; unknown sections/keys and bad values are errors.
