@@ -18,9 +18,9 @@ std::vector<ConfigSection> LinelocConfig::Sections() {
       MakeSection("tracker", "Per-keyframe tracking: window, refinement, guard, solver mode.",
                   &tracker),
       MakeSection("detector", "2D line detection and post-processing.", &detector),
-      MakeSection("registration", "Single-frame registration from a rough pose.", &registration),
       MakeSection("extraction", "3D line extraction from point clouds (extract-lines).",
                   &extraction),
+      MakeSection("registration", "Single-frame registration from a rough pose.", &registration),
   };
 }
 
@@ -38,8 +38,8 @@ Status LinelocConfig::Validate() const {
   if (!pnp.IsValid(&error)) return Status::InvalidArgument(error);
   if (!tracker.IsValid(&error)) return Status::InvalidArgument(error);
   if (!detector.IsValid(&error)) return Status::InvalidArgument(error);
-  if (!registration.IsValid(&error)) return Status::InvalidArgument(error);
   if (!extraction.IsValid(&error)) return Status::InvalidArgument("extraction: " + error);
+  if (!registration.IsValid(&error)) return Status::InvalidArgument(error);
   return Status::Ok();
 }
 

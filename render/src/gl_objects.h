@@ -2,11 +2,12 @@
 
 // Owning wrappers of the few GL objects the painters use.
 
+#include "lineloc/render/gl.h"
+
+#include "scene_geometry.h"
+
 #include <string>
 #include <vector>
-
-#include "lineloc/render/gl.h"
-#include "scene_geometry.h"
 
 namespace lineloc::render {
 
@@ -62,6 +63,7 @@ class RenderTarget {
   // viewport. Both share the depth attachment.
   void Bind(Pass pass) const;
   GLuint framebuffer() const { return framebuffer_; }
+  GLuint color_texture() const { return color_.id(); }
   int width() const { return color_.width(); }
   int height() const { return color_.height(); }
 

@@ -1,11 +1,11 @@
 #pragma once
 
-#include <cstdint>
-#include <vector>
+#include "lineloc/render/scene.h"
 
 #include <Eigen/Core>
 
-#include "lineloc/render/scene.h"
+#include <cstdint>
+#include <vector>
 
 namespace lineloc::render {
 
@@ -26,6 +26,8 @@ class PointSplat {
   // the view volume.
   size_t Draw(const Eigen::Matrix4f& clip_from_world, bool ids);
 
+  // Threads for clouds of more than 200k points; 0: half the hardware threads (at most 4).
+  void set_threads(int threads) { threads_ = threads; }
   size_t size() const { return positions_.size(); }
   const std::vector<std::uint32_t>& resolved() const { return resolved_; }
 
@@ -34,16 +36,19 @@ class PointSplat {
     size_t begin, end;
     int size_px;
   };
+  // kShared: other threads write the same keys (atomic minimum), else a plain minimum.
+  template <bool kShared>
   size_t SplatRange(const Range& range, const Eigen::Matrix4f& clip_from_world);
   void Resolve(bool ids);
 
   int width_ = 0, height_ = 0;
+  int threads_ = 0;
   std::vector<Eigen::Vector3f> positions_;  // all clouds, each in Morton order
   std::vector<std::uint32_t> rgba_;         // per point, packed Rgba
   std::vector<std::uint32_t> ids_;          // per point, EncodePickId(kind, original index)
   std::vector<Range> ranges_;
-  std::uint64_t fingerprint_ = 0;  // of the clouds last given to SetClouds
-  std::vector<std::uint64_t> keys_;         // per pixel
+  std::uint64_t fingerprint_ = 0;        // of the clouds last given to SetClouds
+  std::vector<std::uint64_t> keys_;      // per pixel
   std::vector<std::uint32_t> resolved_;  // per pixel: value, depth bits
 };
 

@@ -1,14 +1,14 @@
 // Contract tests on the null context: no GPU, no display.
-#include <cstdlib>
-#include <set>
-#include <string>
-
-#include <gtest/gtest.h>
-
 #include "lineloc/render/context.h"
 #include "lineloc/render/program.h"
 #include "lineloc/render/renderer.h"
 #include "lineloc/shaders/embedded.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <set>
+#include <string>
 
 namespace lineloc::render {
 namespace {
@@ -95,6 +95,7 @@ TEST(NullContext, RendererRunsAFrameWithoutAGpu) {
   EXPECT_EQ(renderer->stats().points, 2u);
   EXPECT_EQ(renderer->stats().points_drawn, 2u);
   EXPECT_EQ(renderer->ReadColor().width, 64);
+  EXPECT_NE(renderer->ColorTexture(), 0u);
   EXPECT_FALSE(renderer->Pick(10, 10).has_value());  // the null GL reads back zeros
 }
 

@@ -23,7 +23,8 @@ namespace lineloc::app {
 struct TrackArgs {
   std::string dataset;     // EuRoC folder or a `lineloc simulate` folder
   std::string map;         // line_3d.txt
-  std::string prior;       // TUM, VIO body poses in the VIO frame; default: the dataset's prior
+  std::string prior;       // TUM, VIO body poses in the VIO frame; default: the dataset's prior;
+                           // "none": constant velocity
   std::string lines_dir;   // <timestamp_ns>.txt per frame; default: the dataset's lines
   bool detect = false;     // detect 2D lines on the dataset's images (config section detector)
   std::string detector;    // --detector: overrides detector.detector and implies --detect
@@ -39,6 +40,7 @@ struct TrackArgs {
 struct TrackInputs {
   core::Dataset dataset;
   core::LineMap map;
+  std::filesystem::path map_path;
   core::TrackerOptions options;
   std::vector<core::DatasetFrame> frames;             // the frames to track (max_frames applied)
   std::vector<std::filesystem::path> line_files;      // one per frame, unless detect

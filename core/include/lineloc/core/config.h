@@ -21,8 +21,8 @@ struct LinelocConfig {
   // Sections visibility, matcher, optimizer (nested in the tracker's options) and tracker.
   TrackerOptions tracker;
   LineDetectorOptions detector;
-  RegistrationOptions registration;
   LineExtractionOptions extraction;
+  RegistrationOptions registration;
 
   std::vector<ConfigSection> Sections();
   // Loads `path` over the defaults; unknown sections/keys and bad values are errors.
