@@ -1,11 +1,15 @@
 // Single-frame registration (coarse chamfer alignment + point-to-line refinement) on synthetic
-// scenes with known answers.
+// scenes with known answers, and on a real EuRoC frame.
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/line_detector.h"
 #include "lineloc/core/registration.h"
 #include "lineloc/core/synthetic_scene.h"
+#include "test_support.h"
 
 namespace lineloc::core {
 namespace {
@@ -118,6 +122,46 @@ TEST(Registration, LeavesThePoseWithoutLines) {
   ASSERT_TRUE(RegisterFrame(scene.map, scene.camera, {}, RegistrationOptions(), &pose, &summary).ok());
   EXPECT_LT(TranslationDistance(pose, scene.cam_from_map), 1e-12);
   EXPECT_EQ(summary.final_pairs, 0);
+}
+
+}  // namespace
+}  // namespace lineloc::core
+
+
+namespace lineloc::core {
+namespace {
+
+// A real EuRoC frame: detect with the default detector, register from ground truth moved by
+// 3 deg / 10 cm; the result lies within protocol B's success bounds (5 cm, 1 deg).
+TEST(RegistrationReal, RealFrameFromThreeDegreesAndTenCentimetres) {
+  LINELOC_REQUIRE_DATA();
+  Dataset dataset;
+  ASSERT_TRUE(LoadDataset(lineloc::testing::DataDir() / "euroc_v101_micro", &dataset).ok());
+  LineMap map;
+  ASSERT_TRUE(ReadLineMap(lineloc::testing::DataDir() / "euroc/V1_room/line_3d.txt", &map).ok());
+  const DatasetFrame& frame = dataset.frames[40];
+  // data/README.md: V1_01 vicon2gt ground truth with the identity bias is body in map.
+  const auto map_from_body = dataset.groundtruth->AtOrBefore(frame.time_s);
+  ASSERT_TRUE(map_from_body.has_value());
+  const Rigid3d map_from_cam_gt = *map_from_body * dataset.body_from_cam();
+  GrayImage image;
+  ASSERT_TRUE(ReadGrayImage(frame.image_path, &image).ok());
+  std::unique_ptr<LineDetector> detector;
+  ASSERT_TRUE(LineDetector::Create(LineDetectorOptions(), &dataset.camera(), &detector).ok());
+  std::vector<Segment2d> lines;
+  ASSERT_TRUE(detector->Detect(image.View(), &lines).ok());
+  std::mt19937 rng(4);
+  for (int trial = 0; trial < 2; ++trial) {
+    Rigid3d cam_from_map = Perturb(map_from_cam_gt.Inverse(), 3.0, 0.10, &rng);
+    RegistrationSummary summary;
+    ASSERT_TRUE(RegisterFrame(map, dataset.camera(), lines, RegistrationOptions(), &cam_from_map,
+                              &summary)
+                    .ok());
+    EXPECT_LT(TranslationDistance(cam_from_map.Inverse(), map_from_cam_gt), 0.05)
+        << summary.BriefReport();
+    EXPECT_LT(RotationDistanceDeg(cam_from_map.Inverse(), map_from_cam_gt), 1.0)
+        << summary.BriefReport();
+  }
 }
 
 }  // namespace
