@@ -26,6 +26,11 @@ Status LoadConfig(const TrackArgs& args, TrackInputs* inputs) {
   if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args.config));
   inputs->options = config.tracker;
   inputs->detector_options = config.detector;
+  if (!args.detector.empty()) {
+    inputs->detector_options.detector = args.detector;
+    std::string error;
+    if (!inputs->detector_options.IsValid(&error)) return Status::InvalidArgument(error);
+  }
   inputs->options.record_candidates = false;  // nobody reads them headless
   if (!args.solver.empty()) {
     core::SolverMode mode;
@@ -66,7 +71,7 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
     inputs->frames.resize(args.max_frames);
   }
   const bool simulated = inputs->dataset.kind == core::Dataset::Kind::kSimulated;
-  if (args.detect) return CheckImages(args, inputs);
+  if (args.detect || !args.detector.empty()) return CheckImages(args, inputs);
   if (args.lines_dir.empty() && !simulated) {
     return Status::InvalidArgument(args.dataset +
                                    ": an EuRoC folder carries no 2D lines; give --lines DIR with "
@@ -260,6 +265,8 @@ void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required) {
                   "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
   sub->add_flag("--detect", args->detect,
                 "detect the 2D lines on the dataset's images (config section detector)");
+  sub->add_option("--detector", args->detector,
+                  "detect on the fly with this detector: fld | edlines | lsd | edgedrawing");
   sub->add_option("--init", args->init, "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
       ->capture_default_str();
   sub->add_option("--config", args->config, "lineloc config (see `lineloc config --dump`)");

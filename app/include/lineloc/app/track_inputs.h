@@ -27,6 +27,7 @@ struct TrackArgs {
                            // "none": constant velocity
   std::string lines_dir;   // <timestamp_ns>.txt per frame; default: the dataset's lines
   bool detect = false;     // detect 2D lines on the dataset's images (config section detector)
+  std::string detector;    // --detector: overrides detector.detector and implies --detect
   std::string init = "gt"; // gt | pnp:FILE | tum:FILE
   std::string config;      // lineloc config (sections visibility, matcher, optimizer, tracker)
   std::string bias;        // paper sensor_original.yaml: EuRoC ground-truth world -> map
