@@ -88,6 +88,7 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
 }
 
 Status LoadPrior(const TrackArgs& args, TrackInputs* inputs) {
+  if (args.prior == "none") return Status::Ok();  // constant velocity, even on a simulated folder
   if (!args.prior.empty()) {
     core::Trajectory prior;
     LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(args.prior, &prior));
@@ -192,6 +193,7 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
 Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs) {
   LINELOC_RETURN_IF_ERROR(LoadConfig(args, inputs));
   LINELOC_RETURN_IF_ERROR(core::ReadLineMap(args.map, &inputs->map));
+  inputs->map_path = args.map;
   if (inputs->map.empty()) {
     return Status::InvalidArgument(args.map + ": the line map has no segments; expected "
                                    "`x1 y1 z1 x2 y2 z2` lines");
@@ -252,7 +254,8 @@ void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required) {
   }
   sub->add_option("--prior", args->prior,
                   "VIO poses of the body (TUM or EuRoC csv, its own frame: only relative motion "
-                  "is used); default: the dataset's prior.tum; none: constant velocity");
+                  "is used); default: the dataset's prior.tum; `none` (or no prior at all): "
+                  "constant velocity");
   sub->add_option("--lines", args->lines_dir,
                   "folder of 2D lines per frame, <timestamp_ns>.txt, undistorted px");
   sub->add_flag("--detect", args->detect,

@@ -1,8 +1,9 @@
 #include "point_splat.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
-#include <numeric>
+#include <thread>
 
 namespace lineloc::render {
 namespace {
@@ -17,6 +18,20 @@ std::uint32_t SpreadBits(std::uint32_t v) {
   v = (v | (v << 4)) & 0x030c30c3;
   v = (v | (v << 2)) & 0x09249249;
   return v;
+}
+
+// *slot = min(*slot, key); with kShared, safe against other splat threads (relaxed: only the final
+// minimum matters, read after the threads are joined).
+template <bool kShared>
+void KeepMin(std::uint64_t* slot, std::uint64_t key) {
+  if constexpr (!kShared) {
+    *slot = std::min(*slot, key);
+    return;
+  }
+  std::atomic_ref<std::uint64_t> value(*slot);
+  std::uint64_t current = value.load(std::memory_order_relaxed);
+  while (key < current && !value.compare_exchange_weak(current, key, std::memory_order_relaxed)) {
+  }
 }
 
 std::uint32_t Pack(Rgba color) {
@@ -42,7 +57,8 @@ static std::uint64_t Fingerprint(const std::vector<PointCloud>& clouds) {
   for (const PointCloud& cloud : clouds) {
     mix(cloud.points.data(), cloud.points.size() * sizeof(Eigen::Vector3f));
     mix(cloud.colors.data(), cloud.colors.size() * sizeof(Rgba));
-    const int header[3] = {cloud.size_px, static_cast<int>(cloud.pick), static_cast<int>(cloud.points.size())};
+    const int header[3] = {cloud.size_px, static_cast<int>(cloud.pick),
+                           static_cast<int>(cloud.points.size())};
     mix(header, sizeof(header));
     mix(&cloud.color, sizeof(Rgba));
   }
@@ -61,8 +77,7 @@ void PointSplat::SetClouds(const std::vector<PointCloud>& clouds) {
     if (cloud.points.empty()) continue;
     Eigen::AlignedBox3f bounds;
     for (const Eigen::Vector3f& p : cloud.points) bounds.extend(p);
-    const Eigen::Vector3f scale =
-        (1023.0f / bounds.sizes().array().max(1e-6f)).matrix();
+    const Eigen::Vector3f scale = (1023.0f / bounds.sizes().array().max(1e-6f)).matrix();
     std::vector<std::pair<std::uint32_t, std::uint32_t>> order(cloud.points.size());
     for (size_t i = 0; i < cloud.points.size(); ++i) {
       const Eigen::Vector3f cell = (cloud.points[i] - bounds.min()).cwiseProduct(scale);
@@ -92,16 +107,39 @@ void PointSplat::Resize(int width, int height) {
   resolved_.assign(2 * pixels, 0);
 }
 
+// Large clouds are split into contiguous (Morton-ordered, so spatially compact) chunks over half
+// the hardware threads (the other half rasterises the lines flushed before, in llvmpipe); the
+// per-pixel minimum is an atomic compare-and-swap, so the result is the same as one thread's.
 size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world, bool ids) {
   std::fill(keys_.begin(), keys_.end(), kEmpty);
-  size_t drawn = 0;
-  for (const Range& range : ranges_) drawn += SplatRange(range, clip_from_world);
+  constexpr size_t kMinPointsPerThread = 200000;
+  const size_t wanted =
+      threads_ > 0 ? threads_ : std::min(std::thread::hardware_concurrency() / 2, 4u);
+  const size_t threads =
+      std::clamp<size_t>(wanted, 1, std::max<size_t>(positions_.size() / kMinPointsPerThread, 1));
+  std::vector<size_t> drawn(threads, 0);
+  auto work = [&](size_t t) {
+    for (const Range& range : ranges_) {
+      const size_t n = range.end - range.begin;
+      const Range chunk{range.begin + n * t / threads, range.begin + n * (t + 1) / threads,
+                        range.size_px};
+      drawn[t] += threads > 1 ? SplatRange<true>(chunk, clip_from_world)
+                              : SplatRange<false>(chunk, clip_from_world);
+    }
+  };
+  std::vector<std::thread> workers;
+  for (size_t t = 1; t < threads; ++t) workers.emplace_back(work, t);
+  work(0);
+  for (std::thread& worker : workers) worker.join();
   Resolve(ids);
-  return drawn;
+  size_t total = 0;
+  for (size_t n : drawn) total += n;
+  return total;
 }
 
 // Per point: clip = M (x, y, z, 1); inside when |x|, |y|, |z| <= w; window pixel
 // ((x/w + 1) W / 2, (y/w + 1) H / 2), depth (z/w + 1) / 2; a size x size square centred there.
+template <bool kShared>
 size_t PointSplat::SplatRange(const Range& range, const Eigen::Matrix4f& clip_from_world) {
   const float* m = clip_from_world.data();  // column-major
   const float half_w = 0.5f * width_, half_h = 0.5f * height_;
@@ -125,14 +163,12 @@ size_t PointSplat::SplatRange(const Range& range, const Eigen::Matrix4f& clip_fr
     const std::uint64_t key = (std::uint64_t{depth_bits} << 32) | i;
     ++drawn;
     if (size == 1) {
-      std::uint64_t& slot = keys_[static_cast<size_t>(py) * width_ + px];
-      slot = std::min(slot, key);
+      KeepMin<kShared>(&keys_[static_cast<size_t>(py) * width_ + px], key);
       continue;
     }
     for (int yy = std::max(py + lo, 0); yy < std::min(py + lo + size, height_); ++yy) {
       for (int xx = std::max(px + lo, 0); xx < std::min(px + lo + size, width_); ++xx) {
-        std::uint64_t& slot = keys_[static_cast<size_t>(yy) * width_ + xx];
-        slot = std::min(slot, key);
+        KeepMin<kShared>(&keys_[static_cast<size_t>(yy) * width_ + xx], key);
       }
     }
   }

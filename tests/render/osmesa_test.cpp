@@ -1,11 +1,11 @@
 // Headless GL through OSMesa: shader compilation, depth, picking, orientation of read-back.
-#include <cstring>
-#include <string>
+#include "lineloc/render/program.h"
 
+#include "render_fixture.h"
 #include <gtest/gtest.h>
 
-#include "lineloc/render/program.h"
-#include "render_fixture.h"
+#include <cstring>
+#include <string>
 
 namespace lineloc::render {
 namespace {
@@ -54,8 +54,8 @@ TEST_F(OsmesaTest, EveryProgramCompilesAndLinks) {
 TEST_F(OsmesaTest, NearerGeometryWinsTheDepthTest) {
   auto renderer = MakeRenderer();
   Scene scene = EmptyScene();
-  scene.segments.push_back(Segment({-1, 0, 4}, {1, 0, 4}, {0, 0, 255, 255}, 9));   // far, blue
-  scene.segments.push_back(Segment({0, -1, 2}, {0, 1, 2}, {255, 0, 0, 255}, 9));   // near, red
+  scene.segments.push_back(Segment({-1, 0, 4}, {1, 0, 4}, {0, 0, 255, 255}, 9));  // far, blue
+  scene.segments.push_back(Segment({0, -1, 2}, {0, 1, 2}, {255, 0, 0, 255}, 9));  // near, red
   PointCloud behind;
   behind.points = {{0.0f, 0.0f, 6.0f}};
   behind.color = {0, 255, 0, 255};
@@ -167,6 +167,31 @@ TEST_F(OsmesaTest, ANewSceneReplacesTheOldPoints) {
   renderer->Render(StraightView(kWidth, kHeight));
   EXPECT_EQ(renderer->ReadColor().At(100, 60)[0], 0);
   EXPECT_EQ(renderer->stats().points, 0u);
+}
+
+// 500k points on one ray, split over 2 splat threads: the nearest one wins its pixel.
+TEST_F(OsmesaTest, TheNearestOfManyPointsOnOnePixelWins) {
+  auto renderer = MakeRenderer();
+  renderer->SetPointSplatThreads(2);
+  Scene scene = EmptyScene();
+  PointCloud cloud;
+  const int count = 500000;
+  const int nearest = 123457;
+  for (int i = 0; i < count; ++i) {
+    const float z = i == nearest ? 1.5f : 2.0f + 1e-5f * i;
+    cloud.points.push_back({0.005f * z, 0.005f * z, z});  // pixel centre (80, 60)
+    cloud.colors.push_back(i == nearest ? Rgba{255, 0, 0, 255} : Rgba{0, 0, 255, 255});
+  }
+  scene.clouds.push_back(cloud);
+  renderer->SetScene(scene);
+  renderer->Render(StraightView(kWidth, kHeight));
+  EXPECT_EQ(renderer->stats().points_drawn, static_cast<size_t>(count));
+  const std::uint8_t* centre = renderer->ReadColor().At(80, 60);
+  EXPECT_EQ(centre[0], 255);
+  EXPECT_EQ(centre[2], 0);
+  const auto picked = renderer->Pick(80, 60, 0);
+  ASSERT_TRUE(picked.has_value());
+  EXPECT_EQ(picked->index, static_cast<std::uint32_t>(nearest));
 }
 
 TEST_F(OsmesaTest, ResizeChangesTheTargetAndRejectsNonsense) {

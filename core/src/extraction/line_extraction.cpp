@@ -53,24 +53,34 @@ int ThreadCount(const LineExtractionOptions& options) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-// Finite points, their extent, and the warnings about them.
+// The finite points (copied into *finite only when some are not), their extent, and the
+// warnings about them; *points is the array to use.
 Status FilterPoints(const PointCloud& cloud, const LineExtractionOptions& options,
-                    std::vector<Eigen::Vector3f>* finite, LineExtractionSummary* summary) {
+                    std::vector<Eigen::Vector3f>* finite,
+                    const std::vector<Eigen::Vector3f>** points, LineExtractionSummary* summary) {
   if (cloud.empty()) return Status::InvalidArgument("the cloud has no points");
-  finite->reserve(cloud.size());
   Eigen::AlignedBox3f box;
+  size_t dropped = 0;
   for (const Eigen::Vector3f& p : cloud.points) {
-    if (!p.allFinite()) continue;
-    finite->push_back(p);
-    box.extend(p);
+    if (p.allFinite()) {
+      box.extend(p);
+    } else {
+      ++dropped;
+    }
   }
-  summary->points_dropped_nonfinite = cloud.size() - finite->size();
-  if (finite->empty()) {
+  summary->points_dropped_nonfinite = dropped;
+  if (dropped == cloud.size()) {
     return Status::InvalidArgument("all " + std::to_string(cloud.size()) +
                                    " points are NaN or Inf");
   }
-  if (summary->points_dropped_nonfinite > 0) {
-    summary->warnings.push_back("dropped " + std::to_string(summary->points_dropped_nonfinite) +
+  *points = &cloud.points;
+  if (dropped > 0) {
+    finite->reserve(cloud.size() - dropped);
+    for (const Eigen::Vector3f& p : cloud.points) {
+      if (p.allFinite()) finite->push_back(p);
+    }
+    *points = finite;
+    summary->warnings.push_back("dropped " + std::to_string(dropped) +
                                 " points with NaN or Inf coordinates");
   }
   summary->extent_m = box.diagonal().norm();
@@ -94,20 +104,29 @@ Status FilterPoints(const PointCloud& cloud, const LineExtractionOptions& option
   return Status::Ok();
 }
 
+constexpr double kMinFillRatio = 0.9;
+// Fewer voxels than this fraction on planes: warn (sparse cloud or no planar structure).
+constexpr double kMinPlanarFraction = 0.8;
+
 // Grids and contour lines of every plane, planes in parallel (largest first).
 void ContourStage(const LineExtractionOptions& options, const VoxelCloud& voxels,
                   const std::vector<PlaneRegion>& planes, double cell,
                   std::vector<PlaneGrid>* grids, std::vector<std::vector<Segment3d>>* lines) {
-  const double tolerance = options.split_tolerance_m > 0 ? options.split_tolerance_m : cell;
+  const double tolerance = options.split_tolerance_m;  // 0: the grid's cell
   grids->assign(planes.size(), {});
   lines->assign(planes.size(), {});
   std::atomic<size_t> next{0};
   auto worker = [&] {
     for (size_t i = next++; i < planes.size(); i = next++) {
-      (*grids)[i] = internal::BuildPlaneGrid(planes[i], voxels, cell, options.closing_cells);
-      if ((*grids)[i].area_m2 < options.min_plane_area_m2) continue;
-      internal::ContourSegments((*grids)[i], tolerance, options.min_segment_length_m,
-                                &(*lines)[i]);
+      PlaneGrid& grid = (*grids)[i];
+      grid = internal::BuildPlaneGrid(planes[i], voxels, cell, options.closing_cells);
+      // A sparse plane (many cells filled only by the closing) gets coarser cells, at most 2.25x.
+      for (int coarser = 0; coarser < 2 && grid.fill_ratio < kMinFillRatio; ++coarser) {
+        grid = internal::BuildPlaneGrid(planes[i], voxels, 1.5 * grid.cell, options.closing_cells);
+      }
+      if (grid.area_m2 < options.min_plane_area_m2) continue;
+      internal::ContourSegments(grid, tolerance > 0 ? tolerance : grid.cell,
+                                options.min_segment_length_m, &(*lines)[i]);
     }
   };
   std::vector<std::thread> threads;
@@ -126,14 +145,15 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
   if (!options.IsValid(&error)) return Status::InvalidArgument("extraction options: " + error);
   summary->points_in = cloud.size();
   std::vector<Eigen::Vector3f> finite;
+  const std::vector<Eigen::Vector3f>* points = nullptr;
   {
     StageTimer timer("check", summary, progress);
-    LINELOC_RETURN_IF_ERROR(FilterPoints(cloud, options, &finite, summary));
+    LINELOC_RETURN_IF_ERROR(FilterPoints(cloud, options, &finite, &points, summary));
   }
   VoxelCloud voxels;
   {
     StageTimer timer("voxels", summary, progress);
-    internal::BuildVoxelCloud(finite, options.voxel_size_m, ThreadCount(options), &voxels);
+    internal::BuildVoxelCloud(*points, options.voxel_size_m, ThreadCount(options), &voxels);
     std::vector<Eigen::Vector3f>().swap(finite);
   }
   summary->voxels = voxels.size();
@@ -145,7 +165,7 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
   std::vector<PlaneRegion> planes;
   {
     StageTimer timer("planes", summary, progress);
-    planes = internal::SegmentPlanes(options, voxels);
+    planes = internal::SegmentPlanes(options, voxels, ThreadCount(options));
   }
   const double cell = options.contour_cell_m > 0 ? options.contour_cell_m : 2 * options.voxel_size_m;
   std::vector<PlaneGrid> grids;
@@ -166,6 +186,15 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
     kept_grids.push_back(std::move(grids[i]));
   }
   summary->planes = static_cast<int>(kept_planes.size());
+  if (summary->voxels_in_planes < kMinPlanarFraction * summary->voxels) {
+    char text[256];
+    std::snprintf(text, sizeof(text),
+                  "only %.0f%% of the voxels lie on planes: if the points are sparser than the "
+                  "%.3f m voxels, try a larger voxel_size_m (--voxel)",
+                  100.0 * summary->voxels_in_planes / std::max<size_t>(1, summary->voxels),
+                  options.voxel_size_m);
+    summary->warnings.push_back(text);
+  }
   if (options.intersect_planes) {
     StageTimer timer("intersections", summary, progress);
     std::vector<Segment3d> crossings;

@@ -1,19 +1,19 @@
 #pragma once
 
-#include <memory>
-#include <optional>
-#include <string>
-
 #include "lineloc/render/image.h"
 #include "lineloc/render/scene.h"
 #include "lineloc/render/view.h"
 
+#include <memory>
+#include <optional>
+#include <string>
+
 namespace lineloc::render {
 
 struct RenderStats {
-  int line_vertices = 0;   // world + overlay GL_LINES vertices
-  size_t points = 0;       // points in the scene
-  size_t points_drawn = 0; // points that landed in the viewport last frame
+  int line_vertices = 0;    // world + overlay GL_LINES vertices
+  size_t points = 0;        // points in the scene
+  size_t points_drawn = 0;  // points that landed in the viewport last frame
 };
 
 // Draws a Scene into an offscreen target (colour RGBA8, pick id R32UI, depth) of the current
@@ -43,6 +43,14 @@ class Renderer {
   void BindColorTarget() const;
   // Copies the colour target to the window's default framebuffer (glfw), scaled to its size.
   void PresentToDefaultFramebuffer(int width, int height) const;
+
+  // GL name of the colour target, e.g. for ImGui::Image(id, size, ImVec2(0, 1), ImVec2(1, 0))
+  // (GL rows run bottom-up, hence the flipped v).
+  unsigned int ColorTexture() const;
+
+  // Threads of the CPU point splat for clouds over 200k points; 0 (default): half the hardware
+  // threads, at most 4, leaving the rest to llvmpipe's rasteriser.
+  void SetPointSplatThreads(int threads);
 
   int width() const;
   int height() const;
