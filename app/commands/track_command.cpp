@@ -80,7 +80,16 @@ core::Status TrackFrames(const TrackInputs& inputs, std::vector<FrameStats>* sta
     const core::DatasetFrame& frame = inputs.frames[k];
     core::FrameInput input;
     LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs, k, detector.get(), &input));
-    if (k == 0) tracker.Initialize(frame.time_s, inputs.initial_map_from_body, input.prior_map_from_body);
+    if (k == 0) {
+      core::Rigid3d start = inputs.initial_map_from_body;
+      if (inputs.register_first) {
+        std::string report;
+        LINELOC_RETURN_IF_ERROR(RegisterBodyPose(inputs, input, &start, &report)
+                                    .WithContext("registering the first frame: "));
+        std::fprintf(stderr, "first frame registered: %s\n", report.c_str());
+      }
+      tracker.Initialize(frame.time_s, start, input.prior_map_from_body);
+    }
     const auto start = std::chrono::steady_clock::now();
     FrameStats frame_stats;
     frame_stats.result = tracker.Track(input);

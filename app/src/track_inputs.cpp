@@ -26,6 +26,8 @@ Status LoadConfig(const TrackArgs& args, TrackInputs* inputs) {
   if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args.config));
   inputs->options = config.tracker;
   inputs->detector_options = config.detector;
+  inputs->registration_options = config.registration;
+  inputs->register_first = args.register_first;
   if (!args.detector.empty()) {
     inputs->detector_options.detector = args.detector;
     std::string error;
@@ -249,6 +251,18 @@ core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetec
   return core::Status::Ok();
 }
 
+core::Status RegisterBodyPose(const TrackInputs& inputs, const core::FrameInput& frame,
+                              core::Rigid3d* map_from_body, std::string* report) {
+  const core::Rigid3d& body_from_cam = inputs.dataset.body_from_cam();
+  core::Rigid3d cam_from_map = (*map_from_body * body_from_cam).Inverse();
+  core::RegistrationSummary summary;
+  LINELOC_RETURN_IF_ERROR(core::RegisterFrame(inputs.map, inputs.dataset.camera(), frame.lines,
+                                              inputs.registration_options, &cam_from_map, &summary));
+  *map_from_body = cam_from_map.Inverse() * body_from_cam.Inverse();
+  if (report) *report = summary.BriefReport();
+  return core::Status::Ok();
+}
+
 void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required) {
   auto* dataset = sub->add_option("--dataset", args->dataset,
                                   "EuRoC folder (then --lines) or a `lineloc simulate` folder");
@@ -273,6 +287,9 @@ void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required) {
   sub->add_option("--bias", args->bias,
                   "the paper's sensor_original.yaml: maps EuRoC ground truth into the map");
   sub->add_option("--solver", args->solver, "fast | reference (overrides tracker.solver)");
+  sub->add_flag("--register-first", args->register_first,
+                "register the first frame from --init with the wide-basin registration (a start a "
+                "few degrees / decimetres off; config section registration)");
   sub->add_option("--max-frames", args->max_frames, "track only the first N frames")
       ->check(CLI::NonNegativeNumber);
 }

@@ -28,8 +28,12 @@ core::Status DebugSession::TrackNext() {
   LINELOC_RETURN_IF_ERROR(detector_status_);
   LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs_, k, detector_.get(), &record.input));
   if (k == 0) {
-    tracker_.Initialize(record.input.time_s, inputs_.initial_map_from_body,
-                        record.input.prior_map_from_body);
+    core::Rigid3d start = inputs_.initial_map_from_body;
+    if (inputs_.register_first) {
+      LINELOC_RETURN_IF_ERROR(RegisterBodyPose(inputs_, record.input, &start, nullptr)
+                                  .WithContext("registering the first frame: "));
+    }
+    tracker_.Initialize(record.input.time_s, start, record.input.prior_map_from_body);
   }
   tracker_.set_options(options_);
   record.state_before = tracker_.SaveState();

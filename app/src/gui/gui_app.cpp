@@ -210,8 +210,18 @@ void GuiApp::ApplyPnp(const UiActions& actions) {
       status = session_.Reinitialize(map_from_body);
     }
   }
+  const int k = session_.current();
+  if (actions.register_frame && session_.Result(k)) {
+    core::Rigid3d map_from_body = session_.Result(k)->map_from_body;
+    std::string report;
+    status = RegisterBodyPose(session_.inputs(), *session_.Input(k), &map_from_body, &report);
+    if (status.ok()) status = session_.Reinitialize(map_from_body);
+    panel_.message = status.ok() ? "registered: " + report : status.message();
+  }
   if (!status.ok()) panel_.message = status.message();
-  if (actions.undo_pair || actions.solve_pnp || actions.use_pnp_pose) scenes_dirty_ = true;
+  if (actions.undo_pair || actions.solve_pnp || actions.use_pnp_pose || actions.register_frame) {
+    scenes_dirty_ = true;
+  }
 }
 
 // Labelling: a click on a map line picks its nearer end; the next click places that point.
@@ -310,7 +320,7 @@ void GuiApp::Frame(const render::ScriptedInput& input) {
   panel_.toggles.labelling = panel_.labelling;
   const ViewToggles before = panel_.toggles;
   if (ImGui::CollapsingHeader("sequence", ImGuiTreeNodeFlags_DefaultOpen)) DrawSequencePanel(session_, &panel_, &actions);
-  if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen)) DrawFramePanel(session_, panel_);
+  if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen)) DrawFramePanel(session_, panel_, &actions);
   if (ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen)) DrawOptionsPanel(&panel_, &actions);
   ImGui::SetNextItemOpen(options_.labelling, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("initial pose (PnP labelling)")) DrawLabellingPanel(*labeller_, &panel_, &actions);

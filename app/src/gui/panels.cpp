@@ -79,7 +79,7 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   }
 }
 
-void DrawFramePanel(const DebugSession& session, const PanelState& state) {
+void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActions* actions) {
   const int k = session.current();
   const core::FrameResult* result = session.Result(k);
   if (!result) {
@@ -114,6 +114,7 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state) {
                 round.max_distance_px, round.window_pairs);
     ImGui::TextWrapped("  %s", round.summary.BriefReport().c_str());
   }
+  if (ImGui::Button("register this frame (wide basin) and restart")) actions->register_frame = true;
   if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
 }
 

@@ -8,6 +8,7 @@
 
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/line_detector.h"
+#include "lineloc/core/registration.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/status.h"
 #include "lineloc/core/tracker.h"
@@ -34,6 +35,7 @@ struct TrackArgs {
   std::string solver;      // overrides tracker.solver when set
   std::string out, stats;
   int max_frames = 0;      // 0 = all
+  bool register_first = false;  // widen the start: register frame 0 (RegisterFrame) from --init
 };
 
 // Everything a run needs, checked before the first frame is tracked.
@@ -51,6 +53,8 @@ struct TrackInputs {
   std::optional<core::Trajectory> groundtruth_in_map; // body in map, when known
   core::Rigid3d initial_map_from_body;
   std::string init_description;
+  bool register_first = false;                        // register frame 0 before tracking
+  core::RegistrationOptions registration_options;     // config section registration
 };
 
 // Reads and cross-checks every input: a missing lines file, a prior that does not cover every
@@ -63,6 +67,12 @@ core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetec
                             core::FrameInput* input);
 // The detector for inputs.detect (nullptr otherwise).
 core::Status MakeFrameDetector(const TrackInputs& inputs, std::unique_ptr<core::LineDetector>* detector);
+
+// Registers frame `first` (its lines) from `map_from_body` with the wide-basin RegisterFrame
+// (rotation search + distance-field alignment + line refinement): for a rough start (`--init`
+// a few degrees / decimetres off) or to recover a lost frame. `report` gets the summary.
+core::Status RegisterBodyPose(const TrackInputs& inputs, const core::FrameInput& frame,
+                              core::Rigid3d* map_from_body, std::string* report);
 
 // The input options shared by `lineloc track` and `lineloc gui` (--dataset, --map, --prior,
 // --lines, --detect, --init, --config, --bias, --solver, --max-frames). `required` marks --dataset/--map.

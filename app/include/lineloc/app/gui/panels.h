@@ -33,11 +33,12 @@ struct UiActions {
   bool undo_pair = false;        // remove the last labelled pair
   bool solve_pnp = false;        // EPnP on the labelled pairs (shows the result)
   bool use_pnp_pose = false;     // restart tracking at this frame from the PnP pose
+  bool register_frame = false;   // wide-basin registration of this frame, then restart from it
 };
 
 void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions* actions);
 void DrawOptionsPanel(PanelState* state, UiActions* actions);
-void DrawFramePanel(const DebugSession& session, const PanelState& state);
+void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActions* actions);
 void DrawMatchInspector(const DebugSession& session, PanelState* state);
 void DrawLegend();
 void DrawLabellingPanel(const PairLabeller& labeller, PanelState* state, UiActions* actions);
