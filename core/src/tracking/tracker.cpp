@@ -162,12 +162,14 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
   BuildWindowProblem(frame, prediction, &window_problem);
   trace.window_frames = static_cast<int>(window_problem.cam_from_current_body.size()) - 1;
   Rigid3d estimate = prediction.map_from_body;
+  // Gates shrink after each completed round only: when refinement stops early, the final
+  // re-match keeps the gates of the round that stopped (as the original code does). Shrinking
+  // them once more there starved the window under a poor VIO prior (stress run: 0.16 -> 1.7 m).
   double shrink = 1.0;
   int solved_rounds = 0;
   for (int index = 0; index < options_.refinement_iterations; ++index) {
     RefinementRound& round = trace.rounds.emplace_back();
     const MatcherOptions gates = options_.matcher.Shrunk(shrink);
-    shrink *= options_.refinement_shrink;
     round.max_angle_deg = gates.max_angle_deg;
     round.max_distance_px = gates.max_distance_px;
     round.start_map_from_body = estimate;
@@ -186,6 +188,7 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
     } else {
       trace.note = "solver failed in round " + std::to_string(index) + ": " + round.summary.message;
     }
+    shrink *= options_.refinement_shrink;
   }
   result->map_from_body = estimate;
   if (solved_rounds == 0) {
