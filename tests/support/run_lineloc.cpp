@@ -11,7 +11,7 @@ CommandRun RunLineloc(const std::string& args) {
   // "__xvfb__ ARGS" runs the binary under a private Xvfb display (xvfb-run -a).
   const std::string kXvfb = "__xvfb__ ";
   const bool xvfb = args.rfind(kXvfb, 0) == 0;
-  const std::string command = (xvfb ? "xvfb-run -a -s '-screen 0 1280x800x24' " : "") +
+  const std::string command = (xvfb ? "xvfb-run -a -n 120 -s '-screen 0 1280x800x24' " : "") +
                               std::string(LINELOC_BINARY) + " " +
                               (xvfb ? args.substr(kXvfb.size()) : args) + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
