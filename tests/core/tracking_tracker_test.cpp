@@ -216,3 +216,27 @@ TEST(TrackerOptions, ValidateNamesTheField) {
 
 }  // namespace
 }  // namespace lineloc::core
+
+namespace lineloc::core {
+namespace {
+
+// When refinement stops early (a round re-matches fewer than min_pairs), the final re-match uses
+// the gates of the round that stopped, not gates shrunk once more (that starved the window under
+// a poor VIO prior).
+TEST(Tracker, EarlyStopKeepsTheStoppedRoundsGates) {
+  const Sequence sequence(3, 3.0, 0.0, true);
+  TrackerOptions options;
+  options.refinement_shrink = 0.15;  // round 1: d0 3.75 px against 3 px endpoint noise
+  Tracker tracker = sequence.MakeTracker(options);
+  const FrameResult result = tracker.Track(sequence.frames[1]);
+  const FrameTrace& trace = result.trace;
+  ASSERT_EQ(trace.rounds.size(), 2u);
+  const size_t stopped_round_pairs = trace.rounds[1].matches.size();
+  ASSERT_GT(stopped_round_pairs, 0u) << "the set-up must leave some pairs in round 1";
+  ASSERT_LT(stopped_round_pairs, static_cast<size_t>(options.min_pairs)) << trace.note;
+  EXPECT_FALSE(result.fallback);
+  EXPECT_EQ(trace.final_matches.size(), stopped_round_pairs);
+}
+
+}  // namespace
+}  // namespace lineloc::core
