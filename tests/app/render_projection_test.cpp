@@ -7,6 +7,7 @@
 #include "lineloc/render/context.h"
 #include "lineloc/render/renderer.h"
 
+#include "euroc_camera.h"
 #include "test_support.h"
 #include <gtest/gtest.h>
 
@@ -16,19 +17,6 @@
 
 namespace lineloc::app {
 namespace {
-
-core::Camera EurocCam0() {
-  core::Camera camera;
-  camera.width = 752;
-  camera.height = 480;
-  camera.fx = 458.654;
-  camera.fy = 457.296;
-  camera.cx = 367.215;
-  camera.cy = 248.375;
-  camera.distortion = core::DistortionModel::kRadTan;
-  camera.coeffs = {-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05};
-  return camera;
-}
 
 double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                          const Eigen::Vector2d& b) {
@@ -47,7 +35,7 @@ std::unique_ptr<render::Context> Osmesa(int width, int height, std::string* erro
 
 // A pose with rotation and translation in every axis, and segments 2-4 m in front of it.
 struct KnownScene {
-  core::Camera camera = EurocCam0();
+  core::Camera camera = lineloc::testing::EurocCam0();
   core::Rigid3d cam_from_map{core::QuaternionFromAxisAngle({0.3, -0.5, 0.2}), {0.4, -0.2, 1.1}};
   core::LineMap map;
   KnownScene() {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "euroc_camera.h"
+
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/rigid3.h"
@@ -57,17 +59,8 @@ TEST(Segment3d, BoundsAndDirection) {
   EXPECT_TRUE(map.segments[0].Direction().isApprox(Eigen::Vector3d::UnitX()));
 }
 
-Camera EurocCamera() {
-  Camera c;
-  c.width = 752, c.height = 480;
-  c.fx = 458.654, c.fy = 457.296, c.cx = 367.215, c.cy = 248.375;
-  c.distortion = DistortionModel::kRadTan;
-  c.coeffs = {-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05};
-  return c;
-}
-
 TEST(Camera, RadTanUndistortInvertsDistort) {
-  const Camera c = EurocCamera();
+  const Camera c = lineloc::testing::EurocCam0();
   for (double u : {5.0, 100.0, 367.0, 600.0, 747.0}) {
     for (double v : {5.0, 240.0, 475.0}) {
       const Eigen::Vector2d raw(u, v);

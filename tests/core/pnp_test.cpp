@@ -3,6 +3,7 @@
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp.h"
 #include "lineloc/core/sensor_yaml.h"
+#include "euroc_camera.h"
 #include "test_support.h"
 
 namespace lineloc::core {
@@ -10,16 +11,8 @@ namespace {
 
 using lineloc::testing::DataDir;
 
-Camera TestCamera() {
-  Camera c;
-  c.width = 752, c.height = 480, c.fx = 458.654, c.fy = 457.296, c.cx = 367.215, c.cy = 248.375;
-  c.distortion = DistortionModel::kRadTan;
-  c.coeffs = {-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05};
-  return c;
-}
-
 TEST(Pnp, RecoversASyntheticPose) {
-  const Camera camera = TestCamera();
+  const Camera camera = lineloc::testing::EurocCam0();
   const Rigid3d cam_from_map(QuaternionFromAxisAngle({0.2, -0.3, 0.1}), Eigen::Vector3d(0.3, -0.2, 4.0));
   PointPairSet set;
   const double pts[8][3] = {{-1, -1, 0}, {1, -1, 0.5}, {1, 1, -0.3}, {-1, 1, 0.2},

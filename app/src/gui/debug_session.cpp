@@ -22,6 +22,13 @@ DebugSession::DebugSession(TrackInputs inputs)
   detector_status_ = MakeFrameDetector(inputs_, &detector_);
 }
 
+void DebugSession::TrackTimed(Record* record) {
+  const auto start = std::chrono::steady_clock::now();
+  record->result = tracker_.Track(record->input);
+  record->track_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 core::Status DebugSession::TrackNext() {
   const int k = tracked();
   Record record;
@@ -37,10 +44,7 @@ core::Status DebugSession::TrackNext() {
   }
   tracker_.set_options(options_);
   record.state_before = tracker_.SaveState();
-  const auto start = std::chrono::steady_clock::now();
-  record.result = tracker_.Track(record.input);
-  record.track_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  TrackTimed(&record);
   records_.push_back(std::move(record));
   return core::Status::Ok();
 }
@@ -62,10 +66,7 @@ void DebugSession::Rerun(const core::TrackerOptions& options) {
   Record& record = records_.back();
   tracker_.set_options(options_);
   tracker_.RestoreState(record.state_before);
-  const auto start = std::chrono::steady_clock::now();
-  record.result = tracker_.Track(record.input);
-  record.track_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  TrackTimed(&record);
 }
 
 core::Status DebugSession::Reinitialize(const core::Rigid3d& map_from_body) {
@@ -79,7 +80,7 @@ core::Status DebugSession::Reinitialize(const core::Rigid3d& map_from_body) {
   record.input = std::move(input);
   tracker_.set_options(options_);
   record.state_before = tracker_.SaveState();
-  record.result = tracker_.Track(record.input);
+  TrackTimed(&record);
   records_.push_back(std::move(record));
   current_ = k;
   return core::Status::Ok();

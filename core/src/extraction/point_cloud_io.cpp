@@ -77,31 +77,30 @@ Status ReadPcd(const std::filesystem::path& path, PointCloud*) {
 }
 #endif
 
+// `header` followed by the points as little-endian float32 x y z, written atomically.
+Status WriteBinaryXyz(const std::filesystem::path& path, std::string header,
+                      const PointCloud& cloud) {
+  const size_t offset = header.size();
+  header.resize(offset + cloud.size() * 12);
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    std::memcpy(&header[offset + 12 * i], cloud.points[i].data(), 12);
+  }
+  return WriteFileAtomic(path, header);
+}
+
 Status WritePcd(const std::filesystem::path& path, const PointCloud& cloud) {
   std::ostringstream out;
   out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\n"
       << "TYPE F F F\nCOUNT 1 1 1\nWIDTH " << cloud.size() << "\nHEIGHT 1\n"
       << "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << cloud.size() << "\nDATA binary\n";
-  std::string bytes = out.str();
-  const size_t header = bytes.size();
-  bytes.resize(header + cloud.size() * 12);
-  for (size_t i = 0; i < cloud.size(); ++i) {
-    std::memcpy(&bytes[header + 12 * i], cloud.points[i].data(), 12);
-  }
-  return WriteFileAtomic(path, bytes);
+  return WriteBinaryXyz(path, out.str(), cloud);
 }
 
 Status WritePly(const std::filesystem::path& path, const PointCloud& cloud) {
   std::ostringstream out;
   out << "ply\nformat binary_little_endian 1.0\ncomment written by lineloc\nelement vertex "
       << cloud.size() << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
-  std::string bytes = out.str();
-  const size_t header = bytes.size();
-  bytes.resize(header + cloud.size() * 12);
-  for (size_t i = 0; i < cloud.size(); ++i) {
-    std::memcpy(&bytes[header + 12 * i], cloud.points[i].data(), 12);
-  }
-  return WriteFileAtomic(path, bytes);
+  return WriteBinaryXyz(path, out.str(), cloud);
 }
 
 }  // namespace

@@ -55,6 +55,8 @@ class DebugSession {
     double track_ms = 0.0;
   };
   [[nodiscard]] core::Status TrackNext();
+  // Tracks record->input from the tracker's current state, timing it.
+  void TrackTimed(Record* record);
 
   TrackInputs inputs_;
   std::unique_ptr<core::LineDetector> detector_;  // when the lines come from the images
