@@ -1,11 +1,12 @@
+#include "lineloc/core/io.h"
+
+#include "bench.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <map>
-
-#include "bench.h"
-#include "lineloc/core/io.h"
 
 namespace lineloc::bench {
 namespace {

@@ -1,16 +1,16 @@
 // `lineloc-bench detect`: P2 of BENCHMARKS.md. Per-frame time of every detector plus the
 // post-processing on the real 752x480 frames, one thread, against OpenCV LSD
 // (cv::createLineSegmentDetector, default refinement) run in the same process on the same frames.
+#include "lineloc/core/config.h"
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/detection/line_detector.h"
+
+#include "bench.h"
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
-
-#include <CLI/CLI.hpp>
-
-#include "bench.h"
-#include "lineloc/core/config.h"
-#include "lineloc/core/dataset.h"
-#include "lineloc/core/line_detector.h"
 
 namespace lineloc::bench {
 namespace {
@@ -79,7 +79,8 @@ void AddFields(const Variant& v, nlohmann::json* json) {
 }
 
 int RunDetect(int argc, char** argv) {
-  CLI::App app{"P2: 2D line detection per frame, one thread, vs OpenCV LSD", "lineloc-bench detect"};
+  CLI::App app{"P2: 2D line detection per frame, one thread, vs OpenCV LSD",
+               "lineloc-bench detect"};
   std::string dataset_path, json_path, config_path;
   int repeats = 3;
   app.add_option("--dataset", dataset_path, "EuRoC folder (e.g. euroc_v101_micro)")->required();
@@ -113,8 +114,11 @@ int RunDetect(int argc, char** argv) {
       }
     }
   }
-  nlohmann::json json = {{"frames", images.size()}, {"repeats", repeats}, {"threads", 1},
-                         {"width", dataset.camera().width}, {"height", dataset.camera().height},
+  nlohmann::json json = {{"frames", images.size()},
+                         {"repeats", repeats},
+                         {"threads", 1},
+                         {"width", dataset.camera().width},
+                         {"height", dataset.camera().height},
                          {"default_detector", defaults.detector}};
   std::printf("%-32s %9s %9s %9s %9s %8s\n", "detector (+post-processing)", "p50 ms", "p99 ms",
               "detect", "post", "lines");
@@ -125,8 +129,9 @@ int RunDetect(int argc, char** argv) {
                 v.runs ? v.segments / v.runs : 0.0);
   }
   const Variant& lsd = variants.back();
-  const Variant& chosen = *std::find_if(variants.begin(), variants.end(),
-                                        [&](const Variant& v) { return v.name == defaults.detector; });
+  const Variant& chosen = *std::find_if(variants.begin(), variants.end(), [&](const Variant& v) {
+    return v.name == defaults.detector;
+  });
   json["speedup_vs_lsd"] =
       Percentile(lsd.total_ms, 50) / std::max(1e-9, Percentile(chosen.total_ms, 50));
   json["speedup_vs_lsd_p99"] =

@@ -2,6 +2,12 @@
 // (lineloc simulate's core) -> track (core Tracker) -> evaluate (lineloc eval's core), and print
 // prior vs tracked ATE (no alignment; SE3 on the first 200 poses), RPE, fallback rate.
 // Occlusion is not modelled by the simulation.
+#include "lineloc/core/config.h"
+
+#include "bench.h"
+#include "euroc_bench_internal.h"
+#include <CLI/CLI.hpp>
+
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -9,12 +15,6 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
-
-#include <CLI/CLI.hpp>
-
-#include "bench.h"
-#include "euroc_bench_internal.h"
-#include "lineloc/core/config.h"
 
 namespace lineloc::bench {
 namespace {
@@ -31,7 +31,8 @@ std::vector<std::string> SplitList(const std::string& text) {
 
 struct EurocArgs {
   std::string data_dir, json_path, config_path, out_dir;
-  std::string sequences = "V1_01_easy,V1_02_medium,V1_03_difficult,V2_01_easy,V2_02_medium,V2_03_difficult";
+  std::string sequences =
+      "V1_01_easy,V1_02_medium,V1_03_difficult,V2_01_easy,V2_02_medium,V2_03_difficult";
   std::string seeds = "1,2,3";
   std::string starts = "gt,pnp";
   std::string simulation_config;  // a `simulation:` section, e.g. a written simulation.yaml
@@ -56,8 +57,8 @@ struct Job {
 
 // Runs the jobs on `threads` threads (each run is independent); results in job order.
 core::Status RunJobs(const std::vector<Job>& jobs, const core::SimulationOptions& base,
-                     const core::TrackerOptions& tracker,
-                     const std::string& out_dir, int threads, std::vector<RunResult>* runs) {
+                     const core::TrackerOptions& tracker, const std::string& out_dir, int threads,
+                     std::vector<RunResult>* runs) {
   runs->assign(jobs.size(), RunResult());
   std::vector<core::Status> statuses(jobs.size());
   std::atomic<size_t> next{0};
@@ -70,8 +71,9 @@ core::Status RunJobs(const std::vector<Job>& jobs, const core::SimulationOptions
           RunSequence(*jobs[i].inputs, simulation, tracker, jobs[i].start, out_dir);
       std::lock_guard<std::mutex> lock(print);
       if (!run.ok()) {
-        statuses[i] = run.status().WithContext(jobs[i].inputs->name + " seed " +
-                                               std::to_string(jobs[i].seed) + " " + jobs[i].start + ": ");
+        statuses[i] =
+            run.status().WithContext(jobs[i].inputs->name + " seed " +
+                                     std::to_string(jobs[i].seed) + " " + jobs[i].start + ": ");
         continue;
       }
       PrintRun(*run);
@@ -96,10 +98,11 @@ void PrintTable(const std::vector<SequenceSummary>& rows) {
                 r.tracked_rpe37_m, 100.0 * r.fallback_rate, 100.0 * r.match_precision,
                 100.0 * r.clutter_match_rate, r.pass ? "pass" : "FAIL");
   }
-  std::printf("ATE columns: RMSE in metres, mean over seeds (ATEworst: worst seed); prior200 / "
-              "ATE200: SE3 alignment on the first 200 poses (the paper's protocol); RPE: tracked "
-              "translation RMSE over 7 / 37 m segments; prec: matches to the right map line; "
-              "clutt: matches to clutter segments. Occlusion is not modelled.\n");
+  std::printf(
+      "ATE columns: RMSE in metres, mean over seeds (ATEworst: worst seed); prior200 / "
+      "ATE200: SE3 alignment on the first 200 poses (the paper's protocol); RPE: tracked "
+      "translation RMSE over 7 / 37 m segments; prec: matches to the right map line; "
+      "clutt: matches to clutter segments. Occlusion is not modelled.\n");
 }
 
 int RunEuroc(int argc, char** argv) {
@@ -108,12 +111,15 @@ int RunEuroc(int argc, char** argv) {
   EurocArgs args;
   const char* env = std::getenv("LINELOC_DATA");
   args.data_dir = env ? env : "/work/shared/data";
-  app.add_option("--data", args.data_dir, "the shared data folder (LINELOC_DATA)")->capture_default_str();
-  app.add_option("--sequences", args.sequences, "comma-separated EuRoC sequences")->capture_default_str();
+  app.add_option("--data", args.data_dir, "the shared data folder (LINELOC_DATA)")
+      ->capture_default_str();
+  app.add_option("--sequences", args.sequences, "comma-separated EuRoC sequences")
+      ->capture_default_str();
   app.add_option("--seeds", args.seeds, "comma-separated simulation seeds")->capture_default_str();
   app.add_option("--starts", args.starts, "gt and/or pnp")->capture_default_str();
   app.add_option("--config", args.config_path, "lineloc config for the tracker's options");
-  app.add_option("--out-dir", args.out_dir, "also write each run's simulated sequence and tracked trajectory here");
+  app.add_option("--out-dir", args.out_dir,
+                 "also write each run's simulated sequence and tracked trajectory here");
   app.add_option("--sim-config", args.simulation_config,
                  "YAML with a `simulation:` section overriding the noise models (a simulation.yaml "
                  "written by lineloc simulate works); the seeds come from --seeds");
@@ -140,16 +146,20 @@ int RunEuroc(int argc, char** argv) {
   std::vector<Job> jobs;
   for (const std::string& sequence : SplitList(args.sequences)) {
     inputs.push_back(std::make_unique<SequenceInputs>());
-    if (const core::Status s = LoadSequenceInputs(args.data_dir, sequence, inputs.back().get()); !s.ok()) {
+    if (const core::Status s = LoadSequenceInputs(args.data_dir, sequence, inputs.back().get());
+        !s.ok()) {
       std::fprintf(stderr, "lineloc-bench: error: %s\n", s.message().c_str());
       return 2;
     }
     for (int seed : seeds) {
-      for (const std::string& start : SplitList(args.starts)) jobs.push_back({inputs.back().get(), seed, start});
+      for (const std::string& start : SplitList(args.starts))
+        jobs.push_back({inputs.back().get(), seed, start});
     }
   }
   std::vector<RunResult> runs;
-  if (const core::Status s = RunJobs(jobs, simulation, config.tracker, args.out_dir, args.threads, &runs); !s.ok()) {
+  if (const core::Status s =
+          RunJobs(jobs, simulation, config.tracker, args.out_dir, args.threads, &runs);
+      !s.ok()) {
     std::fprintf(stderr, "lineloc-bench: error: %s\n", s.message().c_str());
     return 2;
   }

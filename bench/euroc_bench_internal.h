@@ -1,13 +1,13 @@
 #pragma once
 
-#include <string>
-#include <vector>
+#include "lineloc/core/evaluation/evaluation.h"
+#include "lineloc/core/simulation/simulation.h"
+#include "lineloc/core/tracking/tracker.h"
 
 #include <nlohmann/json.hpp>
 
-#include "lineloc/core/evaluation.h"
-#include "lineloc/core/simulation.h"
-#include "lineloc/core/tracker.h"
+#include <string>
+#include <vector>
 
 namespace lineloc::bench {
 
@@ -41,7 +41,7 @@ struct RunResult {
   double parallel_match_rate = 0;  // ... a near-parallel copy of a map line
   double mean_matches = 0;
   double ms_per_frame = 0;
-  bool diverged = false;           // tracked worse than the prior, or an error above 1 m
+  bool diverged = false;  // tracked worse than the prior, or an error above 1 m
 };
 
 core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,

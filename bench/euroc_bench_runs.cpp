@@ -1,14 +1,15 @@
 // The runs of `lineloc-bench euroc` (see euroc_bench.cpp).
+#include "lineloc/core/io.h"
+#include "lineloc/core/pnp/pnp.h"
+#include "lineloc/core/sensor_yaml.h"
+
+#include "bench.h"
+#include "euroc_bench_internal.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
-
-#include "bench.h"
-#include "euroc_bench_internal.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/pnp.h"
-#include "lineloc/core/sensor_yaml.h"
 
 namespace lineloc::bench {
 namespace {
@@ -28,7 +29,8 @@ core::EvaluationOptions EvalOptions(bool se3_first_200) {
 
 core::StatusOr<core::Rigid3d> StartPose(const core::Simulation& sim, const std::string& start) {
   if (start == "gt") return sim.groundtruth.poses.front().pose;
-  if (start != "pnp") return core::Status::InvalidArgument("start '" + start + "': expected gt or pnp");
+  if (start != "pnp")
+    return core::Status::InvalidArgument("start '" + start + "': expected gt or pnp");
   core::Rigid3d cam_from_map;
   core::PnpSummary summary;
   LINELOC_RETURN_IF_ERROR(core::SolvePnp(sim.pnp_pairs, sim.calibration.camera, core::PnpOptions(),
@@ -92,12 +94,15 @@ core::Status LoadSequenceInputs(const std::string& data_dir, const std::string& 
   LINELOC_RETURN_IF_ERROR(core::ReadKalibrCamera(euroc / "cam0_sensor.yaml", &inputs->calibration));
   inputs->map_from_gt_world = core::Rigid3d();
   if (sequence == "V1_01_easy") {
-    return core::ReadTrajectory(euroc / sequence / "groundtruth_vicon2gt.csv", &inputs->world_from_body);
+    return core::ReadTrajectory(euroc / sequence / "groundtruth_vicon2gt.csv",
+                                &inputs->world_from_body);
   }
-  LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(euroc / sequence / "groundtruth.csv", &inputs->world_from_body));
+  LINELOC_RETURN_IF_ERROR(
+      core::ReadTrajectory(euroc / sequence / "groundtruth.csv", &inputs->world_from_body));
   core::CameraCalibration unused;
   core::PaperSettings settings;
-  LINELOC_RETURN_IF_ERROR(core::ReadPaperSensorYaml(euroc / sequence / "sensor_original.yaml", &unused, &settings));
+  LINELOC_RETURN_IF_ERROR(
+      core::ReadPaperSensorYaml(euroc / sequence / "sensor_original.yaml", &unused, &settings));
   inputs->map_from_gt_world = settings.map_from_gt_world;
   return core::Status::Ok();
 }
@@ -127,7 +132,8 @@ core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
   for (size_t k = 1; k < sim.frames.size(); ++k) {
     core::FrameInput input;
     input.time_s = sim.groundtruth.poses[k].time_s;
-    for (const core::SimulatedObservation& o : sim.frames[k].observations) input.lines.push_back(o.segment);
+    for (const core::SimulatedObservation& o : sim.frames[k].observations)
+      input.lines.push_back(o.segment);
     input.prior_map_from_body = sim.prior.poses[k].pose;
     const core::FrameResult result = tracker.Track(input);
     fallbacks += result.fallback;
@@ -141,20 +147,20 @@ core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
   run.parallel_match_rate = matches > 0 ? parallel / matches : 0.0;
   run.mean_matches = matches / std::max<size_t>(1, sim.frames.size() - 1);
   LINELOC_RETURN_IF_ERROR(Score(sim, tracked, &run));
-  if (!out_dir.empty()) LINELOC_RETURN_IF_ERROR(WriteRun(out_dir, inputs, sim, simulation, tracked, run));
+  if (!out_dir.empty())
+    LINELOC_RETURN_IF_ERROR(WriteRun(out_dir, inputs, sim, simulation, tracked, run));
   return run;
 }
 
 void PrintRun(const RunResult& r) {
-  std::printf("%-16s seed %d %-3s: %d frames, start %.3f m / %.2f deg; prior ATE %.3f m; tracked ATE "
-              "%.4f m (max %.3f, rot %.3f deg), fallback %.1f %%, %.1f matches/frame, precision "
-              "%.1f %%, clutter %.1f %% (parallel %.1f %%), %.2f ms/frame%s\n",
-              r.sequence.c_str(), r.seed, r.start.c_str(), r.frames, r.start_error_m,
-              r.start_error_deg, r.prior_ate_m, r.tracked_ate_m, r.tracked_ate_max_m,
-              r.tracked_rot_rmse_deg, 100 * r.fallback_rate, r.mean_matches,
-              100 * r.match_precision, 100 * r.clutter_match_rate, 100 * r.parallel_match_rate,
-              r.ms_per_frame,
-              r.diverged ? "  DIVERGED" : "");
+  std::printf(
+      "%-16s seed %d %-3s: %d frames, start %.3f m / %.2f deg; prior ATE %.3f m; tracked ATE "
+      "%.4f m (max %.3f, rot %.3f deg), fallback %.1f %%, %.1f matches/frame, precision "
+      "%.1f %%, clutter %.1f %% (parallel %.1f %%), %.2f ms/frame%s\n",
+      r.sequence.c_str(), r.seed, r.start.c_str(), r.frames, r.start_error_m, r.start_error_deg,
+      r.prior_ate_m, r.tracked_ate_m, r.tracked_ate_max_m, r.tracked_rot_rmse_deg,
+      100 * r.fallback_rate, r.mean_matches, 100 * r.match_precision, 100 * r.clutter_match_rate,
+      100 * r.parallel_match_rate, r.ms_per_frame, r.diverged ? "  DIVERGED" : "");
   std::fflush(stdout);
 }
 
@@ -195,29 +201,45 @@ nlohmann::json ToJson(const std::vector<RunResult>& runs, const std::vector<Sequ
                       double total_s) {
   nlohmann::json json = {{"total_s", total_s}, {"occlusion_modelled", false}};
   for (const RunResult& r : runs) {
-    json["runs"].push_back({{"sequence", r.sequence}, {"seed", r.seed}, {"start", r.start},
-                            {"frames", r.frames}, {"path_length_m", r.path_length_m},
-                            {"start_error_m", r.start_error_m}, {"start_error_deg", r.start_error_deg},
-                            {"prior_ate_m", r.prior_ate_m}, {"prior_ate_se3_200_m", r.prior_ate_se3_200_m},
-                            {"tracked_ate_m", r.tracked_ate_m}, {"tracked_ate_max_m", r.tracked_ate_max_m},
+    json["runs"].push_back({{"sequence", r.sequence},
+                            {"seed", r.seed},
+                            {"start", r.start},
+                            {"frames", r.frames},
+                            {"path_length_m", r.path_length_m},
+                            {"start_error_m", r.start_error_m},
+                            {"start_error_deg", r.start_error_deg},
+                            {"prior_ate_m", r.prior_ate_m},
+                            {"prior_ate_se3_200_m", r.prior_ate_se3_200_m},
+                            {"tracked_ate_m", r.tracked_ate_m},
+                            {"tracked_ate_max_m", r.tracked_ate_max_m},
                             {"tracked_ate_se3_200_m", r.tracked_ate_se3_200_m},
                             {"tracked_rot_rmse_deg", r.tracked_rot_rmse_deg},
-                            {"rpe_lengths_m", r.rpe_lengths_m}, {"tracked_rpe_m", r.tracked_rpe_m},
-                            {"prior_rpe_m", r.prior_rpe_m}, {"fallback_rate", r.fallback_rate},
+                            {"rpe_lengths_m", r.rpe_lengths_m},
+                            {"tracked_rpe_m", r.tracked_rpe_m},
+                            {"prior_rpe_m", r.prior_rpe_m},
+                            {"fallback_rate", r.fallback_rate},
                             {"match_precision", r.match_precision},
                             {"clutter_match_rate", r.clutter_match_rate},
                             {"parallel_match_rate", r.parallel_match_rate},
-                            {"mean_matches", r.mean_matches}, {"ms_per_frame", r.ms_per_frame},
+                            {"mean_matches", r.mean_matches},
+                            {"ms_per_frame", r.ms_per_frame},
                             {"diverged", r.diverged}});
   }
   for (const SequenceSummary& s : rows) {
-    json["table"].push_back({{"sequence", s.sequence}, {"start", s.start}, {"seeds", s.seeds},
-                             {"prior_ate_m", s.prior_ate_m}, {"prior_ate_se3_200_m", s.prior_ate_se3_200_m},
-                             {"tracked_ate_m", s.tracked_ate_m}, {"tracked_ate_worst_m", s.tracked_ate_worst_m},
+    json["table"].push_back({{"sequence", s.sequence},
+                             {"start", s.start},
+                             {"seeds", s.seeds},
+                             {"prior_ate_m", s.prior_ate_m},
+                             {"prior_ate_se3_200_m", s.prior_ate_se3_200_m},
+                             {"tracked_ate_m", s.tracked_ate_m},
+                             {"tracked_ate_worst_m", s.tracked_ate_worst_m},
                              {"tracked_ate_se3_200_m", s.tracked_ate_se3_200_m},
-                             {"tracked_rpe7_m", s.tracked_rpe7_m}, {"tracked_rpe37_m", s.tracked_rpe37_m},
-                             {"fallback_rate", s.fallback_rate}, {"match_precision", s.match_precision},
-                             {"clutter_match_rate", s.clutter_match_rate}, {"pass", s.pass}});
+                             {"tracked_rpe7_m", s.tracked_rpe7_m},
+                             {"tracked_rpe37_m", s.tracked_rpe37_m},
+                             {"fallback_rate", s.fallback_rate},
+                             {"match_precision", s.match_precision},
+                             {"clutter_match_rate", s.clutter_match_rate},
+                             {"pass", s.pass}});
   }
   return json;
 }

@@ -3,17 +3,17 @@
 // points, peak memory, recall and precision at 5 cm / 2 degrees against the true edges. The
 // baseline is the figure measured for Lu et al.'s code on a 2-core machine like this one
 // (BENCHMARKS.md P3): it cannot run in this process, so it is quoted.
+#include "lineloc/core/extraction/line_extraction.h"
+#include "lineloc/core/extraction/synthetic_cloud.h"
+#include "lineloc/core/io.h"
+
+#include "bench.h"
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <thread>
-
-#include <CLI/CLI.hpp>
-
-#include "bench.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/line_extraction.h"
-#include "lineloc/core/synthetic_cloud.h"
 
 namespace lineloc::bench {
 namespace {
@@ -125,7 +125,8 @@ int RunExtract(int argc, char** argv) {
   app.add_option("--write-cloud", cloud_path,
                  "only write the first size's cloud here (.pcd/.ply) and its true edges beside it "
                  "(<file>.edges.txt, line_3d.txt format), then exit");
-  app.add_option("--repeats", repeats, "timed runs per size (median reported)")->check(CLI::PositiveNumber);
+  app.add_option("--repeats", repeats, "timed runs per size (median reported)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--density", density, "area density of the generated clouds, points per m^2");
   app.add_option("--json", json_path, "write the named fields here");
   CLI11_PARSE(app, argc, argv);
@@ -162,15 +163,16 @@ int RunExtract(int argc, char** argv) {
               worst_rate, growth, growth < 1.25 ? "linear" : "not linear");
   std::printf("Lu et al. 2019 code on this kind of machine: %.1f s/Mpts -> %.1fx faster\n",
               kLuSecondsPerMpts, kLuSecondsPerMpts / worst_rate);
-  std::printf("recall %.3f precision %.3f (worst size), peak RSS %.0f MB, load average %.1f on "
-              "%u cores\n", worst_recall, worst_precision, peak, LoadAverage(),
-              std::thread::hardware_concurrency());
+  std::printf(
+      "recall %.3f precision %.3f (worst size), peak RSS %.0f MB, load average %.1f on "
+      "%u cores\n",
+      worst_recall, worst_precision, peak, LoadAverage(), std::thread::hardware_concurrency());
   if (!json_path.empty() && !WriteJson(json_path, json)) return 1;
   return 0;
 }
 
-const bool kRegistered =
-    RegisterBench({"extract", "P3: 3D line extraction s/Mpts, memory, recall/precision", &RunExtract});
+const bool kRegistered = RegisterBench(
+    {"extract", "P3: 3D line extraction s/Mpts, memory, recall/precision", &RunExtract});
 
 }  // namespace
 }  // namespace lineloc::bench

@@ -1,12 +1,12 @@
 // `lineloc-bench io`: line-map parsing speed, our reader vs a plain iostream parse of the same
 // file in the same run (both produce the same segments).
-#include <cstdio>
-#include <fstream>
-
-#include <CLI/CLI.hpp>
+#include "lineloc/core/io.h"
 
 #include "bench.h"
-#include "lineloc/core/io.h"
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
 
 namespace lineloc::bench {
 namespace {
@@ -54,7 +54,8 @@ int RunIo(int argc, char** argv) {
   };
   std::printf("%-10s %10s %10s\n", "parser", "p50 ms", "p99 ms");
   std::printf("%-10s %10.3f %10.3f\n", "lineloc", Percentile(ours, 50), Percentile(ours, 99));
-  std::printf("%-10s %10.3f %10.3f\n", "iostream", Percentile(baseline, 50), Percentile(baseline, 99));
+  std::printf("%-10s %10.3f %10.3f\n", "iostream", Percentile(baseline, 50),
+              Percentile(baseline, 99));
   std::printf("segments: %zu (iostream %zu)\n", segments, baseline_segments);
   if (!json_path.empty() && !WriteJson(json_path, json)) return 1;
   return 0;

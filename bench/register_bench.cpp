@@ -2,17 +2,17 @@
 // frame and detector: detect, register from ground truth (the frame's optimum) and from ground
 // truth perturbed by a seeded random rotation / translation of fixed size; then the 95 frames as
 // a sequence (identity motion prior) from one perturbed start.
-#include <cstdio>
-#include <random>
-
-#include <CLI/CLI.hpp>
-
-#include "bench.h"
 #include "lineloc/core/config.h"
 #include "lineloc/core/dataset.h"
+#include "lineloc/core/detection/line_detector.h"
 #include "lineloc/core/io.h"
-#include "lineloc/core/line_detector.h"
-#include "lineloc/core/registration.h"
+#include "lineloc/core/registration/registration.h"
+
+#include "bench.h"
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <random>
 
 namespace lineloc::bench {
 namespace {
@@ -43,7 +43,8 @@ struct Frame {
 core::Rigid3d Perturbed(const core::Rigid3d& cam_from_map, double rot_deg, double trans_m,
                         std::mt19937* rng) {
   std::normal_distribution<double> normal;
-  const Eigen::Vector3d axis = Eigen::Vector3d(normal(*rng), normal(*rng), normal(*rng)).normalized();
+  const Eigen::Vector3d axis =
+      Eigen::Vector3d(normal(*rng), normal(*rng), normal(*rng)).normalized();
   const Eigen::Vector3d shift =
       Eigen::Vector3d(normal(*rng), normal(*rng), normal(*rng)).normalized() * trans_m;
   const core::Rigid3d map_from_cam = cam_from_map.Inverse();
@@ -74,12 +75,16 @@ void Score(const core::Rigid3d& result, const core::Rigid3d& optimum, const core
 
 nlohmann::json Fields(const Errors& e) {
   const double n = std::max(1, e.runs);
-  return {{"converged_rate", e.converged / n},        {"success_rate", e.success / n},
-          {"t_err_median_m", Percentile(e.t_m, 50)},  {"t_err_p90_m", Percentile(e.t_m, 90)},
-          {"r_err_median_deg", Percentile(e.r_deg, 50)}, {"r_err_p90_deg", Percentile(e.r_deg, 90)},
+  return {{"converged_rate", e.converged / n},
+          {"success_rate", e.success / n},
+          {"t_err_median_m", Percentile(e.t_m, 50)},
+          {"t_err_p90_m", Percentile(e.t_m, 90)},
+          {"r_err_median_deg", Percentile(e.r_deg, 50)},
+          {"r_err_p90_deg", Percentile(e.r_deg, 90)},
           {"optimum_t_err_median_m", Percentile(e.opt_t_m, 50)},
           {"optimum_r_err_median_deg", Percentile(e.opt_r_deg, 50)},
-          {"register_ms_p50", Percentile(e.ms, 50)}, {"frames", e.runs}};
+          {"register_ms_p50", Percentile(e.ms, 50)},
+          {"frames", e.runs}};
 }
 
 core::Status LoadFrames(const RegisterArgs& args, core::Dataset* dataset, core::LineMap* map,
@@ -177,8 +182,10 @@ int RunRegister(int argc, char** argv) {
   core::LineMap map;
   std::vector<Frame> frames;
   core::Status status = LoadFrames(args, &dataset, &map, &frames);
-  nlohmann::json json = {{"seed", args.seed}, {"rot_deg", args.rot_deg},
-                         {"trans_m", args.trans_m}, {"frames", frames.size()},
+  nlohmann::json json = {{"seed", args.seed},
+                         {"rot_deg", args.rot_deg},
+                         {"trans_m", args.trans_m},
+                         {"frames", frames.size()},
                          {"coarse_alignment", args.coarse}};
   std::printf("%-12s %6s %6s %8s %8s %8s %8s %8s %8s %7s %7s\n", "detector", "conv", "succ",
               "t_med_m", "t_p90_m", "r_med", "r_p90", "opt_t_m", "opt_r", "seq_ok", "lines");

@@ -3,16 +3,16 @@
 // reference mode (the original configuration) on identical inputs in one run: every frame is
 // tracked by both modes from the same tracker state.
 #include "lineloc/core/io.h"
-#include "lineloc/core/synthetic_scene.h"
-#include "lineloc/core/tracker.h"
+#include "lineloc/core/tracking/synthetic_scene.h"
+#include "lineloc/core/tracking/tracker.h"
 
 #include "bench.h"
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
 #include <cstdio>
-#include <ctime>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 
 namespace lineloc::bench {
@@ -61,7 +61,7 @@ struct Scenario {
 
 struct ScenarioResult {
   std::vector<double> fast_ms, reference_ms;
-  std::vector<double> reference_1thread_ms;  // the same with 1 Ceres thread
+  std::vector<double> reference_1thread_ms;                   // the same with 1 Ceres thread
   std::vector<double> fast_cpu_ms, reference_1thread_cpu_ms;  // thread CPU time
   double pose_diff_m = 0.0, pose_diff_deg = 0.0;
   double mean_pairs = 0.0;
@@ -195,11 +195,11 @@ int RunTrack(int argc, char** argv) {
   std::printf("reference with 1 Ceres thread (consistent): p50 %.3f ms, speedup %.1fx\n",
               Percentile(a.reference_1thread_ms, 50),
               Percentile(a.reference_1thread_ms, 50) / std::max(1e-9, Percentile(a.fast_ms, 50)));
-  std::printf("thread CPU time (consistent): fast p50 %.3f ms, reference 1 thread p50 %.3f ms, "
-              "speedup %.1fx\n",
-              Percentile(a.fast_cpu_ms, 50), Percentile(a.reference_1thread_cpu_ms, 50),
-              Percentile(a.reference_1thread_cpu_ms, 50) /
-                  std::max(1e-9, Percentile(a.fast_cpu_ms, 50)));
+  std::printf(
+      "thread CPU time (consistent): fast p50 %.3f ms, reference 1 thread p50 %.3f ms, "
+      "speedup %.1fx\n",
+      Percentile(a.fast_cpu_ms, 50), Percentile(a.reference_1thread_cpu_ms, 50),
+      Percentile(a.reference_1thread_cpu_ms, 50) / std::max(1e-9, Percentile(a.fast_cpu_ms, 50)));
   const nlohmann::json json = {
       {"map", map_name},
       {"keyframes", frames},
@@ -218,8 +218,8 @@ int RunTrack(int argc, char** argv) {
        Percentile(a.reference_1thread_ms, 50) / std::max(1e-9, Percentile(a.fast_ms, 50))},
       {"fast_cpu_ms_p50", Percentile(a.fast_cpu_ms, 50)},
       {"reference_1thread_cpu_ms_p50", Percentile(a.reference_1thread_cpu_ms, 50)},
-      {"speedup_1thread_cpu_p50", Percentile(a.reference_1thread_cpu_ms, 50) /
-                                      std::max(1e-9, Percentile(a.fast_cpu_ms, 50))},
+      {"speedup_1thread_cpu_p50",
+       Percentile(a.reference_1thread_cpu_ms, 50) / std::max(1e-9, Percentile(a.fast_cpu_ms, 50))},
       {"noisy_fast_ms_p50", Percentile(b.fast_ms, 50)},
       {"noisy_reference_ms_p50", Percentile(b.reference_ms, 50)},
       {"noisy_speedup_p50",

@@ -9,7 +9,10 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libglfw3-dev libimgui-dev libstb-dev libosmesa6-dev libgl-dev
-  xvfb xauth
+  xvfb xauth xdotool imagemagick x11-apps
+  clang-14 libclang-rt-14-dev clang-format
+  librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()

@@ -1,10 +1,10 @@
-#include <algorithm>
-#include <cstdio>
-#include <map>
+#include "lineloc/app/command.h"
 
 #include <CLI/CLI.hpp>
 
-#include "lineloc/app/command.h"
+#include <algorithm>
+#include <cstdio>
+#include <map>
 
 namespace lineloc::app {
 namespace {

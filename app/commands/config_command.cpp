@@ -1,9 +1,9 @@
-#include <cstdio>
+#include "lineloc/app/command.h"
+#include "lineloc/core/config.h"
 
 #include <CLI/CLI.hpp>
 
-#include "lineloc/app/command.h"
-#include "lineloc/core/config.h"
+#include <cstdio>
 
 namespace lineloc::app {
 namespace {

@@ -1,17 +1,17 @@
 // `lineloc detect`: 2D line segments of one image or of every frame of a dataset, written in
 // undistorted pixels (`x1 y1 x2 y2` per line, the layout `lineloc track --lines` reads), with
 // optional overlay PNGs of the lines drawn on the raw images.
-#include <cstdio>
-#include <filesystem>
-
-#include <CLI/CLI.hpp>
-
 #include "lineloc/app/command.h"
 #include "lineloc/core/config.h"
 #include "lineloc/core/dataset.h"
+#include "lineloc/core/detection/line_detector.h"
 #include "lineloc/core/io.h"
-#include "lineloc/core/line_detector.h"
 #include "lineloc/core/sensor_yaml.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
 
 namespace lineloc::app {
 namespace {
@@ -35,8 +35,8 @@ core::Status ProcessImage(const fs::path& image_path, const std::string& name,
         std::to_string(image.height) + " but the camera expects " + std::to_string(camera->width) +
         "x" + std::to_string(camera->height));
   }
-  LINELOC_RETURN_IF_ERROR(detector->Detect(image.View(), lines, summary)
-                              .WithContext(image_path.string() + ": "));
+  LINELOC_RETURN_IF_ERROR(
+      detector->Detect(image.View(), lines, summary).WithContext(image_path.string() + ": "));
   if (!args.out.empty()) {
     LINELOC_RETURN_IF_ERROR(core::WriteLines2d(fs::path(args.out) / (name + ".txt"), *lines));
   }
@@ -134,9 +134,9 @@ int RunOnDataset(const DetectArgs& args, const core::LineDetectorOptions& option
     total_lines += static_cast<double>(lines.size());
     total_ms += summary.detect_ms + summary.postprocess_ms;
   }
-  std::printf("%s: %d frames, %.1f lines per frame, %.2f ms per frame (%s)\n",
-              args.dataset.c_str(), frames, frames ? total_lines / frames : 0.0,
-              frames ? total_ms / frames : 0.0, options.detector.c_str());
+  std::printf("%s: %d frames, %.1f lines per frame, %.2f ms per frame (%s)\n", args.dataset.c_str(),
+              frames, frames ? total_lines / frames : 0.0, frames ? total_ms / frames : 0.0,
+              options.detector.c_str());
   return kExitOk;
 }
 
@@ -167,8 +167,7 @@ std::function<int()> SetupDetect(CLI::App* sub) {
 }
 
 const bool kRegistered = RegisterCommand(
-    {"detect", "2D line detection on an image or a dataset (FLD, EDLines, LSD)", 40,
-     &SetupDetect});
+    {"detect", "2D line detection on an image or a dataset (FLD, EDLines, LSD)", 40, &SetupDetect});
 
 }  // namespace
 }  // namespace lineloc::app

@@ -1,15 +1,15 @@
 // `lineloc extract-lines`: the 3D line map of a point cloud (PCD or PLY), written as line_3d.txt.
-#include <cstdio>
-#include <memory>
-#include <optional>
+#include "lineloc/app/command.h"
+#include "lineloc/core/config.h"
+#include "lineloc/core/extraction/line_extraction.h"
+#include "lineloc/core/extraction/point_cloud.h"
+#include "lineloc/core/io.h"
 
 #include <CLI/CLI.hpp>
 
-#include "lineloc/app/command.h"
-#include "lineloc/core/config.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/line_extraction.h"
-#include "lineloc/core/point_cloud.h"
+#include <cstdio>
+#include <memory>
+#include <optional>
 
 namespace lineloc::app {
 namespace {
@@ -33,7 +33,8 @@ core::Status ResolveOptions(const ExtractArgs& args, core::LineExtractionOptions
   if (args.threads) options->num_threads = *args.threads;
   if (args.no_intersections) options->intersect_planes = false;
   std::string error;
-  if (!options->IsValid(&error)) return core::Status::InvalidArgument("extraction options: " + error);
+  if (!options->IsValid(&error))
+    return core::Status::InvalidArgument("extraction options: " + error);
   return core::Status::Ok();
 }
 
@@ -105,7 +106,8 @@ std::function<int()> SetupExtractLines(CLI::App* sub) {
   sub->add_option("--config", args->config, "lineloc config file (its extraction section)");
   sub->add_option("--voxel", args->voxel_size_m,
                   "voxel size, metres (default 0.02; about the point spacing or larger)");
-  sub->add_option("--min-length", args->min_length_m, "shortest segment kept, metres (default 0.3)");
+  sub->add_option("--min-length", args->min_length_m,
+                  "shortest segment kept, metres (default 0.3)");
   sub->add_option("--threads", args->threads, "worker threads (0: all cores)");
   sub->add_flag("--no-intersections", args->no_intersections,
                 "contour lines only (no plane-plane intersection lines)");

@@ -1,14 +1,14 @@
 // `lineloc gui`: the interactive debugger. Without --dataset it opens the bundled sample
 // (assets/sample: a synthetic room, its simulated line observations and VIO prior).
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-
-#include <CLI/CLI.hpp>
-
 #include "lineloc/app/command.h"
 #include "lineloc/app/gui/gui_app.h"
 #include "lineloc/app/track_inputs.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 namespace lineloc::app {
 namespace {
@@ -61,7 +61,8 @@ std::function<int()> SetupGui(CLI::App* sub) {
   sub->add_option("--pairs", args->gui.pairs_path,
                   "labelled 2D-3D pairs: loaded at start if present, autosaved after every change")
       ->capture_default_str();
-  sub->add_flag("--label", args->gui.labelling, "start in pair-labelling mode (initial pose by PnP)");
+  sub->add_flag("--label", args->gui.labelling,
+                "start in pair-labelling mode (initial pose by PnP)");
   return [args] { return RunGuiCommand(*args); };
 }
 

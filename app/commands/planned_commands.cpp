@@ -1,10 +1,10 @@
 // Commands of the design that are not built yet. Each says so and exits with status 1; the real
 // command, registered from its own file, replaces the entry here (see RegisterCommand).
-#include <cstdio>
+#include "lineloc/app/command.h"
 
 #include <CLI/CLI.hpp>
 
-#include "lineloc/app/command.h"
+#include <cstdio>
 
 namespace lineloc::app {
 namespace {

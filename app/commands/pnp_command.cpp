@@ -1,12 +1,12 @@
 // `lineloc pnp`: the initial pose from labelled 2D-3D point pairs (EPnP + refinement).
-#include <cstdio>
+#include "lineloc/app/command.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/pnp/pnp.h"
+#include "lineloc/core/sensor_yaml.h"
 
 #include <CLI/CLI.hpp>
 
-#include "lineloc/app/command.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/pnp.h"
-#include "lineloc/core/sensor_yaml.h"
+#include <cstdio>
 
 namespace lineloc::app {
 namespace {
@@ -78,7 +78,8 @@ std::function<int()> SetupPnp(CLI::App* sub) {
       ->required();
   sub->add_option("--camera", args->camera, "camera file (Kalibr or the paper's sensor.yaml)")
       ->required();
-  sub->add_option("--map", args->map, "line map: checks the pairs belong to it, counts lines in view");
+  sub->add_option("--map", args->map,
+                  "line map: checks the pairs belong to it, counts lines in view");
   sub->add_option("--out", args->out, "write the pose as a one-line TUM file (body in map)");
   sub->add_option("--time", args->time_s, "timestamp for --out, seconds");
   sub->add_option("--max-rms", args->options.max_rms_px, "largest accepted RMS error, pixels");

@@ -1,13 +1,13 @@
 // `lineloc simulate`: a tracking problem from a real line map and a real ground truth
 // (BENCHMARKS.md A): per-frame 2D lines, VIO prior, ground truth in the map frame.
-#include <cstdio>
-#include <memory>
+#include "lineloc/app/command.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/simulation/simulation.h"
 
 #include <CLI/CLI.hpp>
 
-#include "lineloc/app/command.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/simulation.h"
+#include <cstdio>
+#include <memory>
 
 namespace lineloc::app {
 namespace {
@@ -19,7 +19,9 @@ class FlagAdder final : public core::FieldVisitor {
   void Field(const char* name, double* value, const char* doc) override { Add(name, value, doc); }
   void Field(const char* name, int* value, const char* doc) override { Add(name, value, doc); }
   void Field(const char* name, bool* value, const char* doc) override { Add(name, value, doc); }
-  void Field(const char* name, std::string* value, const char* doc) override { Add(name, value, doc); }
+  void Field(const char* name, std::string* value, const char* doc) override {
+    Add(name, value, doc);
+  }
 
  private:
   template <typename T>
@@ -83,9 +85,11 @@ int RunSimulate(const SimulateArgs& args) {
   const core::SimulationStatistics& st = simulation.statistics;
   std::printf("wrote %s: %d frames over %.1f s, path %.1f m (seed %d)\n", args.out.c_str(),
               st.frames, simulation.groundtruth.Duration(), st.path_length_m, args.options.seed);
-  std::printf("per frame: %.1f visible map lines, %.1f observed, %.1f segments (clutter %.0f %%); "
-              "%d frames with < 8 true segments\n", st.mean_visible_lines, st.mean_observed_lines,
-              st.mean_segments, 100.0 * st.clutter_fraction, st.frames_below_8_segments);
+  std::printf(
+      "per frame: %.1f visible map lines, %.1f observed, %.1f segments (clutter %.0f %%); "
+      "%d frames with < 8 true segments\n",
+      st.mean_visible_lines, st.mean_observed_lines, st.mean_segments, 100.0 * st.clutter_fraction,
+      st.frames_below_8_segments);
   std::printf("prior: ATE %.3f m (unaligned), final error %.3f m / %.2f deg\n", st.prior_ate_rmse_m,
               st.prior_final_error_m, st.prior_final_yaw_error_deg);
   std::printf("pnp pairs on the first keyframe: %zu\n", simulation.pnp_pairs.pairs.size());
@@ -96,10 +100,12 @@ int RunSimulate(const SimulateArgs& args) {
 std::function<int()> SetupSimulate(CLI::App* sub) {
   auto args = std::make_shared<SimulateArgs>();
   sub->add_option("--gt", args->sources.groundtruth,
-                  "ground truth, body in world (EuRoC / OpenVINS csv or TUM)")->required();
+                  "ground truth, body in world (EuRoC / OpenVINS csv or TUM)")
+      ->required();
   sub->add_option("--map", args->sources.map, "line map (line_3d.txt)")->required();
   sub->add_option("--camera", args->sources.camera,
-                  "camera file with image size and T_BS (Kalibr sensor.yaml)")->required();
+                  "camera file with image size and T_BS (Kalibr sensor.yaml)")
+      ->required();
   sub->add_option("--bias", args->sources.bias,
                   "the paper's sensor.yaml: initialRotation/initialTranslation map the ground "
                   "truth into the map (default identity)");

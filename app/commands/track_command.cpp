@@ -1,17 +1,16 @@
 // `lineloc track`: runs the tracker over a sequence headless; writes the trajectory (body in map)
 // and per-frame statistics.
-#include <unistd.h>
-
-#include <chrono>
-#include <memory>
-#include <cstdio>
-
-#include <CLI/CLI.hpp>
-
 #include "lineloc/app/command.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/io.h"
-#include "lineloc/core/tracker.h"
+#include "lineloc/core/tracking/tracker.h"
+
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
 
 namespace lineloc::app {
 namespace {
@@ -57,12 +56,11 @@ core::Status WriteStats(const std::string& path, const std::vector<FrameStats>& 
   for (const FrameStats& f : frames) {
     const core::FrameTrace& trace = f.result.trace;
     const int window_pairs = trace.rounds.empty() ? 0 : trace.rounds.back().window_pairs;
-    std::snprintf(row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%d,%s,%.3f\n",
-                  f.index, static_cast<long long>(f.timestamp_ns), trace.pairs_before_refinement,
-                  trace.pairs_after_refinement, trace.window_frames, window_pairs,
-                  trace.final_cost, trace.degeneracy.min_eigenvalue, trace.jump_m,
-                  trace.jump_deg, f.result.fallback ? 1 : 0,
-                  CsvField(f.result.fallback_reason).c_str(), f.time_ms);
+    std::snprintf(row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%d,%s,%.3f\n", f.index,
+                  static_cast<long long>(f.timestamp_ns), trace.pairs_before_refinement,
+                  trace.pairs_after_refinement, trace.window_frames, window_pairs, trace.final_cost,
+                  trace.degeneracy.min_eigenvalue, trace.jump_m, trace.jump_deg,
+                  f.result.fallback ? 1 : 0, CsvField(f.result.fallback_reason).c_str(), f.time_ms);
     csv += row;
   }
   return core::WriteFileAtomic(path, csv);

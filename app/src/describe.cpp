@@ -1,14 +1,14 @@
 #include "lineloc/app/describe.h"
 
-#include <algorithm>
-#include <cstdio>
-#include <fstream>
-#include <vector>
-
 #include "lineloc/core/config.h"
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/sensor_yaml.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <vector>
 
 namespace lineloc::app {
 namespace {
@@ -39,16 +39,17 @@ std::string DescribeLineMap(const core::LineMap& map) {
   std::string t = "line map: " + std::to_string(map.size()) + " segments\n";
   t += Format("  bounding box: x [%.3f, %.3f]  y [%.3f, %.3f]  z [%.3f, %.3f] m\n", box.min().x(),
               box.max().x(), box.min().y(), box.max().y(), box.min().z(), box.max().z());
-  t += Format("  length: min %.3f  q1 %.3f  median %.3f  q3 %.3f  max %.3f m\n", Quantile(lengths, 0),
-              Quantile(lengths, 0.25), Quantile(lengths, 0.5), Quantile(lengths, 0.75),
-              Quantile(lengths, 1.0));
+  t += Format("  length: min %.3f  q1 %.3f  median %.3f  q3 %.3f  max %.3f m\n",
+              Quantile(lengths, 0), Quantile(lengths, 0.25), Quantile(lengths, 0.5),
+              Quantile(lengths, 0.75), Quantile(lengths, 1.0));
   return t;
 }
 
 std::string DescribeTrajectory(const core::Trajectory& traj) {
-  std::string t = "trajectory (" + traj.source_frame + " in " + traj.target_frame + "): " +
-                  std::to_string(traj.size()) + " poses\n";
-  t += Format("  time: %.6f .. %.6f s (%.3f s)\n", traj.StartTime(), traj.EndTime(), traj.Duration());
+  std::string t = "trajectory (" + traj.source_frame + " in " + traj.target_frame +
+                  "): " + std::to_string(traj.size()) + " poses\n";
+  t += Format("  time: %.6f .. %.6f s (%.3f s)\n", traj.StartTime(), traj.EndTime(),
+              traj.Duration());
   t += Format("  path length: %.3f m\n", traj.PathLength());
   return t;
 }

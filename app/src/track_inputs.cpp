@@ -1,15 +1,15 @@
 #include "lineloc/app/track_inputs.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
+#include "lineloc/core/config.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/pnp/pnp.h"
+#include "lineloc/core/sensor_yaml.h"
 
 #include <CLI/CLI.hpp>
 
-#include "lineloc/core/config.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/pnp.h"
-#include "lineloc/core/sensor_yaml.h"
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace lineloc::app {
 namespace {
@@ -54,8 +54,9 @@ Status CheckImages(const TrackArgs& args, TrackInputs* inputs) {
     if (frame.image_path.empty() || !fs::is_regular_file(frame.image_path, ec)) {
       return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
                               std::to_string(frame.timestamp_ns) + "): image " +
-                              (frame.image_path.empty() ? std::string("(none: the dataset has no images)")
-                                                        : frame.image_path.string()) +
+                              (frame.image_path.empty()
+                                   ? std::string("(none: the dataset has no images)")
+                                   : frame.image_path.string()) +
                               " does not exist; --detect needs one image per frame");
     }
   }
@@ -80,9 +81,10 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
                                    "<timestamp_ns>.txt per frame, or --detect");
   }
   for (const core::DatasetFrame& frame : inputs->frames) {
-    const fs::path file = args.lines_dir.empty()
-                              ? frame.lines_path
-                              : fs::path(args.lines_dir) / (std::to_string(frame.timestamp_ns) + ".txt");
+    const fs::path file =
+        args.lines_dir.empty()
+            ? frame.lines_path
+            : fs::path(args.lines_dir) / (std::to_string(frame.timestamp_ns) + ".txt");
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) {
       return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
@@ -136,8 +138,8 @@ Status LoadGroundTruth(const TrackArgs& args, TrackInputs* inputs) {
     LINELOC_RETURN_IF_ERROR(core::ReadPaperSensorYaml(args.bias, &unused, &settings));
     map_from_gt_world = settings.map_from_gt_world;
   }
-  inputs->groundtruth_in_map = inputs->dataset.groundtruth->Transformed(
-      map_from_gt_world, core::Rigid3d(), "map", "body");
+  inputs->groundtruth_in_map =
+      inputs->dataset.groundtruth->Transformed(map_from_gt_world, core::Rigid3d(), "map", "body");
   return Status::Ok();
 }
 
@@ -159,7 +161,8 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
       return Status::InvalidArgument("--init gt: " + args.dataset + " has no ground truth");
     }
     const auto pose = PoseAt(*inputs->groundtruth_in_map, t0);
-    if (!pose) return Status::OutOfRange("--init gt: the ground truth has no pose at the first frame");
+    if (!pose)
+      return Status::OutOfRange("--init gt: the ground truth has no pose at the first frame");
     inputs->initial_map_from_body = *pose;
     inputs->init_description = "ground truth at the first frame";
     return Status::Ok();
@@ -184,9 +187,9 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
         core::CheckPairsAgainstMap(pairs, inputs->map, init.substr(4), pnp_options));
     core::Rigid3d cam_from_map;
     core::PnpSummary summary;
-    LINELOC_RETURN_IF_ERROR(core::SolvePnp(pairs, inputs->dataset.camera(), pnp_options,
-                                           &cam_from_map, &summary)
-                                .WithContext(init.substr(4) + ": "));
+    LINELOC_RETURN_IF_ERROR(
+        core::SolvePnp(pairs, inputs->dataset.camera(), pnp_options, &cam_from_map, &summary)
+            .WithContext(init.substr(4) + ": "));
     inputs->initial_map_from_body =
         cam_from_map.Inverse() * inputs->dataset.body_from_cam().Inverse();
     inputs->init_description = "PnP on " + init.substr(4) + " (" + summary.BriefReport() + ")";
@@ -202,7 +205,8 @@ Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs) {
   LINELOC_RETURN_IF_ERROR(core::ReadLineMap(args.map, &inputs->map));
   inputs->map_path = args.map;
   if (inputs->map.empty()) {
-    return Status::InvalidArgument(args.map + ": the line map has no segments; expected "
+    return Status::InvalidArgument(args.map +
+                                   ": the line map has no segments; expected "
                                    "`x1 y1 z1 x2 y2 z2` lines");
   }
   LINELOC_RETURN_IF_ERROR(LoadFrames(args, inputs));
@@ -239,8 +243,8 @@ core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetec
     if (!detector) return core::Status::Internal("LoadFrameInput: --detect without a detector");
     core::GrayImage image;
     LINELOC_RETURN_IF_ERROR(core::ReadGrayImage(frame.image_path, &image));
-    LINELOC_RETURN_IF_ERROR(
-        detector->Detect(image.View(), &input->lines).WithContext(frame.image_path.string() + ": "));
+    LINELOC_RETURN_IF_ERROR(detector->Detect(image.View(), &input->lines)
+                                .WithContext(frame.image_path.string() + ": "));
   } else {
     LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input->lines));
   }
@@ -257,7 +261,8 @@ core::Status RegisterBodyPose(const TrackInputs& inputs, const core::FrameInput&
   core::Rigid3d cam_from_map = (*map_from_body * body_from_cam).Inverse();
   core::RegistrationSummary summary;
   LINELOC_RETURN_IF_ERROR(core::RegisterFrame(inputs.map, inputs.dataset.camera(), frame.lines,
-                                              inputs.registration_options, &cam_from_map, &summary));
+                                              inputs.registration_options, &cam_from_map,
+                                              &summary));
   *map_from_body = cam_from_map.Inverse() * body_from_cam.Inverse();
   if (report) *report = summary.BriefReport();
   return core::Status::Ok();
@@ -281,7 +286,8 @@ void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required) {
                 "detect the 2D lines on the dataset's images (config section detector)");
   sub->add_option("--detector", args->detector,
                   "detect on the fly with this detector: fld | edlines | lsd | edgedrawing");
-  sub->add_option("--init", args->init, "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
+  sub->add_option("--init", args->init,
+                  "initial pose: gt | pnp:PAIRS_FILE | tum:FILE (body in map)")
       ->capture_default_str();
   sub->add_option("--config", args->config, "lineloc config (see `lineloc config --dump`)");
   sub->add_option("--bias", args->bias,

@@ -1,15 +1,19 @@
 #include "lineloc/core/camera.h"
 
 #include <Eigen/LU>
+
 #include <cmath>
 
 namespace lineloc::core {
 
 const char* DistortionModelName(DistortionModel model) {
   switch (model) {
-    case DistortionModel::kNone: return "none";
-    case DistortionModel::kRadTan: return "radial-tangential";
-    case DistortionModel::kEquidistant: return "equidistant";
+    case DistortionModel::kNone:
+      return "none";
+    case DistortionModel::kRadTan:
+      return "radial-tangential";
+    case DistortionModel::kEquidistant:
+      return "equidistant";
   }
   return "unknown";
 }
@@ -37,7 +41,8 @@ Eigen::Matrix3d Camera::K() const {
 Eigen::Vector2d Camera::Distort(const Eigen::Vector2d& n) const {
   const double x = n.x(), y = n.y();
   switch (distortion) {
-    case DistortionModel::kNone: return n;
+    case DistortionModel::kNone:
+      return n;
     case DistortionModel::kRadTan: {
       const double k1 = coeffs[0], k2 = coeffs[1], p1 = coeffs[2], p2 = coeffs[3];
       const double r2 = x * x + y * y;

@@ -1,6 +1,7 @@
 #include "lineloc/core/dataset.h"
 
 #include "lineloc/core/io.h"
+
 #include "text_parse.h"
 
 namespace lineloc::core {
@@ -30,8 +31,9 @@ Status ReadFrameList(const fs::path& csv, const fs::path& dir, bool check_exist,
                           " fields");
     }
     if (!frames->empty() && stamp <= frames->back().timestamp_ns) {
-      return reader.Error("timestamp " + std::to_string(stamp) +
-                          " is not after the previous one; expected strictly increasing timestamps");
+      return reader.Error(
+          "timestamp " + std::to_string(stamp) +
+          " is not after the previous one; expected strictly increasing timestamps");
     }
     DatasetFrame frame;
     frame.index = static_cast<int>(frames->size());
@@ -45,7 +47,8 @@ Status ReadFrameList(const fs::path& csv, const fs::path& dir, bool check_exist,
     (lines ? frame.lines_path : frame.image_path) = file;
     frames->push_back(std::move(frame));
   }
-  if (frames->empty()) return Status::ParseError(csv, 0, "no frames; expected `timestamp_ns,filename` rows");
+  if (frames->empty())
+    return Status::ParseError(csv, 0, "no frames; expected `timestamp_ns,filename` rows");
   return Status::Ok();
 }
 
@@ -67,13 +70,15 @@ Status LoadEuroc(const fs::path& mav0, Dataset* dataset, const DatasetLoadOption
 Status LoadSimulated(const fs::path& dir, Dataset* dataset, const DatasetLoadOptions& options) {
   dataset->kind = Dataset::Kind::kSimulated;
   LINELOC_RETURN_IF_ERROR(ReadCameraCalibration(dir / "camera.yaml", &dataset->calibration));
-  LINELOC_RETURN_IF_ERROR(ReadFrameList(dir / "frames.csv", dir / "lines", true, true, &dataset->frames));
+  LINELOC_RETURN_IF_ERROR(
+      ReadFrameList(dir / "frames.csv", dir / "lines", true, true, &dataset->frames));
   for (const char* name : {"groundtruth.tum", "prior.tum"}) {
     std::error_code ec;
     if (!fs::exists(dir / name, ec)) continue;
     Trajectory trajectory;
     LINELOC_RETURN_IF_ERROR(ReadTumTrajectory(dir / name, &trajectory));
-    (std::string(name) == "prior.tum" ? dataset->prior : dataset->groundtruth) = std::move(trajectory);
+    (std::string(name) == "prior.tum" ? dataset->prior : dataset->groundtruth) =
+        std::move(trajectory);
   }
   return Status::Ok();
 }

@@ -1,10 +1,10 @@
 #include "lineloc/core/io.h"
 
+#include "text_parse.h"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-
-#include "text_parse.h"
 
 namespace lineloc::core {
 namespace {
@@ -42,7 +42,8 @@ Status CheckSortedStamp(const LineReader& reader, const Trajectory& trajectory, 
 Status CheckQuaternion(const LineReader& reader, const Eigen::Quaterniond& q) {
   const double n = q.norm();
   if (n < 0.5 || n > 1.5) {
-    return reader.Error("quaternion has norm " + FormatDouble(n, 4) + ", expected a unit quaternion");
+    return reader.Error("quaternion has norm " + FormatDouble(n, 4) +
+                        ", expected a unit quaternion");
   }
   return Status::Ok();
 }
@@ -84,7 +85,8 @@ Status ReadLineMap(const std::filesystem::path& path, LineMap* map) {
   std::vector<double> v;
   while (reader.Next(&line)) {
     LINELOC_RETURN_IF_ERROR(ParseNumbers(reader, line, 6, 6, &v));
-    map->segments.emplace_back(Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Vector3d(v[3], v[4], v[5]));
+    map->segments.emplace_back(Eigen::Vector3d(v[0], v[1], v[2]),
+                               Eigen::Vector3d(v[3], v[4], v[5]));
   }
   if (map->segments.empty()) {
     return Status::ParseError(path, 0, "no line segments; expected `x1 y1 z1 x2 y2 z2` per line");
@@ -184,7 +186,8 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
     trajectory->poses.push_back({t, Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3]))});
   }
   if (trajectory->poses.empty()) {
-    return Status::ParseError(path, 0, "no poses; expected `timestamp_ns, px, py, pz, qw, qx, qy, qz, ...`");
+    return Status::ParseError(path, 0,
+                              "no poses; expected `timestamp_ns, px, py, pz, qw, qx, qy, qz, ...`");
   }
   return Status::Ok();
 }

@@ -1,9 +1,9 @@
 #include "lineloc/core/lines.h"
 
+#include "lineloc/core/rigid3.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "lineloc/core/rigid3.h"
 
 namespace lineloc::core {
 
@@ -15,7 +15,8 @@ Eigen::Vector2d Segment2d::Direction() const {
 
 Eigen::Vector3d Segment2d::Coefficients() const {
   // The line through p1, p2 is their homogeneous cross product; scale so that a^2 + b^2 = 1.
-  const Eigen::Vector3d l = Eigen::Vector3d(p1.x(), p1.y(), 1.0).cross(Eigen::Vector3d(p2.x(), p2.y(), 1.0));
+  const Eigen::Vector3d l =
+      Eigen::Vector3d(p1.x(), p1.y(), 1.0).cross(Eigen::Vector3d(p2.x(), p2.y(), 1.0));
   const double n = l.head<2>().norm();
   return n > 0 ? Eigen::Vector3d(l / n) : Eigen::Vector3d::Zero();
 }

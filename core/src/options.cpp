@@ -1,10 +1,10 @@
 #include "lineloc/core/options.h"
 
+#include "yaml_util.h"
+
 #include <cmath>
 #include <cstdio>
 #include <set>
-
-#include "yaml_util.h"
 
 namespace lineloc::core {
 
@@ -22,9 +22,9 @@ Status ConfigFile::Load(const std::filesystem::path& path) {
   LINELOC_RETURN_IF_ERROR(internal::LoadYamlFile(path, &impl->root));
   for (const auto& entry : impl->root) {
     if (!entry.second.IsMap()) {
-      return Status::ParseError(path, internal::LineOf(entry.first),
-                                "section '" + entry.first.as<std::string>() +
-                                    "' must be a mapping of option: value");
+      return Status::ParseError(
+          path, internal::LineOf(entry.first),
+          "section '" + entry.first.as<std::string>() + "' must be a mapping of option: value");
     }
   }
   impl_ = std::move(impl);
@@ -43,26 +43,44 @@ class YamlReader final : public FieldVisitor {
       : path_(path), node_(node), section_(std::move(section)) {}
 
   void Field(const char* name, double* value, const char* doc) override {
-    Read(name, [&](const YAML::Node& n) {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) return false;
-      *value = v;
-      return true;
-    }, "a finite number");
+    Read(
+        name,
+        [&](const YAML::Node& n) {
+          const double v = n.as<double>();
+          if (!std::isfinite(v)) return false;
+          *value = v;
+          return true;
+        },
+        "a finite number");
   }
   void Field(const char* name, int* value, const char* doc) override {
-    Read(name, [&](const YAML::Node& n) {
-      const double v = n.as<double>();
-      if (v != std::floor(v) || std::abs(v) > 2e9) return false;
-      *value = static_cast<int>(v);
-      return true;
-    }, "an integer");
+    Read(
+        name,
+        [&](const YAML::Node& n) {
+          const double v = n.as<double>();
+          if (v != std::floor(v) || std::abs(v) > 2e9) return false;
+          *value = static_cast<int>(v);
+          return true;
+        },
+        "an integer");
   }
   void Field(const char* name, bool* value, const char* doc) override {
-    Read(name, [&](const YAML::Node& n) { *value = n.as<bool>(); return true; }, "true or false");
+    Read(
+        name,
+        [&](const YAML::Node& n) {
+          *value = n.as<bool>();
+          return true;
+        },
+        "true or false");
   }
   void Field(const char* name, std::string* value, const char* doc) override {
-    Read(name, [&](const YAML::Node& n) { *value = n.as<std::string>(); return true; }, "a string");
+    Read(
+        name,
+        [&](const YAML::Node& n) {
+          *value = n.as<std::string>();
+          return true;
+        },
+        "a string");
   }
 
   const std::set<std::string>& seen() const { return seen_; }

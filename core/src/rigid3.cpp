@@ -1,6 +1,7 @@
 #include "lineloc/core/rigid3.h"
 
 #include <Eigen/SVD>
+
 #include <algorithm>
 #include <cmath>
 

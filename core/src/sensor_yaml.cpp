@@ -1,9 +1,10 @@
 #include "lineloc/core/sensor_yaml.h"
 
-#include <cstdio>
-
 #include "lineloc/core/io.h"
+
 #include "yaml_util.h"
+
+#include <cstdio>
 
 namespace lineloc::core {
 namespace {
@@ -25,9 +26,10 @@ Status ReadDistortion(const std::filesystem::path& path, const YAML::Node& root,
   } else if (model == "equidistant" || model == "fisheye") {
     camera->distortion = DistortionModel::kEquidistant;
   } else {
-    return Status::ParseError(path, internal::LineOf(root["distortion_model"]),
-                              "distortion_model '" + model +
-                                  "' is not supported; expected radial-tangential, equidistant or none");
+    return Status::ParseError(
+        path, internal::LineOf(root["distortion_model"]),
+        "distortion_model '" + model +
+            "' is not supported; expected radial-tangential, equidistant or none");
   }
   std::vector<double> d;
   LINELOC_RETURN_IF_ERROR(internal::GetDoubles(path, root, "distortion_coefficients", 4, &d));
@@ -60,8 +62,8 @@ Status ReadKalibrCamera(const std::filesystem::path& path, CameraCalibration* ca
   LINELOC_RETURN_IF_ERROR(internal::CheckKnownKeys(
       path, root,
       {"sensor_type", "comment", "T_BS", "rate_hz", "resolution", "camera_model", "intrinsics",
-       "distortion_model", "distortion_coefficients", "rostopic", "timeshift_cam_imu",
-       "T_cam_imu", "cam_overlaps"},
+       "distortion_model", "distortion_coefficients", "rostopic", "timeshift_cam_imu", "T_cam_imu",
+       "cam_overlaps"},
       "a Kalibr camera file"));
   std::string model = "pinhole";
   if (root["camera_model"]) {
@@ -84,7 +86,8 @@ Status ReadKalibrCamera(const std::filesystem::path& path, CameraCalibration* ca
   if (root["T_BS"]) {
     LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "T_BS", 4, 4, &t_bs));
     Eigen::Matrix<double, 3, 4> m;
-    for (int i = 0; i < 3; ++i) for (int j = 0; j < 4; ++j) m(i, j) = t_bs[4 * i + j];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 4; ++j) m(i, j) = t_bs[4 * i + j];
     calibration->body_from_cam = Rigid3d::FromMatrix(m);
   }
   calibration->has_image_size = true;
@@ -95,14 +98,28 @@ Status ReadPaperSensorYaml(const std::filesystem::path& path, CameraCalibration*
                            PaperSettings* settings) {
   YAML::Node root;
   LINELOC_RETURN_IF_ERROR(internal::LoadYamlFile(path, &root));
-  LINELOC_RETURN_IF_ERROR(internal::CheckKnownKeys(
-      path, root,
-      {"image_topic", "output_path", "model_type", "camera_name", "image_width", "image_height",
-       "width", "height",
-       "distortion_parameters", "projection_parameters", "initialRotation", "initialTranslation",
-       "extrinsicRotation", "extrinsicTranslation", "iterations", "per_inliers", "savefile",
-       "threshold", "lamda", "show"},
-      "the paper's sensor.yaml"));
+  LINELOC_RETURN_IF_ERROR(internal::CheckKnownKeys(path, root,
+                                                   {"image_topic",
+                                                    "output_path",
+                                                    "model_type",
+                                                    "camera_name",
+                                                    "image_width",
+                                                    "image_height",
+                                                    "width",
+                                                    "height",
+                                                    "distortion_parameters",
+                                                    "projection_parameters",
+                                                    "initialRotation",
+                                                    "initialTranslation",
+                                                    "extrinsicRotation",
+                                                    "extrinsicTranslation",
+                                                    "iterations",
+                                                    "per_inliers",
+                                                    "savefile",
+                                                    "threshold",
+                                                    "lamda",
+                                                    "show"},
+                                                   "the paper's sensor.yaml"));
   Camera& camera = calibration->camera;
   camera = Camera();
   const YAML::Node proj = root["projection_parameters"];
@@ -115,10 +132,12 @@ Status ReadPaperSensorYaml(const std::filesystem::path& path, CameraCalibration*
   if (dist) {
     camera.distortion = DistortionModel::kRadTan;
     const char* names[4] = {"k1", "k2", "p1", "p2"};
-    for (int i = 0; i < 4; ++i) LINELOC_RETURN_IF_ERROR(GetDouble(path, dist, names[i], &camera.coeffs[i]));
+    for (int i = 0; i < 4; ++i)
+      LINELOC_RETURN_IF_ERROR(GetDouble(path, dist, names[i], &camera.coeffs[i]));
   }
   // VINS-Mono names the size image_width/image_height; some of the paper's files width/height.
-  for (const auto& [w, h] : {std::pair{"image_width", "image_height"}, std::pair{"width", "height"}}) {
+  for (const auto& [w, h] :
+       {std::pair{"image_width", "image_height"}, std::pair{"width", "height"}}) {
     calibration->has_image_size = root[w] && root[h];
     if (!calibration->has_image_size) continue;
     LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, w, &camera.width));
@@ -127,19 +146,27 @@ Status ReadPaperSensorYaml(const std::filesystem::path& path, CameraCalibration*
   }
   std::vector<double> r(9, 0.0), t(3, 0.0);
   r[0] = r[4] = r[8] = 1.0;
-  if (root["extrinsicRotation"]) LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "extrinsicRotation", 3, 3, &r));
-  if (root["extrinsicTranslation"]) LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "extrinsicTranslation", 3, 1, &t));
+  if (root["extrinsicRotation"])
+    LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "extrinsicRotation", 3, 3, &r));
+  if (root["extrinsicTranslation"])
+    LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "extrinsicTranslation", 3, 1, &t));
   calibration->body_from_cam = RigidFromRowMajor(r, t);
   if (settings) {
     std::vector<double> a(9, 0.0), at(3, 0.0);
     a[0] = a[4] = a[8] = 1.0;
-    if (root["initialRotation"]) LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "initialRotation", 3, 3, &a));
-    if (root["initialTranslation"]) LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "initialTranslation", 3, 1, &at));
+    if (root["initialRotation"])
+      LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "initialRotation", 3, 3, &a));
+    if (root["initialTranslation"])
+      LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "initialTranslation", 3, 1, &at));
     settings->map_from_gt_world = RigidFromRowMajor(a, at);
-    if (root["iterations"]) LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "iterations", &settings->iterations));
-    if (root["per_inliers"]) LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "per_inliers", &settings->per_inliers));
-    if (root["threshold"]) LINELOC_RETURN_IF_ERROR(GetDouble(path, root, "threshold", &settings->threshold_px));
-    if (root["lamda"]) LINELOC_RETURN_IF_ERROR(GetDouble(path, root, "lamda", &settings->lamda_rad));
+    if (root["iterations"])
+      LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "iterations", &settings->iterations));
+    if (root["per_inliers"])
+      LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "per_inliers", &settings->per_inliers));
+    if (root["threshold"])
+      LINELOC_RETURN_IF_ERROR(GetDouble(path, root, "threshold", &settings->threshold_px));
+    if (root["lamda"])
+      LINELOC_RETURN_IF_ERROR(GetDouble(path, root, "lamda", &settings->lamda_rad));
   }
   return ValidateCamera(path, *calibration);
 }
@@ -149,23 +176,28 @@ Status ReadCameraCalibration(const std::filesystem::path& path, CameraCalibratio
   LINELOC_RETURN_IF_ERROR(internal::LoadYamlFile(path, &root));
   if (root["projection_parameters"]) return ReadPaperSensorYaml(path, calibration, nullptr);
   if (root["intrinsics"]) return ReadKalibrCamera(path, calibration);
-  return Status::ParseError(path, 0,
-                            "not a camera file: expected Kalibr keys (intrinsics, resolution, T_BS) "
-                            "or the paper's (projection_parameters, distortion_parameters)");
+  return Status::ParseError(
+      path, 0,
+      "not a camera file: expected Kalibr keys (intrinsics, resolution, T_BS) "
+      "or the paper's (projection_parameters, distortion_parameters)");
 }
 
 Status WriteKalibrCamera(const std::filesystem::path& path, const CameraCalibration& calibration) {
   const Camera& c = calibration.camera;
   const Eigen::Matrix4d t = calibration.body_from_cam.Matrix();
-  std::string out = "%YAML:1.0\nsensor_type: camera\ncomment: written by lineloc\nT_BS:\n  cols: 4\n  rows: 4\n  data: [";
+  std::string out =
+      "%YAML:1.0\nsensor_type: camera\ncomment: written by lineloc\nT_BS:\n  cols: 4\n  rows: 4\n  "
+      "data: [";
   char buffer[128];
   for (int i = 0; i < 16; ++i) {
     std::snprintf(buffer, sizeof(buffer), "%s%.12g", i ? ", " : "", t(i / 4, i % 4));
     out += buffer;
   }
-  std::snprintf(buffer, sizeof(buffer), "]\nresolution: [%d, %d]\ncamera_model: pinhole\n", c.width, c.height);
+  std::snprintf(buffer, sizeof(buffer), "]\nresolution: [%d, %d]\ncamera_model: pinhole\n", c.width,
+                c.height);
   out += buffer;
-  std::snprintf(buffer, sizeof(buffer), "intrinsics: [%.12g, %.12g, %.12g, %.12g]\n", c.fx, c.fy, c.cx, c.cy);
+  std::snprintf(buffer, sizeof(buffer), "intrinsics: [%.12g, %.12g, %.12g, %.12g]\n", c.fx, c.fy,
+                c.cx, c.cy);
   out += buffer;
   out += std::string("distortion_model: ") + DistortionModelName(c.distortion) + "\n";
   std::snprintf(buffer, sizeof(buffer), "distortion_coefficients: [%.12g, %.12g, %.12g, %.12g]\n",

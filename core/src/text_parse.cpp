@@ -9,7 +9,8 @@ namespace lineloc::core::internal {
 
 Status LineReader::Open() {
   std::error_code ec;
-  if (!std::filesystem::exists(path_, ec)) return Status::NotFound(path_.string() + ": no such file");
+  if (!std::filesystem::exists(path_, ec))
+    return Status::NotFound(path_.string() + ": no such file");
   if (std::filesystem::is_directory(path_, ec)) {
     return Status::InvalidArgument(path_.string() + ": is a directory, expected a file");
   }
@@ -62,7 +63,7 @@ Status ParseNumbers(const LineReader& reader, const std::string& line, size_t ex
     std::string expected = std::to_string(expected_min);
     if (expected_max != expected_min) {
       expected += expected_max == static_cast<size_t>(-1) ? " or more"
-                                                         : " to " + std::to_string(expected_max);
+                                                          : " to " + std::to_string(expected_max);
     }
     return reader.Error("expected " + expected + " numbers, got " + std::to_string(fields.size()));
   }

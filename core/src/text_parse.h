@@ -1,12 +1,12 @@
 #pragma once
 
+#include "lineloc/core/status.h"
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "lineloc/core/status.h"
 
 namespace lineloc::core::internal {
 

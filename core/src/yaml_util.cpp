@@ -1,9 +1,9 @@
 #include "yaml_util.h"
 
+#include "lineloc/core/io.h"
+
 #include <cmath>
 #include <regex>
-
-#include "lineloc/core/io.h"
 
 namespace lineloc::core::internal {
 
@@ -17,7 +17,8 @@ Status LoadYamlFile(const std::filesystem::path& path, YAML::Node* root) {
   } catch (const YAML::Exception& e) {
     return Status::ParseError(path, e.mark.line + 1, "invalid YAML: " + e.msg);
   }
-  if (!root->IsMap()) return Status::ParseError(path, 0, "expected a YAML mapping at the top level");
+  if (!root->IsMap())
+    return Status::ParseError(path, 0, "expected a YAML mapping at the top level");
   return Status::Ok();
 }
 
@@ -27,7 +28,8 @@ namespace {
 
 Status Missing(const std::filesystem::path& path, const YAML::Node& parent, const std::string& key,
                const std::string& expected) {
-  return Status::ParseError(path, LineOf(parent), "missing key '" + key + "', expected " + expected);
+  return Status::ParseError(path, LineOf(parent),
+                            "missing key '" + key + "', expected " + expected);
 }
 
 bool ScalarToDouble(const YAML::Node& node, double* v) {
@@ -42,8 +44,8 @@ bool ScalarToDouble(const YAML::Node& node, double* v) {
 
 }  // namespace
 
-Status GetDouble(const std::filesystem::path& path, const YAML::Node& parent, const std::string& key,
-                 double* value) {
+Status GetDouble(const std::filesystem::path& path, const YAML::Node& parent,
+                 const std::string& key, double* value) {
   const YAML::Node node = parent[key];
   if (!node) return Missing(path, parent, key, "a number");
   if (!ScalarToDouble(node, value)) {
@@ -79,21 +81,23 @@ Status GetDoubles(const std::filesystem::path& path, const YAML::Node& parent,
   const YAML::Node node = parent[key];
   if (!node) return Missing(path, parent, key, "a list of " + std::to_string(count) + " numbers");
   if (!node.IsSequence() || node.size() != count) {
-    return Status::ParseError(path, LineOf(node), "'" + key + "' must be a list of " +
-                                                      std::to_string(count) + " numbers");
+    return Status::ParseError(
+        path, LineOf(node),
+        "'" + key + "' must be a list of " + std::to_string(count) + " numbers");
   }
   values->resize(count);
   for (size_t i = 0; i < count; ++i) {
     if (!ScalarToDouble(node[i], &(*values)[i])) {
-      return Status::ParseError(path, LineOf(node), "'" + key + "' entry " + std::to_string(i + 1) +
-                                                        " must be a finite number");
+      return Status::ParseError(
+          path, LineOf(node),
+          "'" + key + "' entry " + std::to_string(i + 1) + " must be a finite number");
     }
   }
   return Status::Ok();
 }
 
-Status GetMatrix(const std::filesystem::path& path, const YAML::Node& parent, const std::string& key,
-                 int rows, int cols, std::vector<double>* row_major) {
+Status GetMatrix(const std::filesystem::path& path, const YAML::Node& parent,
+                 const std::string& key, int rows, int cols, std::vector<double>* row_major) {
   const YAML::Node node = parent[key];
   const std::string shape = std::to_string(rows) + "x" + std::to_string(cols);
   if (!node) return Missing(path, parent, key, "a " + shape + " matrix");
@@ -105,8 +109,9 @@ Status GetMatrix(const std::filesystem::path& path, const YAML::Node& parent, co
   LINELOC_RETURN_IF_ERROR(GetInt(path, node, "rows", &r));
   LINELOC_RETURN_IF_ERROR(GetInt(path, node, "cols", &c));
   if (r != rows || c != cols) {
-    return Status::ParseError(path, LineOf(node), "'" + key + "' is " + std::to_string(r) + "x" +
-                                                      std::to_string(c) + ", expected " + shape);
+    return Status::ParseError(
+        path, LineOf(node),
+        "'" + key + "' is " + std::to_string(r) + "x" + std::to_string(c) + ", expected " + shape);
   }
   return GetDoubles(path, node, "data", rows * cols, row_major);
 }
@@ -118,8 +123,9 @@ Status CheckKnownKeys(const std::filesystem::path& path, const YAML::Node& node,
     if (!known.count(key)) {
       std::string list;
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      return Status::ParseError(path, LineOf(entry.first),
-                                "unknown key '" + key + "' in " + where + "; expected one of: " + list);
+      return Status::ParseError(
+          path, LineOf(entry.first),
+          "unknown key '" + key + "' in " + where + "; expected one of: " + list);
     }
   }
   return Status::Ok();

@@ -1,11 +1,11 @@
 // The lineloc executable end to end: output and exit codes.
+#include "lineloc/app/describe.h"
+
+#include "run_lineloc.h"
+#include "test_support.h"
 #include <gtest/gtest.h>
 
 #include <string>
-
-#include "lineloc/app/describe.h"
-#include "run_lineloc.h"
-#include "test_support.h"
 
 namespace lineloc::app {
 namespace {
@@ -75,7 +75,8 @@ TEST(CliPnp, CorridorPairsAndPairsFromAnotherMap) {
   CommandRun run = RunLineloc("pnp --pairs " + pairs + " --camera " + camera + " --map " +
                               (DataDir() / "corridors/line_3d.txt").string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("map lines fully in view: 451 of 1547"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("map lines fully in view: 451 of 1547"), std::string::npos)
+      << run.output;
   run = RunLineloc("pnp --pairs " + pairs + " --camera " + camera + " --map " +
                    (DataDir() / "euroc/V1_room/line_3d.txt").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;

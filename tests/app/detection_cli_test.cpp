@@ -1,13 +1,13 @@
 // `lineloc detect` end to end on a real EuRoC frame, and its bad-input errors.
+#include "lineloc/core/io.h"
+
+#include "run_lineloc.h"
+#include "test_support.h"
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 #include <string>
-
-#include "lineloc/core/io.h"
-#include "run_lineloc.h"
-#include "test_support.h"
 
 namespace lineloc::app {
 namespace {
@@ -18,7 +18,9 @@ using lineloc::testing::TempDir;
 
 using DetectRun = lineloc::testing::CommandRun;
 
-DetectRun RunDetect(const std::string& args) { return lineloc::testing::RunLineloc("detect " + args); }
+DetectRun RunDetect(const std::string& args) {
+  return lineloc::testing::RunLineloc("detect " + args);
+}
 
 fs::path MicroCam0() { return DataDir() / "euroc_v101_micro/mav0/cam0"; }
 
@@ -31,10 +33,9 @@ TEST(DetectCli, WritesLinesAndOverlayForARealFrame) {
   LINELOC_REQUIRE_DATA();
   const fs::path dir = TempDir("detect_cli_image");
   const fs::path image = FirstFrame();
-  const DetectRun run = RunDetect("--image " + image.string() + " --camera " +
-                                  (MicroCam0() / "sensor.yaml").string() + " --out " +
-                                  (dir / "lines").string() + " --overlay " +
-                                  (dir / "overlay").string());
+  const DetectRun run = RunDetect(
+      "--image " + image.string() + " --camera " + (MicroCam0() / "sensor.yaml").string() +
+      " --out " + (dir / "lines").string() + " --overlay " + (dir / "overlay").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::vector<core::Segment2d> lines;
   ASSERT_TRUE(core::ReadLines2d(dir / "lines" / (image.stem().string() + ".txt"), &lines).ok());
@@ -84,8 +85,8 @@ TEST(DetectCli, ImageSizeMustMatchTheCamera) {
   ASSERT_NE(yaml.find(from), std::string::npos);
   yaml.replace(yaml.find(from), from.size(), "resolution: [640, 480]");
   const fs::path camera = lineloc::testing::WriteFile(dir, "sensor.yaml", yaml);
-  const DetectRun run = RunDetect("--image " + FirstFrame().string() + " --camera " +
-                                  camera.string());
+  const DetectRun run =
+      RunDetect("--image " + FirstFrame().string() + " --camera " + camera.string());
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("752x480"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("640x480"), std::string::npos) << run.output;

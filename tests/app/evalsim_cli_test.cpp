@@ -1,15 +1,14 @@
 // lineloc eval / simulate end to end: outputs and exit codes.
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/io.h"
+
+#include "run_lineloc.h"
+#include "test_support.h"
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <string>
 #include <utility>
-
-#include <nlohmann/json.hpp>
-
-#include "lineloc/core/dataset.h"
-#include "lineloc/core/io.h"
-#include "run_lineloc.h"
-#include "test_support.h"
 
 namespace lineloc::app {
 namespace {
@@ -43,12 +42,12 @@ TEST(EvalSimCli, SimulateThenEvalThePriorOnRealData) {
   EXPECT_NE(text.find("translation (m)"), std::string::npos) << text;
   // The protocol through the commands: track from the synthetic PnP pairs, score without alignment.
   const std::string tracked = (out / "tracked.tum").string();
-  std::tie(code, text) = Lineloc("track --dataset " + out.string() + " --map " +
-                                 (euroc / "V1_room/line_3d.txt").string() + " --init pnp:" +
-                                 (out / "pnp_pairs.json").string() + " --out " + tracked);
+  std::tie(code, text) = Lineloc(
+      "track --dataset " + out.string() + " --map " + (euroc / "V1_room/line_3d.txt").string() +
+      " --init pnp:" + (out / "pnp_pairs.json").string() + " --out " + tracked);
   ASSERT_EQ(code, 0) << text;
-  std::tie(code, text) = Lineloc("eval --est " + tracked + " --gt " + (out / "groundtruth.tum").string() +
-                                 " --rpe 5 --json " + json);
+  std::tie(code, text) = Lineloc("eval --est " + tracked + " --gt " +
+                                 (out / "groundtruth.tum").string() + " --rpe 5 --json " + json);
   EXPECT_EQ(code, 0) << text;
   std::string json_text;
   ASSERT_TRUE(core::ReadFileToString(json, &json_text).ok());
@@ -76,21 +75,22 @@ TEST(EvalSimCli, BadInputExitsWithTwo) {
   EXPECT_EQ(code, 2);
   EXPECT_NE(text.find("do not overlap in time"), std::string::npos) << text;
   const auto dir = lineloc::testing::TempDir("evalsim_cli_bad");
-  const auto unsorted = lineloc::testing::WriteFile(dir, "unsorted.tum", "2 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n");
+  const auto unsorted =
+      lineloc::testing::WriteFile(dir, "unsorted.tum", "2 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n");
   std::tie(code, text) = Lineloc("eval --est " + unsorted.string() + " --gt " + v102);
   EXPECT_EQ(code, 2);
   EXPECT_NE(text.find("unsorted.tum:2"), std::string::npos) << text;
   std::tie(code, text) = Lineloc("eval --est " + v102 + " --gt " + v102 + " --align sim4");
   EXPECT_EQ(code, 2);
-  std::tie(code, text) = Lineloc("simulate --gt " + v102 + " --map " + unsorted.string() +
-                                 " --camera " + (euroc / "cam0_sensor.yaml").string() + " --out " +
-                                 (dir / "x").string());
+  std::tie(code, text) =
+      Lineloc("simulate --gt " + v102 + " --map " + unsorted.string() + " --camera " +
+              (euroc / "cam0_sensor.yaml").string() + " --out " + (dir / "x").string());
   EXPECT_EQ(code, 2);
   EXPECT_NE(text.find("unsorted.tum:1"), std::string::npos) << text;
-  std::tie(code, text) = Lineloc("simulate --gt " + v102 + " --map " +
-                                 (euroc / "V1_room/line_3d.txt").string() + " --camera " +
-                                 (euroc / "cam0_sensor.yaml").string() +
-                                 " --observation-probability 1.5 --out " + (dir / "x").string());
+  std::tie(code, text) =
+      Lineloc("simulate --gt " + v102 + " --map " + (euroc / "V1_room/line_3d.txt").string() +
+              " --camera " + (euroc / "cam0_sensor.yaml").string() +
+              " --observation-probability 1.5 --out " + (dir / "x").string());
   EXPECT_EQ(code, 2);
   EXPECT_NE(text.find("observation_probability"), std::string::npos) << text;
 }

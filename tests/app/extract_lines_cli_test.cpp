@@ -1,14 +1,14 @@
 // `lineloc extract-lines` end to end: output file, summary, exit codes for bad input.
+#include "lineloc/core/extraction/point_cloud.h"
+#include "lineloc/core/extraction/synthetic_cloud.h"
+#include "lineloc/core/io.h"
+
+#include "run_lineloc.h"
+#include "test_support.h"
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
-
-#include "lineloc/core/io.h"
-#include "lineloc/core/point_cloud.h"
-#include "lineloc/core/synthetic_cloud.h"
-#include "run_lineloc.h"
-#include "test_support.h"
 
 namespace lineloc::app {
 namespace {
@@ -23,8 +23,8 @@ TEST(CliExtractLines, RoomCloudGivesALineMapAndASummary) {
   const auto dir = lineloc::testing::TempDir("cli_extract");
   const core::SyntheticScene scene = core::MakeRoomScene();
   ASSERT_TRUE(core::WritePointCloud(dir / "room.ply", core::SampleScene(scene, 150000, {})).ok());
-  const ExtractRun run = RunExtractLines("--cloud " + (dir / "room.ply").string() + " --voxel 0.03 --out " +
-                                         (dir / "line_3d.txt").string());
+  const ExtractRun run = RunExtractLines("--cloud " + (dir / "room.ply").string() +
+                                         " --voxel 0.03 --out " + (dir / "line_3d.txt").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* text : {"[1/7] check ... done", "[7/7] merge ... done", "points in:      150000",
                            "planes:", "segments out:", "normals"}) {
@@ -40,7 +40,8 @@ TEST(CliExtractLines, BadInputExitsWithTwo) {
   const std::string out = " --out " + (dir / "out.txt").string();
   ExtractRun run = RunExtractLines("--cloud " + (dir / "missing.pcd").string() + out);
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("missing.pcd: no such point cloud file"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("missing.pcd: no such point cloud file"), std::string::npos)
+      << run.output;
   const auto garbage = lineloc::testing::WriteFile(dir, "garbage.pcd", "not a cloud\n");
   run = RunExtractLines("--cloud " + garbage.string() + out);
   EXPECT_EQ(run.exit_code, 2);

@@ -1,14 +1,14 @@
 // BENCHMARKS.md C, GUI part: pairs labelled by simulated clicks on a synthetic frame (the
 // sample sequence, started from a wrong pose) are autosaved and give back the true pose.
+#include "lineloc/app/gui/debug_session.h"
+#include "lineloc/app/gui/gui_app.h"
+#include "lineloc/core/pnp/pnp.h"
+#include "lineloc/core/sensor_yaml.h"
+
+#include "test_support.h"
 #include <gtest/gtest.h>
 
 #include <vector>
-
-#include "lineloc/app/gui/debug_session.h"
-#include "lineloc/app/gui/gui_app.h"
-#include "lineloc/core/pnp.h"
-#include "lineloc/core/sensor_yaml.h"
-#include "test_support.h"
 
 namespace lineloc::app::gui {
 namespace {
@@ -32,7 +32,8 @@ std::vector<Click> PlanClicks(const DebugSession& session, const core::Rigid3d& 
       for (const auto& u : used) seen |= (u - p).norm() < 0.3;
       const Eigen::Vector3d a = result->cam_from_map * p, b = true_cam_from_map * p;
       if (seen || a.z() < 0.3 || b.z() < 0.3) continue;
-      const Eigen::Vector2d pa = camera.UndistortedPixelFromCam(a), pb = camera.UndistortedPixelFromCam(b);
+      const Eigen::Vector2d pa = camera.UndistortedPixelFromCam(a),
+                            pb = camera.UndistortedPixelFromCam(b);
       if (!camera.InImage(pa, -30) || !camera.InImage(pb, -30)) continue;
       clicks.push_back({pa, pb});
       used.push_back(p);
@@ -49,7 +50,8 @@ TEST(GuiLabelling, SimulatedClicksRecoverTheTruePose) {
   TrackInputs inputs;
   ASSERT_TRUE(LoadTrackInputs(args, &inputs).ok());
   const core::Rigid3d true_map_from_body = inputs.initial_map_from_body;
-  const core::Rigid3d true_cam_from_map = (true_map_from_body * inputs.dataset.body_from_cam()).Inverse();
+  const core::Rigid3d true_cam_from_map =
+      (true_map_from_body * inputs.dataset.body_from_cam()).Inverse();
   // Start 25 cm and 4 degrees off, so the overlay is visibly wrong.
   inputs.initial_map_from_body =
       true_map_from_body * core::Rigid3d(core::QuaternionFromAxisAngle({0.0, 0.07, 0.0}),
@@ -83,11 +85,13 @@ TEST(GuiLabelling, SimulatedClicksRecoverTheTruePose) {
   ASSERT_TRUE(core::ReadCameraCalibration(args.dataset + "/camera.yaml", &calibration).ok());
   core::Rigid3d cam_from_map;
   core::PnpSummary summary;
-  const core::Status solved = core::SolvePnp(pairs, calibration.camera, core::PnpOptions(), &cam_from_map, &summary);
+  const core::Status solved =
+      core::SolvePnp(pairs, calibration.camera, core::PnpOptions(), &cam_from_map, &summary);
   ASSERT_TRUE(solved.ok()) << solved.message();
   EXPECT_LT(core::TranslationDistance(cam_from_map.Inverse(), true_cam_from_map.Inverse()), 0.03)
       << summary.BriefReport();
-  EXPECT_LT(core::RotationDistanceDeg(cam_from_map, true_cam_from_map), 0.5) << summary.BriefReport();
+  EXPECT_LT(core::RotationDistanceDeg(cam_from_map, true_cam_from_map), 0.5)
+      << summary.BriefReport();
   EXPECT_LT(summary.rms_px_refined, 1.5);
 }
 

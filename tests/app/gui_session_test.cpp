@@ -1,14 +1,14 @@
 // The GUI's model: stepping, live re-runs from the saved state, and the headless GUI end to end.
+#include "lineloc/app/gui/debug_session.h"
+#include "lineloc/app/gui/gui_scenes.h"
+#include "lineloc/render/image.h"
+
+#include "run_lineloc.h"
+#include "test_support.h"
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <set>
-
-#include "lineloc/app/gui/debug_session.h"
-#include "lineloc/app/gui/gui_scenes.h"
-#include "lineloc/render/image.h"
-#include "run_lineloc.h"
-#include "test_support.h"
 
 namespace lineloc::app::gui {
 namespace {
@@ -46,14 +46,16 @@ TEST(DebugSession, RerunIsDeterministicAndDropsLaterFrames) {
   const core::FrameResult first = *session.Result(4);
   session.Rerun(session.options());
   EXPECT_EQ(session.tracked(), 5) << "frames after the re-run one depended on the old result";
-  EXPECT_LT(core::TranslationDistance(session.Result(4)->map_from_body, first.map_from_body), 1e-12);
+  EXPECT_LT(core::TranslationDistance(session.Result(4)->map_from_body, first.map_from_body),
+            1e-12);
   EXPECT_EQ(session.Result(4)->trace.final_matches.size(), first.trace.final_matches.size());
   core::TrackerOptions tight = session.options();
   tight.matcher.max_distance_px = 2.0;
   session.Rerun(tight);
   EXPECT_LT(session.Result(4)->trace.pairs_before_refinement, first.trace.pairs_before_refinement);
   session.Rerun(session.inputs().options);
-  EXPECT_LT(core::TranslationDistance(session.Result(4)->map_from_body, first.map_from_body), 1e-12);
+  EXPECT_LT(core::TranslationDistance(session.Result(4)->map_from_body, first.map_from_body),
+            1e-12);
   ASSERT_TRUE(session.GoTo(6).ok());
   EXPECT_EQ(session.tracked(), 7);
 }
@@ -78,7 +80,8 @@ TEST(GuiScenes, ImageViewColoursMatchedAndUnmatchedLines) {
 TEST(GuiHeadless, ScreenshotOfTheSample) {
   const auto dir = lineloc::testing::TempDir("gui_headless");
   const auto png = dir / "gui.png";
-  const auto run = lineloc::testing::RunLineloc("gui --frame 20 --size 960x600 --screenshot " + png.string());
+  const auto run =
+      lineloc::testing::RunLineloc("gui --frame 20 --size 960x600 --screenshot " + png.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   render::Image image;
   std::string error;
@@ -91,7 +94,8 @@ TEST(GuiHeadless, ScreenshotOfTheSample) {
     colours.insert(image.pixels[i] << 16 | image.pixels[i + 1] << 8 | image.pixels[i + 2]);
   }
   EXPECT_GT(colours.size(), 50u);
-  const auto bad = lineloc::testing::RunLineloc("gui --dataset /nonexistent --map /nonexistent --screenshot " + png.string());
+  const auto bad = lineloc::testing::RunLineloc(
+      "gui --dataset /nonexistent --map /nonexistent --screenshot " + png.string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }
 
@@ -108,10 +112,10 @@ TEST(GuiWindow, RunsUnderXvfb) {
   if (!have_display && !have_xvfb) GTEST_SKIP() << "no display and no xvfb-run";
   const auto dir = lineloc::testing::TempDir("gui_window");
   const auto png = dir / "window.png";
-  const std::string args = "gui --backend glfw --frames 4 --size 1024x640 --screenshot " + png.string();
-  const auto run = have_display
-                       ? lineloc::testing::RunLineloc(args)
-                       : lineloc::testing::RunLineloc("__xvfb__ " + args);
+  const std::string args =
+      "gui --backend glfw --frames 4 --size 1024x640 --screenshot " + png.string();
+  const auto run = have_display ? lineloc::testing::RunLineloc(args)
+                                : lineloc::testing::RunLineloc("__xvfb__ " + args);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   render::Image image;
   std::string error;

@@ -2,7 +2,7 @@
 // bad inputs: missing frames, a prior that does not cover the sequence, an empty map.
 #include "lineloc/core/io.h"
 #include "lineloc/core/sensor_yaml.h"
-#include "lineloc/core/synthetic_scene.h"
+#include "lineloc/core/tracking/synthetic_scene.h"
 
 #include "run_lineloc.h"
 #include "test_support.h"

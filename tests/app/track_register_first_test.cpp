@@ -1,12 +1,12 @@
 // `lineloc track --register-first`: a start 3 degrees / 10 cm off, which plain tracking does not
 // recover from, is registered on the first frame (wide basin) and then tracks.
+#include "lineloc/core/io.h"
+
+#include "run_lineloc.h"
+#include "test_support.h"
 #include <gtest/gtest.h>
 
 #include <cstdio>
-
-#include "lineloc/core/io.h"
-#include "run_lineloc.h"
-#include "test_support.h"
 
 namespace lineloc::app {
 namespace {
@@ -27,18 +27,20 @@ TEST(TrackRegisterFirst, RecoversARoughStart) {
   core::Trajectory start;
   // Turned 3 degrees about the vertical in place, and moved 10 cm.
   const core::Rigid3d& true_start = truth.poses[0].pose;
-  const core::Rigid3d rough(core::QuaternionFromAxisAngle({0, 0, 3.0 * core::kDegToRad}) * true_start.rotation,
-                            true_start.translation + Eigen::Vector3d(0.07, -0.07, 0.02));
+  const core::Rigid3d rough(
+      core::QuaternionFromAxisAngle({0, 0, 3.0 * core::kDegToRad}) * true_start.rotation,
+      true_start.translation + Eigen::Vector3d(0.07, -0.07, 0.02));
   start.poses.push_back({truth.poses[0].time_s, rough});
   ASSERT_TRUE(core::WriteTumTrajectory(dir / "start.tum", start).ok());
-  const std::string args = "track --dataset " + sequence + " --map " + std::string(LINELOC_SOURCE_DIR) +
-                           "/assets/sample/room_lines.txt --max-frames 40 --init tum:" +
-                           (dir / "start.tum").string();
+  const std::string args =
+      "track --dataset " + sequence + " --map " + std::string(LINELOC_SOURCE_DIR) +
+      "/assets/sample/room_lines.txt --max-frames 40 --init tum:" + (dir / "start.tum").string();
   const auto plain = lineloc::testing::RunLineloc(args);
   const auto registered = lineloc::testing::RunLineloc(args + " --register-first");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   ASSERT_EQ(registered.exit_code, 0) << registered.output;
-  EXPECT_NE(registered.output.find("first frame registered"), std::string::npos) << registered.output;
+  EXPECT_NE(registered.output.find("first frame registered"), std::string::npos)
+      << registered.output;
   const double plain_rmse = RmseFromSummary(plain.output);
   const double registered_rmse = RmseFromSummary(registered.output);
   EXPECT_GT(plain_rmse, 0.1) << plain.output;

@@ -1,13 +1,12 @@
 // Line detectors on a synthetic image with known edges, and on a real EuRoC frame.
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/detection/line_detector.h"
+
+#include "test_support.h"
 #include <gtest/gtest.h>
-
-#include <fstream>
-
 #include <opencv2/imgproc.hpp>
 
-#include "lineloc/core/dataset.h"
-#include "lineloc/core/line_detector.h"
-#include "test_support.h"
+#include <fstream>
 
 namespace lineloc::core {
 namespace {

@@ -1,8 +1,8 @@
 // Post-processing of detected segments on synthetic segments with known answers.
-#include <gtest/gtest.h>
-
 #include "lineloc/core/config.h"
-#include "lineloc/core/line_detector.h"
+#include "lineloc/core/detection/line_detector.h"
+
+#include <gtest/gtest.h>
 
 namespace lineloc::core {
 namespace {
@@ -30,7 +30,8 @@ TEST(DetectionPostprocess, MergesChainsOfFragmentsInAnyOrder) {
   std::vector<Segment2d> pieces;
   for (int k = 4; k >= 0; --k) {
     const double a = 50.0 * k, b = 50.0 * k + 45.0 - k;
-    pieces.push_back(k % 2 ? Seg(b, 0.1 * b + 5, a, 0.1 * a + 5) : Seg(a, 0.1 * a + 5, b, 0.1 * b + 5));
+    pieces.push_back(k % 2 ? Seg(b, 0.1 * b + 5, a, 0.1 * a + 5)
+                           : Seg(a, 0.1 * a + 5, b, 0.1 * b + 5));
   }
   const std::vector<Segment2d> merged = MergeCollinearSegments(pieces, options);
   ASSERT_EQ(merged.size(), 1u);
@@ -113,9 +114,10 @@ namespace lineloc::core {
 namespace {
 
 TEST(DetectionPostprocess, ClipsSegmentsToTheImageBox) {
-  const std::vector<Segment2d> clipped = ClipSegmentsToBox(
-      {Segment2d({-50, 10}, {50, 10}), Segment2d({-10, -10}, {-5, -1}), Segment2d({5, 5}, {20, 30})},
-      0, 0, 100, 100);
+  const std::vector<Segment2d> clipped =
+      ClipSegmentsToBox({Segment2d({-50, 10}, {50, 10}), Segment2d({-10, -10}, {-5, -1}),
+                         Segment2d({5, 5}, {20, 30})},
+                        0, 0, 100, 100);
   ASSERT_EQ(clipped.size(), 2u);
   EXPECT_NEAR(clipped[0].p1.x(), 0.0, 1e-12);
   EXPECT_NEAR(clipped[0].p2.x(), 50.0, 1e-12);

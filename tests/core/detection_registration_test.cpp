@@ -1,15 +1,15 @@
 // Single-frame registration (coarse chamfer alignment + point-to-line refinement) on synthetic
 // scenes with known answers, and on a real EuRoC frame.
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/detection/line_detector.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/registration/registration.h"
+#include "lineloc/core/tracking/synthetic_scene.h"
+
+#include "test_support.h"
 #include <gtest/gtest.h>
 
 #include <random>
-
-#include "lineloc/core/dataset.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/line_detector.h"
-#include "lineloc/core/registration.h"
-#include "lineloc/core/synthetic_scene.h"
-#include "test_support.h"
 
 namespace lineloc::core {
 namespace {
@@ -119,14 +119,14 @@ TEST(Registration, LeavesThePoseWithoutLines) {
   const Scene scene = MakeScene();
   Rigid3d pose = scene.cam_from_map;
   RegistrationSummary summary;
-  ASSERT_TRUE(RegisterFrame(scene.map, scene.camera, {}, RegistrationOptions(), &pose, &summary).ok());
+  ASSERT_TRUE(
+      RegisterFrame(scene.map, scene.camera, {}, RegistrationOptions(), &pose, &summary).ok());
   EXPECT_LT(TranslationDistance(pose, scene.cam_from_map), 1e-12);
   EXPECT_EQ(summary.final_pairs, 0);
 }
 
 }  // namespace
 }  // namespace lineloc::core
-
 
 namespace lineloc::core {
 namespace {
@@ -154,9 +154,9 @@ TEST(RegistrationReal, RealFrameFromThreeDegreesAndTenCentimetres) {
   for (int trial = 0; trial < 2; ++trial) {
     Rigid3d cam_from_map = Perturb(map_from_cam_gt.Inverse(), 3.0, 0.10, &rng);
     RegistrationSummary summary;
-    ASSERT_TRUE(RegisterFrame(map, dataset.camera(), lines, RegistrationOptions(), &cam_from_map,
-                              &summary)
-                    .ok());
+    ASSERT_TRUE(
+        RegisterFrame(map, dataset.camera(), lines, RegistrationOptions(), &cam_from_map, &summary)
+            .ok());
     EXPECT_LT(TranslationDistance(cam_from_map.Inverse(), map_from_cam_gt), 0.05)
         << summary.BriefReport();
     EXPECT_LT(RotationDistanceDeg(cam_from_map.Inverse(), map_from_cam_gt), 1.0)

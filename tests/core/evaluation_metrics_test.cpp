@@ -1,13 +1,12 @@
 // ATE / RPE / alignment / association against hand-computed answers (evo's definitions).
+#include "lineloc/core/evaluation/evaluation.h"
+
+#include "test_support.h"
 #include <gtest/gtest.h>
-
-#include <cmath>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "lineloc/core/evaluation.h"
-#include "test_support.h"
+#include <cmath>
 
 namespace lineloc::core {
 namespace {
@@ -21,9 +20,9 @@ Trajectory Loop(int n = 100) {
   Trajectory t;
   for (int i = 0; i < n; ++i) {
     const double a = 0.0628 * i;
-    t.poses.push_back({0.1 * i, Rigid3d(Yaw(a * kRadToDeg),
-                                        Eigen::Vector3d(2 * std::cos(a), 2 * std::sin(a),
-                                                        0.5 * std::sin(2 * a)))});
+    t.poses.push_back(
+        {0.1 * i, Rigid3d(Yaw(a * kRadToDeg), Eigen::Vector3d(2 * std::cos(a), 2 * std::sin(a),
+                                                              0.5 * std::sin(2 * a)))});
   }
   return t;
 }
@@ -91,7 +90,7 @@ TEST(EvaluationAte, WorldRotationGivesHandComputedErrors) {
   // errors: 0, sqrt2, sqrt2, 0 (the z axis is fixed by a rotation about z)
   EXPECT_NEAR(r->translation_errors_m[1], std::sqrt(2.0), 1e-9);
   EXPECT_NEAR(r->translation_errors_m[3], 0.0, 1e-9);
-  EXPECT_NEAR(r->ate_translation_m.rmse, 1.0, 1e-9);                 // sqrt((0+2+2+0)/4)
+  EXPECT_NEAR(r->ate_translation_m.rmse, 1.0, 1e-9);  // sqrt((0+2+2+0)/4)
   EXPECT_NEAR(r->ate_translation_m.mean, std::sqrt(2.0) / 2, 1e-9);
   EXPECT_NEAR(r->ate_rotation_deg.rmse, 90.0, 1e-6);
   options.alignment = AlignmentMode::kSe3;
@@ -167,8 +166,16 @@ TEST(EvaluationRpe, ScaleErrorOnAStraightLine) {
   // Estimate travels 1.1 m per reference metre: over 5 m the relative error is 0.5 m.
   const Trajectory gt = Line(1.0, 0.0), est = Line(1.1, 0.0);
   const RelativeError all = ComputeRelativeError(
-      [&] { std::vector<Rigid3d> v; for (auto& p : gt.poses) v.push_back(p.pose); return v; }(),
-      [&] { std::vector<Rigid3d> v; for (auto& p : est.poses) v.push_back(p.pose); return v; }(),
+      [&] {
+        std::vector<Rigid3d> v;
+        for (auto& p : gt.poses) v.push_back(p.pose);
+        return v;
+      }(),
+      [&] {
+        std::vector<Rigid3d> v;
+        for (auto& p : est.poses) v.push_back(p.pose);
+        return v;
+      }(),
       5.0, 0.1, true);
   EXPECT_EQ(all.translation_m.count, 6);  // starts 0..5
   EXPECT_NEAR(all.translation_m.rmse, 0.5, 1e-9);
@@ -242,7 +249,8 @@ TEST(EvaluationFrames, GroundTruthInAnotherFrameIsFlagged) {
   EXPECT_TRUE(json["frame_mismatch"].get<bool>());
   // A tracked estimate with a few centimetres of noise is not flagged.
   est = gt;
-  for (size_t i = 0; i < est.size(); ++i) est.poses[i].pose.translation.x() += 0.03 * std::sin(1.7 * i);
+  for (size_t i = 0; i < est.size(); ++i)
+    est.poses[i].pose.translation.x() += 0.03 * std::sin(1.7 * i);
   r = EvaluateTrajectory(est, gt, options);
   ASSERT_TRUE(r.ok());
   EXPECT_FALSE(r->frame_check.mismatch) << r->frame_check.message;

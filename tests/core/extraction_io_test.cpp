@@ -1,14 +1,14 @@
 // Point cloud reading (PCD, PLY), bad input, and ExtractLines input checks.
+#include "lineloc/core/config.h"
+#include "lineloc/core/extraction/line_extraction.h"
+#include "lineloc/core/extraction/point_cloud.h"
+#include "lineloc/core/extraction/synthetic_cloud.h"
+
+#include "test_support.h"
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
-
-#include "lineloc/core/config.h"
-#include "lineloc/core/line_extraction.h"
-#include "lineloc/core/point_cloud.h"
-#include "lineloc/core/synthetic_cloud.h"
-#include "test_support.h"
 
 namespace lineloc::core {
 namespace {
@@ -64,8 +64,9 @@ TEST(PointCloudIo, AsciiPlyWithOtherPropertiesAndFaces) {
 }
 
 TEST(PointCloudIo, BigEndianDoublePly) {
-  std::string bytes = "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty double x\n"
-                      "property double y\nproperty double z\nend_header\n";
+  std::string bytes =
+      "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty double x\n"
+      "property double y\nproperty double z\nend_header\n";
   for (double v : {1.25, -2.5, 8.0}) {
     char raw[8];
     std::memcpy(raw, &v, 8);

@@ -1,11 +1,11 @@
 // Line extraction on synthetic clouds with known edges (protocol P3 at test scale).
+#include "lineloc/core/extraction/line_extraction.h"
+#include "lineloc/core/extraction/synthetic_cloud.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
-
-#include "lineloc/core/line_extraction.h"
-#include "lineloc/core/synthetic_cloud.h"
 
 namespace lineloc::core {
 namespace {
@@ -63,9 +63,9 @@ TEST(ExtractionRoom, ProgressReportsEveryStageInOrder) {
                            })
                   .ok());
   const std::vector<std::string> expected = {
-      "check<",    "check>",    "voxels<",        "voxels>",        "normals<", "normals>",
-      "planes<",   "planes>",   "contours<",      "contours>",      "intersections<",
-      "intersections>", "merge<", "merge>"};
+      "check<",         "check>",         "voxels<", "voxels>",   "normals<",
+      "normals>",       "planes<",        "planes>", "contours<", "contours>",
+      "intersections<", "intersections>", "merge<",  "merge>"};
   EXPECT_EQ(events, expected);
   ASSERT_EQ(summary.stages.size(), 7u);
   EXPECT_EQ(summary.stages[2].name, "normals");
@@ -75,9 +75,9 @@ TEST(ExtractionAccuracy, MeasureFollowsItsDefinition) {
   LineMap truth;
   truth.segments.push_back({{0, 0, 0}, {1, 0, 0}});
   LineMap extracted;
-  extracted.segments.push_back({{0, 0.04, 0}, {0.5, 0.04, 0}});   // within 5 cm, parallel
-  extracted.segments.push_back({{0.5, 0, 0}, {1, 0.03, 0}});      // 3.4 degrees off: wrong
-  extracted.segments.push_back({{0, 1, 0}, {1, 1, 0}});           // far away: wrong
+  extracted.segments.push_back({{0, 0.04, 0}, {0.5, 0.04, 0}});  // within 5 cm, parallel
+  extracted.segments.push_back({{0.5, 0, 0}, {1, 0.03, 0}});     // 3.4 degrees off: wrong
+  extracted.segments.push_back({{0, 1, 0}, {1, 1, 0}});          // far away: wrong
   const LineMapAccuracy a = EvaluateLineMap(extracted, truth, 0.05, 2.0);
   EXPECT_EQ(a.correct, 1);
   EXPECT_NEAR(a.precision, 1.0 / 3.0, 1e-9);

@@ -1,10 +1,9 @@
-#include <gtest/gtest.h>
-
-#include "euroc_camera.h"
-
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/rigid3.h"
+
+#include "euroc_camera.h"
+#include <gtest/gtest.h>
 
 namespace lineloc::core {
 namespace {
@@ -22,8 +21,9 @@ TEST(Rigid3d, ComposeAndInverse) {
 TEST(Rigid3d, AxisAngleRoundTrip) {
   const Eigen::Vector3d w(0.3, -1.2, 0.7);
   EXPECT_TRUE(AxisAngleFromQuaternion(QuaternionFromAxisAngle(w)).isApprox(w, 1e-12));
-  EXPECT_NEAR(RotationDistanceDeg(QuaternionFromAxisAngle({0, 0, 0.1}), Eigen::Quaterniond::Identity()),
-              0.1 * kRadToDeg, 1e-9);
+  EXPECT_NEAR(
+      RotationDistanceDeg(QuaternionFromAxisAngle({0, 0, 0.1}), Eigen::Quaterniond::Identity()),
+      0.1 * kRadToDeg, 1e-9);
 }
 
 TEST(Rigid3d, OrthonormalizeTypedMatrix) {

@@ -1,10 +1,11 @@
-#include <gtest/gtest.h>
+#include "lineloc/core/io.h"
 
 #include "lineloc/core/config.h"
 #include "lineloc/core/dataset.h"
-#include "lineloc/core/io.h"
 #include "lineloc/core/sensor_yaml.h"
+
 #include "test_support.h"
+#include <gtest/gtest.h>
 
 namespace lineloc::core {
 namespace {
@@ -43,7 +44,8 @@ TEST(LineMapIo, ReportsFileLineAndExpectation) {
   const auto dir = TempDir("linemap_broken");
   const BrokenCase cases[] = {
       {"1 2 3 4 5 6\n1 2 3 4 5\n", "bad.txt:2: expected 6 numbers, got 5"},
-      {"1 2 3 4 5 6\n\n# c\n1 2 3 nan 5 6\n", "bad.txt:4: field 4 is 'nan', expected a finite number"},
+      {"1 2 3 4 5 6\n\n# c\n1 2 3 nan 5 6\n",
+       "bad.txt:4: field 4 is 'nan', expected a finite number"},
       {"1 2 3 4 5 inf\n", "bad.txt:1: field 6 is 'inf'"},
       {"1 2 3 4 5 6 7\n", "bad.txt:1: expected 6 numbers, got 7"},
       {"", "bad.txt: no line segments"},
@@ -136,8 +138,9 @@ TEST(SensorYaml, ReadsKalibrAndPaperFiles) {
 
   CameraCalibration paper;
   PaperSettings settings;
-  ASSERT_TRUE(ReadPaperSensorYaml(DataDir() / "euroc/V1_01_easy/sensor_original.yaml", &paper,
-                                  &settings).ok());
+  ASSERT_TRUE(
+      ReadPaperSensorYaml(DataDir() / "euroc/V1_01_easy/sensor_original.yaml", &paper, &settings)
+          .ok());
   EXPECT_NEAR(paper.camera.fx, 461.6, 1e-9);
   EXPECT_NEAR(settings.threshold_px, 35.0, 1e-12);
   EXPECT_NEAR(settings.lamda_rad, 0.1745, 1e-12);
@@ -158,10 +161,14 @@ TEST(SensorYaml, UnknownKeysAndBadValuesAreReported) {
   CameraCalibration c;
   ASSERT_TRUE(ReadKalibrCamera(WriteFile(dir, "ok.yaml", good), &c).ok());
   Status s = ReadKalibrCamera(WriteFile(dir, "unk.yaml", good + "intrinsic: [1, 2]\n"), &c);
-  EXPECT_NE(s.message().find("unk.yaml:5: unknown key 'intrinsic'"), std::string::npos) << s.message();
-  s = ReadKalibrCamera(WriteFile(dir, "short.yaml", "resolution: [752, 480]\nintrinsics: [1, 2, 3]\n"), &c);
-  EXPECT_NE(s.message().find("'intrinsics' must be a list of 4 numbers"), std::string::npos) << s.message();
-  s = ReadKalibrCamera(WriteFile(dir, "neg.yaml", "resolution: [752, 480]\nintrinsics: [-1, 2, 3, 4]\n"), &c);
+  EXPECT_NE(s.message().find("unk.yaml:5: unknown key 'intrinsic'"), std::string::npos)
+      << s.message();
+  s = ReadKalibrCamera(
+      WriteFile(dir, "short.yaml", "resolution: [752, 480]\nintrinsics: [1, 2, 3]\n"), &c);
+  EXPECT_NE(s.message().find("'intrinsics' must be a list of 4 numbers"), std::string::npos)
+      << s.message();
+  s = ReadKalibrCamera(
+      WriteFile(dir, "neg.yaml", "resolution: [752, 480]\nintrinsics: [-1, 2, 3, 4]\n"), &c);
   EXPECT_NE(s.message().find("focal"), std::string::npos) << s.message();
   s = ReadKalibrCamera(WriteFile(dir, "syntax.yaml", "resolution: [752, 480\nintrinsics: 1\n"), &c);
   EXPECT_NE(s.message().find("invalid YAML"), std::string::npos) << s.message();
@@ -191,7 +198,8 @@ TEST(Dataset, MissingImagesAndNonMonotonicStampsAreReported) {
   EXPECT_NE(s.message().find("does not exist"), std::string::npos) << s.message();
   WriteFile(dir, "mav0/cam0/data.csv", "#timestamp [ns],filename\n100,100.png\n50,100.png\n");
   s = LoadDataset(dir, &d);
-  EXPECT_NE(s.message().find("data.csv:3: timestamp 50 is not after"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("data.csv:3: timestamp 50 is not after"), std::string::npos)
+      << s.message();
   s = LoadDataset(dir / "nothing", &d);
   EXPECT_FALSE(s.ok());
   WriteFile(dir, "mav0/cam0/data.csv", "#timestamp [ns],filename\n");
@@ -206,13 +214,15 @@ TEST(Config, DumpLoadsBackAndUnknownKeysFail) {
   EXPECT_NE(dump.find("check_images_exist: true"), std::string::npos) << dump;
   LinelocConfig loaded;
   ASSERT_TRUE(loaded.Load(WriteFile(dir, "dump.yaml", dump)).ok());
-  ASSERT_TRUE(loaded.Load(WriteFile(dir, "set.yaml", "dataset:\n  check_images_exist: false\n")).ok());
+  ASSERT_TRUE(
+      loaded.Load(WriteFile(dir, "set.yaml", "dataset:\n  check_images_exist: false\n")).ok());
   EXPECT_FALSE(loaded.dataset.check_images_exist);
   Status s = loaded.Load(WriteFile(dir, "unk.yaml", "dataset:\n  check_image_exist: false\n"));
   EXPECT_NE(s.message().find("unk.yaml:2: unknown key 'check_image_exist'"), std::string::npos)
       << s.message();
   s = loaded.Load(WriteFile(dir, "sec.yaml", "datasets:\n  check_images_exist: false\n"));
-  EXPECT_NE(s.message().find("sec.yaml:1: unknown key 'datasets'"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("sec.yaml:1: unknown key 'datasets'"), std::string::npos)
+      << s.message();
   s = loaded.Load(WriteFile(dir, "type.yaml", "dataset:\n  check_images_exist: maybe\n"));
   EXPECT_NE(s.message().find("type.yaml:2: dataset.check_images_exist must be true or false"),
             std::string::npos)

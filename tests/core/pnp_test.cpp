@@ -1,10 +1,11 @@
-#include <gtest/gtest.h>
+#include "lineloc/core/pnp/pnp.h"
 
 #include "lineloc/core/io.h"
-#include "lineloc/core/pnp.h"
 #include "lineloc/core/sensor_yaml.h"
+
 #include "euroc_camera.h"
 #include "test_support.h"
+#include <gtest/gtest.h>
 
 namespace lineloc::core {
 namespace {
@@ -13,9 +14,10 @@ using lineloc::testing::DataDir;
 
 TEST(Pnp, RecoversASyntheticPose) {
   const Camera camera = lineloc::testing::EurocCam0();
-  const Rigid3d cam_from_map(QuaternionFromAxisAngle({0.2, -0.3, 0.1}), Eigen::Vector3d(0.3, -0.2, 4.0));
+  const Rigid3d cam_from_map(QuaternionFromAxisAngle({0.2, -0.3, 0.1}),
+                             Eigen::Vector3d(0.3, -0.2, 4.0));
   PointPairSet set;
-  const double pts[8][3] = {{-1, -1, 0}, {1, -1, 0.5}, {1, 1, -0.3}, {-1, 1, 0.2},
+  const double pts[8][3] = {{-1, -1, 0}, {1, -1, 0.5},    {1, 1, -0.3},   {-1, 1, 0.2},
                             {0.5, 0, 1}, {-0.5, 0.3, -1}, {0, -0.7, 0.4}, {0.2, 0.8, 0.9}};
   for (const auto& p : pts) {
     PointPair pair;

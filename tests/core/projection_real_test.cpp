@@ -1,14 +1,13 @@
 // The camera model on the real micro EuRoC frames: projected V1 map lines land on image edges,
 // and our projection agrees with OpenCV's projectPoints.
-#include <gtest/gtest.h>
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/io.h"
 
+#include "test_support.h"
+#include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "lineloc/core/dataset.h"
-#include "lineloc/core/io.h"
-#include "test_support.h"
 
 namespace lineloc::core {
 namespace {
@@ -50,7 +49,8 @@ TEST(ProjectionReal, AgreesWithOpenCvProjectPoints) {
   }
   ASSERT_GT(points.size(), 20u);
   const cv::Mat k = (cv::Mat_<double>(3, 3) << cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1);
-  const cv::Mat dist = (cv::Mat_<double>(1, 4) << cam.coeffs[0], cam.coeffs[1], cam.coeffs[2], cam.coeffs[3]);
+  const cv::Mat dist =
+      (cv::Mat_<double>(1, 4) << cam.coeffs[0], cam.coeffs[1], cam.coeffs[2], cam.coeffs[3]);
   std::vector<cv::Point2d> expected;
   cv::projectPoints(points, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), k, dist, expected);
   for (size_t i = 0; i < points.size(); ++i) {
@@ -78,7 +78,8 @@ double EdgeHitRate(const Scene& scene, double offset_px) {
     const Eigen::Vector2d normal(-dir.y(), dir.x());
     for (double t = 0.05; t < 0.96; t += 0.05) {
       const Eigen::Vector3d p = a + t * (b - a);
-      const Eigen::Vector2d px = cam.DistortPixel(cam.UndistortedPixelFromCam(p) + offset_px * normal);
+      const Eigen::Vector2d px =
+          cam.DistortPixel(cam.UndistortedPixelFromCam(p) + offset_px * normal);
       if (!cam.InImage(px, -4)) continue;
       ++samples;
       if (mag.at<float>(static_cast<int>(px.y()), static_cast<int>(px.x())) > 150.0f) ++hits;

@@ -1,13 +1,13 @@
 // lineloc simulate: determinism, noise statistics, the prior, the written layout, real data.
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/io.h"
+#include "lineloc/core/simulation/simulation.h"
+
+#include "test_support.h"
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
-
-#include "lineloc/core/dataset.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/simulation.h"
-#include "test_support.h"
 
 namespace lineloc::core {
 namespace {
@@ -25,11 +25,13 @@ struct StaticScene {
     for (int i = 0; i < 6; ++i) {
       const double y = -0.9 + 0.36 * i;
       map.segments.emplace_back(Eigen::Vector3d(-2.2, y, 4), Eigen::Vector3d(2.2, y + 0.2, 4));
-      map.segments.emplace_back(Eigen::Vector3d(-2.5 + 0.9 * i, -1.1, 4), Eigen::Vector3d(-2.4 + 0.9 * i, 1.1, 4));
+      map.segments.emplace_back(Eigen::Vector3d(-2.5 + 0.9 * i, -1.1, 4),
+                                Eigen::Vector3d(-2.4 + 0.9 * i, 1.1, 4));
     }
     for (int k = 0; k < frames; ++k) {
-      groundtruth.poses.push_back({100.0 + 0.05 * k, Rigid3d(Eigen::Quaterniond::Identity(),
-                                                             Eigen::Vector3d(speed_m_s * 0.05 * k, 0, 0))});
+      groundtruth.poses.push_back(
+          {100.0 + 0.05 * k,
+           Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(speed_m_s * 0.05 * k, 0, 0))});
     }
   }
 };
@@ -38,10 +40,13 @@ TEST(SimulationObservations, SameSeedSameSequenceOtherSeedOther) {
   const StaticScene scene(20, 0.5);
   SimulationOptions options;
   Simulation a, b, c;
-  ASSERT_TRUE(Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &a).ok());
-  ASSERT_TRUE(Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &b).ok());
+  ASSERT_TRUE(
+      Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &a).ok());
+  ASSERT_TRUE(
+      Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &b).ok());
   options.seed = 2;
-  ASSERT_TRUE(Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &c).ok());
+  ASSERT_TRUE(
+      Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &c).ok());
   ASSERT_EQ(a.frames.size(), 20u);
   bool differs = false;
   for (size_t f = 0; f < a.frames.size(); ++f) {
@@ -64,10 +69,12 @@ TEST(SimulationObservations, NoiseStatisticsMatchTheParameters) {
   const StaticScene scene(600);
   const SimulationOptions options;
   Simulation sim;
-  ASSERT_TRUE(Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &sim).ok());
+  ASSERT_TRUE(
+      Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &sim).ok());
   std::vector<VisibleLine> exact;  // the tracker's exact clipping, as the simulator uses it
-  ComputeVisibleLines(scene.map, scene.calibration.camera, scene.calibration.body_from_cam.Inverse(),
-                      SimulationVisibility(options), &exact);
+  ComputeVisibleLines(scene.map, scene.calibration.camera,
+                      scene.calibration.body_from_cam.Inverse(), SimulationVisibility(options),
+                      &exact);
   double observed = 0, visible = 0, fragmented = 0, lines = 0, clutter = 0, truth = 0;
   double across2 = 0, along2 = 0;
   int endpoints = 0;
@@ -78,7 +85,8 @@ TEST(SimulationObservations, NoiseStatisticsMatchTheParameters) {
     for (const SimulatedObservation& o : f.observations) {
       if (o.kind == ObservationKind::kFragment) fragmented_ids.insert(o.map_id);
       if (o.kind == ObservationKind::kLine) ++lines;
-      const bool is_clutter = o.kind == ObservationKind::kParallelClutter || o.kind == ObservationKind::kRandomClutter;
+      const bool is_clutter =
+          o.kind == ObservationKind::kParallelClutter || o.kind == ObservationKind::kRandomClutter;
       (is_clutter ? clutter : truth) += 1;
       if (o.kind == ObservationKind::kParallelClutter) {
         const Segment2d& parent = exact[o.map_id].projected;
@@ -89,7 +97,8 @@ TEST(SimulationObservations, NoiseStatisticsMatchTheParameters) {
       if (o.kind != ObservationKind::kLine) continue;
       const Segment2d& truth_px = exact[o.map_id].projected;
       const Eigen::Vector2d d = truth_px.Direction(), n(-d.y(), d.x());
-      for (const auto& [p, q] : {std::pair{o.segment.p1, truth_px.p1}, std::pair{o.segment.p2, truth_px.p2}}) {
+      for (const auto& [p, q] :
+           {std::pair{o.segment.p1, truth_px.p1}, std::pair{o.segment.p2, truth_px.p2}}) {
         across2 += std::pow((p - q).dot(n), 2);
         along2 += std::pow((p - q).dot(d), 2);
         ++endpoints;
@@ -131,9 +140,11 @@ TEST(SimulationLayout, WrittenFolderLoadsAsADataset) {
   const StaticScene scene(30, 0.3);
   SimulationOptions options;
   Simulation sim;
-  ASSERT_TRUE(Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &sim).ok());
+  ASSERT_TRUE(
+      Simulate(scene.map, scene.calibration, scene.groundtruth, Rigid3d(), options, &sim).ok());
   const auto dir = lineloc::testing::TempDir("simulation_layout");
-  ASSERT_TRUE(WriteSimulation(dir, sim, options, {"gt.csv", "map.txt", "cam.yaml", ""}, Rigid3d()).ok());
+  ASSERT_TRUE(
+      WriteSimulation(dir, sim, options, {"gt.csv", "map.txt", "cam.yaml", ""}, Rigid3d()).ok());
   Dataset dataset;
   const Status status = LoadDataset(dir, &dataset);
   ASSERT_TRUE(status.ok()) << status.message();
@@ -170,7 +181,8 @@ TEST(SimulationRealData, V102PriorDriftsLikeVinsMonoAndLinesAreInView) {
   Trajectory gt;
   ASSERT_TRUE(ReadLineMap(euroc / "V1_room/line_3d.txt", &map).ok());
   ASSERT_TRUE(ReadCameraCalibration(euroc / "cam0_sensor.yaml", &calibration).ok());
-  ASSERT_TRUE(ReadPaperSensorYaml(euroc / "V1_02_medium/sensor_original.yaml", &unused, &settings).ok());
+  ASSERT_TRUE(
+      ReadPaperSensorYaml(euroc / "V1_02_medium/sensor_original.yaml", &unused, &settings).ok());
   ASSERT_TRUE(ReadTrajectory(euroc / "V1_02_medium/groundtruth.csv", &gt).ok());
   EXPECT_NEAR(settings.map_from_gt_world.translation.x(), 0.1118, 1e-9);
   for (int seed = 1; seed <= 3; ++seed) {

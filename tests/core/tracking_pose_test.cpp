@@ -1,8 +1,8 @@
 // The pose optimiser: analytic Jacobians, recovery of a perturbed pose, fast vs reference, and a
 // window that constrains what a single degenerate frame cannot.
-#include "lineloc/core/pose_optimizer.h"
-#include "lineloc/core/synthetic_scene.h"
-#include "lineloc/core/visibility.h"
+#include "lineloc/core/tracking/pose_optimizer.h"
+#include "lineloc/core/tracking/synthetic_scene.h"
+#include "lineloc/core/tracking/visibility.h"
 
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/AutoDiff>  // after Eigen/Core, which the headers above include

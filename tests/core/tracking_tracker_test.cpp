@@ -1,7 +1,7 @@
 // The tracker over synthetic sequences with known answers: drifting VIO prior, no prior,
 // fallbacks, the reference mode and deterministic re-runs.
-#include "lineloc/core/synthetic_scene.h"
-#include "lineloc/core/tracker.h"
+#include "lineloc/core/tracking/synthetic_scene.h"
+#include "lineloc/core/tracking/tracker.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "lineloc/core/camera.h"
-#include "lineloc/core/synthetic_scene.h"
+#include "lineloc/core/tracking/synthetic_scene.h"
 
 namespace lineloc::testing {
 

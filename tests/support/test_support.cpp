@@ -1,9 +1,10 @@
 #include "test_support.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace lineloc::testing {
 

@@ -19,9 +19,9 @@ std::filesystem::path WriteFile(const std::filesystem::path& dir, const std::str
 }  // namespace lineloc::testing
 
 // Skips the current test, with the reason, when the real data folder is missing.
-#define LINELOC_REQUIRE_DATA()                                                               \
-  do {                                                                                       \
-    if (::lineloc::testing::DataDir().empty()) {                                             \
-      GTEST_SKIP() << "real data not found: set LINELOC_DATA to the shared data folder";     \
-    }                                                                                        \
+#define LINELOC_REQUIRE_DATA()                                                           \
+  do {                                                                                   \
+    if (::lineloc::testing::DataDir().empty()) {                                         \
+      GTEST_SKIP() << "real data not found: set LINELOC_DATA to the shared data folder"; \
+    }                                                                                    \
   } while (false)

@@ -100,14 +100,16 @@ double DebugSession::TrackMs(int k) const {
 
 std::optional<core::Rigid3d> DebugSession::GroundTruthCamFromMap(int k) const {
   if (!inputs_.groundtruth_in_map || k < 0 || k >= frame_count()) return std::nullopt;
-  const auto map_from_body = inputs_.groundtruth_in_map->Interpolated(inputs_.frames[k].time_s, 0.5);
+  const auto map_from_body =
+      inputs_.groundtruth_in_map->Interpolated(inputs_.frames[k].time_s, 0.5);
   if (!map_from_body) return std::nullopt;
   return (*map_from_body * inputs_.dataset.body_from_cam()).Inverse();
 }
 
 core::Trajectory DebugSession::TrackedTrajectory() const {
   core::Trajectory trajectory;
-  for (const Record& r : records_) trajectory.poses.push_back({r.input.time_s, r.result.map_from_body});
+  for (const Record& r : records_)
+    trajectory.poses.push_back({r.input.time_s, r.result.map_from_body});
   return trajectory;
 }
 

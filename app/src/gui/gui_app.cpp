@@ -1,20 +1,20 @@
 #include "lineloc/app/gui/gui_app.h"
 
-#include <chrono>
-#include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <thread>
-
-#include <imgui.h>
-#include <backends/imgui_impl_glfw.h>
-
 #include "lineloc/app/gui/debug_session.h"
 #include "lineloc/app/gui/panels.h"
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/render/context.h"
 #include "lineloc/render/imgui_renderer.h"
 #include "lineloc/render/renderer.h"
+
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
 
 namespace lineloc::app::gui {
 namespace {
@@ -29,8 +29,8 @@ struct ViewPane {
 
   // Shows the renderer's colour target (GL rows run bottom-up, hence the flipped v).
   void Image(const ImVec2& size) const {
-    ImGui::Image(reinterpret_cast<void*>(static_cast<std::intptr_t>(renderer->ColorTexture())), size,
-                 ImVec2(0, 1), ImVec2(1, 0));
+    ImGui::Image(reinterpret_cast<void*>(static_cast<std::intptr_t>(renderer->ColorTexture())),
+                 size, ImVec2(0, 1), ImVec2(1, 0));
   }
   bool Resize(int width, int height, std::string* error) {
     if (renderer->width() == width && renderer->height() == height) return true;
@@ -42,7 +42,8 @@ struct ViewPane {
     const ImVec2 m = ImGui::GetIO().MousePos;
     const float u = (m.x - item_min.x) / item_size.x, v = (m.y - item_min.y) / item_size.y;
     if (item_size.x <= 0 || u < 0 || v < 0 || u >= 1 || v >= 1) return std::nullopt;
-    return Eigen::Vector2i(static_cast<int>(u * renderer->width()), static_cast<int>(v * renderer->height()));
+    return Eigen::Vector2i(static_cast<int>(u * renderer->width()),
+                           static_cast<int>(v * renderer->height()));
   }
 };
 
@@ -86,7 +87,7 @@ class GuiApp {
   render::OrbitCamera orbit_;
   render::Image frame_image_;
   int frame_image_index_ = -1;
-  int scene_frame_ = -2;       // the frame the views' scenes were built for
+  int scene_frame_ = -2;  // the frame the views' scenes were built for
   bool scenes_dirty_ = true;
 };
 
@@ -95,7 +96,8 @@ bool GuiApp::Init(std::string* error) {
   if (backend == "auto") {
     const char* display = std::getenv("DISPLAY");
     backend = (display && *display && options_.frames == 0 && options_.screenshot.empty())
-                  ? "glfw" : "osmesa";
+                  ? "glfw"
+                  : "osmesa";
   }
   render::ContextOptions context_options;
   context_options.backend = backend;
@@ -109,7 +111,8 @@ bool GuiApp::Init(std::string* error) {
   ImGui::StyleColorsDark();
   ImGui::GetIO().IniFilename = nullptr;
   if (backend == "glfw") {
-    glfw_platform_ = ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(context_->NativeWindow()), true);
+    glfw_platform_ =
+        ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(context_->NativeWindow()), true);
     if (!glfw_platform_) return *error = "ImGui GLFW platform failed to start", false;
   } else {
     headless_ = std::make_unique<render::HeadlessImGuiPlatform>(options_.width, options_.height);
@@ -243,7 +246,8 @@ void GuiApp::HandleImageClick(const Eigen::Vector2i& px) {
   }
   const int map_id = static_cast<int>(pick->index - kMapPickOffset);
   panel_.toggles.selected_map_id = map_id;
-  if (!panel_.labelling || !result || map_id >= static_cast<int>(session_.inputs().map.size())) return;
+  if (!panel_.labelling || !result || map_id >= static_cast<int>(session_.inputs().map.size()))
+    return;
   // The end whose projection at the current pose lies nearer to the click.
   const core::Segment3d& s = session_.inputs().map.segments[map_id];
   const core::Camera& camera = session_.inputs().dataset.camera();
@@ -262,7 +266,8 @@ void GuiApp::DrawImageWindow() {
   ImGui::SetNextWindowSize(ImVec2(right_w, io.DisplaySize.y * 0.55f), cond);
   ImGui::Begin("camera image: 2D lines and map lines at the result");
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float aspect = static_cast<float>(image_pane_.renderer->width()) / image_pane_.renderer->height();
+  const float aspect =
+      static_cast<float>(image_pane_.renderer->width()) / image_pane_.renderer->height();
   const float w = std::max(16.0f, std::min(avail.x, avail.y * aspect));
   image_pane_.item_min = ImGui::GetCursorScreenPos();
   image_pane_.item_size = ImVec2(w, w / aspect);
@@ -281,7 +286,8 @@ void GuiApp::DrawMapWindow() {
   ImGui::Begin("map: drag rotate, right-drag pan, wheel zoom, click a line");
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   std::string error;
-  if (!map_pane_.Resize(std::max(16, static_cast<int>(avail.x)), std::max(16, static_cast<int>(avail.y)), &error)) {
+  if (!map_pane_.Resize(std::max(16, static_cast<int>(avail.x)),
+                        std::max(16, static_cast<int>(avail.y)), &error)) {
     panel_.message = error;
   }
   map_pane_.item_min = ImGui::GetCursorScreenPos();
@@ -289,7 +295,8 @@ void GuiApp::DrawMapWindow() {
                                static_cast<float>(map_pane_.renderer->height()));
   map_pane_.Image(map_pane_.item_size);
   if (ImGui::IsItemHovered()) {
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) orbit_.Rotate(io.MouseDelta.x, io.MouseDelta.y);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
+      orbit_.Rotate(io.MouseDelta.x, io.MouseDelta.y);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
       orbit_.Pan(io.MouseDelta.x, io.MouseDelta.y, map_pane_.renderer->height());
     }
@@ -315,17 +322,23 @@ void GuiApp::Frame(const render::ScriptedInput& input) {
   UiActions actions;
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(0, 0), headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y), headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y),
+                           headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
   ImGui::Begin("lineloc");
   panel_.toggles.labelling = panel_.labelling;
   const ViewToggles before = panel_.toggles;
-  if (ImGui::CollapsingHeader("sequence", ImGuiTreeNodeFlags_DefaultOpen)) DrawSequencePanel(session_, &panel_, &actions);
-  if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen)) DrawFramePanel(session_, panel_, &actions);
-  if (ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen)) DrawOptionsPanel(&panel_, &actions);
+  if (ImGui::CollapsingHeader("sequence", ImGuiTreeNodeFlags_DefaultOpen))
+    DrawSequencePanel(session_, &panel_, &actions);
+  if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen))
+    DrawFramePanel(session_, panel_, &actions);
+  if (ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen))
+    DrawOptionsPanel(&panel_, &actions);
   ImGui::SetNextItemOpen(options_.labelling, ImGuiCond_Once);
-  if (ImGui::CollapsingHeader("initial pose (PnP labelling)")) DrawLabellingPanel(*labeller_, &panel_, &actions);
+  if (ImGui::CollapsingHeader("initial pose (PnP labelling)"))
+    DrawLabellingPanel(*labeller_, &panel_, &actions);
   if (ImGui::CollapsingHeader("legend")) DrawLegend();
-  if (ImGui::CollapsingHeader("match inspector", ImGuiTreeNodeFlags_DefaultOpen)) DrawMatchInspector(session_, &panel_);
+  if (ImGui::CollapsingHeader("match inspector", ImGuiTreeNodeFlags_DefaultOpen))
+    DrawMatchInspector(session_, &panel_);
   ImGui::End();
   DrawImageWindow();
   DrawMapWindow();
@@ -358,8 +371,8 @@ bool GuiApp::WriteScreenshot() {
     std::fprintf(stderr, "lineloc: error: %s\n", error.c_str());
     return false;
   }
-  std::printf("wrote %s (%dx%d, GUI at frame %d)\n", options_.screenshot.c_str(), ui_target_->width(),
-              ui_target_->height(), session_.current());
+  std::printf("wrote %s (%dx%d, GUI at frame %d)\n", options_.screenshot.c_str(),
+              ui_target_->width(), ui_target_->height(), session_.current());
   return true;
 }
 
@@ -371,7 +384,8 @@ int GuiApp::Run() {
   }
   const render::ScriptedInput idle;
   if (headless_ && options_.screenshot.empty() && !options_.script) {
-    std::printf("no display: the GUI runs headless (OSMesa); add --screenshot FILE.png to see it\n");
+    std::printf(
+        "no display: the GUI runs headless (OSMesa); add --screenshot FILE.png to see it\n");
   }
   if (headless_) {
     GuiProbe probe;

@@ -1,9 +1,9 @@
 #include "lineloc/app/gui/gui_scenes.h"
 
+#include "lineloc/app/scene_builder.h"
+
 #include <optional>
 #include <string>
-
-#include "lineloc/app/scene_builder.h"
 
 namespace lineloc::app::gui {
 namespace {
@@ -78,8 +78,8 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
       const core::Segment3d& s = v.clipped_in_map;
       const Eigen::Vector3d a = result->cam_from_map * s.p1, b = result->cam_from_map * s.p2;
       if (a.z() <= 0.05 || b.z() <= 0.05) continue;
-      const render::Rgba color = v.state == core::VisibleLine::kCulled ? colors::kMapCulled
-                                                                       : colors::kMapVisible;
+      const render::Rgba color =
+          v.state == core::VisibleLine::kCulled ? colors::kMapCulled : colors::kMapVisible;
       AddSegment({camera.UndistortedPixelFromCam(a), camera.UndistortedPixelFromCam(b)}, color,
                  kMapPickOffset + v.map_id, &overlay);
     }
@@ -93,9 +93,11 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
     const Eigen::Vector3d a = result->cam_from_map * m.map_segment.p1;
     const Eigen::Vector3d b = result->cam_from_map * m.map_segment.p2;
     if (a.z() <= 0.05 || b.z() <= 0.05) continue;
-    const bool selected = m.line2d_index == toggles.selected_line2d || m.map_id == toggles.selected_map_id;
+    const bool selected =
+        m.line2d_index == toggles.selected_line2d || m.map_id == toggles.selected_map_id;
     AddSegment({camera.UndistortedPixelFromCam(a), camera.UndistortedPixelFromCam(b)},
-               selected ? colors::kSelected : colors::kMapMatched, kMapPickOffset + m.map_id, &overlay);
+               selected ? colors::kSelected : colors::kMapMatched, kMapPickOffset + m.map_id,
+               &overlay);
   }
   if (toggles.show_lines2d && !toggles.labelling) {
     for (size_t i = 0; i < input->lines.size(); ++i) {
@@ -122,8 +124,11 @@ void AddLabelledPairs(const PairLabeller& labeller, const core::Rigid3d& cam_fro
   for (size_t i = 0; i < pairs.size(); ++i) {
     const Eigen::Vector2d px = camera.UndistortPixel(pairs[i].pixel);
     overlay->points.push_back({ToF(px), colors::kLine2dMatched, 7.0f, 0});
-    overlay->labels.push_back({ToF(px + Eigen::Vector2d(6, -14)), std::to_string(i + 1),
-                               colors::kLine2dMatched, 1.2f, {0, 0, 0, 160}});
+    overlay->labels.push_back({ToF(px + Eigen::Vector2d(6, -14)),
+                               std::to_string(i + 1),
+                               colors::kLine2dMatched,
+                               1.2f,
+                               {0, 0, 0, 160}});
     if (const auto q = project(pairs[i].point_in_map)) {
       overlay->points.push_back({ToF(*q), colors::kSelected, 5.0f, 0});
       overlay->segments.push_back({ToF(px), ToF(*q), colors::kSelected, 0});

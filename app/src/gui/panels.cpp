@@ -1,9 +1,9 @@
 #include "lineloc/app/gui/panels.h"
 
+#include <imgui.h>
+
 #include <cstdio>
 #include <vector>
-
-#include <imgui.h>
 
 namespace lineloc::app::gui {
 namespace {
@@ -12,7 +12,8 @@ ImVec4 ToImVec4(render::Rgba c) { return ImVec4(c.r / 255.f, c.g / 255.f, c.b / 
 
 bool SliderDouble(const char* label, double* value, double lo, double hi, const char* format) {
   float v = static_cast<float>(*value);
-  const bool changed = ImGui::SliderFloat(label, &v, static_cast<float>(lo), static_cast<float>(hi), format);
+  const bool changed =
+      ImGui::SliderFloat(label, &v, static_cast<float>(lo), static_cast<float>(hi), format);
   if (changed) *value = v;
   return changed;
 }
@@ -131,12 +132,14 @@ void DrawMatchInspector(const DebugSession& session, PanelState* state) {
                                      ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
   if (!ImGui::BeginTable("candidates", 6, kFlags, ImVec2(0, 0))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
-  for (const char* name : {"2D", "map", "angle", "d px", "overlap", "gate"}) ImGui::TableSetupColumn(name);
+  for (const char* name : {"2D", "map", "angle", "d px", "overlap", "gate"})
+    ImGui::TableSetupColumn(name);
   ImGui::TableHeadersRow();
   ImGuiListClipper clipper;
   std::vector<int> rows;
   for (size_t i = 0; i < candidates.size(); ++i) {
-    if (state->gate_filter < 0 || candidates[i].gate == state->gate_filter) rows.push_back(static_cast<int>(i));
+    if (state->gate_filter < 0 || candidates[i].gate == state->gate_filter)
+      rows.push_back(static_cast<int>(i));
   }
   clipper.Begin(static_cast<int>(rows.size()));
   while (clipper.Step()) {
@@ -174,11 +177,13 @@ void DrawLabellingPanel(const PairLabeller& labeller, PanelState* state, UiActio
                                                : "click a map line near the end you want")
                          : "turn on, then click a map line's end and its pixel, >= 4 times");
   const auto& pairs = labeller.pairs().pairs;
-  ImGui::Text("%zu pairs, autosaved to %s", pairs.size(), labeller.autosave_path().string().c_str());
+  ImGui::Text("%zu pairs, autosaved to %s", pairs.size(),
+              labeller.autosave_path().string().c_str());
   for (size_t i = 0; i < pairs.size(); ++i) {
     const core::PointPair& p = pairs[i];
     ImGui::Text("%zu: line %d (%.2f, %.2f, %.2f) -> (%.1f, %.1f)", i + 1, p.map_line_id,
-                p.point_in_map.x(), p.point_in_map.y(), p.point_in_map.z(), p.pixel.x(), p.pixel.y());
+                p.point_in_map.x(), p.point_in_map.y(), p.point_in_map.z(), p.pixel.x(),
+                p.pixel.y());
   }
   if (ImGui::Button("undo last")) actions->undo_pair = true;
   ImGui::SameLine();
@@ -190,10 +195,14 @@ void DrawLabellingPanel(const PairLabeller& labeller, PanelState* state, UiActio
 
 void DrawLegend() {
   const std::pair<const char*, render::Rgba> entries[] = {
-      {"2D line, matched", colors::kLine2dMatched}, {"2D line, unmatched", colors::kLine2dUnmatched},
-      {"map line, visible", colors::kMapVisible},    {"map line, matched", colors::kMapMatched},
-      {"selected", colors::kSelected},               {"tracked", colors::kTracked},
-      {"VIO prior", colors::kPrior},                 {"ground truth", colors::kGroundTruth}};
+      {"2D line, matched", colors::kLine2dMatched},
+      {"2D line, unmatched", colors::kLine2dUnmatched},
+      {"map line, visible", colors::kMapVisible},
+      {"map line, matched", colors::kMapMatched},
+      {"selected", colors::kSelected},
+      {"tracked", colors::kTracked},
+      {"VIO prior", colors::kPrior},
+      {"ground truth", colors::kGroundTruth}};
   for (const auto& [name, color] : entries) {
     ImGui::ColorButton(name, ToImVec4(color), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();

@@ -1,14 +1,14 @@
 // LineDetector: OpenCV detectors behind one interface, image or endpoint undistortion, and the
 // post-processing of line_postprocess.cpp. The only file of the detector that sees OpenCV.
-#include "lineloc/core/line_detector.h"
-
-#include <chrono>
+#include "lineloc/core/detection/line_detector.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/line_descriptor.hpp>
 #include <opencv2/ximgproc.hpp>
+
+#include <chrono>
 
 namespace lineloc::core {
 namespace {
@@ -28,8 +28,8 @@ class RawDetector {
 std::vector<Segment2d> FromVec4f(const std::vector<cv::Vec4f>& lines) {
   std::vector<Segment2d> segments;
   segments.reserve(lines.size());
-  for (const cv::Vec4f& l : lines) segments.emplace_back(Eigen::Vector2d(l[0], l[1]),
-                                                         Eigen::Vector2d(l[2], l[3]));
+  for (const cv::Vec4f& l : lines)
+    segments.emplace_back(Eigen::Vector2d(l[0], l[1]), Eigen::Vector2d(l[2], l[3]));
   return segments;
 }
 
@@ -70,9 +70,9 @@ class LsdDetector final : public RawDetector {
 class FldDetector final : public RawDetector {
  public:
   explicit FldDetector(const LineDetectorOptions& o)
-      : detector_(cv::ximgproc::createFastLineDetector(
-            static_cast<int>(o.fld_length_threshold_px), 1.414f, o.fld_canny_low,
-            o.fld_canny_high, 3, /*do_merge=*/false)) {}
+      : detector_(cv::ximgproc::createFastLineDetector(static_cast<int>(o.fld_length_threshold_px),
+                                                       1.414f, o.fld_canny_low, o.fld_canny_high, 3,
+                                                       /*do_merge=*/false)) {}
   std::vector<Segment2d> Detect(const cv::Mat& grey) override {
     std::vector<cv::Vec4f> lines;
     detector_->detect(grey, lines);
@@ -104,18 +104,22 @@ class EdgeDrawingDetector final : public RawDetector {
 
 std::unique_ptr<RawDetector> MakeRawDetector(DetectorKind kind, const LineDetectorOptions& o) {
   switch (kind) {
-    case DetectorKind::kEdLines: return std::make_unique<EdLinesDetector>();
-    case DetectorKind::kLsd: return std::make_unique<LsdDetector>();
-    case DetectorKind::kFld: return std::make_unique<FldDetector>(o);
-    case DetectorKind::kEdgeDrawing: return std::make_unique<EdgeDrawingDetector>(o);
+    case DetectorKind::kEdLines:
+      return std::make_unique<EdLinesDetector>();
+    case DetectorKind::kLsd:
+      return std::make_unique<LsdDetector>();
+    case DetectorKind::kFld:
+      return std::make_unique<FldDetector>(o);
+    case DetectorKind::kEdgeDrawing:
+      return std::make_unique<EdgeDrawingDetector>(o);
   }
   return nullptr;
 }
 
 // Remap tables from the undistorted pinhole image (same K) to the raw image.
 void UndistortionMaps(const Camera& camera, cv::Mat* map1, cv::Mat* map2) {
-  const cv::Mat k = (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy,
-                     0, 0, 1);
+  const cv::Mat k =
+      (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
   const cv::Mat coeffs = (cv::Mat_<double>(1, 4) << camera.coeffs[0], camera.coeffs[1],
                           camera.coeffs[2], camera.coeffs[3]);
   const cv::Size size(camera.width, camera.height);
@@ -123,9 +127,8 @@ void UndistortionMaps(const Camera& camera, cv::Mat* map1, cv::Mat* map2) {
     cv::fisheye::initUndistortRectifyMap(k, coeffs, cv::Mat::eye(3, 3, CV_64F), k, size, CV_16SC2,
                                          *map1, *map2);
   } else {
-    const cv::Mat radtan = camera.distortion == DistortionModel::kRadTan
-                               ? coeffs
-                               : cv::Mat::zeros(1, 4, CV_64F);
+    const cv::Mat radtan =
+        camera.distortion == DistortionModel::kRadTan ? coeffs : cv::Mat::zeros(1, 4, CV_64F);
     cv::initUndistortRectifyMap(k, radtan, cv::Mat(), k, size, CV_16SC2, *map1, *map2);
   }
 }
@@ -182,12 +185,12 @@ Status LineDetector::Detect(const GrayImageView& image, std::vector<Segment2d>* 
   if (image.stride < image.width) {
     return Status::InvalidArgument("line detector: image stride smaller than its width");
   }
-  if (impl_->has_camera && (image.width != impl_->camera.width ||
-                            image.height != impl_->camera.height)) {
-    return Status::InvalidArgument(
-        "line detector: image is " + std::to_string(image.width) + "x" +
-        std::to_string(image.height) + " but the camera is " +
-        std::to_string(impl_->camera.width) + "x" + std::to_string(impl_->camera.height));
+  if (impl_->has_camera &&
+      (image.width != impl_->camera.width || image.height != impl_->camera.height)) {
+    return Status::InvalidArgument("line detector: image is " + std::to_string(image.width) + "x" +
+                                   std::to_string(image.height) + " but the camera is " +
+                                   std::to_string(impl_->camera.width) + "x" +
+                                   std::to_string(impl_->camera.height));
   }
   DetectionSummary local;
   DetectionSummary& s = summary ? *summary : local;
@@ -216,8 +219,8 @@ Status LineDetector::Detect(const GrayImageView& image, std::vector<Segment2d>* 
   const LinePostprocessOptions& post = options_.postprocess;
   if (impl_->mode == UndistortionMode::kEndpoints && post.clip_margin_px >= 0.0) {
     const double m = post.clip_margin_px;
-    segments = ClipSegmentsToBox(segments, -m, -m, impl_->camera.width + m,
-                                 impl_->camera.height + m);
+    segments =
+        ClipSegmentsToBox(segments, -m, -m, impl_->camera.width + m, impl_->camera.height + m);
   }
   if (post.merge_fragments) segments = MergeCollinearSegments(std::move(segments), post);
   s.after_merge = static_cast<int>(segments.size());

@@ -1,17 +1,21 @@
 // Options, names and reports of the line detector (no OpenCV here).
-#include <cstdio>
-
-#include "lineloc/core/line_detector.h"
+#include "lineloc/core/detection/line_detector.h"
 #include "lineloc/core/options.h"
+
+#include <cstdio>
 
 namespace lineloc::core {
 
 const char* DetectorName(DetectorKind kind) {
   switch (kind) {
-    case DetectorKind::kEdLines: return "edlines";
-    case DetectorKind::kLsd: return "lsd";
-    case DetectorKind::kFld: return "fld";
-    case DetectorKind::kEdgeDrawing: return "edgedrawing";
+    case DetectorKind::kEdLines:
+      return "edlines";
+    case DetectorKind::kLsd:
+      return "lsd";
+    case DetectorKind::kFld:
+      return "fld";
+    case DetectorKind::kEdgeDrawing:
+      return "edgedrawing";
   }
   return "unknown";
 }
@@ -88,13 +92,13 @@ void LineDetectorOptions::VisitFields(FieldVisitor* v) {
 bool LineDetectorOptions::IsValid(std::string* error) const {
   DetectorKind kind;
   if (!ParseDetectorKind(detector, &kind).ok()) {
-    if (error) *error = "detector.detector must be edlines, lsd, fld or edgedrawing, not '" +
-                        detector + "'";
+    if (error)
+      *error = "detector.detector must be edlines, lsd, fld or edgedrawing, not '" + detector + "'";
     return false;
   }
   if (undistortion != "endpoints" && undistortion != "image" && undistortion != "none") {
-    if (error) *error = "detector.undistortion must be endpoints, image or none, not '" +
-                        undistortion + "'";
+    if (error)
+      *error = "detector.undistortion must be endpoints, image or none, not '" + undistortion + "'";
     return false;
   }
   if (!(fld_length_threshold_px > 0) || !(fld_canny_low >= 0) || !(fld_canny_high >= 0)) {
@@ -114,8 +118,7 @@ std::string DetectionSummary::BriefReport() const {
   std::snprintf(text, sizeof(text),
                 "%d raw -> %d merged -> %d long enough -> %d lines; detect %.2f ms, "
                 "post-processing %.2f ms",
-                raw_segments, after_merge, after_length, final_segments, detect_ms,
-                postprocess_ms);
+                raw_segments, after_merge, after_length, final_segments, detect_ms, postprocess_ms);
   return text;
 }
 

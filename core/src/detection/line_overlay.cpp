@@ -1,8 +1,8 @@
 // Overlay PNGs of detected lines on the raw image.
+#include "lineloc/core/detection/line_detector.h"
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "lineloc/core/line_detector.h"
 
 namespace lineloc::core {
 namespace {
@@ -40,8 +40,8 @@ Status WriteLineOverlayPng(const std::filesystem::path& path, const GrayImageVie
   for (size_t i = 0; i < lines.size(); ++i) {
     const cv::Scalar colour = LineColour(i);
     std::vector<Eigen::Vector2d> curve =
-        camera ? DistortedPolyline(*camera, lines[i]) : std::vector<Eigen::Vector2d>{lines[i].p1,
-                                                                                   lines[i].p2};
+        camera ? DistortedPolyline(*camera, lines[i])
+               : std::vector<Eigen::Vector2d>{lines[i].p1, lines[i].p2};
     std::vector<cv::Point> points;
     for (const Eigen::Vector2d& p : curve) points.push_back(fixed(p));
     cv::polylines(canvas, points, false, colour, 1, cv::LINE_AA, kShift);

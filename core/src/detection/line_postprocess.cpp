@@ -1,9 +1,9 @@
 // Post-processing of detected 2D segments: merging collinear fragments, dropping short ones,
 // suppressing near-duplicate parallels. Pure geometry; no OpenCV.
+#include "lineloc/core/detection/line_detector.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "lineloc/core/line_detector.h"
 
 namespace lineloc::core {
 namespace {

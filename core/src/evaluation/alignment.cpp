@@ -1,12 +1,12 @@
 // Umeyama alignment and timestamp association (see evaluation.h for the definitions).
+#include "lineloc/core/evaluation/evaluation.h"
+
+#include <Eigen/SVD>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
-
-#include <Eigen/SVD>
-
-#include "lineloc/core/evaluation.h"
 
 namespace lineloc::core {
 namespace {
@@ -21,9 +21,12 @@ std::string Seconds(double t) {
 
 const char* AlignmentModeName(AlignmentMode mode) {
   switch (mode) {
-    case AlignmentMode::kNone: return "none";
-    case AlignmentMode::kSe3: return "se3";
-    case AlignmentMode::kSim3: return "sim3";
+    case AlignmentMode::kNone:
+      return "none";
+    case AlignmentMode::kSe3:
+      return "se3";
+    case AlignmentMode::kSim3:
+      return "sim3";
   }
   return "none";
 }
@@ -50,7 +53,8 @@ StatusOr<Sim3d> UmeyamaAlignment(const std::vector<Eigen::Vector3d>& source,
   }
   const int n = static_cast<int>(source.size());
   if (n < 3) {
-    return Status::InvalidArgument("alignment needs at least 3 positions, got " + std::to_string(n));
+    return Status::InvalidArgument("alignment needs at least 3 positions, got " +
+                                   std::to_string(n));
   }
   Eigen::Vector3d mu_s = Eigen::Vector3d::Zero(), mu_t = Eigen::Vector3d::Zero();
   for (int i = 0; i < n; ++i) {
@@ -92,7 +96,8 @@ Status AssociateByTimestamp(const Trajectory& estimate, const Trajectory& refere
   associated->estimate_total = static_cast<int>(estimate.size());
   associated->reference_total = static_cast<int>(reference.size());
   if (estimate.empty() || reference.empty()) {
-    return Status::InvalidArgument(std::string("the ") + (estimate.empty() ? "estimate" : "reference") +
+    return Status::InvalidArgument(std::string("the ") +
+                                   (estimate.empty() ? "estimate" : "reference") +
                                    " trajectory has no poses");
   }
   const std::string spans = "estimate covers " + Seconds(estimate.StartTime()) + " .. " +
@@ -107,7 +112,8 @@ Status AssociateByTimestamp(const Trajectory& estimate, const Trajectory& refere
   std::map<int, std::pair<int, double>> best;
   for (size_t i = 0; i < estimate.size(); ++i) {
     const double t = estimate.poses[i].time_s;
-    if (t >= reference.StartTime() - max_time_diff_s && t <= reference.EndTime() + max_time_diff_s) {
+    if (t >= reference.StartTime() - max_time_diff_s &&
+        t <= reference.EndTime() + max_time_diff_s) {
       ++associated->estimate_in_overlap;
     }
     const int j = reference.NearestIndex(t, max_time_diff_s);
@@ -127,8 +133,8 @@ Status AssociateByTimestamp(const Trajectory& estimate, const Trajectory& refere
   std::sort(pairs.begin(), pairs.end());
   if (pairs.size() < 3) {
     return Status::InvalidArgument("only " + std::to_string(pairs.size()) +
-                                   " poses pair up within " + Seconds(max_time_diff_s) +
-                                   " s (" + spans + "); expected the same clock and rate");
+                                   " poses pair up within " + Seconds(max_time_diff_s) + " s (" +
+                                   spans + "); expected the same clock and rate");
   }
   for (const auto& [i, j] : pairs) {
     associated->times_s.push_back(estimate.poses[i].time_s);

@@ -1,10 +1,10 @@
 // ATE / RPE with evo's definitions (see evaluation.h).
+#include "lineloc/core/evaluation/evaluation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
-
-#include "lineloc/core/evaluation.h"
 
 namespace lineloc::core {
 namespace {
@@ -41,8 +41,8 @@ std::vector<std::pair<int, int>> PairsByPath(const std::vector<Rigid3d>& referen
   if (all_pairs) {
     for (int i = 0; i < n; ++i) {
       const auto first = path.begin() + i + 1;
-      const int upper = static_cast<int>(std::lower_bound(first, path.end(), path[i] + length) -
-                                         path.begin());
+      const int upper =
+          static_cast<int>(std::lower_bound(first, path.end(), path[i] + length) - path.begin());
       int best = -1;
       double best_residual = tolerance;
       for (int j : {upper - 1, upper}) {
@@ -74,7 +74,8 @@ FrameCheck CheckFrames(const AssociatedPoses& poses, const std::vector<Eigen::Ve
   std::vector<double> unaligned, unaligned_rot, aligned;
   for (size_t i = 0; i < est.size(); ++i) {
     unaligned.push_back((est[i] - ref[i]).norm());
-    unaligned_rot.push_back(RotationDistanceDeg(poses.reference[i].rotation, poses.estimate[i].rotation));
+    unaligned_rot.push_back(
+        RotationDistanceDeg(poses.reference[i].rotation, poses.estimate[i].rotation));
   }
   check.unaligned_rmse_m = Rmse(unaligned);
   check.unaligned_rotation_rmse_deg = Rmse(unaligned_rot);
@@ -130,8 +131,8 @@ RelativeError ComputeRelativeError(const std::vector<Rigid3d>& reference,
   RelativeError result;
   result.segment_length_m = segment_length_m;
   std::vector<double> translation, rotation;
-  for (const auto& [i, j] : PairsByPath(reference, segment_length_m,
-                                        relative_tolerance * segment_length_m, all_pairs)) {
+  for (const auto& [i, j] :
+       PairsByPath(reference, segment_length_m, relative_tolerance * segment_length_m, all_pairs)) {
     const Rigid3d error = RelativePoseError(reference, estimate, i, j);
     translation.push_back(error.translation.norm());
     rotation.push_back(RotationDistanceDeg(error.rotation, Eigen::Quaterniond::Identity()));
@@ -166,7 +167,8 @@ StatusOr<EvaluationResult> EvaluateTrajectory(const Trajectory& estimate,
   std::string error;
   if (!options.IsValid(&error)) return Status::InvalidArgument("evaluation options: " + error);
   AssociatedPoses poses;
-  LINELOC_RETURN_IF_ERROR(AssociateByTimestamp(estimate, reference, options.max_time_diff_s, &poses));
+  LINELOC_RETURN_IF_ERROR(
+      AssociateByTimestamp(estimate, reference, options.max_time_diff_s, &poses));
   EvaluationResult result;
   result.alignment = options.alignment;
   result.matched_poses = static_cast<int>(poses.times_s.size());
@@ -202,30 +204,36 @@ StatusOr<EvaluationResult> EvaluateTrajectory(const Trajectory& estimate,
   result.ate_translation_m = ComputeErrorStatistics(result.translation_errors_m);
   result.ate_rotation_deg = ComputeErrorStatistics(result.rotation_errors_deg);
   for (double length : options.rpe_lengths_m) {
-    result.rpe.push_back(ComputeRelativeError(poses.reference, aligned, length,
-                                              options.rpe_relative_tolerance, options.rpe_all_pairs));
+    result.rpe.push_back(ComputeRelativeError(
+        poses.reference, aligned, length, options.rpe_relative_tolerance, options.rpe_all_pairs));
     if (result.rpe.back().translation_m.count == 0) {
-      result.warnings.push_back(Format("RPE %.1f m: no pose pair travels that far (the reference "
-                                       "path is %.1f m)", length, result.reference_path_length_m));
+      result.warnings.push_back(
+          Format("RPE %.1f m: no pose pair travels that far (the reference "
+                 "path is %.1f m)",
+                 length, result.reference_path_length_m));
     }
   }
   const int outside = poses.estimate_total - poses.estimate_in_overlap;
   if (outside > (1.0 - options.min_coverage) * poses.estimate_total) {
     result.warnings.push_back(Format(
         "%.0f of %.0f estimate poses lie outside the reference's time span: the trajectories do "
-        "not cover each other", outside, poses.estimate_total));
+        "not cover each other",
+        outside, poses.estimate_total));
   }
   const int pairable = std::min(poses.estimate_in_overlap, poses.reference_in_overlap);
   if (result.matched_poses < options.min_coverage * pairable) {
-    result.warnings.push_back(Format(
-        "only %.0f poses pair within %.3f s although %.0f could: the stamps do not line up "
-        "(different clocks or rates?)", result.matched_poses, options.max_time_diff_s, pairable));
+    result.warnings.push_back(
+        Format("only %.0f poses pair within %.3f s although %.0f could: the stamps do not line up "
+               "(different clocks or rates?)",
+               result.matched_poses, options.max_time_diff_s, pairable));
   }
   const double span = reference.Duration();
   const double covered = result.times_s.back() - result.times_s.front();
   if (span > 0 && covered < options.min_coverage * span) {
-    result.warnings.push_back(Format("the estimate covers %.1f s of the reference's %.1f s: the "
-                                     "trajectories do not cover each other", covered, span));
+    result.warnings.push_back(
+        Format("the estimate covers %.1f s of the reference's %.1f s: the "
+               "trajectories do not cover each other",
+               covered, span));
   }
   if (result.frame_check.mismatch && options.alignment == AlignmentMode::kNone) {
     result.warnings.push_back(result.frame_check.message);

@@ -1,12 +1,12 @@
 // Evaluation plot with OpenCV drawing: top-down trajectory coloured by error, errors over time.
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
+#include "lineloc/core/evaluation/evaluation.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "lineloc/core/evaluation.h"
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace lineloc::core {
 namespace {
@@ -32,7 +32,9 @@ double NiceStep(double span, int target) {
   return 10.0 * magnitude;
 }
 
-const char* TickFormat(double step) { return step >= 1 ? "%.0f" : step >= 0.1 ? "%.1f" : step >= 0.01 ? "%.2f" : "%.3f"; }
+const char* TickFormat(double step) {
+  return step >= 1 ? "%.0f" : step >= 0.1 ? "%.1f" : step >= 0.01 ? "%.2f" : "%.3f";
+}
 
 void PutCentered(cv::Mat* image, const std::string& text, cv::Point center, double scale) {
   int baseline = 0;
@@ -71,7 +73,8 @@ struct Axes {
     for (double x = std::ceil(x0 / sx) * sx; x <= x1 + 1e-9; x += sx) {
       const cv::Point2f p = ToPixel(x, y0);
       cv::line(*image, {int(p.x), area.y}, {int(p.x), area.y + area.height}, kGrid, 1);
-      cv::line(*image, {int(p.x), area.y + area.height}, {int(p.x), area.y + area.height + 5}, kInk, 1);
+      cv::line(*image, {int(p.x), area.y + area.height}, {int(p.x), area.y + area.height + 5}, kInk,
+               1);
       PutCentered(image, Number(TickFormat(sx), std::abs(x) < 1e-12 ? 0.0 : x),
                   {int(p.x), area.y + area.height + 18}, 0.42);
     }
@@ -92,7 +95,8 @@ struct Axes {
 };
 
 cv::Scalar ErrorColour(double error, double max_error) {
-  const int level = static_cast<int>(std::clamp(error / std::max(max_error, 1e-12), 0.0, 1.0) * 255);
+  const int level =
+      static_cast<int>(std::clamp(error / std::max(max_error, 1e-12), 0.0, 1.0) * 255);
   cv::Mat grey(1, 1, CV_8UC1, cv::Scalar(level)), colour;
   cv::applyColorMap(grey, colour, cv::COLORMAP_TURBO);
   const cv::Vec3b c = colour.at<cv::Vec3b>(0, 0);
@@ -102,7 +106,8 @@ cv::Scalar ErrorColour(double error, double max_error) {
 void DrawColourBar(cv::Mat* image, cv::Rect bar, double max_error) {
   for (int row = 0; row < bar.height; ++row) {
     const double e = max_error * (1.0 - static_cast<double>(row) / (bar.height - 1));
-    cv::line(*image, {bar.x, bar.y + row}, {bar.x + bar.width, bar.y + row}, ErrorColour(e, max_error));
+    cv::line(*image, {bar.x, bar.y + row}, {bar.x + bar.width, bar.y + row},
+             ErrorColour(e, max_error));
   }
   cv::rectangle(*image, bar, kInk, 1);
   const double step = NiceStep(max_error, 5);
@@ -112,7 +117,8 @@ void DrawColourBar(cv::Mat* image, cv::Rect bar, double max_error) {
     cv::putText(*image, Number(TickFormat(step), e), {bar.x + bar.width + 7, y + 5}, kFont, 0.42,
                 kInk, 1, cv::LINE_AA);
   }
-  PutVertical(image, "translation error (m)", {bar.x + bar.width + 62, bar.y + bar.height / 2}, 0.5);
+  PutVertical(image, "translation error (m)", {bar.x + bar.width + 62, bar.y + bar.height / 2},
+              0.5);
 }
 
 void DrawTopDown(cv::Mat* image, cv::Rect area, const EvaluationResult& r) {
@@ -128,7 +134,8 @@ void DrawTopDown(cv::Mat* image, cv::Rect area, const EvaluationResult& r) {
   for (size_t i = 1; i < r.reference_positions.size(); ++i) {
     const auto& a = r.reference_positions[i - 1];
     const auto& b = r.reference_positions[i];
-    cv::line(*image, axes.ToPixel(a.x(), a.y()), axes.ToPixel(b.x(), b.y()), kReference, 2, cv::LINE_AA);
+    cv::line(*image, axes.ToPixel(a.x(), a.y()), axes.ToPixel(b.x(), b.y()), kReference, 2,
+             cv::LINE_AA);
   }
   for (size_t i = 1; i < r.estimate_positions.size(); ++i) {
     const auto& a = r.estimate_positions[i - 1];
@@ -138,10 +145,14 @@ void DrawTopDown(cv::Mat* image, cv::Rect area, const EvaluationResult& r) {
   }
   const auto& start = r.reference_positions.front();
   cv::circle(*image, axes.ToPixel(start.x(), start.y()), 6, kInk, 2, cv::LINE_AA);
-  cv::line(*image, {area.x + 12, area.y + 16}, {area.x + 42, area.y + 16}, kReference, 2, cv::LINE_AA);
-  cv::putText(*image, "ground truth", {area.x + 48, area.y + 21}, kFont, 0.45, kInk, 1, cv::LINE_AA);
-  cv::line(*image, {area.x + 12, area.y + 36}, {area.x + 42, area.y + 36}, ErrorColour(0.8, 1), 2, cv::LINE_AA);
-  cv::putText(*image, "estimate (colour = error)", {area.x + 48, area.y + 41}, kFont, 0.45, kInk, 1, cv::LINE_AA);
+  cv::line(*image, {area.x + 12, area.y + 16}, {area.x + 42, area.y + 16}, kReference, 2,
+           cv::LINE_AA);
+  cv::putText(*image, "ground truth", {area.x + 48, area.y + 21}, kFont, 0.45, kInk, 1,
+              cv::LINE_AA);
+  cv::line(*image, {area.x + 12, area.y + 36}, {area.x + 42, area.y + 36}, ErrorColour(0.8, 1), 2,
+           cv::LINE_AA);
+  cv::putText(*image, "estimate (colour = error)", {area.x + 48, area.y + 41}, kFont, 0.45, kInk, 1,
+              cv::LINE_AA);
   cv::circle(*image, {area.x + 27, area.y + 56}, 6, kInk, 2, cv::LINE_AA);
   cv::putText(*image, "start", {area.x + 48, area.y + 61}, kFont, 0.45, kInk, 1, cv::LINE_AA);
   DrawColourBar(image, {area.x + area.width + 14, area.y, 18, area.height}, max_error);
@@ -160,7 +171,8 @@ void DrawSeries(cv::Mat* image, cv::Rect area, const std::vector<double>& t,
   const cv::Point2f r0 = axes.ToPixel(0, rmse), r1 = axes.ToPixel(axes.x1, rmse);
   cv::line(*image, r0, r1, cv::Scalar(60, 60, 220), 1, cv::LINE_AA);
   cv::putText(*image, "rmse " + Number(rmse < 1 ? "%.4f" : "%.2f", rmse),
-              {int(r1.x) - 110, int(r1.y) - 6}, kFont, 0.42, cv::Scalar(60, 60, 220), 1, cv::LINE_AA);
+              {int(r1.x) - 110, int(r1.y) - 6}, kFont, 0.42, cv::Scalar(60, 60, 220), 1,
+              cv::LINE_AA);
 }
 
 }  // namespace
@@ -175,11 +187,11 @@ Status WriteEvaluationPlot(const std::filesystem::path& png_path, const Evaluati
   std::string subtitle = std::string("alignment ") + AlignmentModeName(r.alignment) +
                          Number(", ATE rmse %.4f m", r.ate_translation_m.rmse) +
                          Number(", max %.4f m", r.ate_translation_m.max) +
-                         Number(", rotation rmse %.3f deg", r.ate_rotation_deg.rmse) +
-                         ", " + std::to_string(r.matched_poses) + " poses";
+                         Number(", rotation rmse %.3f deg", r.ate_rotation_deg.rmse) + ", " +
+                         std::to_string(r.matched_poses) + " poses";
   if (r.frame_check.mismatch) subtitle += "   FRAME MISMATCH: see the warnings";
-  cv::putText(image, subtitle, {20, 58}, kFont, 0.5, r.frame_check.mismatch ? cv::Scalar(0, 0, 200) : kInk,
-              1, cv::LINE_AA);
+  cv::putText(image, subtitle, {20, 58}, kFont, 0.5,
+              r.frame_check.mismatch ? cv::Scalar(0, 0, 200) : kInk, 1, cv::LINE_AA);
   DrawTopDown(&image, {90, 90, 680, 680}, r);
   DrawSeries(&image, {1000, 90, 570, 300}, r.times_s, r.translation_errors_m,
              r.ate_translation_m.rmse, "translation error (m)", cv::Scalar(180, 90, 20));

@@ -1,10 +1,10 @@
 // Text table and JSON of an EvaluationResult.
-#include <cstdarg>
-#include <cstdio>
+#include "lineloc/core/evaluation/evaluation.h"
 
 #include <nlohmann/json.hpp>
 
-#include "lineloc/core/evaluation.h"
+#include <cstdarg>
+#include <cstdio>
 
 namespace lineloc::core {
 namespace {
@@ -20,8 +20,8 @@ void Append(std::string* out, const char* format, ...) {
 }
 
 nlohmann::json StatisticsJson(const ErrorStatistics& s) {
-  return {{"count", s.count}, {"rmse", s.rmse},     {"mean", s.mean}, {"median", s.median},
-          {"std", s.std},     {"min", s.min},       {"max", s.max}};
+  return {{"count", s.count}, {"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median},
+          {"std", s.std},     {"min", s.min},   {"max", s.max}};
 }
 
 }  // namespace
@@ -33,18 +33,21 @@ std::string FormatEvaluationTable(const EvaluationResult& r) {
   if (r.alignment == AlignmentMode::kNone) {
     Append(&out, "alignment: none\n");
   } else {
-    Append(&out, "alignment: %s on the first %d poses (rotation %.3f deg, translation %.3f m, "
-           "scale %.5f)\n", AlignmentModeName(r.alignment), r.aligned_on,
-           RotationDistanceDeg(r.reference_from_estimate.rigid.rotation, Eigen::Quaterniond::Identity()),
+    Append(&out,
+           "alignment: %s on the first %d poses (rotation %.3f deg, translation %.3f m, "
+           "scale %.5f)\n",
+           AlignmentModeName(r.alignment), r.aligned_on,
+           RotationDistanceDeg(r.reference_from_estimate.rigid.rotation,
+                               Eigen::Quaterniond::Identity()),
            r.reference_from_estimate.rigid.translation.norm(), r.reference_from_estimate.scale);
   }
   Append(&out, "\n%-16s %9s %9s %9s %9s %9s\n", "ATE", "rmse", "mean", "median", "std", "max");
   const ErrorStatistics& t = r.ate_translation_m;
   const ErrorStatistics& q = r.ate_rotation_deg;
-  Append(&out, "%-16s %9.4f %9.4f %9.4f %9.4f %9.4f\n", "translation (m)", t.rmse, t.mean,
-         t.median, t.std, t.max);
-  Append(&out, "%-16s %9.4f %9.4f %9.4f %9.4f %9.4f\n", "rotation (deg)", q.rmse, q.mean,
-         q.median, q.std, q.max);
+  Append(&out, "%-16s %9.4f %9.4f %9.4f %9.4f %9.4f\n", "translation (m)", t.rmse, t.mean, t.median,
+         t.std, t.max);
+  Append(&out, "%-16s %9.4f %9.4f %9.4f %9.4f %9.4f\n", "rotation (deg)", q.rmse, q.mean, q.median,
+         q.std, q.max);
   if (!r.rpe.empty()) {
     Append(&out, "\n%-10s %7s %12s %12s %12s %12s\n", "RPE seg m", "pairs", "trans rmse m",
            "trans mean m", "trans %", "rot rmse deg");
@@ -83,9 +86,10 @@ std::string EvaluationJson(const EvaluationResult& r) {
       {"reference_path_length_m", r.reference_path_length_m},
       {"alignment", AlignmentModeName(r.alignment)},
       {"aligned_on", r.aligned_on},
-      {"alignment_transform", {{"scale", a.scale},
-                               {"t", {a.rigid.translation.x(), a.rigid.translation.y(), a.rigid.translation.z()}},
-                               {"q_xyzw", {q.x(), q.y(), q.z(), q.w()}}}},
+      {"alignment_transform",
+       {{"scale", a.scale},
+        {"t", {a.rigid.translation.x(), a.rigid.translation.y(), a.rigid.translation.z()}},
+        {"q_xyzw", {q.x(), q.y(), q.z(), q.w()}}}},
       {"ate_rmse_m", r.ate_translation_m.rmse},
       {"ate_mean_m", r.ate_translation_m.mean},
       {"ate_median_m", r.ate_translation_m.median},
@@ -99,12 +103,13 @@ std::string EvaluationJson(const EvaluationResult& r) {
       {"ate_rotation", StatisticsJson(r.ate_rotation_deg)},
       {"rpe", rpe},
       {"frame_mismatch", r.frame_check.mismatch},
-      {"frame_check", {{"unaligned_rmse_m", r.frame_check.unaligned_rmse_m},
-                       {"unaligned_rot_rmse_deg", r.frame_check.unaligned_rotation_rmse_deg},
-                       {"se3_rmse_m", r.frame_check.se3_rmse_m},
-                       {"se3_rotation_deg", r.frame_check.se3_rotation_deg},
-                       {"se3_translation_m", r.frame_check.se3_translation_m},
-                       {"message", r.frame_check.message}}},
+      {"frame_check",
+       {{"unaligned_rmse_m", r.frame_check.unaligned_rmse_m},
+        {"unaligned_rot_rmse_deg", r.frame_check.unaligned_rotation_rmse_deg},
+        {"se3_rmse_m", r.frame_check.se3_rmse_m},
+        {"se3_rotation_deg", r.frame_check.se3_rotation_deg},
+        {"se3_translation_m", r.frame_check.se3_translation_m},
+        {"message", r.frame_check.message}}},
       {"warnings", r.warnings},
   };
   return json.dump(2) + "\n";

@@ -1,4 +1,9 @@
-#include "lineloc/core/line_extraction.h"
+#include "lineloc/core/extraction/line_extraction.h"
+
+#include "plane_contours.h"
+#include "plane_segmentation.h"
+#include "segment_merge.h"
+#include "voxel_grid.h"
 
 #include <atomic>
 #include <chrono>
@@ -6,11 +11,6 @@
 #include <cstdio>
 #include <ctime>
 #include <thread>
-
-#include "plane_contours.h"
-#include "plane_segmentation.h"
-#include "segment_merge.h"
-#include "voxel_grid.h"
 
 namespace lineloc::core {
 namespace {
@@ -29,8 +29,11 @@ double ProcessCpuSeconds() {
 class StageTimer {
  public:
   StageTimer(const char* name, LineExtractionSummary* summary, const ProgressCallback& progress)
-      : name_(name), summary_(summary), progress_(progress),
-        start_(std::chrono::steady_clock::now()), cpu_start_(ProcessCpuSeconds()) {
+      : name_(name),
+        summary_(summary),
+        progress_(progress),
+        start_(std::chrono::steady_clock::now()),
+        cpu_start_(ProcessCpuSeconds()) {
     if (progress_) progress_(name_, 0.0);
   }
   ~StageTimer() {
@@ -167,7 +170,8 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
     StageTimer timer("planes", summary, progress);
     planes = internal::SegmentPlanes(options, voxels, ThreadCount(options));
   }
-  const double cell = options.contour_cell_m > 0 ? options.contour_cell_m : 2 * options.voxel_size_m;
+  const double cell =
+      options.contour_cell_m > 0 ? options.contour_cell_m : 2 * options.voxel_size_m;
   std::vector<PlaneGrid> grids;
   std::vector<std::vector<Segment3d>> contour_lines;
   {
@@ -198,8 +202,8 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
   if (options.intersect_planes) {
     StageTimer timer("intersections", summary, progress);
     std::vector<Segment3d> crossings;
-    const double support = options.intersection_support_m > 0 ? options.intersection_support_m
-                                                              : 2 * cell;
+    const double support =
+        options.intersection_support_m > 0 ? options.intersection_support_m : 2 * cell;
     internal::IntersectionSegments(kept_planes, kept_grids, options.min_intersection_angle_deg,
                                    support, options.merge_gap_m, options.min_segment_length_m,
                                    &crossings);

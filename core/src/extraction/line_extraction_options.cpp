@@ -1,14 +1,15 @@
 // LineExtractionOptions, LineExtractionSummary and the P3 accuracy measure.
+#include "lineloc/core/extraction/line_extraction.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "lineloc/core/line_extraction.h"
-
 namespace lineloc::core {
 
 void LineExtractionOptions::VisitFields(FieldVisitor* v) {
-  v->Field("voxel_size_m", &voxel_size_m, "voxel edge for down-sampling, metres (>= point spacing)");
+  v->Field("voxel_size_m", &voxel_size_m,
+           "voxel edge for down-sampling, metres (>= point spacing)");
   v->Field("normal_cell_voxels", &normal_cell_voxels,
            "normals: PCA over the 3x3x3 block of cubes of this many voxels");
   v->Field("min_normal_neighbours", &min_normal_neighbours, "fewer voxels around: no normal");
@@ -63,7 +64,8 @@ bool LineExtractionOptions::IsValid(std::string* error) const {
     return fail("min_intersection_angle_deg must be in (0, 90]");
   if (!(intersection_support_m >= 0)) return fail("intersection_support_m must be >= 0");
   if (!(min_segment_length_m > 0)) return fail("min_segment_length_m must be > 0");
-  if (!(merge_angle_deg >= 0 && merge_angle_deg < 90)) return fail("merge_angle_deg must be in [0, 90)");
+  if (!(merge_angle_deg >= 0 && merge_angle_deg < 90))
+    return fail("merge_angle_deg must be in [0, 90)");
   if (!(merge_distance_m >= 0)) return fail("merge_distance_m must be >= 0");
   if (!(merge_gap_m >= 0)) return fail("merge_gap_m must be >= 0");
   if (num_threads < 0) return fail("num_threads must be >= 0");
@@ -92,8 +94,9 @@ std::string LineExtractionSummary::BriefReport() const {
                 intersection_segments, segments_out, TotalSeconds(), TotalCpuSeconds());
   std::string report = text;
   for (size_t i = 0; i < stages.size(); ++i) {
-    std::snprintf(text, sizeof(text), "%s%s %.3f s (CPU %.3f)", i ? ", " : "stages: ",
-                  stages[i].name.c_str(), stages[i].seconds, stages[i].cpu_seconds);
+    std::snprintf(text, sizeof(text), "%s%s %.3f s (CPU %.3f)",
+                  i ? ", " : "stages: ", stages[i].name.c_str(), stages[i].seconds,
+                  stages[i].cpu_seconds);
     report += text;
   }
   report += "\n";
@@ -116,8 +119,8 @@ LineMapAccuracy EvaluateLineMap(const LineMap& extracted, const LineMap& truth,
   double extracted_length = 0.0, correct_length = 0.0;
   for (const Segment3d& s : extracted.segments) {
     extracted_length += s.Length();
-    const bool correct = std::any_of(
-        truth.segments.begin(), truth.segments.end(), [&](const Segment3d& edge) {
+    const bool correct =
+        std::any_of(truth.segments.begin(), truth.segments.end(), [&](const Segment3d& edge) {
           return AngleDeg(s, edge) <= max_angle_deg &&
                  edge.DistanceToSegment(s.p1) <= max_distance_m &&
                  edge.DistanceToSegment(s.p2) <= max_distance_m;
@@ -144,7 +147,8 @@ LineMapAccuracy EvaluateLineMap(const LineMap& extracted, const LineMap& truth,
       if (covered) accuracy.covered_length_m += length / samples;
     }
   }
-  accuracy.recall = accuracy.true_length_m > 0 ? accuracy.covered_length_m / accuracy.true_length_m : 0;
+  accuracy.recall =
+      accuracy.true_length_m > 0 ? accuracy.covered_length_m / accuracy.true_length_m : 0;
   accuracy.precision = accuracy.extracted > 0 ? double(accuracy.correct) / accuracy.extracted : 0;
   accuracy.precision_by_length = extracted_length > 0 ? correct_length / extracted_length : 0;
   return accuracy;

@@ -34,17 +34,27 @@ Status ParseLine(const std::filesystem::path& path, int line_number, const std::
   words >> keyword;
   auto error = [&](const std::string& what) { return Status::ParseError(path, line_number, what); };
   if (keyword == "VERSION" || keyword == "VIEWPOINT") return Status::Ok();
-  if (keyword == "FIELDS") header->fields = Words<std::string>(words);
-  else if (keyword == "TYPE") header->types = Words<std::string>(words);
-  else if (keyword == "SIZE") header->sizes = Words<long long>(words);
-  else if (keyword == "COUNT") header->counts = Words<long long>(words);
-  else if (keyword == "WIDTH" && !(words >> header->width)) return error("expected WIDTH N");
-  else if (keyword == "HEIGHT" && !(words >> header->height)) return error("expected HEIGHT N");
-  else if (keyword == "POINTS" && !(words >> header->points)) return error("expected POINTS N");
-  else if (keyword == "DATA") words >> header->data;
+  if (keyword == "FIELDS")
+    header->fields = Words<std::string>(words);
+  else if (keyword == "TYPE")
+    header->types = Words<std::string>(words);
+  else if (keyword == "SIZE")
+    header->sizes = Words<long long>(words);
+  else if (keyword == "COUNT")
+    header->counts = Words<long long>(words);
+  else if (keyword == "WIDTH" && !(words >> header->width))
+    return error("expected WIDTH N");
+  else if (keyword == "HEIGHT" && !(words >> header->height))
+    return error("expected HEIGHT N");
+  else if (keyword == "POINTS" && !(words >> header->points))
+    return error("expected POINTS N");
+  else if (keyword == "DATA")
+    words >> header->data;
   else if (keyword != "WIDTH" && keyword != "HEIGHT" && keyword != "POINTS") {
-    return error("not a PCD header line (expected VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, "
-                 "HEIGHT, VIEWPOINT, POINTS or DATA): '" + line.substr(0, 40) + "'");
+    return error(
+        "not a PCD header line (expected VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, "
+        "HEIGHT, VIEWPOINT, POINTS or DATA): '" +
+        line.substr(0, 40) + "'");
   }
   return Status::Ok();
 }
@@ -95,11 +105,11 @@ Status CheckPcdHeader(const std::filesystem::path& path) {
     const long long file_bytes = static_cast<long long>(std::filesystem::file_size(path));
     const long long expected = header_bytes + point_bytes * header.width * header.height;
     if (file_bytes < expected) {
-      return Status::ParseError(path, 0, "binary data is truncated: " +
-                                             std::to_string(file_bytes - header_bytes) +
-                                             " bytes for " + std::to_string(header.width *
-                                             header.height) + " points of " +
-                                             std::to_string(point_bytes) + " bytes");
+      return Status::ParseError(
+          path, 0,
+          "binary data is truncated: " + std::to_string(file_bytes - header_bytes) + " bytes for " +
+              std::to_string(header.width * header.height) + " points of " +
+              std::to_string(point_bytes) + " bytes");
     }
   }
   return Status::Ok();

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <filesystem>
-
 #include "lineloc/core/status.h"
+
+#include <filesystem>
 
 namespace lineloc::core::internal {
 

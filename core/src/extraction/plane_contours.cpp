@@ -2,15 +2,15 @@
 // into straight pieces and fitted by least squares.
 #include "plane_contours.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
-
-#include <opencv2/imgproc.hpp>
 
 namespace lineloc::core::internal {
 namespace {
 
-constexpr int kPad = 2;                 // empty cells around the grid so contours close
+constexpr int kPad = 2;                  // empty cells around the grid so contours close
 constexpr double kMaxGridCells = 1.6e7;  // larger planes get coarser cells
 
 void PlaneAxes(const Eigen::Vector3d& normal, Eigen::Vector3d* u, Eigen::Vector3d* v) {
@@ -109,8 +109,8 @@ bool PrincipalLine(const std::vector<Eigen::Vector2d>& points, int first, int la
 // refitted twice on the points within `band` of it (rounded corners and notches of sparse
 // spots drop out). Endpoints are the extreme inlier projections. False when fewer than
 // min_inlier_fraction of the measured points are inliers.
-bool FitPiece(const ContourRing& ring, int first, int last, double band,
-              double min_inlier_fraction, Eigen::Vector2d* p1, Eigen::Vector2d* p2) {
+bool FitPiece(const ContourRing& ring, int first, int last, double band, double min_inlier_fraction,
+              Eigen::Vector2d* p1, Eigen::Vector2d* p2) {
   const std::vector<Eigen::Vector2d>& points = ring.points;
   Eigen::Vector2d mean, direction;
   auto measured = [&](int k) { return ring.measured[k] != 0; };
@@ -204,12 +204,13 @@ PlaneGrid BuildPlaneGrid(const PlaneRegion& plane, const VoxelCloud& voxels, dou
   grid.occupied.resize(static_cast<size_t>(grid.rows) * grid.cols);
   for (int row = 0; row < grid.rows; ++row) {
     const uint8_t* source = image.ptr<uint8_t>(row + kPad) + kPad;
-    std::copy(source, source + grid.cols, grid.occupied.begin() + static_cast<size_t>(row) * grid.cols);
+    std::copy(source, source + grid.cols,
+              grid.occupied.begin() + static_cast<size_t>(row) * grid.cols);
   }
   const int occupied = cv::countNonZero(image);
   grid.area_m2 = occupied * cell * cell;
-  const auto measured = std::count_if(grid.counts.begin(), grid.counts.end(),
-                                      [](uint16_t c) { return c > 0; });
+  const auto measured =
+      std::count_if(grid.counts.begin(), grid.counts.end(), [](uint16_t c) { return c > 0; });
   grid.fill_ratio = occupied > 0 ? static_cast<double>(measured) / occupied : 0.0;
   return grid;
 }

@@ -1,14 +1,14 @@
 #pragma once
 
+#include "lineloc/core/lines.h"
+
+#include "plane_segmentation.h"
+#include "voxel_grid.h"
+#include <Eigen/Core>
+
 #include <cmath>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
-
-#include "lineloc/core/lines.h"
-#include "plane_segmentation.h"
-#include "voxel_grid.h"
 
 namespace lineloc::core::internal {
 

@@ -1,10 +1,9 @@
 // Plane-plane intersection lines, clipped to where both planes have support.
-#include <algorithm>
-#include <cmath>
-
+#include "plane_contours.h"
 #include <Eigen/Dense>
 
-#include "plane_contours.h"
+#include <algorithm>
+#include <cmath>
 
 namespace lineloc::core::internal {
 namespace {
@@ -13,8 +12,8 @@ namespace {
 bool ClipToGrid(const PlaneGrid& grid, const Eigen::Vector2d& st0, const Eigen::Vector2d& dir,
                 double margin, double* t0, double* t1) {
   const Eigen::Vector2d lo = grid.min - Eigen::Vector2d::Constant(margin);
-  const Eigen::Vector2d hi =
-      grid.min + grid.cell * Eigen::Vector2d(grid.cols, grid.rows) + Eigen::Vector2d::Constant(margin);
+  const Eigen::Vector2d hi = grid.min + grid.cell * Eigen::Vector2d(grid.cols, grid.rows) +
+                             Eigen::Vector2d::Constant(margin);
   for (int axis = 0; axis < 2; ++axis) {
     if (std::abs(dir[axis]) < 1e-12) {
       if (st0[axis] < lo[axis] || st0[axis] > hi[axis]) return false;
@@ -105,7 +104,8 @@ void IntersectionSegments(const std::vector<PlaneRegion>& planes,
       const double trim = 0.25 * (grids[i].cell + grids[j].cell);
       for (const auto& [start, end] : runs) {
         if (end - start - 2 * trim < min_length_m) continue;
-        segments->emplace_back(point + (start + trim) * direction, point + (end - trim) * direction);
+        segments->emplace_back(point + (start + trim) * direction,
+                               point + (end - trim) * direction);
       }
     }
   }

@@ -1,12 +1,12 @@
 #include "plane_segmentation.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
 #include <thread>
-
-#include <Eigen/Eigenvalues>
 
 namespace lineloc::core::internal {
 namespace {
@@ -98,8 +98,8 @@ PlaneAccumulator GrowRegion(int seed, int id, GrowState* state, std::vector<int>
 // Every other adjacent plane within that distance shares the voxel for its contour (creases and
 // wall crossings then leave no gap in either plane's grid): pairs (voxel, plane) in *shared.
 void AbsorbVoxels(const LineExtractionOptions& options, const VoxelCloud& voxels,
-                  const std::vector<PlaneRegion>& planes,
-                  std::vector<int>* labels, std::vector<std::pair<int, int>>* shared) {
+                  const std::vector<PlaneRegion>& planes, std::vector<int>* labels,
+                  std::vector<std::pair<int, int>>* shared) {
   std::vector<int> near;
   std::array<int, 27> around;
   for (int pass = 0; pass < options.absorb_passes; ++pass) {
@@ -285,7 +285,8 @@ std::vector<PlaneRegion> SegmentPlanes(const LineExtractionOptions& options,
   std::vector<std::pair<int, int>> shared;
   AbsorbVoxels(options, voxels, planes, &state.labels, &shared);
   for (size_t i = 0; i < voxels.size(); ++i) {
-    if (state.labels[i] != kUnlabelled) planes[state.labels[i]].voxels.push_back(static_cast<int>(i));
+    if (state.labels[i] != kUnlabelled)
+      planes[state.labels[i]].voxels.push_back(static_cast<int>(i));
   }
   for (const auto& [voxel, plane] : shared) planes[plane].shared_voxels.push_back(voxel);
   for (PlaneRegion& plane : planes) {

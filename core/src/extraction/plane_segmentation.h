@@ -1,11 +1,11 @@
 #pragma once
 
-#include <vector>
+#include "lineloc/core/extraction/line_extraction.h"
 
+#include "voxel_grid.h"
 #include <Eigen/Core>
 
-#include "lineloc/core/line_extraction.h"
-#include "voxel_grid.h"
+#include <vector>
 
 namespace lineloc::core::internal {
 

@@ -1,5 +1,7 @@
 #include "ply_reader.h"
 
+#include "text_parse.h"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -9,8 +11,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include "text_parse.h"
 
 namespace lineloc::core::internal {
 namespace {
@@ -45,12 +45,36 @@ double DecodeScalar(const char* bytes, const PlyProperty& p, bool swap) {
   std::memcpy(buffer, bytes, p.size);
   if (swap) std::reverse(buffer, buffer + p.size);
   const std::string& t = p.type;
-  if (t == "float" || t == "float32") { float v; std::memcpy(&v, buffer, 4); return v; }
-  if (t == "double" || t == "float64") { double v; std::memcpy(&v, buffer, 8); return v; }
-  if (t == "int" || t == "int32") { int32_t v; std::memcpy(&v, buffer, 4); return v; }
-  if (t == "uint" || t == "uint32") { uint32_t v; std::memcpy(&v, buffer, 4); return v; }
-  if (t == "short" || t == "int16") { int16_t v; std::memcpy(&v, buffer, 2); return v; }
-  if (t == "ushort" || t == "uint16") { uint16_t v; std::memcpy(&v, buffer, 2); return v; }
+  if (t == "float" || t == "float32") {
+    float v;
+    std::memcpy(&v, buffer, 4);
+    return v;
+  }
+  if (t == "double" || t == "float64") {
+    double v;
+    std::memcpy(&v, buffer, 8);
+    return v;
+  }
+  if (t == "int" || t == "int32") {
+    int32_t v;
+    std::memcpy(&v, buffer, 4);
+    return v;
+  }
+  if (t == "uint" || t == "uint32") {
+    uint32_t v;
+    std::memcpy(&v, buffer, 4);
+    return v;
+  }
+  if (t == "short" || t == "int16") {
+    int16_t v;
+    std::memcpy(&v, buffer, 2);
+    return v;
+  }
+  if (t == "ushort" || t == "uint16") {
+    uint16_t v;
+    std::memcpy(&v, buffer, 2);
+    return v;
+  }
   if (t == "char" || t == "int8") return static_cast<int8_t>(buffer[0]);
   return static_cast<uint8_t>(buffer[0]);
 }
@@ -76,10 +100,14 @@ Status ParseHeader(const std::filesystem::path& path, std::istream& in, PlyHeade
     if (keyword == "format") {
       std::string format;
       words >> format;
-      if (format == "ascii") header->format = PlyFormat::kAscii;
-      else if (format == "binary_little_endian") header->format = PlyFormat::kBinaryLittle;
-      else if (format == "binary_big_endian") header->format = PlyFormat::kBinaryBig;
-      else return error("unknown PLY format '" + format + "'");
+      if (format == "ascii")
+        header->format = PlyFormat::kAscii;
+      else if (format == "binary_little_endian")
+        header->format = PlyFormat::kBinaryLittle;
+      else if (format == "binary_big_endian")
+        header->format = PlyFormat::kBinaryBig;
+      else
+        return error("unknown PLY format '" + format + "'");
       seen_format = true;
     } else if (keyword == "element") {
       std::string name;
@@ -102,8 +130,8 @@ Status ParseHeader(const std::filesystem::path& path, std::istream& in, PlyHeade
       p.size = ScalarSize(p.type);
       if (p.size == 0) return error("unknown PLY property type '" + p.type + "'");
       for (int axis = 0; axis < 3; ++axis) {
-        if (p.name == std::string(1, "xyz"[axis])) header->xyz[axis] =
-            static_cast<int>(header->vertex_properties.size());
+        if (p.name == std::string(1, "xyz"[axis]))
+          header->xyz[axis] = static_cast<int>(header->vertex_properties.size());
       }
       header->vertex_properties.push_back(p);
     } else {
@@ -127,16 +155,16 @@ Status ReadAsciiVertices(const std::filesystem::path& path, std::istream& in,
   cloud->points.reserve(header.vertex_count);
   while (cloud->points.size() < header.vertex_count) {
     if (!std::getline(in, line)) {
-      return Status::ParseError(path, line_number, "the file ends after " +
-          std::to_string(cloud->points.size()) + " of " + std::to_string(header.vertex_count) +
-          " vertices");
+      return Status::ParseError(path, line_number,
+                                "the file ends after " + std::to_string(cloud->points.size()) +
+                                    " of " + std::to_string(header.vertex_count) + " vertices");
     }
     ++line_number;
     const std::vector<std::string_view> tokens = SplitFields(line);
     if (tokens.size() < fields) {
-      return Status::ParseError(path, line_number, "expected " + std::to_string(fields) +
-                                                       " vertex values, got " +
-                                                       std::to_string(tokens.size()));
+      return Status::ParseError(path, line_number,
+                                "expected " + std::to_string(fields) + " vertex values, got " +
+                                    std::to_string(tokens.size()));
     }
     Eigen::Vector3f p;
     for (int axis = 0; axis < 3; ++axis) {
@@ -169,9 +197,10 @@ Status ReadBinaryVertices(const std::filesystem::path& path, std::istream& in,
   std::vector<char> bytes(header.vertex_count * stride);
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (static_cast<size_t>(in.gcount()) != bytes.size()) {
-    return Status::ParseError(path, 0, "the file ends after " +
-        std::to_string(in.gcount() / std::max(1, stride)) + " of " +
-        std::to_string(header.vertex_count) + " binary vertices");
+    return Status::ParseError(path, 0,
+                              "the file ends after " +
+                                  std::to_string(in.gcount() / std::max(1, stride)) + " of " +
+                                  std::to_string(header.vertex_count) + " binary vertices");
   }
   const bool file_is_little = header.format == PlyFormat::kBinaryLittle;
   const bool swap = file_is_little != (std::endian::native == std::endian::little);

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <filesystem>
+#include "lineloc/core/extraction/point_cloud.h"
 
-#include "lineloc/core/point_cloud.h"
+#include <filesystem>
 
 namespace lineloc::core::internal {
 

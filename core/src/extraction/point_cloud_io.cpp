@@ -1,14 +1,15 @@
 // Point cloud files: .pcd through PCL's reader, .ply with a small reader of our own (PCL's PLY
 // reader aborts on some malformed headers), and binary writers for both.
+#include "lineloc/core/extraction/point_cloud.h"
+#include "lineloc/core/io.h"
+
+#include "pcd_header.h"
+#include "ply_reader.h"
+
 #include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
-
-#include "lineloc/core/io.h"
-#include "lineloc/core/point_cloud.h"
-#include "pcd_header.h"
-#include "ply_reader.h"
 
 #ifdef LINELOC_HAVE_PCL
 #include <pcl/PCLPointCloud2.h>
@@ -23,7 +24,8 @@ namespace {
 
 std::string LowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -61,8 +63,8 @@ Status ReadPcd(const std::filesystem::path& path, PointCloud* cloud) {
     const bool found = std::any_of(blob.fields.begin(), blob.fields.end(),
                                    [&](const pcl::PCLPointField& f) { return f.name == name; });
     if (!found) {
-      return Status::ParseError(path, 0, std::string("PCD has no field '") + name +
-                                             "'; expected FIELDS with x y z");
+      return Status::ParseError(
+          path, 0, std::string("PCD has no field '") + name + "'; expected FIELDS with x y z");
     }
   }
   pcl::PointCloud<pcl::PointXYZ> xyz;

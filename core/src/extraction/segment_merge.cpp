@@ -32,8 +32,7 @@ constexpr double kMaxDuplicateAngleDeg = 10.0;
 // the line (the distance bounds the angle) or its midpoint is and it is within 10 degrees
 // (contour lines of short or sparse edges are tilted by the grid). Duplicates do not stretch the
 // line: its extent comes from both planes' support, contour ends overshoot corners by a cell.
-bool IsDuplicateOfAnchor(const Segment3d& s, const MergeOptions& options,
-                         const MergedLine& line) {
+bool IsDuplicateOfAnchor(const Segment3d& s, const MergeOptions& options, const MergedLine& line) {
   double t[3], distance[3];
   const Eigen::Vector3d points[3] = {s.p1, s.p2, s.Midpoint()};
   for (int k = 0; k < 3; ++k) {

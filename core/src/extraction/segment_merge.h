@@ -1,8 +1,8 @@
 #pragma once
 
-#include <vector>
-
 #include "lineloc/core/lines.h"
+
+#include <vector>
 
 namespace lineloc::core::internal {
 

@@ -1,10 +1,10 @@
-#include "lineloc/core/synthetic_cloud.h"
+#include "lineloc/core/extraction/synthetic_cloud.h"
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
-
-#include <Eigen/Geometry>
 
 namespace lineloc::core {
 namespace {
@@ -29,12 +29,12 @@ void AddRoomShell(SyntheticScene* scene, const Eigen::Vector3d& size) {
     f.size = {su, sv};
     scene->faces.push_back(f);
   };
-  face({0, 0, 0}, x, y, size.x(), size.y());                // floor (faces[0])
-  face({0, 0, size.z()}, x, y, size.x(), size.y());         // ceiling
-  face({0, 0, 0}, x, z, size.x(), size.z());                // y = 0
-  face({0, size.y(), 0}, x, z, size.x(), size.z());         // y = max
-  face({0, 0, 0}, y, z, size.y(), size.z());                // x = 0
-  face({size.x(), 0, 0}, y, z, size.y(), size.z());         // x = max
+  face({0, 0, 0}, x, y, size.x(), size.y());         // floor (faces[0])
+  face({0, 0, size.z()}, x, y, size.x(), size.y());  // ceiling
+  face({0, 0, 0}, x, z, size.x(), size.z());         // y = 0
+  face({0, size.y(), 0}, x, z, size.x(), size.z());  // y = max
+  face({0, 0, 0}, y, z, size.y(), size.z());         // x = 0
+  face({size.x(), 0, 0}, y, z, size.y(), size.z());  // x = max
   const double corners[4][2] = {{0, 0}, {size.x(), 0}, {size.x(), size.y()}, {0, size.y()}};
   for (int i = 0; i < 4; ++i) {
     const Eigen::Vector3d a(corners[i][0], corners[i][1], 0);
@@ -188,12 +188,12 @@ SyntheticScene MakeBuildingScene(int rooms_x, int rooms_y, uint32_t seed) {
   const Eigen::Vector3d size(rooms_x * kRoomX, rooms_y * kRoomY, kHeight);
   AddRoomShell(&scene, size);
   for (int i = 1; i < rooms_x; ++i) {
-    AddInteriorWall(&scene, {i * kRoomX, 0, 0}, Eigen::Vector3d::UnitY(), size.y(), kRoomY,
-                    kHeight, &rng);
+    AddInteriorWall(&scene, {i * kRoomX, 0, 0}, Eigen::Vector3d::UnitY(), size.y(), kRoomY, kHeight,
+                    &rng);
   }
   for (int j = 1; j < rooms_y; ++j) {
-    AddInteriorWall(&scene, {0, j * kRoomY, 0}, Eigen::Vector3d::UnitX(), size.x(), kRoomX,
-                    kHeight, &rng);
+    AddInteriorWall(&scene, {0, j * kRoomY, 0}, Eigen::Vector3d::UnitX(), size.x(), kRoomX, kHeight,
+                    &rng);
   }
   // Where an x wall crosses a y wall: one vertical crease line.
   for (int i = 1; i < rooms_x; ++i) {
@@ -209,8 +209,7 @@ SyntheticScene MakeBuildingScene(int rooms_x, int rooms_y, uint32_t seed) {
   return scene;
 }
 
-SyntheticScene MakeBuildingSceneForPoints(size_t num_points, double points_per_m2,
-                                          uint32_t seed) {
+SyntheticScene MakeBuildingSceneForPoints(size_t num_points, double points_per_m2, uint32_t seed) {
   SyntheticScene best;
   double best_error = 1e300;
   for (int rooms = 1; rooms <= 400; ++rooms) {
@@ -255,10 +254,10 @@ PointCloud SampleScene(const SyntheticScene& scene, size_t num_points,
   for (size_t f = 0; f < scene.faces.size(); ++f) {
     const SyntheticFace& face = scene.faces[f];
     cumulative += weight[f];
-    const size_t target = f + 1 == scene.faces.size()
-                              ? num_points
-                              : static_cast<size_t>(std::llround(num_points * cumulative /
-                                                                 total_weight));
+    const size_t target =
+        f + 1 == scene.faces.size()
+            ? num_points
+            : static_cast<size_t>(std::llround(num_points * cumulative / total_weight));
     while (cloud.points.size() < target) {
       const Eigen::Vector2d st(face.size.x() * unit(rng), face.size.y() * unit(rng));
       const double ramp = 1.0 - (1.0 - root_ratio) * st.x() / std::max(face.size.x(), 1e-9);

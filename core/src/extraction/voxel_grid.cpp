@@ -1,12 +1,12 @@
 #include "voxel_grid.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <thread>
-
-#include <Eigen/Eigenvalues>
 
 namespace lineloc::core::internal {
 
@@ -52,8 +52,8 @@ int VoxelHash::FindOrInsert(uint64_t key, int next_index, bool* inserted) {
 
 int VoxelIndex::FindOrInsert(const Eigen::Vector3i& cell, int next_index, bool* inserted) {
   bool new_block;
-  const int block = blocks_.FindOrInsert(BlockKey(cell), static_cast<int>(slots_.size() / 64),
-                                         &new_block);
+  const int block =
+      blocks_.FindOrInsert(BlockKey(cell), static_cast<int>(slots_.size() / 64), &new_block);
   if (new_block) slots_.resize(slots_.size() + 64, -1);
   int& slot = slots_[static_cast<size_t>(block) * 64 + Local(cell)];
   *inserted = slot < 0;
@@ -113,8 +113,8 @@ std::vector<std::pair<uint64_t, uint32_t>> BlockOrder(const std::vector<Eigen::V
 
 }  // namespace
 
-void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_size,
-                     int num_threads, VoxelCloud* voxels) {
+void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_size, int num_threads,
+                     VoxelCloud* voxels) {
   voxels->voxel_size = voxel_size;
   voxels->index.Reserve(points.size() / 4);
   const double inverse = 1.0 / voxel_size;
@@ -179,8 +179,7 @@ int FloorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 }  // namespace
 
-void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads,
-                         VoxelCloud* voxels) {
+void ComputeVoxelNormals(int cell_voxels, int min_neighbours, int num_threads, VoxelCloud* voxels) {
   const size_t n = voxels->size();
   // Moments of the voxel centroids per normal cell, about the cell's corner.
   VoxelIndex cell_index;

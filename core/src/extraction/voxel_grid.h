@@ -1,11 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
+
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace lineloc::core::internal {
 
@@ -87,7 +87,8 @@ class VoxelIndex {
             cached_key = key;
             cached_block = blocks_.Find(key);
           }
-          (*out)[k] = cached_block < 0 ? -1 : slots_[static_cast<size_t>(cached_block) * 64 + Local(c)];
+          (*out)[k] =
+              cached_block < 0 ? -1 : slots_[static_cast<size_t>(cached_block) * 64 + Local(c)];
         }
       }
     }
@@ -120,15 +121,13 @@ struct VoxelCloud {
   std::vector<float> curvature;
 
   size_t size() const { return centroids.size(); }
-  int Find(const Eigen::Vector3i& cell) const {
-    return index.Find(cell);
-  }
+  int Find(const Eigen::Vector3i& cell) const { return index.Find(cell); }
 };
 
 // Centroids of the finite points per voxel of edge `voxel_size` (metres). The cloud must fit in
 // 2^21 voxels per axis (checked by the caller).
-void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_size,
-                     int num_threads, VoxelCloud* voxels);
+void BuildVoxelCloud(const std::vector<Eigen::Vector3f>& points, double voxel_size, int num_threads,
+                     VoxelCloud* voxels);
 
 // PCA normals of the voxel centroids in the 3 x 3 x 3 block of normal cells (cubes of
 // cell_voxels voxels) around each voxel's cell; every voxel of a cell shares its normal. Needs at

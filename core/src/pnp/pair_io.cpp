@@ -1,12 +1,12 @@
+#include "lineloc/core/io.h"
+#include "lineloc/core/pnp/pnp.h"
+
+#include "../text_parse.h"
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-
-#include <nlohmann/json.hpp>
-
-#include "../text_parse.h"
-#include "lineloc/core/io.h"
-#include "lineloc/core/pnp.h"
 
 namespace lineloc::core {
 namespace {
@@ -49,8 +49,8 @@ Status ReadPairsJsonUnchecked(const std::filesystem::path& path, PointPairSet* s
   }
   if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
       j["format"].get<std::string>() != kFormat) {
-    return Status::ParseError(path, 0, std::string("expected a JSON object with \"format\": \"") +
-                                           kFormat + "\"");
+    return Status::ParseError(
+        path, 0, std::string("expected a JSON object with \"format\": \"") + kFormat + "\"");
   }
   set->map_name = j.value("map", "");
   set->map_fingerprint = j.value("map_fingerprint", "");
@@ -64,9 +64,10 @@ Status ReadPairsJsonUnchecked(const std::filesystem::path& path, PointPairSet* s
     if (!p.is_object() || !p.contains("map_point") || !p.contains("pixel") ||
         !ReadVector(p["map_point"], 3, pair.point_in_map.data()) ||
         !ReadVector(p["pixel"], 2, pair.pixel.data())) {
-      return Status::ParseError(path, 0, "pair " + std::to_string(i + 1) +
-                                             ": expected {\"map_point\": [x, y, z], \"pixel\": "
-                                             "[u, v]} with finite numbers");
+      return Status::ParseError(path, 0,
+                                "pair " + std::to_string(i + 1) +
+                                    ": expected {\"map_point\": [x, y, z], \"pixel\": "
+                                    "[u, v]} with finite numbers");
     }
     pair.map_line_id = p.value("map_line_id", -1);
     set->pairs.push_back(pair);
@@ -126,9 +127,10 @@ Status WritePointPairs(const std::filesystem::path& path, const PointPairSet& se
   j["frame_time_s"] = set.frame_time_s;
   j["pairs"] = nlohmann::json::array();
   for (const PointPair& p : set.pairs) {
-    j["pairs"].push_back({{"map_point", {p.point_in_map.x(), p.point_in_map.y(), p.point_in_map.z()}},
-                          {"pixel", {p.pixel.x(), p.pixel.y()}},
-                          {"map_line_id", p.map_line_id}});
+    j["pairs"].push_back(
+        {{"map_point", {p.point_in_map.x(), p.point_in_map.y(), p.point_in_map.z()}},
+         {"pixel", {p.pixel.x(), p.pixel.y()}},
+         {"map_line_id", p.map_line_id}});
   }
   return WriteFileAtomic(path, j.dump(2) + "\n");
 }

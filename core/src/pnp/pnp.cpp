@@ -1,11 +1,11 @@
-#include "lineloc/core/pnp.h"
+#include "lineloc/core/pnp/pnp.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core/eigen.hpp>
 
 namespace lineloc::core {
 
@@ -79,10 +79,12 @@ Status SolvePnp(const PointPairSet& pairs, const Camera& camera, const PnpOption
     object.emplace_back(p.point_in_map.x(), p.point_in_map.y(), p.point_in_map.z());
     image.emplace_back(p.pixel.x(), p.pixel.y());
   }
-  const cv::Mat k = (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
+  const cv::Mat k =
+      (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
   cv::Mat dist;
   if (camera.distortion == DistortionModel::kRadTan) {
-    dist = (cv::Mat_<double>(1, 4) << camera.coeffs[0], camera.coeffs[1], camera.coeffs[2], camera.coeffs[3]);
+    dist = (cv::Mat_<double>(1, 4) << camera.coeffs[0], camera.coeffs[1], camera.coeffs[2],
+            camera.coeffs[3]);
   } else if (camera.distortion == DistortionModel::kEquidistant) {
     // OpenCV's solvePnP has no fisheye model: undistort the pixels with our model first.
     for (cv::Point2d& px : image) {

@@ -1,14 +1,14 @@
 // Directional chamfer alignment of a camera pose to the detected lines' distance field.
+#include "lineloc/core/options.h"
+#include "lineloc/core/registration/registration.h"
+
+#include "map_samples.h"
+#include "rotation_search.h"
+#include <Eigen/Dense>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-
-#include <Eigen/Dense>
-
-#include "lineloc/core/options.h"
-#include "lineloc/core/registration.h"
-#include "map_samples.h"
-#include "rotation_search.h"
 
 namespace lineloc::core {
 namespace {
@@ -113,7 +113,8 @@ ChamferAlignmentSummary AlignToLineField(const LineMap& map, const Camera& camer
   ChamferAlignmentSummary summary;
   const auto start = std::chrono::steady_clock::now();
   {
-    const std::vector<MapSample> samples = SampleMapLines(map, camera, *cam_from_map, options.sample_spacing_px, options);
+    const std::vector<MapSample> samples =
+        SampleMapLines(map, camera, *cam_from_map, options.sample_spacing_px, options);
     const double tau = options.end_truncation_px;
     const ChamferSystem sys =
         Evaluate(samples, camera, field, *cam_from_map, tau, options.near_plane_m, false);
@@ -123,9 +124,11 @@ ChamferAlignmentSummary AlignToLineField(const LineMap& map, const Camera& camer
   if (options.rotation_search) {
     internal::SearchRotation(map, camera, field, options, cam_from_map, &summary);
   }
-  for (double tau = options.start_truncation_px; options.local_alignment && tau >= options.end_truncation_px - 1e-9;
+  for (double tau = options.start_truncation_px;
+       options.local_alignment && tau >= options.end_truncation_px - 1e-9;
        tau *= options.truncation_shrink) {
-    const std::vector<MapSample> samples = SampleMapLines(map, camera, *cam_from_map, options.sample_spacing_px, options);
+    const std::vector<MapSample> samples =
+        SampleMapLines(map, camera, *cam_from_map, options.sample_spacing_px, options);
     summary.iterations += AlignStage(samples, camera, field, tau, options, cam_from_map);
     const ChamferSystem sys =
         Evaluate(samples, camera, field, *cam_from_map, tau, options.near_plane_m, false);

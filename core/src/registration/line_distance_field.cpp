@@ -1,9 +1,9 @@
 // Direction-binned distance fields of detected 2D lines (the only registration file with OpenCV).
-#include <cmath>
+#include "lineloc/core/registration/registration.h"
 
 #include <opencv2/imgproc.hpp>
 
-#include "lineloc/core/registration.h"
+#include <cmath>
 
 namespace lineloc::core {
 namespace {
@@ -48,8 +48,10 @@ LineDistanceField::LineDistanceField(const Camera& camera, const std::vector<Seg
   impl_->scale = options.field_scale;
   impl_->margin_px = options.field_margin_px;
   impl_->bin_width_deg = 180.0 / bins;
-  const int cols = static_cast<int>(std::ceil((camera.width + 2 * impl_->margin_px) * impl_->scale));
-  const int rows = static_cast<int>(std::ceil((camera.height + 2 * impl_->margin_px) * impl_->scale));
+  const int cols =
+      static_cast<int>(std::ceil((camera.width + 2 * impl_->margin_px) * impl_->scale));
+  const int rows =
+      static_cast<int>(std::ceil((camera.height + 2 * impl_->margin_px) * impl_->scale));
   impl_->distance.resize(bins);
   std::vector<cv::Mat> masks(bins);
   for (cv::Mat& m : masks) m = cv::Mat(rows, cols, CV_8UC1, cv::Scalar(255));
@@ -74,7 +76,8 @@ LineDistanceField::LineDistanceField(const Camera& camera, const std::vector<Seg
   impl_->footprint = cv::Mat(rows, cols, CV_8UC1, cv::Scalar(0));
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
-      const Eigen::Vector2d u(c / impl_->scale - impl_->margin_px, r / impl_->scale - impl_->margin_px);
+      const Eigen::Vector2d u(c / impl_->scale - impl_->margin_px,
+                              r / impl_->scale - impl_->margin_px);
       impl_->footprint.at<std::uint8_t>(r, c) = camera.InImage(camera.DistortPixel(u), -1.0);
     }
   }

@@ -1,9 +1,9 @@
 // The fine registration stage: the paper's point-to-line scheme on one frame, built from the
 // tracker's visibility, matcher and pose optimiser.
-#include <cstdio>
-
 #include "lineloc/core/options.h"
-#include "lineloc/core/registration.h"
+#include "lineloc/core/registration/registration.h"
+
+#include <cstdio>
 
 namespace lineloc::core {
 
@@ -51,15 +51,18 @@ void LineRefinementOptions::VisitFields(FieldVisitor* v) {
   v->Field("refine_gate_shrink", &gate_shrink, "gates multiplied by this after every round");
   v->Field("refine_min_pairs", &min_pairs, "fewer pairs stop the refinement");
   v->Field("refine_max_angle_deg", &matcher.max_angle_deg, "first round's angle gate, deg");
-  v->Field("refine_max_distance_px", &matcher.max_distance_px, "first round's distance gate d0, px");
+  v->Field("refine_max_distance_px", &matcher.max_distance_px,
+           "first round's distance gate d0, px");
   v->Field("refine_max_pairs", &matcher.max_pairs, "pairs kept per round (M0)");
   v->Field("refine_huber_px", &optimizer.huber_px, "Huber width, px");
 }
 
 bool LineRefinementOptions::IsValid(std::string* error) const {
   if (rounds < 1 || !(gate_shrink > 0 && gate_shrink <= 1) || min_pairs < 3) {
-    if (error) *error = "registration: refine_rounds >= 1, refine_gate_shrink in (0, 1], "
-                        "refine_min_pairs >= 3";
+    if (error)
+      *error =
+          "registration: refine_rounds >= 1, refine_gate_shrink in (0, 1], "
+          "refine_min_pairs >= 3";
     return false;
   }
   return visibility.IsValid(error) && matcher.IsValid(error) && optimizer.IsValid(error);

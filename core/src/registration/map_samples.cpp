@@ -24,8 +24,7 @@ std::vector<MapSample> SampleMapLines(const LineMap& map, const Camera& camera,
         std::max(ua.y(), ub.y()) < -margin || std::min(ua.y(), ub.y()) > camera.height + margin) {
       continue;
     }
-    const int n = std::clamp(static_cast<int>(std::ceil((ua - ub).norm() /
-                                                        spacing_px)), 2, 400);
+    const int n = std::clamp(static_cast<int>(std::ceil((ua - ub).norm() / spacing_px)), 2, 400);
     const Rigid3d map_from_cam = cam_from_map.Inverse();
     const Eigen::Vector3d a_map = map_from_cam * a, b_map = map_from_cam * b;
     const Eigen::Vector3d direction = (b_map - a_map).normalized();

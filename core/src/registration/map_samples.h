@@ -3,9 +3,9 @@
 // Points sampled along the map lines a camera sees, shared by the chamfer alignment and the
 // rotation search.
 
-#include <vector>
+#include "lineloc/core/registration/registration.h"
 
-#include "lineloc/core/registration.h"
+#include <vector>
 
 namespace lineloc::core::internal {
 

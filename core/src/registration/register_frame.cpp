@@ -1,9 +1,9 @@
 // RegisterFrame: coarse directional chamfer alignment, then the point-to-line refinement.
+#include "lineloc/core/options.h"
+#include "lineloc/core/registration/registration.h"
+
 #include <chrono>
 #include <cstdio>
-
-#include "lineloc/core/options.h"
-#include "lineloc/core/registration.h"
 
 namespace lineloc::core {
 
@@ -39,9 +39,9 @@ Status RegisterFrame(const LineMap& map, const Camera& camera, const std::vector
   if (options.chamfer.enabled) {
     const auto field_start = std::chrono::steady_clock::now();
     const LineDistanceField field(camera, lines, options.chamfer);
-    const double field_ms = std::chrono::duration<double, std::milli>(
-                                std::chrono::steady_clock::now() - field_start)
-                                .count();
+    const double field_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - field_start)
+            .count();
     s.chamfer = AlignToLineField(map, camera, field, options.chamfer, cam_from_map);
     s.chamfer.field_ms = field_ms;
   }

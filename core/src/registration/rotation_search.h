@@ -1,6 +1,7 @@
 #pragma once
 
-#include "lineloc/core/registration.h"
+#include "lineloc/core/registration/registration.h"
+
 #include "map_samples.h"
 
 namespace lineloc::core::internal {

@@ -1,8 +1,9 @@
 // 2D clipping of noisy simulated segments to the image (map lines are clipped by visibility.h).
-#include <algorithm>
+#include "lineloc/core/simulation/simulation.h"
 
-#include "lineloc/core/simulation.h"
 #include "simulation_internal.h"
+
+#include <algorithm>
 
 namespace lineloc::core {
 namespace internal {

@@ -1,10 +1,11 @@
 // Simulated 2D line observations of one keyframe (BENCHMARKS.md A): visibility by exact
 // clipping, observation probability, fragmentation, anisotropic endpoint noise, clutter.
+#include "lineloc/core/simulation/simulation.h"
+
+#include "simulation_internal.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "lineloc/core/simulation.h"
-#include "simulation_internal.h"
 
 namespace lineloc::core {
 namespace internal {
@@ -27,7 +28,9 @@ class FrameSampler {
   FrameSampler(const SimulationOptions& options, const Camera& camera, std::mt19937_64* random)
       : o_(options), camera_(camera), random_(*random) {}
 
-  double Uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(random_); }
+  double Uniform(double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(random_);
+  }
   bool Chance(double p) { return Uniform(0.0, 1.0) < p; }
   double Normal(double sigma) {
     return sigma > 0 ? std::normal_distribution<double>(0.0, sigma)(random_) : 0.0;
@@ -56,10 +59,12 @@ class FrameSampler {
     const Eigen::Vector2d d = s.Direction();
     for (int i = 0; i <= static_cast<int>(cuts.size()); ++i) {
       const double gap = i < static_cast<int>(cuts.size())
-                             ? Uniform(o_.fragment_gap_min_px, o_.fragment_gap_max_px) : 0.0;
+                             ? Uniform(o_.fragment_gap_min_px, o_.fragment_gap_max_px)
+                             : 0.0;
       const double end = i < static_cast<int>(cuts.size()) ? cuts[i] - 0.5 * gap : s.Length();
       if (end - start >= o_.min_fragment_length_px) {
-        if (auto piece = Noisy(Segment2d(s.p1 + start * d, s.p1 + end * d), o_.min_fragment_length_px)) {
+        if (auto piece =
+                Noisy(Segment2d(s.p1 + start * d, s.p1 + end * d), o_.min_fragment_length_px)) {
           out.push_back(*piece);
         }
       }
@@ -73,8 +78,8 @@ class FrameSampler {
     const double f = Uniform(0.5, 1.0), t0 = Uniform(0.0, 1.0 - f);
     const Eigen::Vector2d d = s.p2 - s.p1;
     const Eigen::Vector2d n = Eigen::Vector2d(-d.y(), d.x()).normalized();
-    const double offset = Uniform(o_.parallel_offset_min_px, o_.parallel_offset_max_px) *
-                          (Chance(0.5) ? 1.0 : -1.0);
+    const double offset =
+        Uniform(o_.parallel_offset_min_px, o_.parallel_offset_max_px) * (Chance(0.5) ? 1.0 : -1.0);
     const Eigen::Vector2d a = s.p1 + t0 * d + offset * n, b = s.p1 + (t0 + f) * d + offset * n;
     const double angle = Uniform(-o_.parallel_angle_max_deg, o_.parallel_angle_max_deg) * kDegToRad;
     const Eigen::Vector2d mid = 0.5 * (a + b);
@@ -145,10 +150,14 @@ VisibilityOptions SimulationVisibility(const SimulationOptions& options) {
 
 const char* ObservationKindName(ObservationKind kind) {
   switch (kind) {
-    case ObservationKind::kLine: return "line";
-    case ObservationKind::kFragment: return "fragment";
-    case ObservationKind::kParallelClutter: return "parallel";
-    case ObservationKind::kRandomClutter: return "random";
+    case ObservationKind::kLine:
+      return "line";
+    case ObservationKind::kFragment:
+      return "fragment";
+    case ObservationKind::kParallelClutter:
+      return "parallel";
+    case ObservationKind::kRandomClutter:
+      return "random";
   }
   return "line";
 }

@@ -1,9 +1,10 @@
 // Keyframes in the map frame and the simulated VIO prior.
+#include "lineloc/core/simulation/simulation.h"
+
+#include "simulation_internal.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "lineloc/core/simulation.h"
-#include "simulation_internal.h"
 
 namespace lineloc::core {
 
@@ -23,10 +24,12 @@ Status SelectKeyframes(const Trajectory& world_from_body, const Rigid3d& map_fro
   }
   std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
   const double median_step = steps[steps.size() / 2];
-  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (options.camera_rate_hz * median_step)))) *
-                     options.keyframe_every;
+  const int stride =
+      std::max(1, static_cast<int>(std::lround(1.0 / (options.camera_rate_hz * median_step)))) *
+      options.keyframe_every;
   const double t_begin = world_from_body.StartTime() + options.start_s;
-  const double t_end = options.duration_s > 0 ? t_begin + options.duration_s : world_from_body.EndTime();
+  const double t_end =
+      options.duration_s > 0 ? t_begin + options.duration_s : world_from_body.EndTime();
   int taken = 0;
   for (size_t i = 0; i < world_from_body.size(); ++i) {
     const StampedPose& p = world_from_body.poses[i];
@@ -71,8 +74,9 @@ Trajectory SimulatePrior(const Trajectory& groundtruth, const SimulationOptions&
     yaw += bias * dt;
     const Eigen::Quaterniond heading(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
     const Eigen::Vector3d walk(normal(random), normal(random), normal(random));
-    position += (1.0 + o.scale_error) * (heading * (current.pose.translation - previous.pose.translation)) +
-                o.translation_walk_m_sqrt_s * std::sqrt(dt) * walk;
+    position +=
+        (1.0 + o.scale_error) * (heading * (current.pose.translation - previous.pose.translation)) +
+        o.translation_walk_m_sqrt_s * std::sqrt(dt) * walk;
     prior.poses.push_back({current.time_s, Rigid3d(heading * current.pose.rotation, position)});
   }
   return prior;

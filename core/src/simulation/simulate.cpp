@@ -1,9 +1,10 @@
 // Simulation options, the whole-sequence driver, its statistics and the synthetic PnP pairs.
+#include "lineloc/core/simulation/simulation.h"
+
+#include "simulation_internal.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "lineloc/core/simulation.h"
-#include "simulation_internal.h"
 
 namespace lineloc::core {
 namespace {
@@ -14,7 +15,11 @@ PointPairSet MakePnpPairs(const LineMap& map, const CameraCalibration& calibrati
                           const Rigid3d& map_from_body, double time_s, const SimulationOptions& o) {
   const Camera& camera = calibration.camera;
   const Rigid3d cam_from_map = (map_from_body * calibration.body_from_cam).Inverse();
-  struct Candidate { Eigen::Vector3d point; Eigen::Vector2d pixel; int line; };
+  struct Candidate {
+    Eigen::Vector3d point;
+    Eigen::Vector2d pixel;
+    int line;
+  };
   std::vector<Candidate> candidates;
   for (size_t id = 0; id < map.size(); ++id) {
     for (const Eigen::Vector3d& p : {map.segments[id].p1, map.segments[id].p2}) {
@@ -34,7 +39,8 @@ PointPairSet MakePnpPairs(const LineMap& map, const CameraCalibration& calibrati
   while (static_cast<int>(chosen.size()) < std::min<int>(o.pnp_pairs, candidates.size())) {
     int best = -1;
     for (size_t i = 0; i < candidates.size(); ++i) {
-      distance[i] = std::min(distance[i], (candidates[i].pixel - candidates[chosen.back()].pixel).norm());
+      distance[i] =
+          std::min(distance[i], (candidates[i].pixel - candidates[chosen.back()].pixel).norm());
       if (best < 0 || distance[i] > distance[best]) best = static_cast<int>(i);
     }
     if (distance[best] < 10.0) break;  // the remaining corners coincide with chosen ones
@@ -45,7 +51,8 @@ PointPairSet MakePnpPairs(const LineMap& map, const CameraCalibration& calibrati
   for (int i : chosen) {
     PointPair pair;
     pair.point_in_map = candidates[i].point;
-    pair.pixel = camera.DistortPixel(candidates[i].pixel) + Eigen::Vector2d(noise(random), noise(random));
+    pair.pixel =
+        camera.DistortPixel(candidates[i].pixel) + Eigen::Vector2d(noise(random), noise(random));
     pair.map_line_id = candidates[i].line;
     set.pairs.push_back(pair);
   }
@@ -62,8 +69,8 @@ void ComputeStatistics(Simulation* sim) {
     s.mean_segments += f.observations.size();
     int true_segments = 0;
     for (const SimulatedObservation& o : f.observations) {
-      const bool is_clutter = o.kind == ObservationKind::kParallelClutter ||
-                              o.kind == ObservationKind::kRandomClutter;
+      const bool is_clutter =
+          o.kind == ObservationKind::kParallelClutter || o.kind == ObservationKind::kRandomClutter;
       (is_clutter ? clutter : truth) += 1;
       true_segments += is_clutter ? 0 : 1;
     }
@@ -77,11 +84,14 @@ void ComputeStatistics(Simulation* sim) {
   s.clutter_fraction = truth > 0 ? clutter / truth : 0.0;
   double sum = 0;
   for (size_t i = 0; i < sim->prior.size(); ++i) {
-    sum += (sim->prior.poses[i].pose.translation - sim->groundtruth.poses[i].pose.translation).squaredNorm();
+    sum += (sim->prior.poses[i].pose.translation - sim->groundtruth.poses[i].pose.translation)
+               .squaredNorm();
   }
   s.prior_ate_rmse_m = std::sqrt(sum / std::max<size_t>(1, sim->prior.size()));
-  s.prior_final_error_m = TranslationDistance(sim->prior.poses.back().pose, sim->groundtruth.poses.back().pose);
-  s.prior_final_yaw_error_deg = RotationDistanceDeg(sim->prior.poses.back().pose, sim->groundtruth.poses.back().pose);
+  s.prior_final_error_m =
+      TranslationDistance(sim->prior.poses.back().pose, sim->groundtruth.poses.back().pose);
+  s.prior_final_yaw_error_deg =
+      RotationDistanceDeg(sim->prior.poses.back().pose, sim->groundtruth.poses.back().pose);
   s.path_length_m = sim->groundtruth.PathLength();
 }
 
@@ -103,16 +113,20 @@ void SimulationOptions::VisitFields(FieldVisitor* v) {
   v->Field("noise_across_px", &noise_across_px, "endpoint noise sigma across the line, pixels");
   v->Field("noise_along_px", &noise_along_px, "endpoint noise sigma along the line, pixels");
   v->Field("clutter_ratio", &clutter_ratio, "extra segments per true segment");
-  v->Field("clutter_parallel_fraction", &clutter_parallel_fraction, "share of near-parallel copies");
+  v->Field("clutter_parallel_fraction", &clutter_parallel_fraction,
+           "share of near-parallel copies");
   v->Field("parallel_offset_min_px", &parallel_offset_min_px, "parallel copy offset, pixels, min");
   v->Field("parallel_offset_max_px", &parallel_offset_max_px, "parallel copy offset, pixels, max");
   v->Field("parallel_angle_max_deg", &parallel_angle_max_deg, "parallel copy tilt, degrees, max");
   v->Field("random_length_min_px", &random_length_min_px, "random clutter length, pixels, min");
   v->Field("random_length_max_px", &random_length_max_px, "random clutter length, pixels, max");
-  v->Field("gyro_bias_initial_rad_s", &gyro_bias_initial_rad_s, "sigma of the initial yaw gyro bias, rad/s");
-  v->Field("gyro_bias_walk_rad_s_sqrt_s", &gyro_bias_walk_rad_s_sqrt_s, "yaw gyro bias random walk, rad/s/sqrt(s)");
+  v->Field("gyro_bias_initial_rad_s", &gyro_bias_initial_rad_s,
+           "sigma of the initial yaw gyro bias, rad/s");
+  v->Field("gyro_bias_walk_rad_s_sqrt_s", &gyro_bias_walk_rad_s_sqrt_s,
+           "yaw gyro bias random walk, rad/s/sqrt(s)");
   v->Field("scale_error", &scale_error, "prior travels (1 + scale_error) times the true distance");
-  v->Field("translation_walk_m_sqrt_s", &translation_walk_m_sqrt_s, "position random walk, m/sqrt(s)");
+  v->Field("translation_walk_m_sqrt_s", &translation_walk_m_sqrt_s,
+           "position random walk, m/sqrt(s)");
   v->Field("pnp_pairs", &pnp_pairs, "synthetic 2D-3D point pairs on the first keyframe");
   v->Field("pnp_pixel_noise_px", &pnp_pixel_noise_px, "pixel noise sigma of those pairs");
   v->Field("seed", &seed, "random seed: the same seed gives the same sequence");
@@ -130,17 +144,25 @@ bool SimulationOptions::IsValid(std::string* error) const {
   if (!(near_plane_m > 0)) return fail("near_plane_m must be > 0");
   if (!probability(observation_probability) || !probability(fragment_probability) ||
       !probability(clutter_parallel_fraction)) {
-    return fail("observation_probability, fragment_probability and clutter_parallel_fraction must be in [0, 1]");
+    return fail(
+        "observation_probability, fragment_probability and clutter_parallel_fraction must be in "
+        "[0, 1]");
   }
   if (max_fragments < 2) return fail("max_fragments must be >= 2");
-  if (fragment_gap_min_px < 0 || fragment_gap_max_px < fragment_gap_min_px) return fail("need 0 <= fragment_gap_min_px <= fragment_gap_max_px");
+  if (fragment_gap_min_px < 0 || fragment_gap_max_px < fragment_gap_min_px)
+    return fail("need 0 <= fragment_gap_min_px <= fragment_gap_max_px");
   if (noise_across_px < 0 || noise_along_px < 0) return fail("endpoint noise sigmas must be >= 0");
   if (clutter_ratio < 0) return fail("clutter_ratio must be >= 0");
-  if (parallel_offset_min_px < 0 || parallel_offset_max_px < parallel_offset_min_px) return fail("need 0 <= parallel_offset_min_px <= parallel_offset_max_px");
-  if (random_length_min_px <= 0 || random_length_max_px < random_length_min_px) return fail("need 0 < random_length_min_px <= random_length_max_px");
-  if (gyro_bias_initial_rad_s < 0 || gyro_bias_walk_rad_s_sqrt_s < 0 || translation_walk_m_sqrt_s < 0) return fail("prior noise densities must be >= 0");
+  if (parallel_offset_min_px < 0 || parallel_offset_max_px < parallel_offset_min_px)
+    return fail("need 0 <= parallel_offset_min_px <= parallel_offset_max_px");
+  if (random_length_min_px <= 0 || random_length_max_px < random_length_min_px)
+    return fail("need 0 < random_length_min_px <= random_length_max_px");
+  if (gyro_bias_initial_rad_s < 0 || gyro_bias_walk_rad_s_sqrt_s < 0 ||
+      translation_walk_m_sqrt_s < 0)
+    return fail("prior noise densities must be >= 0");
   if (!(scale_error > -1)) return fail("scale_error must be > -1");
-  if (pnp_pairs < 0 || pnp_pixel_noise_px < 0) return fail("pnp_pairs and pnp_pixel_noise_px must be >= 0");
+  if (pnp_pairs < 0 || pnp_pixel_noise_px < 0)
+    return fail("pnp_pairs and pnp_pixel_noise_px must be >= 0");
   return true;
 }
 

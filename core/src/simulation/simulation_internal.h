@@ -1,10 +1,10 @@
 #pragma once
 
+#include "lineloc/core/lines.h"
+
 #include <cstdint>
 #include <optional>
 #include <random>
-
-#include "lineloc/core/lines.h"
 
 namespace lineloc::core::internal {
 

@@ -1,8 +1,8 @@
 // Writes a simulated sequence in the layout core LoadDataset reads (dataset.h).
-#include <cstdio>
-
 #include "lineloc/core/io.h"
-#include "lineloc/core/simulation.h"
+#include "lineloc/core/simulation/simulation.h"
+
+#include <cstdio>
 
 namespace lineloc::core {
 namespace {
@@ -21,22 +21,23 @@ std::string InputsYaml(const SimulationSources& sources, const Rigid3d& map_from
   char pose[256];
   std::snprintf(pose, sizeof(pose), "{t: [%.9g, %.9g, %.9g], q_xyzw: [%.9g, %.9g, %.9g, %.9g]}",
                 t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
-  return "inputs:\n  groundtruth: " + Quoted(sources.groundtruth) + "\n  map: " + Quoted(sources.map) +
-         "\n  camera: " + Quoted(sources.camera) + "\n  bias: " +
-         Quoted(sources.bias.empty() ? "identity" : sources.bias) +
+  return "inputs:\n  groundtruth: " + Quoted(sources.groundtruth) +
+         "\n  map: " + Quoted(sources.map) + "\n  camera: " + Quoted(sources.camera) +
+         "\n  bias: " + Quoted(sources.bias.empty() ? "identity" : sources.bias) +
          "\n  map_from_gt_world: " + pose + "  # body in map = map_from_gt_world * ground truth\n";
 }
 
 std::string StatisticsYaml(const SimulationStatistics& s) {
   char buffer[1024];
-  std::snprintf(buffer, sizeof(buffer),
-                "statistics:\n  frames: %d\n  mean_visible_lines: %.2f\n  mean_observed_lines: %.2f\n"
-                "  mean_segments: %.2f\n  clutter_fraction: %.4f\n  frames_below_8_segments: %d\n"
-                "  prior_ate_rmse_m: %.4f  # unaligned\n  prior_final_error_m: %.4f\n"
-                "  prior_final_yaw_error_deg: %.3f\n  path_length_m: %.2f\n",
-                s.frames, s.mean_visible_lines, s.mean_observed_lines, s.mean_segments,
-                s.clutter_fraction, s.frames_below_8_segments, s.prior_ate_rmse_m,
-                s.prior_final_error_m, s.prior_final_yaw_error_deg, s.path_length_m);
+  std::snprintf(
+      buffer, sizeof(buffer),
+      "statistics:\n  frames: %d\n  mean_visible_lines: %.2f\n  mean_observed_lines: %.2f\n"
+      "  mean_segments: %.2f\n  clutter_fraction: %.4f\n  frames_below_8_segments: %d\n"
+      "  prior_ate_rmse_m: %.4f  # unaligned\n  prior_final_error_m: %.4f\n"
+      "  prior_final_yaw_error_deg: %.3f\n  path_length_m: %.2f\n",
+      s.frames, s.mean_visible_lines, s.mean_observed_lines, s.mean_segments, s.clutter_fraction,
+      s.frames_below_8_segments, s.prior_ate_rmse_m, s.prior_final_error_m,
+      s.prior_final_yaw_error_deg, s.path_length_m);
   return buffer;
 }
 
@@ -65,7 +66,8 @@ Status WriteSimulation(const fs::path& dir, const Simulation& simulation,
   std::error_code ec;
   for (const fs::path& sub : {dir, dir / "lines", dir / "lines_truth"}) {
     fs::create_directories(sub, ec);
-    if (ec) return Status::Unavailable(sub.string() + ": cannot create the folder: " + ec.message());
+    if (ec)
+      return Status::Unavailable(sub.string() + ": cannot create the folder: " + ec.message());
   }
   LINELOC_RETURN_IF_ERROR(WriteKalibrCamera(dir / "camera.yaml", simulation.calibration));
   LINELOC_RETURN_IF_ERROR(WriteFrames(dir, simulation.frames));
@@ -81,7 +83,8 @@ Status WriteSimulation(const fs::path& dir, const Simulation& simulation,
       "# whose clipped projection is long enough can be observed, even behind a wall.\n"
       "format: lineloc-simulation-1\noccluded_lines_modelled: false\n" +
       InputsYaml(sources, map_from_gt_world);
-  std::string options_yaml = DumpSections({MakeSection("simulation", "Noise models and seed.", &copy)});
+  std::string options_yaml =
+      DumpSections({MakeSection("simulation", "Noise models and seed.", &copy)});
   yaml += options_yaml.substr(options_yaml.find('\n') + 1) + StatisticsYaml(simulation.statistics);
   return WriteFileAtomic(dir / "simulation.yaml", yaml);
 }

@@ -1,4 +1,4 @@
-#include "lineloc/core/matcher.h"
+#include "lineloc/core/tracking/matcher.h"
 
 #include "lineloc/core/options.h"
 

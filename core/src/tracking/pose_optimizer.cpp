@@ -1,4 +1,4 @@
-#include "lineloc/core/pose_optimizer.h"
+#include "lineloc/core/tracking/pose_optimizer.h"
 
 #include "lineloc/core/options.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "lineloc/core/pose_optimizer.h"
+#include "lineloc/core/tracking/pose_optimizer.h"
 
 namespace lineloc::core::internal {
 

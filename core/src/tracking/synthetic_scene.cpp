@@ -1,6 +1,6 @@
-#include "lineloc/core/synthetic_scene.h"
+#include "lineloc/core/tracking/synthetic_scene.h"
 
-#include "lineloc/core/visibility.h"
+#include "lineloc/core/tracking/visibility.h"
 
 #include <cmath>
 #include <random>

@@ -1,4 +1,4 @@
-#include "lineloc/core/tracker.h"
+#include "lineloc/core/tracking/tracker.h"
 
 #include "lineloc/core/options.h"
 #include "lineloc/core/status.h"

@@ -1,4 +1,4 @@
-#include "lineloc/core/visibility.h"
+#include "lineloc/core/tracking/visibility.h"
 
 #include "lineloc/core/options.h"
 

@@ -1,9 +1,9 @@
 #pragma once
 
+#include "lineloc/core/status.h"
+
 #include <filesystem>
 #include <string>
-
-#include "lineloc/core/status.h"
 
 namespace lineloc::app {
 

@@ -1,18 +1,18 @@
 #pragma once
 
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/detection/line_detector.h"
+#include "lineloc/core/lines.h"
+#include "lineloc/core/registration/registration.h"
+#include "lineloc/core/status.h"
+#include "lineloc/core/tracking/tracker.h"
+#include "lineloc/core/trajectory.h"
+
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "lineloc/core/dataset.h"
-#include "lineloc/core/line_detector.h"
-#include "lineloc/core/registration.h"
-#include "lineloc/core/lines.h"
-#include "lineloc/core/status.h"
-#include "lineloc/core/tracker.h"
-#include "lineloc/core/trajectory.h"
 
 namespace CLI {
 class App;
@@ -22,19 +22,19 @@ namespace lineloc::app {
 
 // The command line of `lineloc track`.
 struct TrackArgs {
-  std::string dataset;     // EuRoC folder or a `lineloc simulate` folder
-  std::string map;         // line_3d.txt
-  std::string prior;       // TUM, VIO body poses in the VIO frame; default: the dataset's prior;
-                           // "none": constant velocity
-  std::string lines_dir;   // <timestamp_ns>.txt per frame; default: the dataset's lines
-  bool detect = false;     // detect 2D lines on the dataset's images (config section detector)
-  std::string detector;    // --detector: overrides detector.detector and implies --detect
-  std::string init = "gt"; // gt | pnp:FILE | tum:FILE
-  std::string config;      // lineloc config (sections visibility, matcher, optimizer, tracker)
-  std::string bias;        // paper sensor_original.yaml: EuRoC ground-truth world -> map
-  std::string solver;      // overrides tracker.solver when set
+  std::string dataset;      // EuRoC folder or a `lineloc simulate` folder
+  std::string map;          // line_3d.txt
+  std::string prior;        // TUM, VIO body poses in the VIO frame; default: the dataset's prior;
+                            // "none": constant velocity
+  std::string lines_dir;    // <timestamp_ns>.txt per frame; default: the dataset's lines
+  bool detect = false;      // detect 2D lines on the dataset's images (config section detector)
+  std::string detector;     // --detector: overrides detector.detector and implies --detect
+  std::string init = "gt";  // gt | pnp:FILE | tum:FILE
+  std::string config;       // lineloc config (sections visibility, matcher, optimizer, tracker)
+  std::string bias;         // paper sensor_original.yaml: EuRoC ground-truth world -> map
+  std::string solver;       // overrides tracker.solver when set
   std::string out, stats;
-  int max_frames = 0;      // 0 = all
+  int max_frames = 0;           // 0 = all
   bool register_first = false;  // widen the start: register frame 0 (RegisterFrame) from --init
 };
 
@@ -44,17 +44,17 @@ struct TrackInputs {
   core::LineMap map;
   std::filesystem::path map_path;
   core::TrackerOptions options;
-  std::vector<core::DatasetFrame> frames;             // the frames to track (max_frames applied)
-  std::vector<std::filesystem::path> line_files;      // one per frame, unless detect
-  bool detect = false;                                // lines from the images instead
+  std::vector<core::DatasetFrame> frames;         // the frames to track (max_frames applied)
+  std::vector<std::filesystem::path> line_files;  // one per frame, unless detect
+  bool detect = false;                            // lines from the images instead
   core::LineDetectorOptions detector_options;
-  std::optional<core::Trajectory> prior;              // body in the VIO frame
-  std::string prior_source;                           // file name or "dataset"
-  std::optional<core::Trajectory> groundtruth_in_map; // body in map, when known
+  std::optional<core::Trajectory> prior;               // body in the VIO frame
+  std::string prior_source;                            // file name or "dataset"
+  std::optional<core::Trajectory> groundtruth_in_map;  // body in map, when known
   core::Rigid3d initial_map_from_body;
   std::string init_description;
-  bool register_first = false;                        // register frame 0 before tracking
-  core::RegistrationOptions registration_options;     // config section registration
+  bool register_first = false;                     // register frame 0 before tracking
+  core::RegistrationOptions registration_options;  // config section registration
 };
 
 // Reads and cross-checks every input: a missing lines file, a prior that does not cover every
@@ -66,7 +66,8 @@ core::Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs);
 core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetector* detector,
                             core::FrameInput* input);
 // The detector for inputs.detect (nullptr otherwise).
-core::Status MakeFrameDetector(const TrackInputs& inputs, std::unique_ptr<core::LineDetector>* detector);
+core::Status MakeFrameDetector(const TrackInputs& inputs,
+                               std::unique_ptr<core::LineDetector>* detector);
 
 // Registers frame `first` (its lines) from `map_from_body` with the wide-basin RegisterFrame
 // (rotation search + distance-field alignment + line refinement): for a rough start (`--init`
@@ -75,7 +76,8 @@ core::Status RegisterBodyPose(const TrackInputs& inputs, const core::FrameInput&
                               core::Rigid3d* map_from_body, std::string* report);
 
 // The input options shared by `lineloc track` and `lineloc gui` (--dataset, --map, --prior,
-// --lines, --detect, --init, --config, --bias, --solver, --max-frames). `required` marks --dataset/--map.
+// --lines, --detect, --init, --config, --bias, --solver, --max-frames). `required` marks
+// --dataset/--map.
 void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required);
 
 }  // namespace lineloc::app

@@ -1,9 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
+
 #include <array>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace lineloc::core {
 

@@ -1,15 +1,15 @@
 #pragma once
 
+#include "lineloc/core/dataset.h"
+#include "lineloc/core/detection/line_detector.h"
+#include "lineloc/core/extraction/line_extraction.h"
+#include "lineloc/core/options.h"
+#include "lineloc/core/pnp/pnp.h"
+#include "lineloc/core/registration/registration.h"
+#include "lineloc/core/tracking/tracker.h"
+
 #include <filesystem>
 #include <vector>
-
-#include "lineloc/core/dataset.h"
-#include "lineloc/core/line_detector.h"
-#include "lineloc/core/line_extraction.h"
-#include "lineloc/core/options.h"
-#include "lineloc/core/pnp.h"
-#include "lineloc/core/registration.h"
-#include "lineloc/core/tracker.h"
 
 namespace lineloc::core {
 

@@ -1,14 +1,14 @@
 #pragma once
 
+#include "lineloc/core/sensor_yaml.h"
+#include "lineloc/core/status.h"
+#include "lineloc/core/trajectory.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "lineloc/core/sensor_yaml.h"
-#include "lineloc/core/status.h"
-#include "lineloc/core/trajectory.h"
 
 namespace lineloc::core {
 

@@ -1,13 +1,13 @@
 #pragma once
 
-#include <filesystem>
-#include <string>
-#include <vector>
-
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/status.h"
 #include "lineloc/core/trajectory.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
 
 namespace lineloc::core {
 

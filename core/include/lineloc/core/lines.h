@@ -1,9 +1,9 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
+#include <vector>
 
 namespace lineloc::core {
 

@@ -1,13 +1,13 @@
 #pragma once
 
+#include "lineloc/core/status.h"
+
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include "lineloc/core/status.h"
 
 namespace lineloc::core {
 

@@ -1,20 +1,21 @@
 #pragma once
 
-#include <filesystem>
-#include <optional>
-
 #include "lineloc/core/camera.h"
 #include "lineloc/core/rigid3.h"
 #include "lineloc/core/status.h"
+
+#include <filesystem>
+#include <optional>
 
 namespace lineloc::core {
 
 // A camera calibration file of either kind: Kalibr/EuRoC `sensor.yaml` (`T_BS`, `intrinsics`,
 // `distortion_model`, `distortion_coefficients`, `resolution`) or the paper's OpenCV FileStorage
-// `sensor.yaml` (`projection_parameters`, `distortion_parameters`, `extrinsicRotation/Translation`).
+// `sensor.yaml` (`projection_parameters`, `distortion_parameters`,
+// `extrinsicRotation/Translation`).
 struct CameraCalibration {
   Camera camera;
-  Rigid3d body_from_cam;   // T_BS, or extrinsicRotation/Translation
+  Rigid3d body_from_cam;       // T_BS, or extrinsicRotation/Translation
   bool has_image_size = true;  // the paper's EuRoC files do not give the image size
 };
 
@@ -23,8 +24,8 @@ struct PaperSettings {
   Rigid3d map_from_gt_world;  // initialRotation (orthonormalised) / initialTranslation
   int iterations = 2;
   int per_inliers = 8;
-  double threshold_px = 30.0;   // d0
-  double lamda_rad = 0.1745;    // theta0
+  double threshold_px = 30.0;  // d0
+  double lamda_rad = 0.1745;   // theta0
 };
 
 Status ReadKalibrCamera(const std::filesystem::path& path, CameraCalibration* calibration);

@@ -13,22 +13,33 @@ namespace lineloc::core {
 // Programmer errors use LINELOC_CHECK instead.
 class [[nodiscard]] Status {
  public:
-  enum class Code { kOk, kInvalidArgument, kNotFound, kParseError, kOutOfRange, kUnavailable,
-                    kInternal };
+  enum class Code {
+    kOk,
+    kInvalidArgument,
+    kNotFound,
+    kParseError,
+    kOutOfRange,
+    kUnavailable,
+    kInternal
+  };
 
   Status() = default;
   static Status Ok() { return Status(); }
   static Status InvalidArgument(std::string message) {
     return Status(Code::kInvalidArgument, std::move(message));
   }
-  static Status NotFound(std::string message) { return Status(Code::kNotFound, std::move(message)); }
+  static Status NotFound(std::string message) {
+    return Status(Code::kNotFound, std::move(message));
+  }
   static Status OutOfRange(std::string message) {
     return Status(Code::kOutOfRange, std::move(message));
   }
   static Status Unavailable(std::string message) {
     return Status(Code::kUnavailable, std::move(message));
   }
-  static Status Internal(std::string message) { return Status(Code::kInternal, std::move(message)); }
+  static Status Internal(std::string message) {
+    return Status(Code::kInternal, std::move(message));
+  }
   // "file:line: expectation" - the form every reader reports a bad line in. line <= 0 omits it.
   static Status ParseError(const std::filesystem::path& file, int line, const std::string& what);
 
@@ -48,7 +59,7 @@ class [[nodiscard]] Status {
 template <typename T>
 class [[nodiscard]] StatusOr {
  public:
-  StatusOr(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  StatusOr(T value) : value_(std::move(value)) {}          // NOLINT: implicit by design
   StatusOr(Status status) : status_(std::move(status)) {}  // NOLINT: implicit by design
   bool ok() const { return status_.ok() && value_.has_value(); }
   const Status& status() const { return status_; }
@@ -67,17 +78,17 @@ class [[nodiscard]] StatusOr {
 
 }  // namespace lineloc::core
 
-#define LINELOC_RETURN_IF_ERROR(expr)                          \
-  do {                                                         \
-    ::lineloc::core::Status lineloc_status_ = (expr);          \
-    if (!lineloc_status_.ok()) return lineloc_status_;         \
+#define LINELOC_RETURN_IF_ERROR(expr)                  \
+  do {                                                 \
+    ::lineloc::core::Status lineloc_status_ = (expr);  \
+    if (!lineloc_status_.ok()) return lineloc_status_; \
   } while (false)
 
 // Programmer errors only: aborts with file and line.
-#define LINELOC_CHECK(cond)                                                              \
-  do {                                                                                   \
-    if (!(cond)) {                                                                       \
-      std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);     \
-      std::abort();                                                                      \
-    }                                                                                    \
+#define LINELOC_CHECK(cond)                                                         \
+  do {                                                                              \
+    if (!(cond)) {                                                                  \
+      std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
+      std::abort();                                                                 \
+    }                                                                               \
   } while (false)

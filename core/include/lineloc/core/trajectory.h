@@ -1,10 +1,10 @@
 #pragma once
 
+#include "lineloc/core/rigid3.h"
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "lineloc/core/rigid3.h"
 
 namespace lineloc::core {
 

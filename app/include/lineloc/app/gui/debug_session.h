@@ -1,11 +1,11 @@
 #pragma once
 
+#include "lineloc/app/track_inputs.h"
+#include "lineloc/core/tracking/tracker.h"
+
 #include <memory>
 #include <optional>
 #include <vector>
-
-#include "lineloc/app/track_inputs.h"
-#include "lineloc/core/tracker.h"
 
 namespace lineloc::app::gui {
 

@@ -1,14 +1,14 @@
 #pragma once
 
-#include <functional>
-#include <optional>
-#include <string>
-
-#include <Eigen/Core>
-
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/status.h"
 #include "lineloc/render/imgui_renderer.h"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <optional>
+#include <string>
 
 namespace lineloc::app::gui {
 
@@ -32,12 +32,12 @@ struct GuiOptions {
   // Headless: GUI frames to render before the screenshot; window: 0 = until closed, else quit
   // after that many frames (smoke tests).
   int frames = 0;
-  std::string screenshot;          // PNG of the whole GUI after the last frame (any backend)
+  std::string screenshot;  // PNG of the whole GUI after the last frame (any backend)
   // Labelled 2D-3D pairs: read at start when the file exists, rewritten (atomically) after every
   // change, so nothing labelled is lost.
   std::string pairs_path = "lineloc_pairs.json";
-  bool labelling = false;          // start with pair labelling on
-  GuiScript script;                // headless: the input of every GUI frame (tests)
+  bool labelling = false;  // start with pair labelling on
+  GuiScript script;        // headless: the input of every GUI frame (tests)
 };
 
 // Runs the debugger on the inputs; returns a process exit code. Errors inside (a frame that

@@ -11,16 +11,16 @@ namespace lineloc::app::gui {
 
 // What the views show; the panels edit it.
 struct ViewToggles {
-  bool show_culled = false;      // also draw map lines the visibility step dropped (dashed grey)
-  bool show_visible = true;      // projected visible map lines
-  bool show_lines2d = true;      // the frame's 2D lines
-  bool show_matches = true;      // matched pairs (2D line + its map line)
+  bool show_culled = false;  // also draw map lines the visibility step dropped (dashed grey)
+  bool show_visible = true;  // projected visible map lines
+  bool show_lines2d = true;  // the frame's 2D lines
+  bool show_matches = true;  // matched pairs (2D line + its map line)
   bool show_groundtruth_projection = false;  // map lines projected with the ground-truth pose
   bool show_prior = true, show_tracked = true, show_groundtruth = true;  // trajectories
-  int round = -1;                // refinement round whose matches are shown; -1: the final ones
-  int selected_line2d = -1;      // highlighted 2D line (match inspector)
-  int selected_map_id = -1;      // highlighted map line (picking)
-  bool labelling = false;        // pair labelling: 2D lines hidden so clicks reach map lines
+  int round = -1;            // refinement round whose matches are shown; -1: the final ones
+  int selected_line2d = -1;  // highlighted 2D line (match inspector)
+  int selected_map_id = -1;  // highlighted map line (picking)
+  bool labelling = false;    // pair labelling: 2D lines hidden so clicks reach map lines
 
   bool operator==(const ViewToggles&) const = default;
 };

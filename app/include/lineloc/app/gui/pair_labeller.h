@@ -1,12 +1,12 @@
 #pragma once
 
+#include "lineloc/core/camera.h"
+#include "lineloc/core/lines.h"
+#include "lineloc/core/pnp/pnp.h"
+
 #include <filesystem>
 #include <optional>
 #include <string>
-
-#include "lineloc/core/camera.h"
-#include "lineloc/core/lines.h"
-#include "lineloc/core/pnp.h"
 
 namespace lineloc::app::gui {
 

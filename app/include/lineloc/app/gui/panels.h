@@ -4,36 +4,36 @@
 // state; what the user asks for comes back as UiActions, applied by the app loop afterwards.
 // Panels do no I/O, no GL and no tracking.
 
-#include <optional>
-#include <string>
-
 #include "lineloc/app/gui/debug_session.h"
 #include "lineloc/app/gui/gui_scenes.h"
 #include "lineloc/app/gui/pair_labeller.h"
 
+#include <optional>
+#include <string>
+
 namespace lineloc::app::gui {
 
 struct PanelState {
-  core::TrackerOptions edited;   // the options as the sliders show them
-  bool live_rerun = true;        // re-run the frame while a slider moves
+  core::TrackerOptions edited;  // the options as the sliders show them
+  bool live_rerun = true;       // re-run the frame while a slider moves
   bool playing = false;
-  int gate_filter = -1;          // match inspector: -1 all, else a CandidateRecord::Gate
+  int gate_filter = -1;  // match inspector: -1 all, else a CandidateRecord::Gate
   ViewToggles toggles;
-  std::string message;           // last error or note, shown in the status line
-  bool labelling = false;        // clicks in the image view label 2D-3D pairs
-  std::string pnp_report;        // the last PnP result
+  std::string message;     // last error or note, shown in the status line
+  bool labelling = false;  // clicks in the image view label 2D-3D pairs
+  std::string pnp_report;  // the last PnP result
 };
 
 struct UiActions {
   std::optional<int> goto_frame;
-  bool rerun = false;            // re-run the current frame with PanelState::edited
-  bool reset_options = false;    // back to the options the session was opened with
-  bool frame_map_view = false;   // re-centre the map view
+  bool rerun = false;           // re-run the current frame with PanelState::edited
+  bool reset_options = false;   // back to the options the session was opened with
+  bool frame_map_view = false;  // re-centre the map view
   bool top_down = false;
-  bool undo_pair = false;        // remove the last labelled pair
-  bool solve_pnp = false;        // EPnP on the labelled pairs (shows the result)
-  bool use_pnp_pose = false;     // restart tracking at this frame from the PnP pose
-  bool register_frame = false;   // wide-basin registration of this frame, then restart from it
+  bool undo_pair = false;       // remove the last labelled pair
+  bool solve_pnp = false;       // EPnP on the labelled pairs (shows the result)
+  bool use_pnp_pose = false;    // restart tracking at this frame from the PnP pose
+  bool register_frame = false;  // wide-basin registration of this frame, then restart from it
 };
 
 void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions* actions);

@@ -7,15 +7,15 @@
 //
 // OpenCV stays inside core/src/detection/; this header only sees plain pixel buffers.
 
+#include "lineloc/core/camera.h"
+#include "lineloc/core/lines.h"
+#include "lineloc/core/status.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include "lineloc/core/camera.h"
-#include "lineloc/core/lines.h"
-#include "lineloc/core/status.h"
 
 namespace lineloc::core {
 
@@ -64,18 +64,18 @@ enum class UndistortionMode {
 // Post-processing thresholds. Lengths, gaps and offsets are in undistorted pixels.
 struct LinePostprocessOptions {
   bool merge_fragments = true;
-  double merge_max_angle_deg = 3.0;   // fragments' directions differ by at most this
-  double merge_max_gap_px = 12.0;     // gap along the line between the fragments
-  double merge_max_offset_px = 2.0;   // lateral offset of either fragment's endpoints
+  double merge_max_angle_deg = 3.0;  // fragments' directions differ by at most this
+  double merge_max_gap_px = 12.0;    // gap along the line between the fragments
+  double merge_max_offset_px = 2.0;  // lateral offset of either fragment's endpoints
   // Endpoint undistortion maps the raw image's periphery beyond the pinhole frame, where the
   // distortion model extrapolates and straight raw fits of curved edges are poor: segments are
   // clipped to the undistorted image grown by this margin (px); negative keeps everything.
   double clip_margin_px = 0.0;
-  double min_length_px = 25.0;        // segments shorter than this are dropped (after merging)
-  bool suppress_parallel = false;     // non-maximum suppression of near-duplicate parallels
+  double min_length_px = 25.0;     // segments shorter than this are dropped (after merging)
+  bool suppress_parallel = false;  // non-maximum suppression of near-duplicate parallels
   double nms_max_angle_deg = 3.0;
-  double nms_max_distance_px = 4.0;   // lateral distance of the shorter one's endpoints
-  double nms_min_overlap = 0.5;       // overlap along the line, fraction of the shorter one
+  double nms_max_distance_px = 4.0;  // lateral distance of the shorter one's endpoints
+  double nms_min_overlap = 0.5;      // overlap along the line, fraction of the shorter one
 
   void VisitFields(FieldVisitor* v);
   bool IsValid(std::string* error) const;
@@ -84,7 +84,7 @@ struct LinePostprocessOptions {
 struct LineDetectorOptions {
   // FLD with Canny 80/160 is the default: 7x faster than LSD here and the best registration
   // (docs/detection.md has the measurements).
-  std::string detector = "fld";           // edlines | lsd | fld | edgedrawing
+  std::string detector = "fld";            // edlines | lsd | fld | edgedrawing
   std::string undistortion = "endpoints";  // endpoints | image | none
   // FLD: minimum raw segment length (px) and Canny thresholds (OpenCV's defaults: 10, 50, 50).
   double fld_length_threshold_px = 20.0;
@@ -101,11 +101,11 @@ struct LineDetectorOptions {
 };
 
 struct DetectionSummary {
-  int raw_segments = 0;     // from the detector
-  int after_merge = 0;      // after merging collinear fragments
-  int after_length = 0;     // after dropping short segments
-  int final_segments = 0;   // after parallel suppression
-  double detect_ms = 0.0;   // detector (+ image undistortion in kImage mode)
+  int raw_segments = 0;    // from the detector
+  int after_merge = 0;     // after merging collinear fragments
+  int after_length = 0;    // after dropping short segments
+  int final_segments = 0;  // after parallel suppression
+  double detect_ms = 0.0;  // detector (+ image undistortion in kImage mode)
   double postprocess_ms = 0.0;
 
   std::string BriefReport() const;

@@ -3,7 +3,7 @@
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/rigid3.h"
-#include "lineloc/core/visibility.h"
+#include "lineloc/core/tracking/visibility.h"
 
 #include <string>
 #include <vector>

@@ -1,14 +1,14 @@
 #pragma once
 
+#include "lineloc/core/extraction/point_cloud.h"
+#include "lineloc/core/lines.h"
+#include "lineloc/core/options.h"
+#include "lineloc/core/status.h"
+
 #include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "lineloc/core/lines.h"
-#include "lineloc/core/options.h"
-#include "lineloc/core/point_cloud.h"
-#include "lineloc/core/status.h"
 
 namespace lineloc::core {
 

@@ -1,14 +1,14 @@
 #pragma once
 
-#include <filesystem>
-#include <string>
-#include <vector>
-
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/options.h"
 #include "lineloc/core/rigid3.h"
 #include "lineloc/core/status.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
 
 namespace lineloc::core {
 
@@ -22,9 +22,9 @@ struct PointPair {
 // A set of pairs as labelled on one frame of one map.
 struct PointPairSet {
   std::vector<PointPair> pairs;
-  std::string map_name;           // file name of the line map the points were picked on
-  std::string map_fingerprint;    // MapFingerprint() of that map; empty when unknown
-  double frame_time_s = -1.0;     // image time, -1 when unknown
+  std::string map_name;         // file name of the line map the points were picked on
+  std::string map_fingerprint;  // MapFingerprint() of that map; empty when unknown
+  double frame_time_s = -1.0;   // image time, -1 when unknown
 };
 
 struct PnpOptions {
@@ -43,7 +43,7 @@ struct PnpSummary {
   double rms_px_refined = 0.0;
   std::vector<double> errors_px;  // per pair, after refinement
   Eigen::Vector3d camera_center_in_map = Eigen::Vector3d::Zero();
-  std::string termination;        // why it stopped / failed
+  std::string termination;  // why it stopped / failed
 
   std::string BriefReport() const;
 };

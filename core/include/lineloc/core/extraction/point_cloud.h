@@ -1,11 +1,11 @@
 #pragma once
 
-#include <filesystem>
-#include <vector>
+#include "lineloc/core/status.h"
 
 #include <Eigen/Core>
 
-#include "lineloc/core/status.h"
+#include <filesystem>
+#include <vector>
 
 namespace lineloc::core {
 

@@ -1,12 +1,12 @@
 #pragma once
 
-#include <filesystem>
-#include <string>
-#include <vector>
-
 #include "lineloc/core/rigid3.h"
 #include "lineloc/core/status.h"
 #include "lineloc/core/trajectory.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
 
 namespace lineloc::core {
 
@@ -37,7 +37,8 @@ struct Sim3d {
   }
   // A pose source_from_body mapped to target_from_body (its position scaled, rotated, moved).
   Rigid3d Apply(const Rigid3d& source_from_body) const {
-    return Rigid3d(rigid.rotation * source_from_body.rotation, *this * source_from_body.translation);
+    return Rigid3d(rigid.rotation * source_from_body.rotation,
+                   *this * source_from_body.translation);
   }
 };
 
@@ -48,13 +49,13 @@ StatusOr<Sim3d> UmeyamaAlignment(const std::vector<Eigen::Vector3d>& source,
 
 // Poses of the two trajectories paired by timestamp.
 struct AssociatedPoses {
-  std::vector<double> times_s;          // the estimate's stamps
-  std::vector<Rigid3d> estimate;        // as read: target_from_source of the estimate
+  std::vector<double> times_s;    // the estimate's stamps
+  std::vector<Rigid3d> estimate;  // as read: target_from_source of the estimate
   std::vector<Rigid3d> reference;
-  int estimate_total = 0;               // poses in the estimate
+  int estimate_total = 0;  // poses in the estimate
   int reference_total = 0;
-  int estimate_in_overlap = 0;          // estimate poses inside the reference's time span
-  int reference_in_overlap = 0;         // reference poses inside the estimate's time span
+  int estimate_in_overlap = 0;   // estimate poses inside the reference's time span
+  int reference_in_overlap = 0;  // reference poses inside the estimate's time span
 };
 // Errors when the time spans do not overlap or fewer than 3 poses pair up.
 Status AssociateByTimestamp(const Trajectory& estimate, const Trajectory& reference,
@@ -78,19 +79,19 @@ RelativeError ComputeRelativeError(const std::vector<Rigid3d>& reference,
                                    double relative_tolerance, bool all_pairs);
 
 struct EvaluationOptions {
-  double max_time_diff_s = 0.01;      // association tolerance, seconds (evo's default)
+  double max_time_diff_s = 0.01;  // association tolerance, seconds (evo's default)
   AlignmentMode alignment = AlignmentMode::kNone;
-  int align_first = 0;                // align on the first N associated poses; 0 = all
+  int align_first = 0;  // align on the first N associated poses; 0 = all
   std::vector<double> rpe_lengths_m = {7, 15, 22, 30, 37};
   double rpe_relative_tolerance = 0.1;  // accepted |path - length| / length
-  bool rpe_all_pairs = true;          // every start pose (evo --all_pairs); else consecutive
+  bool rpe_all_pairs = true;            // every start pose (evo --all_pairs); else consecutive
   // Ground truth in another frame: flagged when the unaligned ATE exceeds ratio x the SE3-aligned
   // ATE and min_m, or exceeds absolute_m, or the unaligned rotation RMSE exceeds rotation_deg.
   double frame_mismatch_ratio = 10.0;
   double frame_mismatch_min_m = 0.05;
   double frame_mismatch_absolute_m = 5.0;
   double frame_mismatch_rotation_deg = 30.0;
-  double min_coverage = 0.9;          // warn when fewer estimate poses than this fraction match
+  double min_coverage = 0.9;  // warn when fewer estimate poses than this fraction match
 
   bool IsValid(std::string* error) const;
 };
@@ -100,22 +101,22 @@ struct FrameCheck {
   bool mismatch = false;
   double unaligned_rmse_m = 0;
   double unaligned_rotation_rmse_deg = 0;
-  double se3_rmse_m = 0;               // after SE3 alignment on all associated poses
-  double se3_rotation_deg = 0;         // size of that best rigid transform
+  double se3_rmse_m = 0;        // after SE3 alignment on all associated poses
+  double se3_rotation_deg = 0;  // size of that best rigid transform
   double se3_translation_m = 0;
-  std::string message;                 // why, when mismatch
+  std::string message;  // why, when mismatch
 };
 
 struct EvaluationResult {
   AlignmentMode alignment = AlignmentMode::kNone;
-  int aligned_on = 0;                  // poses used for the alignment
-  Sim3d reference_from_estimate;       // the alignment applied to the estimate
+  int aligned_on = 0;             // poses used for the alignment
+  Sim3d reference_from_estimate;  // the alignment applied to the estimate
   int matched_poses = 0;
   int estimate_poses = 0;
   int reference_poses = 0;
   double reference_path_length_m = 0;  // along the associated reference poses
   std::vector<double> times_s;
-  std::vector<Eigen::Vector3d> estimate_positions;   // aligned
+  std::vector<Eigen::Vector3d> estimate_positions;  // aligned
   std::vector<Eigen::Vector3d> reference_positions;
   std::vector<double> translation_errors_m;
   std::vector<double> rotation_errors_deg;
@@ -123,7 +124,7 @@ struct EvaluationResult {
   ErrorStatistics ate_rotation_deg;
   std::vector<RelativeError> rpe;
   FrameCheck frame_check;
-  std::vector<std::string> warnings;   // coverage, frames, RPE lengths without pairs
+  std::vector<std::string> warnings;  // coverage, frames, RPE lengths without pairs
 };
 
 StatusOr<EvaluationResult> EvaluateTrajectory(const Trajectory& estimate,

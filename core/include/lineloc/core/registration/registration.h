@@ -12,17 +12,17 @@
 //  2. Fine: the paper's point-to-line scheme (nearest line within gates, Huber, gates shrinking by
 //     0.8), which gives the accurate optimum.
 
+#include "lineloc/core/camera.h"
+#include "lineloc/core/lines.h"
+#include "lineloc/core/rigid3.h"
+#include "lineloc/core/status.h"
+#include "lineloc/core/tracking/matcher.h"
+#include "lineloc/core/tracking/pose_optimizer.h"
+#include "lineloc/core/tracking/visibility.h"
+
 #include <memory>
 #include <string>
 #include <vector>
-
-#include "lineloc/core/camera.h"
-#include "lineloc/core/lines.h"
-#include "lineloc/core/matcher.h"
-#include "lineloc/core/pose_optimizer.h"
-#include "lineloc/core/rigid3.h"
-#include "lineloc/core/status.h"
-#include "lineloc/core/visibility.h"
 
 namespace lineloc::core {
 
@@ -37,20 +37,20 @@ struct ChamferAlignmentOptions {
   bool rotation_search = true;
   double search_range_deg = 6.0;
   double search_step_deg = 1.5;
-  int search_refine_levels = 2;          // each: step / 3 over +-2 steps around the best
+  int search_refine_levels = 2;  // each: step / 3 over +-2 steps around the best
   double search_truncation_px = 10.0;
   double search_sample_spacing_px = 15.0;
   // Then Levenberg-Marquardt on the truncated squared distances, truncation shrinking.
   bool local_alignment = true;
-  int orientation_bins = 8;         // of 180 / bins degrees; lines also fill the nearest neighbour
-  double field_scale = 0.5;         // distance field resolution, field px per image px
-  double field_margin_px = 150.0;   // field extends this far beyond the image (undistorted px)
-  double sample_spacing_px = 6.0;   // spacing of map line samples at the start pose, px
+  int orientation_bins = 8;        // of 180 / bins degrees; lines also fill the nearest neighbour
+  double field_scale = 0.5;        // distance field resolution, field px per image px
+  double field_margin_px = 150.0;  // field extends this far beyond the image (undistorted px)
+  double sample_spacing_px = 6.0;  // spacing of map line samples at the start pose, px
   double start_truncation_px = 16.0;  // distances above this are outliers in the first stage
   double end_truncation_px = 4.0;     // ... and in the last one
   double truncation_shrink = 0.7;     // factor between stages
   int iterations_per_stage = 8;
-  double near_plane_m = 0.2;          // samples closer than this to the camera are skipped
+  double near_plane_m = 0.2;  // samples closer than this to the camera are skipped
 
   void VisitFields(FieldVisitor* v);
   bool IsValid(std::string* error) const;
@@ -58,13 +58,13 @@ struct ChamferAlignmentOptions {
 
 struct ChamferStageReport {
   double truncation_px = 0.0;
-  int samples = 0;        // samples projected into the image
-  int inliers = 0;        // of them, closer than the truncation to a detected line
-  double rms_px = 0.0;    // RMS distance of the inliers
+  int samples = 0;      // samples projected into the image
+  int inliers = 0;      // of them, closer than the truncation to a detected line
+  double rms_px = 0.0;  // RMS distance of the inliers
 };
 
 struct ChamferAlignmentSummary {
-  ChamferStageReport start;  // the start pose scored at the last stage's truncation
+  ChamferStageReport start;         // the start pose scored at the last stage's truncation
   double search_start_score = 0.0;  // rotation search score of the start and the best rotation
   double search_best_score = 0.0;
   double search_rotation_deg = 0.0;  // angle of the rotation the search applied

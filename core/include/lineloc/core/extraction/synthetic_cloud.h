@@ -1,12 +1,12 @@
 #pragma once
 
-#include <cstdint>
-#include <vector>
+#include "lineloc/core/extraction/point_cloud.h"
+#include "lineloc/core/lines.h"
 
 #include <Eigen/Core>
 
-#include "lineloc/core/lines.h"
-#include "lineloc/core/point_cloud.h"
+#include <cstdint>
+#include <vector>
 
 namespace lineloc::core {
 

@@ -1,19 +1,19 @@
 #pragma once
 
+#include "lineloc/core/camera.h"
+#include "lineloc/core/lines.h"
+#include "lineloc/core/options.h"
+#include "lineloc/core/pnp/pnp.h"
+#include "lineloc/core/sensor_yaml.h"
+#include "lineloc/core/status.h"
+#include "lineloc/core/tracking/visibility.h"
+#include "lineloc/core/trajectory.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "lineloc/core/camera.h"
-#include "lineloc/core/lines.h"
-#include "lineloc/core/options.h"
-#include "lineloc/core/pnp.h"
-#include "lineloc/core/sensor_yaml.h"
-#include "lineloc/core/status.h"
-#include "lineloc/core/trajectory.h"
-#include "lineloc/core/visibility.h"
 
 namespace lineloc::core {
 
@@ -24,27 +24,27 @@ struct SimulationOptions {
   // Keyframes: ground-truth poses at the camera rate, or every k-th of them.
   double camera_rate_hz = 20.0;
   int keyframe_every = 1;
-  double start_s = 0.0;            // skip this much of the ground truth, seconds
-  double duration_s = 0.0;         // 0 = to the end of the ground truth
+  double start_s = 0.0;     // skip this much of the ground truth, seconds
+  double duration_s = 0.0;  // 0 = to the end of the ground truth
   // Visibility: exact clipping to z > near_plane_m and the image rectangle (visibility.h, the
   // tracker's own ComputeVisibleLines).
   double near_plane_m = 0.1;
-  double min_length_px = 20.0;     // projected (clipped) length to count as visible
+  double min_length_px = 20.0;  // projected (clipped) length to count as visible
   // 2D observations of visible lines.
   double observation_probability = 0.7;
   double fragment_probability = 0.3;  // a line splits into 2..max_fragments pieces
   int max_fragments = 3;
-  double fragment_gap_min_px = 3.0;   // gap between consecutive pieces, pixels
+  double fragment_gap_min_px = 3.0;  // gap between consecutive pieces, pixels
   double fragment_gap_max_px = 12.0;
   double min_fragment_length_px = 10.0;  // shorter pieces are dropped (as a detector would)
-  double noise_across_px = 1.0;    // endpoint noise sigma perpendicular to the line
-  double noise_along_px = 3.0;     // endpoint noise sigma along the line
+  double noise_across_px = 1.0;          // endpoint noise sigma perpendicular to the line
+  double noise_along_px = 3.0;           // endpoint noise sigma along the line
   // Clutter: extra segments, this fraction of the true ones; a part are near-parallel copies.
   double clutter_ratio = 0.3;
   double clutter_parallel_fraction = 0.5;
   double parallel_offset_min_px = 5.0;
   double parallel_offset_max_px = 15.0;
-  double parallel_angle_max_deg = 2.0;    // near-parallel: tilted by up to this
+  double parallel_angle_max_deg = 2.0;  // near-parallel: tilted by up to this
   double random_length_min_px = 20.0;
   double random_length_max_px = 150.0;
   // VIO prior: ground-truth relative motions corrupted by a yaw gyro-bias random walk (tilt is
@@ -69,7 +69,7 @@ const char* ObservationKindName(ObservationKind kind);
 struct SimulatedObservation {
   Segment2d segment;
   ObservationKind kind = ObservationKind::kLine;
-  int map_id = -1;   // the map line (for parallel clutter: the line it copies), -1 random
+  int map_id = -1;  // the map line (for parallel clutter: the line it copies), -1 random
 };
 
 struct SimulatedFrame {
@@ -84,20 +84,20 @@ struct SimulationStatistics {
   double mean_visible_lines = 0;
   double mean_observed_lines = 0;
   double mean_segments = 0;
-  double clutter_fraction = 0;        // clutter / true segments
-  int frames_below_8_segments = 0;    // true (non-clutter) segments
-  double prior_ate_rmse_m = 0;        // unaligned, against the simulated ground truth
+  double clutter_fraction = 0;      // clutter / true segments
+  int frames_below_8_segments = 0;  // true (non-clutter) segments
+  double prior_ate_rmse_m = 0;      // unaligned, against the simulated ground truth
   double prior_final_error_m = 0;
   double prior_final_yaw_error_deg = 0;
   double path_length_m = 0;
 };
 
 struct Simulation {
-  CameraCalibration calibration;      // camera.yaml of the output
-  Trajectory groundtruth;             // body in map at the keyframes
-  Trajectory prior;                   // simulated VIO, body in map
+  CameraCalibration calibration;  // camera.yaml of the output
+  Trajectory groundtruth;         // body in map at the keyframes
+  Trajectory prior;               // simulated VIO, body in map
   std::vector<SimulatedFrame> frames;
-  PointPairSet pnp_pairs;             // first keyframe, raw pixels with noise
+  PointPairSet pnp_pairs;  // first keyframe, raw pixels with noise
   SimulationStatistics statistics;
 };
 

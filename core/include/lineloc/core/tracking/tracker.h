@@ -2,10 +2,10 @@
 
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
-#include "lineloc/core/matcher.h"
-#include "lineloc/core/pose_optimizer.h"
 #include "lineloc/core/rigid3.h"
-#include "lineloc/core/visibility.h"
+#include "lineloc/core/tracking/matcher.h"
+#include "lineloc/core/tracking/pose_optimizer.h"
+#include "lineloc/core/tracking/visibility.h"
 
 #include <deque>
 #include <optional>

@@ -3,7 +3,7 @@
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/rigid3.h"
-#include "lineloc/core/tracker.h"
+#include "lineloc/core/tracking/tracker.h"
 #include "lineloc/core/trajectory.h"
 
 #include <cstdint>

@@ -1,0 +1,154 @@
+// The matcher's gates, budget and bucketing, on hand-made segments with known answers.
+#include "lineloc/core/tracking/matcher.h"
+#include "lineloc/core/tracking/synthetic_scene.h"
+#include "lineloc/core/tracking/visibility.h"
+
+#include <gtest/gtest.h>
+
+namespace lineloc::core {
+namespace {
+
+// The camera at the origin looking along +z of the map (cam_from_map = identity).
+LineMap MapOf(std::vector<Segment3d> segments) {
+  LineMap map;
+  map.segments = std::move(segments);
+  return map;
+}
+
+std::vector<VisibleLine> Visible(const LineMap& map, const VisibilityOptions& options = {}) {
+  std::vector<VisibleLine> lines;
+  ComputeVisibleLines(map, MakeSyntheticCamera(), Rigid3d(), options, &lines);
+  return lines;
+}
+
+// The matcher on one projected 3D line at (100, 200)-(300, 200) and hand-made 2D lines.
+class MatcherGates : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const Camera camera = MakeSyntheticCamera();
+    const double z = 4.0;
+    const auto lift = [&](double u, double v) {
+      return Eigen::Vector3d((u - camera.cx) / camera.fx * z, (v - camera.cy) / camera.fy * z, z);
+    };
+    map_ = MapOf({{lift(100, 200), lift(300, 200)}});
+    visible_ = Visible(map_);
+  }
+  CandidateRecord::Gate GateOf(const Segment2d& line) {
+    std::vector<LineMatch> matches;
+    std::vector<CandidateRecord> candidates;
+    MatchLines({line}, visible_, MakeSyntheticCamera(), Rigid3d(), MatcherOptions(), &matches,
+               &candidates);
+    EXPECT_EQ(candidates.size(), 1u);
+    EXPECT_EQ(matches.size(), candidates[0].gate == CandidateRecord::kAccepted ? 1u : 0u);
+    return candidates.empty() ? CandidateRecord::kNotBest : candidates[0].gate;
+  }
+  LineMap map_;
+  std::vector<VisibleLine> visible_;
+};
+
+TEST_F(MatcherGates, EachGateRejectsWhatItShould) {
+  using G = CandidateRecord;
+  EXPECT_EQ(GateOf({{120, 205}, {280, 205}}), G::kAccepted);  // d = 10 px < 25
+  EXPECT_EQ(GateOf({{120, 214}, {280, 214}}), G::kDistance);  // d = 28 px
+  // 15 degrees through the middle: the angle gate (theta0 = 10 degrees).
+  EXPECT_EQ(GateOf({{200 - 77.3, 200 - 20.7}, {200 + 77.3, 200 + 20.7}}), G::kAngle);
+  EXPECT_EQ(GateOf({{-200, 201}, {600, 201}}), G::kLength);   // 200 px < 0.5 x 800 px
+  EXPECT_EQ(GateOf({{190, 201}, {390, 201}}), G::kAccepted);  // overlap 110 px >= 0.5 x 200
+  EXPECT_EQ(GateOf({{290, 201}, {490, 201}}), G::kOverlap);   // overlap 10 px < 0.5 x 200
+}
+
+TEST(Matcher, BestCandidateAndBudget) {
+  const Camera camera = MakeSyntheticCamera();
+  const LineMap map = MakeSyntheticRoomMap(5);
+  const Rigid3d cam_from_map =
+      MakeSyntheticBodyFromCam().Inverse() *
+      Rigid3d(QuaternionFromAxisAngle({0, 0, 0.3}), Eigen::Vector3d(0, 0, 1.5)).Inverse();
+  std::vector<VisibleLine> visible;
+  ComputeVisibleLines(map, camera, cam_from_map, {}, &visible);
+  const std::vector<Segment2d> lines = ObserveMapLines(map, camera, cam_from_map, 20, 0.0, 1);
+  ASSERT_GT(lines.size(), 20u);
+  MatcherOptions options;
+  options.max_pairs = 10;
+  std::vector<LineMatch> matches;
+  std::vector<CandidateRecord> candidates;
+  MatchLines(lines, visible, camera, cam_from_map, options, &matches, &candidates);
+  ASSERT_EQ(matches.size(), 10u);
+  for (size_t i = 1; i < matches.size(); ++i) {
+    EXPECT_GE(matches[i - 1].overlap_px, matches[i].overlap_px);
+  }
+  for (const LineMatch& match : matches) EXPECT_NEAR(match.distance_px, 0.0, 1e-6);
+  int accepted = 0, over_budget = 0;
+  for (const CandidateRecord& c : candidates) {
+    accepted += c.gate == CandidateRecord::kAccepted;
+    over_budget += c.gate == CandidateRecord::kOverBudget;
+  }
+  EXPECT_EQ(accepted, 10);
+  EXPECT_GT(over_budget, 0);
+  // The brute-force (reference) matcher computes the same association.
+  std::vector<LineMatch> brute;
+  std::vector<CandidateRecord> brute_candidates;
+  MatchLinesBruteForce(lines, visible, camera, cam_from_map, options, &brute, &brute_candidates);
+  ASSERT_EQ(brute.size(), matches.size());
+  for (size_t i = 0; i < brute.size(); ++i) {
+    EXPECT_EQ(brute[i].line2d_index, matches[i].line2d_index);
+    EXPECT_EQ(brute[i].map_id, matches[i].map_id);
+  }
+  // Without a trace the fast matcher visits only angle buckets: the same association.
+  std::vector<LineMatch> bucketed;
+  MatchLines(lines, visible, camera, cam_from_map, options, &bucketed);
+  ASSERT_EQ(bucketed.size(), matches.size());
+  for (size_t i = 0; i < bucketed.size(); ++i) {
+    EXPECT_EQ(bucketed[i].line2d_index, matches[i].line2d_index);
+    EXPECT_EQ(bucketed[i].map_id, matches[i].map_id);
+  }
+  ASSERT_EQ(brute_candidates.size(), candidates.size());
+  for (size_t i = 0; i < candidates.size(); ++i)
+    EXPECT_EQ(brute_candidates[i].gate, candidates[i].gate);
+}
+
+TEST(Matcher, BucketedEqualsBruteForceOnNoisyClutteredFrames) {
+  const Camera camera = MakeSyntheticCamera();
+  const LineMap map = MakeSyntheticRoomMap(9, 20);
+  const Trajectory trajectory = MakeSyntheticTrajectory(20, Eigen::Vector3d(0, 0, 1.5), 0.7);
+  const Rigid3d cam_from_body = MakeSyntheticBodyFromCam().Inverse();
+  for (size_t k = 0; k < trajectory.size(); ++k) {
+    const Rigid3d truth = cam_from_body * trajectory.poses[k].pose.Inverse();
+    // Observed with noise from the truth, matched from a pose 2 cm / 0.5 degree off.
+    std::vector<Segment2d> lines = ObserveMapLines(map, camera, truth, 15, 2.0, k);
+    const Rigid3d guess(QuaternionFromAxisAngle({0.005, -0.008, 0.004}) * truth.rotation,
+                        truth.translation + Eigen::Vector3d(0.02, 0.01, -0.01));
+    std::vector<VisibleLine> visible;
+    ComputeVisibleLines(map, camera, guess, {}, &visible);
+    std::vector<LineMatch> bucketed, brute;
+    MatchLines(lines, visible, camera, guess, MatcherOptions(), &bucketed);
+    MatchLinesBruteForce(lines, visible, camera, guess, MatcherOptions(), &brute);
+    ASSERT_EQ(bucketed.size(), brute.size()) << k;
+    ASSERT_GT(bucketed.size(), 8u);
+    for (size_t i = 0; i < brute.size(); ++i) {
+      EXPECT_EQ(bucketed[i].line2d_index, brute[i].line2d_index);
+      EXPECT_EQ(bucketed[i].map_id, brute[i].map_id);
+      EXPECT_EQ(bucketed[i].distance_px, brute[i].distance_px);
+    }
+  }
+}
+
+TEST(Matcher, NotBestWhenAnotherLineIsCloser) {
+  const Camera camera = MakeSyntheticCamera();
+  const auto lift = [&](double u, double v) {
+    return Eigen::Vector3d((u - camera.cx) / camera.fx * 4, (v - camera.cy) / camera.fy * 4, 4);
+  };
+  const LineMap map = MapOf({{lift(100, 200), lift(300, 200)}, {lift(100, 208), lift(300, 208)}});
+  const std::vector<VisibleLine> visible = Visible(map);
+  std::vector<LineMatch> matches;
+  std::vector<CandidateRecord> candidates;
+  MatchLines({Segment2d({110, 207}, {290, 207})}, visible, camera, Rigid3d(), {}, &matches,
+             &candidates);
+  ASSERT_EQ(matches.size(), 1u);
+  EXPECT_EQ(matches[0].map_id, 1);
+  ASSERT_EQ(candidates.size(), 2u);
+  EXPECT_EQ(candidates[0].gate, CandidateRecord::kNotBest);
+  EXPECT_EQ(candidates[1].gate, CandidateRecord::kAccepted);
+}
+
+}  // namespace
+}  // namespace lineloc::core
