@@ -2,6 +2,7 @@
 #include "lineloc/app/command.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp/pnp.h"
+#include "lineloc/core/projection.h"
 #include "lineloc/core/sensor_yaml.h"
 
 #include <CLI/CLI.hpp>
@@ -21,11 +22,8 @@ int CountLinesFullyInView(const core::LineMap& map, const core::Camera& camera,
                           const core::Rigid3d& cam_from_map) {
   int count = 0;
   for (const core::Segment3d& s : map.segments) {
-    const Eigen::Vector3d a = cam_from_map * s.p1, b = cam_from_map * s.p2;
-    if (a.z() > 0.1 && b.z() > 0.1 && camera.InImage(camera.UndistortedPixelFromCam(a)) &&
-        camera.InImage(camera.UndistortedPixelFromCam(b))) {
-      ++count;
-    }
+    const auto p = core::ProjectSegmentClipped(camera, cam_from_map, s);
+    if (p && !p->clipped && camera.InImage(p->pixels.p1) && camera.InImage(p->pixels.p2)) ++count;
   }
   return count;
 }
@@ -63,7 +61,8 @@ int RunPnp(const PnpArgs& args) {
   if (!args.out.empty()) {
     // Body in map: the camera pose composed with the calibration's body_from_cam.
     core::Trajectory trajectory;
-    trajectory.poses.push_back({args.time_s, map_from_cam * calibration.body_from_cam.Inverse()});
+    trajectory.poses.push_back(
+        {args.time_s, core::MapFromBody(cam_from_map, calibration.body_from_cam)});
     status = core::WriteTumTrajectory(args.out, trajectory);
     if (!status.ok()) return ReportError(status.message());
     std::printf("wrote %s (body in map)\n", args.out.c_str());

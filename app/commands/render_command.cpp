@@ -5,6 +5,7 @@
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/io.h"
+#include "lineloc/core/projection.h"
 #include "lineloc/render/context.h"
 #include "lineloc/render/renderer.h"
 
@@ -37,7 +38,7 @@ bool ParseSize(const std::string& text, int* width, int* height, std::string* er
 }
 
 // The camera's pose in the map at the frame: `gt` uses the dataset's ground truth (body in
-// map, the last row at or before the frame time, identity bias) times body_from_cam; FILE is a
+// map at the frame time by core::GroundTruthAt, identity bias) times body_from_cam; FILE is a
 // trajectory of the body (or, when its header says so, of the camera) in the map.
 core::Status FramePose(const RenderArgs& args, const core::Dataset& dataset,
                        const core::DatasetFrame& frame, core::Rigid3d* map_from_cam) {
@@ -50,11 +51,11 @@ core::Status FramePose(const RenderArgs& args, const core::Dataset& dataset,
   } else {
     LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(args.pose_from, &trajectory));
   }
-  const std::optional<core::Rigid3d> pose = trajectory.AtOrBefore(frame.time_s);
+  const std::optional<core::Rigid3d> pose = core::GroundTruthAt(trajectory, frame.time_s);
   if (!pose) {
     return core::Status::OutOfRange(
         (args.pose_from == "gt" ? dataset.root.string() : args.pose_from) +
-        ": no pose at or within 0.1 s before frame " + std::to_string(frame.index) +
+        ": no pose within 50 ms of (or interpolable at) frame " + std::to_string(frame.index) +
         " (t = " + std::to_string(frame.time_s) + " s)");
   }
   const bool camera_poses = trajectory.source_frame == "cam" || trajectory.source_frame == "camera";
@@ -104,7 +105,8 @@ int RunImageView(const RenderArgs& args, const core::LineMap& map) {
   const std::string caption = frame.image_path.filename().string() + "  frame " +
                               std::to_string(args.frame) + "  pose " + args.pose_from + "  " +
                               std::to_string(map.size()) + " map lines";
-  render::Scene scene = BuildImageScene(map, image, caption);
+  const core::Rigid3d cam_from_map = map_from_cam.Inverse();
+  render::Scene scene = BuildImageScene(map, dataset.camera(), cam_from_map, image, caption);
   // 2D lines (undistorted pixels): --lines2d, else the frame's own lines file if it has one.
   const std::filesystem::path lines2d =
       !args.lines2d_path.empty() ? std::filesystem::path(args.lines2d_path) : frame.lines_path;
@@ -120,8 +122,7 @@ int RunImageView(const RenderArgs& args, const core::LineMap& map) {
                                         static_cast<std::uint32_t>(i)});
     }
   }
-  if (!RenderToPng(scene, ThroughTheLens(dataset.camera(), map_from_cam.Inverse()), width, height,
-                   args.out_path, &error)) {
+  if (!RenderToPng(scene, render::ViewCamera(), width, height, args.out_path, &error)) {
     return ReportError(error);
   }
   std::printf("wrote %s (%dx%d, image view of frame %d)\n", args.out_path.c_str(), width, height,

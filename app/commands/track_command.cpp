@@ -3,6 +3,7 @@
 #include "lineloc/app/command.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/io.h"
+#include "lineloc/core/projection.h"
 #include "lineloc/core/tracking/tracker.h"
 
 #include <CLI/CLI.hpp>
@@ -108,7 +109,7 @@ double TranslationRmse(const TrackInputs& inputs, const std::vector<FrameStats>&
   if (!inputs.groundtruth_in_map) return -1.0;
   double sum = 0.0;
   for (size_t k = 0; k < stats.size(); ++k) {
-    const auto truth = inputs.groundtruth_in_map->Interpolated(inputs.frames[k].time_s, 0.5);
+    const auto truth = core::GroundTruthAt(*inputs.groundtruth_in_map, inputs.frames[k].time_s);
     if (!truth) continue;
     sum += (stats[k].result.map_from_body.translation - truth->translation).squaredNorm();
     ++*n;

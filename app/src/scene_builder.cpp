@@ -1,5 +1,7 @@
 #include "lineloc/app/scene_builder.h"
 
+#include "lineloc/core/projection.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -141,12 +143,28 @@ MapScene BuildMapScene(const core::LineMap& map,
   return out;
 }
 
-render::Scene BuildImageScene(const core::LineMap& map, const render::Image& undistorted,
+bool AddProjectedSegment(const core::Camera& camera, const core::Rigid3d& cam_from_map,
+                         const core::Segment3d& segment_in_map, render::Rgba color,
+                         std::uint32_t pick_index, render::Overlay2d* overlay) {
+  const auto projected = core::ProjectSegmentClipped(camera, cam_from_map, segment_in_map);
+  if (!projected) return false;
+  overlay->segments.push_back(
+      {projected->pixels.p1.cast<float>(), projected->pixels.p2.cast<float>(), color, pick_index});
+  return true;
+}
+
+render::Scene BuildImageScene(const core::LineMap& map, const core::Camera& camera,
+                              const core::Rigid3d& cam_from_map, const render::Image& undistorted,
                               const std::string& caption) {
   render::Scene scene;
   scene.grid.visible = false;
   scene.image = undistorted;
-  scene.segments.push_back(MapLinesDrawList(map, render::Rgba{40, 255, 90, 255}, 2.0f));
+  scene.overlay.width = camera.width;
+  scene.overlay.height = camera.height;
+  for (size_t i = 0; i < map.segments.size(); ++i) {
+    AddProjectedSegment(camera, cam_from_map, map.segments[i], {40, 255, 90, 255},
+                        static_cast<std::uint32_t>(i), &scene.overlay);
+  }
   render::Overlay2d::Label label;
   label.position = {6, 6};
   label.text = caption;

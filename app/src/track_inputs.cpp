@@ -3,6 +3,7 @@
 #include "lineloc/core/config.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp/pnp.h"
+#include "lineloc/core/projection.h"
 #include "lineloc/core/sensor_yaml.h"
 
 #include <CLI/CLI.hpp>
@@ -143,16 +144,6 @@ Status LoadGroundTruth(const TrackArgs& args, TrackInputs* inputs) {
   return Status::Ok();
 }
 
-// A pose of `trajectory` at time t: interpolated, else the last one at or before (as the
-// original code did), else the nearest within 50 ms.
-std::optional<core::Rigid3d> PoseAt(const core::Trajectory& trajectory, double t) {
-  if (auto pose = trajectory.Interpolated(t, kPriorMaxGapS)) return pose;
-  if (auto pose = trajectory.AtOrBefore(t, 0.05)) return pose;
-  const int nearest = trajectory.NearestIndex(t, 0.05);
-  if (nearest >= 0) return trajectory.poses[nearest].pose;
-  return std::nullopt;
-}
-
 Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
   const double t0 = inputs->frames.front().time_s;
   const std::string& init = args.init;
@@ -160,7 +151,7 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
     if (!inputs->groundtruth_in_map) {
       return Status::InvalidArgument("--init gt: " + args.dataset + " has no ground truth");
     }
-    const auto pose = PoseAt(*inputs->groundtruth_in_map, t0);
+    const auto pose = core::GroundTruthAt(*inputs->groundtruth_in_map, t0);
     if (!pose)
       return Status::OutOfRange("--init gt: the ground truth has no pose at the first frame");
     inputs->initial_map_from_body = *pose;
@@ -170,7 +161,7 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
   if (init.rfind("tum:", 0) == 0) {
     core::Trajectory trajectory;
     LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(init.substr(4), &trajectory));
-    const auto pose = PoseAt(trajectory, t0);
+    const auto pose = core::GroundTruthAt(trajectory, t0);
     if (!pose) {
       return Status::OutOfRange(init.substr(4) + ": no pose within 50 ms of the first frame (" +
                                 std::to_string(t0) + " s); expected body in map");
@@ -191,7 +182,7 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
         core::SolvePnp(pairs, inputs->dataset.camera(), pnp_options, &cam_from_map, &summary)
             .WithContext(init.substr(4) + ": "));
     inputs->initial_map_from_body =
-        cam_from_map.Inverse() * inputs->dataset.body_from_cam().Inverse();
+        core::MapFromBody(cam_from_map, inputs->dataset.body_from_cam());
     inputs->init_description = "PnP on " + init.substr(4) + " (" + summary.BriefReport() + ")";
     return Status::Ok();
   }
@@ -258,12 +249,12 @@ core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetec
 core::Status RegisterBodyPose(const TrackInputs& inputs, const core::FrameInput& frame,
                               core::Rigid3d* map_from_body, std::string* report) {
   const core::Rigid3d& body_from_cam = inputs.dataset.body_from_cam();
-  core::Rigid3d cam_from_map = (*map_from_body * body_from_cam).Inverse();
+  core::Rigid3d cam_from_map = core::CamFromMap(*map_from_body, body_from_cam);
   core::RegistrationSummary summary;
   LINELOC_RETURN_IF_ERROR(core::RegisterFrame(inputs.map, inputs.dataset.camera(), frame.lines,
                                               inputs.registration_options, &cam_from_map,
                                               &summary));
-  *map_from_body = cam_from_map.Inverse() * body_from_cam.Inverse();
+  *map_from_body = core::MapFromBody(cam_from_map, body_from_cam);
   if (report) *report = summary.BriefReport();
   return core::Status::Ok();
 }

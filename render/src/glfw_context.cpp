@@ -48,6 +48,14 @@ class GlfwContext final : public Context {
   }
   void SwapBuffers() override { glfwSwapBuffers(window_); }
   void PollEvents() override { glfwPollEvents(); }
+  void WaitEvents(double timeout_s) override {
+    if (timeout_s > 0) {
+      glfwWaitEventsTimeout(timeout_s);
+    } else {
+      glfwPollEvents();
+    }
+  }
+  void SetWindowSize(int width, int height) override { glfwSetWindowSize(window_, width, height); }
   bool ShouldClose() const override { return glfwWindowShouldClose(window_) != 0; }
   void FramebufferSize(int* width, int* height) const override {
     glfwGetFramebufferSize(window_, width, height);

@@ -136,13 +136,19 @@ void HeadlessImGuiPlatform::NewFrame(const ScriptedInput& input) const {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
   io.DeltaTime = frame_time_s_;
+  ApplyScriptedInput(input);
+}
+
+void ApplyScriptedInput(const ScriptedInput& input) {
+  ImGuiIO& io = ImGui::GetIO();
   io.MousePos = input.mouse_px.x() < 0 ? ImVec2(-FLT_MAX, -FLT_MAX)
                                        : ImVec2(input.mouse_px.x(), input.mouse_px.y());
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = input.mouse_down[b];
   io.MouseWheel = input.wheel;
   for (bool& down : io.KeysDown) down = false;
   for (int key : input.keys_down) {
-    if (key >= 0 && key < IM_ARRAYSIZE(io.KeysDown)) io.KeysDown[key] = true;
+    const int index = key >= 0 && key < ImGuiKey_COUNT ? io.KeyMap[key] : key;
+    if (index >= 0 && index < IM_ARRAYSIZE(io.KeysDown)) io.KeysDown[index] = true;
   }
   io.KeyCtrl = io.KeyShift = io.KeyAlt = io.KeySuper = false;
   for (char c : input.text) io.AddInputCharacter(static_cast<unsigned char>(c));

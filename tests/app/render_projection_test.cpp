@@ -100,6 +100,66 @@ TEST(ProjectionConsistency, OverlayLightsThePixelsTheCoreCameraPredicts) {
   }
 }
 
+std::vector<Eigen::Vector2d> LitPixels(const render::Image& image) {
+  std::vector<Eigen::Vector2d> lit;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (image.At(x, y)[1] > 127) lit.emplace_back(x, y);
+    }
+  }
+  return lit;
+}
+
+// The farthest any pixel of `from` lies from the nearest pixel of `to`.
+double WorstDistance(const std::vector<Eigen::Vector2d>& from,
+                     const std::vector<Eigen::Vector2d>& to) {
+  double worst = 0.0;
+  for (const Eigen::Vector2d& p : from) {
+    double nearest = 1e9;
+    for (const Eigen::Vector2d& q : to) nearest = std::min(nearest, (p - q).squaredNorm());
+    worst = std::max(worst, std::sqrt(nearest));
+  }
+  return worst;
+}
+
+// The image view (GUI and `lineloc render --view image`) draws map lines through
+// core::ProjectSegmentClipped as a 2D overlay; it must light the pixels the renderer lights
+// through the lens (checked against the core camera above), also for a line crossing the near
+// plane, whose visible part is clipped in 3D before projecting.
+TEST(ProjectionConsistency, ImageViewOverlayDrawsWhatTheLensDraws) {
+  std::string error;
+  KnownScene known;
+  const core::Rigid3d map_from_cam = known.cam_from_map.Inverse();
+  known.map.segments.push_back({map_from_cam * Eigen::Vector3d(0.3, 0.2, -1.0),
+                                map_from_cam * Eigen::Vector3d(-0.4, 0.1, 3.0)});
+  auto context = Osmesa(known.camera.width, known.camera.height, &error);
+  if (!context && error.find("libOSMesa") != std::string::npos) GTEST_SKIP() << error;
+  ASSERT_NE(context, nullptr) << error;
+  auto renderer = render::Renderer::Create(known.camera.width, known.camera.height, &error);
+  ASSERT_NE(renderer, nullptr) << error;
+  for (size_t i = 0; i < known.map.size(); ++i) {
+    core::LineMap one;
+    one.segments = {known.map.segments[i]};
+    render::Scene lens;
+    lens.grid.visible = false;
+    lens.background = {0, 0, 0, 255};
+    lens.segments.push_back(MapLinesDrawList(one, {40, 255, 90, 255}, 2.0f));
+    renderer->SetScene(lens);
+    renderer->Render(ThroughTheLens(known.camera, known.cam_from_map));
+    const std::vector<Eigen::Vector2d> through_lens = LitPixels(renderer->ReadColor());
+    render::Scene overlay = BuildImageScene(one, known.camera, known.cam_from_map, {}, "");
+    overlay.overlay.labels.clear();
+    overlay.background = {0, 0, 0, 255};
+    renderer->SetScene(overlay);
+    renderer->Render(render::ViewCamera());
+    const std::vector<Eigen::Vector2d> drawn = LitPixels(renderer->ReadColor());
+    ASSERT_GT(through_lens.size(), 100u) << "segment " << i;
+    ASSERT_GT(drawn.size(), 100u) << "segment " << i;
+    EXPECT_LE(WorstDistance(drawn, through_lens), 1.5) << "segment " << i;
+    EXPECT_LE(WorstDistance(through_lens, drawn), 1.5) << "segment " << i;
+  }
+}
+
 TEST(ProjectionConsistency, UndistortionPutsRawEdgesOnTheUndistortedProjection) {
   const KnownScene known;
   render::Image raw{known.camera.width, known.camera.height, 1, {}};

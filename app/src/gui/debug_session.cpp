@@ -1,5 +1,7 @@
 #include "lineloc/app/gui/debug_session.h"
 
+#include "lineloc/core/projection.h"
+
 #include <algorithm>
 #include <chrono>
 
@@ -101,9 +103,9 @@ double DebugSession::TrackMs(int k) const {
 std::optional<core::Rigid3d> DebugSession::GroundTruthCamFromMap(int k) const {
   if (!inputs_.groundtruth_in_map || k < 0 || k >= frame_count()) return std::nullopt;
   const auto map_from_body =
-      inputs_.groundtruth_in_map->Interpolated(inputs_.frames[k].time_s, 0.5);
+      core::GroundTruthAt(*inputs_.groundtruth_in_map, inputs_.frames[k].time_s);
   if (!map_from_body) return std::nullopt;
-  return (*map_from_body * inputs_.dataset.body_from_cam()).Inverse();
+  return core::CamFromMap(*map_from_body, inputs_.dataset.body_from_cam());
 }
 
 core::Trajectory DebugSession::TrackedTrajectory() const {

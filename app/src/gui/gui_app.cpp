@@ -3,18 +3,14 @@
 #include "lineloc/app/gui/debug_session.h"
 #include "lineloc/app/gui/panels.h"
 #include "lineloc/app/scene_builder.h"
-#include "lineloc/render/context.h"
-#include "lineloc/render/imgui_renderer.h"
+#include "lineloc/core/projection.h"
+#include "lineloc/render/gui_platform.h"
 #include "lineloc/render/renderer.h"
 
-#include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
 
-#include <chrono>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
-#include <thread>
 
 namespace lineloc::app::gui {
 namespace {
@@ -54,17 +50,14 @@ class GuiApp {
     panel_.edited = session_.options();
     panel_.labelling = options.labelling;
   }
-  ~GuiApp() {
-    if (glfw_platform_) ImGui_ImplGlfw_Shutdown();
-    if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
-  }
 
   int Run();
 
  private:
   bool Init(std::string* error);
   bool CreateViews(std::string* error);
-  void Frame(const render::ScriptedInput& input);
+  void Frame(const render::ScriptedInput* scripted);
+  GuiProbe Probe(int frame) const;
   void DrawImageWindow();
   void DrawMapWindow();
   void Apply(const UiActions& actions);
@@ -77,10 +70,8 @@ class GuiApp {
   DebugSession session_;
   GuiOptions options_;
   PanelState panel_;
-  std::unique_ptr<render::Context> context_;
-  std::unique_ptr<render::ImGuiRenderer> imgui_renderer_;
-  std::unique_ptr<render::HeadlessImGuiPlatform> headless_;
-  bool glfw_platform_ = false;
+  // Owns the GL and ImGui contexts: declared before every GL object so it is destroyed after.
+  std::unique_ptr<render::GuiPlatform> platform_;
   ViewPane image_pane_, map_pane_;
   std::unique_ptr<PairLabeller> labeller_;
   std::unique_ptr<render::Renderer> ui_target_;
@@ -92,33 +83,16 @@ class GuiApp {
 };
 
 bool GuiApp::Init(std::string* error) {
-  std::string backend = options_.backend;
-  if (backend == "auto") {
-    const char* display = std::getenv("DISPLAY");
-    backend = (display && *display && options_.frames == 0 && options_.screenshot.empty())
-                  ? "glfw"
-                  : "osmesa";
-  }
-  render::ContextOptions context_options;
-  context_options.backend = backend;
-  context_options.width = options_.width;
-  context_options.height = options_.height;
-  context_options.title = "lineloc";
-  context_ = render::CreateContext(context_options, error);
-  if (!context_) return false;
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
+  render::GuiPlatformOptions platform_options;
+  platform_options.backend = options_.backend;
+  platform_options.wants_window = options_.frames == 0 && options_.screenshot.empty();
+  platform_options.width = options_.width;
+  platform_options.height = options_.height;
+  platform_options.title = "lineloc";
+  platform_ = render::GuiPlatform::Create(platform_options, error);
+  if (!platform_) return false;
   ImGui::StyleColorsDark();
-  ImGui::GetIO().IniFilename = nullptr;
-  if (backend == "glfw") {
-    glfw_platform_ =
-        ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(context_->NativeWindow()), true);
-    if (!glfw_platform_) return *error = "ImGui GLFW platform failed to start", false;
-  } else {
-    headless_ = std::make_unique<render::HeadlessImGuiPlatform>(options_.width, options_.height);
-  }
-  imgui_renderer_ = render::ImGuiRenderer::Create(error);
-  return imgui_renderer_ && CreateViews(error);
+  return CreateViews(error);
 }
 
 bool GuiApp::CreateViews(std::string* error) {
@@ -209,7 +183,7 @@ void GuiApp::ApplyPnp(const UiActions& actions) {
     panel_.pnp_report = status.ok() ? summary.BriefReport() : status.message();
     if (status.ok() && actions.use_pnp_pose) {
       const core::Rigid3d map_from_body =
-          cam_from_map.Inverse() * session_.inputs().dataset.body_from_cam().Inverse();
+          core::MapFromBody(cam_from_map, session_.inputs().dataset.body_from_cam());
       status = session_.Reinitialize(map_from_body);
     }
   }
@@ -252,15 +226,15 @@ void GuiApp::HandleImageClick(const Eigen::Vector2i& px) {
   const core::Segment3d& s = session_.inputs().map.segments[map_id];
   const core::Camera& camera = session_.inputs().dataset.camera();
   auto pixel_distance = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d c = result->cam_from_map * p;
-    return c.z() > 0.05 ? (camera.UndistortedPixelFromCam(c) - px.cast<double>()).norm() : 1e9;
+    const auto q = core::ProjectPoint(camera, result->cam_from_map, p);
+    return q ? (*q - px.cast<double>()).norm() : 1e9;
   };
   labeller_->PickMapLineEnd(map_id, pixel_distance(s.p1) <= pixel_distance(s.p2) ? s.p1 : s.p2);
 }
 
 void GuiApp::DrawImageWindow() {
   const ImGuiIO& io = ImGui::GetIO();
-  const ImGuiCond cond = headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  const ImGuiCond cond = ImGuiCond_Always;  // the layout follows the window every frame
   const float right_w = io.DisplaySize.x - kPanelWidth;
   ImGui::SetNextWindowPos(ImVec2(kPanelWidth, 0), cond);
   ImGui::SetNextWindowSize(ImVec2(right_w, io.DisplaySize.y * 0.55f), cond);
@@ -280,7 +254,7 @@ void GuiApp::DrawImageWindow() {
 
 void GuiApp::DrawMapWindow() {
   const ImGuiIO& io = ImGui::GetIO();
-  const ImGuiCond cond = headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  const ImGuiCond cond = ImGuiCond_Always;  // the layout follows the window every frame
   ImGui::SetNextWindowPos(ImVec2(kPanelWidth, io.DisplaySize.y * 0.55f), cond);
   ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - kPanelWidth, io.DisplaySize.y * 0.45f), cond);
   ImGui::Begin("map: drag rotate, right-drag pan, wheel zoom, click a line");
@@ -315,20 +289,20 @@ void GuiApp::DrawMapWindow() {
   ImGui::End();
 }
 
-void GuiApp::Frame(const render::ScriptedInput& input) {
-  if (headless_) headless_->NewFrame(input);
-  if (glfw_platform_) ImGui_ImplGlfw_NewFrame();
+void GuiApp::Frame(const render::ScriptedInput* scripted) {
+  platform_->NewFrame(scripted);
   ImGui::NewFrame();
   UiActions actions;
   const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(0, 0), headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y),
-                           headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y), ImGuiCond_Always);
   ImGui::Begin("lineloc");
   panel_.toggles.labelling = panel_.labelling;
   const ViewToggles before = panel_.toggles;
   if (ImGui::CollapsingHeader("sequence", ImGuiTreeNodeFlags_DefaultOpen))
     DrawSequencePanel(session_, &panel_, &actions);
+  if (ImGui::CollapsingHeader("layers", ImGuiTreeNodeFlags_DefaultOpen))
+    DrawLayersPanel(session_, &panel_);
   if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen))
     DrawFramePanel(session_, panel_, &actions);
   if (ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen))
@@ -355,14 +329,13 @@ void GuiApp::Frame(const render::ScriptedInput& input) {
     pane->dirty = false;
   }
   int fb_w = options_.width, fb_h = options_.height;
-  context_->FramebufferSize(&fb_w, &fb_h);
+  platform_->FramebufferSize(&fb_w, &fb_h);
   std::string error;
   if (ui_target_->width() != fb_w || ui_target_->height() != fb_h) {
     if (!ui_target_->Resize(fb_w, fb_h, &error)) panel_.message = error;
   }
   ui_target_->Render(render::ViewCamera());
-  ui_target_->BindColorTarget();
-  imgui_renderer_->RenderDrawData(ImGui::GetDrawData(), ui_target_->width(), ui_target_->height());
+  platform_->Present(ui_target_.get());
 }
 
 bool GuiApp::WriteScreenshot() {
@@ -376,41 +349,40 @@ bool GuiApp::WriteScreenshot() {
   return true;
 }
 
+GuiProbe GuiApp::Probe(int frame) const {
+  GuiProbe probe;
+  probe.frame = frame;
+  probe.session = &session_;
+  probe.screen_from_image = [this](const Eigen::Vector2d& px) -> std::optional<Eigen::Vector2f> {
+    const ViewPane& pane = image_pane_;
+    if (pane.item_size.x <= 0) return std::nullopt;
+    return Eigen::Vector2f(
+        pane.item_min.x + (px.x() + 0.5f) / pane.renderer->width() * pane.item_size.x,
+        pane.item_min.y + (px.y() + 0.5f) / pane.renderer->height() * pane.item_size.y);
+  };
+  return probe;
+}
+
+// One loop for both platforms: a window runs until closed (or --frames), headless runs a fixed
+// number of frames. Without a script the window's own events drive ImGui; idle, the loop sleeps
+// in WaitEvents instead of spinning.
 int GuiApp::Run() {
   std::string error;
   if (!Init(&error)) {
     std::fprintf(stderr, "lineloc: error: cannot start the GUI: %s\n", error.c_str());
     return 1;
   }
-  const render::ScriptedInput idle;
-  if (headless_ && options_.screenshot.empty() && !options_.script) {
+  const bool window = platform_->interactive();
+  if (!window && options_.screenshot.empty() && !options_.script) {
     std::printf(
         "no display: the GUI runs headless (OSMesa); add --screenshot FILE.png to see it\n");
   }
-  if (headless_) {
-    GuiProbe probe;
-    probe.session = &session_;
-    probe.screen_from_image = [this](const Eigen::Vector2d& px) -> std::optional<Eigen::Vector2f> {
-      const ViewPane& pane = image_pane_;
-      if (pane.item_size.x <= 0) return std::nullopt;
-      return Eigen::Vector2f(
-          pane.item_min.x + (px.x() + 0.5f) / pane.renderer->width() * pane.item_size.x,
-          pane.item_min.y + (px.y() + 0.5f) / pane.renderer->height() * pane.item_size.y);
-    };
-    for (int i = 0; i < std::max(2, options_.frames); ++i) {
-      probe.frame = i;
-      Frame(options_.script ? options_.script(probe) : idle);
-    }
-    return options_.screenshot.empty() || WriteScreenshot() ? 0 : 1;
-  }
-  for (int i = 0; !context_->ShouldClose() && (options_.frames == 0 || i < options_.frames); ++i) {
-    context_->PollEvents();
-    Frame(idle);
-    int fb_w = 0, fb_h = 0;
-    context_->FramebufferSize(&fb_w, &fb_h);
-    ui_target_->PresentToDefaultFramebuffer(fb_w, fb_h);
-    context_->SwapBuffers();
-    if (!panel_.playing) std::this_thread::sleep_for(std::chrono::milliseconds(15));
+  const int frames = window ? options_.frames : std::max(2, options_.frames);
+  for (int i = 0; !platform_->ShouldClose() && (frames == 0 || i < frames); ++i) {
+    render::ScriptedInput input;
+    if (options_.script) input = options_.script(Probe(i));
+    Frame(options_.script ? &input : nullptr);
+    platform_->WaitEvents(panel_.playing ? 0.0 : 0.015);
   }
   return options_.screenshot.empty() || WriteScreenshot() ? 0 : 1;
 }

@@ -1,6 +1,7 @@
 #include "lineloc/app/gui/gui_scenes.h"
 
 #include "lineloc/app/scene_builder.h"
+#include "lineloc/core/projection.h"
 
 #include <optional>
 #include <string>
@@ -13,22 +14,6 @@ Eigen::Vector2f ToF(const Eigen::Vector2d& p) { return p.cast<float>(); }
 void AddSegment(const core::Segment2d& s, render::Rgba color, std::uint32_t pick,
                 render::Overlay2d* overlay) {
   overlay->segments.push_back({ToF(s.p1), ToF(s.p2), color, pick});
-}
-
-// Map lines projected with an arbitrary pose (ground truth), undistorted px, clipped in front.
-void AddProjectedMap(const core::LineMap& map, const core::Camera& camera,
-                     const core::Rigid3d& cam_from_map, render::Rgba color,
-                     render::Overlay2d* overlay) {
-  for (const core::Segment3d& s : map.segments) {
-    Eigen::Vector3d a = cam_from_map * s.p1, b = cam_from_map * s.p2;
-    constexpr double kNear = 0.1;
-    if (a.z() < kNear && b.z() < kNear) continue;
-    if (a.z() < kNear) a = b + (a - b) * ((b.z() - kNear) / (b.z() - a.z()));
-    if (b.z() < kNear) b = a + (b - a) * ((a.z() - kNear) / (a.z() - b.z()));
-    const core::Segment2d p(camera.UndistortedPixelFromCam(a), camera.UndistortedPixelFromCam(b));
-    if (!camera.InImage(p.p1, 2000) || !camera.InImage(p.p2, 2000)) continue;
-    AddSegment(p, color, 0, overlay);
-  }
 }
 
 void AddCaption(const DebugSession& session, int k, const core::FrameResult& result,
@@ -67,7 +52,8 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
   const core::FrameTrace& trace = result->trace;
   if (toggles.show_groundtruth_projection) {
     if (const auto gt = session.GroundTruthCamFromMap(k)) {
-      AddProjectedMap(session.inputs().map, camera, *gt, colors::kGroundTruthProjection, &overlay);
+      for (const core::Segment3d& s : session.inputs().map.segments)
+        AddProjectedSegment(camera, *gt, s, colors::kGroundTruthProjection, 0, &overlay);
     }
   }
   if (toggles.show_visible) {
@@ -75,13 +61,10 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
     // final matches' 3D segments, plus every visible line re-projected at the result.
     for (const core::VisibleLine& v : trace.visible_lines) {
       if (v.state == core::VisibleLine::kCulled && !toggles.show_culled) continue;
-      const core::Segment3d& s = v.clipped_in_map;
-      const Eigen::Vector3d a = result->cam_from_map * s.p1, b = result->cam_from_map * s.p2;
-      if (a.z() <= 0.05 || b.z() <= 0.05) continue;
       const render::Rgba color =
           v.state == core::VisibleLine::kCulled ? colors::kMapCulled : colors::kMapVisible;
-      AddSegment({camera.UndistortedPixelFromCam(a), camera.UndistortedPixelFromCam(b)}, color,
-                 kMapPickOffset + v.map_id, &overlay);
+      AddProjectedSegment(camera, result->cam_from_map, v.clipped_in_map, color,
+                          kMapPickOffset + v.map_id, &overlay);
     }
   }
   std::vector<bool> matched(input->lines.size(), false);
@@ -90,14 +73,11 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
       matched[m.line2d_index] = true;
     }
     if (!toggles.show_matches) continue;
-    const Eigen::Vector3d a = result->cam_from_map * m.map_segment.p1;
-    const Eigen::Vector3d b = result->cam_from_map * m.map_segment.p2;
-    if (a.z() <= 0.05 || b.z() <= 0.05) continue;
     const bool selected =
         m.line2d_index == toggles.selected_line2d || m.map_id == toggles.selected_map_id;
-    AddSegment({camera.UndistortedPixelFromCam(a), camera.UndistortedPixelFromCam(b)},
-               selected ? colors::kSelected : colors::kMapMatched, kMapPickOffset + m.map_id,
-               &overlay);
+    AddProjectedSegment(camera, result->cam_from_map, m.map_segment,
+                        selected ? colors::kSelected : colors::kMapMatched,
+                        kMapPickOffset + m.map_id, &overlay);
   }
   if (toggles.show_lines2d && !toggles.labelling) {
     for (size_t i = 0; i < input->lines.size(); ++i) {
@@ -115,10 +95,8 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
 void AddLabelledPairs(const PairLabeller& labeller, const core::Rigid3d& cam_from_map,
                       render::Overlay2d* overlay) {
   const core::Camera& camera = labeller.camera();
-  auto project = [&](const Eigen::Vector3d& p_in_map) -> std::optional<Eigen::Vector2d> {
-    const Eigen::Vector3d p = cam_from_map * p_in_map;
-    if (p.z() <= 0.05) return std::nullopt;
-    return camera.UndistortedPixelFromCam(p);
+  auto project = [&](const Eigen::Vector3d& p_in_map) {
+    return core::ProjectPoint(camera, cam_from_map, p_in_map);
   };
   const auto& pairs = labeller.pairs().pairs;
   for (size_t i = 0; i < pairs.size(); ++i) {

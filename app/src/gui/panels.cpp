@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cfloat>
 #include <cstdio>
 #include <vector>
 
@@ -20,21 +22,35 @@ bool SliderDouble(const char* label, double* value, double lo, double hi, const 
 
 }  // namespace
 
+void RememberItem(PanelState* state, const std::string& name) {
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  state->widgets[name] = Rect{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
+}
+
 void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions* actions) {
   const int k = session.current();
   const int last = session.frame_count() - 1;
   ImGui::Text("%d frames, %d tracked", session.frame_count(), session.tracked());
   if (ImGui::Button("|<")) actions->goto_frame = 0;
+  RememberItem(state, "first");
   ImGui::SameLine();
   if (ImGui::Button("<") || ImGui::IsKeyPressed(ImGuiKey_LeftArrow)) actions->goto_frame = k - 1;
+  RememberItem(state, "previous");
   ImGui::SameLine();
   if (ImGui::Button(state->playing ? "pause" : "play")) state->playing = !state->playing;
+  RememberItem(state, "play");
   ImGui::SameLine();
   if (ImGui::Button(">") || ImGui::IsKeyPressed(ImGuiKey_RightArrow)) actions->goto_frame = k + 1;
+  RememberItem(state, "next");
   ImGui::SameLine();
   if (ImGui::Button(">|")) actions->goto_frame = last;
+  RememberItem(state, "last");
+  // The label is hidden (##): a visible "frame" would share its ID with the "frame" section.
   int slider = k;
-  if (ImGui::SliderInt("frame", &slider, 0, last) && slider != k) actions->goto_frame = slider;
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  if (ImGui::SliderInt("##frame slider", &slider, 0, last, "frame %d") && slider != k)
+    actions->goto_frame = slider;
+  RememberItem(state, "frame slider");
   if (state->playing && k < last) actions->goto_frame = k + 1;
   if (state->playing && k >= last) state->playing = false;
   ImGui::Checkbox("prior", &state->toggles.show_prior);
@@ -45,6 +61,23 @@ void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions
   if (ImGui::Button("frame map")) actions->frame_map_view = true;
   ImGui::SameLine();
   if (ImGui::Button("top down")) actions->top_down = true;
+}
+
+void DrawLayersPanel(const DebugSession& session, PanelState* state) {
+  ViewToggles& t = state->toggles;
+  ImGui::Checkbox("2D lines", &t.show_lines2d);
+  ImGui::SameLine();
+  ImGui::Checkbox("matches", &t.show_matches);
+  ImGui::SameLine();
+  ImGui::Checkbox("visible map lines", &t.show_visible);
+  ImGui::Checkbox("culled map lines", &t.show_culled);
+  ImGui::SameLine();
+  ImGui::Checkbox("map at ground truth", &t.show_groundtruth_projection);
+  const core::FrameResult* result = session.Result(session.current());
+  const int rounds = result ? static_cast<int>(result->trace.rounds.size()) : 0;
+  t.round = std::clamp(t.round, -1, rounds - 1);
+  ImGui::SliderInt("matches of round", &t.round, -1, std::max(0, rounds - 1),
+                   t.round < 0 ? "final" : "%d");
 }
 
 void DrawOptionsPanel(PanelState* state, UiActions* actions) {

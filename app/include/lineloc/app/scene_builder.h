@@ -53,8 +53,17 @@ struct MapScene {
 };
 MapScene BuildMapScene(const core::LineMap& map, const std::vector<core::Trajectory>& trajectories);
 
-// The image view: the undistorted image with the map lines through the lens and a caption.
-render::Scene BuildImageScene(const core::LineMap& map, const render::Image& undistorted,
+// One map segment into an image view's overlay (undistorted pixels): clipped at the near plane
+// and projected by core::ProjectSegmentClipped, the projection the GUI's image view and
+// `lineloc render --view image` share. False (nothing added) when it lies behind the camera.
+bool AddProjectedSegment(const core::Camera& camera, const core::Rigid3d& cam_from_map,
+                         const core::Segment3d& segment_in_map, render::Rgba color,
+                         std::uint32_t pick_index, render::Overlay2d* overlay);
+
+// The image view: the undistorted image, the map lines projected at cam_from_map (green, pick
+// index = line id) and a caption. Render it with a default ViewCamera (the overlay is 2D).
+render::Scene BuildImageScene(const core::LineMap& map, const core::Camera& camera,
+                              const core::Rigid3d& cam_from_map, const render::Image& undistorted,
                               const std::string& caption);
 
 // Distinct colours for the n-th trajectory of a view.

@@ -31,6 +31,10 @@ class Context {
   // Window backends: present the back buffer, process events, report a close request.
   virtual void SwapBuffers() {}
   virtual void PollEvents() {}
+  // Sleeps until an event arrives or timeout_s passes, then processes events (glfw); no-op else.
+  virtual void WaitEvents(double /*timeout_s*/) {}
+  // Asks the window manager for a new window size in screen units (glfw); no-op else.
+  virtual void SetWindowSize(int /*width*/, int /*height*/) {}
   virtual bool ShouldClose() const { return false; }
   // Size of the default framebuffer in pixels.
   virtual void FramebufferSize(int* width, int* height) const = 0;

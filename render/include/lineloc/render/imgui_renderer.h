@@ -41,6 +41,15 @@ struct ScriptedInput {
   std::string text;            // characters typed during this frame
 };
 
+// Named keys beyond ImGui 1.86's ImGuiKey_* (which has no function keys): raw key indices as
+// GLFW numbers them, the indices ImGui_ImplGlfw writes into io.KeysDown.
+inline constexpr int kRawKeyF1 = 290;
+
+// Sets the current ImGui context's mouse, wheel, keys and text from `input`, replacing what the
+// platform set: keys_down entries below ImGuiKey_COUNT go through io.KeyMap, larger ones are raw
+// indices (kRawKeyF1). Call after the platform's NewFrame, before ImGui::NewFrame().
+void ApplyScriptedInput(const ScriptedInput& input);
+
 // The platform side of ImGui without a window. Owns the current ImGui context's IO settings.
 class HeadlessImGuiPlatform {
  public:

@@ -5,9 +5,11 @@
 // Panels do no I/O, no GL and no tracking.
 
 #include "lineloc/app/gui/debug_session.h"
+#include "lineloc/app/gui/gui_layout.h"
 #include "lineloc/app/gui/gui_scenes.h"
 #include "lineloc/app/gui/pair_labeller.h"
 
+#include <map>
 #include <optional>
 #include <string>
 
@@ -22,7 +24,12 @@ struct PanelState {
   std::string message;     // last error or note, shown in the status line
   bool labelling = false;  // clicks in the image view label 2D-3D pairs
   std::string pnp_report;  // the last PnP result
+  // Screen boxes of the named controls drawn this frame, for scripts (`click widget NAME`).
+  std::map<std::string, Rect> widgets;
 };
+
+// Records the last ImGui item's box under `name` in state->widgets.
+void RememberItem(PanelState* state, const std::string& name);
 
 struct UiActions {
   std::optional<int> goto_frame;
@@ -37,6 +44,8 @@ struct UiActions {
 };
 
 void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions* actions);
+// The image view's layers (ViewToggles) and the refinement round whose matches are shown.
+void DrawLayersPanel(const DebugSession& session, PanelState* state);
 void DrawOptionsPanel(PanelState* state, UiActions* actions);
 void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActions* actions);
 void DrawMatchInspector(const DebugSession& session, PanelState* state);

@@ -1,0 +1,31 @@
+#include "lineloc/app/gui/gui_layout.h"
+
+#include <algorithm>
+
+namespace lineloc::app::gui {
+
+GuiLayout ComputeLayout(float width, float height, const LayoutRatios& ratios, float line_height) {
+  GuiLayout l;
+  const float status_h = line_height + 8.0f;
+  const float timeline_h = std::clamp(0.11f * height, 3.0f * line_height, 140.0f);
+  const float top_h = std::max(1.0f, height - status_h - timeline_h);
+  l.status = {0, height - status_h, width, status_h};
+  l.timeline = {0, top_h, width, timeline_h};
+  // Side panel: the ratio, but never under 280 units or over what leaves 200 for the views.
+  const float side_w = std::clamp(std::clamp(ratios.side, 0.1f, 0.9f) * width, 280.0f,
+                                  std::max(280.0f, width - 200.0f - kSplitterPx));
+  l.side = {0, 0, std::min(side_w, width), top_h};
+  const float views_x = l.side.right() + kSplitterPx;
+  const float views_w = std::max(1.0f, width - views_x);
+  l.vertical_splitter = {l.side.right(), 0, kSplitterPx, top_h};
+  const float column_h = std::max(1.0f, top_h - kSplitterPx);
+  const float image_h = std::clamp(std::clamp(ratios.image, 0.1f, 0.9f) * column_h, 120.0f,
+                                   std::max(120.0f, column_h - 120.0f));
+  l.image = {views_x, 0, views_w, std::min(image_h, column_h)};
+  l.horizontal_splitter = {views_x, l.image.bottom(), views_w, kSplitterPx};
+  const float map_y = l.image.bottom() + kSplitterPx;
+  l.map = {views_x, map_y, views_w, std::max(1.0f, top_h - map_y)};
+  return l;
+}
+
+}  // namespace lineloc::app::gui

@@ -1,0 +1,137 @@
+#include "lineloc/render/gui_platform.h"
+
+#include "lineloc/render/renderer.h"
+
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
+
+#include <cstdlib>
+
+namespace lineloc::render {
+namespace {
+
+bool HasDisplay() {
+  for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY"}) {
+    const char* value = std::getenv(name);
+    if (value != nullptr && *value != '\0') return true;
+  }
+  return false;
+}
+
+// A window: ImGui_ImplGlfw feeds events, display size and framebuffer scale.
+class GlfwGuiPlatform final : public GuiPlatform {
+ public:
+  explicit GlfwGuiPlatform(std::unique_ptr<Context> context) : GuiPlatform(std::move(context)) {}
+  ~GlfwGuiPlatform() override {
+    if (started_) ImGui_ImplGlfw_Shutdown();
+  }
+  bool Start() {
+    started_ =
+        ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(context().NativeWindow()), true);
+    return started_;
+  }
+  bool interactive() const override { return true; }
+  void NewFrame(const ScriptedInput* scripted) override {
+    ImGui_ImplGlfw_NewFrame();
+    if (scripted != nullptr) ApplyScriptedInput(*scripted);
+  }
+  void WaitEvents(double timeout_s) override { context().WaitEvents(timeout_s); }
+  void FramebufferSize(int* width, int* height) const override {
+    context().FramebufferSize(width, height);
+  }
+  void Resize(int width, int height) override { context().SetWindowSize(width, height); }
+
+ private:
+  bool started_ = false;
+};
+
+// Headless: a display of a fixed (scriptable) size, a fixed time step, framebuffer scale 1.
+class HeadlessGuiPlatform final : public GuiPlatform {
+ public:
+  HeadlessGuiPlatform(std::unique_ptr<Context> context, int width, int height)
+      : GuiPlatform(std::move(context)), width_(width), height_(height) {
+    platform_ = std::make_unique<HeadlessImGuiPlatform>(width, height);
+  }
+  bool interactive() const override { return false; }
+  void NewFrame(const ScriptedInput* scripted) override {
+    platform_->NewFrame(scripted != nullptr ? *scripted : ScriptedInput());
+  }
+  void WaitEvents(double /*timeout_s*/) override {}
+  void FramebufferSize(int* width, int* height) const override {
+    *width = width_;
+    *height = height_;
+  }
+  void Resize(int width, int height) override {
+    width_ = width;
+    height_ = height;
+    platform_ = std::make_unique<HeadlessImGuiPlatform>(width, height);
+  }
+
+ private:
+  int width_, height_;
+  std::unique_ptr<HeadlessImGuiPlatform> platform_;
+};
+
+}  // namespace
+
+std::string ResolveGuiBackend(const std::string& requested, bool wants_window) {
+  if (requested != "auto") return requested;
+  return HasDisplay() && wants_window ? "glfw" : "osmesa";
+}
+
+GuiPlatform::GuiPlatform(std::unique_ptr<Context> context) : context_(std::move(context)) {}
+
+GuiPlatform::~GuiPlatform() {
+  imgui_renderer_.reset();
+  if (ImGui::GetCurrentContext() != nullptr) ImGui::DestroyContext();
+}
+
+bool GuiPlatform::Init(std::string* error) {
+  imgui_renderer_ = ImGuiRenderer::Create(error);
+  return imgui_renderer_ != nullptr;
+}
+
+std::unique_ptr<GuiPlatform> GuiPlatform::Create(const GuiPlatformOptions& options,
+                                                 std::string* error) {
+  const std::string backend = ResolveGuiBackend(options.backend, options.wants_window);
+  if (backend != "glfw" && backend != "osmesa") {
+    if (error) *error = "unknown GUI backend '" + options.backend + "' (auto, glfw, osmesa)";
+    return nullptr;
+  }
+  ContextOptions context_options;
+  context_options.backend = backend;
+  context_options.width = options.width;
+  context_options.height = options.height;
+  context_options.title = options.title;
+  std::unique_ptr<Context> context = CreateContext(context_options, error);
+  if (!context) return nullptr;
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  std::unique_ptr<GuiPlatform> platform;
+  if (backend == "glfw") {
+    auto window = std::make_unique<GlfwGuiPlatform>(std::move(context));
+    if (!window->Start()) {
+      if (error) *error = "the ImGui GLFW platform failed to start";
+      return nullptr;
+    }
+    platform = std::move(window);
+  } else {
+    platform =
+        std::make_unique<HeadlessGuiPlatform>(std::move(context), options.width, options.height);
+  }
+  if (!platform->Init(error)) return nullptr;
+  return platform;
+}
+
+void GuiPlatform::Present(Renderer* target) {
+  int width = 0, height = 0;
+  FramebufferSize(&width, &height);
+  target->BindColorTarget();
+  imgui_renderer_->RenderDrawData(ImGui::GetDrawData(), target->width(), target->height());
+  if (!interactive()) return;
+  target->PresentToDefaultFramebuffer(width, height);
+  context_->SwapBuffers();
+}
+
+}  // namespace lineloc::render
