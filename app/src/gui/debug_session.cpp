@@ -72,7 +72,7 @@ std::optional<core::Rigid3d> DebugSession::GroundTruthCamFromMap(int k) const {
 
 core::Trajectory DebugSession::TrackedTrajectory() const {
   core::Trajectory trajectory;
-  for (const Record& r : records_)
+  for (const SequenceStep& r : records_)
     trajectory.poses.push_back({r.input.time_s, r.result.map_from_body});
   return trajectory;
 }
