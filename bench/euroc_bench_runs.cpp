@@ -136,7 +136,7 @@ core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
       input.lines.push_back(o.segment);
     input.prior_map_from_body = sim.prior.poses[k].pose;
     const core::FrameResult result = tracker.Track(input);
-    fallbacks += result.fallback;
+    fallbacks += result.is_fallback();
     ScoreMatches(sim.frames[k], result, &correct, &clutter, &parallel, &matches);
     tracked.poses.push_back({input.time_s, result.map_from_body});
   }

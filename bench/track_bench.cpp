@@ -131,7 +131,7 @@ ScenarioResult RunScenario(const core::LineMap& map, const core::Trajectory& tra
     const int pairs = fast.trace.rounds.empty() ? 0 : fast.trace.rounds.back().window_pairs;
     result.mean_pairs += pairs;
     result.max_pairs = std::max(result.max_pairs, pairs);
-    result.fallbacks += fast.fallback || reference.fallback;
+    result.fallbacks += fast.is_fallback() || reference.is_fallback();
     ++timed;
   }
   if (timed > 0) result.mean_pairs /= timed;

@@ -1,6 +1,7 @@
 // `lineloc track`: runs the tracker over a sequence headless; writes the trajectory (body in map)
 // and per-frame statistics.
 #include "lineloc/app/command.h"
+#include "lineloc/app/sequence_runner.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/tracking/tracker.h"
@@ -8,19 +9,11 @@
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <memory>
 
 namespace lineloc::app {
 namespace {
-
-struct FrameStats {
-  int index = 0;
-  std::int64_t timestamp_ns = 0;
-  double time_ms = 0.0;
-  core::FrameResult result;  // the trace's candidates are not recorded headless
-};
 
 // A one-line progress bar on stderr, redrawn in place; only on a terminal.
 class ProgressBar {
@@ -47,63 +40,47 @@ std::string CsvField(const std::string& text) {
   return quoted + "\"";
 }
 
-core::Status WriteStats(const std::string& path, const std::vector<FrameStats>& frames) {
+core::Status WriteStats(const TrackInputs& inputs, const std::string& path,
+                        const std::vector<SequenceStep>& frames) {
   std::string csv =
       "frame,timestamp_ns,pairs_before_refinement,pairs_after_refinement,window_frames,"
-      "window_pairs,cost_px2,min_hessian_eigenvalue,jump_m,jump_deg,fallback,fallback_reason,"
+      "window_pairs,cost_px2,min_hessian_eigenvalue,jump_m,jump_deg,fallback,fallback_detail,"
       "time_ms\n";
   char row[512];
-  for (const FrameStats& f : frames) {
+  for (const SequenceStep& f : frames) {
     const core::FrameTrace& trace = f.result.trace;
+    const core::DatasetFrame& frame = inputs.frames[f.k];
     const int window_pairs = trace.rounds.empty() ? 0 : trace.rounds.back().window_pairs;
-    std::snprintf(row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%d,%s,%.3f\n", f.index,
-                  static_cast<long long>(f.timestamp_ns), trace.pairs_before_refinement,
-                  trace.pairs_after_refinement, trace.window_frames, window_pairs, trace.final_cost,
-                  trace.degeneracy.min_eigenvalue, trace.jump_m, trace.jump_deg,
-                  f.result.fallback ? 1 : 0, CsvField(f.result.fallback_reason).c_str(), f.time_ms);
+    std::snprintf(row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%s,%s,%.3f\n",
+                  frame.index, static_cast<long long>(frame.timestamp_ns),
+                  trace.pairs_before_refinement, trace.pairs_after_refinement, trace.window_frames,
+                  window_pairs, trace.final_cost, trace.degeneracy.min_eigenvalue, trace.jump_m,
+                  trace.jump_deg, core::FallbackName(f.result.fallback),
+                  CsvField(f.result.fallback_detail).c_str(), f.track_ms);
     csv += row;
   }
   return core::WriteFileAtomic(path, csv);
 }
 
 // Tracks every frame; the first one starts from the initial pose.
-core::Status TrackFrames(const TrackInputs& inputs, std::vector<FrameStats>* stats) {
-  core::Tracker tracker(inputs.map, inputs.dataset.camera(), inputs.dataset.body_from_cam(),
-                        inputs.options);
-  std::unique_ptr<core::LineDetector> detector;
-  LINELOC_RETURN_IF_ERROR(MakeFrameDetector(inputs, &detector));
-  ProgressBar progress(static_cast<int>(inputs.frames.size()));
+core::Status TrackFrames(const TrackInputs& inputs, std::vector<SequenceStep>* steps) {
+  SequenceRunner runner(inputs);
+  ProgressBar progress(runner.frame_count());
   int fallbacks = 0;
-  for (size_t k = 0; k < inputs.frames.size(); ++k) {
-    const core::DatasetFrame& frame = inputs.frames[k];
-    core::FrameInput input;
-    LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs, k, detector.get(), &input));
-    if (k == 0) {
-      core::Rigid3d start = inputs.initial_map_from_body;
-      if (inputs.register_first) {
-        std::string report;
-        LINELOC_RETURN_IF_ERROR(RegisterBodyPose(inputs, input, &start, &report)
-                                    .WithContext("registering the first frame: "));
-        std::fprintf(stderr, "first frame registered: %s\n", report.c_str());
-      }
-      tracker.Initialize(frame.time_s, start, input.prior_map_from_body);
+  while (runner.next() < runner.frame_count()) {
+    SequenceStep& step = steps->emplace_back();
+    LINELOC_RETURN_IF_ERROR(runner.Next(&step));
+    if (!step.registration_report.empty()) {
+      std::fprintf(stderr, "first frame registered: %s\n", step.registration_report.c_str());
     }
-    const auto start = std::chrono::steady_clock::now();
-    FrameStats frame_stats;
-    frame_stats.result = tracker.Track(input);
-    frame_stats.time_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    frame_stats.index = frame.index;
-    frame_stats.timestamp_ns = frame.timestamp_ns;
-    fallbacks += frame_stats.result.fallback;
-    stats->push_back(std::move(frame_stats));
-    progress.Update(static_cast<int>(k + 1), fallbacks);
+    fallbacks += step.result.is_fallback();
+    progress.Update(runner.next(), fallbacks);
   }
   return core::Status::Ok();
 }
 
 // Translation RMSE against the ground truth in the map frame, no alignment; -1 without one.
-double TranslationRmse(const TrackInputs& inputs, const std::vector<FrameStats>& stats, int* n) {
+double TranslationRmse(const TrackInputs& inputs, const std::vector<SequenceStep>& stats, int* n) {
   *n = 0;
   if (!inputs.groundtruth_in_map) return -1.0;
   double sum = 0.0;
@@ -116,21 +93,23 @@ double TranslationRmse(const TrackInputs& inputs, const std::vector<FrameStats>&
   return *n > 0 ? std::sqrt(sum / *n) : -1.0;
 }
 
-void PrintSummary(const TrackInputs& inputs, const std::vector<FrameStats>& stats) {
-  int fallbacks = 0, few = 0, jumps = 0;
+void PrintSummary(const TrackInputs& inputs, const std::vector<SequenceStep>& stats) {
+  int fallbacks = 0, few = 0, jumps = 0, failed = 0;
   double total_ms = 0.0;
-  for (const FrameStats& f : stats) {
-    total_ms += f.time_ms;
-    if (!f.result.fallback) continue;
-    ++fallbacks;
-    few += f.result.fallback_reason.rfind("too few", 0) == 0;
-    jumps += f.result.fallback_reason.rfind("jump", 0) == 0;
+  for (const SequenceStep& f : stats) {
+    total_ms += f.track_ms;
+    fallbacks += f.result.is_fallback();
+    few += f.result.fallback == core::Fallback::kTooFewPairs;
+    jumps += f.result.fallback == core::Fallback::kJumpGuard;
+    failed += f.result.fallback == core::Fallback::kSolverFailed;
   }
   std::printf("tracked %zu frames (%s solver, start: %s, prior: %s)\n", stats.size(),
               inputs.options.solver.c_str(), inputs.init_description.c_str(),
               inputs.prior ? inputs.prior_source.c_str() : "none, constant velocity");
-  std::printf("  %.2f ms per frame; fallbacks %d (too few pairs %d, jump guard %d)\n",
-              stats.empty() ? 0.0 : total_ms / stats.size(), fallbacks, few, jumps);
+  std::printf(
+      "  %.2f ms per frame; fallbacks %d (too few pairs %d, jump guard %d, solver failed "
+      "%d)\n",
+      stats.empty() ? 0.0 : total_ms / stats.size(), fallbacks, few, jumps, failed);
   int n = 0;
   const double rmse = TranslationRmse(inputs, stats, &n);
   if (rmse >= 0) {
@@ -143,7 +122,7 @@ int RunTrack(const TrackArgs& args) {
   TrackInputs inputs;
   core::Status status = LoadTrackInputs(args, &inputs);
   if (!status.ok()) return ReportError(status.message());
-  std::vector<FrameStats> stats;
+  std::vector<SequenceStep> stats;
   status = TrackFrames(inputs, &stats);
   if (!status.ok()) return ReportError(status.message());
   PrintSummary(inputs, stats);
@@ -159,7 +138,7 @@ int RunTrack(const TrackArgs& args) {
     std::printf("wrote %s (body in map)\n", args.out.c_str());
   }
   if (!args.stats.empty()) {
-    status = WriteStats(args.stats, stats);
+    status = WriteStats(inputs, args.stats, stats);
     if (!status.ok()) return ReportError(status.message());
     std::printf("wrote %s\n", args.stats.c_str());
   }

@@ -39,11 +39,11 @@ TEST(Tracker, FollowsTheGroundTruthWithNoisyLines) {
   for (size_t k = 1; k < sequence.frames.size(); ++k) {
     const FrameResult result = tracker.Track(sequence.frames[k]);
     const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
-    ASSERT_FALSE(result.fallback) << k << ": " << result.fallback_reason;
+    ASSERT_FALSE(result.is_fallback()) << k << ": " << result.fallback_detail;
     EXPECT_LT(TranslationDistance(result.map_from_body, truth), 0.008) << k;
     EXPECT_LT(RotationDistanceDeg(result.map_from_body, truth), 0.15) << k;
     const FrameTrace& trace = result.trace;
-    EXPECT_EQ(trace.prediction_source, "vio");
+    EXPECT_EQ(trace.prediction_source, PredictionSource::kVio);
     EXPECT_EQ(trace.visible_lines.size(), sequence.map.size());
     EXPECT_GT(trace.visibility.kept + trace.visibility.clipped, 20);
     ASSERT_EQ(trace.rounds.size(), 2u);
@@ -68,7 +68,7 @@ TEST(Tracker, StaysBoundedWhileThePriorDrifts) {
   double worst_m = 0.0, worst_deg = 0.0;
   for (size_t k = 1; k < sequence.frames.size(); ++k) {
     const FrameResult result = tracker.Track(sequence.frames[k]);
-    ASSERT_FALSE(result.fallback) << k << ": " << result.fallback_reason;
+    ASSERT_FALSE(result.is_fallback()) << k << ": " << result.fallback_detail;
     const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
     worst_m = std::max(worst_m, TranslationDistance(result.map_from_body, truth));
     worst_deg = std::max(worst_deg, RotationDistanceDeg(result.map_from_body, truth));
@@ -87,8 +87,8 @@ TEST(Tracker, ConstantVelocityWithoutPrior) {
   Tracker tracker = sequence.MakeTracker();
   for (size_t k = 1; k < sequence.frames.size(); ++k) {
     const FrameResult result = tracker.Track(sequence.frames[k]);
-    ASSERT_FALSE(result.fallback) << k << ": " << result.fallback_reason;
-    EXPECT_EQ(result.trace.prediction_source, "constant-velocity");
+    ASSERT_FALSE(result.is_fallback()) << k << ": " << result.fallback_detail;
+    EXPECT_EQ(result.trace.prediction_source, PredictionSource::kConstantVelocity);
     EXPECT_LT(TranslationDistance(result.map_from_body, sequence.groundtruth.poses[k].pose), 0.02);
     EXPECT_LT(RotationDistanceDeg(result.map_from_body, sequence.groundtruth.poses[k].pose), 0.3);
     EXPECT_EQ(result.trace.window_frames, 0) << "no VIO motion: the window is not used";
@@ -101,9 +101,7 @@ TEST(Tracker, TooFewPairsTakesThePrediction) {
   Tracker tracker = sequence.MakeTracker();
   for (int k = 1; k < 3; ++k) tracker.Track(sequence.frames[k]);
   const FrameResult result = tracker.Track(sequence.frames[3]);
-  EXPECT_TRUE(result.fallback);
-  EXPECT_NE(result.fallback_reason.find("too few pairs"), std::string::npos)
-      << result.fallback_reason;
+  EXPECT_EQ(result.fallback, Fallback::kTooFewPairs) << result.fallback_detail;
   EXPECT_TRUE(
       result.map_from_body.translation.isApprox(result.trace.predicted_map_from_body.translation));
   EXPECT_TRUE(result.trace.final_matches.empty());
@@ -118,10 +116,9 @@ TEST(Tracker, JumpGuardRejectsAMotionFarFromThePrediction) {
   options.max_jump_m = 0.01;
   options.window_size = 0;  // the current frame alone pulls the pose the full 5 cm back
   Tracker tracker = sequence.MakeTracker(options);
-  for (int k = 1; k < 3; ++k) EXPECT_FALSE(tracker.Track(sequence.frames[k]).fallback);
+  for (int k = 1; k < 3; ++k) EXPECT_FALSE(tracker.Track(sequence.frames[k]).is_fallback());
   const FrameResult result = tracker.Track(sequence.frames[3]);
-  EXPECT_TRUE(result.fallback);
-  EXPECT_NE(result.fallback_reason.find("jump guard"), std::string::npos) << result.fallback_reason;
+  EXPECT_EQ(result.fallback, Fallback::kJumpGuard) << result.fallback_detail;
   EXPECT_NEAR(result.trace.jump_m, 0.05, 0.01);
 }
 
@@ -154,7 +151,8 @@ TEST_P(TrackerModes, ReferenceModeReachesTheSamePoseFromTheSameState) {
     tracker.set_options(TrackerOptions());
     tracker.RestoreState(after_fast);
     EXPECT_EQ(slow.trace.mode, SolverMode::kReference);
-    ASSERT_FALSE(fast.fallback || slow.fallback) << fast.fallback_reason << slow.fallback_reason;
+    ASSERT_FALSE(fast.is_fallback() || slow.is_fallback())
+        << fast.fallback_detail << slow.fallback_detail;
     EXPECT_LT(TranslationDistance(fast.map_from_body, slow.map_from_body), consistent ? 1e-5 : 2e-3)
         << k;
     EXPECT_LT(RotationDistanceDeg(fast.map_from_body, slow.map_from_body), consistent ? 1e-4 : 0.03)
@@ -179,22 +177,28 @@ void ExpectSameResult(const FrameResult& a, const FrameResult& b) {
   EXPECT_EQ(a.trace.final_matches.size(), b.trace.final_matches.size());
 }
 
-TEST(Tracker, RetrackIsDeterministic) {
+// Restoring the state saved before a frame and tracking it again (what the GUI does for every
+// slider change) is a pure function of (state, options, input).
+TEST(Tracker, RerunFromTheSavedStateIsDeterministic) {
   const Sequence sequence(12, 0.8, 0.002, true);
   Tracker tracker = sequence.MakeTracker();
   for (int k = 1; k < 8; ++k) tracker.Track(sequence.frames[k]);
   const TrackerOptions options = tracker.options();
+  const TrackerState before = tracker.SaveState();
+  const auto rerun = [&](const TrackerOptions& with) {
+    tracker.RestoreState(before);
+    tracker.set_options(with);
+    return tracker.Track(sequence.frames[8]);
+  };
   const FrameResult first = tracker.Track(sequence.frames[8]);
-  const FrameResult again = tracker.Retrack(sequence.frames[8], options);
-  ExpectSameResult(first, again);
+  ExpectSameResult(first, rerun(options));
   TrackerOptions tight = options;
   tight.matcher.max_distance_px = 8.0;
   tight.refinement_iterations = 3;
-  const FrameResult changed = tracker.Retrack(sequence.frames[8], tight);
+  const FrameResult changed = rerun(tight);
   EXPECT_EQ(changed.trace.rounds.size(), 3u);
   EXPECT_NE(changed.map_from_body.translation, first.map_from_body.translation);
-  const FrameResult back = tracker.Retrack(sequence.frames[8], options);
-  ExpectSameResult(first, back);
+  ExpectSameResult(first, rerun(options));
   // The state after the re-run is the state after the first run: the next frame agrees too.
   Tracker fresh = sequence.MakeTracker();
   for (int k = 1; k <= 8; ++k) fresh.Track(sequence.frames[k]);
@@ -234,7 +238,7 @@ TEST(Tracker, EarlyStopKeepsTheStoppedRoundsGates) {
   const size_t stopped_round_pairs = trace.rounds[1].matches.size();
   ASSERT_GT(stopped_round_pairs, 0u) << "the set-up must leave some pairs in round 1";
   ASSERT_LT(stopped_round_pairs, static_cast<size_t>(options.min_pairs)) << trace.note;
-  EXPECT_FALSE(result.fallback);
+  EXPECT_FALSE(result.is_fallback());
   EXPECT_EQ(trace.final_matches.size(), stopped_round_pairs);
 }
 

@@ -1,7 +1,6 @@
 #include "lineloc/app/gui/debug_session.h"
 
 #include <algorithm>
-#include <chrono>
 
 namespace lineloc::app::gui {
 
@@ -16,72 +15,35 @@ TrackInputs WithCandidates(TrackInputs inputs) {
 }  // namespace
 
 DebugSession::DebugSession(TrackInputs inputs)
-    : inputs_(WithCandidates(std::move(inputs))),
-      options_(inputs_.options),
-      tracker_(inputs_.map, inputs_.dataset.camera(), inputs_.dataset.body_from_cam(), options_) {
-  detector_status_ = MakeFrameDetector(inputs_, &detector_);
-}
-
-void DebugSession::TrackTimed(Record* record) {
-  const auto start = std::chrono::steady_clock::now();
-  record->result = tracker_.Track(record->input);
-  record->track_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-core::Status DebugSession::TrackNext() {
-  const int k = tracked();
-  Record record;
-  LINELOC_RETURN_IF_ERROR(detector_status_);
-  LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs_, k, detector_.get(), &record.input));
-  if (k == 0) {
-    core::Rigid3d start = inputs_.initial_map_from_body;
-    if (inputs_.register_first) {
-      LINELOC_RETURN_IF_ERROR(RegisterBodyPose(inputs_, record.input, &start, nullptr)
-                                  .WithContext("registering the first frame: "));
-    }
-    tracker_.Initialize(record.input.time_s, start, record.input.prior_map_from_body);
-  }
-  tracker_.set_options(options_);
-  record.state_before = tracker_.SaveState();
-  TrackTimed(&record);
-  records_.push_back(std::move(record));
-  return core::Status::Ok();
-}
+    : inputs_(WithCandidates(std::move(inputs))), runner_(inputs_) {}
 
 core::Status DebugSession::GoTo(int k) {
   if (frame_count() == 0) return core::Status::InvalidArgument("the sequence has no frames");
   k = std::clamp(k, 0, frame_count() - 1);
-  // Invariant: the tracker's state is the one after the last tracked frame (TrackNext and Rerun
-  // both leave it so); going back only moves the cursor.
-  while (tracked() <= k) LINELOC_RETURN_IF_ERROR(TrackNext());
+  // Invariant: the runner's next frame is tracked() (Rerun and Reinitialize drop later records);
+  // going back only moves the cursor.
+  while (tracked() <= k) {
+    SequenceStep step;
+    LINELOC_RETURN_IF_ERROR(runner_.Next(&step));
+    records_.push_back(std::move(step));
+  }
   current_ = k;
   return core::Status::Ok();
 }
 
 void DebugSession::Rerun(const core::TrackerOptions& options) {
-  options_ = options;
+  runner_.set_options(options);
   if (current_ < 0) return;
   records_.resize(current_ + 1);
-  Record& record = records_.back();
-  tracker_.set_options(options_);
-  tracker_.RestoreState(record.state_before);
-  TrackTimed(&record);
+  runner_.Rerun(&records_.back());
 }
 
 core::Status DebugSession::Reinitialize(const core::Rigid3d& map_from_body) {
   const int k = std::max(0, current_);
+  SequenceStep step;
+  LINELOC_RETURN_IF_ERROR(runner_.Restart(k, map_from_body, &step));
   records_.resize(k);
-  core::FrameInput input;
-  LINELOC_RETURN_IF_ERROR(LoadFrameInput(inputs_, k, detector_.get(), &input));
-  tracker_.Initialize(input.time_s, map_from_body, input.prior_map_from_body);
-  // TrackNext initialises at frame 0 from the inputs; here the new pose must win.
-  Record record;
-  record.input = std::move(input);
-  tracker_.set_options(options_);
-  record.state_before = tracker_.SaveState();
-  TrackTimed(&record);
-  records_.push_back(std::move(record));
+  records_.push_back(std::move(step));
   current_ = k;
   return core::Status::Ok();
 }
@@ -108,7 +70,7 @@ std::optional<core::Rigid3d> DebugSession::GroundTruthCamFromMap(int k) const {
 
 core::Trajectory DebugSession::TrackedTrajectory() const {
   core::Trajectory trajectory;
-  for (const Record& r : records_)
+  for (const SequenceStep& r : records_)
     trajectory.poses.push_back({r.input.time_s, r.result.map_from_body});
   return trajectory;
 }

@@ -36,7 +36,9 @@ void AddCaption(const DebugSession& session, int k, const core::FrameResult& res
   char text[256];
   std::snprintf(text, sizeof(text), "frame %d/%d  pairs %d->%d  %s", k, session.frame_count() - 1,
                 result.trace.pairs_before_refinement, result.trace.pairs_after_refinement,
-                result.fallback ? ("FALLBACK: " + result.fallback_reason).c_str() : "tracked");
+                result.is_fallback()
+                    ? (std::string("FALLBACK: ") + core::FallbackName(result.fallback)).c_str()
+                    : "tracked");
   overlay->labels.push_back({{6, 6}, text, {255, 255, 255, 255}, 1.5f, {0, 0, 0, 170}});
 }
 

@@ -89,14 +89,15 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
   }
   const core::FrameTrace& t = result->trace;
   ImGui::Text("t = %.3f s   %.2f ms   prediction: %s", t.time_s, session.TrackMs(k),
-              t.prediction_source.c_str());
+              core::PredictionSourceName(t.prediction_source));
   ImGui::Text("visible %d (clipped %d, culled %d)", t.visibility.kept + t.visibility.clipped,
               t.visibility.clipped, t.visibility.culled);
   ImGui::Text("pairs %d -> %d, window %d frames, cost %.3g", t.pairs_before_refinement,
               t.pairs_after_refinement, t.window_frames, t.final_cost);
   ImGui::Text("jump vs prediction: %.3f m, %.2f deg", t.jump_m, t.jump_deg);
-  if (result->fallback) {
-    ImGui::TextColored(ImVec4(1, 0.5f, 0.2f, 1), "fallback: %s", result->fallback_reason.c_str());
+  if (result->is_fallback()) {
+    ImGui::TextColored(ImVec4(1, 0.5f, 0.2f, 1), "fallback: %s (%s)",
+                       core::FallbackName(result->fallback), result->fallback_detail.c_str());
   }
   const core::PoseDegeneracy& d = t.degeneracy;
   const bool weak = d.direction_spread < 0.15 || d.condition > 1e6;

@@ -12,8 +12,32 @@ namespace lineloc::core {
 struct Tracker::Prediction {
   Rigid3d map_from_body;
   Rigid3d body_prev_from_body;  // the predicted motion since the last frame
-  std::string source;
+  PredictionSource source = PredictionSource::kVio;
 };
+
+const char* PredictionSourceName(PredictionSource source) {
+  switch (source) {
+    case PredictionSource::kVio:
+      return "vio";
+    case PredictionSource::kConstantVelocity:
+      return "constant-velocity";
+  }
+  return "?";
+}
+
+const char* FallbackName(Fallback fallback) {
+  switch (fallback) {
+    case Fallback::kNone:
+      return "none";
+    case Fallback::kTooFewPairs:
+      return "too-few-pairs";
+    case Fallback::kSolverFailed:
+      return "solver-failed";
+    case Fallback::kJumpGuard:
+      return "jump-guard";
+  }
+  return "?";
+}
 
 bool TrackerOptions::IsValid(std::string* error) const {
   auto fail = [&](const char* what) {
@@ -70,7 +94,6 @@ void Tracker::Initialize(double time_s, const Rigid3d& map_from_body,
   state_ = TrackerState();
   state_.initialized = true;
   state_.window.push_back({time_s, map_from_body, prior_from_body, {}});
-  state_before_last_ = state_;
 }
 
 Rigid3d Tracker::CamFromMap(const Rigid3d& map_from_body) const {
@@ -83,12 +106,12 @@ Tracker::Prediction Tracker::Predict(const FrameInput& frame) const {
   Prediction prediction;
   if (frame.prior_map_from_body && last.prior_from_body) {
     prediction.body_prev_from_body = last.prior_from_body->Inverse() * *frame.prior_map_from_body;
-    prediction.source = "vio";
+    prediction.source = PredictionSource::kVio;
   } else {
     const double dt = frame.time_s - last.time_s;
     prediction.body_prev_from_body =
         Rigid3d(QuaternionFromAxisAngle(state_.angular_rate * dt), state_.linear_rate * dt);
-    prediction.source = "constant-velocity";
+    prediction.source = PredictionSource::kConstantVelocity;
   }
   prediction.map_from_body = last.map_from_body * prediction.body_prev_from_body;
   return prediction;
@@ -111,8 +134,7 @@ void Tracker::Match(const FrameInput& frame, const std::vector<VisibleLine>& vis
 // body_n_from_body_t, the VIO relative motion; window frames without a prior (and every frame when
 // the current one has none) are left out: relative motion from the estimates would only pull the
 // pose towards its prediction.
-void Tracker::BuildWindowProblem(const FrameInput& frame, const Prediction& prediction,
-                                 PoseProblem* problem) const {
+void Tracker::BuildWindowProblem(const FrameInput& frame, PoseProblem* problem) const {
   problem->SetIntrinsics(camera_);
   problem->cam_from_current_body.assign(1, cam_from_body_);
   problem->observations.clear();
@@ -159,7 +181,7 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
                     FrameResult* result) const {
   FrameTrace& trace = result->trace;
   PoseProblem window_problem;
-  BuildWindowProblem(frame, prediction, &window_problem);
+  BuildWindowProblem(frame, &window_problem);
   trace.window_frames = static_cast<int>(window_problem.cam_from_current_body.size()) - 1;
   Rigid3d estimate = prediction.map_from_body;
   // Gates shrink after each completed round only: when refinement stops early, the final
@@ -192,10 +214,9 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
   }
   result->map_from_body = estimate;
   if (solved_rounds == 0) {
-    result->fallback = true;
-    result->fallback_reason = trace.pairs_before_refinement < options_.min_pairs
-                                  ? "too few pairs (" + trace.note + ")"
-                                  : trace.note;
+    result->fallback = trace.pairs_before_refinement < options_.min_pairs ? Fallback::kTooFewPairs
+                                                                          : Fallback::kSolverFailed;
+    result->fallback_detail = trace.note;
     return;
   }
   Match(frame, trace.visible_lines, estimate, options_.matcher.Shrunk(shrink), &trace.final_matches,
@@ -205,7 +226,6 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
 
 FrameResult Tracker::Track(const FrameInput& frame) {
   LINELOC_CHECK(state_.initialized);
-  state_before_last_ = state_;
   FrameResult result;
   FrameTrace& trace = result.trace;
   trace.time_s = frame.time_s;
@@ -224,15 +244,15 @@ FrameResult Tracker::Track(const FrameInput& frame) {
   const Rigid3d solved_motion = last.Inverse() * result.map_from_body;
   trace.jump_m = TranslationDistance(solved_motion, prediction.body_prev_from_body);
   trace.jump_deg = RotationDistanceDeg(solved_motion, prediction.body_prev_from_body);
-  if (!result.fallback &&
+  if (!result.is_fallback() &&
       (trace.jump_m > options_.max_jump_m || trace.jump_deg > options_.max_jump_deg)) {
-    result.fallback = true;
-    char reason[96];
-    std::snprintf(reason, sizeof(reason), "jump guard (%.3f m, %.2f deg from the prediction)",
-                  trace.jump_m, trace.jump_deg);
-    result.fallback_reason = reason;
+    result.fallback = Fallback::kJumpGuard;
+    char detail[96];
+    std::snprintf(detail, sizeof(detail), "%.3f m, %.2f deg from the prediction", trace.jump_m,
+                  trace.jump_deg);
+    result.fallback_detail = detail;
   }
-  if (result.fallback) {
+  if (result.is_fallback()) {
     result.map_from_body = prediction.map_from_body;
     trace.final_matches.clear();
     trace.pairs_after_refinement = 0;
@@ -257,12 +277,6 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
     state_.window.pop_front();
   }
   ++state_.frames_tracked;
-}
-
-FrameResult Tracker::Retrack(const FrameInput& frame, const TrackerOptions& options) {
-  state_ = state_before_last_;
-  options_ = options;
-  return Track(frame);
 }
 
 }  // namespace lineloc::core

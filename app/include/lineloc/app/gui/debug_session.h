@@ -1,5 +1,6 @@
 #pragma once
 
+#include "lineloc/app/sequence_runner.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/tracking/tracker.h"
 
@@ -33,7 +34,7 @@ class DebugSession {
   [[nodiscard]] core::Status Reinitialize(const core::Rigid3d& map_from_body);
 
   const TrackInputs& inputs() const { return inputs_; }
-  const core::TrackerOptions& options() const { return options_; }
+  const core::TrackerOptions& options() const { return runner_.options(); }
   // The frame's input (lines, prior) and result; nullptr when k has not been tracked.
   const core::FrameInput* Input(int k) const;
   const core::FrameResult* Result(int k) const;
@@ -48,22 +49,9 @@ class DebugSession {
   std::optional<core::Trajectory> PriorInMap() const;
 
  private:
-  struct Record {
-    core::FrameInput input;
-    core::TrackerState state_before;
-    core::FrameResult result;
-    double track_ms = 0.0;
-  };
-  [[nodiscard]] core::Status TrackNext();
-  // Tracks record->input from the tracker's current state, timing it.
-  void TrackTimed(Record* record);
-
   TrackInputs inputs_;
-  std::unique_ptr<core::LineDetector> detector_;  // when the lines come from the images
-  core::Status detector_status_;
-  core::TrackerOptions options_;
-  core::Tracker tracker_;
-  std::vector<Record> records_;
+  SequenceRunner runner_;              // references inputs_
+  std::vector<SequenceStep> records_;  // frames 0..tracked()-1; the runner's next() is tracked()
   int current_ = -1;
 };
 

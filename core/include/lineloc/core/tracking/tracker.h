@@ -58,12 +58,28 @@ struct RefinementRound {
   PoseOptimizerSummary summary;             // iterates: pose and cost after each iteration
 };
 
+// Where a frame's predicted pose came from.
+enum class PredictionSource {
+  kVio,               // the VIO relative motion since the last frame
+  kConstantVelocity,  // no prior on this or the last frame: the last estimated velocity
+};
+const char* PredictionSourceName(PredictionSource source);
+
+// Why a frame's result is the prediction rather than a solve (kNone: it was solved).
+enum class Fallback {
+  kNone,
+  kTooFewPairs,   // the first round's matching left fewer than min_pairs
+  kSolverFailed,  // every round ended without a usable solution (or a later round starved)
+  kJumpGuard,     // the solved motion differs from the predicted one by more than the guard
+};
+const char* FallbackName(Fallback fallback);
+
 // Everything a frame's result came from, read-only, for the GUI and the stats.
 struct FrameTrace {
   double time_s = 0.0;
   SolverMode mode = SolverMode::kFast;
   Rigid3d predicted_map_from_body;
-  std::string prediction_source;           // "vio", "constant-velocity" or "initial"
+  PredictionSource prediction_source = PredictionSource::kVio;
   std::vector<VisibleLine> visible_lines;  // every map line with its state, at the prediction
   VisibilityCounts visibility;
   std::vector<RefinementRound> rounds;
@@ -81,8 +97,9 @@ struct FrameTrace {
 struct FrameResult {
   Rigid3d map_from_body;
   Rigid3d cam_from_map;
-  bool fallback = false;        // the prediction was taken
-  std::string fallback_reason;  // empty unless fallback
+  Fallback fallback = Fallback::kNone;  // kNone unless the prediction was taken
+  std::string fallback_detail;          // human-readable why (counts, guard values); empty if kNone
+  bool is_fallback() const { return fallback != Fallback::kNone; }
   FrameTrace trace;
 };
 
@@ -118,10 +135,8 @@ class Tracker {
 
   // Tracks one keyframe (frames in time order). Requires Initialize().
   FrameResult Track(const FrameInput& frame);
-  // Re-runs the last tracked frame with new options from the state before it: the same inputs,
-  // options and state give the same result (the GUI calls this for every slider change).
-  FrameResult Retrack(const FrameInput& frame, const TrackerOptions& options);
-
+  // Track() is a pure function of (state, options, input): restoring a saved state and tracking
+  // the same frame again gives the same result (the GUI re-runs frames so).
   TrackerState SaveState() const { return state_; }
   void RestoreState(const TrackerState& state) { state_ = state; }
   const TrackerOptions& options() const { return options_; }
@@ -130,8 +145,7 @@ class Tracker {
  private:
   struct Prediction;
   Prediction Predict(const FrameInput& frame) const;
-  void BuildWindowProblem(const FrameInput& frame, const Prediction& prediction,
-                          PoseProblem* problem) const;
+  void BuildWindowProblem(const FrameInput& frame, PoseProblem* problem) const;
   void Solve(const FrameInput& frame, const Prediction& prediction, FrameResult* result) const;
   bool SolveRound(const PoseProblem& window_problem, RefinementRound* round,
                   Rigid3d* estimate) const;
@@ -147,7 +161,6 @@ class Tracker {
   Rigid3d cam_from_body_;
   TrackerOptions options_;
   TrackerState state_;
-  TrackerState state_before_last_;
 };
 
 }  // namespace lineloc::core
