@@ -27,7 +27,7 @@ TEST(Pnp, RecoversASyntheticPose) {
   }
   Rigid3d estimate;
   PnpSummary summary;
-  ASSERT_TRUE(SolvePnp(set, camera, PnpOptions(), &estimate, &summary).ok()) << summary.termination;
+  ASSERT_TRUE(SolvePnp(set, camera, PnpOptions(), &estimate, &summary).ok()) << summary.message;
   EXPECT_LT(TranslationDistance(estimate, cam_from_map), 1e-6);
   EXPECT_LT(RotationDistanceDeg(estimate, cam_from_map), 1e-5);
   EXPECT_LT(summary.rms_px_refined, 1e-4);
@@ -35,10 +35,21 @@ TEST(Pnp, RecoversASyntheticPose) {
   PointPairSet few = set;
   few.pairs.resize(3);
   EXPECT_FALSE(SolvePnp(few, camera, PnpOptions(), &estimate, &summary).ok());
+  // One badly mislabelled pair of 8: RANSAC flags it and the pose stays exact.
   PointPairSet bad = set;
   bad.pairs[2].pixel += Eigen::Vector2d(80, -60);
+  ASSERT_TRUE(SolvePnp(bad, camera, PnpOptions(), &estimate, &summary).ok()) << summary.message;
+  EXPECT_STREQ(PnpStartName(summary.start), PnpStartName(PnpStart::kRansac));
+  EXPECT_EQ(summary.num_inliers, 7);
+  EXPECT_FALSE(summary.inliers[2]);
+  EXPECT_GT(summary.errors_px[2], 50.0);
+  EXPECT_LT(TranslationDistance(estimate, cam_from_map), 1e-6);
+  // Below ransac_min_pairs there are no flags: the bad pair spoils the fit and is named.
+  bad.pairs.resize(5);
   const Status s = SolvePnp(bad, camera, PnpOptions(), &estimate, &summary);
   EXPECT_FALSE(s.ok());
+  EXPECT_STREQ(PnpTerminationName(summary.termination),
+               PnpTerminationName(PnpTermination::kTooLargeError));
   EXPECT_NE(s.message().find("worst is pair"), std::string::npos) << s.message();
 }
 
@@ -52,11 +63,15 @@ TEST(Pnp, PairsRoundTripThroughJsonAndCheckTheMap) {
   set.map_fingerprint = MapFingerprint(map);
   set.pairs.push_back({{0.5, 0, 0}, {100, 200}, 0});
   set.pairs.push_back({{0, 0.25, 0}, {110, 190}, 1});
+  set.line_pairs.push_back({{{0, 0, 0}, {1, 0, 0}}, {{10, 20}, {300.5, 40}}, 0});
   ASSERT_TRUE(WritePointPairs(dir / "pairs.json", set).ok());
   PointPairSet back;
   ASSERT_TRUE(ReadPointPairs(dir / "pairs.json", &back).ok());
   ASSERT_EQ(back.pairs.size(), 2u);
   EXPECT_EQ(back.pairs[1].map_line_id, 1);
+  ASSERT_EQ(back.line_pairs.size(), 1u);
+  EXPECT_EQ(back.line_pairs[0].segment.p2, Eigen::Vector2d(300.5, 40));
+  EXPECT_EQ(back.line_pairs[0].line_in_map.p2, Eigen::Vector3d(1, 0, 0));
   EXPECT_EQ(back.map_fingerprint, set.map_fingerprint);
   EXPECT_TRUE(CheckPairsAgainstMap(back, map, dir / "pairs.json", PnpOptions()).ok());
   LineMap other = map;
@@ -71,6 +86,13 @@ TEST(Pnp, PairsRoundTripThroughJsonAndCheckTheMap) {
   EXPECT_NE(s.message().find("bad.txt:1: expected 5 numbers, got 4"), std::string::npos);
   s = ReadPointPairs(lineloc::testing::WriteFile(dir, "bad.json", "{\"format\": 1}"), &back);
   EXPECT_NE(s.message().find("format"), std::string::npos);
+  s = ReadPointPairs(lineloc::testing::WriteFile(
+                         dir, "bad_line.json",
+                         "{\"format\": \"lineloc-pairs-1\", \"pairs\": [], \"line_pairs\": "
+                         "[{\"map_line\": [[0, 0, 0]], \"segment\": [[1, 2], [3, 4]]}]}"),
+                     &back);
+  EXPECT_NE(s.message().find("bad_line.json: line pair 1: expected"), std::string::npos)
+      << s.message();
 }
 
 // BENCHMARKS.md C: the authors' six hand-labelled corridor pairs.
@@ -90,10 +112,11 @@ TEST(Pnp, ReproducesTheAuthorsCorridorPose) {
   Rigid3d cam_from_map;
   PnpSummary summary;
   ASSERT_TRUE(SolvePnp(set, calibration.camera, options, &cam_from_map, &summary).ok())
-      << summary.termination;
+      << summary.message;
   EXPECT_LE(summary.rms_px_refined, 3.0) << summary.BriefReport();
-  EXPECT_LT((summary.camera_center_in_map - Eigen::Vector3d(-2.29, 1.55, 249.65)).norm(), 0.15)
+  EXPECT_LT((summary.camera_center_in_map - Eigen::Vector3d(-2.29, 1.55, 249.65)).norm(), 0.05)
       << summary.BriefReport();
+  EXPECT_EQ(summary.num_inliers, 6);
   for (double e : summary.errors_px) EXPECT_LT(e, 3.5);
 }
 

@@ -38,9 +38,23 @@ bool ReadVector(const nlohmann::json& j, int n, double* out) {
   return true;
 }
 
-Status ReadPairsJsonUnchecked(const std::filesystem::path& path, PointPairSet* set) {
-  std::string text;
-  LINELOC_RETURN_IF_ERROR(ReadFileToString(path, &text));
+bool ReadPoint(const nlohmann::json& p, PointPair* pair) {
+  return p.is_object() && p.contains("map_point") && p.contains("pixel") &&
+         ReadVector(p["map_point"], 3, pair->point_in_map.data()) &&
+         ReadVector(p["pixel"], 2, pair->pixel.data());
+}
+
+bool ReadLine(const nlohmann::json& p, LinePair* pair) {
+  return p.is_object() && p.contains("map_line") && p.contains("segment") &&
+         p["map_line"].is_array() && p["map_line"].size() == 2 && p["segment"].is_array() &&
+         p["segment"].size() == 2 && ReadVector(p["map_line"][0], 3, pair->line_in_map.p1.data()) &&
+         ReadVector(p["map_line"][1], 3, pair->line_in_map.p2.data()) &&
+         ReadVector(p["segment"][0], 2, pair->segment.p1.data()) &&
+         ReadVector(p["segment"][1], 2, pair->segment.p2.data());
+}
+
+Status ParsePairsJsonUnchecked(const std::string& text, const std::filesystem::path& path,
+                               PointPairSet* set) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -59,26 +73,36 @@ Status ReadPairsJsonUnchecked(const std::filesystem::path& path, PointPairSet* s
     return Status::ParseError(path, 0, "expected a \"pairs\" array");
   }
   for (size_t i = 0; i < j["pairs"].size(); ++i) {
-    const nlohmann::json& p = j["pairs"][i];
     PointPair pair;
-    if (!p.is_object() || !p.contains("map_point") || !p.contains("pixel") ||
-        !ReadVector(p["map_point"], 3, pair.point_in_map.data()) ||
-        !ReadVector(p["pixel"], 2, pair.pixel.data())) {
+    if (!ReadPoint(j["pairs"][i], &pair)) {
       return Status::ParseError(path, 0,
                                 "pair " + std::to_string(i + 1) +
                                     ": expected {\"map_point\": [x, y, z], \"pixel\": "
                                     "[u, v]} with finite numbers");
     }
-    pair.map_line_id = p.value("map_line_id", -1);
+    pair.map_line_id = j["pairs"][i].value("map_line_id", -1);
     set->pairs.push_back(pair);
+  }
+  const nlohmann::json lines = j.value("line_pairs", nlohmann::json::array());
+  for (size_t i = 0; i < lines.size(); ++i) {
+    LinePair pair;
+    if (!ReadLine(lines[i], &pair)) {
+      return Status::ParseError(path, 0,
+                                "line pair " + std::to_string(i + 1) +
+                                    ": expected {\"map_line\": [[x, y, z], [x, y, z]], "
+                                    "\"segment\": [[u, v], [u, v]]} with finite numbers");
+    }
+    pair.map_line_id = lines[i].value("map_line_id", -1);
+    set->line_pairs.push_back(pair);
   }
   return Status::Ok();
 }
 
 // nlohmann::json throws on type mismatches; the exception stops at this boundary.
-Status ReadPairsJson(const std::filesystem::path& path, PointPairSet* set) {
+Status ParsePairsJson(const std::string& text, const std::filesystem::path& path,
+                      PointPairSet* set) {
   try {
-    return ReadPairsJsonUnchecked(path, set);
+    return ParsePairsJsonUnchecked(text, path, set);
   } catch (const nlohmann::json::exception& e) {
     return Status::ParseError(path, 0, std::string("unexpected JSON content: ") + e.what());
   }
@@ -114,12 +138,24 @@ Status ReadPointPairs(const std::filesystem::path& path, PointPairSet* set) {
   while (in.get(first) && std::isspace(static_cast<unsigned char>(first))) {
   }
   const bool json = path.extension() == ".json" || first == '{';
-  LINELOC_RETURN_IF_ERROR(json ? ReadPairsJson(path, set) : ReadPairsText(path, set));
-  if (set->pairs.empty()) return Status::ParseError(path, 0, "no point pairs");
+  if (json) {
+    std::string text;
+    LINELOC_RETURN_IF_ERROR(ReadFileToString(path, &text));
+    LINELOC_RETURN_IF_ERROR(PointPairsFromJson(text, path, set));
+  } else {
+    LINELOC_RETURN_IF_ERROR(ReadPairsText(path, set));
+  }
+  if (set->empty()) return Status::ParseError(path, 0, "no point or line pairs");
   return Status::Ok();
 }
 
-Status WritePointPairs(const std::filesystem::path& path, const PointPairSet& set) {
+Status PointPairsFromJson(const std::string& text, const std::filesystem::path& origin,
+                          PointPairSet* set) {
+  *set = PointPairSet();
+  return ParsePairsJson(text, origin, set);
+}
+
+std::string PointPairsToJson(const PointPairSet& set) {
   nlohmann::json j;
   j["format"] = kFormat;
   j["map"] = set.map_name;
@@ -132,21 +168,47 @@ Status WritePointPairs(const std::filesystem::path& path, const PointPairSet& se
          {"pixel", {p.pixel.x(), p.pixel.y()}},
          {"map_line_id", p.map_line_id}});
   }
-  return WriteFileAtomic(path, j.dump(2) + "\n");
+  if (!set.line_pairs.empty()) j["line_pairs"] = nlohmann::json::array();
+  for (const LinePair& l : set.line_pairs) {
+    const Segment3d& m = l.line_in_map;
+    j["line_pairs"].push_back(
+        {{"map_line", {{m.p1.x(), m.p1.y(), m.p1.z()}, {m.p2.x(), m.p2.y(), m.p2.z()}}},
+         {"segment", {{l.segment.p1.x(), l.segment.p1.y()}, {l.segment.p2.x(), l.segment.p2.y()}}},
+         {"map_line_id", l.map_line_id}});
+  }
+  return j.dump(2) + "\n";
+}
+
+Status WritePointPairs(const std::filesystem::path& path, const PointPairSet& set) {
+  return WriteFileAtomic(path, PointPairsToJson(set));
 }
 
 Status CheckPairsAgainstMap(const PointPairSet& set, const LineMap& map,
                             const std::filesystem::path& pairs_path, const PnpOptions& options) {
   if (!set.map_fingerprint.empty() && set.map_fingerprint != MapFingerprint(map)) {
     return Status::InvalidArgument(pairs_path.string() + ": the pairs were labelled on map '" +
-                                   set.map_name + "' (fingerprint " + set.map_fingerprint +
-                                   "), not on this map (" + MapFingerprint(map) + ")");
+                                   set.map_name + "' (content hash " + set.map_fingerprint +
+                                   "), not on this map (content hash " + MapFingerprint(map) + ")");
+  }
+  auto distance = [&map](const Eigen::Vector3d& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Segment3d& s : map.segments) best = std::min(best, s.DistanceToSegment(p));
+    return best;
+  };
+  for (size_t i = 0; i < set.line_pairs.size(); ++i) {
+    const Segment3d& l = set.line_pairs[i].line_in_map;
+    const double best = std::max(distance(l.p1), distance(l.p2));
+    if (best > options.max_map_distance_m) {
+      char buffer[256];
+      std::snprintf(buffer, sizeof(buffer),
+                    ": line pair %zu's map line is %.2f m from the nearest map line (limit "
+                    "%.2f m); are these pairs from another map?",
+                    i + 1, best, options.max_map_distance_m);
+      return Status::InvalidArgument(pairs_path.string() + buffer);
+    }
   }
   for (size_t i = 0; i < set.pairs.size(); ++i) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const Segment3d& s : map.segments) {
-      best = std::min(best, s.DistanceToSegment(set.pairs[i].point_in_map));
-    }
+    const double best = distance(set.pairs[i].point_in_map);
     if (best > options.max_map_distance_m) {
       char buffer[256];
       std::snprintf(buffer, sizeof(buffer),
