@@ -1,4 +1,6 @@
-// `lineloc pnp`: the initial pose from labelled 2D-3D point pairs (EPnP + refinement).
+// `lineloc pnp`: the initial pose from labelled 2D-3D point and line pairs (EPnP / RANSAC or
+// the multi-start solver, then the joint refinement), with inlier flags, a degeneracy warning
+// and, given the frame's detected lines, a verification.
 #include "lineloc/app/command.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp/pnp.h"
@@ -6,6 +8,7 @@
 #include "lineloc/core/sensor_yaml.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 
@@ -13,7 +16,7 @@ namespace lineloc::app {
 namespace {
 
 struct PnpArgs {
-  std::string pairs, camera, map, out;
+  std::string pairs, camera, map, out, json, lines;
   double time_s = 0.0;
   core::PnpOptions options;
 };
@@ -26,6 +29,45 @@ int CountLinesFullyInView(const core::LineMap& map, const core::Camera& camera,
     if (p && !p->clipped && camera.InImage(p->pixels.p1) && camera.InImage(p->pixels.p2)) ++count;
   }
   return count;
+}
+
+nlohmann::json SummaryJson(const core::PnpSummary& summary, const core::Rigid3d& cam_from_map) {
+  const Eigen::Quaterniond& q = cam_from_map.rotation;
+  const Eigen::Vector3d& t = cam_from_map.translation;
+  const Eigen::Vector3d& c = summary.camera_center_in_map;
+  nlohmann::json matrix = nlohmann::json::array();
+  const Eigen::Matrix4d m = cam_from_map.Matrix();
+  for (int r = 0; r < 4; ++r) matrix.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return {{"rms_px", summary.rms_px_refined},
+          {"rms_px_start", summary.rms_px_start},
+          {"per_pair_px", summary.errors_px},
+          {"inliers", summary.inliers},
+          {"num_point_pairs", summary.num_point_pairs},
+          {"num_line_pairs", summary.num_line_pairs},
+          {"start", core::PnpStartName(summary.start)},
+          {"degeneracy", core::PnpDegeneracyName(summary.degeneracy)},
+          {"degeneracy_detail", summary.degeneracy_detail},
+          {"termination", core::PnpTerminationName(summary.termination)},
+          {"message", summary.message},
+          {"cam_from_map",
+           {{"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}},
+            {"translation", {t.x(), t.y(), t.z()}},
+            {"matrix", matrix}}},
+          {"camera_center_in_map", {c.x(), c.y(), c.z()}}};
+}
+
+void PrintSummary(const core::PnpSummary& summary, const core::Rigid3d& cam_from_map) {
+  std::printf("%s\n", summary.BriefReport().c_str());
+  for (size_t i = 0; i < summary.errors_px.size(); ++i) {
+    const bool line = static_cast<int>(i) >= summary.num_point_pairs;
+    std::printf("  pair %zu (%s): %.2f px%s\n", i + 1, line ? "line" : "point",
+                summary.errors_px[i], summary.inliers[i] ? "" : "  OUTLIER");
+  }
+  const core::Rigid3d map_from_cam = cam_from_map.Inverse();
+  const Eigen::Quaterniond& q = map_from_cam.rotation;
+  std::printf("map_from_cam: t %.4f %.4f %.4f  q(xyzw) %.6f %.6f %.6f %.6f\n",
+              map_from_cam.translation.x(), map_from_cam.translation.y(),
+              map_from_cam.translation.z(), q.x(), q.y(), q.z(), q.w());
 }
 
 int RunPnp(const PnpArgs& args) {
@@ -45,18 +87,31 @@ int RunPnp(const PnpArgs& args) {
   core::PnpSummary summary;
   status = core::SolvePnp(pairs, calibration.camera, args.options, &cam_from_map, &summary);
   if (!status.ok()) return ReportError(args.pairs + ": " + status.message());
-  std::printf("%s\n", summary.BriefReport().c_str());
-  for (size_t i = 0; i < summary.errors_px.size(); ++i) {
-    std::printf("  pair %zu: %.2f px\n", i + 1, summary.errors_px[i]);
-  }
-  const core::Rigid3d map_from_cam = cam_from_map.Inverse();
-  const Eigen::Quaterniond& q = map_from_cam.rotation;
-  std::printf("map_from_cam: t %.4f %.4f %.4f  q(xyzw) %.6f %.6f %.6f %.6f\n",
-              map_from_cam.translation.x(), map_from_cam.translation.y(),
-              map_from_cam.translation.z(), q.x(), q.y(), q.z(), q.w());
+  PrintSummary(summary, cam_from_map);
+  nlohmann::json json = SummaryJson(summary, cam_from_map);
   if (!map.empty()) {
-    std::printf("map lines fully in view: %d of %zu\n",
-                CountLinesFullyInView(map, calibration.camera, cam_from_map), map.size());
+    const int in_view = CountLinesFullyInView(map, calibration.camera, cam_from_map);
+    std::printf("map lines fully in view: %d of %zu\n", in_view, map.size());
+    json["map_lines_in_view"] = in_view;
+  }
+  if (!args.lines.empty()) {
+    if (map.empty()) return ReportError("--lines needs --map (the lines verify the map's pose)");
+    std::vector<core::Segment2d> lines;
+    status = core::ReadLines2d(args.lines, &lines);
+    if (!status.ok()) return ReportError(status.message());
+    const core::PoseVerification v =
+        core::VerifyPoseWithLines(map, calibration.camera, lines, cam_from_map, args.options);
+    std::printf("%s\n", v.BriefReport().c_str());
+    json["verification"] = {{"verified", v.verified},
+                            {"visible_lines", v.visible_lines},
+                            {"supported_lines", v.supported_lines},
+                            {"supported_ratio", v.supported_ratio},
+                            {"rms_px", v.rms_px}};
+  }
+  if (!args.json.empty()) {
+    status = core::WriteFileAtomic(args.json, json.dump(2) + "\n");
+    if (!status.ok()) return ReportError(status.message());
+    std::printf("wrote %s\n", args.json.c_str());
   }
   if (!args.out.empty()) {
     // Body in map: the camera pose composed with the calibration's body_from_cam.
@@ -73,12 +128,17 @@ int RunPnp(const PnpArgs& args) {
 std::function<int()> SetupPnp(CLI::App* sub) {
   auto args = std::make_shared<PnpArgs>();
   sub->add_option("--pairs", args->pairs,
-                  "2D-3D point pairs: `X Y Z u v` text (raw pixels) or lineloc pairs JSON")
+                  "2D-3D pairs: `X Y Z u v` text (raw pixels) or lineloc pairs JSON (point "
+                  "and line pairs)")
       ->required();
   sub->add_option("--camera", args->camera, "camera file (Kalibr or the paper's sensor.yaml)")
       ->required();
   sub->add_option("--map", args->map,
                   "line map: checks the pairs belong to it, counts lines in view");
+  sub->add_option("--json", args->json,
+                  "write rms_px, per_pair_px, inliers, cam_from_map, camera_center_in_map");
+  sub->add_option("--lines", args->lines,
+                  "the frame's detected 2D lines (undistorted px): verify the pose with --map");
   sub->add_option("--out", args->out, "write the pose as a one-line TUM file (body in map)");
   sub->add_option("--time", args->time_s, "timestamp for --out, seconds");
   sub->add_option("--max-rms", args->options.max_rms_px, "largest accepted RMS error, pixels");
@@ -87,7 +147,8 @@ std::function<int()> SetupPnp(CLI::App* sub) {
 }
 
 const bool kRegistered = RegisterCommand(
-    {"pnp", "initial pose from labelled 2D-3D point pairs (EPnP + refinement)", 60, &SetupPnp});
+    {"pnp", "initial pose from labelled 2D-3D point and line pairs (EPnP/RANSAC + refinement)", 60,
+     &SetupPnp});
 
 }  // namespace
 }  // namespace lineloc::app

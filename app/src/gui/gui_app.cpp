@@ -1,6 +1,7 @@
 #include "lineloc/app/gui/gui_app.h"
 
 #include "lineloc/app/gui/debug_session.h"
+#include "lineloc/app/gui/labelling_ui.h"
 #include "lineloc/app/gui/panels.h"
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/core/projection.h"
@@ -41,6 +42,12 @@ struct ViewPane {
     return Eigen::Vector2i(static_cast<int>(u * renderer->width()),
                            static_cast<int>(v * renderer->height()));
   }
+  // The same, sub-pixel, in the pixel convention of the views (0, 0 = centre of the top-left).
+  Eigen::Vector2d MousePoint() const {
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    return {(m.x - item_min.x) / item_size.x * renderer->width() - 0.5,
+            (m.y - item_min.y) / item_size.y * renderer->height() - 0.5};
+  }
 };
 
 class GuiApp {
@@ -73,7 +80,7 @@ class GuiApp {
   // Owns the GL and ImGui contexts: declared before every GL object so it is destroyed after.
   std::unique_ptr<render::GuiPlatform> platform_;
   ViewPane image_pane_, map_pane_;
-  std::unique_ptr<PairLabeller> labeller_;
+  std::unique_ptr<LabellingUi> labelling_;
   std::unique_ptr<render::Renderer> ui_target_;
   render::OrbitCamera orbit_;
   render::Image frame_image_;
@@ -103,11 +110,10 @@ bool GuiApp::CreateViews(std::string* error) {
   if (!image_pane_.renderer || !map_pane_.renderer || !ui_target_) return false;
   const Eigen::AlignedBox3d box = session_.inputs().map.Bounds();
   orbit_.Frame(box.min(), box.max());
-  labeller_ = std::make_unique<PairLabeller>(session_.inputs().map, camera, options_.pairs_path,
-                                             session_.inputs().map_path.filename().string());
-  core::Status status = labeller_->Load();
-  if (!status.ok()) panel_.message = status.message();
-  status = session_.GoTo(options_.start_frame);
+  labelling_ = std::make_unique<LabellingUi>(session_, options_.pairs_path);
+  const std::string note = labelling_->Load();
+  if (!note.empty()) panel_.message = note;
+  const core::Status status = session_.GoTo(options_.start_frame);
   if (!status.ok()) panel_.message = status.message();
   return true;
 }
@@ -125,14 +131,15 @@ void GuiApp::LoadFrameImage(int k) {
 
 void GuiApp::RefreshScenes() {
   const int k = session_.current();
+  if (labelling_->TakeDirty()) scenes_dirty_ = true;
   if (!scenes_dirty_ && k == scene_frame_) return;
   LoadFrameImage(k);
   render::Scene image_scene = BuildImageViewScene(session_, k, frame_image_, panel_.toggles);
-  if (const core::FrameResult* result = session_.Result(k)) {
-    AddLabelledPairs(*labeller_, result->cam_from_map, &image_scene.overlay);
-  }
+  labelling_->AddImageOverlay(session_, &image_scene.overlay);
   image_pane_.renderer->SetScene(image_scene);
-  map_pane_.renderer->SetScene(BuildMapViewScene(session_, k, panel_.toggles));
+  render::Scene map_scene = BuildMapViewScene(session_, k, panel_.toggles);
+  labelling_->AddMapScene(&map_scene);
+  map_pane_.renderer->SetScene(map_scene);
   image_pane_.dirty = map_pane_.dirty = true;
   scenes_dirty_ = false;
   scene_frame_ = k;
@@ -175,42 +182,41 @@ void GuiApp::Apply(const UiActions& actions) {
 
 void GuiApp::ApplyPnp(const UiActions& actions) {
   core::Status status;
-  if (actions.undo_pair) status = labeller_->RemoveLast();
-  if (actions.solve_pnp || actions.use_pnp_pose) {
-    core::Rigid3d cam_from_map;
-    core::PnpSummary summary;
-    status = labeller_->Solve(&cam_from_map, &summary);
-    panel_.pnp_report = status.ok() ? summary.BriefReport() : status.message();
-    if (status.ok() && actions.use_pnp_pose) {
-      const core::Rigid3d map_from_body =
-          core::MapFromBody(cam_from_map, session_.inputs().dataset.body_from_cam());
-      status = session_.Reinitialize(map_from_body);
-    }
+  if (const auto map_from_body = labelling_->Apply(session_, actions.labelling)) {
+    status = session_.Reinitialize(*map_from_body);
+    scenes_dirty_ = true;
   }
   const int k = session_.current();
   if (actions.register_frame && session_.Result(k)) {
+    // A registration that the detected lines do not support is reported, not used.
     core::Rigid3d map_from_body = session_.Result(k)->map_from_body;
     std::string report;
     status = RegisterBodyPose(session_.inputs(), *session_.Input(k), &map_from_body, &report);
-    if (status.ok()) status = session_.Reinitialize(map_from_body);
-    panel_.message = status.ok() ? "registered: " + report : status.message();
-  }
-  if (!status.ok()) panel_.message = status.message();
-  if (actions.undo_pair || actions.solve_pnp || actions.use_pnp_pose || actions.register_frame) {
+    const core::PoseVerification check = core::VerifyPoseWithLines(
+        session_.inputs().map, session_.inputs().dataset.camera(), session_.Input(k)->lines,
+        core::CamFromMap(map_from_body, session_.inputs().dataset.body_from_cam()),
+        labelling_->labeller().options());
+    if (status.ok() && check.verified) status = session_.Reinitialize(map_from_body);
+    panel_.message = !status.ok() ? status.message()
+                     : check.verified
+                         ? "registered: " + report + "; " + check.BriefReport()
+                         : "registration NOT used: " + check.BriefReport() + " (" + report + ")";
     scenes_dirty_ = true;
   }
+  if (!status.ok()) panel_.message = status.message();
 }
 
-// Labelling: a click on a map line picks its nearer end; the next click places that point.
-// Otherwise a click selects the 2D or map line under the cursor.
+// Labelling takes the click first (see LabellingUi::OnImageClick); otherwise a click selects
+// the 2D or map line under the cursor.
 void GuiApp::HandleImageClick(const Eigen::Vector2i& px) {
   const auto pick = image_pane_.renderer->Pick(px.x(), px.y(), 4);
-  const core::FrameResult* result = session_.Result(session_.current());
   scenes_dirty_ = true;
-  if (panel_.labelling && labeller_->pending()) {
-    const double time_s = result ? result->trace.time_s : 0.0;
-    const core::Status status = labeller_->PlacePixel(px.cast<double>(), time_s);
-    if (!status.ok()) panel_.message = status.message();
+  std::optional<int> map_id;
+  if (pick && pick->index >= kMapPickOffset &&
+      pick->index - kMapPickOffset < session_.inputs().map.size()) {
+    map_id = static_cast<int>(pick->index - kMapPickOffset);
+  }
+  if (panel_.labelling && labelling_->OnImageClick(session_, image_pane_.MousePoint(), map_id)) {
     return;
   }
   if (!pick) return;
@@ -218,18 +224,7 @@ void GuiApp::HandleImageClick(const Eigen::Vector2i& px) {
     panel_.toggles.selected_line2d = static_cast<int>(pick->index);
     return;
   }
-  const int map_id = static_cast<int>(pick->index - kMapPickOffset);
-  panel_.toggles.selected_map_id = map_id;
-  if (!panel_.labelling || !result || map_id >= static_cast<int>(session_.inputs().map.size()))
-    return;
-  // The end whose projection at the current pose lies nearer to the click.
-  const core::Segment3d& s = session_.inputs().map.segments[map_id];
-  const core::Camera& camera = session_.inputs().dataset.camera();
-  auto pixel_distance = [&](const Eigen::Vector3d& p) {
-    const auto q = core::ProjectPoint(camera, result->cam_from_map, p);
-    return q ? (*q - px.cast<double>()).norm() : 1e9;
-  };
-  labeller_->PickMapLineEnd(map_id, pixel_distance(s.p1) <= pixel_distance(s.p2) ? s.p1 : s.p2);
+  if (map_id) panel_.toggles.selected_map_id = *map_id;
 }
 
 void GuiApp::DrawImageWindow() {
@@ -248,6 +243,9 @@ void GuiApp::DrawImageWindow() {
   image_pane_.Image(image_pane_.item_size);
   if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     if (const auto px = image_pane_.MousePixel()) HandleImageClick(*px);
+  }
+  if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && panel_.labelling) {
+    labelling_->OnCancel();
   }
   ImGui::End();
 }
@@ -268,6 +266,11 @@ void GuiApp::DrawMapWindow() {
   map_pane_.item_size = ImVec2(static_cast<float>(map_pane_.renderer->width()),
                                static_cast<float>(map_pane_.renderer->height()));
   map_pane_.Image(map_pane_.item_size);
+  const render::ViewCamera map_view =
+      orbit_.View(map_pane_.renderer->width(), map_pane_.renderer->height());
+  labelling_->DrawMapLabels(map_view, {map_pane_.item_min.x, map_pane_.item_min.y},
+                            {map_pane_.item_size.x, map_pane_.item_size.y},
+                            map_pane_.renderer->width(), map_pane_.renderer->height());
   if (ImGui::IsItemHovered()) {
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
       orbit_.Rotate(io.MouseDelta.x, io.MouseDelta.y);
@@ -282,7 +285,29 @@ void GuiApp::DrawMapWindow() {
         if (pick && pick->kind == render::PickKind::kMapLine) {
           panel_.toggles.selected_map_id = static_cast<int>(pick->index);
           scenes_dirty_ = true;
+          if (panel_.labelling) {
+            const std::optional<bool> at_start =
+                pick->part == render::PickPart::kBody
+                    ? std::nullopt
+                    : std::optional<bool>(pick->part == render::PickPart::kStart);
+            labelling_->OnMapClick(static_cast<int>(pick->index), at_start, map_view,
+                                   map_pane_.MousePoint());
+          }
         }
+      }
+    }
+    if (panel_.labelling && ImGui::IsMouseReleased(ImGuiMouseButton_Right) &&
+        ImGui::GetMouseDragDelta(ImGuiMouseButton_Right).x == 0 &&
+        ImGui::GetMouseDragDelta(ImGuiMouseButton_Right).y == 0) {
+      labelling_->OnCancel();
+    }
+    if (panel_.labelling && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+      if (const auto px = map_pane_.MousePixel()) {
+        const auto pick = map_pane_.renderer->Pick(px->x(), px->y(), 4);
+        labelling_->OnMapHover(pick && pick->kind == render::PickKind::kMapLine
+                                   ? std::optional<int>(static_cast<int>(pick->index))
+                                   : std::nullopt,
+                               map_view, map_pane_.MousePoint());
       }
     }
   }
@@ -309,13 +334,14 @@ void GuiApp::Frame(const render::ScriptedInput* scripted) {
     DrawOptionsPanel(&panel_, &actions);
   ImGui::SetNextItemOpen(options_.labelling, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("initial pose (PnP labelling)"))
-    DrawLabellingPanel(*labeller_, &panel_, &actions);
+    labelling_->DrawPanel(session_, &panel_.labelling, &actions.labelling);
   if (ImGui::CollapsingHeader("legend")) DrawLegend();
   if (ImGui::CollapsingHeader("match inspector", ImGuiTreeNodeFlags_DefaultOpen))
     DrawMatchInspector(session_, &panel_);
   ImGui::End();
   DrawImageWindow();
   DrawMapWindow();
+  if (panel_.labelling) labelling_->ReadKeys(&actions.labelling);
   if (!(before == panel_.toggles)) scenes_dirty_ = true;
   ImGui::Render();
   Apply(actions);
@@ -359,6 +385,22 @@ GuiProbe GuiApp::Probe(int frame) const {
     return Eigen::Vector2f(
         pane.item_min.x + (px.x() + 0.5f) / pane.renderer->width() * pane.item_size.x,
         pane.item_min.y + (px.y() + 0.5f) / pane.renderer->height() * pane.item_size.y);
+  };
+  probe.screen_from_map =
+      [this](const Eigen::Vector3d& p_in_map) -> std::optional<Eigen::Vector2f> {
+    const ViewPane& pane = map_pane_;
+    if (pane.item_size.x <= 0) return std::nullopt;
+    const render::ViewCamera view = orbit_.View(pane.renderer->width(), pane.renderer->height());
+    const Eigen::Vector3d p = view.cam_from_world * p_in_map;
+    if (p.z() <= view.near_m) return std::nullopt;
+    const double u = view.intrinsics.fx * p.x() / p.z() + view.intrinsics.cx;
+    const double v = view.intrinsics.fy * p.y() / p.z() + view.intrinsics.cy;
+    if (u < 0 || v < 0 || u >= pane.renderer->width() || v >= pane.renderer->height()) {
+      return std::nullopt;
+    }
+    return Eigen::Vector2f(
+        pane.item_min.x + (u + 0.5) / pane.renderer->width() * pane.item_size.x,
+        pane.item_min.y + (v + 0.5) / pane.renderer->height() * pane.item_size.y);
   };
   return probe;
 }

@@ -94,33 +94,6 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
   return scene;
 }
 
-void AddLabelledPairs(const PairLabeller& labeller, const core::Rigid3d& cam_from_map,
-                      render::Overlay2d* overlay) {
-  const core::Camera& camera = labeller.camera();
-  auto project = [&](const Eigen::Vector3d& p_in_map) {
-    return core::ProjectPoint(camera, cam_from_map, p_in_map);
-  };
-  const auto& pairs = labeller.pairs().pairs;
-  for (size_t i = 0; i < pairs.size(); ++i) {
-    const Eigen::Vector2d px = camera.UndistortPixel(pairs[i].pixel);
-    overlay->points.push_back({ToF(px), colors::kLine2dMatched, 7.0f, 0});
-    overlay->labels.push_back({ToF(px + Eigen::Vector2d(6, -14)),
-                               std::to_string(i + 1),
-                               colors::kLine2dMatched,
-                               1.2f,
-                               {0, 0, 0, 160}});
-    if (const auto q = project(pairs[i].point_in_map)) {
-      overlay->points.push_back({ToF(*q), colors::kSelected, 5.0f, 0});
-      overlay->segments.push_back({ToF(px), ToF(*q), colors::kSelected, 0});
-    }
-  }
-  if (labeller.pending()) {
-    if (const auto q = project(labeller.pending()->point_in_map)) {
-      overlay->points.push_back({ToF(*q), colors::kSelected, 11.0f, 0});
-    }
-  }
-}
-
 render::Scene BuildMapViewScene(const DebugSession& session, int k, const ViewToggles& toggles) {
   std::vector<core::Trajectory> none;
   MapScene map_scene = BuildMapScene(session.inputs().map, none);

@@ -204,29 +204,6 @@ void DrawMatchInspector(const DebugSession& session, PanelState* state) {
   ImGui::EndTable();
 }
 
-void DrawLabellingPanel(const PairLabeller& labeller, PanelState* state, UiActions* actions) {
-  ImGui::Checkbox("label pairs in the image view", &state->labelling);
-  ImGui::TextWrapped(state->labelling
-                         ? (labeller.pending() ? "now click where that map point is in the image"
-                                               : "click a map line near the end you want")
-                         : "turn on, then click a map line's end and its pixel, >= 4 times");
-  const auto& pairs = labeller.pairs().pairs;
-  ImGui::Text("%zu pairs, autosaved to %s", pairs.size(),
-              labeller.autosave_path().string().c_str());
-  for (size_t i = 0; i < pairs.size(); ++i) {
-    const core::PointPair& p = pairs[i];
-    ImGui::Text("%zu: line %d (%.2f, %.2f, %.2f) -> (%.1f, %.1f)", i + 1, p.map_line_id,
-                p.point_in_map.x(), p.point_in_map.y(), p.point_in_map.z(), p.pixel.x(),
-                p.pixel.y());
-  }
-  if (ImGui::Button("undo last")) actions->undo_pair = true;
-  ImGui::SameLine();
-  if (ImGui::Button("solve PnP")) actions->solve_pnp = true;
-  ImGui::SameLine();
-  if (ImGui::Button("use as initial pose")) actions->use_pnp_pose = true;
-  if (!state->pnp_report.empty()) ImGui::TextWrapped("%s", state->pnp_report.c_str());
-}
-
 void DrawLegend() {
   const std::pair<const char*, render::Rgba> entries[] = {
       {"2D line, matched", colors::kLine2dMatched},

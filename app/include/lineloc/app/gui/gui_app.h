@@ -21,6 +21,8 @@ struct GuiProbe {
   const DebugSession* session = nullptr;
   // Screen position of an (undistorted) camera-image pixel; nullopt before the view is laid out.
   std::function<std::optional<Eigen::Vector2f>(const Eigen::Vector2d& image_px)> screen_from_image;
+  // Screen position of a map point in the map view; nullopt when it is not in view.
+  std::function<std::optional<Eigen::Vector2f>(const Eigen::Vector3d& p_in_map)> screen_from_map;
 };
 using GuiScript = std::function<render::ScriptedInput(const GuiProbe& probe)>;
 

@@ -49,11 +49,6 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
                                   const ViewToggles& toggles);
 constexpr std::uint32_t kMapPickOffset = 100000;
 
-// The labelled pairs over the image view: each pixel (green, numbered) joined to its map point
-// projected at `cam_from_map` (magenta); the pending map point as a larger magenta square.
-void AddLabelledPairs(const PairLabeller& labeller, const core::Rigid3d& cam_from_map,
-                      render::Overlay2d* overlay);
-
 // Map view: the line map (matched lines of frame k highlighted), trajectories, frustums of the
 // tracked and ground-truth cameras at frame k.
 render::Scene BuildMapViewScene(const DebugSession& session, int k, const ViewToggles& toggles);

@@ -7,7 +7,7 @@
 #include "lineloc/app/gui/debug_session.h"
 #include "lineloc/app/gui/gui_layout.h"
 #include "lineloc/app/gui/gui_scenes.h"
-#include "lineloc/app/gui/pair_labeller.h"
+#include "lineloc/app/gui/labelling_ui.h"
 
 #include <map>
 #include <optional>
@@ -22,8 +22,7 @@ struct PanelState {
   int gate_filter = -1;  // match inspector: -1 all, else a CandidateRecord::Gate
   ViewToggles toggles;
   std::string message;     // last error or note, shown in the status line
-  bool labelling = false;  // clicks in the image view label 2D-3D pairs
-  std::string pnp_report;  // the last PnP result
+  bool labelling = false;  // clicks in the image and map views label 2D-3D pairs
   // Screen boxes of the named controls drawn this frame, for scripts (`click widget NAME`).
   std::map<std::string, Rect> widgets;
 };
@@ -37,9 +36,7 @@ struct UiActions {
   bool reset_options = false;   // back to the options the session was opened with
   bool frame_map_view = false;  // re-centre the map view
   bool top_down = false;
-  bool undo_pair = false;       // remove the last labelled pair
-  bool solve_pnp = false;       // EPnP on the labelled pairs (shows the result)
-  bool use_pnp_pose = false;    // restart tracking at this frame from the PnP pose
+  LabellingActions labelling;   // the labelling panel's (LabellingUi::DrawPanel)
   bool register_frame = false;  // wide-basin registration of this frame, then restart from it
 };
 
@@ -50,6 +47,5 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions);
 void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActions* actions);
 void DrawMatchInspector(const DebugSession& session, PanelState* state);
 void DrawLegend();
-void DrawLabellingPanel(const PairLabeller& labeller, PanelState* state, UiActions* actions);
 
 }  // namespace lineloc::app::gui

@@ -1,0 +1,107 @@
+#pragma once
+
+// The GUI side of pair labelling: the panel (pick mode, snapping, per-pair table, RMS, solve,
+// preview, use), the clicks in both views, the overlays and markers. The model is PairLabeller;
+// the app loop calls these hooks and applies the pose that "use as initial pose" returns.
+
+#include "lineloc/app/gui/debug_session.h"
+#include "lineloc/app/gui/pair_labeller.h"
+#include "lineloc/render/scene.h"
+#include "lineloc/render/view.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace lineloc::app::gui {
+
+// What the labelling panel asks for; applied by LabellingUi::Apply after the frame's widgets.
+struct LabellingActions {
+  std::optional<int> select;
+  std::optional<MapPickMode> pick_mode;
+  bool delete_selected = false, move_selected = false;
+  bool undo = false, redo = false, cancel = false;
+  bool solve = false;
+  bool use_pose = false;        // restart tracking from the solved pose (verified ones only)
+  bool use_unverified = false;  // ... even though it did not verify (the user insists)
+};
+
+// The key codes of the shortcuts (ReadKeys) as a headless script sends them: ImGui's named keys
+// through the identity key map of HeadlessImGuiPlatform; letters and digits are their ASCII code.
+struct LabellingKeys {
+  static int Escape();
+  static int Delete();
+  static int Undo();  // Z
+  static int Redo();  // Y
+};
+
+class LabellingUi {
+ public:
+  LabellingUi(const DebugSession& session, const std::filesystem::path& pairs_path);
+
+  // Opens the pairs file; returns what the user should read (empty when nothing).
+  std::string Load();
+
+  // Panel widgets (no I/O: actions come back); `labelling` is the on/off toggle.
+  void DrawPanel(const DebugSession& session, bool* labelling, LabellingActions* actions);
+  // Keyboard: Esc cancels, (Ctrl+)Z / (Ctrl+)Y undo / redo, Delete deletes the selected pair,
+  // M moves it, 1-9 select, S solves, U uses the (verified) pose, E / A / L pick line ends,
+  // points along lines, whole lines. Not while text is edited.
+  void ReadKeys(LabellingActions* actions) const;
+  // Applies the actions; returns the body pose to restart tracking from, if "use" succeeded.
+  std::optional<core::Rigid3d> Apply(const DebugSession& session, const LabellingActions& actions);
+
+  // A left click in the image view at an undistorted (sub-pixel) position; `map_id` is the map
+  // line under the cursor there, if any. True when labelling consumed it.
+  bool OnImageClick(const DebugSession& session, const Eigen::Vector2d& undistorted_px,
+                    std::optional<int> map_id);
+  // A left click in the map view: the map line under it (and which end, if the ID buffer says
+  // so) and the click's ray from `view` at pixel `px` of a width x height view.
+  bool OnMapClick(std::optional<int> map_id, std::optional<bool> at_start,
+                  const render::ViewCamera& view, const Eigen::Vector2d& px);
+  // Right click or Esc: cancels a pending pick. True if there was one.
+  bool OnCancel();
+  // Hover readout in the map view (the line and point under the cursor), "" when none.
+  void OnMapHover(std::optional<int> map_id, const render::ViewCamera& view,
+                  const Eigen::Vector2d& px);
+
+  // Overlays: the image view (pairs numbered, pending pick, the preview of the map at the solved
+  // pose) and the map view (3D markers, pending line). Labels of the map view are drawn by
+  // DrawMapLabels over its pane with ImGui, so they follow the orbit camera.
+  void AddImageOverlay(const DebugSession& session, render::Overlay2d* overlay) const;
+  void AddMapScene(render::Scene* scene) const;
+  // pane_min / pane_size: where the map view's width x height pixels are on screen.
+  void DrawMapLabels(const render::ViewCamera& view, const Eigen::Vector2f& pane_min,
+                     const Eigen::Vector2f& pane_size, int view_width, int view_height) const;
+
+  // True once after anything that changes what the views show.
+  bool TakeDirty() {
+    const bool d = dirty_;
+    dirty_ = false;
+    return d;
+  }
+  const PairLabeller& labeller() const { return *labeller_; }
+  const std::optional<core::Rigid3d>& solved_cam_from_map() const { return solved_; }
+  const core::PnpSummary& summary() const { return summary_; }
+  const core::PoseVerification& verification() const { return verification_; }
+  const std::string& message() const { return message_; }
+  bool snapping = true;
+  bool preview = true;
+  MapPickMode pick_mode = MapPickMode::kEndpoint;
+  double snap_radius_px = 6.0;
+
+ private:
+  void Solve(const DebugSession& session);
+  void Report(const core::Status& status);
+
+  std::unique_ptr<PairLabeller> labeller_;
+  std::optional<core::Rigid3d> solved_;  // cam_from_map of the last successful solve
+  core::PnpSummary summary_;
+  core::PoseVerification verification_;
+  bool verified_ = false;
+  std::string message_, hover_;
+  SnapResult last_snap_;
+  bool dirty_ = true;
+};
+
+}  // namespace lineloc::app::gui
