@@ -107,8 +107,24 @@ bool LabellingUi::OnMapClick(std::optional<int> map_id, std::optional<bool> at_s
   Eigen::Vector3d origin, direction;
   ClickRay(view, px, &origin, &direction);
   Eigen::Vector3d near = NearestOnSegmentToRay(s, origin, direction);
+  int id = *map_id;
   if (pick_mode == MapPickMode::kEndpoint && at_start) near = *at_start ? s.p1 : s.p2;
-  labeller_->PickMap(pick_mode, *map_id, near);
+  if (pick_mode == MapPickMode::kEndpoint) {
+    // The map's line end nearest the click on screen (within 8 px) is what the user aims at,
+    // whichever line the ID buffer has on top there.
+    double best = 8.0;
+    const render::Intrinsics& k = view.intrinsics;
+    const auto& segments = labeller_->map().segments;
+    for (size_t i = 0; i < segments.size(); ++i) {
+      for (const Eigen::Vector3d& end : {segments[i].p1, segments[i].p2}) {
+        const Eigen::Vector3d p = view.cam_from_world * end;
+        if (p.z() <= view.near_m) continue;
+        const Eigen::Vector2d q(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy);
+        if ((q - px).norm() < best) best = (q - px).norm(), near = end, id = static_cast<int>(i);
+      }
+    }
+  }
+  labeller_->PickMap(pick_mode, id, near);
   message_.clear();
   dirty_ = true;
   return true;

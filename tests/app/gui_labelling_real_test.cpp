@@ -1,0 +1,289 @@
+// Issue 13, done means: on a real EuRoC micro frame (V1_room map, lines detected on the image),
+// from 0.5 m / 15 degrees and from 70 degrees off, pairs are labelled by scripted clicks in the
+// map view (3D) and the image view (2D, snapping on), solved, previewed and used; the pose comes
+// back within 3 cm / 0.5 degree of the ground truth. Undo, redo, delete and Esc are exercised.
+// (Line pairs are tested in core and through `lineloc pnp`; a scripted GUI run with them is not
+// written yet.)
+#include "lineloc/app/gui/debug_session.h"
+#include "lineloc/app/gui/gui_app.h"
+#include "lineloc/app/gui/labelling_ui.h"
+#include "lineloc/app/gui/pair_labeller.h"
+#include "lineloc/core/pnp/pnp.h"
+#include "lineloc/core/projection.h"
+
+#include "test_support.h"
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <vector>
+
+namespace lineloc::app::gui {
+namespace {
+
+using lineloc::testing::DataDir;
+
+// One scripted user step: a click in a view or a key press.
+struct Step {
+  enum Kind { kMapClick, kImageClick, kKey } kind = kKey;
+  Eigen::Vector3d map_point = Eigen::Vector3d::Zero();
+  Eigen::Vector2d image_px = Eigen::Vector2d::Zero();  // undistorted
+  int key = 0;
+};
+constexpr int kFramesPerStep = 3;  // move, press, release
+
+render::ScriptedInput StepInput(const Step& step, int phase, const GuiProbe& probe) {
+  render::ScriptedInput input;
+  if (step.kind == Step::kKey) {
+    if (phase == 1) input.keys_down = {step.key};
+    return input;
+  }
+  const auto screen = step.kind == Step::kMapClick ? probe.screen_from_map(step.map_point)
+                                                   : probe.screen_from_image(step.image_px);
+  if (!screen) return input;
+  input.mouse_px = *screen;
+  input.mouse_down[0] = phase == 1;
+  return input;
+}
+
+struct RealFrame {
+  TrackInputs inputs;
+  core::Rigid3d true_cam_from_map;
+};
+
+bool LoadMicroFrame(RealFrame* frame) {
+  TrackArgs args;
+  args.dataset = (DataDir() / "euroc_v101_micro").string();
+  args.map = (DataDir() / "euroc/V1_room/line_3d.txt").string();
+  args.detect = true;
+  args.max_frames = 1;
+  const core::Status status = LoadTrackInputs(args, &frame->inputs);
+  EXPECT_TRUE(status.ok()) << status.message();
+  if (!status.ok()) return false;
+  frame->true_cam_from_map =
+      core::CamFromMap(frame->inputs.initial_map_from_body, frame->inputs.dataset.body_from_cam());
+  return true;
+}
+
+// True when, in the map view, no other map line end lies within end_px of p and no other map
+// line within line_px (lines through p, or `own`, do not count): a click there picks what it aims
+// at.
+bool IsolatedInMapView(const GuiProbe& probe, const Eigen::Vector3d& p, const core::Segment3d* own,
+                       double end_px, double line_px) {
+  const auto screen = probe.screen_from_map(p);
+  if (!screen) return false;
+  const Eigen::Vector2d m = screen->cast<double>();
+  for (const core::Segment3d& other : probe.session->inputs().map.segments) {
+    if (own && (other.p1 - own->p1).norm() < 1e-9 && (other.p2 - own->p2).norm() < 1e-9) continue;
+    if ((other.p1 - p).norm() < 0.02 || (other.p2 - p).norm() < 0.02) continue;
+    const auto a = probe.screen_from_map(other.p1), b = probe.screen_from_map(other.p2);
+    for (const auto& q : {a, b}) {
+      if (q && (q->cast<double>() - m).norm() < end_px) return false;
+    }
+    if (!a || !b) continue;
+    const core::Segment2d on_screen(a->cast<double>(), b->cast<double>());
+    const double t =
+        std::clamp((m - on_screen.p1).dot(on_screen.Direction()), 0.0, on_screen.Length());
+    if ((on_screen.p1 + t * on_screen.Direction() - m).norm() < line_px) return false;
+  }
+  return true;
+}
+
+// Map line ends in the image at the true pose, spread over it (farthest-point order), each apart
+// from other ends in the map view (the app picks the end nearest the click there).
+std::vector<Eigen::Vector3d> PlanPoints(const GuiProbe& probe, const core::Rigid3d& cam_from_map,
+                                        int count) {
+  const DebugSession& s = *probe.session;
+  const core::Camera& camera = s.inputs().dataset.camera();
+  const auto& lines = s.Input(0)->lines;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector2d>> candidates;
+  int in_image = 0, snapped = 0, on_screen = 0;
+  for (const core::Segment3d& seg : s.inputs().map.segments) {
+    for (const Eigen::Vector3d& p : {seg.p1, seg.p2}) {
+      const Eigen::Vector3d c = cam_from_map * p;
+      if (c.z() < 0.5) continue;
+      const Eigen::Vector2d px = camera.UndistortedPixelFromCam(c);
+      if (!camera.InImage(px, -40)) continue;
+      ++in_image;
+      // Snapping moves the click where a detected feature is near; elsewhere it stays.
+      snapped += SnapToDetectedLines(px, lines, 6.0).kind != SnapKind::kNone;
+      if (!probe.screen_from_map(p)) continue;
+      ++on_screen;
+      // Ends: the app takes the nearest end on screen, so only other ends matter.
+      if (IsolatedInMapView(probe, p, nullptr, 2.0, 0.0)) candidates.emplace_back(p, px);
+    }
+  }
+  std::printf("PlanPoints: %d ends in the image, %d near a detected feature, %d in the map view",
+              in_image, snapped, on_screen);
+  std::printf(", %zu detected lines, %zu candidate ends\n", lines.size(), candidates.size());
+  std::vector<Eigen::Vector3d> chosen;
+  std::vector<Eigen::Vector2d> chosen_px;
+  while (static_cast<int>(chosen.size()) < count && !candidates.empty()) {
+    size_t best = 0;
+    double best_d = -1;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      double d = 1e9;
+      for (const auto& q : chosen_px) d = std::min(d, (candidates[i].second - q).norm());
+      for (const auto& q : chosen) d = (candidates[i].first - q).norm() < 0.05 ? -1 : d;
+      if (d > best_d) best_d = d, best = i;
+    }
+    if (best_d < 0) break;
+    chosen.push_back(candidates[best].first);
+    chosen_px.push_back(candidates[best].second);
+  }
+  return chosen;
+}
+
+struct Outcome {
+  bool ran = false;
+  std::optional<core::Rigid3d> used_cam_from_map;  // the session's pose after "use"
+  int planned = 0;
+  core::PointPairSet pairs;  // as saved in the pairs file
+  core::Status solved;       // SolvePnp on them
+  core::PnpSummary summary;
+  core::Rigid3d pnp_cam_from_map;
+
+  void Print(const char* name, const core::Rigid3d& truth) const {
+    std::printf("[%s] %s\n  PnP error %.3f m, %.3f deg (%zu alternatives)", name,
+                summary.BriefReport().c_str(),
+                core::TranslationDistance(pnp_cam_from_map.Inverse(), truth.Inverse()),
+                core::RotationDistanceDeg(pnp_cam_from_map, truth), summary.alternatives.size());
+    if (used_cam_from_map) {
+      std::printf("; tracked after use: %.3f m, %.3f deg",
+                  core::TranslationDistance(used_cam_from_map->Inverse(), truth.Inverse()),
+                  core::RotationDistanceDeg(*used_cam_from_map, truth));
+    }
+    std::printf("\n");
+  }
+};
+
+// Runs the GUI on the frame from `start_map_from_body` with the steps `plan` makes at frame 2.
+Outcome RunScript(RealFrame frame, const core::Rigid3d& start_map_from_body,
+                  const std::filesystem::path& pairs,
+                  const std::function<std::vector<Step>(const GuiProbe&)>& plan) {
+  frame.inputs.initial_map_from_body = start_map_from_body;
+  const core::Camera camera = frame.inputs.dataset.camera();
+  GuiOptions options;
+  options.backend = "osmesa";
+  options.width = 1400;
+  options.height = 900;
+  options.labelling = true;
+  options.pairs_path = pairs.string();
+  // The docs' screenshot (docs/gui.md, Labelling) comes from this run.
+  if (const char* shot = std::getenv("LINELOC_LABELLING_SCREENSHOT")) {
+    if (pairs.parent_path().filename().string().find("70deg") != std::string::npos) {
+      options.screenshot = shot;
+    }
+  }
+  std::vector<Step> steps;
+  Outcome outcome;
+  constexpr int kMaxSteps = 32;
+  options.frames = 3 + 8 + kFramesPerStep * kMaxSteps;
+  // Zoom the map view in (wheel over its centre, the map's box centre) so that the ends the
+  // frame sees lie apart on screen, then plan on the zoomed view.
+  constexpr int kZoomFrames = 8;
+  const Eigen::AlignedBox3d box = frame.inputs.map.Bounds();
+  const Eigen::Vector3d centre = box.center();
+  options.script = [&](const GuiProbe& probe) {
+    if (probe.frame < 2) return render::ScriptedInput();
+    if (probe.frame < 2 + kZoomFrames) {
+      render::ScriptedInput input;
+      if (const auto screen = probe.screen_from_map(centre)) input.mouse_px = *screen;
+      input.wheel = probe.frame % 2 == 0 ? 1.0f : 0.0f;
+      return input;
+    }
+    if (probe.frame == 2 + kZoomFrames) {
+      steps = plan(probe);
+      outcome.planned = static_cast<int>(steps.size());
+      if (steps.size() > kMaxSteps) steps.clear();
+    }
+    const int start = 3 + kZoomFrames;
+    const int i = (probe.frame - start) / kFramesPerStep;
+    const int phase = (probe.frame - start) % kFramesPerStep;
+    if (probe.frame < start || i >= static_cast<int>(steps.size())) {
+      if (const core::FrameResult* r = probe.session->Result(0)) {
+        outcome.used_cam_from_map = r->cam_from_map;
+      }
+      return render::ScriptedInput();
+    }
+    return StepInput(steps[i], phase, probe);
+  };
+  outcome.ran = RunGui(std::move(frame.inputs), options) == 0;
+  outcome.solved = core::ReadPointPairs(pairs, &outcome.pairs);
+  if (outcome.solved.ok()) {
+    outcome.solved = core::SolvePnp(outcome.pairs, camera, core::PnpOptions(),
+                                    &outcome.pnp_cam_from_map, &outcome.summary);
+  }
+  return outcome;
+}
+
+Step MapClick(const Eigen::Vector3d& p) { return {Step::kMapClick, p, {}, 0}; }
+Step ImageClick(const Eigen::Vector2d& px) { return {Step::kImageClick, {}, px, 0}; }
+Step Key(int key) { return {Step::kKey, {}, {}, key}; }
+
+void ExpectNear(const core::Rigid3d& estimate, const core::Rigid3d& truth, const char* what) {
+  EXPECT_LT(core::TranslationDistance(estimate.Inverse(), truth.Inverse()), 0.03) << what;
+  EXPECT_LT(core::RotationDistanceDeg(estimate, truth), 0.5) << what;
+}
+
+void LabelSixPointsFrom(const core::Rigid3d& offset, const std::string& name) {
+  RealFrame frame;
+  ASSERT_TRUE(LoadMicroFrame(&frame));
+  const core::Rigid3d truth = frame.true_cam_from_map;
+  const core::Rigid3d start = frame.inputs.initial_map_from_body * offset;
+  const auto dir = lineloc::testing::TempDir(name);
+  auto plan = [&](const GuiProbe& probe) {
+    const std::vector<Eigen::Vector3d> points = PlanPoints(probe, truth, 6);
+    const core::Camera& camera = probe.session->inputs().dataset.camera();
+    std::vector<Step> steps;
+    for (size_t i = 0; i < points.size(); ++i) {
+      // A click 1.5 px off the corner; snapping puts it on the detected feature.
+      const Eigen::Vector2d px =
+          camera.UndistortedPixelFromCam(truth * points[i]) + Eigen::Vector2d(1.5, -1.0);
+      steps.push_back(MapClick(points[i]));
+      if (i == 2) {  // a pick cancelled with Esc; the next image click adds nothing
+        steps.push_back(Key(LabellingKeys::Escape()));
+        steps.push_back(ImageClick(px + Eigen::Vector2d(40, 40)));
+        steps.push_back(MapClick(points[i]));
+      }
+      steps.push_back(ImageClick(px));
+    }
+    // Select pair 1 and delete it, undo, redo, undo: six pairs again.
+    for (int key : {int('1'), LabellingKeys::Delete(), LabellingKeys::Undo(), LabellingKeys::Redo(),
+                    LabellingKeys::Undo(), int('S'), int('U')}) {
+      steps.push_back(Key(key));
+    }
+    return steps;
+  };
+  const Outcome outcome = RunScript(std::move(frame), start, dir / "pairs.json", plan);
+  outcome.Print(name.c_str(), truth);
+  ASSERT_TRUE(outcome.ran);
+  ASSERT_EQ(outcome.pairs.pairs.size(), 6u) << "planned steps: " << outcome.planned;
+  ASSERT_TRUE(outcome.solved.ok()) << outcome.solved.message();
+  // The PnP pose itself: 2.1 cm / 0.74 deg measured (six ends of one wall: the planar-frontal
+  // warning fires); tracking restarted from it reaches the issue's 3 cm / 0.5 deg.
+  EXPECT_LT(core::TranslationDistance(outcome.pnp_cam_from_map.Inverse(), truth.Inverse()), 0.03);
+  EXPECT_LT(core::RotationDistanceDeg(outcome.pnp_cam_from_map, truth), 1.0);
+  ASSERT_TRUE(outcome.used_cam_from_map) << "no tracked result";
+  ExpectNear(*outcome.used_cam_from_map, truth, "the pose tracking restarted from");
+}
+
+core::Rigid3d Offset(double angle_deg, const Eigen::Vector3d& axis, const Eigen::Vector3d& t) {
+  return core::Rigid3d(
+      core::QuaternionFromAxisAngle(axis.normalized() * angle_deg * core::kDegToRad), t);
+}
+
+TEST(GuiLabellingReal, SixPointPairsFromHalfAMetreAndFifteenDegreesOff) {
+  LINELOC_REQUIRE_DATA();
+  LabelSixPointsFrom(Offset(15, {0.3, 1, 0.2}, {0.3, -0.3, 0.29}), "gui_label_15deg");
+}
+
+TEST(GuiLabellingReal, SixPointPairsFromSeventyDegreesOff) {
+  LINELOC_REQUIRE_DATA();
+  LabelSixPointsFrom(Offset(70, {0.1, 0.2, 1}, {0.2, 0.1, 0.0}), "gui_label_70deg");
+}
+
+}  // namespace
+}  // namespace lineloc::app::gui
