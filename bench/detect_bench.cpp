@@ -32,18 +32,18 @@ std::vector<Variant> MakeVariants(const core::LineDetectorOptions& defaults) {
     Variant v;
     v.name = core::DetectorName(kind);
     v.options = defaults;
-    v.options.detector = v.name;
+    v.options.detector = kind;
     variants.push_back(std::move(v));
   }
   Variant image_mode;
-  image_mode.name = defaults.detector + "_image_undistortion";
+  image_mode.name = std::string(core::DetectorName(defaults.detector)) + "_image_undistortion";
   image_mode.options = defaults;
-  image_mode.options.undistortion = "image";
+  image_mode.options.undistortion = core::UndistortionMode::kImage;
   variants.push_back(std::move(image_mode));
   Variant lsd_raw;
   lsd_raw.name = "lsd_raw";
-  lsd_raw.options.detector = "lsd";
-  lsd_raw.options.undistortion = "none";
+  lsd_raw.options.detector = core::DetectorKind::kLsd;
+  lsd_raw.options.undistortion = core::UndistortionMode::kNone;
   lsd_raw.options.postprocess.merge_fragments = false;
   lsd_raw.options.postprocess.min_length_px = 0.0;
   variants.push_back(std::move(lsd_raw));
@@ -119,7 +119,7 @@ int RunDetect(int argc, char** argv) {
                          {"threads", 1},
                          {"width", dataset.camera().width},
                          {"height", dataset.camera().height},
-                         {"default_detector", defaults.detector}};
+                         {"default_detector", core::DetectorName(defaults.detector)}};
   std::printf("%-32s %9s %9s %9s %9s %8s\n", "detector (+post-processing)", "p50 ms", "p99 ms",
               "detect", "post", "lines");
   for (const Variant& v : variants) {
@@ -130,14 +130,14 @@ int RunDetect(int argc, char** argv) {
   }
   const Variant& lsd = variants.back();
   const Variant& chosen = *std::find_if(variants.begin(), variants.end(), [&](const Variant& v) {
-    return v.name == defaults.detector;
+    return v.name == core::DetectorName(defaults.detector);
   });
   json["speedup_vs_lsd"] =
       Percentile(lsd.total_ms, 50) / std::max(1e-9, Percentile(chosen.total_ms, 50));
   json["speedup_vs_lsd_p99"] =
       Percentile(lsd.total_ms, 99) / std::max(1e-9, Percentile(chosen.total_ms, 99));
   std::printf("speedup_vs_lsd (%s + post-processing vs raw LSD, p50): %.2f\n",
-              defaults.detector.c_str(), json["speedup_vs_lsd"].get<double>());
+              core::DetectorName(defaults.detector), json["speedup_vs_lsd"].get<double>());
   if (!json_path.empty() && !WriteJson(json_path, json)) return 1;
   return 0;
 }

@@ -119,7 +119,7 @@ core::Status RunDetector(const RegisterArgs& args, const core::Camera& camera,
                          const std::string& detector_name, DetectorRun* run) {
   core::LinelocConfig config;
   if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args.config));
-  config.detector.detector = detector_name;
+  LINELOC_RETURN_IF_ERROR(core::ParseDetectorKind(detector_name, &config.detector.detector));
   core::RegistrationOptions options = config.registration;
   options.chamfer.enabled &= args.coarse;
   options.chamfer.rotation_search &= args.search;

@@ -81,7 +81,7 @@ ScenarioResult RunScenario(const core::LineMap& map, const core::Trajectory& tra
   core::TrackerOptions fast_options;
   fast_options.record_candidates = false;  // the GUI's trace of every pair, off in both modes
   core::TrackerOptions reference_options = fast_options;
-  reference_options.SetMode(core::SolverMode::kReference);
+  reference_options.solver = core::SolverMode::kReference;
   core::TrackerOptions reference_1thread_options = reference_options;
   reference_1thread_options.optimizer.num_threads = 1;
   core::Tracker tracker(map, camera, body_from_cam, fast_options);

@@ -41,7 +41,7 @@ core::Status ProcessImage(const fs::path& image_path, const std::string& name,
     LINELOC_RETURN_IF_ERROR(core::WriteLines2d(fs::path(args.out) / (name + ".txt"), *lines));
   }
   if (!args.overlay.empty()) {
-    const bool undistorted = detector->options().undistortion != "none";
+    const bool undistorted = detector->options().undistortion != core::UndistortionMode::kNone;
     LINELOC_RETURN_IF_ERROR(core::WriteLineOverlayPng(fs::path(args.overlay) / (name + ".png"),
                                                       image.View(), *lines,
                                                       undistorted ? camera : nullptr));
@@ -61,14 +61,20 @@ core::Status MakeOutputFolders(const DetectArgs& args) {
   return core::Status::Ok();
 }
 
-core::Status LoadOptions(const DetectArgs& args, core::LineDetectorOptions* options) {
-  core::LinelocConfig config;
-  if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args.config));
-  *options = config.detector;
-  if (!args.detector.empty()) options->detector = args.detector;
-  if (!args.undistortion.empty()) options->undistortion = args.undistortion;
+// --config's sections detector and dataset, then --detector / --undistortion on top.
+core::Status LoadOptions(const DetectArgs& args, core::LinelocConfig* config) {
+  if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config->Load(args.config));
+  core::LineDetectorOptions& options = config->detector;
+  if (!args.detector.empty()) {
+    LINELOC_RETURN_IF_ERROR(
+        core::ParseDetectorKind(args.detector, &options.detector).WithContext("--detector: "));
+  }
+  if (!args.undistortion.empty()) {
+    LINELOC_RETURN_IF_ERROR(core::ParseUndistortionMode(args.undistortion, &options.undistortion)
+                                .WithContext("--undistortion: "));
+  }
   std::string error;
-  if (!options->IsValid(&error)) return core::Status::InvalidArgument(error);
+  if (!options.IsValid(&error)) return core::Status::InvalidArgument(error);
   return core::Status::Ok();
 }
 
@@ -82,9 +88,9 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
       return ReportError(args.camera + ": the camera file gives no image size (resolution)");
     }
     camera = &calibration.camera;
-  } else if (options.undistortion != "none") {
+  } else if (options.undistortion != core::UndistortionMode::kNone) {
     std::fprintf(stderr, "lineloc detect: no --camera: lines stay in raw (distorted) pixels\n");
-    options.undistortion = "none";
+    options.undistortion = core::UndistortionMode::kNone;
   }
   std::unique_ptr<core::LineDetector> detector;
   core::Status status = core::LineDetector::Create(options, camera, &detector);
@@ -96,7 +102,7 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
                         args, &summary, &lines);
   if (!status.ok()) return ReportError(status.message());
   std::printf("%s: %s (%s)\n", args.image.c_str(), summary.BriefReport().c_str(),
-              options.detector.c_str());
+              core::DetectorName(options.detector));
   if (args.out.empty()) {
     for (const core::Segment2d& s : lines) {
       std::printf("%.3f %.3f %.3f %.3f\n", s.p1.x(), s.p1.y(), s.p2.x(), s.p2.y());
@@ -105,9 +111,10 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
   return kExitOk;
 }
 
-int RunOnDataset(const DetectArgs& args, const core::LineDetectorOptions& options) {
+int RunOnDataset(const DetectArgs& args, const core::LinelocConfig& config) {
+  const core::LineDetectorOptions& options = config.detector;
   core::Dataset dataset;
-  core::Status status = core::LoadDataset(args.dataset, &dataset);
+  core::Status status = core::LoadDataset(args.dataset, &dataset, config.dataset);
   if (!status.ok()) return ReportError(status.message());
   if (!args.camera.empty()) {
     status = core::ReadCameraCalibration(args.camera, &dataset.calibration);
@@ -136,7 +143,7 @@ int RunOnDataset(const DetectArgs& args, const core::LineDetectorOptions& option
   }
   std::printf("%s: %d frames, %.1f lines per frame, %.2f ms per frame (%s)\n", args.dataset.c_str(),
               frames, frames ? total_lines / frames : 0.0, frames ? total_ms / frames : 0.0,
-              options.detector.c_str());
+              core::DetectorName(options.detector));
   return kExitOk;
 }
 
@@ -145,13 +152,15 @@ std::function<int()> SetupDetect(CLI::App* sub) {
   auto* image = sub->add_option("--image", args->image, "one image file");
   auto* dataset = sub->add_option("--dataset", args->dataset, "a dataset folder (EuRoC ASL)");
   image->excludes(dataset);
-  sub->add_option("--detector", args->detector, "fld (default) | edlines | lsd | edgedrawing");
+  sub->add_option("--detector", args->detector,
+                  core::AllowedNames(core::kDetectorKindNames) + " (default: detector.detector)");
   sub->add_option("--camera", args->camera,
                   "camera file (Kalibr or paper sensor.yaml) to undistort with; a dataset's own "
                   "camera is used otherwise");
-  sub->add_option("--undistortion", args->undistortion,
-                  "endpoints (default) | image (remap the image first) | none");
-  sub->add_option("--config", args->config, "lineloc config file (section `detector`)");
+  sub->add_option(
+      "--undistortion", args->undistortion,
+      core::AllowedNames(core::kUndistortionModeNames) + " (default: detector.undistortion)");
+  sub->add_option("--config", args->config, "lineloc config file (sections `detector`, `dataset`)");
   sub->add_option("--out", args->out,
                   "folder for the lines: <timestamp_ns>.txt per frame, <stem>.txt for an image");
   sub->add_option("--overlay", args->overlay, "folder for PNGs with the lines on the raw images");
@@ -159,10 +168,10 @@ std::function<int()> SetupDetect(CLI::App* sub) {
     if (args->image.empty() == args->dataset.empty()) {
       return ReportError("lineloc detect: give --image FILE or --dataset DIR");
     }
-    core::LineDetectorOptions options;
-    const core::Status status = LoadOptions(*args, &options);
+    core::LinelocConfig config;
+    const core::Status status = LoadOptions(*args, &config);
     if (!status.ok()) return ReportError(status.message());
-    return args->image.empty() ? RunOnDataset(*args, options) : RunOnImage(*args, options);
+    return args->image.empty() ? RunOnDataset(*args, config) : RunOnImage(*args, config.detector);
   };
 }
 

@@ -17,6 +17,7 @@ struct GuiArgs {
   TrackArgs track;
   gui::GuiOptions gui;
   std::string size;
+  std::string backend = "auto";
 };
 
 std::filesystem::path AssetsDir() {
@@ -34,6 +35,10 @@ int RunGuiCommand(GuiArgs args) {
     args.track.map = (sample / "room_lines.txt").string();
     std::printf("opening the bundled sample %s\n", args.track.dataset.c_str());
   }
+  if (!core::ParseEnum(gui::kGuiBackendNames, args.backend, &args.gui.backend)) {
+    return ReportError("--backend '" + args.backend + "': expected one of " +
+                       core::AllowedNames(gui::kGuiBackendNames, ", "));
+  }
   if (!args.size.empty() &&
       std::sscanf(args.size.c_str(), "%dx%d", &args.gui.width, &args.gui.height) != 2) {
     return ReportError("--size: expected WIDTHxHEIGHT, got '" + args.size + "'");
@@ -50,8 +55,9 @@ int RunGuiCommand(GuiArgs args) {
 std::function<int()> SetupGui(CLI::App* sub) {
   auto args = std::make_shared<GuiArgs>();
   AddTrackInputOptions(sub, &args->track, false);
-  sub->add_option("--backend", args->gui.backend,
-                  "auto (window when there is a display, else headless) | glfw | osmesa")
+  sub->add_option("--backend", args->backend,
+                  core::AllowedNames(gui::kGuiBackendNames) +
+                      " (auto: a window when there is a display, else headless)")
       ->capture_default_str();
   sub->add_option("--size", args->size, "window or screenshot size WIDTHxHEIGHT (1600x900)");
   sub->add_option("--frame", args->gui.start_frame, "frame shown first (tracked up to it)");

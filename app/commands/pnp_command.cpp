@@ -1,5 +1,6 @@
 // `lineloc pnp`: the initial pose from labelled 2D-3D point pairs (EPnP + refinement).
 #include "lineloc/app/command.h"
+#include "lineloc/core/config.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp/pnp.h"
 #include "lineloc/core/sensor_yaml.h"
@@ -7,15 +8,30 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <optional>
 
 namespace lineloc::app {
 namespace {
 
 struct PnpArgs {
-  std::string pairs, camera, map, out;
+  std::string pairs, camera, map, out, config;
   double time_s = 0.0;
-  core::PnpOptions options;
+  std::optional<double> max_rms_px;  // --max-rms over pnp.max_rms_px
+  bool no_refine = false;            // --no-refine over pnp.refine
+  core::PnpOptions options;          // the config's section pnp with the flags on top
 };
+
+// --config's section pnp, then --max-rms / --no-refine on top.
+core::Status LoadPnpOptions(PnpArgs* args) {
+  core::LinelocConfig config;
+  if (!args->config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args->config));
+  args->options = config.pnp;
+  if (args->max_rms_px) args->options.max_rms_px = *args->max_rms_px;
+  if (args->no_refine) args->options.refine = false;
+  std::string error;
+  if (!args->options.IsValid(&error)) return core::Status::InvalidArgument(error);
+  return core::Status::Ok();
+}
 
 int CountLinesFullyInView(const core::LineMap& map, const core::Camera& camera,
                           const core::Rigid3d& cam_from_map) {
@@ -30,9 +46,11 @@ int CountLinesFullyInView(const core::LineMap& map, const core::Camera& camera,
   return count;
 }
 
-int RunPnp(const PnpArgs& args) {
+int RunPnp(PnpArgs args) {
+  core::Status status = LoadPnpOptions(&args);
+  if (!status.ok()) return ReportError(status.message());
   core::CameraCalibration calibration;
-  core::Status status = core::ReadCameraCalibration(args.camera, &calibration);
+  status = core::ReadCameraCalibration(args.camera, &calibration);
   if (!status.ok()) return ReportError(status.message());
   core::PointPairSet pairs;
   status = core::ReadPointPairs(args.pairs, &pairs);
@@ -82,8 +100,11 @@ std::function<int()> SetupPnp(CLI::App* sub) {
                   "line map: checks the pairs belong to it, counts lines in view");
   sub->add_option("--out", args->out, "write the pose as a one-line TUM file (body in map)");
   sub->add_option("--time", args->time_s, "timestamp for --out, seconds");
-  sub->add_option("--max-rms", args->options.max_rms_px, "largest accepted RMS error, pixels");
-  sub->add_flag("!--no-refine", args->options.refine, "skip the iterative refinement after EPnP");
+  sub->add_option("--config", args->config, "lineloc config file (section `pnp`)");
+  sub->add_option("--max-rms", args->max_rms_px,
+                  "largest accepted RMS error, pixels (default: pnp.max_rms_px)");
+  sub->add_flag("--no-refine", args->no_refine,
+                "skip the iterative refinement after EPnP (pnp.refine: false)");
   return [args] { return RunPnp(*args); };
 }
 

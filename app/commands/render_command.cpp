@@ -3,6 +3,7 @@
 // lines drawn through the lens of the frame's pose).
 #include "lineloc/app/command.h"
 #include "lineloc/app/scene_builder.h"
+#include "lineloc/core/config.h"
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/io.h"
 #include "lineloc/render/context.h"
@@ -21,6 +22,7 @@ namespace {
 struct RenderArgs {
   std::string view = "map";
   std::string map_path, dataset_path, pose_from = "gt", camera_path, size, out_path, lines2d_path;
+  std::string config_path;
   std::vector<std::string> trajectory_paths;
   int frame = 0;
   double yaw_deg = -60.0, pitch_deg = 35.0, zoom = 0.0;
@@ -79,8 +81,11 @@ bool RenderToPng(const render::Scene& scene, const render::ViewCamera& view, int
 
 int RunImageView(const RenderArgs& args, const core::LineMap& map) {
   if (args.dataset_path.empty()) return ReportError("--view image needs --dataset DIR");
+  core::LinelocConfig config;
+  core::Status status =
+      args.config_path.empty() ? core::Status::Ok() : config.Load(args.config_path);
   core::Dataset dataset;
-  core::Status status = core::LoadDataset(args.dataset_path, &dataset);
+  if (status.ok()) status = core::LoadDataset(args.dataset_path, &dataset, config.dataset);
   if (!status.ok()) return ReportError(status.message());
   if (args.frame < 0 || args.frame >= static_cast<int>(dataset.frames.size())) {
     return ReportError(args.dataset_path + ": --frame " + std::to_string(args.frame) +
@@ -194,6 +199,7 @@ std::function<int()> SetupRender(CLI::App* sub) {
                   "view follows that camera");
   sub->add_option("--dataset", args->dataset_path,
                   "EuRoC or simulated dataset folder (image view)");
+  sub->add_option("--config", args->config_path, "lineloc config file (section `dataset`)");
   sub->add_option("--frame", args->frame, "frame index (image view) or pose index (follow view)");
   sub->add_option("--lines2d", args->lines2d_path,
                   "2D lines (x1 y1 x2 y2, undistorted pixels) drawn over the image view");

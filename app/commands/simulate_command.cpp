@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -22,13 +23,28 @@ class FlagAdder final : public core::FieldVisitor {
   void Field(const char* name, std::string* value, const char* doc) override {
     Add(name, value, doc);
   }
+  // An enum flag takes one of the table's names.
+  void Field(const char* name, const core::EnumField& value, const char* doc) override {
+    std::vector<std::string> names(value.names.begin(), value.names.end());
+    app_->add_option_function<std::string>(
+            FlagName(name),
+            [value, names](const std::string& text) {
+              const auto it = std::find(names.begin(), names.end(), text);
+              value.set(static_cast<int>(it - names.begin()));
+            },
+            doc)
+        ->check(CLI::IsMember(names));
+  }
 
  private:
-  template <typename T>
-  void Add(const char* name, T* value, const char* doc) {
+  static std::string FlagName(const char* name) {
     std::string flag = std::string("--") + name;
     for (char& c : flag) c = c == '_' ? '-' : c;
-    app_->add_option(flag, *value, doc)->capture_default_str();
+    return flag;
+  }
+  template <typename T>
+  void Add(const char* name, T* value, const char* doc) {
+    app_->add_option(FlagName(name), *value, doc)->capture_default_str();
   }
   CLI::App* app_;
 };

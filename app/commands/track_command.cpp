@@ -127,7 +127,7 @@ void PrintSummary(const TrackInputs& inputs, const std::vector<FrameStats>& stat
     jumps += f.result.fallback_reason.rfind("jump", 0) == 0;
   }
   std::printf("tracked %zu frames (%s solver, start: %s, prior: %s)\n", stats.size(),
-              inputs.options.solver.c_str(), inputs.init_description.c_str(),
+              core::SolverModeName(inputs.options.solver), inputs.init_description.c_str(),
               inputs.prior ? inputs.prior_source.c_str() : "none, constant velocity");
   std::printf("  %.2f ms per frame; fallbacks %d (too few pairs %d, jump guard %d)\n",
               stats.empty() ? 0.0 : total_ms / stats.size(), fallbacks, few, jumps);

@@ -62,9 +62,10 @@ std::string DescribeCamera(const core::CameraCalibration& c) {
   return t;
 }
 
-Status DescribeDataset(const fs::path& path, std::string* text) {
+Status DescribeDataset(const fs::path& path, std::string* text,
+                       const core::DatasetLoadOptions& options) {
   core::Dataset dataset;
-  LINELOC_RETURN_IF_ERROR(core::LoadDataset(path, &dataset));
+  LINELOC_RETURN_IF_ERROR(core::LoadDataset(path, &dataset, options));
   const auto& frames = dataset.frames;
   *text = std::string("dataset (") +
           (dataset.kind == core::Dataset::Kind::kEuroc ? "EuRoC ASL" : "lineloc simulated") +
@@ -123,10 +124,11 @@ Status DescribeYaml(const fs::path& path, std::string* text) {
 
 }  // namespace
 
-Status DescribePath(const fs::path& path, std::string* text) {
+Status DescribePath(const fs::path& path, std::string* text,
+                    const core::DatasetLoadOptions& dataset_options) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return Status::NotFound(path.string() + ": no such file or folder");
-  if (fs::is_directory(path, ec)) return DescribeDataset(path, text);
+  if (fs::is_directory(path, ec)) return DescribeDataset(path, text, dataset_options);
   const std::string ext = path.extension().string();
   if (ext == ".yaml" || ext == ".yml") return DescribeYaml(path, text);
   size_t fields = 0;

@@ -27,19 +27,20 @@ Status LoadConfig(const TrackArgs& args, TrackInputs* inputs) {
   inputs->options = config.tracker;
   inputs->detector_options = config.detector;
   inputs->registration_options = config.registration;
+  inputs->pnp_options = config.pnp;
+  inputs->dataset_options = config.dataset;
   inputs->register_first = args.register_first;
   if (!args.detector.empty()) {
-    inputs->detector_options.detector = args.detector;
-    std::string error;
-    if (!inputs->detector_options.IsValid(&error)) return Status::InvalidArgument(error);
+    LINELOC_RETURN_IF_ERROR(
+        core::ParseDetectorKind(args.detector, &inputs->detector_options.detector)
+            .WithContext("--detector: "));
   }
   inputs->options.record_candidates = false;  // nobody reads them headless
   if (!args.solver.empty()) {
-    core::SolverMode mode;
-    if (!core::ParseSolverMode(args.solver, &mode)) {
-      return Status::InvalidArgument("--solver '" + args.solver + "': expected fast or reference");
+    if (!core::ParseSolverMode(args.solver, &inputs->options.solver)) {
+      return Status::InvalidArgument("--solver '" + args.solver + "': expected one of " +
+                                     core::AllowedNames(core::kSolverModeNames, ", "));
     }
-    inputs->options.SetMode(mode);
   }
   return Status::Ok();
 }
@@ -66,8 +67,9 @@ Status CheckImages(const TrackArgs& args, TrackInputs* inputs) {
 }
 
 Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
-  core::DatasetLoadOptions load_options;
-  load_options.check_images_exist = false;  // tracking reads lines, not images
+  // Tracking on lines files reads no images: dataset.check_images_exist only applies to --detect.
+  core::DatasetLoadOptions load_options = inputs->dataset_options;
+  load_options.check_images_exist &= args.detect || !args.detector.empty();
   LINELOC_RETURN_IF_ERROR(core::LoadDataset(args.dataset, &inputs->dataset, load_options));
   inputs->frames = inputs->dataset.frames;
   if (args.max_frames > 0 && static_cast<int>(inputs->frames.size()) > args.max_frames) {
@@ -182,7 +184,7 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
   if (init.rfind("pnp:", 0) == 0) {
     core::PointPairSet pairs;
     LINELOC_RETURN_IF_ERROR(core::ReadPointPairs(init.substr(4), &pairs));
-    const core::PnpOptions pnp_options;
+    const core::PnpOptions& pnp_options = inputs->pnp_options;
     LINELOC_RETURN_IF_ERROR(
         core::CheckPairsAgainstMap(pairs, inputs->map, init.substr(4), pnp_options));
     core::Rigid3d cam_from_map;

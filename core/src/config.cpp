@@ -2,11 +2,6 @@
 
 namespace lineloc::core {
 
-void DatasetLoadOptions::VisitFields(FieldVisitor* v) {
-  v->Field("check_images_exist", &check_images_exist,
-           "every image named in cam0/data.csv must exist when the dataset is opened");
-}
-
 std::vector<ConfigSection> LinelocConfig::Sections() {
   return {
       MakeSection("dataset", "Reading dataset folders.", &dataset),

@@ -1,10 +1,18 @@
 #include "lineloc/core/dataset.h"
 
 #include "lineloc/core/io.h"
+#include "lineloc/core/options.h"
 
 #include "text_parse.h"
 
 namespace lineloc::core {
+
+void DatasetLoadOptions::VisitFields(FieldVisitor* v) {
+  v->Field("check_images_exist", &check_images_exist,
+           "every image named in cam0/data.csv must exist when the dataset is opened (track and "
+           "gui read images only with --detect)");
+}
+
 namespace {
 
 namespace fs = std::filesystem;

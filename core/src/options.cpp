@@ -82,6 +82,25 @@ class YamlReader final : public FieldVisitor {
         },
         "a string");
   }
+  void Field(const char* name, const EnumField& value, const char* doc) override {
+    std::string allowed;
+    for (const char* n : value.names) allowed += (allowed.empty() ? "" : ", ") + std::string(n);
+    std::string text;
+    Read(
+        name,
+        [&](const YAML::Node& n) {
+          text = n.as<std::string>();
+          for (size_t i = 0; i < value.names.size(); ++i) {
+            if (text == value.names[i]) {
+              value.set(static_cast<int>(i));
+              return true;
+            }
+          }
+          return false;
+        },
+        ("one of " + allowed).c_str(),
+        [&] { return text.empty() ? std::string() : ", not '" + text + "'"; });
+  }
 
   const std::set<std::string>& seen() const { return seen_; }
   const Status& status() const { return status_; }
@@ -89,6 +108,11 @@ class YamlReader final : public FieldVisitor {
  private:
   template <typename F>
   void Read(const char* name, F&& parse, const char* expected) {
+    Read(name, parse, expected, [] { return std::string(); });
+  }
+  // `got` says what was found, for the message (enums name the rejected spelling).
+  template <typename F, typename G>
+  void Read(const char* name, F&& parse, const char* expected, G&& got) {
     seen_.insert(name);
     const YAML::Node n = node_[name];
     if (!n || !status_.ok()) return;
@@ -100,7 +124,7 @@ class YamlReader final : public FieldVisitor {
     }
     if (!ok) {
       status_ = Status::ParseError(path_, internal::LineOf(n),
-                                   section_ + "." + name + " must be " + expected);
+                                   section_ + "." + name + " must be " + expected + got());
     }
   }
 
@@ -131,6 +155,12 @@ class YamlWriter final : public FieldVisitor {
   }
   void Field(const char* name, std::string* value, const char* doc) override {
     Emit(name, "\"" + *value + "\"", doc);
+  }
+  void Field(const char* name, const EnumField& value, const char* doc) override {
+    std::string allowed;
+    for (const char* n : value.names) allowed += (allowed.empty() ? "" : " | ") + std::string(n);
+    const char* current = value.current >= 0 ? value.names[value.current] : "unknown";
+    Emit(name, current, (std::string(doc ? doc : "") + " (" + allowed + ")").c_str());
   }
 
  private:

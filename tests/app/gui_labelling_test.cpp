@@ -57,7 +57,7 @@ TEST(GuiLabelling, SimulatedClicksRecoverTheTruePose) {
       true_map_from_body * core::Rigid3d(core::QuaternionFromAxisAngle({0.0, 0.07, 0.0}),
                                          Eigen::Vector3d(0.15, -0.2, 0.05));
   GuiOptions options;
-  options.backend = "osmesa";
+  options.backend = GuiBackend::kOsmesa;
   options.width = 1400;
   options.height = 900;
   options.labelling = true;

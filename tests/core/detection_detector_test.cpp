@@ -50,8 +50,8 @@ class EveryDetector : public ::testing::TestWithParam<DetectorKind> {};
 
 TEST_P(EveryDetector, FindsTheFourEdgesOfAQuadrilateral) {
   LineDetectorOptions options;
-  options.detector = DetectorName(GetParam());
-  options.undistortion = "none";
+  options.detector = GetParam();
+  options.undistortion = UndistortionMode::kNone;
   std::unique_ptr<LineDetector> detector;
   ASSERT_TRUE(LineDetector::Create(options, nullptr, &detector).ok());
   const GrayImage image = QuadImage();
@@ -119,7 +119,7 @@ TEST(DetectionReal, EndpointAndImageUndistortionAgree) {
   GrayImage image;
   ASSERT_TRUE(ReadGrayImage(dataset.frames[40].image_path, &image).ok());
   std::vector<Segment2d> by_mode[2];
-  const char* modes[] = {"endpoints", "image"};
+  const UndistortionMode modes[] = {UndistortionMode::kEndpoints, UndistortionMode::kImage};
   for (int m = 0; m < 2; ++m) {
     LineDetectorOptions options;
     options.undistortion = modes[m];
@@ -127,7 +127,7 @@ TEST(DetectionReal, EndpointAndImageUndistortionAgree) {
     std::unique_ptr<LineDetector> detector;
     ASSERT_TRUE(LineDetector::Create(options, &dataset.camera(), &detector).ok());
     ASSERT_TRUE(detector->Detect(image.View(), &by_mode[m]).ok());
-    ASSERT_GT(by_mode[m].size(), 20u) << modes[m];
+    ASSERT_GT(by_mode[m].size(), 20u) << UndistortionModeName(modes[m]);
   }
   int matched = 0, inside = 0;
   for (const Segment2d& a : by_mode[0]) {

@@ -75,13 +75,6 @@ TEST(DetectionOptions, RejectsBadValuesAndNamesThem) {
   LineDetectorOptions options;
   std::string error;
   EXPECT_TRUE(options.IsValid(&error)) << error;
-  options.detector = "hough";
-  EXPECT_FALSE(options.IsValid(&error));
-  EXPECT_NE(error.find("hough"), std::string::npos);
-  options = LineDetectorOptions();
-  options.undistortion = "sometimes";
-  EXPECT_FALSE(options.IsValid(&error));
-  options = LineDetectorOptions();
   options.postprocess.merge_max_angle_deg = -1;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("merge_max_angle_deg"), std::string::npos);

@@ -137,7 +137,7 @@ TEST_P(TrackerModes, ReferenceModeReachesTheSamePoseFromTheSameState) {
   const Sequence sequence(16, noise_px, consistent ? 0.0 : 0.002, true);
   Tracker tracker = sequence.MakeTracker();
   TrackerOptions reference = tracker.options();
-  reference.SetMode(SolverMode::kReference);
+  reference.solver = SolverMode::kReference;
   for (size_t k = 1; k < sequence.frames.size(); ++k) {
     TrackerState before = tracker.SaveState();
     if (consistent) {
@@ -205,10 +205,6 @@ TEST(TrackerOptions, ValidateNamesTheField) {
   TrackerOptions options;
   std::string error;
   EXPECT_TRUE(options.IsValid(&error)) << error;
-  options.solver = "quick";
-  EXPECT_FALSE(options.IsValid(&error));
-  EXPECT_NE(error.find("solver"), std::string::npos);
-  options = TrackerOptions();
   options.matcher.max_pairs = 0;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("matcher: max_pairs"), std::string::npos);

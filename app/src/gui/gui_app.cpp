@@ -92,15 +92,15 @@ class GuiApp {
 };
 
 bool GuiApp::Init(std::string* error) {
-  std::string backend = options_.backend;
-  if (backend == "auto") {
+  GuiBackend backend = options_.backend;
+  if (backend == GuiBackend::kAuto) {
     const char* display = std::getenv("DISPLAY");
     backend = (display && *display && options_.frames == 0 && options_.screenshot.empty())
-                  ? "glfw"
-                  : "osmesa";
+                  ? GuiBackend::kGlfw
+                  : GuiBackend::kOsmesa;
   }
   render::ContextOptions context_options;
-  context_options.backend = backend;
+  context_options.backend = core::NameOf(kGuiBackendNames, backend);
   context_options.width = options_.width;
   context_options.height = options_.height;
   context_options.title = "lineloc";
@@ -110,7 +110,7 @@ bool GuiApp::Init(std::string* error) {
   ImGui::CreateContext();
   ImGui::StyleColorsDark();
   ImGui::GetIO().IniFilename = nullptr;
-  if (backend == "glfw") {
+  if (backend == GuiBackend::kGlfw) {
     glfw_platform_ =
         ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(context_->NativeWindow()), true);
     if (!glfw_platform_) return *error = "ImGui GLFW platform failed to start", false;

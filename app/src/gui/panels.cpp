@@ -62,9 +62,9 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   changed |= SliderDouble("gate shrink", &o.refinement_shrink, 0.3, 1.0, "%.2f");
   changed |= ImGui::SliderInt("min pairs", &o.min_pairs, 3, 40);
   changed |= SliderDouble("max jump (m)", &o.max_jump_m, 0.05, 3.0, "%.2f");
-  int mode = o.Mode() == core::SolverMode::kReference ? 1 : 0;
+  int mode = o.solver == core::SolverMode::kReference ? 1 : 0;
   if (ImGui::Combo("solver", &mode, "fast\0reference\0")) {
-    o.SetMode(mode == 1 ? core::SolverMode::kReference : core::SolverMode::kFast);
+    o.solver = mode == 1 ? core::SolverMode::kReference : core::SolverMode::kFast;
     changed = true;
   }
   ImGui::Checkbox("live re-run", &state->live_rerun);

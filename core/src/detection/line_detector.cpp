@@ -153,23 +153,19 @@ Status LineDetector::Create(const LineDetectorOptions& options, const Camera* ca
   std::string error;
   if (!options.IsValid(&error)) return Status::InvalidArgument(error);
   auto impl = std::make_unique<Impl>();
-  DetectorKind kind = DetectorKind::kEdLines;
-  LINELOC_RETURN_IF_ERROR(ParseDetectorKind(options.detector, &kind));
-  impl->mode = options.undistortion == "image"  ? UndistortionMode::kImage
-               : options.undistortion == "none" ? UndistortionMode::kNone
-                                                : UndistortionMode::kEndpoints;
+  impl->mode = options.undistortion;
   if (camera != nullptr) {
     if (!camera->IsValid(&error)) return Status::InvalidArgument("camera: " + error);
     impl->has_camera = true;
     impl->camera = *camera;
   } else if (impl->mode != UndistortionMode::kNone) {
     return Status::InvalidArgument(
-        "line detector: undistortion '" + options.undistortion +
+        std::string("line detector: undistortion '") + UndistortionModeName(impl->mode) +
         "' needs a camera (give a camera file, or set detector.undistortion: none)");
   }
   if (impl->mode == UndistortionMode::kImage) UndistortionMaps(*camera, &impl->map1, &impl->map2);
   try {
-    impl->raw = MakeRawDetector(kind, options);
+    impl->raw = MakeRawDetector(options.detector, options);
   } catch (const cv::Exception& e) {
     return Status::Internal(std::string("OpenCV could not create the line detector: ") + e.what());
   }

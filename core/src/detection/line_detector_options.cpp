@@ -6,34 +6,22 @@
 
 namespace lineloc::core {
 
-const char* DetectorName(DetectorKind kind) {
-  switch (kind) {
-    case DetectorKind::kEdLines:
-      return "edlines";
-    case DetectorKind::kLsd:
-      return "lsd";
-    case DetectorKind::kFld:
-      return "fld";
-    case DetectorKind::kEdgeDrawing:
-      return "edgedrawing";
-  }
-  return "unknown";
-}
-
 std::vector<DetectorKind> AllDetectorKinds() {
-  return {DetectorKind::kEdLines, DetectorKind::kLsd, DetectorKind::kFld,
-          DetectorKind::kEdgeDrawing};
+  std::vector<DetectorKind> kinds;
+  for (const EnumName<DetectorKind>& row : kDetectorKindNames) kinds.push_back(row.value);
+  return kinds;
 }
 
 Status ParseDetectorKind(const std::string& name, DetectorKind* kind) {
-  for (DetectorKind k : AllDetectorKinds()) {
-    if (name == DetectorName(k)) {
-      *kind = k;
-      return Status::Ok();
-    }
-  }
-  return Status::InvalidArgument("unknown line detector '" + name +
-                                 "': expected edlines, lsd, fld or edgedrawing");
+  if (ParseEnum(kDetectorKindNames, name, kind)) return Status::Ok();
+  return Status::InvalidArgument("unknown line detector '" + name + "': expected one of " +
+                                 AllowedNames(kDetectorKindNames, ", "));
+}
+
+Status ParseUndistortionMode(const std::string& name, UndistortionMode* mode) {
+  if (ParseEnum(kUndistortionModeNames, name, mode)) return Status::Ok();
+  return Status::InvalidArgument("unknown undistortion mode '" + name + "': expected one of " +
+                                 AllowedNames(kUndistortionModeNames, ", "));
 }
 
 void LinePostprocessOptions::VisitFields(FieldVisitor* v) {
@@ -74,9 +62,9 @@ bool LinePostprocessOptions::IsValid(std::string* error) const {
 }
 
 void LineDetectorOptions::VisitFields(FieldVisitor* v) {
-  v->Field("detector", &detector, "edlines | lsd | fld | edgedrawing");
-  v->Field("undistortion", &undistortion,
-           "endpoints (undistort segment endpoints) | image (remap the image first) | none");
+  v->Field("detector", &detector, kDetectorKindNames, "2D line detector");
+  v->Field("undistortion", &undistortion, kUndistortionModeNames,
+           "endpoints: undistort segment endpoints; image: remap the image first; none: raw px");
   v->Field("fld_length_threshold_px", &fld_length_threshold_px, "FLD: min raw length, px");
   v->Field("fld_canny_low", &fld_canny_low, "FLD: Canny low threshold");
   v->Field("fld_canny_high", &fld_canny_high, "FLD: Canny high threshold");
@@ -90,17 +78,6 @@ void LineDetectorOptions::VisitFields(FieldVisitor* v) {
 }
 
 bool LineDetectorOptions::IsValid(std::string* error) const {
-  DetectorKind kind;
-  if (!ParseDetectorKind(detector, &kind).ok()) {
-    if (error)
-      *error = "detector.detector must be edlines, lsd, fld or edgedrawing, not '" + detector + "'";
-    return false;
-  }
-  if (undistortion != "endpoints" && undistortion != "image" && undistortion != "none") {
-    if (error)
-      *error = "detector.undistortion must be endpoints, image or none, not '" + undistortion + "'";
-    return false;
-  }
   if (!(fld_length_threshold_px > 0) || !(fld_canny_low >= 0) || !(fld_canny_high >= 0)) {
     if (error) *error = "detector.fld_*: length must be > 0 and Canny thresholds >= 0";
     return false;

@@ -164,20 +164,6 @@ PoseOptimizerSummary OptimizePoseFast(const PoseProblem& problem,
 
 }  // namespace
 
-const char* SolverModeName(SolverMode mode) {
-  return mode == SolverMode::kFast ? "fast" : "reference";
-}
-
-bool ParseSolverMode(const std::string& text, SolverMode* mode) {
-  if (text == "fast")
-    *mode = SolverMode::kFast;
-  else if (text == "reference")
-    *mode = SolverMode::kReference;
-  else
-    return false;
-  return true;
-}
-
 void PoseProblem::SetIntrinsics(const Camera& camera) {
   fx = camera.fx;
   fy = camera.fy;

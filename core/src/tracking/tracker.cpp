@@ -27,8 +27,6 @@ bool TrackerOptions::IsValid(std::string* error) const {
   }
   if (min_pairs < 1) return fail("min_pairs must be >= 1");
   if (!(max_jump_m > 0) || !(max_jump_deg > 0)) return fail("max_jump_m, max_jump_deg must be > 0");
-  SolverMode mode;
-  if (!ParseSolverMode(solver, &mode)) return fail("solver must be \"fast\" or \"reference\"");
   return visibility.IsValid(error) && matcher.IsValid(error) && optimizer.IsValid(error);
 }
 
@@ -44,17 +42,11 @@ void TrackerOptions::VisitFields(FieldVisitor* v) {
            "guard: largest difference between solved and predicted motion, metres");
   v->Field("max_jump_deg", &max_jump_deg,
            "guard: largest difference between solved and predicted rotation, degrees");
-  v->Field("solver", &solver,
-           "\"fast\" (analytic LM, exact clipping) or \"reference\" (the original configuration: "
-           "Ceres, brute-force matching, 0.1-step clipping)");
+  v->Field("solver", &solver, kSolverModeNames,
+           "fast: analytic LM, exact clipping; reference: the original configuration (Ceres, "
+           "brute-force matching, 0.1-step clipping)");
   v->Field("record_candidates", &record_candidates,
            "keep every candidate pair with its gate values in the trace");
-}
-
-SolverMode TrackerOptions::Mode() const {
-  SolverMode mode = SolverMode::kFast;
-  ParseSolverMode(solver, &mode);
-  return mode;
 }
 
 Tracker::Tracker(const LineMap& map, const Camera& camera, const Rigid3d& body_from_cam,
@@ -99,7 +91,7 @@ void Tracker::Match(const FrameInput& frame, const std::vector<VisibleLine>& vis
                     std::vector<LineMatch>* matches,
                     std::vector<CandidateRecord>* candidates) const {
   std::vector<CandidateRecord>* records = options_.record_candidates ? candidates : nullptr;
-  if (options_.Mode() == SolverMode::kReference) {
+  if (options_.solver == SolverMode::kReference) {
     MatchLinesBruteForce(frame.lines, visible, camera_, CamFromMap(map_from_body), gates, matches,
                          records);
   } else {
@@ -145,7 +137,7 @@ bool Tracker::SolveRound(const PoseProblem& window_problem, RefinementRound* rou
   }
   round->window_pairs = static_cast<int>(problem.observations.size());
   PoseOptimizerOptions optimizer = options_.optimizer;
-  optimizer.mode = options_.Mode();
+  optimizer.mode = options_.solver;
   Rigid3d solved = *estimate;
   round->summary = OptimizePose(problem, optimizer, &solved);
   if (!round->summary.IsSolutionUsable()) return false;
@@ -209,7 +201,7 @@ FrameResult Tracker::Track(const FrameInput& frame) {
   FrameResult result;
   FrameTrace& trace = result.trace;
   trace.time_s = frame.time_s;
-  trace.mode = options_.Mode();
+  trace.mode = options_.solver;
   const Prediction prediction = Predict(frame);
   trace.predicted_map_from_body = prediction.map_from_body;
   trace.prediction_source = prediction.source;

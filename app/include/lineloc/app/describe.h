@@ -1,5 +1,6 @@
 #pragma once
 
+#include "lineloc/core/dataset.h"
 #include "lineloc/core/status.h"
 
 #include <filesystem>
@@ -9,7 +10,9 @@ namespace lineloc::app {
 
 // What a file or folder holds, as readable text (`lineloc info`): a line map, 2D lines, a
 // trajectory (TUM or EuRoC csv), a dataset folder, a camera file or a lineloc config.
-// Bad input returns the reader's Status (file:line: expectation).
-core::Status DescribePath(const std::filesystem::path& path, std::string* text);
+// Bad input returns the reader's Status (file:line: expectation). Dataset folders are read with
+// `dataset_options` (config section dataset).
+core::Status DescribePath(const std::filesystem::path& path, std::string* text,
+                          const core::DatasetLoadOptions& dataset_options = {});
 
 }  // namespace lineloc::app

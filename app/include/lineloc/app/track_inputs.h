@@ -3,6 +3,7 @@
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/detection/line_detector.h"
 #include "lineloc/core/lines.h"
+#include "lineloc/core/pnp/pnp.h"
 #include "lineloc/core/registration/registration.h"
 #include "lineloc/core/status.h"
 #include "lineloc/core/tracking/tracker.h"
@@ -30,7 +31,8 @@ struct TrackArgs {
   bool detect = false;      // detect 2D lines on the dataset's images (config section detector)
   std::string detector;     // --detector: overrides detector.detector and implies --detect
   std::string init = "gt";  // gt | pnp:FILE | tum:FILE
-  std::string config;       // lineloc config (sections visibility, matcher, optimizer, tracker)
+  std::string config;       // lineloc config (tracker sections, detector, registration, pnp,
+                            // dataset)
   std::string bias;         // paper sensor_original.yaml: EuRoC ground-truth world -> map
   std::string solver;       // overrides tracker.solver when set
   std::string out, stats;
@@ -55,6 +57,8 @@ struct TrackInputs {
   std::string init_description;
   bool register_first = false;                     // register frame 0 before tracking
   core::RegistrationOptions registration_options;  // config section registration
+  core::PnpOptions pnp_options;                    // config section pnp (--init pnp:FILE)
+  core::DatasetLoadOptions dataset_options;        // config section dataset
 };
 
 // Reads and cross-checks every input: a missing lines file, a prior that does not cover every

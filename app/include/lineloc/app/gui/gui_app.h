@@ -1,6 +1,7 @@
 #pragma once
 
 #include "lineloc/app/track_inputs.h"
+#include "lineloc/core/options.h"
 #include "lineloc/core/status.h"
 #include "lineloc/render/imgui_renderer.h"
 
@@ -24,9 +25,14 @@ struct GuiProbe {
 };
 using GuiScript = std::function<render::ScriptedInput(const GuiProbe& probe)>;
 
+// Where the GUI draws: kAuto is a GLFW window when there is a display (and neither --frames nor
+// --screenshot is given), else headless (OSMesa).
+enum class GuiBackend { kAuto, kGlfw, kOsmesa };
+inline constexpr core::EnumName<GuiBackend> kGuiBackendNames[] = {
+    {GuiBackend::kAuto, "auto"}, {GuiBackend::kGlfw, "glfw"}, {GuiBackend::kOsmesa, "osmesa"}};
+
 struct GuiOptions {
-  // "auto": a GLFW window when there is a display, else headless (OSMesa); or "glfw"/"osmesa".
-  std::string backend = "auto";
+  GuiBackend backend = GuiBackend::kAuto;
   int width = 1600, height = 900;  // window or screenshot size, pixels
   int start_frame = 0;             // frame tracked and shown first
   // Headless: GUI frames to render before the screenshot; window: 0 = until closed, else quit

@@ -9,6 +9,7 @@
 
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
+#include "lineloc/core/options.h"
 #include "lineloc/core/status.h"
 
 #include <cstdint>
@@ -49,8 +50,13 @@ enum class DetectorKind {
   kFld,          // cv::ximgproc::createFastLineDetector
   kEdgeDrawing,  // cv::ximgproc::createEdgeDrawing (EDLines again, ximgproc's implementation)
 };
-const char* DetectorName(DetectorKind kind);
-// "edlines", "lsd", "fld", "edgedrawing".
+inline constexpr EnumName<DetectorKind> kDetectorKindNames[] = {
+    {DetectorKind::kEdLines, "edlines"},
+    {DetectorKind::kLsd, "lsd"},
+    {DetectorKind::kFld, "fld"},
+    {DetectorKind::kEdgeDrawing, "edgedrawing"}};
+inline const char* DetectorName(DetectorKind kind) { return NameOf(kDetectorKindNames, kind); }
+// "edlines", "lsd", "fld", "edgedrawing"; an error listing them for anything else.
 Status ParseDetectorKind(const std::string& name, DetectorKind* kind);
 std::vector<DetectorKind> AllDetectorKinds();
 
@@ -60,6 +66,15 @@ enum class UndistortionMode {
   kImage,      // remap the whole image to the pinhole model first, then detect
   kNone,       // lines stay in raw pixels (distortion-free cameras, debugging)
 };
+inline constexpr EnumName<UndistortionMode> kUndistortionModeNames[] = {
+    {UndistortionMode::kEndpoints, "endpoints"},
+    {UndistortionMode::kImage, "image"},
+    {UndistortionMode::kNone, "none"}};
+inline const char* UndistortionModeName(UndistortionMode mode) {
+  return NameOf(kUndistortionModeNames, mode);
+}
+// "endpoints", "image", "none"; an error listing them for anything else.
+Status ParseUndistortionMode(const std::string& name, UndistortionMode* mode);
 
 // Post-processing thresholds. Lengths, gaps and offsets are in undistorted pixels.
 struct LinePostprocessOptions {
@@ -84,8 +99,8 @@ struct LinePostprocessOptions {
 struct LineDetectorOptions {
   // FLD with Canny 80/160 is the default: 7x faster than LSD here and the best registration
   // (docs/detection.md has the measurements).
-  std::string detector = "fld";            // edlines | lsd | fld | edgedrawing
-  std::string undistortion = "endpoints";  // endpoints | image | none
+  DetectorKind detector = DetectorKind::kFld;
+  UndistortionMode undistortion = UndistortionMode::kEndpoints;
   // FLD: minimum raw segment length (px) and Canny thresholds (OpenCV's defaults: 10, 50, 50).
   double fld_length_threshold_px = 20.0;
   double fld_canny_low = 80.0;
@@ -114,12 +129,12 @@ struct DetectionSummary {
 // A detector plus post-processing, created once per camera (it keeps the undistortion maps).
 class LineDetector {
  public:
-  // `camera` is needed unless undistortion is "none"; its size must match the images given.
+  // `camera` is needed unless undistortion is kNone; its size must match the images given.
   static Status Create(const LineDetectorOptions& options, const Camera* camera,
                        std::unique_ptr<LineDetector>* detector);
   ~LineDetector();
 
-  // Lines in undistorted pixels (raw pixels when undistortion is "none").
+  // Lines in undistorted pixels (raw pixels when undistortion is kNone).
   Status Detect(const GrayImageView& image, std::vector<Segment2d>* lines,
                 DetectionSummary* summary = nullptr);
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "lineloc/core/camera.h"
+#include "lineloc/core/options.h"
 #include "lineloc/core/rigid3.h"
 
 #include <Eigen/Core>
@@ -16,9 +17,13 @@ enum class SolverMode {
   kFast,       // hand-written Levenberg-Marquardt, analytic Jacobians on SO(3) x R^3
   kReference,  // the original configuration: Ceres autodiff, quaternion manifold, SPARSE_SCHUR
 };
-const char* SolverModeName(SolverMode mode);
+inline constexpr EnumName<SolverMode> kSolverModeNames[] = {{SolverMode::kFast, "fast"},
+                                                            {SolverMode::kReference, "reference"}};
+inline const char* SolverModeName(SolverMode mode) { return NameOf(kSolverModeNames, mode); }
 // "fast" or "reference"; false for anything else.
-bool ParseSolverMode(const std::string& text, SolverMode* mode);
+inline bool ParseSolverMode(const std::string& text, SolverMode* mode) {
+  return ParseEnum(kSolverModeNames, text, mode);
+}
 
 // One 2D-3D line pair of a window frame: the observed infinite line and the map segment.
 struct PoseObservation {

@@ -26,8 +26,8 @@ struct TrackerOptions {
   int min_pairs = 8;               // fewer pairs in the current frame: take the prediction
   double max_jump_m = 0.8;         // guard: the solution may differ from the predicted motion by
   double max_jump_deg = 10.0;      //   at most this much, else the prediction is taken
-  std::string solver = "fast";     // "fast" or "reference" (the original configuration)
-  bool record_candidates = true;   // the trace keeps every candidate pair (for the GUI)
+  SolverMode solver = SolverMode::kFast;  // kReference: the original configuration
+  bool record_candidates = true;          // the trace keeps every candidate pair (for the GUI)
 
   VisibilityOptions visibility;
   MatcherOptions matcher;
@@ -35,8 +35,6 @@ struct TrackerOptions {
 
   bool IsValid(std::string* error) const;  // this struct's fields and the nested options
   void VisitFields(FieldVisitor* v);       // this struct's own fields (section `tracker`)
-  SolverMode Mode() const;
-  void SetMode(SolverMode mode) { solver = SolverModeName(mode); }
 };
 
 // One keyframe's input.
