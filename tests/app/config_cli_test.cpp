@@ -56,8 +56,8 @@ TEST(ConfigCli, DatasetSectionReachesInfoDetectRenderAndTrack) {
   const std::string commands[] = {
       "detect --dataset " + euroc.Folder(),
       "render --view image --map " + euroc.map.string() + " --out " +
-          (euroc.dir / "out.png").string() + " --pose-from " + euroc.pose.string() +
-          " --dataset " + euroc.Folder(),
+          (euroc.dir / "out.png").string() + " --pose-from " + euroc.pose.string() + " --dataset " +
+          euroc.Folder(),
       "track --detect --map " + euroc.map.string() + " --dataset " + euroc.Folder(),
   };
   for (const std::string& command : commands) {
@@ -74,9 +74,9 @@ TEST(ConfigCli, DatasetSectionReachesInfoDetectRenderAndTrack) {
 TEST(ConfigCli, PnpSectionReachesPnpAndFlagsOverrideIt) {
   LINELOC_REQUIRE_DATA();
   const fs::path dir = lineloc::testing::TempDir("config_cli_pnp");
-  const std::string common =
-      "pnp --pairs " + (DataDir() / "corridors/init_pnp_correspondences.txt").string() +
-      " --camera " + (DataDir() / "corridors/realsense.yaml").string();
+  const std::string common = "pnp --pairs " +
+                             (DataDir() / "corridors/init_pnp_correspondences.txt").string() +
+                             " --camera " + (DataDir() / "corridors/realsense.yaml").string();
   const fs::path strict = WriteFile(dir, "strict.yaml", "pnp:\n  max_rms_px: 0.01\n");
   EXPECT_EQ(RunLineloc(common).exit_code, 0);
   CommandRun run = RunLineloc(common + " --config " + strict.string());

@@ -49,8 +49,9 @@ TEST(ConfigEnums, ReadByNameAndDumpedByName) {
 TEST(ConfigEnums, BadNameNamesFileLineAndAllowedNames) {
   const auto dir = TempDir("config_enums_bad");
   LinelocConfig config;
-  Status s = config.Load(WriteFile(dir, "bad.yaml", "detector:\n  min_length_px: 3\n"
-                                                    "  undistortion: sometimes\n"));
+  Status s = config.Load(WriteFile(dir, "bad.yaml",
+                                   "detector:\n  min_length_px: 3\n"
+                                   "  undistortion: sometimes\n"));
   EXPECT_NE(s.message().find("bad.yaml:3: detector.undistortion must be one of endpoints, image, "
                              "none, not 'sometimes'"),
             std::string::npos)
