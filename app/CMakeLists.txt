@@ -3,8 +3,12 @@
 file(GLOB_RECURSE LINELOC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 lineloc_add_library(lineloc_app
   SOURCES ${LINELOC_APP_SOURCES}
-  PUBLIC_DEPS lineloc_core lineloc_render
+  PUBLIC_DEPS lineloc_core lineloc_render nlohmann_json::nlohmann_json
   PRIVATE_DEPS CLI11::CLI11 PkgConfig::LINELOC_IMGUI)
+if(LINELOC_WITH_ROSBAG)
+  # Bags for --bag / --prior-topic (app/src/frame_images.cpp) and `lineloc info X.bag`.
+  target_link_libraries(lineloc_app PUBLIC lineloc_bag)
+endif()
 
 # Each subcommand lives in its own file under commands/ and registers itself; they are compiled
 # into the executable (not a static library) so the registrations are never dropped.

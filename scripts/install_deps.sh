@@ -12,6 +12,7 @@ PACKAGES=(
   xvfb xauth xdotool imagemagick x11-apps
   clang-14 libclang-rt-14-dev clang-format
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
+  librcpputils-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
 )
 

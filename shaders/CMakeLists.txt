@@ -14,5 +14,6 @@ add_custom_command(
   COMMENT "Embedding shaders"
   VERBATIM)
 add_library(lineloc_shaders STATIC ${LINELOC_SHADERS_CPP})
-target_include_directories(lineloc_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(lineloc_shaders
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 set_target_properties(lineloc_shaders PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -28,3 +28,17 @@ if(LINELOC_RENDER_TESTS)
     LINELOC_XVFB_RUN="${LINELOC_XVFB_RUN}")
   target_link_libraries(lineloc_render_tests PRIVATE lineloc_shaders PkgConfig::LINELOC_IMGUI)
 endif()
+
+# The installed CMake package, used by a project outside the tree (tests/consumer).
+add_test(NAME consumer_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
+          -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+          "-DLAUNCHER=${CCACHE_PROGRAM}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(consumer_package PROPERTIES LABELS package TIMEOUT 300)
+
+# ROS 1 bags (lineloc_bag), when built.
+if(LINELOC_WITH_ROSBAG)
+  file(GLOB LINELOC_BAG_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bag/*_test.cpp)
+  lineloc_add_test(lineloc_bag_tests SOURCES ${LINELOC_BAG_TESTS} DEPS lineloc_bag LABELS bag)
+endif()

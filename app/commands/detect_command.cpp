@@ -2,6 +2,7 @@
 // undistorted pixels (`x1 y1 x2 y2` per line, the layout `lineloc track --lines` reads), with
 // optional overlay PNGs of the lines drawn on the raw images.
 #include "lineloc/app/command.h"
+#include "lineloc/app/frame_images.h"
 #include "lineloc/core/config.h"
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/detection/line_detector.h"
@@ -9,6 +10,7 @@
 #include "lineloc/core/sensor_yaml.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -19,24 +21,61 @@ namespace {
 namespace fs = std::filesystem;
 
 struct DetectArgs {
-  std::string image, dataset, camera, config, detector, undistortion, out, overlay;
+  std::string image, dataset, camera, config, detector, undistortion, out, overlay, json;
+  std::string bag, image_topic = "/cam0/image_raw";
 };
 
-// The lines of one image: detection, then the files asked for. `name` is the output stem.
-core::Status ProcessImage(const fs::path& image_path, const std::string& name,
-                          const core::Camera* camera, core::LineDetector* detector,
-                          const DetectArgs& args, core::DetectionSummary* summary,
-                          std::vector<core::Segment2d>* lines) {
-  core::GrayImage image;
-  LINELOC_RETURN_IF_ERROR(core::ReadGrayImage(image_path, &image));
+// Sums over the frames of a run: printed, and written by --json (field names: docs/json.md).
+struct DetectTotals {
+  int frames = 0, raw_segments = 0, after_merge = 0, after_length = 0, final_segments = 0;
+  double detect_ms = 0.0, postprocess_ms = 0.0;
+
+  void Add(const core::DetectionSummary& s) {
+    ++frames;
+    raw_segments += s.raw_segments;
+    after_merge += s.after_merge;
+    after_length += s.after_length;
+    final_segments += s.final_segments;
+    detect_ms += s.detect_ms;
+    postprocess_ms += s.postprocess_ms;
+  }
+  double PerFrame(double total) const { return frames ? total / frames : 0.0; }
+};
+
+core::Status WriteDetectJson(const DetectArgs& args, const core::LineDetectorOptions& options,
+                             const DetectTotals& t) {
+  if (args.json.empty()) return core::Status::Ok();
+  const nlohmann::ordered_json json = {{"input", !args.image.empty()     ? args.image
+                                                 : !args.dataset.empty() ? args.dataset
+                                                                         : args.bag},
+                                       {"detector", options.detector},
+                                       {"undistortion", options.undistortion},
+                                       {"frames", t.frames},
+                                       {"lines_per_frame", t.PerFrame(t.final_segments)},
+                                       {"ms_per_frame", t.PerFrame(t.detect_ms + t.postprocess_ms)},
+                                       {"detect_ms_per_frame", t.PerFrame(t.detect_ms)},
+                                       {"postprocess_ms_per_frame", t.PerFrame(t.postprocess_ms)},
+                                       {"raw_segments", t.raw_segments},
+                                       {"after_merge", t.after_merge},
+                                       {"after_length", t.after_length},
+                                       {"final_segments", t.final_segments}};
+  return core::WriteFileAtomic(args.json, json.dump(2) + "\n");
+}
+
+// The lines of one image: detection, then the files asked for. `name` is the output stem,
+// `source` names the image in messages.
+core::Status ProcessImage(const core::GrayImage& image, const std::string& source,
+                          const std::string& name, const core::Camera* camera,
+                          core::LineDetector* detector, const DetectArgs& args,
+                          core::DetectionSummary* summary, std::vector<core::Segment2d>* lines) {
   if (camera && (image.width != camera->width || image.height != camera->height)) {
     return core::Status::InvalidArgument(
-        image_path.string() + ": image is " + std::to_string(image.width) + "x" +
-        std::to_string(image.height) + " but the camera expects " + std::to_string(camera->width) +
-        "x" + std::to_string(camera->height));
+        source + ": image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+        " but the camera expects " + std::to_string(camera->width) + "x" +
+        std::to_string(camera->height));
   }
   LINELOC_RETURN_IF_ERROR(
-      detector->Detect(image.View(), lines, summary).WithContext(image_path.string() + ": "));
+      detector->Detect(image.View(), lines, summary).WithContext(source + ": "));
   if (!args.out.empty()) {
     LINELOC_RETURN_IF_ERROR(core::WriteLines2d(fs::path(args.out) / (name + ".txt"), *lines));
   }
@@ -92,11 +131,19 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
   if (!status.ok()) return ReportError(status.message());
   core::DetectionSummary summary;
   std::vector<core::Segment2d> lines;
-  status = ProcessImage(args.image, fs::path(args.image).stem().string(), camera, detector.get(),
-                        args, &summary, &lines);
+  core::GrayImage image;
+  status = core::ReadGrayImage(args.image, &image);
+  if (status.ok()) {
+    status = ProcessImage(image, args.image, fs::path(args.image).stem().string(), camera,
+                          detector.get(), args, &summary, &lines);
+  }
   if (!status.ok()) return ReportError(status.message());
   std::printf("%s: %s (%s)\n", args.image.c_str(), summary.BriefReport().c_str(),
               options.detector.c_str());
+  DetectTotals totals;
+  totals.Add(summary);
+  status = WriteDetectJson(args, options, totals);
+  if (!status.ok()) return ReportError(status.message());
   if (args.out.empty()) {
     for (const core::Segment2d& s : lines) {
       std::printf("%.3f %.3f %.3f %.3f\n", s.p1.x(), s.p1.y(), s.p2.x(), s.p2.y());
@@ -105,38 +152,58 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
   return kExitOk;
 }
 
+// The frames of --dataset (its image files) or of --bag (its --image-topic).
+core::Status LoadFrames(const DetectArgs& args, core::Dataset* dataset,
+                        std::shared_ptr<const FrameImages>* images) {
+  if (!args.dataset.empty()) {
+    LINELOC_RETURN_IF_ERROR(core::LoadDataset(args.dataset, dataset));
+    *images = MakeFolderImages(dataset->frames);
+  } else if (args.camera.empty()) {
+    return core::Status::InvalidArgument("--bag " + args.bag +
+                                         ": give the camera with --camera FILE (sensor.yaml)");
+  } else {
+    LINELOC_RETURN_IF_ERROR(OpenBagImages(args.bag, args.image_topic, &dataset->frames, images));
+  }
+  if (!args.camera.empty()) {
+    LINELOC_RETURN_IF_ERROR(core::ReadCameraCalibration(args.camera, &dataset->calibration));
+  }
+  return core::Status::Ok();
+}
+
 int RunOnDataset(const DetectArgs& args, const core::LineDetectorOptions& options) {
   core::Dataset dataset;
-  core::Status status = core::LoadDataset(args.dataset, &dataset);
+  std::shared_ptr<const FrameImages> images;
+  core::Status status = LoadFrames(args, &dataset, &images);
   if (!status.ok()) return ReportError(status.message());
-  if (!args.camera.empty()) {
-    status = core::ReadCameraCalibration(args.camera, &dataset.calibration);
-    if (!status.ok()) return ReportError(status.message());
-  }
+  const std::string input = args.dataset.empty() ? args.bag : args.dataset;
   const core::Camera* camera = &dataset.camera();
   std::unique_ptr<core::LineDetector> detector;
   status = core::LineDetector::Create(options, camera, &detector);
   if (status.ok()) status = MakeOutputFolders(args);
   if (!status.ok()) return ReportError(status.message());
-  int frames = 0;
-  double total_lines = 0.0, total_ms = 0.0;
-  for (const core::DatasetFrame& frame : dataset.frames) {
-    if (frame.image_path.empty()) {
-      return ReportError(args.dataset + ": frame " + std::to_string(frame.timestamp_ns) +
+  DetectTotals totals;
+  for (size_t k = 0; k < dataset.frames.size(); ++k) {
+    const core::DatasetFrame& frame = dataset.frames[k];
+    if (!images->Has(k)) {
+      return ReportError(input + ": frame " + std::to_string(frame.timestamp_ns) +
                          " has no image (a simulated sequence?)");
     }
     core::DetectionSummary summary;
     std::vector<core::Segment2d> lines;
-    status = ProcessImage(frame.image_path, std::to_string(frame.timestamp_ns), camera,
-                          detector.get(), args, &summary, &lines);
+    core::GrayImage image;
+    status = images->Read(k, &image);
+    if (status.ok()) {
+      status = ProcessImage(image, images->Describe(k), std::to_string(frame.timestamp_ns), camera,
+                            detector.get(), args, &summary, &lines);
+    }
     if (!status.ok()) return ReportError(status.message());
-    ++frames;
-    total_lines += static_cast<double>(lines.size());
-    total_ms += summary.detect_ms + summary.postprocess_ms;
+    totals.Add(summary);
   }
-  std::printf("%s: %d frames, %.1f lines per frame, %.2f ms per frame (%s)\n", args.dataset.c_str(),
-              frames, frames ? total_lines / frames : 0.0, frames ? total_ms / frames : 0.0,
-              options.detector.c_str());
+  std::printf("%s: %d frames, %.1f lines per frame, %.2f ms per frame (%s)\n", input.c_str(),
+              totals.frames, totals.PerFrame(totals.final_segments),
+              totals.PerFrame(totals.detect_ms + totals.postprocess_ms), options.detector.c_str());
+  status = WriteDetectJson(args, options, totals);
+  if (!status.ok()) return ReportError(status.message());
   return kExitOk;
 }
 
@@ -144,7 +211,12 @@ std::function<int()> SetupDetect(CLI::App* sub) {
   auto args = std::make_shared<DetectArgs>();
   auto* image = sub->add_option("--image", args->image, "one image file");
   auto* dataset = sub->add_option("--dataset", args->dataset, "a dataset folder (EuRoC ASL)");
+  auto* bag = sub->add_option("--bag", args->bag, "a ROS 1 bag (its --image-topic; give --camera)");
+  sub->add_option("--image-topic", args->image_topic, "image topic of --bag")
+      ->capture_default_str();
   image->excludes(dataset);
+  image->excludes(bag);
+  dataset->excludes(bag);
   sub->add_option("--detector", args->detector, "fld (default) | edlines | lsd | edgedrawing");
   sub->add_option("--camera", args->camera,
                   "camera file (Kalibr or paper sensor.yaml) to undistort with; a dataset's own "
@@ -155,9 +227,11 @@ std::function<int()> SetupDetect(CLI::App* sub) {
   sub->add_option("--out", args->out,
                   "folder for the lines: <timestamp_ns>.txt per frame, <stem>.txt for an image");
   sub->add_option("--overlay", args->overlay, "folder for PNGs with the lines on the raw images");
+  sub->add_option("--json", args->json, "write the run's summary as JSON here (docs/json.md)");
   return [args] {
-    if (args->image.empty() == args->dataset.empty()) {
-      return ReportError("lineloc detect: give --image FILE or --dataset DIR");
+    const int inputs = !args->image.empty() + !args->dataset.empty() + !args->bag.empty();
+    if (inputs != 1) {
+      return ReportError("lineloc detect: give --image FILE, --dataset DIR or --bag FILE.bag");
     }
     core::LineDetectorOptions options;
     const core::Status status = LoadOptions(*args, &options);

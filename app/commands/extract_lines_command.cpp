@@ -6,6 +6,7 @@
 #include "lineloc/core/io.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <memory>
@@ -15,7 +16,7 @@ namespace lineloc::app {
 namespace {
 
 struct ExtractArgs {
-  std::string cloud, out, config;
+  std::string cloud, out, config, json;
   std::optional<double> voxel_size_m;
   std::optional<double> min_length_m;
   std::optional<int> threads;
@@ -69,6 +70,32 @@ void PrintSummary(const core::LineExtractionSummary& summary, const std::string&
               summary.TotalCpuSeconds());
 }
 
+// --json: the summary's fields by name (docs/json.md).
+core::Status WriteSummaryJson(const ExtractArgs& args, const core::LineExtractionSummary& summary) {
+  nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+  for (const auto& stage : summary.stages) {
+    stages.push_back(
+        {{"name", stage.name}, {"seconds", stage.seconds}, {"cpu_seconds", stage.cpu_seconds}});
+  }
+  const nlohmann::ordered_json json = {
+      {"cloud", args.cloud},
+      {"out", args.out},
+      {"points_in", summary.points_in},
+      {"points_dropped_nonfinite", summary.points_dropped_nonfinite},
+      {"voxels", summary.voxels},
+      {"voxels_in_planes", summary.voxels_in_planes},
+      {"planes", summary.planes},
+      {"contour_segments", summary.contour_segments},
+      {"intersection_segments", summary.intersection_segments},
+      {"segments_out", summary.segments_out},
+      {"extent_m", summary.extent_m},
+      {"seconds", summary.TotalSeconds()},
+      {"cpu_seconds", summary.TotalCpuSeconds()},
+      {"stages", stages},
+      {"warnings", summary.warnings}};
+  return core::WriteFileAtomic(args.json, json.dump(2) + "\n");
+}
+
 int RunExtractLines(const ExtractArgs& args) {
   core::LineExtractionOptions options;
   core::Status status = ResolveOptions(args, &options);
@@ -94,6 +121,10 @@ int RunExtractLines(const ExtractArgs& args) {
   status = core::WriteLineMap(args.out, lines);
   if (!status.ok()) return ReportError(status.message());
   PrintSummary(summary, args.out);
+  if (!args.json.empty()) {
+    status = WriteSummaryJson(args, summary);
+    if (!status.ok()) return ReportError(status.message());
+  }
   return kExitOk;
 }
 
@@ -112,6 +143,7 @@ std::function<int()> SetupExtractLines(CLI::App* sub) {
   sub->add_flag("--no-intersections", args->no_intersections,
                 "contour lines only (no plane-plane intersection lines)");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
+  sub->add_option("--json", args->json, "write the summary as JSON here (docs/json.md)");
   return [args] { return RunExtractLines(*args); };
 }
 

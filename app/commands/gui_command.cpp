@@ -25,10 +25,12 @@ std::filesystem::path AssetsDir() {
 }
 
 int RunGuiCommand(GuiArgs args) {
-  if (args.track.dataset.empty() != args.track.map.empty()) {
-    return ReportError("lineloc gui: give both --dataset and --map, or neither for the sample");
+  const bool sequence = !args.track.dataset.empty() || !args.track.bag.empty();
+  if (sequence == args.track.map.empty()) {
+    return ReportError(
+        "lineloc gui: give --map and --dataset (or --bag), or neither for the sample");
   }
-  if (args.track.dataset.empty()) {
+  if (!sequence) {
     const std::filesystem::path sample = AssetsDir() / "sample";
     args.track.dataset = (sample / "sequence").string();
     args.track.map = (sample / "room_lines.txt").string();

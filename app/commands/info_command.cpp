@@ -1,32 +1,54 @@
 #include "lineloc/app/command.h"
 #include "lineloc/app/describe.h"
+#include "lineloc/core/io.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 
 namespace lineloc::app {
 namespace {
 
-std::function<int()> SetupInfo(CLI::App* sub) {
-  auto files = std::make_shared<std::vector<std::string>>();
-  sub->add_option("files", *files,
-                  "line maps, 2D line files, trajectories (TUM / EuRoC csv), dataset folders, "
-                  "camera files or lineloc configs")
-      ->required();
-  return [files] {
-    int code = kExitOk;
-    for (const std::string& file : *files) {
-      std::string text;
-      const core::Status status = DescribePath(file, &text);
-      if (!status.ok()) {
-        code = ReportError(status.message());
-        continue;
-      }
+struct InfoArgs {
+  std::vector<std::string> files;
+  std::string json_path;
+};
+
+// --json: {"files": [{"path": ..., "kind": ..., ...} or {"path": ..., "error": ...}]}.
+int RunInfo(const InfoArgs& args) {
+  int code = kExitOk;
+  nlohmann::ordered_json report = {{"files", nlohmann::ordered_json::array()}};
+  for (const std::string& file : args.files) {
+    std::string text;
+    nlohmann::ordered_json fields;
+    const core::Status status = DescribePath(file, &text, &fields);
+    nlohmann::ordered_json entry = {{"path", file}};
+    if (!status.ok()) {
+      code = ReportError(status.message());
+      entry["error"] = status.message();
+    } else {
       std::printf("%s: %s", file.c_str(), text.c_str());
+      entry.update(fields);
     }
-    return code;
-  };
+    report["files"].push_back(std::move(entry));
+  }
+  if (!args.json_path.empty()) {
+    const core::Status status = core::WriteFileAtomic(args.json_path, report.dump(2) + "\n");
+    if (!status.ok()) return ReportError(status.message());
+  }
+  return code;
+}
+
+std::function<int()> SetupInfo(CLI::App* sub) {
+  auto args = std::make_shared<InfoArgs>();
+  sub->add_option("files", args->files,
+                  "line maps, 2D line files, trajectories (TUM / EuRoC csv / KITTI), dataset "
+                  "folders, camera files or lineloc configs")
+      ->required();
+  sub->add_option("--json", args->json_path,
+                  "also write the facts as JSON here (fields: docs/json.md)");
+  return [args] { return RunInfo(*args); };
 }
 
 const bool kRegistered = RegisterCommand(

@@ -6,6 +6,7 @@
 #include "lineloc/core/tracking/tracker.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <chrono>
@@ -116,27 +117,74 @@ double TranslationRmse(const TrackInputs& inputs, const std::vector<FrameStats>&
   return *n > 0 ? std::sqrt(sum / *n) : -1.0;
 }
 
-void PrintSummary(const TrackInputs& inputs, const std::vector<FrameStats>& stats) {
-  int fallbacks = 0, few = 0, jumps = 0;
+// The numbers of a run: printed, and written by --json (field names: docs/json.md).
+struct TrackSummary {
+  int frames = 0, fallbacks = 0, fallbacks_too_few = 0, fallbacks_jump = 0;
+  double ms_per_frame = 0.0;
+  double rmse_m = -1.0;  // -1: no ground truth
+  int rmse_frames = 0;
+};
+
+TrackSummary Summarise(const TrackInputs& inputs, const std::vector<FrameStats>& stats) {
+  TrackSummary summary;
+  summary.frames = static_cast<int>(stats.size());
   double total_ms = 0.0;
   for (const FrameStats& f : stats) {
     total_ms += f.time_ms;
     if (!f.result.fallback) continue;
-    ++fallbacks;
-    few += f.result.fallback_reason.rfind("too few", 0) == 0;
-    jumps += f.result.fallback_reason.rfind("jump", 0) == 0;
+    ++summary.fallbacks;
+    summary.fallbacks_too_few += f.result.fallback_reason.rfind("too few", 0) == 0;
+    summary.fallbacks_jump += f.result.fallback_reason.rfind("jump", 0) == 0;
   }
-  std::printf("tracked %zu frames (%s solver, start: %s, prior: %s)\n", stats.size(),
+  summary.ms_per_frame = stats.empty() ? 0.0 : total_ms / stats.size();
+  summary.rmse_m = TranslationRmse(inputs, stats, &summary.rmse_frames);
+  return summary;
+}
+
+void PrintSummary(const TrackInputs& inputs, const TrackSummary& summary) {
+  std::printf("tracked %d frames (%s solver, start: %s, prior: %s)\n", summary.frames,
               inputs.options.solver.c_str(), inputs.init_description.c_str(),
               inputs.prior ? inputs.prior_source.c_str() : "none, constant velocity");
   std::printf("  %.2f ms per frame; fallbacks %d (too few pairs %d, jump guard %d)\n",
-              stats.empty() ? 0.0 : total_ms / stats.size(), fallbacks, few, jumps);
-  int n = 0;
-  const double rmse = TranslationRmse(inputs, stats, &n);
-  if (rmse >= 0) {
-    std::printf("  translation RMSE vs ground truth (map frame, unaligned, %d frames): %.4f m\n", n,
-                rmse);
+              summary.ms_per_frame, summary.fallbacks, summary.fallbacks_too_few,
+              summary.fallbacks_jump);
+  if (summary.rmse_m >= 0) {
+    std::printf("  translation RMSE vs ground truth (map frame, unaligned, %d frames): %.4f m\n",
+                summary.rmse_frames, summary.rmse_m);
   }
+}
+
+core::Status WriteSummaryJson(const std::string& path, const TrackInputs& inputs,
+                              const TrackSummary& summary) {
+  nlohmann::ordered_json json = {
+      {"frames", summary.frames},
+      {"solver", inputs.options.solver},
+      {"start", inputs.init_description},
+      {"prior", inputs.prior ? nlohmann::ordered_json(inputs.prior_source) : nullptr},
+      {"ms_per_frame", summary.ms_per_frame},
+      {"fallbacks", summary.fallbacks},
+      {"fallbacks_too_few_pairs", summary.fallbacks_too_few},
+      {"fallbacks_jump_guard", summary.fallbacks_jump},
+      {"translation_rmse_m",
+       summary.rmse_m >= 0 ? nlohmann::ordered_json(summary.rmse_m) : nullptr},
+      {"rmse_frames", summary.rmse_frames}};
+  return core::WriteFileAtomic(path, json.dump(2) + "\n");
+}
+
+core::Status WriteTrajectoryOut(const TrackArgs& args, const TrackInputs& inputs,
+                                const std::vector<FrameStats>& stats) {
+  core::TrajectoryFormat format;
+  if (!core::ParseTrajectoryFormat(args.format, &format)) {
+    return core::Status::InvalidArgument("--format '" + args.format +
+                                         "': expected tum, euroc or kitti");
+  }
+  core::Trajectory trajectory;
+  trajectory.target_frame = "map";
+  trajectory.source_frame = "body";
+  for (size_t k = 0; k < stats.size(); ++k) {
+    trajectory.poses.push_back({inputs.frames[k].time_s, stats[k].result.map_from_body});
+  }
+  return core::WriteTrajectory(args.out, trajectory, format);
 }
 
 int RunTrack(const TrackArgs& args) {
@@ -146,17 +194,17 @@ int RunTrack(const TrackArgs& args) {
   std::vector<FrameStats> stats;
   status = TrackFrames(inputs, &stats);
   if (!status.ok()) return ReportError(status.message());
-  PrintSummary(inputs, stats);
+  const TrackSummary summary = Summarise(inputs, stats);
+  PrintSummary(inputs, summary);
   if (!args.out.empty()) {
-    core::Trajectory trajectory;
-    trajectory.target_frame = "map";
-    trajectory.source_frame = "body";
-    for (size_t k = 0; k < stats.size(); ++k) {
-      trajectory.poses.push_back({inputs.frames[k].time_s, stats[k].result.map_from_body});
-    }
-    status = core::WriteTumTrajectory(args.out, trajectory);
+    status = WriteTrajectoryOut(args, inputs, stats);
     if (!status.ok()) return ReportError(status.message());
-    std::printf("wrote %s (body in map)\n", args.out.c_str());
+    std::printf("wrote %s (body in map, %s)\n", args.out.c_str(), args.format.c_str());
+  }
+  if (!args.json.empty()) {
+    status = WriteSummaryJson(args.json, inputs, summary);
+    if (!status.ok()) return ReportError(status.message());
+    std::printf("wrote %s\n", args.json.c_str());
   }
   if (!args.stats.empty()) {
     status = WriteStats(args.stats, stats);
@@ -169,7 +217,11 @@ int RunTrack(const TrackArgs& args) {
 std::function<int()> SetupTrack(CLI::App* sub) {
   auto args = std::make_shared<TrackArgs>();
   AddTrackInputOptions(sub, args.get(), true);
-  sub->add_option("--out", args->out, "write the trajectory here (TUM, body in map)");
+  sub->add_option("--out", args->out, "write the trajectory here (body in map)");
+  sub->add_option("--format", args->format,
+                  "format of --out: tum (default) | euroc (csv, ns) | kitti (3x4, no stamps)")
+      ->check(CLI::IsMember({"tum", "euroc", "kitti"}));
+  sub->add_option("--json", args->json, "write the run's summary as JSON here (docs/json.md)");
   sub->add_option("--stats", args->stats, "write per-frame statistics here (CSV)");
   return [args] { return RunTrack(*args); };
 }

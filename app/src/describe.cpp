@@ -5,6 +5,10 @@
 #include "lineloc/core/io.h"
 #include "lineloc/core/sensor_yaml.h"
 
+#if LINELOC_HAVE_ROSBAG
+#include "lineloc/bag/bag.h"
+#endif
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -15,6 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using core::Status;
+using Json = nlohmann::ordered_json;
 
 std::string Format(const char* fmt, double a, double b = 0, double c = 0, double d = 0,
                    double e = 0, double f = 0) {
@@ -32,10 +37,24 @@ double Quantile(std::vector<double> v, double q) {
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
 
-std::string DescribeLineMap(const core::LineMap& map) {
+Json BoxJson(const Eigen::AlignedBox3d& box) {
+  return {{"min", {box.min().x(), box.min().y(), box.min().z()}},
+          {"max", {box.max().x(), box.max().y(), box.max().z()}}};
+}
+
+std::string DescribeLineMap(const core::LineMap& map, Json* json) {
   std::vector<double> lengths;
   for (const auto& s : map.segments) lengths.push_back(s.Length());
   const Eigen::AlignedBox3d box = map.Bounds();
+  *json = {{"kind", "line_map"},
+           {"segments", map.size()},
+           {"bounding_box_m", BoxJson(box)},
+           {"length_m",
+            {{"min", Quantile(lengths, 0)},
+             {"q1", Quantile(lengths, 0.25)},
+             {"median", Quantile(lengths, 0.5)},
+             {"q3", Quantile(lengths, 0.75)},
+             {"max", Quantile(lengths, 1.0)}}}};
   std::string t = "line map: " + std::to_string(map.size()) + " segments\n";
   t += Format("  bounding box: x [%.3f, %.3f]  y [%.3f, %.3f]  z [%.3f, %.3f] m\n", box.min().x(),
               box.max().x(), box.min().y(), box.max().y(), box.min().z(), box.max().z());
@@ -43,6 +62,17 @@ std::string DescribeLineMap(const core::LineMap& map) {
               Quantile(lengths, 0), Quantile(lengths, 0.25), Quantile(lengths, 0.5),
               Quantile(lengths, 0.75), Quantile(lengths, 1.0));
   return t;
+}
+
+Json TrajectoryJson(const core::Trajectory& traj) {
+  return {{"kind", "trajectory"},
+          {"target_frame", traj.target_frame},
+          {"source_frame", traj.source_frame},
+          {"poses", traj.size()},
+          {"start_s", traj.StartTime()},
+          {"end_s", traj.EndTime()},
+          {"duration_s", traj.Duration()},
+          {"path_length_m", traj.PathLength()}};
 }
 
 std::string DescribeTrajectory(const core::Trajectory& traj) {
@@ -54,6 +84,18 @@ std::string DescribeTrajectory(const core::Trajectory& traj) {
   return t;
 }
 
+Json CameraJson(const core::CameraCalibration& c) {
+  const core::Camera& cam = c.camera;
+  Json json = {{"model", "pinhole"}, {"distortion", core::DistortionModelName(cam.distortion)},
+               {"fx", cam.fx},       {"fy", cam.fy},
+               {"cx", cam.cx},       {"cy", cam.cy}};
+  if (c.has_image_size) {
+    json["width"] = cam.width;
+    json["height"] = cam.height;
+  }
+  return json;
+}
+
 std::string DescribeCamera(const core::CameraCalibration& c) {
   const core::Camera& cam = c.camera;
   std::string t = "  camera: pinhole " + std::string(core::DistortionModelName(cam.distortion));
@@ -62,10 +104,19 @@ std::string DescribeCamera(const core::CameraCalibration& c) {
   return t;
 }
 
-Status DescribeDataset(const fs::path& path, std::string* text) {
+Status DescribeDataset(const fs::path& path, std::string* text, Json* json) {
   core::Dataset dataset;
   LINELOC_RETURN_IF_ERROR(core::LoadDataset(path, &dataset));
   const auto& frames = dataset.frames;
+  const bool euroc = dataset.kind == core::Dataset::Kind::kEuroc;
+  *json = {{"kind", "dataset"},
+           {"layout", euroc ? "euroc" : "simulated"},
+           {"frames", frames.size()},
+           {"start_s", frames.front().time_s},
+           {"end_s", frames.back().time_s},
+           {"camera", CameraJson(dataset.calibration)}};
+  if (dataset.groundtruth) (*json)["groundtruth"] = TrajectoryJson(*dataset.groundtruth);
+  if (dataset.prior) (*json)["prior"] = TrajectoryJson(*dataset.prior);
   *text = std::string("dataset (") +
           (dataset.kind == core::Dataset::Kind::kEuroc ? "EuRoC ASL" : "lineloc simulated") +
           "): " + std::to_string(frames.size()) + " frames";
@@ -79,6 +130,38 @@ Status DescribeDataset(const fs::path& path, std::string* text) {
   if (dataset.groundtruth) *text += "  ground truth: " + DescribeTrajectory(*dataset.groundtruth);
   if (dataset.prior) *text += "  prior: " + DescribeTrajectory(*dataset.prior);
   return Status::Ok();
+}
+
+// A ROS 1 bag: its topics, types, counts and time span.
+Status DescribeBag(const fs::path& path, std::string* text, Json* json) {
+#if LINELOC_HAVE_ROSBAG
+  bag::BagInfo info;
+  LINELOC_RETURN_IF_ERROR(bag::ReadBagInfo(path, &info));
+  *json = {{"kind", "bag"},
+           {"messages", info.messages},
+           {"start_s", info.start_s},
+           {"end_s", info.end_s},
+           {"duration_s", info.end_s - info.start_s},
+           {"topics", Json::array()}};
+  *text = "ROS 1 bag: " + std::to_string(info.messages) + " messages on " +
+          std::to_string(info.topics.size()) + " topics\n" +
+          Format("  time: %.6f .. %.6f s (%.3f s)\n", info.start_s, info.end_s,
+                 info.end_s - info.start_s);
+  for (const bag::TopicInfo& t : info.topics) {
+    (*json)["topics"].push_back({{"topic", t.topic},
+                                 {"type", t.type},
+                                 {"messages", t.messages},
+                                 {"start_s", t.start_s},
+                                 {"end_s", t.end_s}});
+    *text += "  " + t.topic + "  " + t.type + "  " + std::to_string(t.messages) + " messages" +
+             Format("  %.6f .. %.6f s\n", t.start_s, t.end_s);
+  }
+  return Status::Ok();
+#else
+  return Status::Unavailable(path.string() +
+                             ": this lineloc was built without ROS bag support "
+                             "(librosbag-storage-dev; see scripts/install_deps.sh)");
+#endif
 }
 
 // Number of fields on the first data line, and whether it has commas.
@@ -102,7 +185,7 @@ void PeekFirstLine(const fs::path& path, size_t* fields, bool* commas) {
   }
 }
 
-Status DescribeYaml(const fs::path& path, std::string* text) {
+Status DescribeYaml(const fs::path& path, std::string* text, Json* json) {
   core::CameraCalibration calibration;
   std::ifstream in(path);
   const std::string head((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -111,11 +194,15 @@ Status DescribeYaml(const fs::path& path, std::string* text) {
     LINELOC_RETURN_IF_ERROR(core::ReadCameraCalibration(path, &calibration));
     *text = "camera calibration\n" + DescribeCamera(calibration);
     const Eigen::Vector3d t = calibration.body_from_cam.translation;
+    *json = {{"kind", "camera"},
+             {"camera", CameraJson(calibration)},
+             {"body_from_cam_translation_m", {t.x(), t.y(), t.z()}}};
     *text += Format("  body_from_cam translation: %.4f %.4f %.4f m\n", t.x(), t.y(), t.z());
     return Status::Ok();
   }
   core::LinelocConfig config;
   LINELOC_RETURN_IF_ERROR(config.Load(path));
+  *json = {{"kind", "config"}, {"sections", config.Sections().size()}};
   *text = "lineloc config: " + std::to_string(config.Sections().size()) +
           " sections known; file is valid\n";
   return Status::Ok();
@@ -123,31 +210,36 @@ Status DescribeYaml(const fs::path& path, std::string* text) {
 
 }  // namespace
 
-Status DescribePath(const fs::path& path, std::string* text) {
+Status DescribePath(const fs::path& path, std::string* text, Json* json) {
+  Json unused;
+  if (!json) json = &unused;
   std::error_code ec;
   if (!fs::exists(path, ec)) return Status::NotFound(path.string() + ": no such file or folder");
-  if (fs::is_directory(path, ec)) return DescribeDataset(path, text);
+  if (fs::is_directory(path, ec)) return DescribeDataset(path, text, json);
   const std::string ext = path.extension().string();
-  if (ext == ".yaml" || ext == ".yml") return DescribeYaml(path, text);
+  if (ext == ".yaml" || ext == ".yml") return DescribeYaml(path, text, json);
+  if (ext == ".bag") return DescribeBag(path, text, json);
   size_t fields = 0;
   bool commas = false;
   PeekFirstLine(path, &fields, &commas);
   if (fields == 0) return Status::ParseError(path, 0, "empty file; nothing to describe");
-  if (commas || fields == 8) {
+  if (commas || fields == 8 || fields == 12) {
     core::Trajectory traj;
     LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(path, &traj));
     *text = DescribeTrajectory(traj);
+    *json = TrajectoryJson(traj);
     return Status::Ok();
   }
   if (fields == 4) {
     std::vector<core::Segment2d> lines;
     LINELOC_RETURN_IF_ERROR(core::ReadLines2d(path, &lines));
     *text = "2D lines: " + std::to_string(lines.size()) + " segments\n";
+    *json = {{"kind", "lines_2d"}, {"segments", lines.size()}};
     return Status::Ok();
   }
   core::LineMap map;
   LINELOC_RETURN_IF_ERROR(core::ReadLineMap(path, &map));
-  *text = DescribeLineMap(map);
+  *text = DescribeLineMap(map, json);
   return Status::Ok();
 }
 

@@ -97,19 +97,36 @@ render::Image UndistortImage(const render::Image& raw, const core::Camera& camer
   return out;
 }
 
+namespace {
+core::Status CheckAndUndistort(const render::Image& raw, const std::string& name,
+                               const core::Camera& camera, render::Image* image) {
+  if (raw.width != camera.width || raw.height != camera.height) {
+    return core::Status::InvalidArgument(
+        name + ": image is " + std::to_string(raw.width) + "x" + std::to_string(raw.height) +
+        " but the camera calibration expects " + std::to_string(camera.width) + "x" +
+        std::to_string(camera.height));
+  }
+  *image = camera.distortion == core::DistortionModel::kNone ? raw : UndistortImage(raw, camera);
+  return core::Status::Ok();
+}
+}  // namespace
+
 core::Status LoadUndistortedImage(const std::filesystem::path& path, const core::Camera& camera,
                                   render::Image* image) {
   render::Image raw;
   std::string error;
   if (!render::ReadImageFile(path, &raw, &error)) return core::Status::NotFound(error);
-  if (raw.width != camera.width || raw.height != camera.height) {
-    return core::Status::InvalidArgument(
-        path.string() + ": image is " + std::to_string(raw.width) + "x" +
-        std::to_string(raw.height) + " but the camera calibration expects " +
-        std::to_string(camera.width) + "x" + std::to_string(camera.height));
-  }
-  *image = camera.distortion == core::DistortionModel::kNone ? raw : UndistortImage(raw, camera);
-  return core::Status::Ok();
+  return CheckAndUndistort(raw, path.string(), camera, image);
+}
+
+core::Status UndistortedImage(const core::GrayImage& grey, const std::string& name,
+                              const core::Camera& camera, render::Image* image) {
+  render::Image raw;
+  raw.width = grey.width;
+  raw.height = grey.height;
+  raw.channels = 1;
+  raw.pixels = grey.pixels;
+  return CheckAndUndistort(raw, name, camera, image);
 }
 
 render::Rgba TrajectoryColor(int n) {

@@ -49,14 +49,17 @@ Status CheckImages(const TrackArgs& args, TrackInputs* inputs) {
   if (!args.lines_dir.empty()) {
     return Status::InvalidArgument("give either --lines DIR or --detect, not both");
   }
-  for (const core::DatasetFrame& frame : inputs->frames) {
+  for (size_t k = 0; k < inputs->frames.size(); ++k) {
+    const core::DatasetFrame& frame = inputs->frames[k];
     std::error_code ec;
-    if (frame.image_path.empty() || !fs::is_regular_file(frame.image_path, ec)) {
+    const bool exists = inputs->images->Has(k) &&
+                        (frame.image_path.empty() || fs::is_regular_file(frame.image_path, ec));
+    if (!exists) {
       return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
                               std::to_string(frame.timestamp_ns) + "): image " +
-                              (frame.image_path.empty()
-                                   ? std::string("(none: the dataset has no images)")
-                                   : frame.image_path.string()) +
+                              (inputs->images->Has(k)
+                                   ? inputs->images->Describe(k)
+                                   : std::string("(none: the dataset has no images)")) +
                               " does not exist; --detect needs one image per frame");
     }
   }
@@ -65,20 +68,51 @@ Status CheckImages(const TrackArgs& args, TrackInputs* inputs) {
   return Status::Ok();
 }
 
+// The frames and their images: a dataset folder's, or (--bag) an image topic's, the calibration
+// then from --camera or the dataset (whose ground truth is kept).
+Status LoadSequence(const TrackArgs& args, TrackInputs* inputs) {
+  if (args.dataset.empty() && args.bag.empty()) {
+    return Status::InvalidArgument("give --dataset DIR or --bag FILE.bag (with --camera FILE)");
+  }
+  if (!args.dataset.empty()) {
+    core::DatasetLoadOptions load_options;
+    load_options.check_images_exist = false;  // tracking reads lines, not images
+    LINELOC_RETURN_IF_ERROR(core::LoadDataset(args.dataset, &inputs->dataset, load_options));
+  }
+  if (!args.camera.empty()) {
+    LINELOC_RETURN_IF_ERROR(core::ReadCameraCalibration(args.camera, &inputs->dataset.calibration));
+  }
+  if (args.bag.empty()) {
+    inputs->frames = inputs->dataset.frames;
+    inputs->images = MakeFolderImages(inputs->frames);
+    return Status::Ok();
+  }
+  if (args.dataset.empty() && args.camera.empty()) {
+    return Status::InvalidArgument(
+        "--bag " + args.bag +
+        ": a bag carries no usable calibration; give --camera FILE "
+        "(Kalibr or paper sensor.yaml), or --dataset DIR for the camera and ground truth");
+  }
+  LINELOC_RETURN_IF_ERROR(
+      OpenBagImages(args.bag, args.image_topic, &inputs->frames, &inputs->images));
+  inputs->dataset.kind = core::Dataset::Kind::kEuroc;  // a bag carries no 2D lines
+  inputs->dataset.frames = inputs->frames;
+  if (inputs->dataset.root.empty()) inputs->dataset.root = fs::path(args.bag).parent_path();
+  return Status::Ok();
+}
+
 Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
-  core::DatasetLoadOptions load_options;
-  load_options.check_images_exist = false;  // tracking reads lines, not images
-  LINELOC_RETURN_IF_ERROR(core::LoadDataset(args.dataset, &inputs->dataset, load_options));
-  inputs->frames = inputs->dataset.frames;
+  LINELOC_RETURN_IF_ERROR(LoadSequence(args, inputs));
   if (args.max_frames > 0 && static_cast<int>(inputs->frames.size()) > args.max_frames) {
     inputs->frames.resize(args.max_frames);
   }
   const bool simulated = inputs->dataset.kind == core::Dataset::Kind::kSimulated;
   if (args.detect || !args.detector.empty()) return CheckImages(args, inputs);
   if (args.lines_dir.empty() && !simulated) {
-    return Status::InvalidArgument(args.dataset +
-                                   ": an EuRoC folder carries no 2D lines; give --lines DIR with "
-                                   "<timestamp_ns>.txt per frame, or --detect");
+    return Status::InvalidArgument(
+        (args.bag.empty() ? args.dataset + ": an EuRoC folder" : args.bag + ": a bag") +
+        " carries no 2D lines; give --lines DIR with "
+        "<timestamp_ns>.txt per frame, or --detect");
   }
   for (const core::DatasetFrame& frame : inputs->frames) {
     const fs::path file =
@@ -96,9 +130,32 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
   return Status::Ok();
 }
 
-Status LoadPrior(const TrackArgs& args, TrackInputs* inputs) {
-  if (args.prior == "none") return Status::Ok();  // constant velocity, even on a simulated folder
+// --prior-topic: the prior from a bag (--prior-bag, else --bag).
+Status LoadBagPrior(const TrackArgs& args, TrackInputs* inputs) {
   if (!args.prior.empty()) {
+    return Status::InvalidArgument("give either --prior FILE or --prior-topic TOPIC, not both");
+  }
+  const std::string& bag = args.prior_bag.empty() ? args.bag : args.prior_bag;
+  if (bag.empty()) {
+    return Status::InvalidArgument("--prior-topic " + args.prior_topic +
+                                   ": give the bag with --prior-bag FILE (or --bag FILE)");
+  }
+  core::Trajectory prior;
+  LINELOC_RETURN_IF_ERROR(ReadBagTrajectory(bag, args.prior_topic, &prior));
+  inputs->prior = std::move(prior);
+  inputs->prior_source = bag + ":" + args.prior_topic;
+  return Status::Ok();
+}
+
+Status LoadPrior(const TrackArgs& args, TrackInputs* inputs) {
+  if (!args.prior_bag.empty() && args.prior_topic.empty()) {
+    return Status::InvalidArgument("--prior-bag " + args.prior_bag +
+                                   ": give the pose topic with --prior-topic TOPIC");
+  }
+  if (args.prior == "none") return Status::Ok();  // constant velocity, even on a simulated folder
+  if (!args.prior_topic.empty()) {
+    LINELOC_RETURN_IF_ERROR(LoadBagPrior(args, inputs));
+  } else if (!args.prior.empty()) {
     core::Trajectory prior;
     LINELOC_RETURN_IF_ERROR(core::ReadTrajectory(args.prior, &prior));
     inputs->prior = std::move(prior);
@@ -158,7 +215,9 @@ Status LoadInitialPose(const TrackArgs& args, TrackInputs* inputs) {
   const std::string& init = args.init;
   if (init == "gt") {
     if (!inputs->groundtruth_in_map) {
-      return Status::InvalidArgument("--init gt: " + args.dataset + " has no ground truth");
+      return Status::InvalidArgument(
+          "--init gt: " + (args.dataset.empty() ? std::string("no --dataset") : args.dataset) +
+          " has no ground truth; give --init tum:FILE or pnp:FILE");
     }
     const auto pose = PoseAt(*inputs->groundtruth_in_map, t0);
     if (!pose)
@@ -242,9 +301,9 @@ core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetec
   if (inputs.detect) {
     if (!detector) return core::Status::Internal("LoadFrameInput: --detect without a detector");
     core::GrayImage image;
-    LINELOC_RETURN_IF_ERROR(core::ReadGrayImage(frame.image_path, &image));
+    LINELOC_RETURN_IF_ERROR(inputs.images->Read(k, &image));
     LINELOC_RETURN_IF_ERROR(detector->Detect(image.View(), &input->lines)
-                                .WithContext(frame.image_path.string() + ": "));
+                                .WithContext(inputs.images->Describe(k) + ": "));
   } else {
     LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input->lines));
   }
@@ -269,13 +328,21 @@ core::Status RegisterBodyPose(const TrackInputs& inputs, const core::FrameInput&
 }
 
 void AddTrackInputOptions(CLI::App* sub, TrackArgs* args, bool required) {
-  auto* dataset = sub->add_option("--dataset", args->dataset,
-                                  "EuRoC folder (then --lines) or a `lineloc simulate` folder");
+  sub->add_option("--dataset", args->dataset,
+                  "EuRoC folder (then --lines) or a `lineloc simulate` folder");
   auto* map = sub->add_option("--map", args->map, "line map (line_3d.txt)");
-  if (required) {
-    dataset->required();
-    map->required();
-  }
+  if (required) map->required();  // and --dataset or --bag, checked when loading
+  sub->add_option("--bag", args->bag,
+                  "ROS 1 bag: the frames are --image-topic's images (mono8, bgr8, rgb8, mono16 or "
+                  "compressed), stamped by their header; give --camera (or --dataset)");
+  sub->add_option("--image-topic", args->image_topic, "image topic of --bag")
+      ->capture_default_str();
+  sub->add_option("--prior-bag", args->prior_bag, "bag of --prior-topic (default: --bag)");
+  sub->add_option("--prior-topic", args->prior_topic,
+                  "VIO prior from a bag topic: nav_msgs/Odometry or geometry_msgs/PoseStamped "
+                  "(e.g. /vins_estimator/odometry), interpolated at the frame stamps");
+  sub->add_option("--camera", args->camera,
+                  "camera file (Kalibr or paper sensor.yaml); overrides the dataset's");
   sub->add_option("--prior", args->prior,
                   "VIO poses of the body (TUM or EuRoC csv, its own frame: only relative motion "
                   "is used); default: the dataset's prior.tum; `none` (or no prior at all): "

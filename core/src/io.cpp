@@ -2,9 +2,11 @@
 
 #include "text_parse.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 namespace lineloc::core {
 namespace {
@@ -170,6 +172,11 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
   trajectory->poses.clear();
   trajectory->target_frame = "world";
   trajectory->source_frame = "body";
+  {
+    std::ifstream head(path);
+    std::string first;
+    if (std::getline(head, first) && first.rfind('#', 0) == 0) ParseFrameHeader(first, trajectory);
+  }
   std::string line;
   std::vector<double> v;
   while (reader.Next(&line)) {
@@ -192,18 +199,112 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
   return Status::Ok();
 }
 
+Status WriteEurocTrajectory(const std::filesystem::path& path, const Trajectory& trajectory) {
+  std::string out = "# " + trajectory.source_frame + " in " + trajectory.target_frame + "\n" +
+                    "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],"
+                    "q_RS_y [],q_RS_z []\n";
+  char buffer[256];
+  for (const StampedPose& p : trajectory.poses) {
+    const Eigen::Quaterniond& q = p.pose.rotation;
+    const Eigen::Vector3d& t = p.pose.translation;
+    std::snprintf(buffer, sizeof(buffer), "%lld,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n",
+                  static_cast<long long>(std::llround(p.time_s * 1e9)), t.x(), t.y(), t.z(), q.w(),
+                  q.x(), q.y(), q.z());
+    out += buffer;
+  }
+  return WriteFileAtomic(path, out);
+}
+
+Status ReadKittiTrajectory(const std::filesystem::path& path, Trajectory* trajectory) {
+  LineReader reader(path);
+  LINELOC_RETURN_IF_ERROR(reader.Open());
+  trajectory->poses.clear();
+  std::string line;
+  std::vector<double> v;
+  while (reader.Next(&line)) {
+    LINELOC_RETURN_IF_ERROR(ParseNumbers(reader, line, 12, 12, &v));
+    Eigen::Matrix3d r;
+    r << v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10];
+    const double error = (r.transpose() * r - Eigen::Matrix3d::Identity()).norm();
+    if (error > 1e-4 || r.determinant() < 0) {
+      return reader.Error("the 3x4 matrix's left 3x3 block is not a rotation (|R^T R - I| = " +
+                          FormatDouble(error, 3) + "); expected KITTI `r11 r12 r13 tx r21 ... tz`");
+    }
+    const double t = static_cast<double>(trajectory->poses.size());
+    trajectory->poses.push_back(
+        {t, Rigid3d(Eigen::Quaterniond(r).normalized(), Eigen::Vector3d(v[3], v[7], v[11]))});
+  }
+  if (trajectory->poses.empty()) {
+    return Status::ParseError(path, 0, "no poses; expected 12 numbers (KITTI 3x4) per line");
+  }
+  return Status::Ok();
+}
+
+Status WriteKittiTrajectory(const std::filesystem::path& path, const Trajectory& trajectory) {
+  std::string out;
+  for (const StampedPose& p : trajectory.poses) {
+    const Eigen::Matrix3d r = p.pose.rotation.toRotationMatrix();
+    const Eigen::Vector3d& t = p.pose.translation;
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) out += FormatDouble(r(row, col), 12) + " ";
+      out += FormatDouble(t[row], 12) + (row < 2 ? " " : "\n");
+    }
+  }
+  return WriteFileAtomic(path, out);
+}
+
+namespace {
+constexpr std::pair<TrajectoryFormat, const char*> kTrajectoryFormatNames[] = {
+    {TrajectoryFormat::kTum, "tum"},
+    {TrajectoryFormat::kEuroc, "euroc"},
+    {TrajectoryFormat::kKitti, "kitti"}};
+}  // namespace
+
+const char* TrajectoryFormatName(TrajectoryFormat format) {
+  for (const auto& [value, name] : kTrajectoryFormatNames) {
+    if (value == format) return name;
+  }
+  return "?";
+}
+
+bool ParseTrajectoryFormat(const std::string& name, TrajectoryFormat* format) {
+  for (const auto& [value, known] : kTrajectoryFormatNames) {
+    if (name == known) {
+      *format = value;
+      return true;
+    }
+  }
+  return false;
+}
+
+Status WriteTrajectory(const std::filesystem::path& path, const Trajectory& trajectory,
+                       TrajectoryFormat format) {
+  switch (format) {
+    case TrajectoryFormat::kEuroc:
+      return WriteEurocTrajectory(path, trajectory);
+    case TrajectoryFormat::kKitti:
+      return WriteKittiTrajectory(path, trajectory);
+    case TrajectoryFormat::kTum:
+      break;
+  }
+  return WriteTumTrajectory(path, trajectory);
+}
+
 Status ReadTrajectory(const std::filesystem::path& path, Trajectory* trajectory) {
   LineReader reader(path);
   LINELOC_RETURN_IF_ERROR(reader.Open());
   std::string line;
   if (!reader.Next(&line)) {
-    return Status::ParseError(path, 0, "empty file; expected a TUM or EuRoC trajectory");
+    return Status::ParseError(path, 0, "empty file; expected a TUM, EuRoC or KITTI trajectory");
   }
   const auto fields = internal::SplitFields(line);
   long long stamp = 0;
-  const bool euroc = line.find(',') != std::string::npos && !fields.empty() &&
-                     internal::ParseInt64(fields[0], &stamp) && stamp > 100000000000LL;
-  return euroc ? ReadEurocGroundTruth(path, trajectory) : ReadTumTrajectory(path, trajectory);
+  const bool comma = line.find(',') != std::string::npos;
+  const bool euroc =
+      comma && !fields.empty() && internal::ParseInt64(fields[0], &stamp) && stamp > 100000000000LL;
+  if (euroc) return ReadEurocGroundTruth(path, trajectory);
+  if (!comma && fields.size() == 12) return ReadKittiTrajectory(path, trajectory);
+  return ReadTumTrajectory(path, trajectory);
 }
 
 }  // namespace lineloc::core

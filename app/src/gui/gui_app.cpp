@@ -142,10 +142,22 @@ void GuiApp::LoadFrameImage(int k) {
   if (k == frame_image_index_) return;
   frame_image_index_ = k;
   frame_image_ = render::Image();
-  const auto& frames = session_.inputs().frames;
-  if (k < 0 || k >= static_cast<int>(frames.size()) || frames[k].image_path.empty()) return;
-  const core::Status status =
-      LoadUndistortedImage(frames[k].image_path, session_.inputs().dataset.camera(), &frame_image_);
+  const TrackInputs& inputs = session_.inputs();
+  if (k < 0 || k >= static_cast<int>(inputs.frames.size()) || !inputs.images ||
+      !inputs.images->Has(k)) {
+    return;
+  }
+  const core::Camera& camera = inputs.dataset.camera();
+  core::Status status;
+  if (!inputs.frames[k].image_path.empty()) {  // a file: keep its colours
+    status = LoadUndistortedImage(inputs.frames[k].image_path, camera, &frame_image_);
+  } else {  // a bag message
+    core::GrayImage grey;
+    status = inputs.images->Read(k, &grey);
+    if (status.ok()) {
+      status = UndistortedImage(grey, inputs.images->Describe(k), camera, &frame_image_);
+    }
+  }
   if (!status.ok()) panel_.message = status.message();
 }
 

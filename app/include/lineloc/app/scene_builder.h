@@ -4,6 +4,7 @@
 // world frame. Used by `lineloc render` and the GUI.
 
 #include "lineloc/core/camera.h"
+#include "lineloc/core/detection/line_detector.h"
 #include "lineloc/core/lines.h"
 #include "lineloc/core/rigid3.h"
 #include "lineloc/core/status.h"
@@ -44,6 +45,9 @@ render::Image UndistortImage(const render::Image& raw, const core::Camera& camer
 // Reads an image file (PNG, JPEG...) and undistorts it; the message names the file.
 [[nodiscard]] core::Status LoadUndistortedImage(const std::filesystem::path& path,
                                                 const core::Camera& camera, render::Image* image);
+// The same for a grey image in memory (a bag's frame); `name` names it in the message.
+[[nodiscard]] core::Status UndistortedImage(const core::GrayImage& grey, const std::string& name,
+                                            const core::Camera& camera, render::Image* image);
 
 // A map scene: grid sized to the map, the line map, trajectories (distinct colours), and
 // optional frustums; `view` is framed on the map's bounds.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "lineloc/app/frame_images.h"
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/detection/line_detector.h"
 #include "lineloc/core/lines.h"
@@ -22,7 +23,12 @@ namespace lineloc::app {
 
 // The command line of `lineloc track`.
 struct TrackArgs {
-  std::string dataset;      // EuRoC folder or a `lineloc simulate` folder
+  std::string dataset;  // EuRoC folder or a `lineloc simulate` folder
+  std::string bag;      // ROS 1 bag: the frames are --image-topic's messages
+  std::string image_topic = "/cam0/image_raw";
+  std::string prior_bag;    // the bag of --prior-topic (default: --bag)
+  std::string prior_topic;  // nav_msgs/Odometry or geometry_msgs/PoseStamped: the VIO prior
+  std::string camera;       // camera file (Kalibr or paper sensor.yaml); needed with --bag alone
   std::string map;          // line_3d.txt
   std::string prior;        // TUM, VIO body poses in the VIO frame; default: the dataset's prior;
                             // "none": constant velocity
@@ -34,6 +40,8 @@ struct TrackArgs {
   std::string bias;         // paper sensor_original.yaml: EuRoC ground-truth world -> map
   std::string solver;       // overrides tracker.solver when set
   std::string out, stats;
+  std::string format = "tum";   // of --out: tum | euroc | kitti
+  std::string json;             // --json: the run's summary
   int max_frames = 0;           // 0 = all
   bool register_first = false;  // widen the start: register frame 0 (RegisterFrame) from --init
 };
@@ -45,6 +53,7 @@ struct TrackInputs {
   std::filesystem::path map_path;
   core::TrackerOptions options;
   std::vector<core::DatasetFrame> frames;         // the frames to track (max_frames applied)
+  std::shared_ptr<const FrameImages> images;      // frame k's image: dataset files or a bag
   std::vector<std::filesystem::path> line_files;  // one per frame, unless detect
   bool detect = false;                            // lines from the images instead
   core::LineDetectorOptions detector_options;

@@ -32,7 +32,27 @@ Status WriteTumTrajectory(const std::filesystem::path& path, const Trajectory& t
 // `timestamp[ns], px, py, pz, qw, qx, qy, qz, ...` (>= 8 columns). Result: body in world.
 Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* trajectory);
 
-// Either of the above, chosen by content: commas and nanosecond stamps mean EuRoC csv.
+// EuRoC csv written the way evo's `evo_traj euroc` reads it: a `# <source> in <target>` line, the
+// EuRoC column header `#timestamp [ns],p_RS_R_x [m],...,q_RS_z []`, then
+// `timestamp_ns,px,py,pz,qw,qx,qy,qz` per pose. Read back by ReadEurocGroundTruth (frames kept).
+Status WriteEurocTrajectory(const std::filesystem::path& path, const Trajectory& trajectory);
+
+// KITTI odometry poses: 12 numbers per line, the row-major 3x4 matrix [R | t] of
+// target_from_source, no timestamps and no header (what evo's `evo_traj kitti` reads). Reading
+// stamps pose i with time i seconds (KITTI keeps times in a separate file); R must be a rotation
+// (|R^T R - I| < 1e-4).
+Status ReadKittiTrajectory(const std::filesystem::path& path, Trajectory* trajectory);
+Status WriteKittiTrajectory(const std::filesystem::path& path, const Trajectory& trajectory);
+
+// Trajectory file formats, by name: "tum", "euroc", "kitti".
+enum class TrajectoryFormat { kTum, kEuroc, kKitti };
+const char* TrajectoryFormatName(TrajectoryFormat format);
+bool ParseTrajectoryFormat(const std::string& name, TrajectoryFormat* format);
+Status WriteTrajectory(const std::filesystem::path& path, const Trajectory& trajectory,
+                       TrajectoryFormat format);
+
+// Any of the above, chosen by content: commas and nanosecond stamps mean EuRoC csv, 12 numbers
+// per line KITTI, else TUM.
 Status ReadTrajectory(const std::filesystem::path& path, Trajectory* trajectory);
 
 // Atomic text write: `path.tmp` then rename.
