@@ -20,14 +20,11 @@ bool RegisterCommand(CommandSpec spec) {
   std::vector<CommandSpec>& registry = Registry();
   auto it = std::find_if(registry.begin(), registry.end(),
                          [&](const CommandSpec& c) { return c.name == spec.name; });
-  if (it == registry.end()) {
-    registry.push_back(std::move(spec));
-  } else if (it->planned) {
-    *it = std::move(spec);
-  } else if (!spec.planned) {
+  if (it != registry.end()) {
     std::fprintf(stderr, "lineloc: command '%s' registered twice\n", spec.name.c_str());
     std::abort();
   }
+  registry.push_back(std::move(spec));
   return true;
 }
 

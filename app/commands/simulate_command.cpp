@@ -1,6 +1,7 @@
 // `lineloc simulate`: a tracking problem from a real line map and a real ground truth
 // (BENCHMARKS.md A): per-frame 2D lines, VIO prior, ground truth in the map frame.
 #include "lineloc/app/command.h"
+#include "lineloc/app/option_flags.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/simulation/simulation.h"
 
@@ -11,27 +12,6 @@
 
 namespace lineloc::app {
 namespace {
-
-// One `--kebab-case` flag per SimulationOptions field, documented by the field's doc string.
-class FlagAdder final : public core::FieldVisitor {
- public:
-  explicit FlagAdder(CLI::App* app) : app_(app) {}
-  void Field(const char* name, double* value, const char* doc) override { Add(name, value, doc); }
-  void Field(const char* name, int* value, const char* doc) override { Add(name, value, doc); }
-  void Field(const char* name, bool* value, const char* doc) override { Add(name, value, doc); }
-  void Field(const char* name, std::string* value, const char* doc) override {
-    Add(name, value, doc);
-  }
-
- private:
-  template <typename T>
-  void Add(const char* name, T* value, const char* doc) {
-    std::string flag = std::string("--") + name;
-    for (char& c : flag) c = c == '_' ? '-' : c;
-    app_->add_option(flag, *value, doc)->capture_default_str();
-  }
-  CLI::App* app_;
-};
 
 struct SimulateArgs {
   core::SimulationSources sources;

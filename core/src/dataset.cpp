@@ -67,6 +67,16 @@ Status LoadEuroc(const fs::path& mav0, Dataset* dataset, const DatasetLoadOption
   return Status::Ok();
 }
 
+// A VIO prior beside the EuRoC folder (`lineloc synth` writes DIR/prior.tum, body in map).
+Status LoadPriorBeside(const fs::path& root, Dataset* dataset) {
+  std::error_code ec;
+  if (!fs::exists(root / "prior.tum", ec)) return Status::Ok();
+  Trajectory trajectory;
+  LINELOC_RETURN_IF_ERROR(ReadTumTrajectory(root / "prior.tum", &trajectory));
+  dataset->prior = std::move(trajectory);
+  return Status::Ok();
+}
+
 Status LoadSimulated(const fs::path& dir, Dataset* dataset, const DatasetLoadOptions& options) {
   dataset->kind = Dataset::Kind::kSimulated;
   LINELOC_RETURN_IF_ERROR(ReadCameraCalibration(dir / "camera.yaml", &dataset->calibration));
@@ -97,7 +107,10 @@ Status LoadDataset(const fs::path& path, Dataset* dataset, const DatasetLoadOpti
   }
   *dataset = Dataset();
   dataset->root = path;
-  if (const auto mav0 = FindMav0(path)) return LoadEuroc(*mav0, dataset, options);
+  if (const auto mav0 = FindMav0(path)) {
+    LINELOC_RETURN_IF_ERROR(LoadEuroc(*mav0, dataset, options));
+    return LoadPriorBeside(path, dataset);
+  }
   if (fs::exists(path / "frames.csv", ec)) return LoadSimulated(path, dataset, options);
   return Status::NotFound(path.string() +
                           ": not a dataset; expected mav0/cam0/data.csv (EuRoC) or frames.csv "

@@ -55,6 +55,12 @@ const std::vector<ProgramSpec>& BuiltinProgramSpecs() {
       {"image", "image.vert", "", "image.frag", {"u_image", "u_grey"}},
       {"splat", "splat.vert", "", "splat.frag", {"u_splat"}},
       {"imgui", "imgui.vert", "", "imgui.frag", {"u_clip_from_screen", "u_texture"}},
+      {"mesh",
+       "mesh.vert",
+       "",
+       "mesh.frag",
+       {"u_clip_from_world", "u_textures", "u_lights", "u_light_count", "u_light_power",
+        "u_ambient", "u_exposure", "u_eye"}},
   };
   return specs;
 }
@@ -137,6 +143,10 @@ void Program::Set(std::string_view uniform, float value) const {
 }
 void Program::Set(std::string_view uniform, int value) const {
   gl.Uniform1i(Location(uniform), value);
+}
+void Program::Set(std::string_view uniform, const std::vector<Eigen::Vector3f>& values) const {
+  if (values.empty()) return;
+  gl.Uniform3fv(Location(uniform), static_cast<GLsizei>(values.size()), values[0].data());
 }
 
 }  // namespace lineloc::render

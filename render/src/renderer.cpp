@@ -3,6 +3,7 @@
 #include "lineloc/render/program.h"
 
 #include "gl_objects.h"
+#include "mesh_painter.h"
 #include "point_splat.h"
 #include "scene_geometry.h"
 #include <climits>
@@ -13,6 +14,7 @@ namespace lineloc::render {
 
 struct Renderer::Impl {
   std::unique_ptr<Program> lines, lines_pick, flat, image, splat;
+  std::unique_ptr<MeshPainter> mesh;
   RenderTarget target;
   LineVertexBuffer world_lines, overlay_lines, overlay_triangles;
   std::vector<DrawRange> world_ranges, overlay_ranges;
@@ -49,6 +51,8 @@ std::unique_ptr<Renderer> Renderer::Create(int width, int height, std::string* e
     *program = Program::Create(BuiltinProgramSpec(name), error);
     if (!*program) return nullptr;
   }
+  impl->mesh = MeshPainter::Create(error);
+  if (!impl->mesh) return nullptr;
   std::unique_ptr<Renderer> renderer(new Renderer(std::move(impl)));
   if (!renderer->Resize(width, height, error)) return nullptr;
   return renderer;
@@ -80,6 +84,7 @@ void Renderer::SetScene(const Scene& scene) {
   impl.overlay_width = scene.overlay.width > 0 ? scene.overlay.width : scene.image.width;
   impl.overlay_height = scene.overlay.height > 0 ? scene.overlay.height : scene.image.height;
   impl.splat_buffers.SetClouds(scene.clouds);
+  impl.mesh->SetMesh(scene.mesh);
   impl.background = scene.background;
   impl.stats.line_vertices = impl.world_lines.size() + impl.overlay_lines.size();
   impl.stats.points = 0;
@@ -163,6 +168,7 @@ void Renderer::Impl::DrawFrame(const ViewCamera& view, RenderTarget::Pass pass) 
   gl.DepthFunc(GL_LESS);
   gl.DepthMask(GL_TRUE);
   const Eigen::Matrix4f clip_from_world = view.ClipFromWorld();
+  mesh->Draw(clip_from_world, view.cam_from_world.inverse().translation().cast<float>());
   DrawLines(world_lines, world_ranges, clip_from_world, ids);
   gl.DepthMask(GL_TRUE);
   DrawPoints(clip_from_world, ids);
@@ -197,6 +203,21 @@ Image Renderer::ReadColor() const {
       dst[3 * x + 1] = src[4 * x + 1];
       dst[3 * x + 2] = src[4 * x + 2];
     }
+  }
+  return image;
+}
+
+Image Renderer::ReadRed() const {
+  const int w = width(), h = height();
+  std::vector<std::uint8_t> red(static_cast<size_t>(w) * h);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, impl_->target.framebuffer());
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, w, h, GL_RED, GL_UNSIGNED_BYTE, red.data());
+  Image image{w, h, 1, std::vector<std::uint8_t>(red.size())};
+  for (int y = 0; y < h; ++y) {
+    std::copy_n(red.data() + static_cast<size_t>(h - 1 - y) * w, w,
+                image.pixels.data() + static_cast<size_t>(y) * w);
   }
   return image;
 }
@@ -244,6 +265,7 @@ void Renderer::PresentToDefaultFramebuffer(int width, int height) const {
   gl.Viewport(0, 0, width, height);
 }
 
+void Renderer::SetMeshExposure(float exposure) { impl_->mesh->set_exposure(exposure); }
 void Renderer::SetPointSplatThreads(int threads) { impl_->splat_buffers.set_threads(threads); }
 unsigned int Renderer::ColorTexture() const { return impl_->target.color_texture(); }
 int Renderer::width() const { return impl_->target.width(); }

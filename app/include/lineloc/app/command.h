@@ -24,7 +24,6 @@ struct CommandSpec {
   std::string summary;
   int order = 100;  // position in --help
   std::function<std::function<int()>(CLI::App* sub)> setup;
-  bool planned = false;  // a placeholder for a command not built yet; a real one replaces it
 };
 
 bool RegisterCommand(CommandSpec spec);

@@ -23,6 +23,7 @@ struct DatasetFrame {
 // A camera sequence. Two layouts are read:
 //  - EuRoC ASL: DIR/mav0/cam0/{data.csv, data/*.png, sensor.yaml},
 //    DIR/mav0/state_groundtruth_estimate0/data.csv (body in world). DIR may also be mav0 itself.
+//    A DIR/prior.tum beside it (`lineloc synth`) is read as the VIO prior.
 //  - lineloc simulated (written by `lineloc simulate`): DIR/{simulation.yaml, camera.yaml,
 //    frames.csv (`timestamp_ns,lines_file`), lines/*.txt, groundtruth.tum, prior.tum}; poses are
 //    body in map.
@@ -33,7 +34,7 @@ struct Dataset {
   CameraCalibration calibration;
   std::vector<DatasetFrame> frames;
   std::optional<Trajectory> groundtruth;  // body in world (EuRoC) or map (simulated)
-  std::optional<Trajectory> prior;        // simulated VIO, body in map
+  std::optional<Trajectory> prior;        // simulated VIO, body in map (prior.tum)
 
   const Camera& camera() const { return calibration.camera; }
   const Rigid3d& body_from_cam() const { return calibration.body_from_cam; }

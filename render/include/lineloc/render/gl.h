@@ -66,12 +66,15 @@ using GlProcAddress = void* (*)(const char* name);
   X(PFNGLUNIFORM1FPROC, Uniform1f)                             \
   X(PFNGLUNIFORM2FPROC, Uniform2f)                             \
   X(PFNGLUNIFORM4FPROC, Uniform4f)                             \
+  X(PFNGLUNIFORM3FVPROC, Uniform3fv)                           \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)               \
   X(PFNGLGENTEXTURESPROC, GenTextures)                         \
   X(PFNGLDELETETEXTURESPROC, DeleteTextures)                   \
   X(PFNGLBINDTEXTUREPROC, BindTexture)                         \
   X(PFNGLTEXIMAGE2DPROC, TexImage2D)                           \
   X(PFNGLTEXSUBIMAGE2DPROC, TexSubImage2D)                     \
+  X(PFNGLTEXIMAGE3DPROC, TexImage3D)                           \
+  X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                   \
   X(PFNGLTEXPARAMETERIPROC, TexParameteri)                     \
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                     \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                 \

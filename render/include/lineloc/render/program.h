@@ -44,6 +44,8 @@ class Program {
   void Set(std::string_view uniform, const Eigen::Vector4f& value) const;
   void Set(std::string_view uniform, float value) const;
   void Set(std::string_view uniform, int value) const;
+  // A vec3 array uniform (`uniform vec3 name[N]`): values.size() <= N elements from [0].
+  void Set(std::string_view uniform, const std::vector<Eigen::Vector3f>& values) const;
 
  private:
   Program(std::string name, GLuint id) : name_(std::move(name)), id_(id) {}

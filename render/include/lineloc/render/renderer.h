@@ -36,6 +36,8 @@ class Renderer {
 
   // The colour target as RGB, row 0 at the top.
   Image ReadColor() const;
+  // Its red channel only (one channel, row 0 at the top): grey scenes at a third of the cost.
+  Image ReadRed() const;
   // The pickable item nearest to pixel (x, y) (top-left origin) within radius_px, if any, in
   // the last rendered frame. The first pick after a frame draws that frame's ID buffer.
   std::optional<PickId> Pick(int x, int y, int radius_px = 3);
@@ -47,6 +49,9 @@ class Renderer {
   // GL name of the colour target, e.g. for ImGui::Image(id, size, ImVec2(0, 1), ImVec2(1, 0))
   // (GL rows run bottom-up, hence the flipped v).
   unsigned int ColorTexture() const;
+
+  // Scales the mesh's radiance before its gamma (a camera's exposure); 1 by default.
+  void SetMeshExposure(float exposure);
 
   // Threads of the CPU point splat for clouds over 200k points; 0 (default): half the hardware
   // threads, at most 4, leaving the rest to llvmpipe's rasteriser.

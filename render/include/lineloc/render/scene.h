@@ -120,6 +120,26 @@ struct Overlay2d {
   std::vector<Label> labels;
 };
 
+// A lit, textured triangle mesh in the world frame (e.g. a synthetic indoor scene). Each vertex
+// has a position, a normal (either side of a triangle is lit), repeating texture coordinates and
+// a texture layer. All textures have one size (one mipmapped 2D array texture).
+// Shading, per fragment: albedo * (ambient + sum over lights of power * |n . l| / (1 + 0.15 d^2))
+// * exposure, then sRGB-like gamma 1/2.2.
+struct TexturedMesh {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<Eigen::Vector2f> uvs;
+  std::vector<float> layers;            // index into `textures`, one per vertex
+  std::vector<std::uint32_t> indices;   // 3 per triangle
+  std::vector<Image> textures;          // 1 channel (albedo), all width x height
+  std::vector<Eigen::Vector3f> lights;  // point lights, at most kMaxMeshLights
+  float light_power = 0.7f;
+  float ambient = 0.3f;
+
+  bool empty() const { return indices.empty(); }
+};
+constexpr int kMaxMeshLights = 8;
+
 struct Scene {
   Rgba background = {28, 30, 36, 255};
   Grid grid;
@@ -127,7 +147,8 @@ struct Scene {
   std::vector<PointCloud> clouds;
   std::vector<Polyline> polylines;
   std::vector<Frustum> frustums;
-  Image image;  // empty: no camera image; drawn over the whole viewport behind everything
+  Image image;        // empty: no camera image; drawn over the whole viewport behind everything
+  TexturedMesh mesh;  // depth-tested with the lines and points
   Overlay2d overlay;
 };
 

@@ -1,0 +1,52 @@
+// `lineloc synth`: a rendered synthetic sequence (docs/synth.md): images of a procedural indoor
+// scene along a smooth flight, EuRoC layout, ground truth, VIO prior, true edges, LiDAR scan.
+#include "lineloc/app/command.h"
+#include "lineloc/app/option_flags.h"
+#include "lineloc/app/synth_sequence.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+
+namespace lineloc::app {
+namespace {
+
+struct SynthArgs {
+  std::string out;
+  SynthOptions options;
+};
+
+int RunSynth(const SynthArgs& args) {
+  std::string error;
+  if (!args.options.IsValid(&error)) return ReportError("lineloc synth: " + error);
+  SynthSummary summary;
+  if (const core::Status s = WriteSynthSequence(args.out, args.options, &summary); !s.ok()) {
+    return ReportError(s.message());
+  }
+  std::printf("wrote %s: scene %s, seed %d, %d frames (752x480, %.0f Hz), path %.1f m\n",
+              args.out.c_str(), args.options.scene.c_str(), args.options.seed, summary.frames,
+              args.options.rate_hz, summary.path_length_m);
+  std::printf("true edges: %d; scan: %zu points; prior ATE %.3f m (unaligned)\n",
+              summary.true_edges, summary.scan_points, summary.prior_ate_m);
+  std::printf("time: render %.1f s (%.1f ms/frame), png wait %.1f s, scan %.1f s, total %.1f s\n",
+              summary.render_s, 1e3 * summary.render_s / std::max(summary.frames, 1),
+              summary.write_s, summary.scan_s, summary.total_s);
+  return kExitOk;
+}
+
+std::function<int()> SetupSynth(CLI::App* sub) {
+  auto args = std::make_shared<SynthArgs>();
+  sub->add_option("--out", args->out, "output folder (EuRoC ASL layout plus lineloc files)")
+      ->required();
+  FlagAdder flags(sub);
+  args->options.VisitFields(&flags);
+  return [args] { return RunSynth(*args); };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"synth", "a rendered synthetic sequence (images, LiDAR scan, ground truth, VIO prior)", 80,
+     &SetupSynth});
+
+}  // namespace
+}  // namespace lineloc::app
