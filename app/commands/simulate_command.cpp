@@ -1,53 +1,17 @@
 // `lineloc simulate`: a tracking problem from a real line map and a real ground truth
 // (BENCHMARKS.md A): per-frame 2D lines, VIO prior, ground truth in the map frame.
 #include "lineloc/app/command.h"
+#include "lineloc/app/option_flags.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/simulation/simulation.h"
 
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <cstdio>
 #include <memory>
 
 namespace lineloc::app {
 namespace {
-
-// One `--kebab-case` flag per SimulationOptions field, documented by the field's doc string.
-class FlagAdder final : public core::FieldVisitor {
- public:
-  explicit FlagAdder(CLI::App* app) : app_(app) {}
-  void Field(const char* name, double* value, const char* doc) override { Add(name, value, doc); }
-  void Field(const char* name, int* value, const char* doc) override { Add(name, value, doc); }
-  void Field(const char* name, bool* value, const char* doc) override { Add(name, value, doc); }
-  void Field(const char* name, std::string* value, const char* doc) override {
-    Add(name, value, doc);
-  }
-  // An enum flag takes one of the table's names.
-  void Field(const char* name, const core::EnumField& value, const char* doc) override {
-    std::vector<std::string> names(value.names.begin(), value.names.end());
-    app_->add_option_function<std::string>(
-            FlagName(name),
-            [value, names](const std::string& text) {
-              const auto it = std::find(names.begin(), names.end(), text);
-              value.set(static_cast<int>(it - names.begin()));
-            },
-            doc)
-        ->check(CLI::IsMember(names));
-  }
-
- private:
-  static std::string FlagName(const char* name) {
-    std::string flag = std::string("--") + name;
-    for (char& c : flag) c = c == '_' ? '-' : c;
-    return flag;
-  }
-  template <typename T>
-  void Add(const char* name, T* value, const char* doc) {
-    app_->add_option(FlagName(name), *value, doc)->capture_default_str();
-  }
-  CLI::App* app_;
-};
 
 struct SimulateArgs {
   core::SimulationSources sources;
