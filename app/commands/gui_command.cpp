@@ -17,6 +17,7 @@ struct GuiArgs {
   TrackArgs track;
   gui::GuiOptions gui;
   std::string size;
+  std::string script;
 };
 
 std::filesystem::path AssetsDir() {
@@ -41,6 +42,12 @@ int RunGuiCommand(GuiArgs args) {
   if (args.gui.width < 320 || args.gui.height < 240) {
     return ReportError("--size: at least 320x240");
   }
+  if (!args.script.empty()) {
+    gui::GuiScriptFile script;
+    const core::Status parsed = gui::ParseGuiScript(args.script, &script);
+    if (!parsed.ok()) return ReportError(parsed.message());
+    args.gui.script_file = std::move(script);
+  }
   TrackInputs inputs;
   const core::Status status = LoadTrackInputs(args.track, &inputs);
   if (!status.ok()) return ReportError(status.message());
@@ -58,6 +65,9 @@ std::function<int()> SetupGui(CLI::App* sub) {
   sub->add_option("--frames", args->gui.frames,
                   "GUI frames to run, then quit (headless default 2; window 0 = until closed)");
   sub->add_option("--screenshot", args->gui.screenshot, "write a PNG of the whole GUI at the end");
+  sub->add_option("--script", args->script,
+                  "run a GUI script (docs/gui.md: step, seek, key, click, drag, set, layer, "
+                  "screenshot, assert), then quit; exit 1 when an assert fails");
   sub->add_option("--pairs", args->gui.pairs_path,
                   "labelled 2D-3D pairs: loaded at start if present, autosaved after every change")
       ->capture_default_str();

@@ -1,86 +1,23 @@
 #include "lineloc/app/gui/gui_app.h"
 
-#include "lineloc/app/gui/debug_session.h"
-#include "lineloc/app/gui/panels.h"
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/core/projection.h"
-#include "lineloc/render/gui_platform.h"
-#include "lineloc/render/renderer.h"
 
+#include "gui_app_internal.h"
+#include "gui_script_player.h"
 #include <imgui.h>
 
-#include <cstdint>
+#include <algorithm>
 #include <cstdio>
+#include <utility>
 
 namespace lineloc::app::gui {
-namespace {
 
-constexpr float kPanelWidth = 430.0f;
-
-// One 3D/2D view rendered offscreen and shown in ImGui as a texture.
-struct ViewPane {
-  std::unique_ptr<render::Renderer> renderer;
-  bool dirty = true;
-  ImVec2 item_min, item_size;  // where the texture was drawn last frame, screen pixels
-
-  // Shows the renderer's colour target (GL rows run bottom-up, hence the flipped v).
-  void Image(const ImVec2& size) const {
-    ImGui::Image(reinterpret_cast<void*>(static_cast<std::intptr_t>(renderer->ColorTexture())),
-                 size, ImVec2(0, 1), ImVec2(1, 0));
-  }
-  bool Resize(int width, int height, std::string* error) {
-    if (renderer->width() == width && renderer->height() == height) return true;
-    dirty = true;
-    return renderer->Resize(width, height, error);
-  }
-  // Pixel of the renderer under the mouse, if the mouse is over the pane.
-  std::optional<Eigen::Vector2i> MousePixel() const {
-    const ImVec2 m = ImGui::GetIO().MousePos;
-    const float u = (m.x - item_min.x) / item_size.x, v = (m.y - item_min.y) / item_size.y;
-    if (item_size.x <= 0 || u < 0 || v < 0 || u >= 1 || v >= 1) return std::nullopt;
-    return Eigen::Vector2i(static_cast<int>(u * renderer->width()),
-                           static_cast<int>(v * renderer->height()));
-  }
-};
-
-class GuiApp {
- public:
-  GuiApp(TrackInputs inputs, const GuiOptions& options)
-      : session_(std::move(inputs)), options_(options) {
-    panel_.edited = session_.options();
-    panel_.labelling = options.labelling;
-  }
-
-  int Run();
-
- private:
-  bool Init(std::string* error);
-  bool CreateViews(std::string* error);
-  void Frame(const render::ScriptedInput* scripted);
-  GuiProbe Probe(int frame) const;
-  void DrawImageWindow();
-  void DrawMapWindow();
-  void Apply(const UiActions& actions);
-  void RefreshScenes();
-  void LoadFrameImage(int k);
-  void HandleImageClick(const Eigen::Vector2i& px);
-  void ApplyPnp(const UiActions& actions);
-  bool WriteScreenshot();
-
-  DebugSession session_;
-  GuiOptions options_;
-  PanelState panel_;
-  // Owns the GL and ImGui contexts: declared before every GL object so it is destroyed after.
-  std::unique_ptr<render::GuiPlatform> platform_;
-  ViewPane image_pane_, map_pane_;
-  std::unique_ptr<PairLabeller> labeller_;
-  std::unique_ptr<render::Renderer> ui_target_;
-  render::OrbitCamera orbit_;
-  render::Image frame_image_;
-  int frame_image_index_ = -1;
-  int scene_frame_ = -2;  // the frame the views' scenes were built for
-  bool scenes_dirty_ = true;
-};
+GuiApp::GuiApp(TrackInputs inputs, const GuiOptions& options)
+    : session_(std::move(inputs)), options_(options) {
+  panel_.edited = session_.options();
+  panel_.labelling = options.labelling;
+}
 
 bool GuiApp::Init(std::string* error) {
   render::GuiPlatformOptions platform_options;
@@ -131,6 +68,8 @@ void GuiApp::RefreshScenes() {
   if (const core::FrameResult* result = session_.Result(k)) {
     AddLabelledPairs(*labeller_, result->cam_from_map, &image_scene.overlay);
   }
+  image_overlay_ = image_scene.overlay;
+  shown_.caption = FrameCaption(session_, k);
   image_pane_.renderer->SetScene(image_scene);
   map_pane_.renderer->SetScene(BuildMapViewScene(session_, k, panel_.toggles));
   image_pane_.dirty = map_pane_.dirty = true;
@@ -171,6 +110,10 @@ void GuiApp::Apply(const UiActions& actions) {
     orbit_.SetTopDown();
     map_pane_.dirty = true;
   }
+  if (actions.reset_layout) {
+    ratios_ = LayoutRatios();
+    viewport_ = ImageViewport();
+  }
 }
 
 void GuiApp::ApplyPnp(const UiActions& actions) {
@@ -201,125 +144,25 @@ void GuiApp::ApplyPnp(const UiActions& actions) {
   }
 }
 
-// Labelling: a click on a map line picks its nearer end; the next click places that point.
-// Otherwise a click selects the 2D or map line under the cursor.
-void GuiApp::HandleImageClick(const Eigen::Vector2i& px) {
-  const auto pick = image_pane_.renderer->Pick(px.x(), px.y(), 4);
-  const core::FrameResult* result = session_.Result(session_.current());
-  scenes_dirty_ = true;
-  if (panel_.labelling && labeller_->pending()) {
-    const double time_s = result ? result->trace.time_s : 0.0;
-    const core::Status status = labeller_->PlacePixel(px.cast<double>(), time_s);
-    if (!status.ok()) panel_.message = status.message();
-    return;
+// Keys act unless a text field has the keyboard. ImGui 1.86 numbers keys by the platform's
+// codes, so named keys go through GetKeyIndex (a bare ImGuiKey_* only works headless).
+void GuiApp::HandleKeys() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  const int k = session_.current();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) pending_.goto_frame = k - 1;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) pending_.goto_frame = k + 1;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) {
+    panel_.playing = !panel_.playing;
   }
-  if (!pick) return;
-  if (pick->index < kMapPickOffset) {
-    panel_.toggles.selected_line2d = static_cast<int>(pick->index);
-    return;
+  if (ImGui::IsKeyPressed(render::kRawKeyF1, false)) help_open_ = !help_open_;
+  for (const ImWchar c : io.InputQueueCharacters) {
+    if (c == '?') help_open_ = !help_open_;
   }
-  const int map_id = static_cast<int>(pick->index - kMapPickOffset);
-  panel_.toggles.selected_map_id = map_id;
-  if (!panel_.labelling || !result || map_id >= static_cast<int>(session_.inputs().map.size()))
-    return;
-  // The end whose projection at the current pose lies nearer to the click.
-  const core::Segment3d& s = session_.inputs().map.segments[map_id];
-  const core::Camera& camera = session_.inputs().dataset.camera();
-  auto pixel_distance = [&](const Eigen::Vector3d& p) {
-    const auto q = core::ProjectPoint(camera, result->cam_from_map, p);
-    return q ? (*q - px.cast<double>()).norm() : 1e9;
-  };
-  labeller_->PickMapLineEnd(map_id, pixel_distance(s.p1) <= pixel_distance(s.p2) ? s.p1 : s.p2);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) help_open_ = false;
 }
 
-void GuiApp::DrawImageWindow() {
-  const ImGuiIO& io = ImGui::GetIO();
-  const ImGuiCond cond = ImGuiCond_Always;  // the layout follows the window every frame
-  const float right_w = io.DisplaySize.x - kPanelWidth;
-  ImGui::SetNextWindowPos(ImVec2(kPanelWidth, 0), cond);
-  ImGui::SetNextWindowSize(ImVec2(right_w, io.DisplaySize.y * 0.55f), cond);
-  ImGui::Begin("camera image: 2D lines and map lines at the result");
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float aspect =
-      static_cast<float>(image_pane_.renderer->width()) / image_pane_.renderer->height();
-  const float w = std::max(16.0f, std::min(avail.x, avail.y * aspect));
-  image_pane_.item_min = ImGui::GetCursorScreenPos();
-  image_pane_.item_size = ImVec2(w, w / aspect);
-  image_pane_.Image(image_pane_.item_size);
-  if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    if (const auto px = image_pane_.MousePixel()) HandleImageClick(*px);
-  }
-  ImGui::End();
-}
-
-void GuiApp::DrawMapWindow() {
-  const ImGuiIO& io = ImGui::GetIO();
-  const ImGuiCond cond = ImGuiCond_Always;  // the layout follows the window every frame
-  ImGui::SetNextWindowPos(ImVec2(kPanelWidth, io.DisplaySize.y * 0.55f), cond);
-  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - kPanelWidth, io.DisplaySize.y * 0.45f), cond);
-  ImGui::Begin("map: drag rotate, right-drag pan, wheel zoom, click a line");
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  std::string error;
-  if (!map_pane_.Resize(std::max(16, static_cast<int>(avail.x)),
-                        std::max(16, static_cast<int>(avail.y)), &error)) {
-    panel_.message = error;
-  }
-  map_pane_.item_min = ImGui::GetCursorScreenPos();
-  map_pane_.item_size = ImVec2(static_cast<float>(map_pane_.renderer->width()),
-                               static_cast<float>(map_pane_.renderer->height()));
-  map_pane_.Image(map_pane_.item_size);
-  if (ImGui::IsItemHovered()) {
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
-      orbit_.Rotate(io.MouseDelta.x, io.MouseDelta.y);
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
-      orbit_.Pan(io.MouseDelta.x, io.MouseDelta.y, map_pane_.renderer->height());
-    }
-    if (io.MouseWheel != 0.0f) orbit_.Zoom(io.MouseWheel);
-    if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0) map_pane_.dirty = true;
-    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && ImGui::GetMouseDragDelta(0).x == 0) {
-      if (const auto px = map_pane_.MousePixel()) {
-        const auto pick = map_pane_.renderer->Pick(px->x(), px->y(), 4);
-        if (pick && pick->kind == render::PickKind::kMapLine) {
-          panel_.toggles.selected_map_id = static_cast<int>(pick->index);
-          scenes_dirty_ = true;
-        }
-      }
-    }
-  }
-  ImGui::End();
-}
-
-void GuiApp::Frame(const render::ScriptedInput* scripted) {
-  platform_->NewFrame(scripted);
-  ImGui::NewFrame();
-  UiActions actions;
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y), ImGuiCond_Always);
-  ImGui::Begin("lineloc");
-  panel_.toggles.labelling = panel_.labelling;
-  const ViewToggles before = panel_.toggles;
-  if (ImGui::CollapsingHeader("sequence", ImGuiTreeNodeFlags_DefaultOpen))
-    DrawSequencePanel(session_, &panel_, &actions);
-  if (ImGui::CollapsingHeader("layers", ImGuiTreeNodeFlags_DefaultOpen))
-    DrawLayersPanel(session_, &panel_);
-  if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen))
-    DrawFramePanel(session_, panel_, &actions);
-  if (ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen))
-    DrawOptionsPanel(&panel_, &actions);
-  ImGui::SetNextItemOpen(options_.labelling, ImGuiCond_Once);
-  if (ImGui::CollapsingHeader("initial pose (PnP labelling)"))
-    DrawLabellingPanel(*labeller_, &panel_, &actions);
-  if (ImGui::CollapsingHeader("legend")) DrawLegend();
-  if (ImGui::CollapsingHeader("match inspector", ImGuiTreeNodeFlags_DefaultOpen))
-    DrawMatchInspector(session_, &panel_);
-  ImGui::End();
-  DrawImageWindow();
-  DrawMapWindow();
-  if (!(before == panel_.toggles)) scenes_dirty_ = true;
-  ImGui::Render();
-  Apply(actions);
-  RefreshScenes();
+void GuiApp::RenderViews() {
   for (ViewPane* pane : {&image_pane_, &map_pane_}) {
     if (!pane->dirty) continue;
     const render::ViewCamera view =
@@ -328,6 +171,53 @@ void GuiApp::Frame(const render::ScriptedInput* scripted) {
     pane->renderer->Render(view);
     pane->dirty = false;
   }
+}
+
+// Was anything moving this frame (input, a changed scene, play)? Then render on; else sleep.
+double GuiApp::IdleWait() const { return panel_.playing || settle_frames_ > 0 ? 0.0 : 0.5; }
+
+void GuiApp::Frame(const render::ScriptedInput* scripted) {
+  // First what the last frame asked for, so the panels and the views below show one state.
+  const UiActions actions = std::exchange(pending_, UiActions());
+  const bool acted = !(actions == UiActions());
+  Apply(actions);
+  if (panel_.playing) {
+    if (session_.current() + 1 < session_.frame_count()) {
+      UiActions next;
+      next.goto_frame = session_.current() + 1;
+      Apply(next);
+    } else {
+      panel_.playing = false;
+    }
+  }
+  const bool rebuilt = scenes_dirty_ || session_.current() != scene_frame_;
+  RefreshScenes();
+  platform_->NewFrame(scripted);
+  ImGui::NewFrame();
+  panel_.widgets.clear();
+  const ImGuiIO& io = ImGui::GetIO();
+  const GuiLayout layout = ComputeLayout(io.DisplaySize.x, io.DisplaySize.y, ratios_,
+                                         ImGui::GetTextLineHeightWithSpacing());
+  shown_.layout = layout;
+  panel_.toggles.labelling = panel_.labelling;
+  const ViewToggles before = panel_.toggles;
+  shown_.windows.clear();
+  shown_.overflow_px = 0;
+  HandleKeys();
+  DrawSidePanel(layout);
+  DrawImageWindow(layout.image);
+  DrawMapWindow(layout.map);
+  DrawTimeline(layout.timeline);
+  DrawStatusBar(layout.status);
+  DrawSplitters(layout);
+  DrawHelp();
+  ImGui::Render();
+  if (!(before == panel_.toggles)) scenes_dirty_ = true;
+  RefreshScenes();  // selections made by clicks this frame
+  const bool drew_views = image_pane_.dirty || map_pane_.dirty;
+  RenderViews();
+  shown_.view_frame = scene_frame_;
+  if (shown_.panel_frame != shown_.view_frame) ++shown_.stale_frames;
   int fb_w = options_.width, fb_h = options_.height;
   platform_->FramebufferSize(&fb_w, &fb_h);
   std::string error;
@@ -336,16 +226,22 @@ void GuiApp::Frame(const render::ScriptedInput* scripted) {
   }
   ui_target_->Render(render::ViewCamera());
   platform_->Present(ui_target_.get());
+  const bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
+                     ImGui::IsAnyMouseDown() ||
+                     ImGui::IsKeyDown(ImGui::GetKeyIndex(ImGuiKey_Space)) ||
+                     !io.InputQueueCharacters.empty();
+  const bool changed = acted || rebuilt || drew_views || input || !(pending_ == UiActions());
+  settle_frames_ = changed ? 3 : std::max(0, settle_frames_ - 1);
 }
 
-bool GuiApp::WriteScreenshot() {
+bool GuiApp::WriteScreenshot(const std::string& path) {
   std::string error;
-  if (!render::WritePng(options_.screenshot, ui_target_->ReadColor(), &error)) {
+  if (!render::WritePng(path, ui_target_->ReadColor(), &error)) {
     std::fprintf(stderr, "lineloc: error: %s\n", error.c_str());
     return false;
   }
-  std::printf("wrote %s (%dx%d, GUI at frame %d)\n", options_.screenshot.c_str(),
-              ui_target_->width(), ui_target_->height(), session_.current());
+  std::printf("wrote %s (%dx%d, GUI at frame %d)\n", path.c_str(), ui_target_->width(),
+              ui_target_->height(), session_.current());
   return true;
 }
 
@@ -354,18 +250,15 @@ GuiProbe GuiApp::Probe(int frame) const {
   probe.frame = frame;
   probe.session = &session_;
   probe.screen_from_image = [this](const Eigen::Vector2d& px) -> std::optional<Eigen::Vector2f> {
-    const ViewPane& pane = image_pane_;
-    if (pane.item_size.x <= 0) return std::nullopt;
-    return Eigen::Vector2f(
-        pane.item_min.x + (px.x() + 0.5f) / pane.renderer->width() * pane.item_size.x,
-        pane.item_min.y + (px.y() + 0.5f) / pane.renderer->height() * pane.item_size.y);
+    if (image_pane_.item_size.x <= 0) return std::nullopt;
+    const ImVec2 s = image_pane_.ScreenOf(px.cast<float>() + Eigen::Vector2f(0.5f, 0.5f));
+    return Eigen::Vector2f(s.x, s.y);
   };
   return probe;
 }
 
-// One loop for both platforms: a window runs until closed (or --frames), headless runs a fixed
-// number of frames. Without a script the window's own events drive ImGui; idle, the loop sleeps
-// in WaitEvents instead of spinning.
+// One loop for both platforms: a window runs until closed (or --frames), headless a fixed
+// number of frames; a script runs to its end. Idle in a window, the loop sleeps in WaitEvents.
 int GuiApp::Run() {
   std::string error;
   if (!Init(&error)) {
@@ -373,21 +266,31 @@ int GuiApp::Run() {
     return 1;
   }
   const bool window = platform_->interactive();
-  if (!window && options_.screenshot.empty() && !options_.script) {
+  if (!window && options_.screenshot.empty() && !options_.script && !options_.script_file) {
     std::printf(
         "no display: the GUI runs headless (OSMesa); add --screenshot FILE.png to see it\n");
   }
-  const int frames = window ? options_.frames : std::max(2, options_.frames);
+  std::unique_ptr<ScriptPlayer> player;
+  if (options_.script_file) player = std::make_unique<ScriptPlayer>(this, &*options_.script_file);
+  const int frames = window || player ? options_.frames : std::max(2, options_.frames);
   for (int i = 0; !platform_->ShouldClose() && (frames == 0 || i < frames); ++i) {
     render::ScriptedInput input;
-    if (options_.script) input = options_.script(Probe(i));
-    Frame(options_.script ? &input : nullptr);
-    platform_->WaitEvents(panel_.playing ? 0.0 : 0.015);
+    const render::ScriptedInput* scripted = nullptr;
+    if (player) {
+      const std::optional<render::ScriptedInput> next = player->Next();
+      if (!next) break;
+      input = *next;
+      scripted = &input;
+    } else if (options_.script) {
+      input = options_.script(Probe(i));
+      scripted = &input;
+    }
+    Frame(scripted);
+    platform_->WaitEvents(scripted ? 0.0 : IdleWait());
   }
-  return options_.screenshot.empty() || WriteScreenshot() ? 0 : 1;
+  if (player && !player->ok()) return 1;
+  return options_.screenshot.empty() || WriteScreenshot(options_.screenshot) ? 0 : 1;
 }
-
-}  // namespace
 
 int RunGui(TrackInputs inputs, const GuiOptions& options) {
   GuiApp app(std::move(inputs), options);

@@ -1,19 +1,20 @@
 #include "lineloc/app/gui/gui_layout.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lineloc::app::gui {
 
 GuiLayout ComputeLayout(float width, float height, const LayoutRatios& ratios, float line_height) {
   GuiLayout l;
-  const float status_h = line_height + 8.0f;
+  const float status_h = std::max(32.0f, line_height + 8.0f);  // ImGui's minimum window size
   const float timeline_h = std::clamp(0.11f * height, 3.0f * line_height, 140.0f);
   const float top_h = std::max(1.0f, height - status_h - timeline_h);
   l.status = {0, height - status_h, width, status_h};
   l.timeline = {0, top_h, width, timeline_h};
   // Side panel: the ratio, but never under 280 units or over what leaves 200 for the views.
-  const float side_w = std::clamp(std::clamp(ratios.side, 0.1f, 0.9f) * width, 280.0f,
-                                  std::max(280.0f, width - 200.0f - kSplitterPx));
+  const float side_w = std::clamp(std::clamp(ratios.side, 0.1f, 0.9f) * width, 320.0f,
+                                  std::max(320.0f, width - 200.0f - kSplitterPx));
   l.side = {0, 0, std::min(side_w, width), top_h};
   const float views_x = l.side.right() + kSplitterPx;
   const float views_w = std::max(1.0f, width - views_x);
@@ -25,6 +26,15 @@ GuiLayout ComputeLayout(float width, float height, const LayoutRatios& ratios, f
   l.horizontal_splitter = {views_x, l.image.bottom(), views_w, kSplitterPx};
   const float map_y = l.image.bottom() + kSplitterPx;
   l.map = {views_x, map_y, views_w, std::max(1.0f, top_h - map_y)};
+  // Whole screen units, so the tiles meet without sub-pixel gaps (ImGui rounds windows).
+  for (Rect* r : {&l.side, &l.image, &l.map, &l.timeline, &l.status, &l.vertical_splitter,
+                  &l.horizontal_splitter}) {
+    const float x1 = std::round(r->right()), y1 = std::round(r->bottom());
+    r->x = std::round(r->x);
+    r->y = std::round(r->y);
+    r->w = x1 - r->x;
+    r->h = y1 - r->y;
+  }
   return l;
 }
 

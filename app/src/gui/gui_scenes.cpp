@@ -16,16 +16,17 @@ void AddSegment(const core::Segment2d& s, render::Rgba color, std::uint32_t pick
   overlay->segments.push_back({ToF(s.p1), ToF(s.p2), color, pick});
 }
 
-void AddCaption(const DebugSession& session, int k, const core::FrameResult& result,
-                render::Overlay2d* overlay) {
+}  // namespace
+
+std::string FrameCaption(const DebugSession& session, int k) {
+  const core::FrameResult* result = session.Result(k);
+  if (!result) return "frame " + std::to_string(k) + ": not tracked";
   char text[256];
   std::snprintf(text, sizeof(text), "frame %d/%d  pairs %d->%d  %s", k, session.frame_count() - 1,
-                result.trace.pairs_before_refinement, result.trace.pairs_after_refinement,
-                result.fallback ? ("FALLBACK: " + result.fallback_reason).c_str() : "tracked");
-  overlay->labels.push_back({{6, 6}, text, {255, 255, 255, 255}, 1.5f, {0, 0, 0, 170}});
+                result->trace.pairs_before_refinement, result->trace.pairs_after_refinement,
+                result->fallback ? ("FALLBACK: " + result->fallback_reason).c_str() : "tracked");
+  return text;
 }
-
-}  // namespace
 
 const std::vector<core::LineMatch>& SelectedMatches(const core::FrameResult& result,
                                                     const ViewToggles& toggles) {
@@ -61,8 +62,9 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
     // final matches' 3D segments, plus every visible line re-projected at the result.
     for (const core::VisibleLine& v : trace.visible_lines) {
       if (v.state == core::VisibleLine::kCulled && !toggles.show_culled) continue;
-      const render::Rgba color =
-          v.state == core::VisibleLine::kCulled ? colors::kMapCulled : colors::kMapVisible;
+      const render::Rgba color = v.map_id == toggles.selected_map_id     ? colors::kSelected
+                                 : v.state == core::VisibleLine::kCulled ? colors::kMapCulled
+                                                                         : colors::kMapVisible;
       AddProjectedSegment(camera, result->cam_from_map, v.clipped_in_map, color,
                           kMapPickOffset + v.map_id, &overlay);
     }
@@ -88,7 +90,20 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
                  static_cast<std::uint32_t>(i), &overlay);
     }
   }
-  AddCaption(session, k, *result, &overlay);
+  // The selected map line also when the visibility step dropped it (else it is drawn above in
+  // the selection colour), first: under the other lines, so it never takes their clicks.
+  const core::LineMap& map = session.inputs().map;
+  bool drawn = !toggles.show_visible;
+  for (const core::VisibleLine& v : trace.visible_lines)
+    drawn |= v.map_id == toggles.selected_map_id;
+  if (!drawn && toggles.selected_map_id >= 0 &&
+      toggles.selected_map_id < static_cast<int>(map.size())) {
+    render::Overlay2d selected;
+    AddProjectedSegment(camera, result->cam_from_map, map.segments[toggles.selected_map_id],
+                        colors::kSelected, kMapPickOffset + toggles.selected_map_id, &selected);
+    overlay.segments.insert(overlay.segments.begin(), selected.segments.begin(),
+                            selected.segments.end());
+  }
   return scene;
 }
 
@@ -143,6 +158,19 @@ render::Scene BuildMapViewScene(const DebugSession& session, int k, const ViewTo
                                                                    : colors::kMapMatched);
     }
     scene.segments.push_back(std::move(matched));
+  }
+  const core::LineMap& map = session.inputs().map;
+  if (toggles.selected_map_id >= 0 && toggles.selected_map_id < static_cast<int>(map.size())) {
+    render::Segments3d selected;
+    selected.color = colors::kSelected;
+    selected.width_px = 5.0f;
+    selected.pick = render::PickKind::kMapLine;
+    const core::Segment3d& s = map.segments[toggles.selected_map_id];
+    selected.endpoints = {s.p1.cast<float>(), s.p2.cast<float>()};
+    selected.pick_indices = {static_cast<std::uint32_t>(toggles.selected_map_id)};
+    scene.segments.push_back(std::move(selected));
+  }
+  if (result) {
     scene.frustums.push_back(
         FrustumDrawList(camera, result->cam_from_map.Inverse(), colors::kTracked, 0.35f));
   }

@@ -20,11 +20,29 @@ bool SliderDouble(const char* label, double* value, double lo, double hi, const 
   return changed;
 }
 
+// SameLine() when a checkbox labelled `next` still fits on this line, so narrow panels wrap
+// instead of cutting widgets off.
+void SameLineIfFits(const char* next) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float width = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x +
+                      ImGui::CalcTextSize(next, nullptr, true).x;
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
+}
+
 }  // namespace
 
+std::string ScriptName(std::string name) {
+  for (char& c : name) {
+    if (c == ' ') c = '_';
+  }
+  return name;
+}
+
 void RememberItem(PanelState* state, const std::string& name) {
+  if (!ImGui::IsItemVisible()) return;  // scrolled away or clipped: a script cannot click it
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  state->widgets[name] = Rect{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
+  state->widgets[ScriptName(name)] = Rect{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
 }
 
 void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions* actions) {
@@ -34,13 +52,13 @@ void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions
   if (ImGui::Button("|<")) actions->goto_frame = 0;
   RememberItem(state, "first");
   ImGui::SameLine();
-  if (ImGui::Button("<") || ImGui::IsKeyPressed(ImGuiKey_LeftArrow)) actions->goto_frame = k - 1;
+  if (ImGui::Button("<")) actions->goto_frame = k - 1;
   RememberItem(state, "previous");
   ImGui::SameLine();
   if (ImGui::Button(state->playing ? "pause" : "play")) state->playing = !state->playing;
   RememberItem(state, "play");
   ImGui::SameLine();
-  if (ImGui::Button(">") || ImGui::IsKeyPressed(ImGuiKey_RightArrow)) actions->goto_frame = k + 1;
+  if (ImGui::Button(">")) actions->goto_frame = k + 1;
   RememberItem(state, "next");
   ImGui::SameLine();
   if (ImGui::Button(">|")) actions->goto_frame = last;
@@ -51,12 +69,10 @@ void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions
   if (ImGui::SliderInt("##frame slider", &slider, 0, last, "frame %d") && slider != k)
     actions->goto_frame = slider;
   RememberItem(state, "frame slider");
-  if (state->playing && k < last) actions->goto_frame = k + 1;
-  if (state->playing && k >= last) state->playing = false;
   ImGui::Checkbox("prior", &state->toggles.show_prior);
-  ImGui::SameLine();
+  SameLineIfFits("tracked");
   ImGui::Checkbox("tracked", &state->toggles.show_tracked);
-  ImGui::SameLine();
+  SameLineIfFits("ground truth");
   ImGui::Checkbox("ground truth", &state->toggles.show_groundtruth);
   if (ImGui::Button("frame map")) actions->frame_map_view = true;
   ImGui::SameLine();
@@ -66,12 +82,12 @@ void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions
 void DrawLayersPanel(const DebugSession& session, PanelState* state) {
   ViewToggles& t = state->toggles;
   ImGui::Checkbox("2D lines", &t.show_lines2d);
-  ImGui::SameLine();
+  SameLineIfFits("matches");
   ImGui::Checkbox("matches", &t.show_matches);
-  ImGui::SameLine();
+  SameLineIfFits("visible map lines");
   ImGui::Checkbox("visible map lines", &t.show_visible);
   ImGui::Checkbox("culled map lines", &t.show_culled);
-  ImGui::SameLine();
+  SameLineIfFits("map at ground truth");
   ImGui::Checkbox("map at ground truth", &t.show_groundtruth_projection);
   const core::FrameResult* result = session.Result(session.current());
   const int rounds = result ? static_cast<int>(result->trace.rounds.size()) : 0;
@@ -121,59 +137,108 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
     return;
   }
   const core::FrameTrace& t = result->trace;
-  ImGui::Text("t = %.3f s   %.2f ms   prediction: %s", t.time_s, session.TrackMs(k),
-              t.prediction_source.c_str());
+  ImGui::Text("frame %d   t = %.3f s   %.2f ms", k, t.time_s, session.TrackMs(k));
+  ImGui::TextWrapped("prediction: %s", t.prediction_source.c_str());
   ImGui::Text("visible %d (clipped %d, culled %d)", t.visibility.kept + t.visibility.clipped,
               t.visibility.clipped, t.visibility.culled);
-  ImGui::Text("pairs %d -> %d, window %d frames, cost %.3g", t.pairs_before_refinement,
-              t.pairs_after_refinement, t.window_frames, t.final_cost);
-  ImGui::Text("jump vs prediction: %.3f m, %.2f deg", t.jump_m, t.jump_deg);
+  ImGui::TextWrapped("pairs %d -> %d, window %d frames, cost %.3g", t.pairs_before_refinement,
+                     t.pairs_after_refinement, t.window_frames, t.final_cost);
+  ImGui::TextWrapped("jump vs prediction: %.3f m, %.2f deg", t.jump_m, t.jump_deg);
   if (result->fallback) {
-    ImGui::TextColored(ImVec4(1, 0.5f, 0.2f, 1), "fallback: %s", result->fallback_reason.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.5f, 0.2f, 1));
+    ImGui::TextWrapped("fallback: %s", result->fallback_reason.c_str());
+    ImGui::PopStyleColor();
   }
   const core::PoseDegeneracy& d = t.degeneracy;
   const bool weak = d.direction_spread < 0.15 || d.condition > 1e6;
-  ImGui::TextColored(weak ? ImVec4(1, 0.8f, 0.2f, 1) : ImVec4(0.7f, 0.9f, 0.7f, 1),
-                     "%s: min eig %.3g, cond %.3g, direction spread %.2f",
+  ImGui::PushStyleColor(ImGuiCol_Text,
+                        weak ? ImVec4(1, 0.8f, 0.2f, 1) : ImVec4(0.7f, 0.9f, 0.7f, 1));
+  ImGui::TextWrapped("%s: min eig %.3g, cond %.3g, direction spread %.2f",
                      weak ? "POORLY CONSTRAINED" : "constraints", d.min_eigenvalue, d.condition,
                      d.direction_spread);
+  ImGui::PopStyleColor();
   if (const auto gt = session.GroundTruthCamFromMap(k)) {
     const core::Rigid3d est = result->cam_from_map.Inverse(), truth = gt->Inverse();
-    ImGui::Text("error vs ground truth: %.3f m, %.2f deg", core::TranslationDistance(est, truth),
-                core::RotationDistanceDeg(est, truth));
+    ImGui::TextWrapped("error vs ground truth: %.3f m, %.2f deg",
+                       core::TranslationDistance(est, truth),
+                       core::RotationDistanceDeg(est, truth));
   }
   for (size_t r = 0; r < t.rounds.size(); ++r) {
     const core::RefinementRound& round = t.rounds[r];
-    ImGui::Text("round %zu: gates %.1f deg %.1f px, %d pairs", r, round.max_angle_deg,
-                round.max_distance_px, round.window_pairs);
+    ImGui::TextWrapped("round %zu: gates %.1f deg %.1f px, %d pairs", r, round.max_angle_deg,
+                       round.max_distance_px, round.window_pairs);
     ImGui::TextWrapped("  %s", round.summary.BriefReport().c_str());
   }
-  if (ImGui::Button("register this frame (wide basin) and restart")) actions->register_frame = true;
+  if (ImGui::Button("register this frame and restart")) actions->register_frame = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("wide-basin registration from the current pose");
   if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
 }
 
-void DrawMatchInspector(const DebugSession& session, PanelState* state) {
+namespace {
+
+// The inspector's rows after the gate and selection filters, sorted by the table's sort spec.
+std::vector<int> InspectorRows(const std::vector<core::CandidateRecord>& candidates,
+                               const PanelState& state, const ImGuiTableSortSpecs* sort) {
+  std::vector<int> rows;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const core::CandidateRecord& c = candidates[i];
+    if (state.gate_filter >= 0 && c.gate != state.gate_filter) continue;
+    if (state.selected_only && c.line2d_index != state.toggles.selected_line2d &&
+        c.map_id != state.toggles.selected_map_id) {
+      continue;
+    }
+    rows.push_back(static_cast<int>(i));
+  }
+  if (sort == nullptr || sort->SpecsCount == 0) return rows;
+  const ImGuiTableColumnSortSpecs& spec = sort->Specs[0];
+  auto key = [&](int i) -> double {
+    const core::CandidateRecord& c = candidates[i];
+    switch (spec.ColumnIndex) {
+      case 0:
+        return static_cast<double>(c.line2d_index);
+      case 1:
+        return static_cast<double>(c.map_id);
+      case 2:
+        return c.angle_deg;
+      case 3:
+        return c.distance_px;
+      case 4:
+        return c.overlap_px;
+      default:
+        return static_cast<double>(c.gate);
+    }
+  };
+  const bool ascending = spec.SortDirection != ImGuiSortDirection_Descending;
+  std::stable_sort(rows.begin(), rows.end(),
+                   [&](int a, int b) { return ascending ? key(a) < key(b) : key(a) > key(b); });
+  return rows;
+}
+
+}  // namespace
+
+int DrawMatchInspector(const DebugSession& session, PanelState* state) {
   const core::FrameResult* result = session.Result(session.current());
-  if (!result) return;
+  if (!result) return 0;
   const auto& candidates = result->trace.final_candidates;
   const char* gates = "all\0accepted\0angle\0distance\0length\0overlap\0not best\0over budget\0";
   int filter = state->gate_filter + 1;
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
   if (ImGui::Combo("gate", &filter, gates)) state->gate_filter = filter - 1;
-  ImGui::SameLine();
-  ImGui::Text("%zu candidates", candidates.size());
+  SameLineIfFits("selected lines only");
+  ImGui::Checkbox("selected lines only", &state->selected_only);
+  RememberItem(state, "selected only");
   constexpr ImGuiTableFlags kFlags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
-                                     ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
-  if (!ImGui::BeginTable("candidates", 6, kFlags, ImVec2(0, 0))) return;
+                                     ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp |
+                                     ImGuiTableFlags_Sortable;
+  const float rows_h = ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing();
+  // Filled in below; the count is drawn under the table, so measure first.
+  if (!ImGui::BeginTable("candidates", 6, kFlags, ImVec2(0, std::max(40.0f, rows_h)))) return 0;
   ImGui::TableSetupScrollFreeze(0, 1);
   for (const char* name : {"2D", "map", "angle", "d px", "overlap", "gate"})
     ImGui::TableSetupColumn(name);
   ImGui::TableHeadersRow();
+  const std::vector<int> rows = InspectorRows(candidates, *state, ImGui::TableGetSortSpecs());
   ImGuiListClipper clipper;
-  std::vector<int> rows;
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    if (state->gate_filter < 0 || candidates[i].gate == state->gate_filter)
-      rows.push_back(static_cast<int>(i));
-  }
   clipper.Begin(static_cast<int>(rows.size()));
   while (clipper.Step()) {
     for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
@@ -188,6 +253,7 @@ void DrawMatchInspector(const DebugSession& session, PanelState* state) {
         state->toggles.selected_line2d = c.line2d_index;
         state->toggles.selected_map_id = c.map_id;
       }
+      if (row == 0) RememberItem(state, "inspector row 0");
       ImGui::TableNextColumn();
       ImGui::Text("%d", c.map_id);
       ImGui::TableNextColumn();
@@ -200,7 +266,49 @@ void DrawMatchInspector(const DebugSession& session, PanelState* state) {
       ImGui::TextUnformatted(core::GateName(c.gate));
     }
   }
+  const float table_h = ImGui::GetWindowHeight();  // the table's scrolling child
   ImGui::EndTable();
+  ImGui::Text("%zu of %zu candidates shown", rows.size(), candidates.size());
+  const float row_h = ImGui::GetTextLineHeightWithSpacing() + 2.0f;
+  return std::max(0, static_cast<int>(table_h / row_h) - 1);  // minus the header row
+}
+
+void DrawSelectionPanel(const DebugSession& session, const PanelState& state) {
+  const int k = session.current();
+  const core::FrameInput* input = session.Input(k);
+  const core::FrameResult* result = session.Result(k);
+  const int line = state.toggles.selected_line2d, id = state.toggles.selected_map_id;
+  if (line < 0 && id < 0) {
+    ImGui::TextWrapped("click a line in the image or the map view, or an inspector row");
+    return;
+  }
+  if (input && line >= 0 && line < static_cast<int>(input->lines.size())) {
+    const core::Segment2d& s = input->lines[line];
+    ImGui::TextWrapped("2D line %d: (%.1f, %.1f) - (%.1f, %.1f) px, length %.1f px", line, s.p1.x(),
+                       s.p1.y(), s.p2.x(), s.p2.y(), s.Length());
+  }
+  const core::LineMap& map = session.inputs().map;
+  if (id >= 0 && id < static_cast<int>(map.size())) {
+    const core::Segment3d& s = map.segments[id];
+    const char* state_name = "not visible";
+    if (result) {
+      for (const core::VisibleLine& v : result->trace.visible_lines) {
+        if (v.map_id != id) continue;
+        state_name = v.state == core::VisibleLine::kCulled    ? "culled"
+                     : v.state == core::VisibleLine::kClipped ? "clipped"
+                                                              : "kept";
+      }
+    }
+    ImGui::TextWrapped("map line %d (%s): (%.2f, %.2f, %.2f) - (%.2f, %.2f, %.2f) m, length %.2f m",
+                       id, state_name, s.p1.x(), s.p1.y(), s.p1.z(), s.p2.x(), s.p2.y(), s.p2.z(),
+                       s.Length());
+  }
+  if (!result) return;
+  for (const core::LineMatch& m : result->trace.final_matches) {
+    if (m.line2d_index == line || m.map_id == id) {
+      ImGui::TextWrapped("matched: 2D line %d <-> map line %d", m.line2d_index, m.map_id);
+    }
+  }
 }
 
 void DrawLabellingPanel(const PairLabeller& labeller, PanelState* state, UiActions* actions) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "lineloc/app/gui/gui_script.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/status.h"
 #include "lineloc/render/imgui_renderer.h"
@@ -30,14 +31,16 @@ struct GuiOptions {
   int width = 1600, height = 900;  // window or screenshot size, pixels
   int start_frame = 0;             // frame tracked and shown first
   // Headless: GUI frames to render before the screenshot; window: 0 = until closed, else quit
-  // after that many frames (smoke tests).
+  // after that many frames (smoke tests). With a script: 0 = until the script ends.
   int frames = 0;
   std::string screenshot;  // PNG of the whole GUI after the last frame (any backend)
   // Labelled 2D-3D pairs: read at start when the file exists, rewritten (atomically) after every
   // change, so nothing labelled is lost.
   std::string pairs_path = "lineloc_pairs.json";
   bool labelling = false;  // start with pair labelling on
-  GuiScript script;        // headless: the input of every GUI frame (tests)
+  GuiScript script;        // the input of every GUI frame (tests), headless or in a window
+  // `--script FILE`, parsed: run to its end, then quit; exit 1 when an assert failed.
+  std::optional<GuiScriptFile> script_file;
 };
 
 // Runs the debugger on the inputs; returns a process exit code. Errors inside (a frame that

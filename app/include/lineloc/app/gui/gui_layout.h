@@ -37,7 +37,7 @@ struct GuiLayout {
 
 inline constexpr float kSplitterPx = 6.0f;
 
-// Tiles a display of width x height. Minimum sizes win over the ratios (side panel >= 280,
+// Tiles a display of width x height. Minimum sizes win over the ratios (side panel >= 320,
 // views >= 120 tall); the ratios are clamped to [0.1, 0.9]. `line_height` is the UI font's.
 GuiLayout ComputeLayout(float width, float height, const LayoutRatios& ratios, float line_height);
 

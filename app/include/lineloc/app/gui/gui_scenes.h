@@ -7,6 +7,8 @@
 #include "lineloc/app/gui/pair_labeller.h"
 #include "lineloc/render/scene.h"
 
+#include <string>
+
 namespace lineloc::app::gui {
 
 // What the views show; the panels edit it.
@@ -38,6 +40,9 @@ inline constexpr render::Rgba kTracked = {60, 220, 230, 255};
 inline constexpr render::Rgba kPrior = {255, 150, 40, 255};
 inline constexpr render::Rgba kGroundTruth = {235, 235, 235, 255};
 }  // namespace colors
+
+// The image view's caption for frame k: frame number, pairs before/after refinement, outcome.
+std::string FrameCaption(const DebugSession& session, int k);
 
 // The matches of the round the toggles select (final matches by default).
 const std::vector<core::LineMatch>& SelectedMatches(const core::FrameResult& result,

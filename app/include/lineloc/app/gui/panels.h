@@ -19,7 +19,8 @@ struct PanelState {
   core::TrackerOptions edited;  // the options as the sliders show them
   bool live_rerun = true;       // re-run the frame while a slider moves
   bool playing = false;
-  int gate_filter = -1;  // match inspector: -1 all, else a CandidateRecord::Gate
+  int gate_filter = -1;        // match inspector: -1 all, else a CandidateRecord::Gate
+  bool selected_only = false;  // match inspector: only rows of the selected lines
   ViewToggles toggles;
   std::string message;     // last error or note, shown in the status line
   bool labelling = false;  // clicks in the image view label 2D-3D pairs
@@ -28,7 +29,9 @@ struct PanelState {
   std::map<std::string, Rect> widgets;
 };
 
-// Records the last ImGui item's box under `name` in state->widgets.
+// A name as scripts write it: spaces become underscores ("frame slider" -> frame_slider).
+std::string ScriptName(std::string name);
+// Records the last ImGui item's box under ScriptName(name) in state->widgets.
 void RememberItem(PanelState* state, const std::string& name);
 
 struct UiActions {
@@ -41,6 +44,9 @@ struct UiActions {
   bool solve_pnp = false;       // EPnP on the labelled pairs (shows the result)
   bool use_pnp_pose = false;    // restart tracking at this frame from the PnP pose
   bool register_frame = false;  // wide-basin registration of this frame, then restart from it
+  bool reset_layout = false;    // splitters and image zoom back to their defaults
+
+  bool operator==(const UiActions&) const = default;
 };
 
 void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions* actions);
@@ -48,7 +54,11 @@ void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions
 void DrawLayersPanel(const DebugSession& session, PanelState* state);
 void DrawOptionsPanel(PanelState* state, UiActions* actions);
 void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActions* actions);
-void DrawMatchInspector(const DebugSession& session, PanelState* state);
+// The candidate pairs of the frame: gate filter, "selected lines only", sortable columns, the
+// filtered count. Returns how many rows the table shows at once (layout tests).
+int DrawMatchInspector(const DebugSession& session, PanelState* state);
+// Readout of the selected 2D line and map line: ids, endpoints, length, visibility, match.
+void DrawSelectionPanel(const DebugSession& session, const PanelState& state);
 void DrawLegend();
 void DrawLabellingPanel(const PairLabeller& labeller, PanelState* state, UiActions* actions);
 

@@ -1,0 +1,172 @@
+// The GUI driven by scripts (`lineloc gui --script FILE`) on the bundled sample, headless: one
+// test per defect found by hand under Xvfb (issue 12), each able to fail on the old GUI.
+#include "lineloc/app/gui/gui_script.h"
+
+#include "run_lineloc.h"
+#include "test_support.h"
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace lineloc::app::gui {
+namespace {
+
+// Runs the script on the sample (1600x900 unless the script resizes), headless.
+lineloc::testing::CommandRun RunScript(const std::string& name, const std::string& script,
+                                       const std::string& extra = "") {
+  const auto dir = lineloc::testing::TempDir("gui_script_" + name);
+  const auto path = lineloc::testing::WriteFile(dir, "script.txt", script);
+  return lineloc::testing::RunLineloc("gui --backend osmesa --script " + path.string() + " " +
+                                      extra);
+}
+
+TEST(GuiScript, ParseErrorsNameTheLineAndExitTwo) {
+  GuiScriptFile script;
+  core::Status status = ParseGuiScriptText("frames 2\nclick widget\n", "s.txt", &script);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("s.txt:2: expected a target"), std::string::npos)
+      << status.message();
+  status = ParseGuiScriptText("jump 3\n", "s.txt", &script);
+  EXPECT_NE(status.message().find("s.txt:1: unknown action 'jump'"), std::string::npos);
+  status =
+      ParseGuiScriptText("# ok\nassert frame >= 2\ndrag map 1 2 map 3 4 right\n", "s", &script);
+  ASSERT_TRUE(status.ok()) << status.message();
+  ASSERT_EQ(script.actions.size(), 2u);
+  EXPECT_TRUE(script.actions[1].right);
+  const auto run = RunScript("bad", "seek -1\n");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("script.txt:1: expected seek K"), std::string::npos) << run.output;
+}
+
+TEST(GuiScript, FailedAssertIsExitOneWithTheLine) {
+  const auto run = RunScript("assert", "frames 1\nassert frame == 7\n");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("script.txt:2: assert failed: '0' == '7'"), std::string::npos)
+      << run.output;
+}
+
+// Was: one click on the slider aborted (ImGui ID clash with the "frame" header), and the
+// header could not be collapsed.
+TEST(GuiScript, FrameSliderClickSeeksAndTheFrameHeaderCollapses) {
+  const auto run = RunScript("slider",
+                             "click widget frame_slider 0.5 0.5\n"
+                             "assert frame >= 90\n"
+                             "assert frame <= 110\n"
+                             "click widget frame_header\n"
+                             "assert section.frame == 0\n"
+                             "click widget frame_header\n"
+                             "assert section.frame == 1\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Was: a left drag in the map view moved the whole ImGui window and left an unpainted area.
+TEST(GuiScript, MapDragRotatesTheViewAndNotTheWindow) {
+  const auto run = RunScript("map_drag",
+                             "assert layout_matches == 1\n"
+                             "assert map_yaw == -60\n"
+                             "drag map 200 150 map 340 190\n"
+                             "assert map_yaw < -80\n"
+                             "assert layout_matches == 1\n"
+                             "assert coverage >= 0.9999\n"
+                             "assert layout_inside == 1\n"
+                             "drag map 200 150 map 260 150 right\n"
+                             "assert layout_matches == 1\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Was: clicking a line in the map view or a blue map line in the image showed nothing.
+TEST(GuiScript, ClickingAMapLineSelectsItInBothViews) {
+  const auto run = RunScript("pick",
+                             "seek 5\n"
+                             "layer lines2d off\n"
+                             "click mapline 25\n"
+                             "assert selected_map_id == 25\n"
+                             "assert section.selection == 1\n"
+                             "click image 2 470\n"
+                             "assert selected_map_id == -1\n"
+                             "click mapview 30\n"
+                             "assert selected_map_id == 30\n"
+                             "click mapline 30\n"
+                             "assert selected_map_id == 30\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Was: Left/Right/Space did nothing in a window (ImGui 1.86 needs GetKeyIndex).
+TEST(GuiScript, ArrowKeysStepAndSpacePlays) {
+  const std::string keys =
+      "key right\nkey right\nassert frame == 2\nkey left\nassert frame == 1\n"
+      "key space\nassert playing == 1\nframes 5\nassert frame >= 5\nkey space\n"
+      "assert playing == 0\nkey f1\nassert help == 1\nkey ?\nassert help == 0\n";
+  const auto run = RunScript("keys", keys);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// The same keys through the GLFW platform in a real window (its key map is GLFW's codes).
+TEST(GuiScript, ArrowKeysInAWindowUnderXvfb) {
+  const bool have_display = std::getenv("DISPLAY") && *std::getenv("DISPLAY");
+  const bool have_xvfb = std::system("command -v xvfb-run > /dev/null 2>&1") == 0;
+  if (!have_display && !have_xvfb) GTEST_SKIP() << "no display and no xvfb-run";
+  const auto dir = lineloc::testing::TempDir("gui_script_window");
+  const auto path =
+      lineloc::testing::WriteFile(dir, "script.txt",
+                                  "key right\nkey right\nassert frame == 2\nkey space\nframes 3\n"
+                                  "key space\nassert frame >= 4\nsize 1000 650\nframes 5\n"
+                                  "assert layout_inside == 1\n");
+  const std::string args = "gui --backend glfw --size 1200x750 --script " + path.string();
+  const auto run = have_display ? lineloc::testing::RunLineloc(args)
+                                : lineloc::testing::RunLineloc("__xvfb__ " + args);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Was: windows placed once; a resize left panels off-screen or white strips; at 1600x900 the
+// inspector showed 1.5 rows and the frame text was cut off.
+TEST(GuiScript, LayoutAdaptsToEverySize) {
+  std::string script;
+  for (const char* size : {"1600 900", "1000 650", "1920 1080", "1280 720"}) {
+    script += std::string("size ") + size +
+              "\nassert layout_inside == 1\nassert layout_matches == 1\nassert coverage >= 0.9999\n"
+              "assert coverage <= 1.0001\nassert overflow_px <= 1\nassert inspector_rows >= 8\n";
+  }
+  const auto run = RunScript("layout", script);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Was: the caption was baked into the image texture and lost strokes when the view scaled it.
+TEST(GuiScript, CaptionIsUiTextOfTheShownFrame) {
+  const auto run = RunScript("caption", "seek 38\nassert caption contains frame 38/199\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Was: ~45 % of a core busy with nothing changing. Idle, the loop now sleeps in WaitEvents.
+TEST(GuiScript, IdleSleepsAndPlayDoesNot) {
+  const auto run = RunScript("idle",
+                             "frames 8\nassert idle_wait > 0\nkey space\nassert idle_wait == 0\n"
+                             "key space\nframes 8\nassert idle_wait > 0\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Was: during play the side panel showed the previous frame's numbers.
+TEST(GuiScript, PlayShowsOneFrameInPanelAndViews) {
+  const auto run = RunScript("stale",
+                             "key space\nframes 12\nkey space\nassert stale_frames == 0\n"
+                             "step 3\nassert stale_frames == 0\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Image view: the wheel zooms to the cursor (the pixel under it stays), a right drag pans.
+TEST(GuiScript, ImageZoomKeepsThePixelUnderTheCursor) {
+  const auto run = RunScript("zoom",
+                             "wheel image 300 200 3\n"
+                             "assert image_zoom > 1.9\n"
+                             "assert hover_x >= 299\nassert hover_x <= 301.5\n"
+                             "assert hover_y >= 199\nassert hover_y <= 201.5\n"
+                             "drag image 300 200 image 320 200 right\n"
+                             "assert image_centre_x < 376\n"
+                             "click widget reset_layout\n"
+                             "assert image_zoom == 1\n",
+                             "");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+}  // namespace
+}  // namespace lineloc::app::gui
