@@ -1,5 +1,7 @@
 #version 330 core
-// albedo * (ambient + sum power |n.l| / (1 + 0.15 d^2)) * exposure, gamma 1/2.2; id 0.
+// albedo * (ambient * (0.25 + 1.5 h) + sum power max(n.l, 0) / (1 + 0.15 d^2)) * exposure, gamma
+// 1/2.2; h = (1 + n.sky) / 2 is a hemisphere term (faces turned up and to one side get more of
+// the room's bounce light), so faces of different orientation differ in shade. Pick id 0.
 uniform sampler2DArray u_textures;
 uniform vec3 u_lights[8];
 uniform int u_light_count;
@@ -15,7 +17,8 @@ layout(location = 1) out uint out_id;
 void main() {
   vec3 n = normalize(v_normal);
   if (dot(n, u_eye - v_world) < 0.0) n = -n;  // either side is lit
-  float light = u_ambient;
+  float h = 0.5 + 0.5 * dot(n, normalize(vec3(0.45, 0.25, 0.85)));
+  float light = u_ambient * (0.25 + 1.5 * h);
   for (int i = 0; i < u_light_count; ++i) {
     vec3 to_light = u_lights[i] - v_world;
     float d2 = dot(to_light, to_light);

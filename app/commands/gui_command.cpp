@@ -1,9 +1,12 @@
-// `lineloc gui`: the interactive debugger. Without --dataset it opens the bundled sample
-// (assets/sample: a synthetic room, its simulated line observations and VIO prior).
+// `lineloc gui`: the interactive debugger. Without --dataset it opens the bundled sample: a
+// rendered room sequence (camera images, VIO prior, true edges as the map) generated on first use
+// from assets/sample/synth.yaml and cached; lines are detected live (FLD).
 #include "lineloc/app/command.h"
 #include "lineloc/app/gui/gui_app.h"
+#include "lineloc/app/synth_sequence.h"
 #include "lineloc/app/track_inputs.h"
 
+#include "assets_dir.h"
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -19,19 +22,19 @@ struct GuiArgs {
   std::string size;
 };
 
-std::filesystem::path AssetsDir() {
-  const char* env = std::getenv("LINELOC_ASSETS");
-  return env && *env ? std::filesystem::path(env) : std::filesystem::path(LINELOC_ASSETS_DIR);
-}
-
 int RunGuiCommand(GuiArgs args) {
   if (args.track.dataset.empty() != args.track.map.empty()) {
     return ReportError("lineloc gui: give both --dataset and --map, or neither for the sample");
   }
   if (args.track.dataset.empty()) {
-    const std::filesystem::path sample = AssetsDir() / "sample";
-    args.track.dataset = (sample / "sequence").string();
-    args.track.map = (sample / "room_lines.txt").string();
+    RenderedSample sample;
+    const core::Status status =
+        EnsureRenderedSample(AssetsDir() / "sample" / "synth.yaml", &sample);
+    if (!status.ok()) return ReportError("the bundled sample: " + status.message());
+    if (sample.generated) std::printf("rendered the bundled sample in %.1f s\n", sample.seconds);
+    args.track.dataset = sample.dataset.string();
+    args.track.map = sample.map.string();
+    if (args.track.detector.empty() && args.track.lines_dir.empty()) args.track.detector = "fld";
     std::printf("opening the bundled sample %s\n", args.track.dataset.c_str());
   }
   if (!args.size.empty() &&

@@ -4,9 +4,12 @@
 #include "lineloc/app/option_flags.h"
 #include "lineloc/app/synth_sequence.h"
 
+#include "assets_dir.h"
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
 
 namespace lineloc::app {
@@ -15,9 +18,22 @@ namespace {
 struct SynthArgs {
   std::string out;
   SynthOptions options;
+  bool sample = false;
 };
 
+// --sample: the bundled sample's folder (generated first when it is not cached), on stdout.
+int RunSample() {
+  RenderedSample sample;
+  const core::Status status = EnsureRenderedSample(AssetsDir() / "sample" / "synth.yaml", &sample);
+  if (!status.ok()) return ReportError(status.message());
+  if (sample.generated) std::fprintf(stderr, "rendered the sample in %.1f s\n", sample.seconds);
+  std::printf("%s\n", sample.dataset.string().c_str());
+  return kExitOk;
+}
+
 int RunSynth(const SynthArgs& args) {
+  if (args.sample) return RunSample();
+  if (args.out.empty()) return ReportError("lineloc synth: --out DIR is required (or --sample)");
   std::string error;
   if (!args.options.IsValid(&error)) return ReportError("lineloc synth: " + error);
   SynthSummary summary;
@@ -37,8 +53,10 @@ int RunSynth(const SynthArgs& args) {
 
 std::function<int()> SetupSynth(CLI::App* sub) {
   auto args = std::make_shared<SynthArgs>();
-  sub->add_option("--out", args->out, "output folder (EuRoC ASL layout plus lineloc files)")
-      ->required();
+  sub->add_option("--out", args->out, "output folder (EuRoC ASL layout plus lineloc files)");
+  sub->add_flag("--sample", args->sample,
+                "print the bundled sample's folder, rendering it first from "
+                "assets/sample/synth.yaml when it is not cached");
   FlagAdder flags(sub);
   args->options.VisitFields(&flags);
   return [args] { return RunSynth(*args); };

@@ -2,6 +2,7 @@
 
 #include "lineloc/core/config.h"
 #include "lineloc/core/dataset.h"
+#include "lineloc/core/extraction/point_cloud.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/sensor_yaml.h"
 
@@ -121,6 +122,22 @@ Status DescribeYaml(const fs::path& path, std::string* text) {
   return Status::Ok();
 }
 
+// A point cloud (e.g. `lineloc synth`'s scan.ply): points and bounding box.
+Status DescribeCloud(const fs::path& path, std::string* text) {
+  core::PointCloud cloud;
+  LINELOC_RETURN_IF_ERROR(core::ReadPointCloud(path, &cloud));
+  Eigen::AlignedBox3f box;
+  for (const Eigen::Vector3f& p : cloud.points) {
+    if (p.allFinite()) box.extend(p);
+  }
+  *text = Format("point cloud: %zu points\n", cloud.size());
+  if (!box.isEmpty()) {
+    *text += Format("  bounding box: %.2f %.2f %.2f .. %.2f %.2f %.2f m\n", box.min().x(),
+                    box.min().y(), box.min().z(), box.max().x(), box.max().y(), box.max().z());
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status DescribePath(const fs::path& path, std::string* text) {
@@ -129,6 +146,7 @@ Status DescribePath(const fs::path& path, std::string* text) {
   if (fs::is_directory(path, ec)) return DescribeDataset(path, text);
   const std::string ext = path.extension().string();
   if (ext == ".yaml" || ext == ".yml") return DescribeYaml(path, text);
+  if (ext == ".ply" || ext == ".pcd") return DescribeCloud(path, text);
   size_t fields = 0;
   bool commas = false;
   PeekFirstLine(path, &fields, &commas);

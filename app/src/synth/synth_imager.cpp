@@ -80,8 +80,8 @@ core::Status SynthImager::Create(const core::SynthScene& scene, const core::Came
   draw.background = {235, 235, 235, 255};
   draw.grid.visible = false;
   draw.mesh = BuildSynthMesh(scene, options.texture_size);
-  draw.mesh.light_power = 0.45f;
-  draw.mesh.ambient = 0.12f;
+  draw.mesh.light_power = 0.5f;
+  draw.mesh.ambient = 0.22f;
   self->renderer_->SetScene(draw);
   self->BuildRemap();
   *imager = std::move(self);

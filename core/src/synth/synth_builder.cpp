@@ -88,6 +88,13 @@ void SceneBuilder::Door(const Eigen::Vector3d& start, const Eigen::Vector3d& alo
 void SceneBuilder::Wall(const Eigen::Vector2d& a2, const Eigen::Vector2d& b2, double height,
                         const std::vector<Opening>& openings, int material, int door_material,
                         int sky) {
+  // Walls of one room differ a little in shade (paint, dirt, light from elsewhere), so its
+  // corners show: each wall gets the next factor of a fixed cycle on its material's albedo.
+  static constexpr double kShade[] = {1.0, 0.8, 0.92, 0.7};
+  SynthMaterial shaded = scene_->materials[material];
+  shaded.albedo *= kShade[walls_++ % 4];
+  scene_->materials.push_back(shaded);
+  material = static_cast<int>(scene_->materials.size()) - 1;
   const Eigen::Vector3d a = At(a2, 0.0), b = At(b2, 0.0);
   const double length = (b - a).norm();
   const Eigen::Vector3d along = (b - a) / length;

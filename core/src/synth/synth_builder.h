@@ -50,6 +50,7 @@ class SceneBuilder {
             const Eigen::Vector3d& outward, const Opening& o, int material);
   SynthScene* scene_;
   std::mt19937 rng_;
+  int walls_ = 0;
 };
 
 }  // namespace lineloc::core::synth_internal

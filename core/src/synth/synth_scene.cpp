@@ -31,15 +31,15 @@ Palette MakePalette(SceneBuilder* b) {
   p.plaster = b->Material(SynthPattern::kPlaster, 0.7, 0.16, 1.5);
   p.plain = b->Material(SynthPattern::kPlain, 0.78, 0.015, 2.0);
   p.carpet = b->Material(SynthPattern::kCarpet, 0.32, 0.2, 0.8);
-  p.tiles = b->Material(SynthPattern::kTiles, 0.55, 0.12, 1.2);
+  p.tiles = b->Material(SynthPattern::kTiles, 0.42, 0.12, 1.2);
   p.ceiling = b->Material(SynthPattern::kPlain, 0.88, 0.02, 2.0);
   p.door = b->Material(SynthPattern::kWood, 0.42, 0.12, 1.0);
-  p.wood = b->Material(SynthPattern::kWood, 0.55, 0.15, 0.8);
+  p.wood = b->Material(SynthPattern::kWood, 0.3, 0.15, 0.8);  // dark desks and bookcases
   p.shelf = b->Material(SynthPattern::kShelf, 0.45, 0.35, 1.0);
   p.sky = b->Material(SynthPattern::kPlain, 1.0, 0.03, 3.0);
   p.column = b->Material(SynthPattern::kPlaster, 0.6, 0.06, 1.0);
   for (int i = 0; i < 4; ++i) p.posters.push_back(b->Material(SynthPattern::kPoster, 0.5, 0.6, 1));
-  for (double albedo : {0.5, 0.38, 0.62}) {
+  for (double albedo : {0.45, 0.25, 0.9}) {
     p.cardboard.push_back(b->Material(SynthPattern::kPlaster, albedo, 0.1, 0.6));
   }
   return p;

@@ -52,4 +52,18 @@ struct SynthSummary {
 core::Status WriteSynthSequence(const std::filesystem::path& dir, const SynthOptions& options,
                                 SynthSummary* summary);
 
+// Reads a synth description (a lineloc config file with one section `synth`, keys as
+// SynthOptions), e.g. assets/sample/synth.yaml.
+core::Status ReadSynthDescription(const std::filesystem::path& path, SynthOptions* options);
+
+// The bundled rendered sample: generated on first use from `description` into the user's cache
+// ($XDG_CACHE_HOME or ~/.cache)/lineloc/sample-<hash of the description>, reused afterwards.
+struct RenderedSample {
+  std::filesystem::path dataset;  // the EuRoC folder
+  std::filesystem::path map;      // its true edges
+  bool generated = false;         // false: found in the cache
+  double seconds = 0.0;           // generation time when generated
+};
+core::Status EnsureRenderedSample(const std::filesystem::path& description, RenderedSample* sample);
+
 }  // namespace lineloc::app

@@ -123,8 +123,9 @@ struct Overlay2d {
 // A lit, textured triangle mesh in the world frame (e.g. a synthetic indoor scene). Each vertex
 // has a position, a normal (either side of a triangle is lit), repeating texture coordinates and
 // a texture layer. All textures have one size (one mipmapped 2D array texture).
-// Shading, per fragment: albedo * (ambient + sum over lights of power * |n . l| / (1 + 0.15 d^2))
-// * exposure, then sRGB-like gamma 1/2.2.
+// Shading, per fragment, n turned towards the eye: albedo * (ambient * (0.25 + 1.5 h) + sum over
+// lights of power * max(n . l, 0) / (1 + 0.15 d^2)) * exposure, then gamma 1/2.2; h = (1 + n . s)
+// / 2 for a fixed sky direction s (up and to one side), so differently turned faces differ.
 struct TexturedMesh {
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;

@@ -1,0 +1,102 @@
+// `lineloc synth` end to end: the folder it writes is read as it is by info, extract-lines and
+// track --detector fld (the whole chain: images -> detected lines -> tracking with the prior);
+// deterministic per seed; bad options exit 2.
+#include "lineloc/core/extraction/line_extraction.h"
+#include "lineloc/core/io.h"
+
+#include "run_lineloc.h"
+#include "test_support.h"
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace lineloc::app {
+namespace {
+
+namespace fs = std::filesystem;
+using lineloc::testing::RunLineloc;
+
+std::string ReadBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// "translation RMSE vs ground truth (...): 0.0183 m" from `lineloc track`.
+double TrackedRmse(const std::string& output) {
+  const size_t at = output.find("translation RMSE vs ground truth");
+  if (at == std::string::npos) return 1e9;
+  return std::atof(output.c_str() + output.find("): ", at) + 3);
+}
+
+TEST(CliSynth, AFolderThatInfoExtractAndTrackReadAsItIs) {
+  const fs::path dir = lineloc::testing::TempDir("cli_synth");
+  const std::string out = (dir / "office").string();
+  const auto synth = RunLineloc("synth --out " + out + " --scene office --frames 40 --seed 2");
+  ASSERT_EQ(synth.exit_code, 0) << synth.output;
+  for (const char* file :
+       {"mav0/cam0/data.csv", "mav0/cam0/sensor.yaml", "mav0/cam0/data/1000000000.png",
+        "mav0/state_groundtruth_estimate0/data.csv", "groundtruth.tum", "prior.tum",
+        "true_lines.txt", "scan.ply", "synth.yaml"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out) / file)) << file;
+  }
+  const auto info = RunLineloc("info " + out + " " + out + "/scan.ply " + out + "/true_lines.txt");
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_NE(info.output.find("40 frames of 752x480"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("radial-tangential"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("point cloud:"), std::string::npos) << info.output;
+
+  const auto extract =
+      RunLineloc("extract-lines --quiet --cloud " + out + "/scan.ply --out " + out + "/map.txt");
+  ASSERT_EQ(extract.exit_code, 0) << extract.output;
+  core::LineMap extracted, truth;
+  ASSERT_TRUE(core::ReadLineMap(out + "/map.txt", &extracted).ok());
+  ASSERT_TRUE(core::ReadLineMap(out + "/true_lines.txt", &truth).ok());
+  const core::LineMapAccuracy accuracy = core::EvaluateLineMap(extracted, truth);
+  EXPECT_GT(accuracy.recall, 0.6) << accuracy.recall;
+  EXPECT_GT(accuracy.precision, 0.6) << accuracy.precision;
+
+  // The prior (dataset's prior.tum) drifts; tracking on detected lines must do better, with the
+  // true edges and with the extracted map.
+  for (const std::string map : {"true_lines.txt", "map.txt"}) {
+    const auto track = RunLineloc("track --dataset " + out + " --map " + out + "/" + map +
+                                  " --detector fld --out " + out + "/tracked.tum");
+    ASSERT_EQ(track.exit_code, 0) << track.output;
+    EXPECT_LT(TrackedRmse(track.output), 0.05) << map << "\n" << track.output;
+  }
+}
+
+TEST(CliSynth, DeterministicPerSeed) {
+  const fs::path dir = lineloc::testing::TempDir("cli_synth_seed");
+  for (const char* run : {"a", "b"}) {
+    const auto synth = RunLineloc("synth --out " + (dir / run).string() +
+                                  " --scene corridor --frames 2 --scan-step-deg 2 --seed 5");
+    ASSERT_EQ(synth.exit_code, 0) << synth.output;
+  }
+  const auto other = RunLineloc("synth --out " + (dir / "c").string() +
+                                " --scene corridor --frames 2 --scan-step-deg 2 --seed 6");
+  ASSERT_EQ(other.exit_code, 0) << other.output;
+  const std::string frame = "mav0/cam0/data/1050000000.png";
+  EXPECT_EQ(ReadBytes(dir / "a" / frame), ReadBytes(dir / "b" / frame));
+  EXPECT_EQ(ReadBytes(dir / "a" / "scan.ply"), ReadBytes(dir / "b" / "scan.ply"));
+  EXPECT_NE(ReadBytes(dir / "a" / frame), ReadBytes(dir / "c" / frame));
+}
+
+TEST(CliSynth, BadOptionsExitWithTwo) {
+  const fs::path dir = lineloc::testing::TempDir("cli_synth_bad");
+  const auto scene = RunLineloc("synth --out " + (dir / "x").string() + " --scene garage");
+  EXPECT_EQ(scene.exit_code, 2);
+  EXPECT_NE(scene.output.find("office, room, corridor"), std::string::npos) << scene.output;
+  const auto frames = RunLineloc("synth --out " + (dir / "x").string() + " --frames 0");
+  EXPECT_EQ(frames.exit_code, 2);
+  EXPECT_NE(frames.output.find("frames must be in [1, 100000]"), std::string::npos)
+      << frames.output;
+  EXPECT_EQ(RunLineloc("synth --scene room").exit_code, 2);  // --out is required
+}
+
+}  // namespace
+}  // namespace lineloc::app
