@@ -98,7 +98,7 @@ void GuiApp::DrawTimeline(const Rect& rect) {
     const core::FrameResult& r = *session_.Result(k);
     const auto gt = session_.GroundTruthCamFromMap(k);
     values[k] = {static_cast<double>(r.trace.pairs_after_refinement), r.trace.final_cost,
-                 r.fallback ? 1.0 : 0.0,
+                 r.is_fallback() ? 1.0 : 0.0,
                  gt ? core::TranslationDistance(r.cam_from_map.Inverse(), gt->Inverse()) : 0.0};
     for (int s = 0; s < 4; ++s) top[s] = std::max(top[s], values[k][s]);
   }
