@@ -1,9 +1,12 @@
-// `lineloc gui`: the interactive debugger. Without --dataset it opens the bundled sample
-// (assets/sample: a synthetic room, its simulated line observations and VIO prior).
+// `lineloc gui`: the interactive debugger. Without --dataset it opens the bundled sample: a
+// rendered room sequence (camera images, VIO prior, true edges as the map) generated on first use
+// from assets/sample/synth.yaml and cached; lines are detected live (FLD).
 #include "lineloc/app/command.h"
 #include "lineloc/app/gui/gui_app.h"
+#include "lineloc/app/synth_sequence.h"
 #include "lineloc/app/track_inputs.h"
 
+#include "assets_dir.h"
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -17,22 +20,30 @@ struct GuiArgs {
   TrackArgs track;
   gui::GuiOptions gui;
   std::string size;
+  std::string backend = "auto";
+  std::string script;
 };
 
-std::filesystem::path AssetsDir() {
-  const char* env = std::getenv("LINELOC_ASSETS");
-  return env && *env ? std::filesystem::path(env) : std::filesystem::path(LINELOC_ASSETS_DIR);
-}
-
 int RunGuiCommand(GuiArgs args) {
-  if (args.track.dataset.empty() != args.track.map.empty()) {
-    return ReportError("lineloc gui: give both --dataset and --map, or neither for the sample");
+  const bool sequence = !args.track.dataset.empty() || !args.track.bag.empty();
+  if (sequence == args.track.map.empty()) {
+    return ReportError(
+        "lineloc gui: give --map and --dataset (or --bag), or neither for the sample");
   }
-  if (args.track.dataset.empty()) {
-    const std::filesystem::path sample = AssetsDir() / "sample";
-    args.track.dataset = (sample / "sequence").string();
-    args.track.map = (sample / "room_lines.txt").string();
+  if (!sequence) {
+    RenderedSample sample;
+    const core::Status status =
+        EnsureRenderedSample(AssetsDir() / "sample" / "synth.yaml", &sample);
+    if (!status.ok()) return ReportError("the bundled sample: " + status.message());
+    if (sample.generated) std::printf("rendered the bundled sample in %.1f s\n", sample.seconds);
+    args.track.dataset = sample.dataset.string();
+    args.track.map = sample.map.string();
+    if (args.track.detector.empty() && args.track.lines_dir.empty()) args.track.detector = "fld";
     std::printf("opening the bundled sample %s\n", args.track.dataset.c_str());
+  }
+  if (!core::ParseEnum(gui::kGuiBackendNames, args.backend, &args.gui.backend)) {
+    return ReportError("--backend '" + args.backend + "': expected one of " +
+                       core::AllowedNames(gui::kGuiBackendNames, ", "));
   }
   if (!args.size.empty() &&
       std::sscanf(args.size.c_str(), "%dx%d", &args.gui.width, &args.gui.height) != 2) {
@@ -40,6 +51,12 @@ int RunGuiCommand(GuiArgs args) {
   }
   if (args.gui.width < 320 || args.gui.height < 240) {
     return ReportError("--size: at least 320x240");
+  }
+  if (!args.script.empty()) {
+    gui::GuiScriptFile script;
+    const core::Status parsed = gui::ParseGuiScript(args.script, &script);
+    if (!parsed.ok()) return ReportError(parsed.message());
+    args.gui.script_file = std::move(script);
   }
   TrackInputs inputs;
   const core::Status status = LoadTrackInputs(args.track, &inputs);
@@ -50,14 +67,18 @@ int RunGuiCommand(GuiArgs args) {
 std::function<int()> SetupGui(CLI::App* sub) {
   auto args = std::make_shared<GuiArgs>();
   AddTrackInputOptions(sub, &args->track, false);
-  sub->add_option("--backend", args->gui.backend,
-                  "auto (window when there is a display, else headless) | glfw | osmesa")
+  sub->add_option("--backend", args->backend,
+                  core::AllowedNames(gui::kGuiBackendNames) +
+                      " (auto: a window when there is a display, else headless)")
       ->capture_default_str();
   sub->add_option("--size", args->size, "window or screenshot size WIDTHxHEIGHT (1600x900)");
   sub->add_option("--frame", args->gui.start_frame, "frame shown first (tracked up to it)");
   sub->add_option("--frames", args->gui.frames,
                   "GUI frames to run, then quit (headless default 2; window 0 = until closed)");
   sub->add_option("--screenshot", args->gui.screenshot, "write a PNG of the whole GUI at the end");
+  sub->add_option("--script", args->script,
+                  "run a GUI script (docs/gui.md: step, seek, key, click, drag, set, layer, "
+                  "screenshot, assert), then quit; exit 1 when an assert fails");
   sub->add_option("--pairs", args->gui.pairs_path,
                   "labelled 2D-3D pairs: loaded at start if present, autosaved after every change")
       ->capture_default_str();

@@ -2,6 +2,7 @@
 // the multi-start solver, then the joint refinement), with inlier flags, a degeneracy warning
 // and, given the frame's detected lines, a verification.
 #include "lineloc/app/command.h"
+#include "lineloc/core/config.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp/pnp.h"
 #include "lineloc/core/projection.h"
@@ -11,15 +12,30 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <optional>
 
 namespace lineloc::app {
 namespace {
 
 struct PnpArgs {
-  std::string pairs, camera, map, out, json, lines;
+  std::string pairs, camera, map, out, json, lines, config;
   double time_s = 0.0;
-  core::PnpOptions options;
+  std::optional<double> max_rms_px;  // --max-rms over pnp.max_rms_px
+  bool no_refine = false;            // --no-refine over pnp.refine
+  core::PnpOptions options;          // the config's section pnp with the flags on top
 };
+
+// --config's section pnp, then --max-rms / --no-refine on top.
+core::Status LoadPnpOptions(PnpArgs* args) {
+  core::LinelocConfig config;
+  if (!args->config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args->config));
+  args->options = config.pnp;
+  if (args->max_rms_px) args->options.max_rms_px = *args->max_rms_px;
+  if (args->no_refine) args->options.refine = false;
+  std::string error;
+  if (!args->options.IsValid(&error)) return core::Status::InvalidArgument(error);
+  return core::Status::Ok();
+}
 
 int CountLinesFullyInView(const core::LineMap& map, const core::Camera& camera,
                           const core::Rigid3d& cam_from_map) {
@@ -70,9 +86,11 @@ void PrintSummary(const core::PnpSummary& summary, const core::Rigid3d& cam_from
               map_from_cam.translation.z(), q.x(), q.y(), q.z(), q.w());
 }
 
-int RunPnp(const PnpArgs& args) {
+int RunPnp(PnpArgs args) {
+  core::Status status = LoadPnpOptions(&args);
+  if (!status.ok()) return ReportError(status.message());
   core::CameraCalibration calibration;
-  core::Status status = core::ReadCameraCalibration(args.camera, &calibration);
+  status = core::ReadCameraCalibration(args.camera, &calibration);
   if (!status.ok()) return ReportError(status.message());
   core::PointPairSet pairs;
   status = core::ReadPointPairs(args.pairs, &pairs);
@@ -141,8 +159,11 @@ std::function<int()> SetupPnp(CLI::App* sub) {
                   "the frame's detected 2D lines (undistorted px): verify the pose with --map");
   sub->add_option("--out", args->out, "write the pose as a one-line TUM file (body in map)");
   sub->add_option("--time", args->time_s, "timestamp for --out, seconds");
-  sub->add_option("--max-rms", args->options.max_rms_px, "largest accepted RMS error, pixels");
-  sub->add_flag("!--no-refine", args->options.refine, "skip the iterative refinement after EPnP");
+  sub->add_option("--config", args->config, "lineloc config file (section `pnp`)");
+  sub->add_option("--max-rms", args->max_rms_px,
+                  "largest accepted RMS error, pixels (default: pnp.max_rms_px)");
+  sub->add_flag("--no-refine", args->no_refine,
+                "skip the iterative refinement after EPnP (pnp.refine: false)");
   return [args] { return RunPnp(*args); };
 }
 

@@ -166,7 +166,7 @@ Outcome RunScript(RealFrame frame, const core::Rigid3d& start_map_from_body,
   frame.inputs.initial_map_from_body = start_map_from_body;
   const core::Camera camera = frame.inputs.dataset.camera();
   GuiOptions options;
-  options.backend = "osmesa";
+  options.backend = GuiBackend::kOsmesa;
   options.width = 1400;
   options.height = 900;
   options.labelling = true;

@@ -1,6 +1,8 @@
 #pragma once
 
+#include "lineloc/app/gui/gui_script.h"
 #include "lineloc/app/track_inputs.h"
+#include "lineloc/core/options.h"
 #include "lineloc/core/status.h"
 #include "lineloc/render/imgui_renderer.h"
 
@@ -26,20 +28,27 @@ struct GuiProbe {
 };
 using GuiScript = std::function<render::ScriptedInput(const GuiProbe& probe)>;
 
+// Where the GUI draws: kAuto is a GLFW window when there is a display (and neither --frames nor
+// --screenshot is given), else headless (OSMesa).
+enum class GuiBackend { kAuto, kGlfw, kOsmesa };
+inline constexpr core::EnumName<GuiBackend> kGuiBackendNames[] = {
+    {GuiBackend::kAuto, "auto"}, {GuiBackend::kGlfw, "glfw"}, {GuiBackend::kOsmesa, "osmesa"}};
+
 struct GuiOptions {
-  // "auto": a GLFW window when there is a display, else headless (OSMesa); or "glfw"/"osmesa".
-  std::string backend = "auto";
+  GuiBackend backend = GuiBackend::kAuto;
   int width = 1600, height = 900;  // window or screenshot size, pixels
   int start_frame = 0;             // frame tracked and shown first
   // Headless: GUI frames to render before the screenshot; window: 0 = until closed, else quit
-  // after that many frames (smoke tests).
+  // after that many frames (smoke tests). With a script: 0 = until the script ends.
   int frames = 0;
   std::string screenshot;  // PNG of the whole GUI after the last frame (any backend)
   // Labelled 2D-3D pairs: read at start when the file exists, rewritten (atomically) after every
   // change, so nothing labelled is lost.
   std::string pairs_path = "lineloc_pairs.json";
   bool labelling = false;  // start with pair labelling on
-  GuiScript script;        // headless: the input of every GUI frame (tests)
+  GuiScript script;        // the input of every GUI frame (tests), headless or in a window
+  // `--script FILE`, parsed: run to its end, then quit; exit 1 when an assert failed.
+  std::optional<GuiScriptFile> script_file;
 };
 
 // Runs the debugger on the inputs; returns a process exit code. Errors inside (a frame that

@@ -24,6 +24,8 @@ struct LabellingActions {
   bool solve = false;
   bool use_pose = false;        // restart tracking from the solved pose (verified ones only)
   bool use_unverified = false;  // ... even though it did not verify (the user insists)
+
+  bool operator==(const LabellingActions&) const = default;
 };
 
 // The key codes of the shortcuts (ReadKeys) as a headless script sends them: ImGui's named keys
