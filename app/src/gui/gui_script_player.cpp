@@ -29,6 +29,15 @@ class SetField final : public core::FieldVisitor {
   void Field(const char* name, std::string* v, const char*) override {
     if (Match(name)) *v = value_, ok_ = true;
   }
+  void Field(const char* name, const core::EnumField& v, const char*) override {
+    if (!Match(name)) return;
+    for (size_t i = 0; i < v.names.size(); ++i) {
+      if (value_ == v.names[i]) {
+        v.set(static_cast<int>(i));
+        ok_ = true;
+      }
+    }
+  }
   bool found() const { return found_; }
   bool ok() const { return ok_; }
 
