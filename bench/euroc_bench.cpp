@@ -36,8 +36,39 @@ struct EurocArgs {
   std::string seeds = "1,2,3";
   std::string starts = "gt,pnp";
   std::string simulation_config;  // a `simulation:` section, e.g. a written simulation.yaml
+  std::string profile = "default";
+  std::string compare;  // comma-separated variants: window0, paper
   int threads = 2;
 };
+
+// The goals of issue 11 per profile: tracked ATE at most this, and this many times below the
+// prior (default: BENCHMARKS A's 0.05 m / 5x, which the issue tightens to 0.02 m).
+void ProfileGoal(core::SimulationProfile profile, double* max_ate_m, double* min_ratio) {
+  *max_ate_m = profile == core::SimulationProfile::kHard ? 0.05 : 0.02;
+  *min_ratio = profile == core::SimulationProfile::kDefault  ? 5.0
+               : profile == core::SimulationProfile::kStress ? 20.0
+                                                             : 10.0;
+}
+
+// window0: the same tracker without window; paper: the original method (VIO exact inside the
+// window, no recovery) with the same solver.
+core::Status MakeVariants(const std::string& names, const core::TrackerOptions& base,
+                          std::vector<TrackerVariant>* variants) {
+  for (const std::string& name : SplitList(names)) {
+    TrackerVariant variant{name, base};
+    if (name == "window0") {
+      variant.options.window_size = 0;
+    } else if (name == "paper") {
+      variant.options.vio.in_window = false;
+      variant.options.recovery.enabled = false;
+    } else {
+      return core::Status::InvalidArgument("--compare: unknown variant '" + name +
+                                           "'; expected window0 and/or paper");
+    }
+    variants->push_back(variant);
+  }
+  return core::Status::Ok();
+}
 
 core::Status LoadSimulationOptions(const std::string& path, core::SimulationOptions* options) {
   if (path.empty()) return core::Status::Ok();
@@ -57,8 +88,9 @@ struct Job {
 
 // Runs the jobs on `threads` threads (each run is independent); results in job order.
 core::Status RunJobs(const std::vector<Job>& jobs, const core::SimulationOptions& base,
-                     const core::TrackerOptions& tracker, const std::string& out_dir, int threads,
-                     std::vector<RunResult>* runs) {
+                     const core::TrackerOptions& tracker,
+                     const std::vector<TrackerVariant>& variants, const std::string& out_dir,
+                     int threads, std::vector<RunResult>* runs) {
   runs->assign(jobs.size(), RunResult());
   std::vector<core::Status> statuses(jobs.size());
   std::atomic<size_t> next{0};
@@ -68,7 +100,7 @@ core::Status RunJobs(const std::vector<Job>& jobs, const core::SimulationOptions
       core::SimulationOptions simulation = base;
       simulation.seed = jobs[i].seed;
       core::StatusOr<RunResult> run =
-          RunSequence(*jobs[i].inputs, simulation, tracker, jobs[i].start, out_dir);
+          RunSequence(*jobs[i].inputs, simulation, tracker, variants, jobs[i].start, out_dir);
       std::lock_guard<std::mutex> lock(print);
       if (!run.ok()) {
         statuses[i] =
@@ -87,22 +119,32 @@ core::Status RunJobs(const std::vector<Job>& jobs, const core::SimulationOptions
   return core::Status::Ok();
 }
 
-void PrintTable(const std::vector<SequenceSummary>& rows) {
-  std::printf("\n%-16s %-5s %8s %8s | %8s %8s %8s %8s %8s %7s %7s %7s | %s\n", "sequence", "start",
-              "priorATE", "prior200", "ATE", "ATEworst", "ATE200", "RPE7m", "RPE37m", "fallbk%",
-              "prec%", "clutt%", "ATE<=5cm & 5x prior");
+void PrintTable(const std::vector<SequenceSummary>& rows, double max_ate_m, double min_ratio) {
+  std::printf("\n%-16s %-5s %8s %8s | %8s %8s %8s %8s %7s %7s | %5s %5s %5s %6s | %6s %6s",
+              "sequence", "start", "priorATE", "prior200", "ATE", "ATEworst", "ATE200", "RPE7m",
+              "fallbk%", "prec%", "lost", "recov", "endL", "frRec", "p50ms", "p99ms");
+  if (!rows.empty()) {
+    for (const std::string& name : rows.front().variant_names)
+      std::printf(" %10s", (name + "ATE").c_str());
+  }
+  std::printf(" | ATE<=%.2f m & %.0fx prior\n", max_ate_m, min_ratio);
   for (const SequenceSummary& r : rows) {
-    std::printf("%-16s %-5s %8.3f %8.3f | %8.4f %8.4f %8.4f %8.4f %8.4f %7.2f %7.1f %7.1f | %s\n",
-                r.sequence.c_str(), r.start.c_str(), r.prior_ate_m, r.prior_ate_se3_200_m,
-                r.tracked_ate_m, r.tracked_ate_worst_m, r.tracked_ate_se3_200_m, r.tracked_rpe7_m,
-                r.tracked_rpe37_m, 100.0 * r.fallback_rate, 100.0 * r.match_precision,
-                100.0 * r.clutter_match_rate, r.pass ? "pass" : "FAIL");
+    std::printf(
+        "%-16s %-5s %8.3f %8.3f | %8.4f %8.4f %8.4f %8.4f %7.2f %7.1f | %5d %5d %5d %6.1f | %6.2f "
+        "%6.2f",
+        r.sequence.c_str(), r.start.c_str(), r.prior_ate_m, r.prior_ate_se3_200_m, r.tracked_ate_m,
+        r.tracked_ate_worst_m, r.tracked_ate_se3_200_m, r.tracked_rpe7_m, 100.0 * r.fallback_rate,
+        100.0 * r.match_precision, r.lost_episodes, r.recovered_episodes, r.runs_ending_lost,
+        r.frames_to_recover, r.ms_p50, r.ms_p99);
+    for (double ate : r.variant_ate_m) std::printf(" %10.4f", ate);
+    std::printf(" | %s\n", r.pass ? "pass" : "FAIL");
   }
   std::printf(
       "ATE columns: RMSE in metres, mean over seeds (ATEworst: worst seed); prior200 / "
       "ATE200: SE3 alignment on the first 200 poses (the paper's protocol); RPE: tracked "
-      "translation RMSE over 7 / 37 m segments; prec: matches to the right map line; "
-      "clutt: matches to clutter segments. Occlusion is not modelled.\n");
+      "translation RMSE over 7 m segments; prec: matches to the right map line; lost / recov / "
+      "endL: lost episodes, recovered ones, runs ending lost (sums over seeds); frRec: frames to "
+      "recover; p50/p99: per-frame Track() time, mean over seeds. Occlusion is not modelled.\n");
 }
 
 int RunEuroc(int argc, char** argv) {
@@ -124,6 +166,13 @@ int RunEuroc(int argc, char** argv) {
                  "YAML with a `simulation:` section overriding the noise models (a simulation.yaml "
                  "written by lineloc simulate works); the seeds come from --seeds");
   app.add_option("--threads", args.threads, "runs in parallel")->capture_default_str();
+  app.add_option("--profile", args.profile,
+                 "inputs: default, stress (VIO drifting ~4x faster) or hard (stress + clutter 3, "
+                 "observation 0.5, 1.5 px); --sim-config overrides on top")
+      ->capture_default_str();
+  app.add_option("--compare", args.compare,
+                 "also track the same inputs with: window0 (no window) and/or paper (VIO exact in "
+                 "the window, the original method), comma-separated");
   app.add_option("--json", args.json_path, "write the named fields here");
   CLI11_PARSE(app, argc, argv);
   core::LinelocConfig config;
@@ -135,6 +184,18 @@ int RunEuroc(int argc, char** argv) {
   }
   config.tracker.record_candidates = false;
   core::SimulationOptions simulation;
+  core::SimulationProfile profile;
+  if (!core::ParseSimulationProfile(args.profile, &profile)) {
+    std::fprintf(stderr, "lineloc-bench: error: --profile '%s': expected default, stress or hard\n",
+                 args.profile.c_str());
+    return 2;
+  }
+  core::ApplySimulationProfile(profile, &simulation);
+  std::vector<TrackerVariant> variants;
+  if (const core::Status s = MakeVariants(args.compare, config.tracker, &variants); !s.ok()) {
+    std::fprintf(stderr, "lineloc-bench: error: %s\n", s.message().c_str());
+    return 2;
+  }
   if (const core::Status s = LoadSimulationOptions(args.simulation_config, &simulation); !s.ok()) {
     std::fprintf(stderr, "lineloc-bench: error: %s\n", s.message().c_str());
     return 2;
@@ -158,16 +219,22 @@ int RunEuroc(int argc, char** argv) {
   }
   std::vector<RunResult> runs;
   if (const core::Status s =
-          RunJobs(jobs, simulation, config.tracker, args.out_dir, args.threads, &runs);
+          RunJobs(jobs, simulation, config.tracker, variants, args.out_dir, args.threads, &runs);
       !s.ok()) {
     std::fprintf(stderr, "lineloc-bench: error: %s\n", s.message().c_str());
     return 2;
   }
-  const std::vector<SequenceSummary> rows = Summarise(runs);
-  PrintTable(rows);
+  double max_ate_m = 0, min_ratio = 0;
+  ProfileGoal(profile, &max_ate_m, &min_ratio);
+  const std::vector<SequenceSummary> rows = Summarise(runs, max_ate_m, min_ratio);
+  PrintTable(rows, max_ate_m, min_ratio);
   const double seconds = total.ElapsedMs() / 1000.0;
   std::printf("total %.1f s for %zu runs\n", seconds, runs.size());
-  if (!args.json_path.empty() && !WriteJson(args.json_path, ToJson(runs, rows, seconds))) return 1;
+  nlohmann::json json = ToJson(runs, rows, seconds);
+  json["profile"] = args.profile;
+  json["goal_max_ate_m"] = max_ate_m;
+  json["goal_min_prior_ratio"] = min_ratio;
+  if (!args.json_path.empty() && !WriteJson(args.json_path, json)) return 1;
   bool all_pass = true;
   for (const SequenceSummary& r : rows) all_pass &= r.pass;
   return all_pass ? 0 : 1;

@@ -107,9 +107,88 @@ core::Status LoadSequenceInputs(const std::string& data_dir, const std::string& 
   return core::Status::Ok();
 }
 
+namespace {
+
+struct Counters {
+  double correct = 0, clutter = 0, parallel = 0, matches = 0;
+};
+
+// Lost episodes: maximal runs of lost frames; recovered when a tracked frame follows.
+void CountEpisodes(const std::vector<core::Confidence>& confidence, TrackStats* stats) {
+  int run = 0, recovered_frames = 0;
+  for (size_t k = 0; k <= confidence.size(); ++k) {
+    const bool lost = k < confidence.size() && confidence[k] == core::Confidence::kLost;
+    if (lost) {
+      ++run;
+      continue;
+    }
+    if (run > 0) {
+      ++stats->lost_episodes;
+      if (k < confidence.size()) {
+        ++stats->recovered_episodes;
+        recovered_frames += run;
+      }
+    }
+    run = 0;
+  }
+  stats->ends_lost = !confidence.empty() && confidence.back() == core::Confidence::kLost;
+  stats->frames_to_recover =
+      stats->recovered_episodes > 0 ? double(recovered_frames) / stats->recovered_episodes : 0.0;
+}
+
+// Tracks the simulated frames 1.. from the start pose at frame 0.
+TrackStats TrackSimulation(const SequenceInputs& inputs, const core::Simulation& sim,
+                           const core::Rigid3d& start_pose, const core::TrackerOptions& options,
+                           core::Trajectory* tracked, Counters* counters) {
+  core::Tracker tracker(inputs.map, inputs.calibration.camera, inputs.calibration.body_from_cam,
+                        options);
+  tracker.Initialize(sim.groundtruth.poses[0].time_s, start_pose, sim.prior.poses[0].pose);
+  tracked->poses.assign(1, {sim.groundtruth.poses[0].time_s, start_pose});
+  TrackStats stats;
+  std::vector<double> ms;
+  std::vector<core::Confidence> confidence;
+  double fallbacks = 0, weak = 0, lost = 0, recovery_ms = 0;
+  for (size_t k = 1; k < sim.frames.size(); ++k) {
+    core::FrameInput input;
+    input.time_s = sim.groundtruth.poses[k].time_s;
+    for (const core::SimulatedObservation& o : sim.frames[k].observations)
+      input.lines.push_back(o.segment);
+    input.prior_map_from_body = sim.prior.poses[k].pose;
+    Stopwatch watch;
+    const core::FrameResult result = tracker.Track(input);
+    ms.push_back(watch.ElapsedMs());
+    fallbacks += result.is_fallback();
+    confidence.push_back(result.trace.confidence);
+    weak += result.trace.confidence == core::Confidence::kWeak;
+    stats.recovery_attempts += result.trace.recovery.attempted;
+    stats.recoveries_accepted += result.trace.recovery.accepted;
+    recovery_ms += result.trace.recovery.ms;
+    lost += result.trace.confidence == core::Confidence::kLost;
+    if (counters) {
+      ScoreMatches(sim.frames[k], result, &counters->correct, &counters->clutter,
+                   &counters->parallel, &counters->matches);
+    }
+    tracked->poses.push_back({input.time_s, result.map_from_body});
+  }
+  const double frames = std::max<size_t>(1, sim.frames.size() - 1);
+  stats.fallback_rate = fallbacks / frames;
+  stats.weak_rate = weak / frames;
+  stats.lost_rate = lost / frames;
+  double total_ms = 0;
+  for (double m : ms) total_ms += m;
+  stats.recovery_share = total_ms > 0 ? recovery_ms / total_ms : 0.0;
+  stats.ms_p50 = Percentile(ms, 50);
+  stats.ms_p99 = Percentile(ms, 99);
+  CountEpisodes(confidence, &stats);
+  return stats;
+}
+
+}  // namespace
+
 core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
                                       const core::SimulationOptions& simulation,
                                       const core::TrackerOptions& tracker_options,
+                                      const std::vector<TrackerVariant>& variants,
                                       const std::string& start, const std::string& out_dir) {
   core::Simulation sim;
   LINELOC_RETURN_IF_ERROR(core::Simulate(inputs.map, inputs.calibration, inputs.world_from_body,
@@ -122,31 +201,28 @@ core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
   run.path_length_m = sim.statistics.path_length_m;
   run.start_error_m = core::TranslationDistance(*start_pose, sim.groundtruth.poses[0].pose);
   run.start_error_deg = core::RotationDistanceDeg(*start_pose, sim.groundtruth.poses[0].pose);
-  core::Tracker tracker(inputs.map, inputs.calibration.camera, inputs.calibration.body_from_cam,
-                        tracker_options);
-  tracker.Initialize(sim.groundtruth.poses[0].time_s, *start_pose, sim.prior.poses[0].pose);
   core::Trajectory tracked;
-  tracked.poses.push_back({sim.groundtruth.poses[0].time_s, *start_pose});
-  double correct = 0, clutter = 0, parallel = 0, matches = 0, fallbacks = 0;
+  Counters c;
   Stopwatch watch;
-  for (size_t k = 1; k < sim.frames.size(); ++k) {
-    core::FrameInput input;
-    input.time_s = sim.groundtruth.poses[k].time_s;
-    for (const core::SimulatedObservation& o : sim.frames[k].observations)
-      input.lines.push_back(o.segment);
-    input.prior_map_from_body = sim.prior.poses[k].pose;
-    const core::FrameResult result = tracker.Track(input);
-    fallbacks += result.is_fallback();
-    ScoreMatches(sim.frames[k], result, &correct, &clutter, &parallel, &matches);
-    tracked.poses.push_back({input.time_s, result.map_from_body});
-  }
+  run.main = TrackSimulation(inputs, sim, *start_pose, tracker_options, &tracked, &c);
+  run.main.name = "main";
   run.ms_per_frame = watch.ElapsedMs() / std::max<size_t>(1, sim.frames.size() - 1);
-  run.fallback_rate = fallbacks / std::max<size_t>(1, sim.frames.size() - 1);
-  run.match_precision = matches > 0 ? correct / matches : 0.0;
-  run.clutter_match_rate = matches > 0 ? clutter / matches : 0.0;
-  run.parallel_match_rate = matches > 0 ? parallel / matches : 0.0;
-  run.mean_matches = matches / std::max<size_t>(1, sim.frames.size() - 1);
+  run.fallback_rate = run.main.fallback_rate;
+  run.match_precision = c.matches > 0 ? c.correct / c.matches : 0.0;
+  run.clutter_match_rate = c.matches > 0 ? c.clutter / c.matches : 0.0;
+  run.parallel_match_rate = c.matches > 0 ? c.parallel / c.matches : 0.0;
+  run.mean_matches = c.matches / std::max<size_t>(1, sim.frames.size() - 1);
   LINELOC_RETURN_IF_ERROR(Score(sim, tracked, &run));
+  run.main.tracked_ate_m = run.tracked_ate_m;
+  for (const TrackerVariant& variant : variants) {
+    core::Trajectory other;
+    TrackStats stats = TrackSimulation(inputs, sim, *start_pose, variant.options, &other, nullptr);
+    stats.name = variant.name;
+    const auto ate = core::EvaluateTrajectory(other, sim.groundtruth, EvalOptions(false));
+    LINELOC_RETURN_IF_ERROR(ate.status());
+    stats.tracked_ate_m = ate->ate_translation_m.rmse;
+    run.variants.push_back(stats);
+  }
   if (!out_dir.empty())
     LINELOC_RETURN_IF_ERROR(WriteRun(out_dir, inputs, sim, simulation, tracked, run));
   return run;
@@ -161,17 +237,32 @@ void PrintRun(const RunResult& r) {
       r.prior_ate_m, r.tracked_ate_m, r.tracked_ate_max_m, r.tracked_rot_rmse_deg,
       100 * r.fallback_rate, r.mean_matches, 100 * r.match_precision, 100 * r.clutter_match_rate,
       100 * r.parallel_match_rate, r.ms_per_frame, r.diverged ? "  DIVERGED" : "");
+  std::printf(
+      "    weak %.1f %%, lost %.1f %%, lost episodes %d (recovered %d, %.1f frames)%s, "
+      "%.2f / %.2f ms p50 / p99, recovery %d/%d (%.1f %% of the time)",
+      100 * r.main.weak_rate, 100 * r.main.lost_rate, r.main.lost_episodes,
+      r.main.recovered_episodes, r.main.frames_to_recover, r.main.ends_lost ? ", ENDS LOST" : "",
+      r.main.ms_p50, r.main.ms_p99, r.main.recoveries_accepted, r.main.recovery_attempts,
+      100 * r.main.recovery_share);
+  for (const TrackStats& v : r.variants) {
+    std::printf("; %s ATE %.4f m (fallback %.1f %%)", v.name.c_str(), v.tracked_ate_m,
+                100 * v.fallback_rate);
+  }
+  std::printf("\n");
   std::fflush(stdout);
 }
 
-std::vector<SequenceSummary> Summarise(const std::vector<RunResult>& runs) {
+std::vector<SequenceSummary> Summarise(const std::vector<RunResult>& runs, double max_ate_m,
+                                       double min_prior_ratio) {
   std::vector<SequenceSummary> rows;
   for (const RunResult& r : runs) {
     auto it = std::find_if(rows.begin(), rows.end(), [&](const SequenceSummary& s) {
       return s.sequence == r.sequence && s.start == r.start;
     });
     if (it == rows.end()) {
-      rows.push_back({r.sequence, r.start});
+      rows.emplace_back();
+      rows.back().sequence = r.sequence;
+      rows.back().start = r.start;
       rows.back().pass = true;
       it = rows.end() - 1;
     }
@@ -184,15 +275,28 @@ std::vector<SequenceSummary> Summarise(const std::vector<RunResult>& runs) {
     s.tracked_rpe37_m += r.tracked_rpe_m.empty() ? 0 : r.tracked_rpe_m.back();
     s.fallback_rate += r.fallback_rate, s.match_precision += r.match_precision;
     s.clutter_match_rate += r.clutter_match_rate;
-    s.pass &= !r.diverged;
+    s.pass &= !r.diverged && !r.main.ends_lost;
+    s.lost_episodes += r.main.lost_episodes;
+    s.recovered_episodes += r.main.recovered_episodes;
+    s.runs_ending_lost += r.main.ends_lost;
+    s.frames_to_recover += r.main.frames_to_recover;
+    s.ms_p50 += r.main.ms_p50, s.ms_p99 += r.main.ms_p99;
+    s.variant_ate_m.resize(r.variants.size(), 0.0);
+    s.variant_names.resize(r.variants.size());
+    for (size_t v = 0; v < r.variants.size(); ++v) {
+      s.variant_names[v] = r.variants[v].name;
+      s.variant_ate_m[v] += r.variants[v].tracked_ate_m;
+    }
   }
   for (SequenceSummary& s : rows) {
-    for (double* v : {&s.prior_ate_m, &s.prior_ate_se3_200_m, &s.tracked_ate_m,
-                      &s.tracked_ate_se3_200_m, &s.tracked_rpe7_m, &s.tracked_rpe37_m,
-                      &s.fallback_rate, &s.match_precision, &s.clutter_match_rate}) {
+    for (double* v :
+         {&s.prior_ate_m, &s.prior_ate_se3_200_m, &s.tracked_ate_m, &s.tracked_ate_se3_200_m,
+          &s.tracked_rpe7_m, &s.tracked_rpe37_m, &s.fallback_rate, &s.match_precision,
+          &s.clutter_match_rate, &s.frames_to_recover, &s.ms_p50, &s.ms_p99}) {
       *v /= s.seeds;
     }
-    s.pass &= s.tracked_ate_m <= 0.05 && 5.0 * s.tracked_ate_m <= s.prior_ate_m;
+    for (double& v : s.variant_ate_m) v /= s.seeds;
+    s.pass &= s.tracked_ate_m <= max_ate_m && min_prior_ratio * s.tracked_ate_m <= s.prior_ate_m;
   }
   return rows;
 }
@@ -223,7 +327,26 @@ nlohmann::json ToJson(const std::vector<RunResult>& runs, const std::vector<Sequ
                             {"parallel_match_rate", r.parallel_match_rate},
                             {"mean_matches", r.mean_matches},
                             {"ms_per_frame", r.ms_per_frame},
-                            {"diverged", r.diverged}});
+                            {"diverged", r.diverged},
+                            {"weak_rate", r.main.weak_rate},
+                            {"lost_rate", r.main.lost_rate},
+                            {"lost_episodes", r.main.lost_episodes},
+                            {"recovered_episodes", r.main.recovered_episodes},
+                            {"frames_to_recover", r.main.frames_to_recover},
+                            {"ends_lost", r.main.ends_lost},
+                            {"ms_p50", r.main.ms_p50},
+                            {"ms_p99", r.main.ms_p99},
+                            {"recovery_attempts", r.main.recovery_attempts},
+                            {"recoveries_accepted", r.main.recoveries_accepted},
+                            {"recovery_share", r.main.recovery_share}});
+    for (const TrackStats& v : r.variants) {
+      json["runs"].back()[v.name] = {{"tracked_ate_m", v.tracked_ate_m},
+                                     {"fallback_rate", v.fallback_rate},
+                                     {"lost_episodes", v.lost_episodes},
+                                     {"ends_lost", v.ends_lost},
+                                     {"ms_p50", v.ms_p50},
+                                     {"ms_p99", v.ms_p99}};
+    }
   }
   for (const SequenceSummary& s : rows) {
     json["table"].push_back({{"sequence", s.sequence},
@@ -239,7 +362,16 @@ nlohmann::json ToJson(const std::vector<RunResult>& runs, const std::vector<Sequ
                              {"fallback_rate", s.fallback_rate},
                              {"match_precision", s.match_precision},
                              {"clutter_match_rate", s.clutter_match_rate},
+                             {"lost_episodes", s.lost_episodes},
+                             {"recovered_episodes", s.recovered_episodes},
+                             {"runs_ending_lost", s.runs_ending_lost},
+                             {"frames_to_recover", s.frames_to_recover},
+                             {"ms_p50", s.ms_p50},
+                             {"ms_p99", s.ms_p99},
                              {"pass", s.pass}});
+    for (size_t v = 0; v < s.variant_names.size(); ++v) {
+      json["table"].back()[s.variant_names[v] + "_tracked_ate_m"] = s.variant_ate_m[v];
+    }
   }
   return json;
 }

@@ -45,18 +45,26 @@ core::Status WriteStats(const TrackInputs& inputs, const std::string& path,
   std::string csv =
       "frame,timestamp_ns,pairs_before_refinement,pairs_after_refinement,window_frames,"
       "window_pairs,cost_px2,min_hessian_eigenvalue,jump_m,jump_deg,fallback,fallback_detail,"
-      "time_ms\n";
+      "confidence,match_ratio,inlier_ratio,residual_rms_px,recovery,time_ms\n";
   char row[512];
   for (const SequenceStep& f : frames) {
     const core::FrameTrace& trace = f.result.trace;
     const core::DatasetFrame& frame = inputs.frames[f.k];
     const int window_pairs = trace.rounds.empty() ? 0 : trace.rounds.back().window_pairs;
-    std::snprintf(row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%s,%s,%.3f\n",
+    const core::RecoveryAttempt& recovery = trace.recovery;
+    std::snprintf(row, sizeof(row),
+                  "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%s,%s,%s,%.3f,%.3f,%.3f,%s,%.3f\n",
                   frame.index, static_cast<long long>(frame.timestamp_ns),
                   trace.pairs_before_refinement, trace.pairs_after_refinement, trace.window_frames,
                   window_pairs, trace.final_cost, trace.degeneracy.min_eigenvalue, trace.jump_m,
                   trace.jump_deg, core::FallbackName(f.result.fallback),
-                  CsvField(f.result.fallback_detail).c_str(), f.track_ms);
+                  CsvField(f.result.fallback_detail).c_str(),
+                  core::ConfidenceName(trace.confidence), trace.evidence.match_ratio,
+                  trace.evidence.inlier_ratio, trace.evidence.residual_rms_px,
+                  !recovery.attempted ? "none"
+                  : recovery.accepted ? "accepted"
+                                      : "refused",
+                  f.track_ms);
     csv += row;
   }
   return core::WriteFileAtomic(path, csv);
@@ -94,7 +102,8 @@ double TranslationRmse(const TrackInputs& inputs, const std::vector<SequenceStep
 }
 
 void PrintSummary(const TrackInputs& inputs, const std::vector<SequenceStep>& stats) {
-  int fallbacks = 0, few = 0, jumps = 0, failed = 0;
+  int fallbacks = 0, few = 0, jumps = 0, failed = 0, weak = 0, lost = 0, attempts = 0,
+      recovered = 0;
   double total_ms = 0.0;
   for (const SequenceStep& f : stats) {
     total_ms += f.track_ms;
@@ -102,6 +111,10 @@ void PrintSummary(const TrackInputs& inputs, const std::vector<SequenceStep>& st
     few += f.result.fallback == core::Fallback::kTooFewPairs;
     jumps += f.result.fallback == core::Fallback::kJumpGuard;
     failed += f.result.fallback == core::Fallback::kSolverFailed;
+    weak += f.result.trace.confidence == core::Confidence::kWeak;
+    lost += f.result.trace.confidence == core::Confidence::kLost;
+    attempts += f.result.trace.recovery.attempted;
+    recovered += f.result.trace.recovery.accepted;
   }
   std::printf("tracked %zu frames (%s solver, start: %s, prior: %s)\n", stats.size(),
               inputs.options.solver.c_str(), inputs.init_description.c_str(),
@@ -110,6 +123,11 @@ void PrintSummary(const TrackInputs& inputs, const std::vector<SequenceStep>& st
       "  %.2f ms per frame; fallbacks %d (too few pairs %d, jump guard %d, solver failed "
       "%d)\n",
       stats.empty() ? 0.0 : total_ms / stats.size(), fallbacks, few, jumps, failed);
+  std::printf("  confidence: %zu tracked, %d weak, %d lost; recoveries %d of %d attempts%s\n",
+              stats.size() - weak - lost, weak, lost, recovered, attempts,
+              !stats.empty() && stats.back().result.trace.confidence == core::Confidence::kLost
+                  ? "; the run ENDS LOST"
+                  : "");
   int n = 0;
   const double rmse = TranslationRmse(inputs, stats, &n);
   if (rmse >= 0) {

@@ -17,6 +17,13 @@ std::vector<ConfigSection> LinelocConfig::Sections() {
       MakeSection("optimizer", "Pose solver (robust point-to-line residuals).", &tracker.optimizer),
       MakeSection("tracker", "Per-keyframe tracking: window, refinement, guard, solver mode.",
                   &tracker),
+      MakeSection("vio", "The VIO prior's relative-motion noise, for the window's VIO factors.",
+                  &tracker.vio),
+      MakeSection("confidence", "Per-frame confidence (tracked / weak / lost) from evidence.",
+                  &tracker.confidence),
+      MakeSection("recovery",
+                  "Automatic recovery after weak/lost frames (registration section: its basin).",
+                  &tracker.recovery),
       MakeSection("detector", "2D line detection and post-processing.", &detector),
       MakeSection("extraction", "3D line extraction from point clouds (extract-lines).",
                   &extraction),
@@ -30,6 +37,7 @@ Status LinelocConfig::Load(const std::filesystem::path& path) {
   const std::vector<ConfigSection> sections = Sections();
   LINELOC_RETURN_IF_ERROR(file.CheckSections(sections));
   for (const ConfigSection& section : sections) LINELOC_RETURN_IF_ERROR(file.Apply(section));
+  tracker.recovery.registration = registration;  // the tracker's recovery registers with these
   return Validate().WithContext(path.string() + ": ");
 }
 

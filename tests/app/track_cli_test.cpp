@@ -88,7 +88,7 @@ TEST(TrackCli, TracksASyntheticSequenceAndWritesTrajectoryAndStats) {
   std::string header;
   std::getline(in, header);
   for (const char* column : {"pairs_before_refinement", "pairs_after_refinement", "cost_px2",
-                             "fallback_detail", "time_ms"}) {
+                             "fallback_detail", "confidence", "recovery", "time_ms"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }
 }

@@ -127,6 +127,13 @@ void SimulationOptions::VisitFields(FieldVisitor* v) {
   v->Field("scale_error", &scale_error, "prior travels (1 + scale_error) times the true distance");
   v->Field("translation_walk_m_sqrt_s", &translation_walk_m_sqrt_s,
            "position random walk, m/sqrt(s)");
+  v->Field(
+      "velocity_error_m_s", &velocity_error_m_s,
+      "stationary sigma of a correlated VIO velocity error that integrates into position, m/s");
+  v->Field("velocity_correlation_s", &velocity_correlation_s,
+           "correlation time of that velocity error, seconds");
+  v->Field("tilt_gyro_bias_walk_rad_s_sqrt_s", &tilt_gyro_bias_walk_rad_s_sqrt_s,
+           "roll and pitch gyro bias random walk, rad/s/sqrt(s)");
   v->Field("pnp_pairs", &pnp_pairs, "synthetic 2D-3D point pairs on the first keyframe");
   v->Field("pnp_pixel_noise_px", &pnp_pixel_noise_px, "pixel noise sigma of those pairs");
   v->Field("seed", &seed, "random seed: the same seed gives the same sequence");
@@ -158,9 +165,11 @@ bool SimulationOptions::IsValid(std::string* error) const {
   if (random_length_min_px <= 0 || random_length_max_px < random_length_min_px)
     return fail("need 0 < random_length_min_px <= random_length_max_px");
   if (gyro_bias_initial_rad_s < 0 || gyro_bias_walk_rad_s_sqrt_s < 0 ||
-      translation_walk_m_sqrt_s < 0)
+      translation_walk_m_sqrt_s < 0 || velocity_error_m_s < 0 ||
+      tilt_gyro_bias_walk_rad_s_sqrt_s < 0)
     return fail("prior noise densities must be >= 0");
   if (!(scale_error > -1)) return fail("scale_error must be > -1");
+  if (!(velocity_correlation_s > 0)) return fail("velocity_correlation_s must be > 0");
   if (pnp_pairs < 0 || pnp_pixel_noise_px < 0)
     return fail("pnp_pairs and pnp_pixel_noise_px must be >= 0");
   return true;

@@ -10,7 +10,12 @@ namespace lineloc::core::internal {
 
 // Independent random streams: one per purpose and frame, so that changing one noise model does
 // not change the others' draws.
-enum class RandomStream : std::uint64_t { kObservations = 1, kPrior = 2, kPnp = 3 };
+enum class RandomStream : std::uint64_t {
+  kObservations = 1,
+  kPrior = 2,
+  kPnp = 3,
+  kPriorCorrelated = 4
+};
 std::mt19937_64 MakeRandom(int seed, RandomStream stream, std::uint64_t index);
 
 bool ClipToRectangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double width,

@@ -55,6 +55,11 @@ Eigen::Vector2d Residuals(const PoseProblem& problem, const Linearization& at,
     const Eigen::Vector3d p_in_body =
         at.body_from_map_rotation * p_in_map + at.body_from_map_translation;
     const Eigen::Vector3d p = cam_rotation * p_in_body + cam_translation;
+    if (!(p.z() >= internal::kMinDepthM)) {  // behind or on the camera plane: never mirrored
+      residuals.setConstant(std::numeric_limits<double>::infinity());
+      if (jacobian) jacobian->setZero();
+      return residuals;
+    }
     const double inv_z = 1.0 / p.z();
     const double u = problem.fx * p.x() * inv_z + problem.cx;
     const double v = problem.fy * p.y() * inv_z + problem.cy;
@@ -69,29 +74,6 @@ Eigen::Vector2d Residuals(const PoseProblem& problem, const Linearization& at,
     jacobian->block<1, 3>(k, 3) = dr_dpb;
   }
   return residuals;
-}
-
-// Robust Gauss-Newton system H = sum w J^T J, g = sum w J^T r at body_from_map; returns the cost.
-double BuildSystem(const PoseProblem& problem, double huber_px, const Rigid3d& body_from_map,
-                   Matrix6d* hessian, Vector6d* gradient) {
-  const Linearization at(problem, body_from_map);
-  hessian->setZero();
-  gradient->setZero();
-  double cost = 0.0;
-  Eigen::Matrix<double, 2, 6> jacobian;
-  for (const PoseObservation& observation : problem.observations) {
-    const Eigen::Vector2d r = Residuals(problem, at, observation, &jacobian);
-    const double s = r.squaredNorm();
-    const double w = internal::HuberWeight(s, huber_px);
-    cost += 0.5 * internal::HuberRho(s, huber_px);
-    // Fixed-size outer products (lazyProduct keeps Eigen off its general GEMM path).
-    for (int k = 0; k < 2; ++k) {
-      const Vector6d row = jacobian.row(k).transpose();
-      hessian->noalias() += (w * row).lazyProduct(row.transpose());
-      *gradient += (w * r[k]) * row;
-    }
-  }
-  return cost;
 }
 
 bool AllFinite(const PoseProblem& problem) {
@@ -112,7 +94,8 @@ PoseOptimizerSummary OptimizePoseFast(const PoseProblem& problem,
   Rigid3d body_from_map = map_from_body->Inverse();
   Matrix6d hessian;
   Vector6d gradient;
-  double cost = BuildSystem(problem, options.huber_px, body_from_map, &hessian, &gradient);
+  double cost =
+      internal::BuildSystem(problem, options.huber_px, body_from_map, &hessian, &gradient);
   summary.initial_cost = cost;
   summary.iterates.push_back({*map_from_body, cost});
   double lambda = 1e-4;
@@ -127,9 +110,9 @@ PoseOptimizerSummary OptimizePoseFast(const PoseProblem& problem,
       const Rigid3d candidate = Retract(body_from_map, delta);
       Matrix6d candidate_hessian;
       Vector6d candidate_gradient;
-      const double candidate_cost = BuildSystem(problem, options.huber_px, candidate,
-                                                &candidate_hessian, &candidate_gradient);
-      if (candidate_cost <= cost) {
+      const double candidate_cost = internal::BuildSystem(problem, options.huber_px, candidate,
+                                                          &candidate_hessian, &candidate_gradient);
+      if (candidate_cost <= cost) {  // false for NaN: rejected like an uphill step
         accepted = true;
         const double decrease = cost - candidate_cost;
         body_from_map = candidate;
@@ -163,6 +146,48 @@ PoseOptimizerSummary OptimizePoseFast(const PoseProblem& problem,
 }
 
 }  // namespace
+
+namespace internal {
+
+// Robust Gauss-Newton system H = sum w J^T J, g = sum w J^T r at body_from_map; returns the cost.
+double BuildSystem(const PoseProblem& problem, double huber_px, const Rigid3d& body_from_map,
+                   Matrix6d* hessian, Vector6d* gradient) {
+  const Linearization at(problem, body_from_map);
+  hessian->setZero();
+  gradient->setZero();
+  double cost = 0.0;
+  Eigen::Matrix<double, 2, 6> jacobian;
+  for (const PoseObservation& observation : problem.observations) {
+    const Eigen::Vector2d r = Residuals(problem, at, observation, &jacobian);
+    const double s = r.squaredNorm();
+    if (!std::isfinite(s)) return std::numeric_limits<double>::infinity();
+    const double w = internal::HuberWeight(s, huber_px);
+    cost += 0.5 * internal::HuberRho(s, huber_px);
+    // Fixed-size outer products (lazyProduct keeps Eigen off its general GEMM path).
+    for (int k = 0; k < 2; ++k) {
+      const Vector6d row = jacobian.row(k).transpose();
+      hessian->noalias() += (w * row).lazyProduct(row.transpose());
+      *gradient += (w * r[k]) * row;
+    }
+  }
+  return cost;
+}
+
+int DropPairsBehindCamera(const Rigid3d& body_from_map, PoseProblem* problem) {
+  std::vector<PoseObservation> kept;
+  for (const PoseObservation& o : problem->observations) {
+    const Rigid3d cam_from_map = problem->cam_from_current_body[o.frame] * body_from_map;
+    if ((cam_from_map * o.p1_in_map).z() >= kMinDepthM &&
+        (cam_from_map * o.p2_in_map).z() >= kMinDepthM) {
+      kept.push_back(o);
+    }
+  }
+  const int dropped = static_cast<int>(problem->observations.size() - kept.size());
+  problem->observations.swap(kept);
+  return dropped;
+}
+
+}  // namespace internal
 
 const char* SolverModeName(SolverMode mode) {
   return mode == SolverMode::kFast ? "fast" : "reference";
@@ -254,7 +279,7 @@ PoseDegeneracy ComputePoseDegeneracy(const PoseProblem& problem, double huber_px
   if (problem.observations.empty()) return degeneracy;
   Matrix6d hessian;
   Vector6d gradient;
-  BuildSystem(problem, huber_px, map_from_body.Inverse(), &hessian, &gradient);
+  internal::BuildSystem(problem, huber_px, map_from_body.Inverse(), &hessian, &gradient);
   const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(hessian);
   degeneracy.min_eigenvalue = eigen.eigenvalues()(0);
   degeneracy.max_eigenvalue = eigen.eigenvalues()(5);
@@ -294,16 +319,26 @@ PoseOptimizerSummary OptimizePose(const PoseProblem& problem, const PoseOptimize
     return summary;
   }
   const Rigid3d start = *map_from_body;
+  PoseProblem in_front = problem;
+  const int dropped = internal::DropPairsBehindCamera(start.Inverse(), &in_front);
+  if (in_front.observations.empty()) {
+    summary.termination = PoseOptimizerSummary::Termination::kNoObservations;
+    summary.message = "every pair has an endpoint behind the camera";
+    summary.dropped_behind = dropped;
+    summary.iterates.push_back({*map_from_body, 0.0});
+    return summary;
+  }
   summary = options.mode == SolverMode::kFast
-                ? OptimizePoseFast(problem, options, map_from_body)
-                : internal::OptimizePoseReference(problem, options, map_from_body);
-  summary.num_observations = static_cast<int>(problem.observations.size());
+                ? OptimizePoseFast(in_front, options, map_from_body)
+                : internal::OptimizePoseReference(in_front, options, map_from_body);
+  summary.dropped_behind = dropped;
+  summary.num_observations = static_cast<int>(in_front.observations.size());
   if (!map_from_body->translation.allFinite() || !map_from_body->rotation.coeffs().allFinite()) {
     *map_from_body = start;
     summary.termination = PoseOptimizerSummary::Termination::kFailure;
     summary.message = "the solution is not finite";
   }
-  summary.degeneracy = ComputePoseDegeneracy(problem, options.huber_px, *map_from_body);
+  summary.degeneracy = ComputePoseDegeneracy(in_front, options.huber_px, *map_from_body);
   return summary;
 }
 

@@ -53,7 +53,8 @@ bool TrackerOptions::IsValid(std::string* error) const {
   if (!(max_jump_m > 0) || !(max_jump_deg > 0)) return fail("max_jump_m, max_jump_deg must be > 0");
   SolverMode mode;
   if (!ParseSolverMode(solver, &mode)) return fail("solver must be \"fast\" or \"reference\"");
-  return visibility.IsValid(error) && matcher.IsValid(error) && optimizer.IsValid(error);
+  return visibility.IsValid(error) && matcher.IsValid(error) && optimizer.IsValid(error) &&
+         vio.IsValid(error) && confidence.IsValid(error) && recovery.IsValid(error);
 }
 
 void TrackerOptions::VisitFields(FieldVisitor* v) {
@@ -130,46 +131,93 @@ void Tracker::Match(const FrameInput& frame, const std::vector<VisibleLine>& vis
   }
 }
 
-// The window's pairs (frames 1..n of the problem). Window frame n reaches the current body through
-// body_n_from_body_t, the VIO relative motion; window frames without a prior (and every frame when
-// the current one has none) are left out: relative motion from the estimates would only pull the
-// pose towards its prediction.
-void Tracker::BuildWindowProblem(const FrameInput& frame, PoseProblem* problem) const {
-  problem->SetIntrinsics(camera_);
-  problem->cam_from_current_body.assign(1, cam_from_body_);
-  problem->observations.clear();
-  const int count = static_cast<int>(state_.window.size());
-  for (int i = std::max(0, count - options_.window_size); i < count; ++i) {
-    const WindowFrame& window_frame = state_.window[i];
-    if (window_frame.matches.empty() || !window_frame.prior_from_body ||
-        !frame.prior_map_from_body) {
-      continue;
-    }
-    const Rigid3d body_n_from_body_t =
-        window_frame.prior_from_body->Inverse() * *frame.prior_map_from_body;
-    const int index = static_cast<int>(problem->cam_from_current_body.size());
-    problem->cam_from_current_body.push_back(cam_from_body_ * body_n_from_body_t);
-    for (const LineMatch& match : window_frame.matches) {
-      problem->observations.push_back(
-          {index, match.observed.Coefficients(), match.map_segment.p1, match.map_segment.p2});
-    }
+// The window: the previous keyframes' pairs. Reference mode, or vio.in_window off (the paper):
+// `fixed`, one PoseProblem whose frame n reaches the current body through body_n_from_body_t, the
+// VIO relative motion taken as exact. Fast mode with vio.in_window: `joint`, the window poses
+// are unknowns too, each with its own pairs, tied by VIO factors between consecutive frames with
+// the VIO noise model's covariance (window_optimizer.h). Either way only window frames reached
+// through VIO priors are used (newest first, up to the first without one; none when the current
+// frame has no prior): relative motion from the estimates would only pull towards the prediction.
+struct Tracker::Window {
+  PoseProblem fixed;
+  WindowProblem joint;
+  std::vector<Rigid3d> starts;  // joint: the window frames' estimates (frame 0: set per round)
+};
+
+bool Tracker::JointWindow() const {
+  return options_.Mode() == SolverMode::kFast && options_.vio.in_window;
+}
+
+namespace {
+
+void AppendPairs(const std::vector<LineMatch>& matches, int frame, PoseProblem* problem) {
+  for (const LineMatch& match : matches) {
+    problem->observations.push_back(
+        {frame, match.observed.Coefficients(), match.map_segment.p1, match.map_segment.p2});
   }
 }
 
-// The window's pairs plus the round's current-frame pairs (problem frame 0), solved from
-// *estimate; *estimate moves only when the solution is usable.
-bool Tracker::SolveRound(const PoseProblem& window_problem, RefinementRound* round,
-                         Rigid3d* estimate) const {
-  PoseProblem problem = window_problem;
-  for (const LineMatch& match : round->matches) {
-    problem.observations.push_back(
-        {0, match.observed.Coefficients(), match.map_segment.p1, match.map_segment.p2});
+}  // namespace
+
+void Tracker::BuildWindowProblem(const FrameInput& frame, Window* window) const {
+  PoseProblem& fixed = window->fixed;
+  fixed.SetIntrinsics(camera_);
+  fixed.cam_from_current_body.assign(1, cam_from_body_);
+  PoseProblem single = fixed;  // one frame of the joint problem: its own camera, no pairs yet
+  window->joint.frames.assign(1, single);
+  window->starts.assign(1, Rigid3d());
+  // The usable window frames: newest first, up to the first without a prior.
+  const int count = static_cast<int>(state_.window.size());
+  int oldest = count;
+  while (frame.prior_map_from_body && oldest > std::max(0, count - options_.window_size) &&
+         state_.window[oldest - 1].prior_from_body) {
+    --oldest;
   }
-  round->window_pairs = static_cast<int>(problem.observations.size());
+  for (int i = oldest; i < count && !JointWindow(); ++i) {  // oldest first, as the original
+    const WindowFrame& window_frame = state_.window[i];
+    if (window_frame.matches.empty()) continue;
+    const int index = static_cast<int>(fixed.cam_from_current_body.size());
+    fixed.cam_from_current_body.push_back(cam_from_body_ * window_frame.prior_from_body->Inverse() *
+                                          *frame.prior_map_from_body);
+    AppendPairs(window_frame.matches, index, &fixed);
+  }
+  for (int i = count - 1; i >= oldest && JointWindow(); --i) {  // frame f is tied to f - 1
+    const WindowFrame& window_frame = state_.window[i];
+    const bool newest = i == count - 1;
+    const Rigid3d& newer_prior =
+        newest ? *frame.prior_map_from_body : *state_.window[i + 1].prior_from_body;
+    const double newer_time = newest ? frame.time_s : state_.window[i + 1].time_s;
+    const int index = static_cast<int>(window->joint.frames.size());
+    window->joint.frames.push_back(single);
+    AppendPairs(window_frame.matches, 0, &window->joint.frames.back());
+    window->starts.push_back(window_frame.map_from_body);
+    window->joint.motions.push_back({index, index - 1,
+                                     window_frame.prior_from_body->Inverse() * newer_prior,
+                                     options_.vio.Sigma(newer_time - window_frame.time_s)});
+  }
+}
+
+// The window plus the round's current-frame pairs (problem frame 0), solved from *estimate;
+// *estimate moves only when the solution is usable.
+bool Tracker::SolveRound(const Window& window, RefinementRound* round, Rigid3d* estimate) const {
   PoseOptimizerOptions optimizer = options_.optimizer;
   optimizer.mode = options_.Mode();
   Rigid3d solved = *estimate;
-  round->summary = OptimizePose(problem, optimizer, &solved);
+  if (JointWindow()) {
+    WindowProblem problem = window.joint;
+    AppendPairs(round->matches, 0, &problem.frames[0]);
+    std::vector<Rigid3d> poses = window.starts;
+    poses[0] = *estimate;
+    round->window_pairs = 0;
+    for (const PoseProblem& f : problem.frames) round->window_pairs += f.observations.size();
+    round->summary = OptimizeWindow(problem, optimizer, &poses);
+    solved = poses[0];
+  } else {
+    PoseProblem problem = window.fixed;
+    AppendPairs(round->matches, 0, &problem);
+    round->window_pairs = static_cast<int>(problem.observations.size());
+    round->summary = OptimizePose(problem, optimizer, &solved);
+  }
   if (!round->summary.IsSolutionUsable()) return false;
   *estimate = solved;
   return true;
@@ -180,9 +228,12 @@ bool Tracker::SolveRound(const PoseProblem& window_problem, RefinementRound* rou
 void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
                     FrameResult* result) const {
   FrameTrace& trace = result->trace;
-  PoseProblem window_problem;
-  BuildWindowProblem(frame, &window_problem);
-  trace.window_frames = static_cast<int>(window_problem.cam_from_current_body.size()) - 1;
+  Window window;
+  BuildWindowProblem(frame, &window);
+  trace.window_frames = static_cast<int>(window.fixed.cam_from_current_body.size()) - 1;
+  for (size_t f = 1; f < window.joint.frames.size(); ++f) {
+    trace.window_frames += !window.joint.frames[f].observations.empty();
+  }
   Rigid3d estimate = prediction.map_from_body;
   // Gates shrink after each completed round only: when refinement stops early, the final
   // re-match keeps the gates of the round that stopped (as the original code does). Shrinking
@@ -203,13 +254,13 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
                    std::to_string(options_.min_pairs) + " pairs";
       break;
     }
-    if (SolveRound(window_problem, &round, &estimate)) {
-      ++solved_rounds;
-      trace.final_cost = round.summary.final_cost;
-      trace.degeneracy = round.summary.degeneracy;
-    } else {
+    if (!SolveRound(window, &round, &estimate)) {  // the gates stay: no solution to shrink around
       trace.note = "solver failed in round " + std::to_string(index) + ": " + round.summary.message;
+      continue;
     }
+    ++solved_rounds;
+    trace.final_cost = round.summary.final_cost;
+    trace.degeneracy = round.summary.degeneracy;
     shrink *= options_.refinement_shrink;
   }
   result->map_from_body = estimate;
@@ -257,6 +308,13 @@ FrameResult Tracker::Track(const FrameInput& frame) {
     trace.final_matches.clear();
     trace.pairs_after_refinement = 0;
   }
+  Evaluate(frame, &result);
+  const RecoveryOptions& recovery = options_.recovery;
+  if (recovery.enabled && trace.mode == SolverMode::kFast &&
+      trace.evidence.weak_run >= recovery.after_weak_frames &&
+      state_.frames_since_recovery >= recovery.min_interval_frames) {
+    Recover(frame, &result);
+  }
   result.cam_from_map = CamFromMap(result.map_from_body);
   Commit(frame, result);
   return result;
@@ -266,7 +324,13 @@ FrameResult Tracker::Track(const FrameInput& frame) {
 void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   const WindowFrame& last = state_.window.back();
   const double dt = frame.time_s - last.time_s;
-  if (dt > 0) {
+  const RecoveryAttempt& recovery = result.trace.recovery;
+  state_.frames_since_recovery = recovery.attempted ? 0 : state_.frames_since_recovery + 1;
+  if (recovery.accepted) {  // the window's poses and pairs belong to the lost track
+    state_.window.clear();
+    state_.angular_rate.setZero();
+    state_.linear_rate.setZero();
+  } else if (dt > 0) {
     const Rigid3d motion = last.map_from_body.Inverse() * result.map_from_body;
     state_.angular_rate = AxisAngleFromQuaternion(motion.rotation) / dt;
     state_.linear_rate = motion.translation / dt;
@@ -277,6 +341,7 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
     state_.window.pop_front();
   }
   ++state_.frames_tracked;
+  state_.weak_run = result.trace.evidence.weak_run;
 }
 
 }  // namespace lineloc::core

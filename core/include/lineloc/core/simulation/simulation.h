@@ -53,6 +53,13 @@ struct SimulationOptions {
   double gyro_bias_walk_rad_s_sqrt_s = 5e-5;  // yaw bias random walk density
   double scale_error = 0.01;                  // the prior travels (1 + scale_error) x
   double translation_walk_m_sqrt_s = 0.02;    // position random walk density
+  // Correlated errors (0 by default; the stress and hard profiles set them): a velocity error,
+  // a first-order Gauss-Markov process of stationary sigma velocity_error_m_s and correlation time
+  // velocity_correlation_s, integrates into position; a gyro bias random walk on the roll and
+  // pitch axes too (tilt_gyro_bias_walk_rad_s_sqrt_s), integrating into a tilt error.
+  double velocity_error_m_s = 0.0;
+  double velocity_correlation_s = 1.0;
+  double tilt_gyro_bias_walk_rad_s_sqrt_s = 0.0;
   // Synthetic PnP pairs for the first keyframe (the second start of the protocol).
   int pnp_pairs = 8;
   double pnp_pixel_noise_px = 1.5;
@@ -61,6 +68,16 @@ struct SimulationOptions {
   void VisitFields(FieldVisitor* v);
   bool IsValid(std::string* error) const;
 };
+
+// Named input profiles (BENCHMARKS.md A, A-stress, A-hard). kDefault: the protocol's defaults;
+// kStress: a VIO drifting about 4x faster (translation walk 0.1 m/sqrt(s), a velocity error of
+// correlation time 1 s, gyro bias walk 3.2e-4 rad/s/sqrt(s) on all three axes); kHard: stress plus
+// 3 clutter segments per true one, observation probability 0.5 and 1.5 px across-line noise.
+enum class SimulationProfile { kDefault, kStress, kHard };
+const char* SimulationProfileName(SimulationProfile profile);
+bool ParseSimulationProfile(const std::string& text, SimulationProfile* profile);
+// Sets the profile's noise fields of *options (the others, e.g. seed, are kept).
+void ApplySimulationProfile(SimulationProfile profile, SimulationOptions* options);
 
 // Where an observed 2D segment comes from (written beside the lines as lines_truth/*.txt).
 enum class ObservationKind { kLine, kFragment, kParallelClutter, kRandomClutter };

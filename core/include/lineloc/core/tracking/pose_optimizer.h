@@ -77,6 +77,7 @@ struct PoseOptimizerSummary {
   std::string message;
   int num_observations = 0;
   int num_iterations = 0;  // accepted steps: iterates.size() - 1
+  int dropped_behind = 0;  // pairs left out: an endpoint behind the camera at the start
   double initial_cost = 0.0;
   double final_cost = 0.0;
   std::vector<PoseIterate> iterates;  // the start, then the pose after each iteration
@@ -91,7 +92,9 @@ const char* TerminationName(PoseOptimizerSummary::Termination termination);
 
 // Minimises over map_from_body (in: start, out: solution) the robust cost of both endpoint
 // residuals of every observation. Never aborts on bad data: a failure is reported in the summary
-// and leaves map_from_body at the start.
+// and leaves map_from_body at the start. A pair with an endpoint behind (or on) the camera plane
+// at the start is dropped (summary.dropped_behind); a step that takes one there is rejected; a
+// non-finite cost is a failure, never "converged".
 PoseOptimizerSummary OptimizePose(const PoseProblem& problem, const PoseOptimizerOptions& options,
                                   Rigid3d* map_from_body);
 

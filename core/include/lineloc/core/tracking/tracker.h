@@ -2,10 +2,12 @@
 
 #include "lineloc/core/camera.h"
 #include "lineloc/core/lines.h"
+#include "lineloc/core/registration/registration.h"
 #include "lineloc/core/rigid3.h"
 #include "lineloc/core/tracking/matcher.h"
 #include "lineloc/core/tracking/pose_optimizer.h"
 #include "lineloc/core/tracking/visibility.h"
+#include "lineloc/core/tracking/window_optimizer.h"
 
 #include <deque>
 #include <optional>
@@ -15,6 +17,42 @@
 namespace lineloc::core {
 
 class FieldVisitor;
+
+// How far a frame's result can be trusted, from its evidence (FrameTrace::evidence):
+// kTracked: enough of the expected pairs matched and fit; kWeak: thin or ambiguous evidence, or the
+// prediction was taken; kLost: the evidence contradicts the pose (few of the expected pairs match,
+// or the matched ones do not fit), or too many weak frames in a row.
+enum class Confidence { kTracked, kWeak, kLost };
+const char* ConfidenceName(Confidence confidence);
+
+// Thresholds of the confidence (config section `confidence`).
+struct ConfidenceOptions {
+  double inlier_px = 3.0;              // a pair fits when its endpoint residual RMS is below this
+  double tracked_match_ratio = 0.3;    // pairs / expected pairs for kTracked
+  double lost_match_ratio = 0.1;       // below: kLost (when at least min_pairs are expected)
+  double tracked_inlier_ratio = 0.6;   // fitting pairs / pairs for kTracked
+  double lost_inlier_ratio = 0.3;      // below: kLost
+  double min_direction_spread = 0.05;  // below (all matched lines near parallel): kWeak
+  int lost_after_weak_frames = 10;     // this many non-tracked frames in a row: kLost
+
+  bool IsValid(std::string* error) const;
+  void VisitFields(FieldVisitor* v);
+};
+
+// Automatic recovery (config section `recovery`), fast mode only: the reference mode keeps the
+// original behaviour. Once `after_weak_frames` frames in a row are not tracked, the frame is
+// registered (RegisterFrame, the wide basin) from the tracker's pose; the registered pose is
+// accepted only when its own evidence says tracked and beats the tracker's (verification), and
+// tracking resumes from it with a fresh window. At most one attempt per `min_interval_frames`.
+struct RecoveryOptions {
+  bool enabled = true;
+  int after_weak_frames = 3;
+  int min_interval_frames = 20;
+  RegistrationOptions registration;  // LinelocConfig copies its `registration` section here
+
+  bool IsValid(std::string* error) const;
+  void VisitFields(FieldVisitor* v);  // enabled, after_weak_frames, min_interval_frames
+};
 
 // The per-keyframe pipeline: prediction -> visibility -> matching -> window optimisation ->
 // refinement -> jump guard (Yu et al. 2020). The component options are nested; the config file
@@ -32,6 +70,9 @@ struct TrackerOptions {
   VisibilityOptions visibility;
   MatcherOptions matcher;
   PoseOptimizerOptions optimizer;
+  VioNoiseOptions vio;  // fast mode: the window's VIO factors (reference mode: VIO exact)
+  ConfidenceOptions confidence;
+  RecoveryOptions recovery;
 
   bool IsValid(std::string* error) const;  // this struct's fields and the nested options
   void VisitFields(FieldVisitor* v);       // this struct's own fields (section `tracker`)
@@ -74,6 +115,28 @@ enum class Fallback {
 };
 const char* FallbackName(Fallback fallback);
 
+// What a frame's confidence was decided from (at the result; for a fallback, at the prediction).
+struct ConfidenceEvidence {
+  int pairs = 0;           // current-frame pairs: final_matches, or the first round's on fallback
+  int expected_pairs = 0;  // min(2D lines, visible map lines, matcher.max_pairs)
+  double match_ratio = 0.0;
+  int inliers = 0;  // pairs whose endpoint residual RMS is below confidence.inlier_px
+  double inlier_ratio = 0.0;
+  double residual_rms_px = 0.0;  // over the pairs
+  double direction_spread = 0.0;
+  int weak_run = 0;  // non-tracked frames in a row, this one included
+};
+
+// A recovery attempt on this frame (FrameTrace::recovery).
+struct RecoveryAttempt {
+  bool attempted = false;
+  bool accepted = false;  // the frame's result is the registered pose; the window restarts
+  double ms = 0.0;        // registration and verification
+  Rigid3d registered_map_from_body;
+  ConfidenceEvidence evidence;  // of the registered pose (the verification)
+  std::string detail;           // why it was refused, or the registration's report
+};
+
 // Everything a frame's result came from, read-only, for the GUI and the stats.
 struct FrameTrace {
   double time_s = 0.0;
@@ -92,6 +155,9 @@ struct FrameTrace {
   PoseDegeneracy degeneracy;            // of the last solve
   double jump_m = 0.0, jump_deg = 0.0;  // solution vs predicted motion
   std::string note;                     // e.g. why refinement stopped early
+  Confidence confidence = Confidence::kTracked;
+  ConfidenceEvidence evidence;
+  RecoveryAttempt recovery;
 };
 
 struct FrameResult {
@@ -120,6 +186,8 @@ struct TrackerState {
   Eigen::Vector3d angular_rate = Eigen::Vector3d::Zero();
   Eigen::Vector3d linear_rate = Eigen::Vector3d::Zero();
   int frames_tracked = 0;
+  int weak_run = 0;                     // non-tracked frames in a row up to the last one
+  int frames_since_recovery = 1 << 20;  // frames since the last recovery attempt
 };
 
 class Tracker {
@@ -144,11 +212,14 @@ class Tracker {
 
  private:
   struct Prediction;
+  struct Window;
   Prediction Predict(const FrameInput& frame) const;
-  void BuildWindowProblem(const FrameInput& frame, PoseProblem* problem) const;
+  bool JointWindow() const;
+  void BuildWindowProblem(const FrameInput& frame, Window* window) const;
   void Solve(const FrameInput& frame, const Prediction& prediction, FrameResult* result) const;
-  bool SolveRound(const PoseProblem& window_problem, RefinementRound* round,
-                  Rigid3d* estimate) const;
+  bool SolveRound(const Window& window, RefinementRound* round, Rigid3d* estimate) const;
+  void Evaluate(const FrameInput& frame, FrameResult* result) const;
+  void Recover(const FrameInput& frame, FrameResult* result) const;
   void Commit(const FrameInput& frame, const FrameResult& result);
   Rigid3d CamFromMap(const Rigid3d& map_from_body) const;
   void Match(const FrameInput& frame, const std::vector<VisibleLine>& visible,

@@ -1,0 +1,67 @@
+#pragma once
+
+#include "lineloc/core/rigid3.h"
+#include "lineloc/core/tracking/pose_optimizer.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace lineloc::core {
+
+class FieldVisitor;
+
+// The VIO's relative-motion noise (config section `vio`): the error of the relative motion over
+// dt seconds is taken as zero-mean with independent axes,
+//   sigma_rot^2(dt) = rotation^2 dt,  sigma_trans^2(dt) = translation^2 dt + (velocity dt)^2,
+// a random walk plus a velocity error that is constant over a short window. The defaults match
+// `lineloc simulate`'s default prior (translation walk 0.02 m/sqrt(s), yaw bias ~2e-4 rad/s).
+struct VioNoiseOptions {
+  bool in_window = true;  // fast mode: estimate the window poses jointly with these factors;
+                          // false: the VIO relative motion is exact (the paper; reference mode)
+  double rotation_rad_sqrt_s = 1e-3;
+  double translation_m_sqrt_s = 0.02;
+  double velocity_m_s = 0.01;
+  double min_dt_s = 1e-3;  // a shorter step counts as this long (no infinite weight)
+
+  bool IsValid(std::string* error) const;
+  void VisitFields(FieldVisitor* v);
+  // Per-axis sigmas [rotation rad x3, translation m x3] of a relative motion over dt seconds.
+  Eigen::Matrix<double, 6, 1> Sigma(double dt_s) const;
+};
+
+// body_i_from_body_j as the VIO measured it, with the sigma of each tangent axis.
+struct RelativeMotionFactor {
+  int i = 0, j = 0;  // window frames (indices into WindowProblem::frames)
+  Rigid3d body_i_from_body_j;
+  Eigen::Matrix<double, 6, 1> sigma = Eigen::Matrix<double, 6, 1>::Ones();
+};
+
+// The joint window problem: one unknown map_from_body per frame (frame 0: the current keyframe),
+// each frame's own line pairs (frames[n], a PoseProblem with one camera, cam_from_body), tied by
+// VIO relative-motion factors. Cost
+//   1/2 sum_pairs Huber(|r|^2) + 1/2 sum_factors e^T Sigma^-1 e,
+//   e = [Log(R_E); t_E],  E = (body_i_from_body_j^vio)^-1 * body_i_from_map * map_from_body_j.
+struct WindowProblem {
+  std::vector<PoseProblem> frames;
+  std::vector<RelativeMotionFactor> motions;
+};
+
+// Levenberg-Marquardt on the 6F x 6F normal equations (analytic Jacobians, left perturbations
+// of body_from_map per frame). In: start poses (one per frame), out: the solution; on failure the
+// starts are kept. The summary's iterates, cost and degeneracy are those of frame 0 (degeneracy:
+// of every pair seen from frame 0 through the solved relative poses).
+PoseOptimizerSummary OptimizeWindow(const WindowProblem& problem,
+                                    const PoseOptimizerOptions& options,
+                                    std::vector<Rigid3d>* map_from_body);
+
+// The factor's residual e and (optional) its 6x6 Jacobians in the left-perturbation tangents of
+// body_i_from_map and body_j_from_map. Exposed for tests.
+Eigen::Matrix<double, 6, 1> RelativeMotionResidual(const RelativeMotionFactor& factor,
+                                                   const Rigid3d& body_i_from_map,
+                                                   const Rigid3d& body_j_from_map,
+                                                   Eigen::Matrix<double, 6, 6>* jacobian_i,
+                                                   Eigen::Matrix<double, 6, 6>* jacobian_j);
+
+}  // namespace lineloc::core

@@ -1,0 +1,198 @@
+// Robust tracking (issue 11): the joint window's VIO factor, confidence from evidence (a start 70
+// degrees off is lost), the geometry guards (an endpoint behind the camera) and a recovery after a
+// forced loss; the simulator's correlated VIO error.
+#include "lineloc/core/simulation/simulation.h"
+#include "lineloc/core/tracking/synthetic_scene.h"
+#include "lineloc/core/tracking/tracker.h"
+#include "lineloc/core/tracking/window_optimizer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace lineloc::core {
+namespace {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+Rigid3d Perturb(const Rigid3d& pose, const Vector6d& delta) {
+  return Rigid3d(QuaternionFromAxisAngle(delta.head<3>()), delta.tail<3>()) * pose;
+}
+
+TEST(RelativeMotionFactor, AnalyticJacobiansMatchNumeric) {
+  RelativeMotionFactor factor;
+  factor.body_i_from_body_j = Rigid3d(QuaternionFromAxisAngle({0.05, -0.02, 0.3}), {0.2, 0.1, 0});
+  const Rigid3d ti(QuaternionFromAxisAngle({0.1, 0.2, -0.3}), {1.0, -0.5, 0.3});
+  // T_j near D^-1 T_i (E near the identity, where the factor's linearisation holds).
+  Rigid3d tj = factor.body_i_from_body_j.Inverse() * ti;
+  tj = Perturb(tj, (Vector6d() << 0.01, -0.02, 0.005, 0.03, -0.01, 0.02).finished());
+  Eigen::Matrix<double, 6, 6> ji, jj;
+  const Vector6d e = RelativeMotionResidual(factor, ti, tj, &ji, &jj);
+  const double h = 1e-7;
+  for (int k = 0; k < 6; ++k) {
+    Vector6d d = Vector6d::Zero();
+    d[k] = h;
+    const Vector6d ni = (RelativeMotionResidual(factor, Perturb(ti, d), tj, nullptr, nullptr) -
+                         RelativeMotionResidual(factor, Perturb(ti, -d), tj, nullptr, nullptr)) /
+                        (2 * h);
+    const Vector6d nj = (RelativeMotionResidual(factor, ti, Perturb(tj, d), nullptr, nullptr) -
+                         RelativeMotionResidual(factor, ti, Perturb(tj, -d), nullptr, nullptr)) /
+                        (2 * h);
+    // The rotation log's Jacobian is taken as I: exact at E = I, first order in |e| elsewhere.
+    EXPECT_LT((ni - ji.col(k)).norm(), 0.5 * e.norm()) << k;
+    EXPECT_LT((nj - jj.col(k)).norm(), 0.5 * e.norm()) << k;
+  }
+}
+
+struct Sequence {
+  LineMap map = MakeSyntheticRoomMap(11);
+  Camera camera = MakeSyntheticCamera();
+  Rigid3d body_from_cam = MakeSyntheticBodyFromCam();
+  Trajectory groundtruth;
+  std::vector<FrameInput> frames;
+  explicit Sequence(int count, double drift_m = 0.0) {
+    groundtruth = MakeSyntheticTrajectory(count, Eigen::Vector3d(0, 0, 1.5), 0.6, 100.0);
+    SyntheticSequenceOptions options;
+    options.noise_px = 0.5;
+    options.drift_m = drift_m;
+    frames = MakeSyntheticFrames(map, camera, body_from_cam, groundtruth, options);
+  }
+  Tracker Start(const Rigid3d& map_from_body, const TrackerOptions& options = {}) const {
+    Tracker tracker(map, camera, body_from_cam, options);
+    tracker.Initialize(frames[0].time_s, map_from_body, frames[0].prior_map_from_body);
+    return tracker;
+  }
+};
+
+// The joint window (the default) follows a drifting VIO as the paper's window does on
+// consistent inputs, and every frame is tracked.
+TEST(RobustTracker, JointWindowTracksAndSaysTracked) {
+  const Sequence sequence(30, 0.004);
+  Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose);
+  for (size_t k = 1; k < sequence.frames.size(); ++k) {
+    const FrameResult result = tracker.Track(sequence.frames[k]);
+    ASSERT_FALSE(result.is_fallback()) << k << ": " << result.fallback_detail;
+    EXPECT_LT(TranslationDistance(result.map_from_body, sequence.groundtruth.poses[k].pose), 0.01)
+        << k;
+    const ConfidenceEvidence& e = result.trace.evidence;
+    EXPECT_EQ(result.trace.confidence, Confidence::kTracked)
+        << k << ": pairs " << e.pairs << " / " << e.expected_pairs << ", inliers " << e.inlier_ratio
+        << ", rms " << e.residual_rms_px << " px, spread " << e.direction_spread;
+    EXPECT_GT(result.trace.evidence.inlier_ratio, 0.8) << k;
+  }
+}
+
+// A start 70 degrees off (the GUI's false "registered"): the frame must say lost, not tracked.
+TEST(RobustTracker, StartSeventyDegreesOffIsLost) {
+  const Sequence sequence(4);
+  TrackerOptions options;
+  options.recovery.enabled = false;  // the verdict of the tracking alone
+  const Rigid3d truth = sequence.groundtruth.poses[0].pose;
+  const Rigid3d off(truth.rotation * QuaternionFromAxisAngle({0, 0, 70 * kDegToRad}),
+                    truth.translation);
+  Tracker tracker = sequence.Start(off, options);
+  const FrameResult result = tracker.Track(sequence.frames[1]);
+  EXPECT_EQ(result.trace.confidence, Confidence::kLost)
+      << "pairs " << result.trace.evidence.pairs << " / " << result.trace.evidence.expected_pairs
+      << ", inliers " << result.trace.evidence.inlier_ratio;
+  EXPECT_GT(RotationDistanceDeg(result.map_from_body, sequence.groundtruth.poses[1].pose), 30.0);
+}
+
+// A pair whose map endpoint is behind the camera is dropped, never mirrored or NaN: the solve
+// stays finite and reaches the true pose.
+TEST(RobustTracker, EndpointBehindTheCameraIsDroppedAndTheSolveIsCorrect) {
+  const Sequence sequence(2);
+  const Rigid3d truth = sequence.groundtruth.poses[1].pose;
+  const Rigid3d cam_from_body = sequence.body_from_cam.Inverse();
+  const Rigid3d cam_from_map = cam_from_body * truth.Inverse();
+  PoseProblem problem;
+  problem.SetIntrinsics(sequence.camera);
+  problem.cam_from_current_body.assign(1, cam_from_body);
+  std::vector<VisibleLine> visible;
+  ComputeVisibleLines(sequence.map, sequence.camera, cam_from_map, {}, &visible);
+  for (const VisibleLine& line : visible) {
+    if (line.state == VisibleLine::kCulled || line.projected.Length() < 20) continue;
+    problem.observations.push_back(
+        {0, line.projected.Coefficients(), line.clipped_in_map.p1, line.clipped_in_map.p2});
+  }
+  ASSERT_GE(problem.observations.size(), 10u);
+  // One more pair: an observed line with a map segment from in front to 1 m behind the camera.
+  const Rigid3d map_from_cam = cam_from_map.Inverse();
+  problem.observations.push_back({0, Eigen::Vector3d(1, 0, -376),
+                                  map_from_cam * Eigen::Vector3d(0, 0, 2),
+                                  map_from_cam * Eigen::Vector3d(0.1, 0, -1)});
+  Rigid3d estimate(truth.rotation * QuaternionFromAxisAngle({0, 0.01, 0.01}),
+                   truth.translation + Eigen::Vector3d(0.03, -0.02, 0.01));
+  PoseOptimizerOptions options;
+  const PoseOptimizerSummary summary = OptimizePose(problem, options, &estimate);
+  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.BriefReport();
+  EXPECT_EQ(summary.dropped_behind, 1);
+  EXPECT_TRUE(std::isfinite(summary.final_cost));
+  EXPECT_LT(TranslationDistance(estimate, truth), 1e-3);
+  // The joint window solver drops it too.
+  WindowProblem window;
+  window.frames.push_back(problem);
+  std::vector<Rigid3d> poses = {
+      Rigid3d(truth.rotation, truth.translation + Eigen::Vector3d(0.02, 0, 0))};
+  const PoseOptimizerSummary joint = OptimizeWindow(window, options, &poses);
+  ASSERT_TRUE(joint.IsSolutionUsable()) << joint.BriefReport();
+  EXPECT_EQ(joint.dropped_behind, 1);
+  EXPECT_LT(TranslationDistance(poses[0], truth), 1e-3);
+}
+
+// Forced loss: the tracker's state is moved 3 degrees / 10 cm off mid-sequence, beyond what its
+// tight gates (d0 6 px) capture; the frames after it are not tracked, the recovery registers a
+// frame (wide basin), verifies it and tracking resumes on the true pose.
+TEST(RobustTracker, RecoversAfterAForcedLoss) {
+  const Sequence sequence(40);
+  TrackerOptions options;
+  options.matcher.max_distance_px = 6.0;
+  options.recovery.min_interval_frames = 5;
+  Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+  for (int k = 1; k < 10; ++k) {
+    ASSERT_EQ(tracker.Track(sequence.frames[k]).trace.confidence, Confidence::kTracked) << k;
+  }
+  TrackerState state = tracker.SaveState();
+  for (WindowFrame& f : state.window) {
+    f.map_from_body =
+        Rigid3d(QuaternionFromAxisAngle({0, 0, 3 * kDegToRad}) * f.map_from_body.rotation,
+                f.map_from_body.translation + Eigen::Vector3d(0.08, -0.05, 0.03));
+  }
+  tracker.RestoreState(state);
+  int recovered_at = -1, not_tracked = 0;
+  FrameResult result;
+  for (int k = 10; k < 40; ++k) {
+    result = tracker.Track(sequence.frames[k]);
+    not_tracked += result.trace.confidence != Confidence::kTracked;
+    if (result.trace.recovery.accepted && recovered_at < 0) recovered_at = k;
+  }
+  EXPECT_GT(not_tracked, 0) << "the forced loss must be seen";
+  ASSERT_GE(recovered_at, 0) << "no recovery";
+  EXPECT_EQ(result.trace.confidence, Confidence::kTracked);
+  EXPECT_LT(TranslationDistance(result.map_from_body, sequence.groundtruth.poses[39].pose), 0.01);
+}
+
+TEST(SimulationProfiles, StressDriftsMoreAndDefaultKeepsItsDraws) {
+  SimulationOptions defaults;
+  SimulationOptions same = defaults;
+  ApplySimulationProfile(SimulationProfile::kDefault, &same);
+  EXPECT_EQ(same.translation_walk_m_sqrt_s, defaults.translation_walk_m_sqrt_s);
+  EXPECT_EQ(same.velocity_error_m_s, 0.0);
+  SimulationOptions stress = defaults, hard = defaults;
+  ApplySimulationProfile(SimulationProfile::kStress, &stress);
+  ApplySimulationProfile(SimulationProfile::kHard, &hard);
+  EXPECT_GT(stress.velocity_error_m_s, 0.0);
+  EXPECT_EQ(hard.clutter_ratio, 3.0);
+  const Trajectory truth = MakeSyntheticTrajectory(400, Eigen::Vector3d(0, 0, 1.5), 1.0);
+  const auto final_error = [&](const SimulationOptions& o) {
+    return TranslationDistance(SimulatePrior(truth, o).poses.back().pose, truth.poses.back().pose);
+  };
+  EXPECT_GT(final_error(stress), final_error(defaults));
+  SimulationProfile parsed;
+  EXPECT_TRUE(ParseSimulationProfile("hard", &parsed));
+  EXPECT_EQ(parsed, SimulationProfile::kHard);
+  EXPECT_FALSE(ParseSimulationProfile("extreme", &parsed));
+}
+
+}  // namespace
+}  // namespace lineloc::core
