@@ -1,5 +1,7 @@
 #include "lineloc/app/scene_builder.h"
 
+#include "lineloc/core/projection.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -97,19 +99,36 @@ render::Image UndistortImage(const render::Image& raw, const core::Camera& camer
   return out;
 }
 
+namespace {
+core::Status CheckAndUndistort(const render::Image& raw, const std::string& name,
+                               const core::Camera& camera, render::Image* image) {
+  if (raw.width != camera.width || raw.height != camera.height) {
+    return core::Status::InvalidArgument(
+        name + ": image is " + std::to_string(raw.width) + "x" + std::to_string(raw.height) +
+        " but the camera calibration expects " + std::to_string(camera.width) + "x" +
+        std::to_string(camera.height));
+  }
+  *image = camera.distortion == core::DistortionModel::kNone ? raw : UndistortImage(raw, camera);
+  return core::Status::Ok();
+}
+}  // namespace
+
 core::Status LoadUndistortedImage(const std::filesystem::path& path, const core::Camera& camera,
                                   render::Image* image) {
   render::Image raw;
   std::string error;
   if (!render::ReadImageFile(path, &raw, &error)) return core::Status::NotFound(error);
-  if (raw.width != camera.width || raw.height != camera.height) {
-    return core::Status::InvalidArgument(
-        path.string() + ": image is " + std::to_string(raw.width) + "x" +
-        std::to_string(raw.height) + " but the camera calibration expects " +
-        std::to_string(camera.width) + "x" + std::to_string(camera.height));
-  }
-  *image = camera.distortion == core::DistortionModel::kNone ? raw : UndistortImage(raw, camera);
-  return core::Status::Ok();
+  return CheckAndUndistort(raw, path.string(), camera, image);
+}
+
+core::Status UndistortedImage(const core::GrayImage& grey, const std::string& name,
+                              const core::Camera& camera, render::Image* image) {
+  render::Image raw;
+  raw.width = grey.width;
+  raw.height = grey.height;
+  raw.channels = 1;
+  raw.pixels = grey.pixels;
+  return CheckAndUndistort(raw, name, camera, image);
 }
 
 render::Rgba TrajectoryColor(int n) {
@@ -141,12 +160,28 @@ MapScene BuildMapScene(const core::LineMap& map,
   return out;
 }
 
-render::Scene BuildImageScene(const core::LineMap& map, const render::Image& undistorted,
+bool AddProjectedSegment(const core::Camera& camera, const core::Rigid3d& cam_from_map,
+                         const core::Segment3d& segment_in_map, render::Rgba color,
+                         std::uint32_t pick_index, render::Overlay2d* overlay) {
+  const auto projected = core::ProjectSegmentClipped(camera, cam_from_map, segment_in_map);
+  if (!projected) return false;
+  overlay->segments.push_back(
+      {projected->pixels.p1.cast<float>(), projected->pixels.p2.cast<float>(), color, pick_index});
+  return true;
+}
+
+render::Scene BuildImageScene(const core::LineMap& map, const core::Camera& camera,
+                              const core::Rigid3d& cam_from_map, const render::Image& undistorted,
                               const std::string& caption) {
   render::Scene scene;
   scene.grid.visible = false;
   scene.image = undistorted;
-  scene.segments.push_back(MapLinesDrawList(map, render::Rgba{40, 255, 90, 255}, 2.0f));
+  scene.overlay.width = camera.width;
+  scene.overlay.height = camera.height;
+  for (size_t i = 0; i < map.segments.size(); ++i) {
+    AddProjectedSegment(camera, cam_from_map, map.segments[i], {40, 255, 90, 255},
+                        static_cast<std::uint32_t>(i), &scene.overlay);
+  }
   render::Overlay2d::Label label;
   label.position = {6, 6};
   label.text = caption;

@@ -1,124 +1,35 @@
 #include "lineloc/app/gui/gui_app.h"
 
-#include "lineloc/app/gui/debug_session.h"
-#include "lineloc/app/gui/panels.h"
 #include "lineloc/app/scene_builder.h"
-#include "lineloc/render/context.h"
-#include "lineloc/render/imgui_renderer.h"
-#include "lineloc/render/renderer.h"
+#include "lineloc/core/projection.h"
 
-#include <backends/imgui_impl_glfw.h>
+#include "gui_app_internal.h"
+#include "gui_script_player.h"
 #include <imgui.h>
 
-#include <chrono>
-#include <cstdint>
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <thread>
+#include <utility>
 
 namespace lineloc::app::gui {
-namespace {
 
-constexpr float kPanelWidth = 430.0f;
-
-// One 3D/2D view rendered offscreen and shown in ImGui as a texture.
-struct ViewPane {
-  std::unique_ptr<render::Renderer> renderer;
-  bool dirty = true;
-  ImVec2 item_min, item_size;  // where the texture was drawn last frame, screen pixels
-
-  // Shows the renderer's colour target (GL rows run bottom-up, hence the flipped v).
-  void Image(const ImVec2& size) const {
-    ImGui::Image(reinterpret_cast<void*>(static_cast<std::intptr_t>(renderer->ColorTexture())),
-                 size, ImVec2(0, 1), ImVec2(1, 0));
-  }
-  bool Resize(int width, int height, std::string* error) {
-    if (renderer->width() == width && renderer->height() == height) return true;
-    dirty = true;
-    return renderer->Resize(width, height, error);
-  }
-  // Pixel of the renderer under the mouse, if the mouse is over the pane.
-  std::optional<Eigen::Vector2i> MousePixel() const {
-    const ImVec2 m = ImGui::GetIO().MousePos;
-    const float u = (m.x - item_min.x) / item_size.x, v = (m.y - item_min.y) / item_size.y;
-    if (item_size.x <= 0 || u < 0 || v < 0 || u >= 1 || v >= 1) return std::nullopt;
-    return Eigen::Vector2i(static_cast<int>(u * renderer->width()),
-                           static_cast<int>(v * renderer->height()));
-  }
-};
-
-class GuiApp {
- public:
-  GuiApp(TrackInputs inputs, const GuiOptions& options)
-      : session_(std::move(inputs)), options_(options) {
-    panel_.edited = session_.options();
-    panel_.labelling = options.labelling;
-  }
-  ~GuiApp() {
-    if (glfw_platform_) ImGui_ImplGlfw_Shutdown();
-    if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
-  }
-
-  int Run();
-
- private:
-  bool Init(std::string* error);
-  bool CreateViews(std::string* error);
-  void Frame(const render::ScriptedInput& input);
-  void DrawImageWindow();
-  void DrawMapWindow();
-  void Apply(const UiActions& actions);
-  void RefreshScenes();
-  void LoadFrameImage(int k);
-  void HandleImageClick(const Eigen::Vector2i& px);
-  void ApplyPnp(const UiActions& actions);
-  bool WriteScreenshot();
-
-  DebugSession session_;
-  GuiOptions options_;
-  PanelState panel_;
-  std::unique_ptr<render::Context> context_;
-  std::unique_ptr<render::ImGuiRenderer> imgui_renderer_;
-  std::unique_ptr<render::HeadlessImGuiPlatform> headless_;
-  bool glfw_platform_ = false;
-  ViewPane image_pane_, map_pane_;
-  std::unique_ptr<PairLabeller> labeller_;
-  std::unique_ptr<render::Renderer> ui_target_;
-  render::OrbitCamera orbit_;
-  render::Image frame_image_;
-  int frame_image_index_ = -1;
-  int scene_frame_ = -2;  // the frame the views' scenes were built for
-  bool scenes_dirty_ = true;
-};
+GuiApp::GuiApp(TrackInputs inputs, const GuiOptions& options)
+    : session_(std::move(inputs)), options_(options) {
+  panel_.edited = session_.options();
+  panel_.labelling = options.labelling;
+}
 
 bool GuiApp::Init(std::string* error) {
-  std::string backend = options_.backend;
-  if (backend == "auto") {
-    const char* display = std::getenv("DISPLAY");
-    backend = (display && *display && options_.frames == 0 && options_.screenshot.empty())
-                  ? "glfw"
-                  : "osmesa";
-  }
-  render::ContextOptions context_options;
-  context_options.backend = backend;
-  context_options.width = options_.width;
-  context_options.height = options_.height;
-  context_options.title = "lineloc";
-  context_ = render::CreateContext(context_options, error);
-  if (!context_) return false;
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
+  render::GuiPlatformOptions platform_options;
+  platform_options.backend = core::NameOf(kGuiBackendNames, options_.backend);
+  platform_options.wants_window = options_.frames == 0 && options_.screenshot.empty();
+  platform_options.width = options_.width;
+  platform_options.height = options_.height;
+  platform_options.title = "lineloc";
+  platform_ = render::GuiPlatform::Create(platform_options, error);
+  if (!platform_) return false;
   ImGui::StyleColorsDark();
-  ImGui::GetIO().IniFilename = nullptr;
-  if (backend == "glfw") {
-    glfw_platform_ =
-        ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(context_->NativeWindow()), true);
-    if (!glfw_platform_) return *error = "ImGui GLFW platform failed to start", false;
-  } else {
-    headless_ = std::make_unique<render::HeadlessImGuiPlatform>(options_.width, options_.height);
-  }
-  imgui_renderer_ = render::ImGuiRenderer::Create(error);
-  return imgui_renderer_ && CreateViews(error);
+  return CreateViews(error);
 }
 
 bool GuiApp::CreateViews(std::string* error) {
@@ -142,10 +53,22 @@ void GuiApp::LoadFrameImage(int k) {
   if (k == frame_image_index_) return;
   frame_image_index_ = k;
   frame_image_ = render::Image();
-  const auto& frames = session_.inputs().frames;
-  if (k < 0 || k >= static_cast<int>(frames.size()) || frames[k].image_path.empty()) return;
-  const core::Status status =
-      LoadUndistortedImage(frames[k].image_path, session_.inputs().dataset.camera(), &frame_image_);
+  const TrackInputs& inputs = session_.inputs();
+  if (k < 0 || k >= static_cast<int>(inputs.frames.size()) || !inputs.images ||
+      !inputs.images->Has(k)) {
+    return;
+  }
+  const core::Camera& camera = inputs.dataset.camera();
+  core::Status status;
+  if (!inputs.frames[k].image_path.empty()) {  // a file: keep its colours
+    status = LoadUndistortedImage(inputs.frames[k].image_path, camera, &frame_image_);
+  } else {  // a bag message
+    core::GrayImage grey;
+    status = inputs.images->Read(k, &grey);
+    if (status.ok()) {
+      status = UndistortedImage(grey, inputs.images->Describe(k), camera, &frame_image_);
+    }
+  }
   if (!status.ok()) panel_.message = status.message();
 }
 
@@ -157,6 +80,8 @@ void GuiApp::RefreshScenes() {
   if (const core::FrameResult* result = session_.Result(k)) {
     AddLabelledPairs(*labeller_, result->cam_from_map, &image_scene.overlay);
   }
+  image_overlay_ = image_scene.overlay;
+  shown_.caption = FrameCaption(session_, k);
   image_pane_.renderer->SetScene(image_scene);
   map_pane_.renderer->SetScene(BuildMapViewScene(session_, k, panel_.toggles));
   image_pane_.dirty = map_pane_.dirty = true;
@@ -197,6 +122,10 @@ void GuiApp::Apply(const UiActions& actions) {
     orbit_.SetTopDown();
     map_pane_.dirty = true;
   }
+  if (actions.reset_layout) {
+    ratios_ = LayoutRatios();
+    viewport_ = ImageViewport();
+  }
 }
 
 void GuiApp::ApplyPnp(const UiActions& actions) {
@@ -209,7 +138,7 @@ void GuiApp::ApplyPnp(const UiActions& actions) {
     panel_.pnp_report = status.ok() ? summary.BriefReport() : status.message();
     if (status.ok() && actions.use_pnp_pose) {
       const core::Rigid3d map_from_body =
-          cam_from_map.Inverse() * session_.inputs().dataset.body_from_cam().Inverse();
+          core::MapFromBody(cam_from_map, session_.inputs().dataset.body_from_cam());
       status = session_.Reinitialize(map_from_body);
     }
   }
@@ -227,125 +156,25 @@ void GuiApp::ApplyPnp(const UiActions& actions) {
   }
 }
 
-// Labelling: a click on a map line picks its nearer end; the next click places that point.
-// Otherwise a click selects the 2D or map line under the cursor.
-void GuiApp::HandleImageClick(const Eigen::Vector2i& px) {
-  const auto pick = image_pane_.renderer->Pick(px.x(), px.y(), 4);
-  const core::FrameResult* result = session_.Result(session_.current());
-  scenes_dirty_ = true;
-  if (panel_.labelling && labeller_->pending()) {
-    const double time_s = result ? result->trace.time_s : 0.0;
-    const core::Status status = labeller_->PlacePixel(px.cast<double>(), time_s);
-    if (!status.ok()) panel_.message = status.message();
-    return;
+// Keys act unless a text field has the keyboard. ImGui 1.86 numbers keys by the platform's
+// codes, so named keys go through GetKeyIndex (a bare ImGuiKey_* only works headless).
+void GuiApp::HandleKeys() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  const int k = session_.current();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) pending_.goto_frame = k - 1;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) pending_.goto_frame = k + 1;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) {
+    panel_.playing = !panel_.playing;
   }
-  if (!pick) return;
-  if (pick->index < kMapPickOffset) {
-    panel_.toggles.selected_line2d = static_cast<int>(pick->index);
-    return;
+  if (ImGui::IsKeyPressed(render::kRawKeyF1, false)) help_open_ = !help_open_;
+  for (const ImWchar c : io.InputQueueCharacters) {
+    if (c == '?') help_open_ = !help_open_;
   }
-  const int map_id = static_cast<int>(pick->index - kMapPickOffset);
-  panel_.toggles.selected_map_id = map_id;
-  if (!panel_.labelling || !result || map_id >= static_cast<int>(session_.inputs().map.size()))
-    return;
-  // The end whose projection at the current pose lies nearer to the click.
-  const core::Segment3d& s = session_.inputs().map.segments[map_id];
-  const core::Camera& camera = session_.inputs().dataset.camera();
-  auto pixel_distance = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d c = result->cam_from_map * p;
-    return c.z() > 0.05 ? (camera.UndistortedPixelFromCam(c) - px.cast<double>()).norm() : 1e9;
-  };
-  labeller_->PickMapLineEnd(map_id, pixel_distance(s.p1) <= pixel_distance(s.p2) ? s.p1 : s.p2);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) help_open_ = false;
 }
 
-void GuiApp::DrawImageWindow() {
-  const ImGuiIO& io = ImGui::GetIO();
-  const ImGuiCond cond = headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
-  const float right_w = io.DisplaySize.x - kPanelWidth;
-  ImGui::SetNextWindowPos(ImVec2(kPanelWidth, 0), cond);
-  ImGui::SetNextWindowSize(ImVec2(right_w, io.DisplaySize.y * 0.55f), cond);
-  ImGui::Begin("camera image: 2D lines and map lines at the result");
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float aspect =
-      static_cast<float>(image_pane_.renderer->width()) / image_pane_.renderer->height();
-  const float w = std::max(16.0f, std::min(avail.x, avail.y * aspect));
-  image_pane_.item_min = ImGui::GetCursorScreenPos();
-  image_pane_.item_size = ImVec2(w, w / aspect);
-  image_pane_.Image(image_pane_.item_size);
-  if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    if (const auto px = image_pane_.MousePixel()) HandleImageClick(*px);
-  }
-  ImGui::End();
-}
-
-void GuiApp::DrawMapWindow() {
-  const ImGuiIO& io = ImGui::GetIO();
-  const ImGuiCond cond = headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
-  ImGui::SetNextWindowPos(ImVec2(kPanelWidth, io.DisplaySize.y * 0.55f), cond);
-  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - kPanelWidth, io.DisplaySize.y * 0.45f), cond);
-  ImGui::Begin("map: drag rotate, right-drag pan, wheel zoom, click a line");
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  std::string error;
-  if (!map_pane_.Resize(std::max(16, static_cast<int>(avail.x)),
-                        std::max(16, static_cast<int>(avail.y)), &error)) {
-    panel_.message = error;
-  }
-  map_pane_.item_min = ImGui::GetCursorScreenPos();
-  map_pane_.item_size = ImVec2(static_cast<float>(map_pane_.renderer->width()),
-                               static_cast<float>(map_pane_.renderer->height()));
-  map_pane_.Image(map_pane_.item_size);
-  if (ImGui::IsItemHovered()) {
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
-      orbit_.Rotate(io.MouseDelta.x, io.MouseDelta.y);
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
-      orbit_.Pan(io.MouseDelta.x, io.MouseDelta.y, map_pane_.renderer->height());
-    }
-    if (io.MouseWheel != 0.0f) orbit_.Zoom(io.MouseWheel);
-    if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0) map_pane_.dirty = true;
-    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && ImGui::GetMouseDragDelta(0).x == 0) {
-      if (const auto px = map_pane_.MousePixel()) {
-        const auto pick = map_pane_.renderer->Pick(px->x(), px->y(), 4);
-        if (pick && pick->kind == render::PickKind::kMapLine) {
-          panel_.toggles.selected_map_id = static_cast<int>(pick->index);
-          scenes_dirty_ = true;
-        }
-      }
-    }
-  }
-  ImGui::End();
-}
-
-void GuiApp::Frame(const render::ScriptedInput& input) {
-  if (headless_) headless_->NewFrame(input);
-  if (glfw_platform_) ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
-  UiActions actions;
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(0, 0), headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y),
-                           headless_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
-  ImGui::Begin("lineloc");
-  panel_.toggles.labelling = panel_.labelling;
-  const ViewToggles before = panel_.toggles;
-  if (ImGui::CollapsingHeader("sequence", ImGuiTreeNodeFlags_DefaultOpen))
-    DrawSequencePanel(session_, &panel_, &actions);
-  if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen))
-    DrawFramePanel(session_, panel_, &actions);
-  if (ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen))
-    DrawOptionsPanel(&panel_, &actions);
-  ImGui::SetNextItemOpen(options_.labelling, ImGuiCond_Once);
-  if (ImGui::CollapsingHeader("initial pose (PnP labelling)"))
-    DrawLabellingPanel(*labeller_, &panel_, &actions);
-  if (ImGui::CollapsingHeader("legend")) DrawLegend();
-  if (ImGui::CollapsingHeader("match inspector", ImGuiTreeNodeFlags_DefaultOpen))
-    DrawMatchInspector(session_, &panel_);
-  ImGui::End();
-  DrawImageWindow();
-  DrawMapWindow();
-  if (!(before == panel_.toggles)) scenes_dirty_ = true;
-  ImGui::Render();
-  Apply(actions);
-  RefreshScenes();
+void GuiApp::RenderViews() {
   for (ViewPane* pane : {&image_pane_, &map_pane_}) {
     if (!pane->dirty) continue;
     const render::ViewCamera view =
@@ -354,68 +183,126 @@ void GuiApp::Frame(const render::ScriptedInput& input) {
     pane->renderer->Render(view);
     pane->dirty = false;
   }
+}
+
+// Was anything moving this frame (input, a changed scene, play)? Then render on; else sleep.
+double GuiApp::IdleWait() const { return panel_.playing || settle_frames_ > 0 ? 0.0 : 0.5; }
+
+void GuiApp::Frame(const render::ScriptedInput* scripted) {
+  // First what the last frame asked for, so the panels and the views below show one state.
+  const UiActions actions = std::exchange(pending_, UiActions());
+  const bool acted = !(actions == UiActions());
+  Apply(actions);
+  if (panel_.playing) {
+    if (session_.current() + 1 < session_.frame_count()) {
+      UiActions next;
+      next.goto_frame = session_.current() + 1;
+      Apply(next);
+    } else {
+      panel_.playing = false;
+    }
+  }
+  const bool rebuilt = scenes_dirty_ || session_.current() != scene_frame_;
+  RefreshScenes();
+  platform_->NewFrame(scripted);
+  ImGui::NewFrame();
+  panel_.widgets.clear();
+  const ImGuiIO& io = ImGui::GetIO();
+  const GuiLayout layout = ComputeLayout(io.DisplaySize.x, io.DisplaySize.y, ratios_,
+                                         ImGui::GetTextLineHeightWithSpacing());
+  shown_.layout = layout;
+  panel_.toggles.labelling = panel_.labelling;
+  const ViewToggles before = panel_.toggles;
+  shown_.windows.clear();
+  shown_.overflow_px = 0;
+  HandleKeys();
+  DrawSidePanel(layout);
+  DrawImageWindow(layout.image);
+  DrawMapWindow(layout.map);
+  DrawTimeline(layout.timeline);
+  DrawStatusBar(layout.status);
+  DrawSplitters(layout);
+  DrawHelp();
+  ImGui::Render();
+  if (!(before == panel_.toggles)) scenes_dirty_ = true;
+  RefreshScenes();  // selections made by clicks this frame
+  const bool drew_views = image_pane_.dirty || map_pane_.dirty;
+  RenderViews();
+  shown_.view_frame = scene_frame_;
+  if (shown_.panel_frame != shown_.view_frame) ++shown_.stale_frames;
   int fb_w = options_.width, fb_h = options_.height;
-  context_->FramebufferSize(&fb_w, &fb_h);
+  platform_->FramebufferSize(&fb_w, &fb_h);
   std::string error;
   if (ui_target_->width() != fb_w || ui_target_->height() != fb_h) {
     if (!ui_target_->Resize(fb_w, fb_h, &error)) panel_.message = error;
   }
   ui_target_->Render(render::ViewCamera());
-  ui_target_->BindColorTarget();
-  imgui_renderer_->RenderDrawData(ImGui::GetDrawData(), ui_target_->width(), ui_target_->height());
+  platform_->Present(ui_target_.get());
+  const bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
+                     ImGui::IsAnyMouseDown() ||
+                     ImGui::IsKeyDown(ImGui::GetKeyIndex(ImGuiKey_Space)) ||
+                     !io.InputQueueCharacters.empty();
+  const bool changed = acted || rebuilt || drew_views || input || !(pending_ == UiActions());
+  settle_frames_ = changed ? 3 : std::max(0, settle_frames_ - 1);
 }
 
-bool GuiApp::WriteScreenshot() {
+bool GuiApp::WriteScreenshot(const std::string& path) {
   std::string error;
-  if (!render::WritePng(options_.screenshot, ui_target_->ReadColor(), &error)) {
+  if (!render::WritePng(path, ui_target_->ReadColor(), &error)) {
     std::fprintf(stderr, "lineloc: error: %s\n", error.c_str());
     return false;
   }
-  std::printf("wrote %s (%dx%d, GUI at frame %d)\n", options_.screenshot.c_str(),
-              ui_target_->width(), ui_target_->height(), session_.current());
+  std::printf("wrote %s (%dx%d, GUI at frame %d)\n", path.c_str(), ui_target_->width(),
+              ui_target_->height(), session_.current());
   return true;
 }
 
+GuiProbe GuiApp::Probe(int frame) const {
+  GuiProbe probe;
+  probe.frame = frame;
+  probe.session = &session_;
+  probe.screen_from_image = [this](const Eigen::Vector2d& px) -> std::optional<Eigen::Vector2f> {
+    if (image_pane_.item_size.x <= 0) return std::nullopt;
+    const ImVec2 s = image_pane_.ScreenOf(px.cast<float>() + Eigen::Vector2f(0.5f, 0.5f));
+    return Eigen::Vector2f(s.x, s.y);
+  };
+  return probe;
+}
+
+// One loop for both platforms: a window runs until closed (or --frames), headless a fixed
+// number of frames; a script runs to its end. Idle in a window, the loop sleeps in WaitEvents.
 int GuiApp::Run() {
   std::string error;
   if (!Init(&error)) {
     std::fprintf(stderr, "lineloc: error: cannot start the GUI: %s\n", error.c_str());
     return 1;
   }
-  const render::ScriptedInput idle;
-  if (headless_ && options_.screenshot.empty() && !options_.script) {
+  const bool window = platform_->interactive();
+  if (!window && options_.screenshot.empty() && !options_.script && !options_.script_file) {
     std::printf(
         "no display: the GUI runs headless (OSMesa); add --screenshot FILE.png to see it\n");
   }
-  if (headless_) {
-    GuiProbe probe;
-    probe.session = &session_;
-    probe.screen_from_image = [this](const Eigen::Vector2d& px) -> std::optional<Eigen::Vector2f> {
-      const ViewPane& pane = image_pane_;
-      if (pane.item_size.x <= 0) return std::nullopt;
-      return Eigen::Vector2f(
-          pane.item_min.x + (px.x() + 0.5f) / pane.renderer->width() * pane.item_size.x,
-          pane.item_min.y + (px.y() + 0.5f) / pane.renderer->height() * pane.item_size.y);
-    };
-    for (int i = 0; i < std::max(2, options_.frames); ++i) {
-      probe.frame = i;
-      Frame(options_.script ? options_.script(probe) : idle);
+  std::unique_ptr<ScriptPlayer> player;
+  if (options_.script_file) player = std::make_unique<ScriptPlayer>(this, &*options_.script_file);
+  const int frames = window || player ? options_.frames : std::max(2, options_.frames);
+  for (int i = 0; !platform_->ShouldClose() && (frames == 0 || i < frames); ++i) {
+    render::ScriptedInput input;
+    const render::ScriptedInput* scripted = nullptr;
+    if (player) {
+      const std::optional<render::ScriptedInput> next = player->Next();
+      if (!next) break;
+      input = *next;
+      scripted = &input;
+    } else if (options_.script) {
+      input = options_.script(Probe(i));
+      scripted = &input;
     }
-    return options_.screenshot.empty() || WriteScreenshot() ? 0 : 1;
+    Frame(scripted);
+    platform_->WaitEvents(scripted ? 0.0 : IdleWait());
   }
-  for (int i = 0; !context_->ShouldClose() && (options_.frames == 0 || i < options_.frames); ++i) {
-    context_->PollEvents();
-    Frame(idle);
-    int fb_w = 0, fb_h = 0;
-    context_->FramebufferSize(&fb_w, &fb_h);
-    ui_target_->PresentToDefaultFramebuffer(fb_w, fb_h);
-    context_->SwapBuffers();
-    if (!panel_.playing) std::this_thread::sleep_for(std::chrono::milliseconds(15));
-  }
-  return options_.screenshot.empty() || WriteScreenshot() ? 0 : 1;
+  if (player && !player->ok()) return 1;
+  return options_.screenshot.empty() || WriteScreenshot(options_.screenshot) ? 0 : 1;
 }
-
-}  // namespace
 
 int RunGui(TrackInputs inputs, const GuiOptions& options) {
   GuiApp app(std::move(inputs), options);
