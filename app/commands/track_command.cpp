@@ -47,18 +47,26 @@ core::Status WriteStats(const TrackInputs& inputs, const std::string& path,
   std::string csv =
       "frame,timestamp_ns,pairs_before_refinement,pairs_after_refinement,window_frames,"
       "window_pairs,cost_px2,min_hessian_eigenvalue,jump_m,jump_deg,fallback,fallback_detail,"
-      "time_ms\n";
+      "confidence,match_ratio,inlier_ratio,residual_rms_px,recovery,time_ms\n";
   char row[512];
   for (const SequenceStep& f : frames) {
     const core::FrameTrace& trace = f.result.trace;
     const core::DatasetFrame& frame = inputs.frames[f.k];
     const int window_pairs = trace.rounds.empty() ? 0 : trace.rounds.back().window_pairs;
-    std::snprintf(row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%s,%s,%.3f\n",
+    const core::RecoveryAttempt& recovery = trace.recovery;
+    std::snprintf(row, sizeof(row),
+                  "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%s,%s,%s,%.3f,%.3f,%.3f,%s,%.3f\n",
                   frame.index, static_cast<long long>(frame.timestamp_ns),
                   trace.pairs_before_refinement, trace.pairs_after_refinement, trace.window_frames,
                   window_pairs, trace.final_cost, trace.degeneracy.min_eigenvalue, trace.jump_m,
                   trace.jump_deg, core::FallbackName(f.result.fallback),
-                  CsvField(f.result.fallback_detail).c_str(), f.track_ms);
+                  CsvField(f.result.fallback_detail).c_str(),
+                  core::ConfidenceName(trace.confidence), trace.evidence.match_ratio,
+                  trace.evidence.inlier_ratio, trace.evidence.residual_rms_px,
+                  !recovery.attempted ? "none"
+                  : recovery.accepted ? "accepted"
+                                      : "refused",
+                  f.track_ms);
     csv += row;
   }
   return core::WriteFileAtomic(path, csv);
@@ -98,6 +106,8 @@ double TranslationRmse(const TrackInputs& inputs, const std::vector<SequenceStep
 // The numbers of a run: printed, and written by --json (field names: docs/json.md).
 struct TrackSummary {
   int frames = 0, fallbacks = 0, fallbacks_too_few = 0, fallbacks_jump = 0, fallbacks_failed = 0;
+  int weak = 0, lost = 0, recovery_attempts = 0, recoveries = 0;  // confidence, recovery
+  bool ends_lost = false;
   double ms_per_frame = 0.0;
   double rmse_m = -1.0;  // -1: no ground truth
   int rmse_frames = 0;
@@ -113,7 +123,13 @@ TrackSummary Summarise(const TrackInputs& inputs, const std::vector<SequenceStep
     summary.fallbacks_too_few += f.result.fallback == core::Fallback::kTooFewPairs;
     summary.fallbacks_jump += f.result.fallback == core::Fallback::kJumpGuard;
     summary.fallbacks_failed += f.result.fallback == core::Fallback::kSolverFailed;
+    summary.weak += f.result.trace.confidence == core::Confidence::kWeak;
+    summary.lost += f.result.trace.confidence == core::Confidence::kLost;
+    summary.recovery_attempts += f.result.trace.recovery.attempted;
+    summary.recoveries += f.result.trace.recovery.accepted;
   }
+  summary.ends_lost =
+      !stats.empty() && stats.back().result.trace.confidence == core::Confidence::kLost;
   summary.ms_per_frame = stats.empty() ? 0.0 : total_ms / stats.size();
   summary.rmse_m = TranslationRmse(inputs, stats, &summary.rmse_frames);
   return summary;
@@ -127,6 +143,10 @@ void PrintSummary(const TrackInputs& inputs, const TrackSummary& summary) {
       "  %.2f ms per frame; fallbacks %d (too few pairs %d, jump guard %d, solver failed %d)\n",
       summary.ms_per_frame, summary.fallbacks, summary.fallbacks_too_few, summary.fallbacks_jump,
       summary.fallbacks_failed);
+  std::printf("  confidence: %d tracked, %d weak, %d lost; recoveries %d of %d attempts%s\n",
+              summary.frames - summary.weak - summary.lost, summary.weak, summary.lost,
+              summary.recoveries, summary.recovery_attempts,
+              summary.ends_lost ? "; the run ENDS LOST" : "");
   if (summary.rmse_m >= 0) {
     std::printf("  translation RMSE vs ground truth (map frame, unaligned, %d frames): %.4f m\n",
                 summary.rmse_frames, summary.rmse_m);
@@ -145,6 +165,11 @@ core::Status WriteSummaryJson(const std::string& path, const TrackInputs& inputs
       {"fallbacks_too_few_pairs", summary.fallbacks_too_few},
       {"fallbacks_jump_guard", summary.fallbacks_jump},
       {"fallbacks_solver_failed", summary.fallbacks_failed},
+      {"weak_frames", summary.weak},
+      {"lost_frames", summary.lost},
+      {"ends_lost", summary.ends_lost},
+      {"recovery_attempts", summary.recovery_attempts},
+      {"recoveries", summary.recoveries},
       {"translation_rmse_m",
        summary.rmse_m >= 0 ? nlohmann::ordered_json(summary.rmse_m) : nullptr},
       {"rmse_frames", summary.rmse_frames}};
