@@ -20,3 +20,7 @@ target_link_libraries(lineloc PRIVATE lineloc_app CLI11::CLI11)
 target_compile_definitions(lineloc PRIVATE LINELOC_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 lineloc_set_warnings(lineloc)
 set_target_properties(lineloc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+if(LINELOC_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

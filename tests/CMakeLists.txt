@@ -42,3 +42,12 @@ if(LINELOC_WITH_ROSBAG)
   file(GLOB LINELOC_BAG_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bag/*_test.cpp)
   lineloc_add_test(lineloc_bag_tests SOURCES ${LINELOC_BAG_TESTS} DEPS lineloc_bag LABELS bag)
 endif()
+
+# The Python module through pytest (tests/python); run_pytest.py turns "no tests collected" into
+# a failure.
+if(LINELOC_BUILD_PYTHON)
+  add_test(NAME python_module
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.py)
+  set_tests_properties(python_module PROPERTIES LABELS python TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LINELOC_BINARY=$<TARGET_FILE:lineloc>;LINELOC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
