@@ -292,7 +292,9 @@ core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetec
   *input = core::FrameInput();
   input->time_s = frame.time_s;
   if (inputs.detect) {
-    if (!detector) return core::Status::Internal("LoadFrameInput: --detect without a detector");
+    if (!detector || !inputs.images) {
+      return core::Status::Internal("LoadFrameInput: --detect without a detector or images");
+    }
     core::GrayImage image;
     LINELOC_RETURN_IF_ERROR(inputs.images->Read(k, &image));
     LINELOC_RETURN_IF_ERROR(detector->Detect(image.View(), &input->lines)

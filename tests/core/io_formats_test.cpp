@@ -53,6 +53,16 @@ TEST(TrajectoryFormats, EurocCsvRoundTripsWithFramesAndNanoseconds) {
   ExpectSamePoses(trajectory, read, true);
 }
 
+TEST(TrajectoryFormats, EurocCsvWithSmallStampsIsStillEuroc) {
+  const auto dir = lineloc::testing::TempDir("formats_euroc_small");
+  Trajectory trajectory = MakeTrajectory();
+  for (size_t i = 0; i < trajectory.size(); ++i) trajectory.poses[i].time_s = 0.05 * i;
+  ASSERT_TRUE(WriteTrajectory(dir / "t.csv", trajectory, TrajectoryFormat::kEuroc).ok());
+  Trajectory read;
+  ASSERT_TRUE(ReadTrajectory(dir / "t.csv", &read).ok());
+  ExpectSamePoses(trajectory, read, true);
+}
+
 TEST(TrajectoryFormats, KittiRoundTripsPosesAndStampsRowIndices) {
   const auto dir = lineloc::testing::TempDir("formats_kitti");
   const Trajectory trajectory = MakeTrajectory();
