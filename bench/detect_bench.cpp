@@ -1,4 +1,4 @@
-// `lineloc-bench detect`: P2 of BENCHMARKS.md. Per-frame time of every detector plus the
+// `lineloc-bench detect`: P2 (bench/README.md). Per-frame time of every detector plus the
 // post-processing on the real 752x480 frames, one thread, against OpenCV LSD
 // (cv::createLineSegmentDetector, default refinement) run in the same process on the same frames.
 #include "lineloc/core/config.h"

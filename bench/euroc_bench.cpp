@@ -1,6 +1,6 @@
-// `lineloc-bench euroc`: BENCHMARKS.md A. For each EuRoC sequence, seed and start: simulate
-// (lineloc simulate's core) -> track (core Tracker) -> evaluate (lineloc eval's core), and print
-// prior vs tracked ATE (no alignment; SE3 on the first 200 poses), RPE, fallback rate.
+// `lineloc-bench euroc`: protocol A (bench/README.md). For each EuRoC sequence, seed and start:
+// simulate (lineloc simulate's core) -> track (core Tracker) -> evaluate (lineloc eval's core), and
+// print prior vs tracked ATE (no alignment; SE3 on the first 200 poses), RPE, fallback rate.
 // Occlusion is not modelled by the simulation.
 #include "lineloc/core/config.h"
 
@@ -42,7 +42,7 @@ struct EurocArgs {
 };
 
 // The goals of issue 11 per profile: tracked ATE at most this, and this many times below the
-// prior (default: BENCHMARKS A's 0.05 m / 5x, which the issue tightens to 0.02 m).
+// prior (default: protocol A's 0.05 m / 5x, which the issue tightens to 0.02 m).
 void ProfileGoal(core::SimulationProfile profile, double* max_ate_m, double* min_ratio) {
   *max_ate_m = profile == core::SimulationProfile::kHard ? 0.05 : 0.02;
   *min_ratio = profile == core::SimulationProfile::kDefault  ? 5.0
@@ -148,8 +148,10 @@ void PrintTable(const std::vector<SequenceSummary>& rows, double max_ate_m, doub
 }
 
 int RunEuroc(int argc, char** argv) {
-  CLI::App app{"BENCHMARKS A: simulate -> track -> eval on the real EuRoC maps and ground truths",
-               "lineloc-bench euroc"};
+  CLI::App app{
+      "protocol A (bench/README.md): simulate -> track -> eval on the real EuRoC maps and ground "
+      "truths",
+      "lineloc-bench euroc"};
   EurocArgs args;
   const char* env = std::getenv("LINELOC_DATA");
   args.data_dir = env ? env : "/work/shared/data";
@@ -240,9 +242,10 @@ int RunEuroc(int argc, char** argv) {
   return all_pass ? 0 : 1;
 }
 
-const bool kRegistered = RegisterBench(
-    {"euroc", "BENCHMARKS A: tracking accuracy on simulated observations of the real EuRoC maps",
-     &RunEuroc});
+const bool kRegistered = RegisterBench({"euroc",
+                                        "protocol A (bench/README.md): tracking accuracy on "
+                                        "simulated observations of the real EuRoC maps",
+                                        &RunEuroc});
 
 }  // namespace
 }  // namespace lineloc::bench

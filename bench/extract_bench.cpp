@@ -2,7 +2,7 @@
 // building clouds (same area density, the building grows with the point count) of 1M and 5M
 // points, peak memory, recall and precision at 5 cm / 2 degrees against the true edges. The
 // baseline is the figure measured for Lu et al.'s code on a 2-core machine like this one
-// (BENCHMARKS.md P3): it cannot run in this process, so it is quoted.
+// (protocol P3, bench/README.md): it cannot run in this process, so it is quoted.
 #include "lineloc/core/extraction/line_extraction.h"
 #include "lineloc/core/extraction/synthetic_cloud.h"
 #include "lineloc/core/io.h"

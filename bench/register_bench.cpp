@@ -1,4 +1,4 @@
-// `lineloc-bench register`: protocol B of BENCHMARKS.md on the real EuRoC micro frames. For every
+// `lineloc-bench register`: protocol B (bench/README.md) on the real EuRoC micro frames. For every
 // frame and detector: detect, register from ground truth (the frame's optimum) and from ground
 // truth perturbed by a seeded random rotation / translation of fixed size; then the 95 frames as
 // a sequence (identity motion prior) from one perturbed start.

@@ -1,6 +1,6 @@
-// `lineloc-bench track` (BENCHMARKS.md P1): per-keyframe tracking latency (visibility + matching +
-// window optimisation + refinement, window 10, up to 440 pairs) of the fast mode against the
-// reference mode (the original configuration) on identical inputs in one run: every frame is
+// `lineloc-bench track` (protocol P1, bench/README.md): per-keyframe tracking latency (visibility +
+// matching + window optimisation + refinement, window 10, up to 440 pairs) of the fast mode against
+// the reference mode (the original configuration) on identical inputs in one run: every frame is
 // tracked by both modes from the same tracker state.
 #include "lineloc/core/io.h"
 #include "lineloc/core/tracking/synthetic_scene.h"

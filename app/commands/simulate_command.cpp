@@ -1,5 +1,5 @@
 // `lineloc simulate`: a tracking problem from a real line map and a real ground truth
-// (BENCHMARKS.md A): per-frame 2D lines, VIO prior, ground truth in the map frame.
+// (protocol A, bench/README.md): per-frame 2D lines, VIO prior, ground truth in the map frame.
 #include "lineloc/app/command.h"
 #include "lineloc/app/option_flags.h"
 #include "lineloc/core/io.h"

@@ -1,5 +1,5 @@
-// BENCHMARKS.md C, GUI part: pairs labelled by simulated clicks on a synthetic frame (the
-// sample sequence, started from a wrong pose) are autosaved and give back the true pose.
+// protocol C of bench/README.md, GUI part: pairs labelled by simulated clicks on a synthetic frame
+// (the sample sequence, started from a wrong pose) are autosaved and give back the true pose.
 #include "lineloc/app/gui/debug_session.h"
 #include "lineloc/app/gui/gui_app.h"
 #include "lineloc/core/pnp/pnp.h"

@@ -95,7 +95,7 @@ TEST(Pnp, PairsRoundTripThroughJsonAndCheckTheMap) {
       << s.message();
 }
 
-// BENCHMARKS.md C: the authors' six hand-labelled corridor pairs.
+// protocol C (bench/README.md): the authors' six hand-labelled corridor pairs.
 TEST(Pnp, ReproducesTheAuthorsCorridorPose) {
   LINELOC_REQUIRE_DATA();
   CameraCalibration calibration;

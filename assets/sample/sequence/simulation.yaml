@@ -1,4 +1,4 @@
-# lineloc simulate (BENCHMARKS.md A): 2D line observations and a VIO prior simulated on a
+# lineloc simulate (protocol A, bench/README.md): 2D line observations and a VIO prior simulated on a
 # real line map and ground truth. Occlusion is NOT modelled (no surfaces): every map line
 # whose clipped projection is long enough can be observed, even behind a wall.
 format: lineloc-simulation-1

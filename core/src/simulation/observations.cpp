@@ -1,4 +1,4 @@
-// Simulated 2D line observations of one keyframe (BENCHMARKS.md A): visibility by exact
+// Simulated 2D line observations of one keyframe (protocol A, bench/README.md): visibility by exact
 // clipping, observation probability, fragmentation, anisotropic endpoint noise, clutter.
 #include "lineloc/core/simulation/simulation.h"
 

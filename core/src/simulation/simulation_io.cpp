@@ -78,7 +78,8 @@ Status WriteSimulation(const fs::path& dir, const Simulation& simulation,
   }
   SimulationOptions copy = options;
   std::string yaml =
-      "# lineloc simulate (BENCHMARKS.md A): 2D line observations and a VIO prior simulated on a\n"
+      "# lineloc simulate (protocol A, bench/README.md): 2D line observations and a VIO prior "
+      "simulated on a\n"
       "# real line map and ground truth. Occlusion is NOT modelled (no surfaces): every map line\n"
       "# whose clipped projection is long enough can be observed, even behind a wall.\n"
       "format: lineloc-simulation-1\noccluded_lines_modelled: false\n" +

@@ -17,9 +17,9 @@
 
 namespace lineloc::core {
 
-// Simulated tracking problems on a real line map and a real ground truth (BENCHMARKS.md A).
-// Every default below is the protocol's. Occlusion is NOT modelled: a map line is observed
-// whenever its clipped projection is long enough, even behind a wall.
+// Simulated tracking problems on a real line map and a real ground truth (protocol A,
+// bench/README.md). Every default below is the protocol's. Occlusion is NOT modelled: a map line is
+// observed whenever its clipped projection is long enough, even behind a wall.
 struct SimulationOptions {
   // Keyframes: ground-truth poses at the camera rate, or every k-th of them.
   double camera_rate_hz = 20.0;
@@ -69,10 +69,11 @@ struct SimulationOptions {
   bool IsValid(std::string* error) const;
 };
 
-// Named input profiles (BENCHMARKS.md A, A-stress, A-hard). kDefault: the protocol's defaults;
-// kStress: a VIO drifting about 4x faster (translation walk 0.1 m/sqrt(s), a velocity error of
-// correlation time 1 s, gyro bias walk 3.2e-4 rad/s/sqrt(s) on all three axes); kHard: stress plus
-// 3 clutter segments per true one, observation probability 0.5 and 1.5 px across-line noise.
+// Named input profiles (protocols A, A-stress, A-hard of bench/README.md). kDefault: the protocol's
+// defaults; kStress: a VIO drifting about 4x faster (translation walk 0.1 m/sqrt(s), a velocity
+// error of correlation time 1 s, gyro bias walk 3.2e-4 rad/s/sqrt(s) on all three axes); kHard:
+// stress plus 3 clutter segments per true one, observation probability 0.5 and 1.5 px across-line
+// noise.
 enum class SimulationProfile { kDefault, kStress, kHard };
 const char* SimulationProfileName(SimulationProfile profile);
 bool ParseSimulationProfile(const std::string& text, SimulationProfile* profile);
