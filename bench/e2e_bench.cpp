@@ -199,8 +199,10 @@ void PrintRun(const E2eRun& r) {
 int RunE2e(int argc, char** argv) {
   E2eArgs args;
   CLI::App app{"end to end on rendered synthetic sequences (docs/synth.md)", "lineloc-bench e2e"};
-  app.add_option("--scenes", args.scenes, "office, room, corridor")->capture_default_str();
-  app.add_option("--seeds", args.seeds, "seeds per scene")->capture_default_str();
+  app.add_option("--scenes", args.scenes, "office, room, corridor")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--seeds", args.seeds, "seeds per scene")->delimiter(',')->capture_default_str();
   app.add_option("--frames", args.frames, "frames per sequence")->capture_default_str();
   app.add_option("--detector", args.detector, "2D line detector")->capture_default_str();
   app.add_option("--out", args.out, "folder for the sequences")->capture_default_str();

@@ -23,10 +23,12 @@ struct GuiArgs {
 };
 
 int RunGuiCommand(GuiArgs args) {
-  if (args.track.dataset.empty() != args.track.map.empty()) {
-    return ReportError("lineloc gui: give both --dataset and --map, or neither for the sample");
+  const bool sequence = !args.track.dataset.empty() || !args.track.bag.empty();
+  if (sequence == args.track.map.empty()) {
+    return ReportError(
+        "lineloc gui: give --map and --dataset (or --bag), or neither for the sample");
   }
-  if (args.track.dataset.empty()) {
+  if (!sequence) {
     RenderedSample sample;
     const core::Status status =
         EnsureRenderedSample(AssetsDir() / "sample" / "synth.yaml", &sample);
