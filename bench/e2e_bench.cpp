@@ -49,7 +49,7 @@ struct E2eRun {
 core::Status DetectAll(const core::Dataset& dataset, const std::string& detector_name,
                        std::vector<std::vector<core::Segment2d>>* lines, E2eRun* run) {
   core::LineDetectorOptions options;
-  options.detector = detector_name;
+  LINELOC_RETURN_IF_ERROR(core::ParseDetectorKind(detector_name, &options.detector));
   std::unique_ptr<core::LineDetector> detector;
   LINELOC_RETURN_IF_ERROR(core::LineDetector::Create(options, &dataset.camera(), &detector));
   double total_lines = 0;
@@ -85,7 +85,7 @@ core::Status Track(const core::Dataset& dataset, const core::LineMap& map,
     const Stopwatch watch;
     const core::FrameResult result = tracker.Track(input);
     run->track_ms.push_back(watch.ElapsedMs());
-    fallbacks += result.fallback;
+    fallbacks += result.is_fallback();
     tracked.poses.push_back({input.time_s, result.map_from_body});
   }
   core::EvaluationOptions eval;

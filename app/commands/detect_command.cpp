@@ -45,20 +45,21 @@ struct DetectTotals {
 core::Status WriteDetectJson(const DetectArgs& args, const core::LineDetectorOptions& options,
                              const DetectTotals& t) {
   if (args.json.empty()) return core::Status::Ok();
-  const nlohmann::ordered_json json = {{"input", !args.image.empty()     ? args.image
-                                                 : !args.dataset.empty() ? args.dataset
-                                                                         : args.bag},
-                                       {"detector", options.detector},
-                                       {"undistortion", options.undistortion},
-                                       {"frames", t.frames},
-                                       {"lines_per_frame", t.PerFrame(t.final_segments)},
-                                       {"ms_per_frame", t.PerFrame(t.detect_ms + t.postprocess_ms)},
-                                       {"detect_ms_per_frame", t.PerFrame(t.detect_ms)},
-                                       {"postprocess_ms_per_frame", t.PerFrame(t.postprocess_ms)},
-                                       {"raw_segments", t.raw_segments},
-                                       {"after_merge", t.after_merge},
-                                       {"after_length", t.after_length},
-                                       {"final_segments", t.final_segments}};
+  const nlohmann::ordered_json json = {
+      {"input", !args.image.empty()     ? args.image
+                : !args.dataset.empty() ? args.dataset
+                                        : args.bag},
+      {"detector", core::DetectorName(options.detector)},
+      {"undistortion", core::UndistortionModeName(options.undistortion)},
+      {"frames", t.frames},
+      {"lines_per_frame", t.PerFrame(t.final_segments)},
+      {"ms_per_frame", t.PerFrame(t.detect_ms + t.postprocess_ms)},
+      {"detect_ms_per_frame", t.PerFrame(t.detect_ms)},
+      {"postprocess_ms_per_frame", t.PerFrame(t.postprocess_ms)},
+      {"raw_segments", t.raw_segments},
+      {"after_merge", t.after_merge},
+      {"after_length", t.after_length},
+      {"final_segments", t.final_segments}};
   return core::WriteFileAtomic(args.json, json.dump(2) + "\n");
 }
 
@@ -80,7 +81,7 @@ core::Status ProcessImage(const core::GrayImage& image, const std::string& sourc
     LINELOC_RETURN_IF_ERROR(core::WriteLines2d(fs::path(args.out) / (name + ".txt"), *lines));
   }
   if (!args.overlay.empty()) {
-    const bool undistorted = detector->options().undistortion != "none";
+    const bool undistorted = detector->options().undistortion != core::UndistortionMode::kNone;
     LINELOC_RETURN_IF_ERROR(core::WriteLineOverlayPng(fs::path(args.overlay) / (name + ".png"),
                                                       image.View(), *lines,
                                                       undistorted ? camera : nullptr));
@@ -100,14 +101,20 @@ core::Status MakeOutputFolders(const DetectArgs& args) {
   return core::Status::Ok();
 }
 
-core::Status LoadOptions(const DetectArgs& args, core::LineDetectorOptions* options) {
-  core::LinelocConfig config;
-  if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config.Load(args.config));
-  *options = config.detector;
-  if (!args.detector.empty()) options->detector = args.detector;
-  if (!args.undistortion.empty()) options->undistortion = args.undistortion;
+// --config's sections detector and dataset, then --detector / --undistortion on top.
+core::Status LoadOptions(const DetectArgs& args, core::LinelocConfig* config) {
+  if (!args.config.empty()) LINELOC_RETURN_IF_ERROR(config->Load(args.config));
+  core::LineDetectorOptions& options = config->detector;
+  if (!args.detector.empty()) {
+    LINELOC_RETURN_IF_ERROR(
+        core::ParseDetectorKind(args.detector, &options.detector).WithContext("--detector: "));
+  }
+  if (!args.undistortion.empty()) {
+    LINELOC_RETURN_IF_ERROR(core::ParseUndistortionMode(args.undistortion, &options.undistortion)
+                                .WithContext("--undistortion: "));
+  }
   std::string error;
-  if (!options->IsValid(&error)) return core::Status::InvalidArgument(error);
+  if (!options.IsValid(&error)) return core::Status::InvalidArgument(error);
   return core::Status::Ok();
 }
 
@@ -121,9 +128,9 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
       return ReportError(args.camera + ": the camera file gives no image size (resolution)");
     }
     camera = &calibration.camera;
-  } else if (options.undistortion != "none") {
+  } else if (options.undistortion != core::UndistortionMode::kNone) {
     std::fprintf(stderr, "lineloc detect: no --camera: lines stay in raw (distorted) pixels\n");
-    options.undistortion = "none";
+    options.undistortion = core::UndistortionMode::kNone;
   }
   std::unique_ptr<core::LineDetector> detector;
   core::Status status = core::LineDetector::Create(options, camera, &detector);
@@ -139,7 +146,7 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
   }
   if (!status.ok()) return ReportError(status.message());
   std::printf("%s: %s (%s)\n", args.image.c_str(), summary.BriefReport().c_str(),
-              options.detector.c_str());
+              core::DetectorName(options.detector));
   DetectTotals totals;
   totals.Add(summary);
   status = WriteDetectJson(args, options, totals);
@@ -153,10 +160,10 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
 }
 
 // The frames of --dataset (its image files) or of --bag (its --image-topic).
-core::Status LoadFrames(const DetectArgs& args, core::Dataset* dataset,
-                        std::shared_ptr<const FrameImages>* images) {
+core::Status LoadFrames(const DetectArgs& args, const core::DatasetLoadOptions& dataset_options,
+                        core::Dataset* dataset, std::shared_ptr<const FrameImages>* images) {
   if (!args.dataset.empty()) {
-    LINELOC_RETURN_IF_ERROR(core::LoadDataset(args.dataset, dataset));
+    LINELOC_RETURN_IF_ERROR(core::LoadDataset(args.dataset, dataset, dataset_options));
     *images = MakeFolderImages(dataset->frames);
   } else if (args.camera.empty()) {
     return core::Status::InvalidArgument("--bag " + args.bag +
@@ -170,10 +177,11 @@ core::Status LoadFrames(const DetectArgs& args, core::Dataset* dataset,
   return core::Status::Ok();
 }
 
-int RunOnDataset(const DetectArgs& args, const core::LineDetectorOptions& options) {
+int RunOnDataset(const DetectArgs& args, const core::LinelocConfig& config) {
+  const core::LineDetectorOptions& options = config.detector;
   core::Dataset dataset;
   std::shared_ptr<const FrameImages> images;
-  core::Status status = LoadFrames(args, &dataset, &images);
+  core::Status status = LoadFrames(args, config.dataset, &dataset, &images);
   if (!status.ok()) return ReportError(status.message());
   const std::string input = args.dataset.empty() ? args.bag : args.dataset;
   const core::Camera* camera = &dataset.camera();
@@ -201,7 +209,8 @@ int RunOnDataset(const DetectArgs& args, const core::LineDetectorOptions& option
   }
   std::printf("%s: %d frames, %.1f lines per frame, %.2f ms per frame (%s)\n", input.c_str(),
               totals.frames, totals.PerFrame(totals.final_segments),
-              totals.PerFrame(totals.detect_ms + totals.postprocess_ms), options.detector.c_str());
+              totals.PerFrame(totals.detect_ms + totals.postprocess_ms),
+              core::DetectorName(options.detector));
   status = WriteDetectJson(args, options, totals);
   if (!status.ok()) return ReportError(status.message());
   return kExitOk;
@@ -217,13 +226,15 @@ std::function<int()> SetupDetect(CLI::App* sub) {
   image->excludes(dataset);
   image->excludes(bag);
   dataset->excludes(bag);
-  sub->add_option("--detector", args->detector, "fld (default) | edlines | lsd | edgedrawing");
+  sub->add_option("--detector", args->detector,
+                  core::AllowedNames(core::kDetectorKindNames) + " (default: detector.detector)");
   sub->add_option("--camera", args->camera,
                   "camera file (Kalibr or paper sensor.yaml) to undistort with; a dataset's own "
                   "camera is used otherwise");
-  sub->add_option("--undistortion", args->undistortion,
-                  "endpoints (default) | image (remap the image first) | none");
-  sub->add_option("--config", args->config, "lineloc config file (section `detector`)");
+  sub->add_option(
+      "--undistortion", args->undistortion,
+      core::AllowedNames(core::kUndistortionModeNames) + " (default: detector.undistortion)");
+  sub->add_option("--config", args->config, "lineloc config file (sections `detector`, `dataset`)");
   sub->add_option("--out", args->out,
                   "folder for the lines: <timestamp_ns>.txt per frame, <stem>.txt for an image");
   sub->add_option("--overlay", args->overlay, "folder for PNGs with the lines on the raw images");
@@ -233,10 +244,10 @@ std::function<int()> SetupDetect(CLI::App* sub) {
     if (inputs != 1) {
       return ReportError("lineloc detect: give --image FILE, --dataset DIR or --bag FILE.bag");
     }
-    core::LineDetectorOptions options;
-    const core::Status status = LoadOptions(*args, &options);
+    core::LinelocConfig config;
+    const core::Status status = LoadOptions(*args, &config);
     if (!status.ok()) return ReportError(status.message());
-    return args->image.empty() ? RunOnDataset(*args, options) : RunOnImage(*args, options);
+    return args->image.empty() ? RunOnDataset(*args, config) : RunOnImage(*args, config.detector);
   };
 }
 

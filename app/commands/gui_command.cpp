@@ -20,6 +20,8 @@ struct GuiArgs {
   TrackArgs track;
   gui::GuiOptions gui;
   std::string size;
+  std::string backend = "auto";
+  std::string script;
 };
 
 int RunGuiCommand(GuiArgs args) {
@@ -39,12 +41,22 @@ int RunGuiCommand(GuiArgs args) {
     if (args.track.detector.empty() && args.track.lines_dir.empty()) args.track.detector = "fld";
     std::printf("opening the bundled sample %s\n", args.track.dataset.c_str());
   }
+  if (!core::ParseEnum(gui::kGuiBackendNames, args.backend, &args.gui.backend)) {
+    return ReportError("--backend '" + args.backend + "': expected one of " +
+                       core::AllowedNames(gui::kGuiBackendNames, ", "));
+  }
   if (!args.size.empty() &&
       std::sscanf(args.size.c_str(), "%dx%d", &args.gui.width, &args.gui.height) != 2) {
     return ReportError("--size: expected WIDTHxHEIGHT, got '" + args.size + "'");
   }
   if (args.gui.width < 320 || args.gui.height < 240) {
     return ReportError("--size: at least 320x240");
+  }
+  if (!args.script.empty()) {
+    gui::GuiScriptFile script;
+    const core::Status parsed = gui::ParseGuiScript(args.script, &script);
+    if (!parsed.ok()) return ReportError(parsed.message());
+    args.gui.script_file = std::move(script);
   }
   TrackInputs inputs;
   const core::Status status = LoadTrackInputs(args.track, &inputs);
@@ -55,14 +67,18 @@ int RunGuiCommand(GuiArgs args) {
 std::function<int()> SetupGui(CLI::App* sub) {
   auto args = std::make_shared<GuiArgs>();
   AddTrackInputOptions(sub, &args->track, false);
-  sub->add_option("--backend", args->gui.backend,
-                  "auto (window when there is a display, else headless) | glfw | osmesa")
+  sub->add_option("--backend", args->backend,
+                  core::AllowedNames(gui::kGuiBackendNames) +
+                      " (auto: a window when there is a display, else headless)")
       ->capture_default_str();
   sub->add_option("--size", args->size, "window or screenshot size WIDTHxHEIGHT (1600x900)");
   sub->add_option("--frame", args->gui.start_frame, "frame shown first (tracked up to it)");
   sub->add_option("--frames", args->gui.frames,
                   "GUI frames to run, then quit (headless default 2; window 0 = until closed)");
   sub->add_option("--screenshot", args->gui.screenshot, "write a PNG of the whole GUI at the end");
+  sub->add_option("--script", args->script,
+                  "run a GUI script (docs/gui.md: step, seek, key, click, drag, set, layer, "
+                  "screenshot, assert), then quit; exit 1 when an assert fails");
   sub->add_option("--pairs", args->gui.pairs_path,
                   "labelled 2D-3D pairs: loaded at start if present, autosaved after every change")
       ->capture_default_str();

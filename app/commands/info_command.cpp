@@ -1,5 +1,6 @@
 #include "lineloc/app/command.h"
 #include "lineloc/app/describe.h"
+#include "lineloc/core/config.h"
 #include "lineloc/core/io.h"
 
 #include <CLI/CLI.hpp>
@@ -13,16 +14,22 @@ namespace {
 struct InfoArgs {
   std::vector<std::string> files;
   std::string json_path;
+  std::string config_path;  // section dataset, for dataset folders
 };
 
 // --json: {"files": [{"path": ..., "kind": ..., ...} or {"path": ..., "error": ...}]}.
 int RunInfo(const InfoArgs& args) {
+  core::LinelocConfig config;
+  if (!args.config_path.empty()) {
+    const core::Status status = config.Load(args.config_path);
+    if (!status.ok()) return ReportError(status.message());
+  }
   int code = kExitOk;
   nlohmann::ordered_json report = {{"files", nlohmann::ordered_json::array()}};
   for (const std::string& file : args.files) {
     std::string text;
     nlohmann::ordered_json fields;
-    const core::Status status = DescribePath(file, &text, &fields);
+    const core::Status status = DescribePath(file, &text, &fields, config.dataset);
     nlohmann::ordered_json entry = {{"path", file}};
     if (!status.ok()) {
       code = ReportError(status.message());
@@ -48,6 +55,8 @@ std::function<int()> SetupInfo(CLI::App* sub) {
       ->required();
   sub->add_option("--json", args->json_path,
                   "also write the facts as JSON here (fields: docs/json.md)");
+  sub->add_option("--config", args->config_path,
+                  "lineloc config file (section `dataset`, for dataset folders)");
   return [args] { return RunInfo(*args); };
 }
 

@@ -121,7 +121,7 @@ TrackSummary Summarise(const TrackInputs& inputs, const std::vector<SequenceStep
 
 void PrintSummary(const TrackInputs& inputs, const TrackSummary& summary) {
   std::printf("tracked %d frames (%s solver, start: %s, prior: %s)\n", summary.frames,
-              inputs.options.solver.c_str(), inputs.init_description.c_str(),
+              core::SolverModeName(inputs.options.solver), inputs.init_description.c_str(),
               inputs.prior ? inputs.prior_source.c_str() : "none, constant velocity");
   std::printf(
       "  %.2f ms per frame; fallbacks %d (too few pairs %d, jump guard %d, solver failed %d)\n",
@@ -137,7 +137,7 @@ core::Status WriteSummaryJson(const std::string& path, const TrackInputs& inputs
                               const TrackSummary& summary) {
   nlohmann::ordered_json json = {
       {"frames", summary.frames},
-      {"solver", inputs.options.solver},
+      {"solver", core::SolverModeName(inputs.options.solver)},
       {"start", inputs.init_description},
       {"prior", inputs.prior ? nlohmann::ordered_json(inputs.prior_source) : nullptr},
       {"ms_per_frame", summary.ms_per_frame},

@@ -105,9 +105,10 @@ std::string DescribeCamera(const core::CameraCalibration& c) {
   return t;
 }
 
-Status DescribeDataset(const fs::path& path, std::string* text, Json* json) {
+Status DescribeDataset(const fs::path& path, std::string* text, Json* json,
+                       const core::DatasetLoadOptions& options) {
   core::Dataset dataset;
-  LINELOC_RETURN_IF_ERROR(core::LoadDataset(path, &dataset));
+  LINELOC_RETURN_IF_ERROR(core::LoadDataset(path, &dataset, options));
   const auto& frames = dataset.frames;
   const bool euroc = dataset.kind == core::Dataset::Kind::kEuroc;
   *json = {{"kind", "dataset"},
@@ -217,10 +218,10 @@ Status DescribeCloud(const fs::path& path, std::string* text, Json* json) {
   for (const Eigen::Vector3f& p : cloud.points) {
     if (p.allFinite()) box.extend(p.cast<double>());
   }
-  *json = {{"kind", "point_cloud"}, {"points", cloud.size()}};
-  if (!box.isEmpty()) (*json)["bounding_box_m"] = BoxJson(box);
   *text = "point cloud: " + std::to_string(cloud.size()) + " points\n";
+  *json = {{"kind", "point_cloud"}, {"points", cloud.size()}};
   if (!box.isEmpty()) {
+    (*json)["bounding_box_m"] = BoxJson(box);
     *text += Format("  bounding box: %.2f %.2f %.2f .. %.2f %.2f %.2f m\n", box.min().x(),
                     box.min().y(), box.min().z(), box.max().x(), box.max().y(), box.max().z());
   }
@@ -229,12 +230,13 @@ Status DescribeCloud(const fs::path& path, std::string* text, Json* json) {
 
 }  // namespace
 
-Status DescribePath(const fs::path& path, std::string* text, Json* json) {
+Status DescribePath(const fs::path& path, std::string* text, Json* json,
+                    const core::DatasetLoadOptions& dataset_options) {
   Json unused;
   if (!json) json = &unused;
   std::error_code ec;
   if (!fs::exists(path, ec)) return Status::NotFound(path.string() + ": no such file or folder");
-  if (fs::is_directory(path, ec)) return DescribeDataset(path, text, json);
+  if (fs::is_directory(path, ec)) return DescribeDataset(path, text, json, dataset_options);
   const std::string ext = path.extension().string();
   if (ext == ".yaml" || ext == ".yml") return DescribeYaml(path, text, json);
   if (ext == ".bag") return DescribeBag(path, text, json);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "lineloc/core/dataset.h"
 #include "lineloc/core/status.h"
 
 #include <nlohmann/json.hpp>
@@ -13,7 +14,9 @@ namespace lineloc::app {
 // trajectory (TUM or EuRoC csv), a dataset folder, a camera file or a lineloc config.
 // Bad input returns the reader's Status (file:line: expectation). `json`, when given, gets the
 // same facts as named fields (`lineloc info --json`; docs/json.md lists them), "kind" first.
+// Dataset folders are read with `dataset_options` (config section dataset).
 core::Status DescribePath(const std::filesystem::path& path, std::string* text,
-                          nlohmann::ordered_json* json = nullptr);
+                          nlohmann::ordered_json* json = nullptr,
+                          const core::DatasetLoadOptions& dataset_options = {});
 
 }  // namespace lineloc::app
