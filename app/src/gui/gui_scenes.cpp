@@ -24,7 +24,9 @@ std::string FrameCaption(const DebugSession& session, int k) {
   char text[256];
   std::snprintf(text, sizeof(text), "frame %d/%d  pairs %d->%d  %s", k, session.frame_count() - 1,
                 result->trace.pairs_before_refinement, result->trace.pairs_after_refinement,
-                result->fallback ? ("FALLBACK: " + result->fallback_reason).c_str() : "tracked");
+                result->is_fallback()
+                    ? (std::string("FALLBACK: ") + core::FallbackName(result->fallback)).c_str()
+                    : "tracked");
   return text;
 }
 

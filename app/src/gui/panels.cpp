@@ -138,15 +138,16 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
   }
   const core::FrameTrace& t = result->trace;
   ImGui::Text("frame %d   t = %.3f s   %.2f ms", k, t.time_s, session.TrackMs(k));
-  ImGui::TextWrapped("prediction: %s", t.prediction_source.c_str());
+  ImGui::TextWrapped("prediction: %s", core::PredictionSourceName(t.prediction_source));
   ImGui::Text("visible %d (clipped %d, culled %d)", t.visibility.kept + t.visibility.clipped,
               t.visibility.clipped, t.visibility.culled);
   ImGui::TextWrapped("pairs %d -> %d, window %d frames, cost %.3g", t.pairs_before_refinement,
                      t.pairs_after_refinement, t.window_frames, t.final_cost);
   ImGui::TextWrapped("jump vs prediction: %.3f m, %.2f deg", t.jump_m, t.jump_deg);
-  if (result->fallback) {
+  if (result->is_fallback()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.5f, 0.2f, 1));
-    ImGui::TextWrapped("fallback: %s", result->fallback_reason.c_str());
+    ImGui::TextWrapped("fallback: %s (%s)", core::FallbackName(result->fallback),
+                       result->fallback_detail.c_str());
     ImGui::PopStyleColor();
   }
   const core::PoseDegeneracy& d = t.degeneracy;
