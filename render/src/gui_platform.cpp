@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <cstdlib>
+#include <vector>
 
 namespace lineloc::render {
 namespace {
@@ -33,6 +34,17 @@ class GlfwGuiPlatform final : public GuiPlatform {
   bool interactive() const override { return true; }
   void NewFrame(const ScriptedInput* scripted) override {
     ImGui_ImplGlfw_NewFrame();
+    // A key pressed and released between two frames (a quick tap while a frame renders) is
+    // held down for this one frame, so IsKeyPressed sees it; released again next frame.
+    ImGuiIO& io = ImGui::GetIO();
+    for (int key : held_taps_) io.KeysDown[key] = false;
+    held_taps_.clear();
+    for (int key : context().TakeKeyPresses()) {
+      if (key < IM_ARRAYSIZE(io.KeysDown) && !io.KeysDown[key]) {
+        io.KeysDown[key] = true;
+        held_taps_.push_back(key);
+      }
+    }
     if (scripted != nullptr) ApplyScriptedInput(*scripted);
   }
   void WaitEvents(double timeout_s) override { context().WaitEvents(timeout_s); }
@@ -43,6 +55,7 @@ class GlfwGuiPlatform final : public GuiPlatform {
 
  private:
   bool started_ = false;
+  std::vector<int> held_taps_;  // keys held down this frame for a tap
 };
 
 // Headless: a display of a fixed (scriptable) size, a fixed time step, framebuffer scale 1.

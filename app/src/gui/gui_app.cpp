@@ -186,7 +186,7 @@ void GuiApp::RenderViews() {
 }
 
 // Was anything moving this frame (input, a changed scene, play)? Then render on; else sleep.
-double GuiApp::IdleWait() const { return panel_.playing || settle_frames_ > 0 ? 0.0 : 0.5; }
+double GuiApp::IdleWait() const { return panel_.playing || settle_frames_ > 0 ? 0.0 : 2.0; }
 
 void GuiApp::Frame(const render::ScriptedInput* scripted) {
   // First what the last frame asked for, so the panels and the views below show one state.

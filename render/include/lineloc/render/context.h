@@ -33,6 +33,9 @@ class Context {
   virtual void PollEvents() {}
   // Sleeps until an event arrives or timeout_s passes, then processes events (glfw); no-op else.
   virtual void WaitEvents(double /*timeout_s*/) {}
+  // Keys (platform codes) pressed since the last call, in order (glfw); empty else. A press
+  // and release between two frames would otherwise never be seen as down.
+  virtual std::vector<int> TakeKeyPresses() { return {}; }
   // Asks the window manager for a new window size in screen units (glfw); no-op else.
   virtual void SetWindowSize(int /*width*/, int /*height*/) {}
   virtual bool ShouldClose() const { return false; }
