@@ -1,6 +1,7 @@
 // `lineloc synth`: a rendered synthetic sequence (docs/synth.md): images of a procedural indoor
 // scene along a smooth flight, EuRoC layout, ground truth, VIO prior, true edges, LiDAR scan.
 #include "lineloc/app/command.h"
+#include "lineloc/app/dataset_bag.h"
 #include "lineloc/app/option_flags.h"
 #include "lineloc/app/synth_sequence.h"
 
@@ -17,6 +18,7 @@ namespace {
 
 struct SynthArgs {
   std::string out;
+  std::string bag_out;  // also write the sequence as a ROS 1 bag
   SynthOptions options;
   bool sample = false;
 };
@@ -48,12 +50,22 @@ int RunSynth(const SynthArgs& args) {
   std::printf("time: render %.1f s (%.1f ms/frame), png wait %.1f s, scan %.1f s, total %.1f s\n",
               summary.render_s, 1e3 * summary.render_s / std::max(summary.frames, 1),
               summary.write_s, summary.scan_s, summary.total_s);
+  if (!args.bag_out.empty()) {
+    const DatasetBagTopics topics;
+    if (const core::Status s = WriteDatasetBag(args.out, args.bag_out, topics); !s.ok()) {
+      return ReportError("--bag-out: " + s.message());
+    }
+    std::printf("wrote %s (%s mono8, %s nav_msgs/Odometry of prior.tum)\n", args.bag_out.c_str(),
+                topics.image.c_str(), topics.prior.c_str());
+  }
   return kExitOk;
 }
 
 std::function<int()> SetupSynth(CLI::App* sub) {
   auto args = std::make_shared<SynthArgs>();
   sub->add_option("--out", args->out, "output folder (EuRoC ASL layout plus lineloc files)");
+  sub->add_option("--bag-out", args->bag_out,
+                  "also write the images and the VIO prior as a ROS 1 bag (replay it with --bag)");
   sub->add_flag("--sample", args->sample,
                 "print the bundled sample's folder, rendering it first from "
                 "assets/sample/synth.yaml when it is not cached");

@@ -86,6 +86,41 @@ TEST(CliSynth, DeterministicPerSeed) {
   EXPECT_NE(ReadBytes(dir / "a" / frame), ReadBytes(dir / "c" / frame));
 }
 
+// --bag-out: the same sequence as a ROS 1 bag (images + the prior as odometry); tracking the bag
+// gives the folder run's trajectory.
+TEST(CliSynth, BagOutReplaysAsTheFolder) {
+#if !LINELOC_HAVE_ROSBAG
+  GTEST_SKIP() << "built without ROS bag support (LINELOC_WITH_ROSBAG)";
+#else
+  const fs::path dir = lineloc::testing::TempDir("cli_synth_bag");
+  const std::string out = (dir / "seq").string(), bag = (dir / "seq.bag").string();
+  const auto synth = RunLineloc("synth --out " + out + " --scene room --frames 8 --seed 3" +
+                                " --scan-step-deg 0 --supersample 1 --bag-out " + bag);
+  ASSERT_EQ(synth.exit_code, 0) << synth.output;
+  EXPECT_FALSE(fs::exists(bag + ".partial"));
+  const auto info = RunLineloc("info " + bag);
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_NE(info.output.find("/cam0/image_raw"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("/vins_estimator/odometry"), std::string::npos) << info.output;
+  const std::string common = " --map " + out + "/true_lines.txt --detector fld --out ";
+  auto run = RunLineloc("track --dataset " + out + common + (dir / "folder.tum").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  run = RunLineloc("track --dataset " + out + " --bag " + bag +
+                   " --image-topic /cam0/image_raw --prior-topic /vins_estimator/odometry" +
+                   common + (dir / "bag.tum").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  core::Trajectory a, b;
+  ASSERT_TRUE(core::ReadTrajectory(dir / "folder.tum", &a).ok());
+  ASSERT_TRUE(core::ReadTrajectory(dir / "bag.tum", &b).ok());
+  ASSERT_EQ(a.size(), 8u);
+  ASSERT_EQ(b.size(), a.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_NEAR(a.poses[k].time_s, b.poses[k].time_s, 1e-9) << k;
+    EXPECT_LE((a.poses[k].pose.translation - b.poses[k].pose.translation).norm(), 1e-6) << k;
+  }
+#endif
+}
+
 TEST(CliSynth, BadOptionsExitWithTwo) {
   const fs::path dir = lineloc::testing::TempDir("cli_synth_bad");
   const auto scene = RunLineloc("synth --out " + (dir / "x").string() + " --scene garage");
