@@ -85,7 +85,7 @@ core::Status Track(const core::Dataset& dataset, const core::LineMap& map,
     const Stopwatch watch;
     const core::FrameResult result = tracker.Track(input);
     run->track_ms.push_back(watch.ElapsedMs());
-    fallbacks += result.fallback;
+    fallbacks += result.is_fallback();
     tracked.poses.push_back({input.time_s, result.map_from_body});
   }
   core::EvaluationOptions eval;
@@ -199,8 +199,10 @@ void PrintRun(const E2eRun& r) {
 int RunE2e(int argc, char** argv) {
   E2eArgs args;
   CLI::App app{"end to end on rendered synthetic sequences (docs/synth.md)", "lineloc-bench e2e"};
-  app.add_option("--scenes", args.scenes, "office, room, corridor")->capture_default_str();
-  app.add_option("--seeds", args.seeds, "seeds per scene")->capture_default_str();
+  app.add_option("--scenes", args.scenes, "office, room, corridor")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--seeds", args.seeds, "seeds per scene")->delimiter(',')->capture_default_str();
   app.add_option("--frames", args.frames, "frames per sequence")->capture_default_str();
   app.add_option("--detector", args.detector, "2D line detector")->capture_default_str();
   app.add_option("--out", args.out, "folder for the sequences")->capture_default_str();

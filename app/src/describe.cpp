@@ -214,14 +214,14 @@ Status DescribeYaml(const fs::path& path, std::string* text, Json* json) {
 Status DescribeCloud(const fs::path& path, std::string* text, Json* json) {
   core::PointCloud cloud;
   LINELOC_RETURN_IF_ERROR(core::ReadPointCloud(path, &cloud));
-  Eigen::AlignedBox3f box;
+  Eigen::AlignedBox3d box;
   for (const Eigen::Vector3f& p : cloud.points) {
-    if (p.allFinite()) box.extend(p);
+    if (p.allFinite()) box.extend(p.cast<double>());
   }
-  *text = Format("point cloud: %zu points\n", cloud.size());
+  *text = "point cloud: " + std::to_string(cloud.size()) + " points\n";
   *json = {{"kind", "point_cloud"}, {"points", cloud.size()}};
   if (!box.isEmpty()) {
-    (*json)["bounding_box_m"] = BoxJson(box.cast<double>());
+    (*json)["bounding_box_m"] = BoxJson(box);
     *text += Format("  bounding box: %.2f %.2f %.2f .. %.2f %.2f %.2f m\n", box.min().x(),
                     box.min().y(), box.min().z(), box.max().x(), box.max().y(), box.max().z());
   }

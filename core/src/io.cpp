@@ -50,6 +50,16 @@ Status CheckQuaternion(const LineReader& reader, const Eigen::Quaterniond& q) {
   return Status::Ok();
 }
 
+// True when a '#' line before the first data line contains "[ns]" (the EuRoC column header).
+bool HeaderMentionsNanoseconds(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line) && (line.empty() || line[0] == '#')) {
+    if (line.find("[ns]") != std::string::npos) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Status ReadFileToString(const std::filesystem::path& path, std::string* content) {
@@ -300,8 +310,10 @@ Status ReadTrajectory(const std::filesystem::path& path, Trajectory* trajectory)
   const auto fields = internal::SplitFields(line);
   long long stamp = 0;
   const bool comma = line.find(',') != std::string::npos;
-  const bool euroc =
-      comma && !fields.empty() && internal::ParseInt64(fields[0], &stamp) && stamp > 100000000000LL;
+  // Nanosecond stamps: large integers, or small ones under a header that says "[ns]" (a
+  // simulated sequence starts at 0).
+  const bool euroc = comma && !fields.empty() && internal::ParseInt64(fields[0], &stamp) &&
+                     (stamp > 100000000000LL || HeaderMentionsNanoseconds(path));
   if (euroc) return ReadEurocGroundTruth(path, trajectory);
   if (!comma && fields.size() == 12) return ReadKittiTrajectory(path, trajectory);
   return ReadTumTrajectory(path, trajectory);

@@ -1,6 +1,8 @@
 // An interactive window through GLFW. The only file that includes GLFW/glfw3.h. glfwInit is
 // called only when a window is asked for: GLFW cannot start without an X display.
 #include <cstdlib>
+#include <utility>
+#include <vector>
 
 #define GLFW_INCLUDE_NONE
 #include "context_backends.h"
@@ -32,9 +34,22 @@ void* GlfwProcAddress(const char* name) {
   return reinterpret_cast<void*>(glfwGetProcAddress(name));
 }
 
+// Key presses per window since the last TakeKeyPresses. Installed before ImGui_ImplGlfw, which
+// chains to the callback it finds.
+std::vector<int>& KeyPresses() {
+  static std::vector<int> presses;
+  return presses;
+}
+
+void RecordKeyPress(GLFWwindow*, int key, int, int action, int) {
+  if (action == GLFW_PRESS && key >= 0) KeyPresses().push_back(key);
+}
+
 class GlfwContext final : public Context {
  public:
-  explicit GlfwContext(GLFWwindow* window) : window_(window) {}
+  explicit GlfwContext(GLFWwindow* window) : window_(window) {
+    glfwSetKeyCallback(window_, &RecordKeyPress);
+  }
   ~GlfwContext() override {
     glfwDestroyWindow(window_);
     ReleaseGlfw();
@@ -55,6 +70,7 @@ class GlfwContext final : public Context {
       glfwPollEvents();
     }
   }
+  std::vector<int> TakeKeyPresses() override { return std::exchange(KeyPresses(), {}); }
   void SetWindowSize(int width, int height) override { glfwSetWindowSize(window_, width, height); }
   bool ShouldClose() const override { return glfwWindowShouldClose(window_) != 0; }
   void FramebufferSize(int* width, int* height) const override {

@@ -29,7 +29,6 @@ class SetField final : public core::FieldVisitor {
   void Field(const char* name, std::string* v, const char*) override {
     if (Match(name)) *v = value_, ok_ = true;
   }
-  // An enum option by one of its names.
   void Field(const char* name, const core::EnumField& v, const char*) override {
     if (!Match(name)) return;
     for (size_t i = 0; i < v.names.size(); ++i) {

@@ -4,6 +4,8 @@
 #include "lineloc/core/io.h"
 #include "lineloc/core/options.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -53,18 +55,19 @@ core::Status EnsureRenderedSample(const fs::path& description, RenderedSample* s
   sample->generated = false;
   std::error_code ec;
   if (fs::exists(sample->dataset / "synth.yaml", ec)) return core::Status::Ok();  // complete
-  // Generate beside the final folder, then rename: an interrupted run leaves no half sample.
-  const fs::path partial = sample->dataset.string() + ".partial";
+  // Generate beside the final folder, then rename: an interrupted run leaves no half sample,
+  // and of two processes generating at once the first rename wins (the other's copy is dropped).
+  const fs::path partial =
+      sample->dataset.string() + ".partial-" + std::to_string(static_cast<long long>(::getpid()));
   fs::remove_all(partial, ec);
   SynthSummary summary;
   LINELOC_RETURN_IF_ERROR(WriteSynthSequence(partial, options, &summary));
-  fs::remove_all(sample->dataset, ec);
   fs::rename(partial, sample->dataset, ec);
   if (ec) {
+    fs::remove_all(partial, ec);
+    if (fs::exists(sample->dataset / "synth.yaml", ec)) return core::Status::Ok();
     return core::Status::Unavailable(sample->dataset.string() +
-                                     ": cannot move the generated "
-                                     "sample into place: " +
-                                     ec.message());
+                                     ": cannot move the generated sample into place");
   }
   sample->generated = true;
   sample->seconds = summary.total_s;
