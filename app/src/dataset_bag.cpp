@@ -17,7 +17,8 @@ core::Status WriteDatasetBag(const std::filesystem::path& dataset_dir,
                              const std::filesystem::path& bag, const DatasetBagTopics& topics) {
   core::Dataset dataset;
   LINELOC_RETURN_IF_ERROR(core::LoadDataset(dataset_dir, &dataset));
-  if (dataset.frames.empty()) return core::Status::InvalidArgument(dataset_dir.string() + ": no frames");
+  if (dataset.frames.empty())
+    return core::Status::InvalidArgument(dataset_dir.string() + ": no frames");
   std::filesystem::path partial = bag;
   partial += ".partial";
   std::unique_ptr<bag::BagWriter> writer;

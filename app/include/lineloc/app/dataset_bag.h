@@ -20,7 +20,6 @@ struct DatasetBagTopics {
 // folder has a VIO prior, that prior interpolated at each frame stamp (frame "world", child
 // "body"). The bag is written beside `bag` and renamed into place when complete.
 core::Status WriteDatasetBag(const std::filesystem::path& dataset_dir,
-                             const std::filesystem::path& bag,
-                             const DatasetBagTopics& topics = {});
+                             const std::filesystem::path& bag, const DatasetBagTopics& topics = {});
 
 }  // namespace lineloc::app
