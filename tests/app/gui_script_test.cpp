@@ -50,8 +50,8 @@ TEST(GuiScript, FailedAssertIsExitOneWithTheLine) {
 TEST(GuiScript, FrameSliderClickSeeksAndTheFrameHeaderCollapses) {
   const auto run = RunScript("slider",
                              "click widget frame_slider 0.5 0.5\n"
-                             "assert frame >= 90\n"
-                             "assert frame <= 110\n"
+                             "assert frame >= 40\n"
+                             "assert frame <= 60\n"
                              "click widget frame_header\n"
                              "assert section.frame == 0\n"
                              "click widget frame_header\n"
@@ -82,12 +82,12 @@ TEST(GuiScript, ClickingAMapLineSelectsItInBothViews) {
                              "click mapline 25\n"
                              "assert selected_map_id == 25\n"
                              "assert section.selection == 1\n"
-                             "click image 2 470\n"
+                             "click image 10 10\n"
                              "assert selected_map_id == -1\n"
-                             "click mapview 30\n"
-                             "assert selected_map_id == 30\n"
-                             "click mapline 30\n"
-                             "assert selected_map_id == 30\n");
+                             "click mapview 6\n"
+                             "assert selected_map_id == 6\n"
+                             "click mapline 6\n"
+                             "assert selected_map_id == 6\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
@@ -133,7 +133,7 @@ TEST(GuiScript, LayoutAdaptsToEverySize) {
 
 // Was: the caption was baked into the image texture and lost strokes when the view scaled it.
 TEST(GuiScript, CaptionIsUiTextOfTheShownFrame) {
-  const auto run = RunScript("caption", "seek 38\nassert caption contains frame 38/199\n");
+  const auto run = RunScript("caption", "seek 38\nassert caption contains frame 38/99\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 

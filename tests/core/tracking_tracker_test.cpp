@@ -132,7 +132,11 @@ TEST_P(TrackerModes, ReferenceModeReachesTheSamePoseFromTheSameState) {
   const double noise_px = GetParam();
   const bool consistent = noise_px == 0.0;
   const Sequence sequence(16, noise_px, consistent ? 0.0 : 0.002, true);
-  Tracker tracker = sequence.MakeTracker();
+  // The same problem for both solvers: the paper's window (VIO motion exact), since the fast
+  // mode's joint window with VIO factors is a different problem by design.
+  TrackerOptions fast_options;
+  fast_options.vio.in_window = false;
+  Tracker tracker = sequence.MakeTracker(fast_options);
   TrackerOptions reference = tracker.options();
   reference.solver = SolverMode::kReference;
   for (size_t k = 1; k < sequence.frames.size(); ++k) {
@@ -148,7 +152,7 @@ TEST_P(TrackerModes, ReferenceModeReachesTheSamePoseFromTheSameState) {
     tracker.RestoreState(before);
     tracker.set_options(reference);
     const FrameResult slow = tracker.Track(sequence.frames[k]);
-    tracker.set_options(TrackerOptions());
+    tracker.set_options(fast_options);
     tracker.RestoreState(after_fast);
     EXPECT_EQ(slow.trace.mode, SolverMode::kReference);
     ASSERT_FALSE(fast.is_fallback() || slow.is_fallback())
