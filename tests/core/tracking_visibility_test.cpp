@@ -2,23 +2,14 @@
 #include "lineloc/core/tracking/synthetic_scene.h"
 #include "lineloc/core/tracking/visibility.h"
 
+#include "hand_made_view.h"
 #include <gtest/gtest.h>
 
 namespace lineloc::core {
 namespace {
 
-// The camera at the origin looking along +z of the map (cam_from_map = identity).
-LineMap MapOf(std::vector<Segment3d> segments) {
-  LineMap map;
-  map.segments = std::move(segments);
-  return map;
-}
-
-std::vector<VisibleLine> Visible(const LineMap& map, const VisibilityOptions& options = {}) {
-  std::vector<VisibleLine> lines;
-  ComputeVisibleLines(map, MakeSyntheticCamera(), Rigid3d(), options, &lines);
-  return lines;
-}
+using testing::MapOf;
+using testing::Visible;
 
 TEST(Visibility, KeptClippedAndCulled) {
   const Camera camera = MakeSyntheticCamera();
