@@ -16,8 +16,7 @@ inline LineMap MapOf(std::vector<Segment3d> segments) {
   return map;
 }
 
-inline std::vector<VisibleLine> Visible(const LineMap& map,
-                                        const VisibilityOptions& options = {}) {
+inline std::vector<VisibleLine> Visible(const LineMap& map, const VisibilityOptions& options = {}) {
   std::vector<VisibleLine> lines;
   ComputeVisibleLines(map, MakeSyntheticCamera(), Rigid3d(), options, &lines);
   return lines;
