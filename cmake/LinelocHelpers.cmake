@@ -1,7 +1,7 @@
 # Helpers shared by every target. Warnings are per target, never global flags.
 
 function(lineloc_set_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
 endfunction()
 
 # lineloc_add_library(NAME [SHARED] SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])

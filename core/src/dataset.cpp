@@ -85,7 +85,7 @@ Status LoadPriorBeside(const fs::path& root, Dataset* dataset) {
   return Status::Ok();
 }
 
-Status LoadSimulated(const fs::path& dir, Dataset* dataset, const DatasetLoadOptions& options) {
+Status LoadSimulated(const fs::path& dir, Dataset* dataset, const DatasetLoadOptions& /*options*/) {
   dataset->kind = Dataset::Kind::kSimulated;
   LINELOC_RETURN_IF_ERROR(ReadCameraCalibration(dir / "camera.yaml", &dataset->calibration));
   LINELOC_RETURN_IF_ERROR(

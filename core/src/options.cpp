@@ -42,7 +42,7 @@ class YamlReader final : public FieldVisitor {
   YamlReader(const std::filesystem::path& path, const YAML::Node& node, std::string section)
       : path_(path), node_(node), section_(std::move(section)) {}
 
-  void Field(const char* name, double* value, const char* doc) override {
+  void Field(const char* name, double* value, const char* /*doc*/) override {
     Read(
         name,
         [&](const YAML::Node& n) {
@@ -53,7 +53,7 @@ class YamlReader final : public FieldVisitor {
         },
         "a finite number");
   }
-  void Field(const char* name, int* value, const char* doc) override {
+  void Field(const char* name, int* value, const char* /*doc*/) override {
     Read(
         name,
         [&](const YAML::Node& n) {
@@ -64,7 +64,7 @@ class YamlReader final : public FieldVisitor {
         },
         "an integer");
   }
-  void Field(const char* name, bool* value, const char* doc) override {
+  void Field(const char* name, bool* value, const char* /*doc*/) override {
     Read(
         name,
         [&](const YAML::Node& n) {
@@ -73,7 +73,7 @@ class YamlReader final : public FieldVisitor {
         },
         "true or false");
   }
-  void Field(const char* name, std::string* value, const char* doc) override {
+  void Field(const char* name, std::string* value, const char* /*doc*/) override {
     Read(
         name,
         [&](const YAML::Node& n) {
@@ -82,7 +82,7 @@ class YamlReader final : public FieldVisitor {
         },
         "a string");
   }
-  void Field(const char* name, const EnumField& value, const char* doc) override {
+  void Field(const char* name, const EnumField& value, const char* /*doc*/) override {
     std::string allowed;
     for (const char* n : value.names) allowed += (allowed.empty() ? "" : ", ") + std::string(n);
     std::string text;

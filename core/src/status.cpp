@@ -4,7 +4,10 @@ namespace lineloc::core {
 
 Status Status::ParseError(const std::filesystem::path& file, int line, const std::string& what) {
   std::string message = file.string();
-  if (line > 0) message += ":" + std::to_string(line);
+  if (line > 0) {
+    message += ':';  // appended piecewise: GCC 12's -Wrestrict misfires on ":" + std::string
+    message += std::to_string(line);
+  }
   message += ": " + what;
   return Status(Code::kParseError, std::move(message));
 }

@@ -51,16 +51,17 @@ const std::vector<ProgramSpec>& BuiltinProgramSpecs() {
        "lines.frag",
        {"u_clip_from_world", "u_viewport_px", "u_width_px", "u_endpoint_px"},
        "#define LINELOC_PICK 1\n"},
-      {"flat", "flat.vert", "", "flat.frag", {"u_clip_from_world", "u_point_size_px"}},
-      {"image", "image.vert", "", "image.frag", {"u_image", "u_grey"}},
-      {"splat", "splat.vert", "", "splat.frag", {"u_splat"}},
-      {"imgui", "imgui.vert", "", "imgui.frag", {"u_clip_from_screen", "u_texture"}},
+      {"flat", "flat.vert", "", "flat.frag", {"u_clip_from_world", "u_point_size_px"}, ""},
+      {"image", "image.vert", "", "image.frag", {"u_image", "u_grey"}, ""},
+      {"splat", "splat.vert", "", "splat.frag", {"u_splat"}, ""},
+      {"imgui", "imgui.vert", "", "imgui.frag", {"u_clip_from_screen", "u_texture"}, ""},
       {"mesh",
        "mesh.vert",
        "",
        "mesh.frag",
        {"u_clip_from_world", "u_textures", "u_lights", "u_light_count", "u_light_power",
-        "u_ambient", "u_exposure", "u_eye"}},
+        "u_ambient", "u_exposure", "u_eye"},
+       ""},
   };
   return specs;
 }

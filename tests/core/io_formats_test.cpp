@@ -33,7 +33,9 @@ std::string FirstLine(const std::filesystem::path& path, int skip = 0) {
 void ExpectSamePoses(const Trajectory& a, const Trajectory& b, bool compare_times) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
-    if (compare_times) EXPECT_NEAR(a.poses[i].time_s, b.poses[i].time_s, 1e-6) << i;
+    if (compare_times) {
+      EXPECT_NEAR(a.poses[i].time_s, b.poses[i].time_s, 1e-6) << i;
+    }
     EXPECT_LT((a.poses[i].pose.translation - b.poses[i].pose.translation).norm(), 1e-9) << i;
     EXPECT_LT(a.poses[i].pose.rotation.angularDistance(b.poses[i].pose.rotation), 1e-8) << i;
   }

@@ -58,9 +58,10 @@ TEST(PnpLines, ThreeLinePairsGiveThePoseFromNoStartAtAll) {
     found |= TranslationDistance(alternative.Inverse(), scene.cam_from_map.Inverse()) < 1e-4;
   }
   EXPECT_TRUE(found) << summary.BriefReport();
-  if (!summary.alternatives.empty())
+  if (!summary.alternatives.empty()) {
     EXPECT_STREQ(PnpDegeneracyName(summary.degeneracy),
                  PnpDegeneracyName(PnpDegeneracy::kAmbiguous));
+  }
   // A fourth line pair makes it unique.
   set.line_pairs.push_back(scene.Line(3, 0.3, 0.9));
   ASSERT_TRUE(SolvePnp(set, scene.camera, PnpOptions(), &estimate, &summary).ok())
@@ -126,10 +127,11 @@ TEST(PnpLines, WarnsAboutCollinearAndPlanarFrontalPoints) {
   const PointPairSet collinear =
       pairs_of({{-1, -1, 0}, {-0.5, -0.5, 0.001}, {0, 0, 0}, {0.5, 0.5, -0.001}, {1, 1, 0}});
   const Status s = SolvePnp(collinear, camera, PnpOptions(), &estimate, &summary);
-  if (s.ok())
+  if (s.ok()) {
     EXPECT_STREQ(PnpDegeneracyName(summary.degeneracy),
                  PnpDegeneracyName(PnpDegeneracy::kCollinear))
         << summary.BriefReport();
+  }
 }
 
 TEST(PnpLines, VerificationAgainstDetectedLinesTellsARightPoseFromAWrongOne) {

@@ -9,6 +9,14 @@
 namespace lineloc::app::gui {
 namespace {
 
+// "P3" for the third point pair, "L1" for the first line pair (numbered within the whole list).
+// Built by appending: GCC 12 warns (-Wrestrict, a false positive) on "literal" + std::string.
+std::string PairName(int i, int points) {
+  std::string name(1, i < points ? 'P' : 'L');
+  name += std::to_string(i + 1);
+  return name;
+}
+
 constexpr render::Rgba kPairPixel = {80, 230, 80, 255};
 constexpr render::Rgba kPairMapPoint = {255, 60, 255, 255};
 constexpr render::Rgba kPreview = {60, 220, 230, 255};
@@ -51,9 +59,9 @@ void DrawPairTable(const LabellingUi& ui, LabellingActions* actions) {
   for (int i = 0; i < set.size(); ++i) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    char id[16];
-    std::snprintf(id, sizeof(id), "%s%d##pair", i < points ? "P" : "L", i + 1);
-    if (ImGui::Selectable(id, labeller.selected() == i, ImGuiSelectableFlags_SpanAllColumns)) {
+    const std::string id = PairName(i, points) + "##pair";
+    if (ImGui::Selectable(id.c_str(), labeller.selected() == i,
+                          ImGuiSelectableFlags_SpanAllColumns)) {
       actions->select = labeller.selected() == i ? -1 : i;
     }
     ImGui::TableNextColumn();
@@ -199,11 +207,8 @@ void LabellingUi::AddImageOverlay(const DebugSession& session, render::Overlay2d
       overlay->segments.push_back({ToF(a), ToF(b), color, 0});
       anchor = 0.5 * (a + b);
     }
-    overlay->labels.push_back({ToF(anchor + Eigen::Vector2d(6, -14)),
-                               (i < points ? "P" : "L") + std::to_string(i + 1),
-                               color,
-                               1.3f,
-                               {0, 0, 0, 170}});
+    overlay->labels.push_back(
+        {ToF(anchor + Eigen::Vector2d(6, -14)), PairName(i, points), color, 1.3f, {0, 0, 0, 170}});
   }
   const auto& pending = labeller_->pending();
   if (pending && result) {
@@ -266,7 +271,7 @@ void LabellingUi::DrawMapLabels(const render::ViewCamera& view, const Eigen::Vec
     if (u < 0 || v < 0 || u >= view_width || v >= view_height) continue;
     const ImVec2 at(pane_min.x() + (u + 0.5f) / view_width * pane_size.x() + 6.0f,
                     pane_min.y() + (v + 0.5f) / view_height * pane_size.y() - 16.0f);
-    const std::string text = (i < points ? "P" : "L") + std::to_string(i + 1);
+    const std::string text = PairName(i, points);
     draw->AddRectFilled(ImVec2(at.x - 2, at.y - 1),
                         ImVec2(at.x + 8.0f * text.size() + 2, at.y + 15), IM_COL32(0, 0, 0, 170));
     draw->AddText(at, IM_COL32(255, 60, 255, 255), text.c_str());
