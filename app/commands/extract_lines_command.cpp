@@ -16,7 +16,7 @@ namespace lineloc::app {
 namespace {
 
 struct ExtractArgs {
-  std::string cloud, out, config, json;
+  std::string cloud, out, config, json, viewpoints;
   std::optional<double> voxel_size_m;
   std::optional<double> min_length_m;
   std::optional<int> threads;
@@ -62,6 +62,10 @@ void PrintSummary(const core::LineExtractionSummary& summary, const std::string&
   std::printf("segments out:   %d (from %d contour and %d intersection segments) -> %s\n",
               summary.segments_out, summary.contour_segments, summary.intersection_segments,
               out.c_str());
+  if (summary.shadow_segments > 0) {
+    std::printf("shadow edges:   %d contour segments dropped (occluded from every viewpoint)\n",
+                summary.shadow_segments);
+  }
   for (const auto& stage : summary.stages) {
     std::printf("  %-14s %8.3f s  (CPU %.3f s)\n", stage.name.c_str(), stage.seconds,
                 stage.cpu_seconds);
@@ -86,6 +90,7 @@ core::Status WriteSummaryJson(const ExtractArgs& args, const core::LineExtractio
       {"voxels_in_planes", summary.voxels_in_planes},
       {"planes", summary.planes},
       {"contour_segments", summary.contour_segments},
+      {"shadow_segments", summary.shadow_segments},
       {"intersection_segments", summary.intersection_segments},
       {"segments_out", summary.segments_out},
       {"extent_m", summary.extent_m},
@@ -103,6 +108,10 @@ int RunExtractLines(const ExtractArgs& args) {
   core::PointCloud cloud;
   status = core::ReadPointCloud(args.cloud, &cloud);
   if (!status.ok()) return ReportError(status.message());
+  if (!args.viewpoints.empty()) {
+    status = core::ReadViewpoints(args.viewpoints, &cloud.viewpoints);
+    if (!status.ok()) return ReportError(status.message());
+  }
   core::LineMap lines;
   core::LineExtractionSummary summary;
   status = core::ExtractLines(cloud, options, &lines, &summary,
@@ -135,6 +144,9 @@ std::function<int()> SetupExtractLines(CLI::App* sub) {
   sub->add_option("--out", args->out, "line map to write (line_3d.txt: x1 y1 z1 x2 y2 z2)")
       ->required();
   sub->add_option("--config", args->config, "lineloc config file (its extraction section)");
+  sub->add_option("--viewpoints", args->viewpoints,
+                  "scanner stations, `x y z` per line (lineloc synth writes scan_viewpoints.txt): "
+                  "contour lines that only edge an occlusion shadow are dropped");
   sub->add_option("--voxel", args->voxel_size_m,
                   "voxel size, metres (default 0.02; about the point spacing or larger)");
   sub->add_option("--min-length", args->min_length_m,

@@ -239,6 +239,9 @@ core::Status WriteSynthSequence(const fs::path& dir, const SynthOptions& o, Synt
     summary->scan_points = cloud.size();
     summary->scan_s = Since(scan_start);
     LINELOC_RETURN_IF_ERROR(core::WritePointCloud(dir / "scan.ply", cloud));
+    LINELOC_RETURN_IF_ERROR(core::WriteViewpoints(dir / "scan_viewpoints.txt", cloud.viewpoints));
+    LINELOC_RETURN_IF_ERROR(
+        core::WriteLineMap(dir / "scanned_lines.txt", core::ScannedEdges(scene, scan)));
   }
   LINELOC_RETURN_IF_ERROR(
       core::WriteFileAtomic(dir / "synth.yaml", DescriptionYaml(o, scene, *summary)));

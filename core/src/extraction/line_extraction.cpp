@@ -1,5 +1,6 @@
 #include "lineloc/core/extraction/line_extraction.h"
 
+#include "occlusion_boundaries.h"
 #include "plane_contours.h"
 #include "plane_segmentation.h"
 #include "segment_merge.h"
@@ -179,12 +180,20 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
     ContourStage(options, voxels, planes, cell, &grids, &contour_lines);
   }
   std::vector<internal::CandidateSegment> candidates;
+  const bool reject_shadows = options.reject_shadow_edges && !cloud.viewpoints.empty();
   std::vector<PlaneRegion> kept_planes;
   std::vector<PlaneGrid> kept_grids;
   for (size_t i = 0; i < planes.size(); ++i) {
     if (grids[i].area_m2 < options.min_plane_area_m2) continue;
     summary->voxels_in_planes += planes[i].voxels.size();
-    for (const Segment3d& s : contour_lines[i]) candidates.push_back({s, 0});
+    for (const Segment3d& s : contour_lines[i]) {
+      if (reject_shadows &&
+          internal::IsOcclusionBoundary(s, grids[i], planes[i], voxels, cloud.viewpoints, {})) {
+        ++summary->shadow_segments;
+        continue;
+      }
+      candidates.push_back({s, 0});
+    }
     summary->contour_segments += static_cast<int>(contour_lines[i].size());
     kept_planes.push_back(std::move(planes[i]));
     kept_grids.push_back(std::move(grids[i]));
@@ -205,8 +214,8 @@ Status ExtractLines(const PointCloud& cloud, const LineExtractionOptions& option
     const double support =
         options.intersection_support_m > 0 ? options.intersection_support_m : 2 * cell;
     internal::IntersectionSegments(kept_planes, kept_grids, options.min_intersection_angle_deg,
-                                   support, options.merge_gap_m, options.min_segment_length_m,
-                                   &crossings);
+                                   support, options.intersection_reach_m, options.merge_gap_m,
+                                   options.min_segment_length_m, &crossings);
     summary->intersection_segments = static_cast<int>(crossings.size());
     for (const Segment3d& s : crossings) candidates.push_back({s, 1});
   }

@@ -31,6 +31,10 @@ void LineExtractionOptions::VisitFields(FieldVisitor* v) {
            "planes meeting at a smaller angle are not intersected, degrees");
   v->Field("intersection_support_m", &intersection_support_m,
            "a plane supports an intersection line within this distance, metres (0: 2 cells)");
+  v->Field("intersection_reach_m", &intersection_reach_m,
+           "... where its points come this close to the line, metres (0: 1.25 cells)");
+  v->Field("reject_shadow_edges", &reject_shadow_edges,
+           "drop contour lines that only edge an occlusion shadow (needs the scan's viewpoints)");
   v->Field("min_segment_length_m", &min_segment_length_m, "shorter segments are dropped, metres");
   v->Field("merge_angle_deg", &merge_angle_deg, "merge: direction difference, degrees");
   v->Field("merge_distance_m", &merge_distance_m, "merge: endpoint distance to the line, metres");
@@ -63,6 +67,7 @@ bool LineExtractionOptions::IsValid(std::string* error) const {
   if (!(min_intersection_angle_deg > 0 && min_intersection_angle_deg <= 90))
     return fail("min_intersection_angle_deg must be in (0, 90]");
   if (!(intersection_support_m >= 0)) return fail("intersection_support_m must be >= 0");
+  if (!(intersection_reach_m >= 0)) return fail("intersection_reach_m must be >= 0");
   if (!(min_segment_length_m > 0)) return fail("min_segment_length_m must be > 0");
   if (!(merge_angle_deg >= 0 && merge_angle_deg < 90))
     return fail("merge_angle_deg must be in [0, 90)");
@@ -88,10 +93,12 @@ double LineExtractionSummary::TotalCpuSeconds() const {
 std::string LineExtractionSummary::BriefReport() const {
   char text[512];
   std::snprintf(text, sizeof(text),
-                "%zu points (%zu non-finite dropped), %zu voxels, %d planes, %d contour + %d "
-                "intersection segments -> %d segments in %.2f s (CPU %.2f s)\n",
+                "%zu points (%zu non-finite dropped), %zu voxels, %d planes, %d contour (%d shadow "
+                "edges dropped) + %d intersection segments -> %d segments in %.2f s (CPU %.2f "
+                "s)\n",
                 points_in, points_dropped_nonfinite, voxels, planes, contour_segments,
-                intersection_segments, segments_out, TotalSeconds(), TotalCpuSeconds());
+                shadow_segments, intersection_segments, segments_out, TotalSeconds(),
+                TotalCpuSeconds());
   std::string report = text;
   for (size_t i = 0; i < stages.size(); ++i) {
     std::snprintf(text, sizeof(text), "%s%s %.3f s (CPU %.3f)",

@@ -56,10 +56,11 @@ void ContourSegments(const PlaneGrid& grid, double split_tolerance_m, double min
                      std::vector<Segment3d>* segments);
 
 // Lines where two planes at least min_angle_deg apart meet, clipped to where both grids have
-// occupied cells within support_m of the line (gaps up to max_gap_m bridged).
+// occupied cells within support_m of the line whose voxels' mean is within reach_m of it (0: 1.25
+// cells); gaps up to max_gap_m bridged.
 void IntersectionSegments(const std::vector<PlaneRegion>& planes,
                           const std::vector<PlaneGrid>& grids, double min_angle_deg,
-                          double support_m, double max_gap_m, double min_length_m,
+                          double support_m, double reach_m, double max_gap_m, double min_length_m,
                           std::vector<Segment3d>* segments);
 
 }  // namespace lineloc::core::internal

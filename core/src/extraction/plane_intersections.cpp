@@ -28,24 +28,36 @@ bool ClipToGrid(const PlaneGrid& grid, const Eigen::Vector2d& st0, const Eigen::
 }
 
 // The line as seen in one plane's grid: st(t) = st0 + t * dir, perpendicular side direction.
+// A step is supported when a cell within `steps` cells across holds voxels of the plane whose
+// mean lies within `reach` of the line: two planes that would meet there but stop short of each
+// other (a desk top 5 cm in front of the wall) give no line.
 struct LineInGrid {
   const PlaneGrid* grid;
   Eigen::Vector2d st0, dir, side;
-  int steps;  // support cells checked on each side
+  int steps;     // support cells checked on each side
+  double reach;  // metres
 
   bool Supported(double t) const {
     const Eigen::Vector2d st = st0 + t * dir;
     for (int k = -steps; k <= steps; ++k) {
-      if (grid->Occupied(st + (k * grid->cell) * side)) return true;
+      const Eigen::Vector2d probe = st + (k * grid->cell) * side;
+      if (!grid->Occupied(probe)) continue;
+      const int col = static_cast<int>(std::floor((probe.x() - grid->min.x()) / grid->cell));
+      const int row = static_cast<int>(std::floor((probe.y() - grid->min.y()) / grid->cell));
+      const size_t cell = static_cast<size_t>(row) * grid->cols + col;
+      if (grid->counts[cell] == 0) continue;  // filled by the closing only
+      const Eigen::Vector2d mean = (grid->sums[cell] / grid->counts[cell]).cast<double>();
+      if (std::abs((mean - st).dot(side)) <= reach) return true;
     }
     return false;
   }
 };
 
 LineInGrid MakeLineInGrid(const PlaneGrid& grid, const Eigen::Vector3d& point,
-                          const Eigen::Vector3d& direction, double support_m) {
+                          const Eigen::Vector3d& direction, double support_m, double reach_m) {
   LineInGrid line;
   line.grid = &grid;
+  line.reach = reach_m > 0 ? reach_m : 1.25 * grid.cell;
   line.st0 = grid.ToPlane(point);
   line.dir = Eigen::Vector2d(direction.dot(grid.u_axis), direction.dot(grid.v_axis)).normalized();
   line.side = Eigen::Vector2d(-line.dir.y(), line.dir.x());
@@ -75,7 +87,7 @@ void SupportedRuns(const LineInGrid& a, const LineInGrid& b, double t0, double t
 
 void IntersectionSegments(const std::vector<PlaneRegion>& planes,
                           const std::vector<PlaneGrid>& grids, double min_angle_deg,
-                          double support_m, double max_gap_m, double min_length_m,
+                          double support_m, double reach_m, double max_gap_m, double min_length_m,
                           std::vector<Segment3d>* segments) {
   const double max_cos = std::cos(min_angle_deg * M_PI / 180.0);
   for (size_t i = 0; i < planes.size(); ++i) {
@@ -89,8 +101,8 @@ void IntersectionSegments(const std::vector<PlaneRegion>& planes,
       system << a.normal.transpose(), b.normal.transpose(), direction.transpose();
       const Eigen::Vector3d point =
           system.partialPivLu().solve(Eigen::Vector3d(-a.offset, -b.offset, 0.0));
-      const LineInGrid in_a = MakeLineInGrid(grids[i], point, direction, support_m);
-      const LineInGrid in_b = MakeLineInGrid(grids[j], point, direction, support_m);
+      const LineInGrid in_a = MakeLineInGrid(grids[i], point, direction, support_m, reach_m);
+      const LineInGrid in_b = MakeLineInGrid(grids[j], point, direction, support_m, reach_m);
       // In-plane directions are the 3D direction projected (unit, same parameter t).
       double t0 = -1e300, t1 = 1e300;
       if (!ClipToGrid(grids[i], in_a.st0, in_a.dir, support_m, &t0, &t1) ||

@@ -137,7 +137,56 @@ PointCloud ScanSynthScene(const SynthScene& scene, const SynthScanOptions& optio
       }
     }
   }
+  cloud.viewpoints = scene.scanner_stations;
   return cloud;
+}
+
+namespace {
+
+// Does some station see `point` (no scanned surface before it on the ray)?
+bool SeenFromAStation(const SynthScene& scene, const SynthRayCaster& caster,
+                      const SynthScanOptions& options, const Eigen::Vector3d& point) {
+  constexpr double kSlackM = 0.02;  // the edge's own faces end at it
+  for (const Eigen::Vector3d& station : scene.scanner_stations) {
+    const Eigen::Vector3d ray = point - station;
+    const double range = ray.norm();
+    if (range <= kSlackM || range > options.max_range_m) continue;
+    const double elevation = std::asin(std::clamp(ray.z() / range, -1.0, 1.0)) / kDegToRad;
+    if (elevation < options.min_elevation_deg || elevation > options.max_elevation_deg) continue;
+    if (!caster.Cast(station, ray / range, range - kSlackM)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+LineMap ScannedEdges(const SynthScene& scene, const SynthScanOptions& options,
+                     double min_length_m) {
+  const SynthRayCaster caster(scene);
+  constexpr double kStepM = 0.01;
+  constexpr double kMaxGapM = 0.03;  // single hidden samples (ray through a quad's seam) bridged
+  LineMap scanned;
+  for (const Segment3d& edge : scene.true_edges.segments) {
+    const double length = edge.Length();
+    const int samples = std::max(2, static_cast<int>(std::ceil(length / kStepM)) + 1);
+    double run_start = -1.0, run_end = -1.0;
+    auto close_run = [&] {
+      if (run_start >= 0 && (run_end - run_start) * length >= min_length_m) {
+        scanned.segments.emplace_back(edge.p1 + run_start * (edge.p2 - edge.p1),
+                                      edge.p1 + run_end * (edge.p2 - edge.p1));
+      }
+      run_start = run_end = -1.0;
+    };
+    for (int k = 0; k < samples; ++k) {
+      const double t = static_cast<double>(k) / (samples - 1);
+      if (!SeenFromAStation(scene, caster, options, edge.p1 + t * (edge.p2 - edge.p1))) continue;
+      if (run_start >= 0 && (t - run_end) * length > kMaxGapM) close_run();
+      if (run_start < 0) run_start = t;
+      run_end = t;
+    }
+    close_run();
+  }
+  return scanned;
 }
 
 }  // namespace lineloc::core

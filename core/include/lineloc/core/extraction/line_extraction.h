@@ -53,6 +53,12 @@ struct LineExtractionOptions {
   // A plane supports a point of an intersection line when it has points within this distance of
   // it, metres; 0 = 2 contour cells.
   double intersection_support_m = 0.0;
+  // ... and only where the mean of that plane's voxels in such a cell is within this distance of
+  // the line, metres (0 = 1.25 contour cells): planes that stop short of each other do not meet.
+  double intersection_reach_m = 0.0;
+  // With the cloud's viewpoints (scanner stations) known: drop contour lines that are only the
+  // edge of an occlusion shadow (every station's view past them is blocked by nearer points).
+  bool reject_shadow_edges = true;
   // Segments shorter than this are dropped, metres.
   double min_segment_length_m = 0.3;
   // Merge: segments within this angle (degrees) whose endpoints are within merge_distance_m of
@@ -81,6 +87,7 @@ struct LineExtractionSummary {
   size_t voxels_in_planes = 0;
   int planes = 0;
   int contour_segments = 0;
+  int shadow_segments = 0;  // contour lines dropped as occlusion-shadow edges
   int intersection_segments = 0;
   int segments_out = 0;
   double extent_m = 0.0;  // bounding-box diagonal of the finite points

@@ -47,6 +47,12 @@ struct SynthScanOptions {
 // (posters, the sky) are transparent.
 PointCloud ScanSynthScene(const SynthScene& scene, const SynthScanOptions& options);
 
+// The parts of the scene's true edges that some scanner station sees (a ray within the scanner's
+// elevation limits and range reaches the edge before any other scanned surface): what a map
+// extracted from the scan can contain at best. Pieces shorter than min_length_m are dropped.
+LineMap ScannedEdges(const SynthScene& scene, const SynthScanOptions& options,
+                     double min_length_m = 0.1);
+
 // First hit of the ray origin + t * direction (t > 1e-6) with the scanned quads, its t.
 class SynthRayCaster {
  public:
