@@ -35,6 +35,11 @@ int ReportError(const std::string& message) {
   return kExitBadInput;
 }
 
+int ReportError(const core::Status& status) {
+  ReportError(status.message());
+  return status.code() == core::Status::Code::kIoError ? kExitIoError : kExitBadInput;
+}
+
 int RunCommandLine(int argc, char** argv) {
   CLI::App app{
       "lineloc: monocular camera localisation in prior LiDAR line maps, and a visual debugger "

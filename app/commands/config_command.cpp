@@ -21,7 +21,7 @@ std::function<int()> SetupConfig(CLI::App* sub) {
     core::LinelocConfig config;
     if (!args->check.empty()) {
       const core::Status status = config.Load(args->check);
-      if (!status.ok()) return ReportError(status.message());
+      if (!status.ok()) return ReportError(status);
       std::printf("%s: valid\n", args->check.c_str());
       return kExitOk;
     }

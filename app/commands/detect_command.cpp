@@ -123,7 +123,7 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
   const core::Camera* camera = nullptr;
   if (!args.camera.empty()) {
     const core::Status status = core::ReadCameraCalibration(args.camera, &calibration);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     if (!calibration.has_image_size) {
       return ReportError(args.camera + ": the camera file gives no image size (resolution)");
     }
@@ -135,7 +135,7 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
   std::unique_ptr<core::LineDetector> detector;
   core::Status status = core::LineDetector::Create(options, camera, &detector);
   if (status.ok()) status = MakeOutputFolders(args);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   core::DetectionSummary summary;
   std::vector<core::Segment2d> lines;
   core::GrayImage image;
@@ -144,13 +144,13 @@ int RunOnImage(const DetectArgs& args, core::LineDetectorOptions options) {
     status = ProcessImage(image, args.image, fs::path(args.image).stem().string(), camera,
                           detector.get(), args, &summary, &lines);
   }
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   std::printf("%s: %s (%s)\n", args.image.c_str(), summary.BriefReport().c_str(),
               core::DetectorName(options.detector));
   DetectTotals totals;
   totals.Add(summary);
   status = WriteDetectJson(args, options, totals);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   if (args.out.empty()) {
     for (const core::Segment2d& s : lines) {
       std::printf("%.3f %.3f %.3f %.3f\n", s.p1.x(), s.p1.y(), s.p2.x(), s.p2.y());
@@ -182,13 +182,13 @@ int RunOnDataset(const DetectArgs& args, const core::LinelocConfig& config) {
   core::Dataset dataset;
   std::shared_ptr<const FrameImages> images;
   core::Status status = LoadFrames(args, config.dataset, &dataset, &images);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   const std::string input = args.dataset.empty() ? args.bag : args.dataset;
   const core::Camera* camera = &dataset.camera();
   std::unique_ptr<core::LineDetector> detector;
   status = core::LineDetector::Create(options, camera, &detector);
   if (status.ok()) status = MakeOutputFolders(args);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   DetectTotals totals;
   for (size_t k = 0; k < dataset.frames.size(); ++k) {
     const core::DatasetFrame& frame = dataset.frames[k];
@@ -204,7 +204,7 @@ int RunOnDataset(const DetectArgs& args, const core::LinelocConfig& config) {
       status = ProcessImage(image, images->Describe(k), std::to_string(frame.timestamp_ns), camera,
                             detector.get(), args, &summary, &lines);
     }
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     totals.Add(summary);
   }
   std::printf("%s: %d frames, %.1f lines per frame, %.2f ms per frame (%s)\n", input.c_str(),
@@ -212,7 +212,7 @@ int RunOnDataset(const DetectArgs& args, const core::LinelocConfig& config) {
               totals.PerFrame(totals.detect_ms + totals.postprocess_ms),
               core::DetectorName(options.detector));
   status = WriteDetectJson(args, options, totals);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   return kExitOk;
 }
 
@@ -246,7 +246,7 @@ std::function<int()> SetupDetect(CLI::App* sub) {
     }
     core::LinelocConfig config;
     const core::Status status = LoadOptions(*args, &config);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     return args->image.empty() ? RunOnDataset(*args, config) : RunOnImage(*args, config.detector);
   };
 }

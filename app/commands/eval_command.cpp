@@ -70,12 +70,12 @@ int RunEval(EvalArgs args) {
     return ReportError("--align '" + args.alignment + "': expected none, se3 or sim3");
   }
   if (const core::Status s = ParseLengths(args.rpe_lengths, &args.options.rpe_lengths_m); !s.ok()) {
-    return ReportError(s.message());
+    return ReportError(s);
   }
   args.options.rpe_all_pairs = !args.rpe_consecutive;
   core::Trajectory estimate, reference;
   if (const core::Status s = ReadInputs(args, &estimate, &reference); !s.ok()) {
-    return ReportError(s.message());
+    return ReportError(s);
   }
   const core::StatusOr<core::EvaluationResult> result =
       core::EvaluateTrajectory(estimate, reference, args.options);
@@ -90,14 +90,14 @@ int RunEval(EvalArgs args) {
   if (!args.json_path.empty()) {
     if (const core::Status s = core::WriteFileAtomic(args.json_path, core::EvaluationJson(*result));
         !s.ok()) {
-      return ReportError(s.message());
+      return ReportError(s);
     }
   }
   if (!args.plot_path.empty()) {
     const std::string title =
         args.title.empty() ? args.estimate_path + "  vs  " + args.reference_path : args.title;
     if (const core::Status s = core::WriteEvaluationPlot(args.plot_path, *result, title); !s.ok()) {
-      return ReportError(s.message());
+      return ReportError(s);
     }
   }
   const bool mismatch =

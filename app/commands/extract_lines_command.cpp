@@ -99,10 +99,10 @@ core::Status WriteSummaryJson(const ExtractArgs& args, const core::LineExtractio
 int RunExtractLines(const ExtractArgs& args) {
   core::LineExtractionOptions options;
   core::Status status = ResolveOptions(args, &options);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   core::PointCloud cloud;
   status = core::ReadPointCloud(args.cloud, &cloud);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   core::LineMap lines;
   core::LineExtractionSummary summary;
   status = core::ExtractLines(cloud, options, &lines, &summary,
@@ -119,11 +119,11 @@ int RunExtractLines(const ExtractArgs& args) {
     return kExitFailure;
   }
   status = core::WriteLineMap(args.out, lines);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   PrintSummary(summary, args.out);
   if (!args.json.empty()) {
     status = WriteSummaryJson(args, summary);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
   }
   return kExitOk;
 }

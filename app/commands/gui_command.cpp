@@ -3,6 +3,7 @@
 #include "lineloc/app/command.h"
 #include "lineloc/app/gui/gui_app.h"
 #include "lineloc/app/track_inputs.h"
+#include "lineloc/core/limits.h"
 
 #include <CLI/CLI.hpp>
 
@@ -41,16 +42,17 @@ int RunGuiCommand(GuiArgs args) {
     return ReportError("--backend '" + args.backend + "': expected one of " +
                        core::AllowedNames(gui::kGuiBackendNames, ", "));
   }
-  if (!args.size.empty() &&
-      std::sscanf(args.size.c_str(), "%dx%d", &args.gui.width, &args.gui.height) != 2) {
-    return ReportError("--size: expected WIDTHxHEIGHT, got '" + args.size + "'");
+  if (!args.size.empty()) {
+    const core::Status status =
+        core::limits::ParseImageSize(args.size, 1, 8192, &args.gui.width, &args.gui.height);
+    if (!status.ok()) return ReportError("--size " + status.message());
   }
   if (args.gui.width < 320 || args.gui.height < 240) {
     return ReportError("--size: at least 320x240");
   }
   TrackInputs inputs;
   const core::Status status = LoadTrackInputs(args.track, &inputs);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   return gui::RunGui(std::move(inputs), args.gui);
 }
 

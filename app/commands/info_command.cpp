@@ -22,7 +22,7 @@ int RunInfo(const InfoArgs& args) {
   core::LinelocConfig config;
   if (!args.config_path.empty()) {
     const core::Status status = config.Load(args.config_path);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
   }
   int code = kExitOk;
   nlohmann::ordered_json report = {{"files", nlohmann::ordered_json::array()}};
@@ -32,7 +32,7 @@ int RunInfo(const InfoArgs& args) {
     const core::Status status = DescribePath(file, &text, &fields, config.dataset);
     nlohmann::ordered_json entry = {{"path", file}};
     if (!status.ok()) {
-      code = ReportError(status.message());
+      code = ReportError(status);
       entry["error"] = status.message();
     } else {
       std::printf("%s: %s", file.c_str(), text.c_str());
@@ -42,7 +42,7 @@ int RunInfo(const InfoArgs& args) {
   }
   if (!args.json_path.empty()) {
     const core::Status status = core::WriteFileAtomic(args.json_path, report.dump(2) + "\n");
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
   }
   return code;
 }

@@ -46,18 +46,18 @@ int CountLinesFullyInView(const core::LineMap& map, const core::Camera& camera,
 
 int RunPnp(PnpArgs args) {
   core::Status status = LoadPnpOptions(&args);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   core::CameraCalibration calibration;
   status = core::ReadCameraCalibration(args.camera, &calibration);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   core::PointPairSet pairs;
   status = core::ReadPointPairs(args.pairs, &pairs);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   core::LineMap map;
   if (!args.map.empty()) {
     status = core::ReadLineMap(args.map, &map);
     if (status.ok()) status = core::CheckPairsAgainstMap(pairs, map, args.pairs, args.options);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
   }
   core::Rigid3d cam_from_map;
   core::PnpSummary summary;
@@ -82,7 +82,7 @@ int RunPnp(PnpArgs args) {
     trajectory.poses.push_back(
         {args.time_s, core::MapFromBody(cam_from_map, calibration.body_from_cam)});
     status = core::WriteTumTrajectory(args.out, trajectory);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     std::printf("wrote %s (body in map)\n", args.out.c_str());
   }
   return kExitOk;

@@ -2,10 +2,12 @@
 // (orbit, top-down or follow) or the image view (the undistorted camera image with the map
 // lines drawn through the lens of the frame's pose).
 #include "lineloc/app/command.h"
+#include "lineloc/app/png_output.h"
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/core/config.h"
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/io.h"
+#include "lineloc/core/limits.h"
 #include "lineloc/core/projection.h"
 #include "lineloc/render/context.h"
 #include "lineloc/render/renderer.h"
@@ -30,13 +32,9 @@ struct RenderArgs {
 };
 
 bool ParseSize(const std::string& text, int* width, int* height, std::string* error) {
-  char extra = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%c", width, height, &extra) != 2 || *width < 16 ||
-      *height < 16 || *width > 8192 || *height > 8192) {
-    *error = "--size '" + text + "': expected WxH with 16..8192 pixels each, e.g. 1280x720";
-    return false;
-  }
-  return true;
+  const core::Status status = core::limits::ParseImageSize(text, 16, 8192, width, height);
+  if (!status.ok()) *error = "--size " + status.message();
+  return status.ok();
 }
 
 // The camera's pose in the map at the frame: `gt` uses the dataset's ground truth (body in
@@ -77,7 +75,9 @@ bool RenderToPng(const render::Scene& scene, const render::ViewCamera& view, int
   if (!renderer) return false;
   renderer->SetScene(scene);
   renderer->Render(view);
-  return render::WritePng(out_path, renderer->ReadColor(), error);
+  const core::Status status = WritePngAtomic(out_path, renderer->ReadColor());
+  if (!status.ok()) *error = status.message();
+  return status.ok();
 }
 
 int RunImageView(const RenderArgs& args, const core::LineMap& map) {
@@ -87,7 +87,7 @@ int RunImageView(const RenderArgs& args, const core::LineMap& map) {
       args.config_path.empty() ? core::Status::Ok() : config.Load(args.config_path);
   core::Dataset dataset;
   if (status.ok()) status = core::LoadDataset(args.dataset_path, &dataset, config.dataset);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   if (args.frame < 0 || args.frame >= static_cast<int>(dataset.frames.size())) {
     return ReportError(args.dataset_path + ": --frame " + std::to_string(args.frame) +
                        " is outside 0.." + std::to_string(dataset.frames.size() - 1));
@@ -97,11 +97,11 @@ int RunImageView(const RenderArgs& args, const core::LineMap& map) {
     return ReportError(args.dataset_path + ": the frames have no images");
   core::Rigid3d map_from_cam;
   if (status = FramePose(args, dataset, frame, &map_from_cam); !status.ok()) {
-    return ReportError(status.message());
+    return ReportError(status);
   }
   render::Image image;
   if (status = LoadUndistortedImage(frame.image_path, dataset.camera(), &image); !status.ok()) {
-    return ReportError(status.message());
+    return ReportError(status);
   }
   int width = image.width, height = image.height;
   std::string error;
@@ -118,7 +118,7 @@ int RunImageView(const RenderArgs& args, const core::LineMap& map) {
   if (!lines2d.empty()) {
     std::vector<core::Segment2d> segments;
     if (status = core::ReadLines2d(lines2d, &segments); !status.ok()) {
-      return ReportError(status.message());
+      return ReportError(status);
     }
     for (size_t i = 0; i < segments.size(); ++i) {
       scene.overlay.segments.push_back({segments[i].p1.cast<float>(),
@@ -139,7 +139,7 @@ int RunMapView(const RenderArgs& args, const core::LineMap& map) {
   std::vector<core::Trajectory> trajectories(args.trajectory_paths.size());
   for (size_t i = 0; i < trajectories.size(); ++i) {
     const core::Status status = core::ReadTrajectory(args.trajectory_paths[i], &trajectories[i]);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
   }
   int width = 1280, height = 720;
   std::string error;
@@ -150,7 +150,7 @@ int RunMapView(const RenderArgs& args, const core::LineMap& map) {
   const bool has_camera = !args.camera_path.empty();
   if (has_camera) {
     const core::Status status = core::ReadCameraCalibration(args.camera_path, &calibration);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
   }
   if (has_camera && !trajectories.empty()) {
     const std::vector<core::StampedPose>& poses = trajectories.front().poses;
@@ -215,7 +215,7 @@ std::function<int()> SetupRender(CLI::App* sub) {
   return [args] {
     core::LineMap map;
     const core::Status status = core::ReadLineMap(args->map_path, &map);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     return args->view == "image" ? RunImageView(*args, map) : RunMapView(*args, map);
   };
 }

@@ -49,7 +49,7 @@ int RunSimulate(const SimulateArgs& args) {
   core::Rigid3d map_from_gt_world;
   if (const core::Status s = ReadInputs(args, &map, &calibration, &groundtruth, &map_from_gt_world);
       !s.ok()) {
-    return ReportError(s.message());
+    return ReportError(s);
   }
   core::Simulation simulation;
   if (const core::Status s = core::Simulate(map, calibration, groundtruth, map_from_gt_world,
@@ -60,7 +60,7 @@ int RunSimulate(const SimulateArgs& args) {
   if (const core::Status s = core::WriteSimulation(args.out, simulation, args.options, args.sources,
                                                    map_from_gt_world);
       !s.ok()) {
-    return ReportError(s.message());
+    return ReportError(s);
   }
   const core::SimulationStatistics& st = simulation.statistics;
   std::printf("wrote %s: %d frames over %.1f s, path %.1f m (seed %d)\n", args.out.c_str(),

@@ -22,7 +22,7 @@ int RunSynth(const SynthArgs& args) {
   if (!args.options.IsValid(&error)) return ReportError("lineloc synth: " + error);
   SynthSummary summary;
   if (const core::Status s = WriteSynthSequence(args.out, args.options, &summary); !s.ok()) {
-    return ReportError(s.message());
+    return ReportError(s);
   }
   std::printf("wrote %s: scene %s, seed %d, %d frames (752x480, %.0f Hz), path %.1f m\n",
               args.out.c_str(), args.options.scene.c_str(), args.options.seed, summary.frames,

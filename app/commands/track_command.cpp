@@ -170,25 +170,25 @@ core::Status WriteTrajectoryOut(const TrackArgs& args, const TrackInputs& inputs
 int RunTrack(const TrackArgs& args) {
   TrackInputs inputs;
   core::Status status = LoadTrackInputs(args, &inputs);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   std::vector<SequenceStep> stats;
   status = TrackFrames(inputs, &stats);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   const TrackSummary summary = Summarise(inputs, stats);
   PrintSummary(inputs, summary);
   if (!args.out.empty()) {
     status = WriteTrajectoryOut(args, inputs, stats);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     std::printf("wrote %s (body in map, %s)\n", args.out.c_str(), args.format.c_str());
   }
   if (!args.json.empty()) {
     status = WriteSummaryJson(args.json, inputs, summary);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     std::printf("wrote %s\n", args.json.c_str());
   }
   if (!args.stats.empty()) {
     status = WriteStats(inputs, args.stats, stats);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     std::printf("wrote %s\n", args.stats.c_str());
   }
   return kExitOk;

@@ -3,6 +3,7 @@
 #include "lineloc/core/config.h"
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/io.h"
+#include "lineloc/core/limits.h"
 #include "lineloc/core/sensor_yaml.h"
 
 #if LINELOC_HAVE_ROSBAG
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace lineloc::app {
@@ -167,11 +169,16 @@ Status DescribeBag(const fs::path& path, std::string* text, Json* json) {
 
 // Number of fields on the first data line, and whether it has commas.
 void PeekFirstLine(const fs::path& path, size_t* fields, bool* commas) {
-  std::ifstream in(path);
+  // The first 64 KiB are enough to classify a text file (and bound a file without newlines).
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1 << 16, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(std::max<std::streamsize>(0, in.gcount())));
+  std::istringstream lines(head);
   std::string line;
   *fields = 0;
   *commas = false;
-  while (std::getline(in, line)) {
+  while (std::getline(lines, line)) {
     if (line.empty() || line[0] == '#' || line[0] == '%') continue;
     *commas = line.find(',') != std::string::npos;
     size_t n = 0;
@@ -188,8 +195,8 @@ void PeekFirstLine(const fs::path& path, size_t* fields, bool* commas) {
 
 Status DescribeYaml(const fs::path& path, std::string* text, Json* json) {
   core::CameraCalibration calibration;
-  std::ifstream in(path);
-  const std::string head((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string head;
+  LINELOC_RETURN_IF_ERROR(core::ReadFileToString(path, &head));
   if (head.find("intrinsics") != std::string::npos ||
       head.find("projection_parameters") != std::string::npos) {
     LINELOC_RETURN_IF_ERROR(core::ReadCameraCalibration(path, &calibration));
@@ -218,6 +225,8 @@ Status DescribePath(const fs::path& path, std::string* text, Json* json,
   std::error_code ec;
   if (!fs::exists(path, ec)) return Status::NotFound(path.string() + ": no such file or folder");
   if (fs::is_directory(path, ec)) return DescribeDataset(path, text, json, dataset_options);
+  // Devices and pipes (/dev/zero) have no end: only regular files are described.
+  LINELOC_RETURN_IF_ERROR(core::limits::CheckRegularFile(path, UINTMAX_MAX));
   const std::string ext = path.extension().string();
   if (ext == ".yaml" || ext == ".yml") return DescribeYaml(path, text, json);
   if (ext == ".bag") return DescribeBag(path, text, json);

@@ -1,5 +1,7 @@
 #include "lineloc/core/camera.h"
 
+#include "lineloc/core/limits.h"
+
 #include <Eigen/LU>
 
 #include <cmath>
@@ -24,6 +26,9 @@ bool Camera::IsValid(std::string* error) const {
     return false;
   };
   if (width <= 0 || height <= 0) return fail("image size must be positive");
+  if (width > limits::kMaxImageSide || height > limits::kMaxImageSide) {
+    return fail("image size must be at most 16384 x 16384 pixels");
+  }
   if (!(fx > 0) || !(fy > 0)) return fail("focal lengths fx, fy must be positive");
   if (!std::isfinite(cx) || !std::isfinite(cy)) return fail("principal point must be finite");
   for (double c : coeffs) {

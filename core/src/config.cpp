@@ -22,9 +22,22 @@ std::vector<ConfigSection> LinelocConfig::Sections() {
 Status LinelocConfig::Load(const std::filesystem::path& path) {
   ConfigFile file;
   LINELOC_RETURN_IF_ERROR(file.Load(path));
+  const LinelocConfig before = *this;
   const std::vector<ConfigSection> sections = Sections();
   LINELOC_RETURN_IF_ERROR(file.CheckSections(sections));
   for (const ConfigSection& section : sections) LINELOC_RETURN_IF_ERROR(file.Apply(section));
+  if (Validate().ok()) return Status::Ok();
+  // A value out of range: replay the file's keys one at a time on the previous values; the key
+  // after which the options stop being valid is the one named, with its line.
+  LinelocConfig replay = before;
+  const std::vector<ConfigSection> replay_sections = replay.Sections();
+  for (const ConfigFile::KeyLine& key : file.Keys()) {
+    for (const ConfigSection& section : replay_sections) {
+      if (section.name == key.section) LINELOC_RETURN_IF_ERROR(file.ApplyKey(section, key.key));
+    }
+    const Status status = replay.Validate();
+    if (!status.ok()) return Status::ParseError(path, key.line, status.message());
+  }
   return Validate().WithContext(path.string() + ": ");
 }
 

@@ -1,9 +1,16 @@
 #include "lineloc/core/io.h"
 
-#include "text_parse.h"
+#include "lineloc/core/limits.h"
 
+#include "text_parse.h"
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -13,6 +20,9 @@ namespace {
 
 using internal::LineReader;
 using internal::ParseNumbers;
+
+// Shorter map segments have no direction (a line map's endpoints are metres apart).
+constexpr double kMinSegmentLengthM = 1e-6;
 
 std::string FormatDouble(double v, int precision = 9) {
   char buffer[64];
@@ -53,8 +63,7 @@ Status CheckQuaternion(const LineReader& reader, const Eigen::Quaterniond& q) {
 }  // namespace
 
 Status ReadFileToString(const std::filesystem::path& path, std::string* content) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return Status::NotFound(path.string() + ": no such file");
+  LINELOC_RETURN_IF_ERROR(limits::CheckRegularFile(path, limits::kMaxWholeFileBytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::Unavailable(path.string() + ": cannot open for reading");
   std::ostringstream buffer;
@@ -63,19 +72,69 @@ Status ReadFileToString(const std::filesystem::path& path, std::string* content)
   return Status::Ok();
 }
 
+// Write-temp-then-rename: the content goes to a fresh `path.tmp.<pid>.<n>` in the same folder,
+// is flushed to disk (fsync), then renamed over `path`. A failure at any step removes the temp
+// file and leaves the old `path` untouched; it is an I/O error (Status::IoError), not bad input.
 Status WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
+  static std::atomic<unsigned> counter{0};
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return Status::Unavailable(tmp.string() + ": cannot open for writing");
-    out << content;
-    out.flush();
-    if (!out) return Status::Unavailable(tmp.string() + ": write failed (disk full?)");
+  const std::string tmp = path.string() + ".tmp." + std::to_string(::getpid()) + "." +
+                          std::to_string(counter.fetch_add(1));
+  auto fail = [&](const std::string& what, int error) {
+    ::unlink(tmp.c_str());
+    return Status::IoError(path.string() + ": " + what + ": " + std::strerror(error) +
+                           (error == ENOSPC ? " (disk full)" : ""));
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return fail("cannot create a temporary file", errno);
+  size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : EIO;
+      ::close(fd);
+      return fail("write failed", error);
+    }
+    written += static_cast<size_t>(n);
   }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return Status::Unavailable(path.string() + ": rename failed: " + ec.message());
+  if (::fsync(fd) != 0) {
+    const int error = errno;
+    ::close(fd);
+    return fail("write failed", error);
+  }
+  if (::close(fd) != 0) return fail("write failed", errno);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) return fail("cannot replace the file", errno);
+  return Status::Ok();
+}
+
+Status WriteFolderAtomic(const std::filesystem::path& dir,
+                         const std::function<Status(const std::filesystem::path& tmp)>& write) {
+  namespace fs = std::filesystem;
+  const fs::path clean = dir.lexically_normal();
+  const fs::path target = clean.filename().empty() ? clean.parent_path() : clean;
+  const std::string pid = std::to_string(::getpid());
+  const fs::path tmp = target.string() + ".partial." + pid, old = target.string() + ".old." + pid;
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  if (ec) return Status::IoError(tmp.string() + ": cannot create the folder: " + ec.message());
+  const Status status = write(tmp);
+  if (!status.ok()) {
+    fs::remove_all(tmp, ec);
+    return status;
+  }
+  const bool had_old = fs::exists(target, ec);
+  if (had_old) fs::rename(target, old, ec);
+  if (!ec) fs::rename(tmp, target, ec);
+  if (ec) {
+    const std::string message = ec.message();
+    if (had_old && !fs::exists(target)) fs::rename(old, target, ec);
+    fs::remove_all(tmp, ec);
+    return Status::IoError(target.string() + ": cannot replace the folder: " + message);
+  }
+  if (had_old) fs::remove_all(old, ec);
   return Status::Ok();
 }
 
@@ -87,9 +146,13 @@ Status ReadLineMap(const std::filesystem::path& path, LineMap* map) {
   std::vector<double> v;
   while (reader.Next(&line)) {
     LINELOC_RETURN_IF_ERROR(ParseNumbers(reader, line, 6, 6, &v));
-    map->segments.emplace_back(Eigen::Vector3d(v[0], v[1], v[2]),
-                               Eigen::Vector3d(v[3], v[4], v[5]));
+    const Eigen::Vector3d p1(v[0], v[1], v[2]), p2(v[3], v[4], v[5]);
+    if (!((p2 - p1).norm() > kMinSegmentLengthM)) {
+      return reader.Error("the segment has zero length; expected two distinct endpoints");
+    }
+    map->segments.emplace_back(p1, p2);
   }
+  LINELOC_RETURN_IF_ERROR(reader.EndStatus());
   if (map->segments.empty()) {
     return Status::ParseError(path, 0, "no line segments; expected `x1 y1 z1 x2 y2 z2` per line");
   }
@@ -116,7 +179,7 @@ Status ReadLines2d(const std::filesystem::path& path, std::vector<Segment2d>* li
     LINELOC_RETURN_IF_ERROR(ParseNumbers(reader, line, 4, 4, &v));
     lines->emplace_back(Eigen::Vector2d(v[0], v[1]), Eigen::Vector2d(v[2], v[3]));
   }
-  return Status::Ok();
+  return reader.EndStatus();
 }
 
 Status WriteLines2d(const std::filesystem::path& path, const std::vector<Segment2d>& lines) {
@@ -135,7 +198,11 @@ Status ReadTumTrajectory(const std::filesystem::path& path, Trajectory* trajecto
   {
     std::ifstream head(path);
     std::string first;
-    if (std::getline(head, first) && first.rfind('#', 0) == 0) ParseFrameHeader(first, trajectory);
+    bool too_long = false;
+    if (internal::GetBoundedLine(head, &first, limits::kMaxLineBytes, &too_long) &&
+        first.rfind('#', 0) == 0) {
+      ParseFrameHeader(first, trajectory);
+    }
   }
   std::string line;
   std::vector<double> v;
@@ -146,6 +213,7 @@ Status ReadTumTrajectory(const std::filesystem::path& path, Trajectory* trajecto
     LINELOC_RETURN_IF_ERROR(CheckQuaternion(reader, q));
     trajectory->poses.push_back({v[0], Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3]))});
   }
+  LINELOC_RETURN_IF_ERROR(reader.EndStatus());
   if (trajectory->poses.empty()) {
     return Status::ParseError(path, 0, "no poses; expected `t tx ty tz qx qy qz qw` per line");
   }
@@ -175,12 +243,21 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
   {
     std::ifstream head(path);
     std::string first;
-    if (std::getline(head, first) && first.rfind('#', 0) == 0) ParseFrameHeader(first, trajectory);
+    bool too_long = false;
+    if (internal::GetBoundedLine(head, &first, limits::kMaxLineBytes, &too_long) &&
+        first.rfind('#', 0) == 0) {
+      ParseFrameHeader(first, trajectory);
+    }
   }
   std::string line;
   std::vector<double> v;
   while (reader.Next(&line)) {
-    const auto fields = internal::SplitFields(line);
+    std::vector<std::string_view> fields;
+    size_t empty = 0;
+    if (!internal::SplitCsvFields(line, &fields, &empty)) {
+      return reader.Error("field " + std::to_string(empty) +
+                          " is empty; expected `timestamp_ns, px, py, pz, qw, qx, qy, qz, ...`");
+    }
     long long stamp_ns = 0;
     if (fields.empty() || !internal::ParseInt64(fields[0], &stamp_ns)) {
       return reader.Error("expected an integer timestamp in nanoseconds in column 1");
@@ -192,6 +269,7 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
     LINELOC_RETURN_IF_ERROR(CheckQuaternion(reader, q));
     trajectory->poses.push_back({t, Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3]))});
   }
+  LINELOC_RETURN_IF_ERROR(reader.EndStatus());
   if (trajectory->poses.empty()) {
     return Status::ParseError(path, 0,
                               "no poses; expected `timestamp_ns, px, py, pz, qw, qx, qy, qz, ...`");
@@ -234,6 +312,7 @@ Status ReadKittiTrajectory(const std::filesystem::path& path, Trajectory* trajec
     trajectory->poses.push_back(
         {t, Rigid3d(Eigen::Quaterniond(r).normalized(), Eigen::Vector3d(v[3], v[7], v[11]))});
   }
+  LINELOC_RETURN_IF_ERROR(reader.EndStatus());
   if (trajectory->poses.empty()) {
     return Status::ParseError(path, 0, "no poses; expected 12 numbers (KITTI 3x4) per line");
   }
@@ -295,6 +374,7 @@ Status ReadTrajectory(const std::filesystem::path& path, Trajectory* trajectory)
   LINELOC_RETURN_IF_ERROR(reader.Open());
   std::string line;
   if (!reader.Next(&line)) {
+    LINELOC_RETURN_IF_ERROR(reader.EndStatus());
     return Status::ParseError(path, 0, "empty file; expected a TUM, EuRoC or KITTI trajectory");
   }
   const auto fields = internal::SplitFields(line);

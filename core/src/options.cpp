@@ -39,8 +39,10 @@ namespace {
 // Reads the keys of one YAML section into the visited fields, remembering the first error.
 class YamlReader final : public FieldVisitor {
  public:
-  YamlReader(const std::filesystem::path& path, const YAML::Node& node, std::string section)
-      : path_(path), node_(node), section_(std::move(section)) {}
+  // With `only` set, the other keys are left alone (but still count as known).
+  YamlReader(const std::filesystem::path& path, const YAML::Node& node, std::string section,
+             std::string only = {})
+      : path_(path), node_(node), section_(std::move(section)), only_(std::move(only)) {}
 
   void Field(const char* name, double* value, const char* doc) override {
     Read(
@@ -114,6 +116,7 @@ class YamlReader final : public FieldVisitor {
   template <typename F, typename G>
   void Read(const char* name, F&& parse, const char* expected, G&& got) {
     seen_.insert(name);
+    if (!only_.empty() && only_ != name) return;
     const YAML::Node n = node_[name];
     if (!n || !status_.ok()) return;
     bool ok = false;
@@ -131,6 +134,7 @@ class YamlReader final : public FieldVisitor {
   const std::filesystem::path& path_;
   YAML::Node node_;
   std::string section_;
+  std::string only_;
   std::set<std::string> seen_;
   Status status_;
 };
@@ -182,6 +186,27 @@ Status ConfigFile::Apply(const ConfigSection& section) const {
   section.visit(&reader);
   LINELOC_RETURN_IF_ERROR(reader.status());
   return internal::CheckKnownKeys(path_, node, reader.seen(), "section '" + section.name + "'");
+}
+
+Status ConfigFile::ApplyKey(const ConfigSection& section, const std::string& key) const {
+  if (!impl_) return Status::Ok();
+  const YAML::Node node = impl_->root[section.name];
+  if (!node) return Status::Ok();
+  YamlReader reader(path_, node, section.name, key);
+  section.visit(&reader);
+  return reader.status();
+}
+
+std::vector<ConfigFile::KeyLine> ConfigFile::Keys() const {
+  std::vector<KeyLine> keys;
+  if (!impl_) return keys;
+  for (const auto& section : impl_->root) {
+    for (const auto& entry : section.second) {
+      keys.push_back({section.first.as<std::string>(), entry.first.as<std::string>(),
+                      internal::LineOf(entry.first)});
+    }
+  }
+  return keys;
 }
 
 Status ConfigFile::CheckSections(const std::vector<ConfigSection>& known) const {

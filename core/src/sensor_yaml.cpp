@@ -1,9 +1,11 @@
 #include "lineloc/core/sensor_yaml.h"
 
 #include "lineloc/core/io.h"
+#include "lineloc/core/limits.h"
 
 #include "yaml_util.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace lineloc::core {
@@ -46,6 +48,36 @@ Rigid3d RigidFromRowMajor(const std::vector<double>& r, const std::vector<double
   return Rigid3d::FromMatrix(m);
 }
 
+// A rotation block from a file must be one: orthonormal within 2e-3 (the paper's files give 4
+// digits) and det +1. A zero, scaled or mirrored matrix is an error, not "orthonormalised".
+Status CheckRotation(const std::filesystem::path& path, const YAML::Node& node,
+                     const std::string& key, const std::vector<double>& row_major) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 9; ++i) r(i / 3, i % 3) = row_major[i];
+  const double error = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (error > 2e-3 || r.determinant() < 0) {
+    char text[200];
+    std::snprintf(text, sizeof(text),
+                  "'%s' is not a rotation (max |R^T R - I| = %.3g, det %.3g); expected an "
+                  "orthonormal matrix with det +1",
+                  key.c_str(), error, r.determinant());
+    return Status::ParseError(path, internal::LineOf(node), text);
+  }
+  return Status::Ok();
+}
+
+// The paper's 3x3 rotation and 3x1 translation keys; both required.
+Status GetRotationTranslation(const std::filesystem::path& path, const YAML::Node& root,
+                              const char* rotation_key, const char* translation_key,
+                              Rigid3d* pose) {
+  std::vector<double> r, t;
+  LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, rotation_key, 3, 3, &r));
+  LINELOC_RETURN_IF_ERROR(CheckRotation(path, root[rotation_key], rotation_key, r));
+  LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, translation_key, 3, 1, &t));
+  *pose = RigidFromRowMajor(r, t);
+  return Status::Ok();
+}
+
 Status ValidateCamera(const std::filesystem::path& path, const CameraCalibration& calibration) {
   std::string error;
   Camera camera = calibration.camera;
@@ -79,17 +111,31 @@ Status ReadKalibrCamera(const std::filesystem::path& path, CameraCalibration* ca
   Camera& camera = calibration->camera;
   camera = Camera();
   camera.fx = k[0], camera.fy = k[1], camera.cx = k[2], camera.cy = k[3];
+  for (double side : size) {
+    if (side != std::floor(side) || side < 1 || side > limits::kMaxImageSide) {
+      return Status::ParseError(
+          path, internal::LineOf(root["resolution"]),
+          "resolution must be two whole numbers in 1.." + std::to_string(limits::kMaxImageSide));
+    }
+  }
   camera.width = static_cast<int>(size[0]);
   camera.height = static_cast<int>(size[1]);
   LINELOC_RETURN_IF_ERROR(ReadDistortion(path, root, &camera));
-  calibration->body_from_cam = Rigid3d();
-  if (root["T_BS"]) {
-    LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "T_BS", 4, 4, &t_bs));
-    Eigen::Matrix<double, 3, 4> m;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 4; ++j) m(i, j) = t_bs[4 * i + j];
-    calibration->body_from_cam = Rigid3d::FromMatrix(m);
+  // T_BS (body_from_cam) is required: a missing one would silently be the identity.
+  LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "T_BS", 4, 4, &t_bs));
+  const std::vector<double> last_row(t_bs.begin() + 12, t_bs.end());
+  if (std::abs(last_row[0]) + std::abs(last_row[1]) + std::abs(last_row[2]) > 1e-6 ||
+      std::abs(last_row[3] - 1.0) > 1e-6) {
+    return Status::ParseError(path, internal::LineOf(root["T_BS"]),
+                              "T_BS's last row must be [0, 0, 0, 1]");
   }
+  std::vector<double> r(9), t(3);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[3 * i + j] = t_bs[4 * i + j];
+    t[i] = t_bs[4 * i + 3];
+  }
+  LINELOC_RETURN_IF_ERROR(CheckRotation(path, root["T_BS"], "T_BS", r));
+  calibration->body_from_cam = RigidFromRowMajor(r, t);
   calibration->has_image_size = true;
   return ValidateCamera(path, *calibration);
 }
@@ -129,7 +175,11 @@ Status ReadPaperSensorYaml(const std::filesystem::path& path, CameraCalibration*
   LINELOC_RETURN_IF_ERROR(GetDouble(path, proj, "fy", &camera.fy));
   LINELOC_RETURN_IF_ERROR(GetDouble(path, proj, "cx", &camera.cx));
   LINELOC_RETURN_IF_ERROR(GetDouble(path, proj, "cy", &camera.cy));
-  if (dist) {
+  if (!dist) {
+    return Status::ParseError(
+        path, 0, "missing key 'distortion_parameters' (k1, k2, p1, p2; zeros for none)");
+  }
+  {
     camera.distortion = DistortionModel::kRadTan;
     const char* names[4] = {"k1", "k2", "p1", "p2"};
     for (int i = 0; i < 4; ++i)
@@ -144,21 +194,13 @@ Status ReadPaperSensorYaml(const std::filesystem::path& path, CameraCalibration*
     LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, h, &camera.height));
     break;
   }
-  std::vector<double> r(9, 0.0), t(3, 0.0);
-  r[0] = r[4] = r[8] = 1.0;
-  if (root["extrinsicRotation"])
-    LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "extrinsicRotation", 3, 3, &r));
-  if (root["extrinsicTranslation"])
-    LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "extrinsicTranslation", 3, 1, &t));
-  calibration->body_from_cam = RigidFromRowMajor(r, t);
+  // Missing extrinsics (or, for the bias, initialRotation/Translation) would silently be the
+  // identity: they are required.
+  LINELOC_RETURN_IF_ERROR(GetRotationTranslation(
+      path, root, "extrinsicRotation", "extrinsicTranslation", &calibration->body_from_cam));
   if (settings) {
-    std::vector<double> a(9, 0.0), at(3, 0.0);
-    a[0] = a[4] = a[8] = 1.0;
-    if (root["initialRotation"])
-      LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "initialRotation", 3, 3, &a));
-    if (root["initialTranslation"])
-      LINELOC_RETURN_IF_ERROR(GetMatrix(path, root, "initialTranslation", 3, 1, &at));
-    settings->map_from_gt_world = RigidFromRowMajor(a, at);
+    LINELOC_RETURN_IF_ERROR(GetRotationTranslation(
+        path, root, "initialRotation", "initialTranslation", &settings->map_from_gt_world));
     if (root["iterations"])
       LINELOC_RETURN_IF_ERROR(internal::GetInt(path, root, "iterations", &settings->iterations));
     if (root["per_inliers"])

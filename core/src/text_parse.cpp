@@ -1,5 +1,7 @@
 #include "text_parse.h"
 
+#include "lineloc/core/limits.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -8,19 +10,15 @@
 namespace lineloc::core::internal {
 
 Status LineReader::Open() {
-  std::error_code ec;
-  if (!std::filesystem::exists(path_, ec))
-    return Status::NotFound(path_.string() + ": no such file");
-  if (std::filesystem::is_directory(path_, ec)) {
-    return Status::InvalidArgument(path_.string() + ": is a directory, expected a file");
-  }
+  // Regular files only: a device such as /dev/zero would otherwise be read without end.
+  LINELOC_RETURN_IF_ERROR(limits::CheckRegularFile(path_, UINTMAX_MAX));
   stream_.open(path_);
   if (!stream_) return Status::Unavailable(path_.string() + ": cannot open for reading");
   return Status::Ok();
 }
 
 bool LineReader::Next(std::string* line) {
-  while (std::getline(stream_, *line)) {
+  while (GetBoundedLine(stream_, line, limits::kMaxLineBytes, &too_long_)) {
     ++line_number_;
     if (!line->empty() && line->back() == '\r') line->pop_back();
     const size_t first = line->find_first_not_of(" \t");
@@ -28,6 +26,55 @@ bool LineReader::Next(std::string* line) {
     return true;
   }
   return false;
+}
+
+Status LineReader::EndStatus() const {
+  if (!too_long_) return Status::Ok();
+  return Status::ParseError(path_, line_number_ + 1,
+                            "line longer than " + std::to_string(limits::kMaxLineBytes) +
+                                " bytes; expected a text file with short lines");
+}
+
+bool GetBoundedLine(std::istream& in, std::string* line, size_t max_bytes, bool* too_long) {
+  line->clear();
+  *too_long = false;
+  std::streambuf* buffer = in.rdbuf();
+  if (!in.good() || buffer == nullptr) return false;
+  for (;;) {
+    const int c = buffer->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      in.setstate(std::ios::eofbit);
+      return !line->empty();
+    }
+    if (c == '\n') return true;
+    if (line->size() >= max_bytes) {
+      *too_long = true;
+      in.setstate(std::ios::failbit);
+      return false;
+    }
+    line->push_back(static_cast<char>(c));
+  }
+}
+
+bool SplitCsvFields(std::string_view line, std::vector<std::string_view>* fields,
+                    size_t* empty_field) {
+  fields->clear();
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = line.find(',', start);
+    std::string_view field =
+        line.substr(start, comma == std::string_view::npos ? line.npos : comma - start);
+    while (!field.empty() && (field.front() == ' ' || field.front() == '\t'))
+      field.remove_prefix(1);
+    while (!field.empty() && (field.back() == ' ' || field.back() == '\t')) field.remove_suffix(1);
+    if (field.empty()) {
+      *empty_field = fields->size() + 1;
+      return false;
+    }
+    fields->push_back(field);
+    if (comma == std::string_view::npos) return true;
+    start = comma + 1;
+  }
 }
 
 std::vector<std::string_view> SplitFields(std::string_view line) {

@@ -27,10 +27,24 @@ class LineReader {
   std::filesystem::path path_;
   std::ifstream stream_;
   int line_number_ = 0;
+  bool too_long_ = false;
+
+ public:
+  // After Next() returned false: true when it stopped at a line over limits::kMaxLineBytes.
+  bool stopped_at_long_line() const { return too_long_; }
+  // The error for that line (file:line: expectation); Ok otherwise.
+  Status EndStatus() const;
 };
 
 // Splits on whitespace and commas.
 std::vector<std::string_view> SplitFields(std::string_view line);
+// Splits a comma-separated line exactly (fields trimmed of blanks); false when a field is empty
+// (`1,,2`), with `empty_field` its 1-based index.
+bool SplitCsvFields(std::string_view line, std::vector<std::string_view>* fields,
+                    size_t* empty_field);
+// std::getline with a bound: false at the end of the input or when the line is longer than
+// `max_bytes` (then *too_long is set).
+bool GetBoundedLine(std::istream& in, std::string* line, size_t max_bytes, bool* too_long);
 // Strict number parse of the whole token; false for garbage, NaN or Inf.
 bool ParseFiniteDouble(std::string_view token, double* value);
 bool ParseInt64(std::string_view token, long long* value);

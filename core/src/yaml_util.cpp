@@ -58,8 +58,9 @@ Status GetInt(const std::filesystem::path& path, const YAML::Node& parent, const
               int* value) {
   double v = 0;
   LINELOC_RETURN_IF_ERROR(GetDouble(path, parent, key, &v));
-  if (v != std::floor(v)) {
-    return Status::ParseError(path, LineOf(parent[key]), "'" + key + "' must be an integer");
+  if (v != std::floor(v) || std::abs(v) > 2e9) {
+    return Status::ParseError(path, LineOf(parent[key]),
+                              "'" + key + "' must be an integer in [-2e9, 2e9]");
   }
   *value = static_cast<int>(v);
   return Status::Ok();

@@ -8,6 +8,23 @@
 
 namespace lineloc::render {
 
+bool EncodePng(const Image& image, std::string* bytes, std::string* error) {
+  if (image.empty() || image.channels < 1 || image.channels > 4 ||
+      image.pixels.size() != static_cast<size_t>(image.width) * image.height * image.channels) {
+    if (error) *error = "cannot encode an empty or inconsistent image";
+    return false;
+  }
+  bytes->clear();
+  const int ok = stbi_write_png_to_func(
+      [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), size);
+      },
+      bytes, image.width, image.height, image.channels, image.pixels.data(),
+      image.width * image.channels);
+  if (!ok && error) *error = "cannot encode the PNG";
+  return ok != 0;
+}
+
 bool WritePng(const std::filesystem::path& path, const Image& image, std::string* error) {
   if (image.empty() || image.channels < 1 || image.channels > 4 ||
       image.pixels.size() != static_cast<size_t>(image.width) * image.height * image.channels) {

@@ -84,7 +84,7 @@ TEST(ConfigCli, PnpSectionReachesPnpAndFlagsOverrideIt) {
   EXPECT_NE(run.output.find("RMS"), std::string::npos) << run.output;
   run = RunLineloc(common + " --config " + strict.string() + " --max-rms 50");
   EXPECT_EQ(run.exit_code, 0) << run.output;
-  const fs::path bad = WriteFile(dir, "bad.yaml", "pnp:\n  min_pairs: 3\n");
+  const fs::path bad = WriteFile(dir, "bad.yaml", "pnp:\n  min_pairs: 2\n");
   run = RunLineloc(common + " --config " + bad.string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("pnp.min_pairs"), std::string::npos) << run.output;

@@ -157,18 +157,22 @@ TEST(SensorYaml, UnknownKeysAndBadValuesAreReported) {
   const auto dir = TempDir("yaml_bad");
   const std::string good =
       "resolution: [752, 480]\nintrinsics: [458, 457, 367, 248]\n"
-      "distortion_model: radial-tangential\ndistortion_coefficients: [-0.28, 0.07, 0.0, 0.0]\n";
+      "distortion_model: radial-tangential\ndistortion_coefficients: [-0.28, 0.07, 0.0, 0.0]\n"
+      "T_BS: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\n";
   CameraCalibration c;
   ASSERT_TRUE(ReadKalibrCamera(WriteFile(dir, "ok.yaml", good), &c).ok());
   Status s = ReadKalibrCamera(WriteFile(dir, "unk.yaml", good + "intrinsic: [1, 2]\n"), &c);
-  EXPECT_NE(s.message().find("unk.yaml:5: unknown key 'intrinsic'"), std::string::npos)
+  EXPECT_NE(s.message().find("unk.yaml:6: unknown key 'intrinsic'"), std::string::npos)
       << s.message();
   s = ReadKalibrCamera(
       WriteFile(dir, "short.yaml", "resolution: [752, 480]\nintrinsics: [1, 2, 3]\n"), &c);
   EXPECT_NE(s.message().find("'intrinsics' must be a list of 4 numbers"), std::string::npos)
       << s.message();
   s = ReadKalibrCamera(
-      WriteFile(dir, "neg.yaml", "resolution: [752, 480]\nintrinsics: [-1, 2, 3, 4]\n"), &c);
+      WriteFile(dir, "neg.yaml",
+                "resolution: [752, 480]\nintrinsics: [-1, 2, 3, 4]\nT_BS: [1, 0, 0, 0, 0, 1, 0, "
+                "0, 0, 0, 1, 0, 0, 0, 0, 1]\n"),
+      &c);
   EXPECT_NE(s.message().find("focal"), std::string::npos) << s.message();
   s = ReadKalibrCamera(WriteFile(dir, "syntax.yaml", "resolution: [752, 480\nintrinsics: 1\n"), &c);
   EXPECT_NE(s.message().find("invalid YAML"), std::string::npos) << s.message();

@@ -2,6 +2,7 @@
 
 #include "lineloc/app/gui/debug_session.h"
 #include "lineloc/app/gui/panels.h"
+#include "lineloc/app/png_output.h"
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/core/projection.h"
 #include "lineloc/render/gui_platform.h"
@@ -351,9 +352,9 @@ void GuiApp::Frame(const render::ScriptedInput* scripted) {
 }
 
 bool GuiApp::WriteScreenshot() {
-  std::string error;
-  if (!render::WritePng(options_.screenshot, ui_target_->ReadColor(), &error)) {
-    std::fprintf(stderr, "lineloc: error: %s\n", error.c_str());
+  const core::Status status = WritePngAtomic(options_.screenshot, ui_target_->ReadColor());
+  if (!status.ok()) {
+    std::fprintf(stderr, "lineloc: error: %s\n", status.message().c_str());
     return false;
   }
   std::printf("wrote %s (%dx%d, GUI at frame %d)\n", options_.screenshot.c_str(),

@@ -1,5 +1,6 @@
 #include "lineloc/app/synth_sequence.h"
 
+#include "lineloc/app/png_output.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/simulation/simulation.h"
 #include "lineloc/core/tracking/synthetic_scene.h"
@@ -124,8 +125,8 @@ core::Status RenderFrames(const fs::path& cam0, const core::SynthScene& scene,
     const std::string name = std::to_string(stamp) + ".png";
     pending =
         std::async(std::launch::async, [path = cam0 / "data" / name, image = std::move(image)] {
-          std::string error;
-          return render::WritePng(path, image, &error) ? std::string() : error;
+          const core::Status status = WritePngAtomic(path, image);
+          return status.ok() ? std::string() : status.message();
         });
     csv += std::to_string(stamp) + "," + name + "\n";
     map_from_body->poses.push_back({stamp * 1e-9, flight.MapFromCam(t) * cam_from_body});

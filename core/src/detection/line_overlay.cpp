@@ -1,5 +1,6 @@
 // Overlay PNGs of detected lines on the raw image.
 #include "lineloc/core/detection/line_detector.h"
+#include "lineloc/core/io.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -48,16 +49,15 @@ Status WriteLineOverlayPng(const std::filesystem::path& path, const GrayImageVie
     cv::circle(canvas, ToCv(curve.front()), 2, colour, cv::FILLED, cv::LINE_AA);
     cv::circle(canvas, ToCv(curve.back()), 2, colour, cv::FILLED, cv::LINE_AA);
   }
-  std::error_code ec;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  std::vector<unsigned char> png;
   try {
-    if (!cv::imwrite(path.string(), canvas)) {
-      return Status::Unavailable(path.string() + ": cannot write the overlay PNG");
+    if (!cv::imencode(".png", canvas, png)) {
+      return Status::Internal(path.string() + ": cannot encode the overlay PNG");
     }
   } catch (const cv::Exception& e) {
-    return Status::Unavailable(path.string() + ": cannot write the overlay PNG: " + e.what());
+    return Status::Internal(path.string() + ": cannot encode the overlay PNG: " + e.what());
   }
-  return Status::Ok();
+  return WriteFileAtomic(path, std::string(png.begin(), png.end()));
 }
 
 }  // namespace lineloc::core

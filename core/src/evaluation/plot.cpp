@@ -1,5 +1,6 @@
 // Evaluation plot with OpenCV drawing: top-down trajectory coloured by error, errors over time.
 #include "lineloc/core/evaluation/evaluation.h"
+#include "lineloc/core/io.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -30,6 +31,19 @@ double NiceStep(double span, int target) {
     if (m * magnitude >= raw) return m * magnitude;
   }
   return 10.0 * magnitude;
+}
+
+// Multiples of `step` in [lo, hi] (within `slack`), at most 64 of them; none when the values are
+// not finite or the step is too small to move them (a 1e300 coordinate: x + step == x).
+std::vector<double> Ticks(double lo, double hi, double step, double slack = 1e-9) {
+  std::vector<double> ticks;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !std::isfinite(step) || !(step > 0)) {
+    return ticks;
+  }
+  const double first = std::ceil(lo / step), last = std::floor((hi + slack) / step);
+  if (!std::isfinite(first) || !std::isfinite(last) || last - first > 64) return ticks;
+  for (double k = first; k <= last; k += 1.0) ticks.push_back(k * step);
+  return ticks;
 }
 
 const char* TickFormat(double step) {
@@ -70,7 +84,7 @@ struct Axes {
 
   void Draw(cv::Mat* image, const std::string& x_label, const std::string& y_label) const {
     const double sx = NiceStep(x1 - x0, 8), sy = NiceStep(y1 - y0, 6);
-    for (double x = std::ceil(x0 / sx) * sx; x <= x1 + 1e-9; x += sx) {
+    for (const double x : Ticks(x0, x1, sx)) {
       const cv::Point2f p = ToPixel(x, y0);
       cv::line(*image, {int(p.x), area.y}, {int(p.x), area.y + area.height}, kGrid, 1);
       cv::line(*image, {int(p.x), area.y + area.height}, {int(p.x), area.y + area.height + 5}, kInk,
@@ -78,7 +92,7 @@ struct Axes {
       PutCentered(image, Number(TickFormat(sx), std::abs(x) < 1e-12 ? 0.0 : x),
                   {int(p.x), area.y + area.height + 18}, 0.42);
     }
-    for (double y = std::ceil(y0 / sy) * sy; y <= y1 + 1e-9; y += sy) {
+    for (const double y : Ticks(y0, y1, sy)) {
       const cv::Point2f p = ToPixel(x0, y);
       cv::line(*image, {area.x, int(p.y)}, {area.x + area.width, int(p.y)}, kGrid, 1);
       cv::line(*image, {area.x - 5, int(p.y)}, {area.x, int(p.y)}, kInk, 1);
@@ -111,7 +125,7 @@ void DrawColourBar(cv::Mat* image, cv::Rect bar, double max_error) {
   }
   cv::rectangle(*image, bar, kInk, 1);
   const double step = NiceStep(max_error, 5);
-  for (double e = 0; e <= max_error + 1e-12; e += step) {
+  for (const double e : Ticks(0.0, max_error, step, 1e-12)) {
     const int y = bar.y + static_cast<int>((1.0 - e / max_error) * (bar.height - 1));
     cv::line(*image, {bar.x + bar.width, y}, {bar.x + bar.width + 4, y}, kInk, 1);
     cv::putText(*image, Number(TickFormat(step), e), {bar.x + bar.width + 7, y + 5}, kFont, 0.42,
@@ -197,14 +211,15 @@ Status WriteEvaluationPlot(const std::filesystem::path& png_path, const Evaluati
              r.ate_translation_m.rmse, "translation error (m)", cv::Scalar(180, 90, 20));
   DrawSeries(&image, {1000, 480, 570, 300}, r.times_s, r.rotation_errors_deg,
              r.ate_rotation_deg.rmse, "rotation error (deg)", cv::Scalar(40, 140, 40));
+  std::vector<unsigned char> png;
   try {
-    if (!cv::imwrite(png_path.string(), image)) {
-      return Status::Unavailable(png_path.string() + ": cannot write the PNG plot");
+    if (!cv::imencode(".png", image, png)) {
+      return Status::Internal(png_path.string() + ": cannot encode the PNG plot");
     }
   } catch (const cv::Exception& e) {
-    return Status::Unavailable(png_path.string() + ": cannot write the PNG plot: " + e.what());
+    return Status::Internal(png_path.string() + ": cannot encode the PNG plot: " + e.what());
   }
-  return Status::Ok();
+  return WriteFileAtomic(png_path, std::string(png.begin(), png.end()));
 }
 
 }  // namespace lineloc::core

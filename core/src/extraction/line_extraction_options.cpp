@@ -48,17 +48,19 @@ bool LineExtractionOptions::IsValid(std::string* error) const {
   if (!(voxel_size_m > 0)) return fail("voxel_size_m must be > 0");
   if (normal_cell_voxels < 1 || normal_cell_voxels > 8)
     return fail("normal_cell_voxels must be in [1, 8]");
-  if (min_normal_neighbours < 3) return fail("min_normal_neighbours must be >= 3");
+  if (min_normal_neighbours < 3 || min_normal_neighbours > 10000) {
+    return fail("min_normal_neighbours must be in [3, 10000]");
+  }
   if (!(max_normal_angle_deg > 0 && max_normal_angle_deg < 90))
     return fail("max_normal_angle_deg must be in (0, 90)");
   if (!(max_plane_distance_m > 0)) return fail("max_plane_distance_m must be > 0");
   if (!(max_seed_curvature > 0)) return fail("max_seed_curvature must be > 0");
   if (!(min_plane_area_m2 >= 0)) return fail("min_plane_area_m2 must be >= 0");
-  if (absorb_passes < 0) return fail("absorb_passes must be >= 0");
+  if (absorb_passes < 0 || absorb_passes > 100) return fail("absorb_passes must be in [0, 100]");
   if (!(coplanar_angle_deg >= 0 && coplanar_angle_deg < 90))
     return fail("coplanar_angle_deg must be in [0, 90)");
   if (!(contour_cell_m >= 0)) return fail("contour_cell_m must be >= 0");
-  if (closing_cells < 0) return fail("closing_cells must be >= 0");
+  if (closing_cells < 0 || closing_cells > 100) return fail("closing_cells must be in [0, 100]");
   if (!(split_tolerance_m >= 0)) return fail("split_tolerance_m must be >= 0");
   if (!(min_intersection_angle_deg > 0 && min_intersection_angle_deg <= 90))
     return fail("min_intersection_angle_deg must be in (0, 90]");
@@ -68,7 +70,7 @@ bool LineExtractionOptions::IsValid(std::string* error) const {
     return fail("merge_angle_deg must be in [0, 90)");
   if (!(merge_distance_m >= 0)) return fail("merge_distance_m must be >= 0");
   if (!(merge_gap_m >= 0)) return fail("merge_gap_m must be >= 0");
-  if (num_threads < 0) return fail("num_threads must be >= 0");
+  if (num_threads < 0 || num_threads > 256) return fail("num_threads must be in [0, 256]");
   if (!(max_plausible_extent_m > 0)) return fail("max_plausible_extent_m must be > 0");
   return true;
 }

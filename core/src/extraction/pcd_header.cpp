@@ -1,5 +1,9 @@
 #include "pcd_header.h"
 
+#include "lineloc/core/limits.h"
+
+#include "../text_parse.h"
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -66,12 +70,33 @@ Status CheckFields(const std::filesystem::path& path, int line_number, const Pcd
     return error("FIELDS, SIZE and TYPE must list the same number of entries");
   }
   if (!h.counts.empty() && h.counts.size() != n) return error("COUNT must list one per field");
+  for (size_t i = 0; i < n; ++i) {
+    const long long size = h.sizes[i], count = h.counts.empty() ? 1 : h.counts[i];
+    const std::string& type = h.types[i];
+    if (size != 1 && size != 2 && size != 4 && size != 8) {
+      return error("SIZE of field '" + h.fields[i] + "' is " + std::to_string(size) +
+                   "; expected 1, 2, 4 or 8");
+    }
+    if (type != "F" && type != "I" && type != "U") {
+      return error("TYPE of field '" + h.fields[i] + "' is '" + type + "'; expected F, I or U");
+    }
+    if (type == "F" && size != 4 && size != 8) return error("a TYPE F field has SIZE 4 or 8");
+    if (count < 1 || count > 4096) {
+      return error("COUNT of field '" + h.fields[i] + "' is " + std::to_string(count) +
+                   "; expected 1..4096");
+    }
+  }
   for (const char* name : {"x", "y", "z"}) {
     if (std::find(h.fields.begin(), h.fields.end(), name) == h.fields.end()) {
       return error(std::string("PCD has no field '") + name + "'; expected FIELDS with x y z");
     }
   }
   if (h.width < 0 || h.height < 0) return error("expected WIDTH and HEIGHT before DATA");
+  if (h.width > limits::kMaxCloudPoints || h.height > limits::kMaxCloudPoints ||
+      (h.height > 0 && h.width > limits::kMaxCloudPoints / h.height)) {
+    return error("WIDTH * HEIGHT is over the limit of " + std::to_string(limits::kMaxCloudPoints) +
+                 " points");
+  }
   if (h.points >= 0 && h.points != h.width * h.height) return error("POINTS != WIDTH * HEIGHT");
   if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed") {
     return error("DATA must be ascii, binary or binary_compressed, got '" + h.data + "'");
@@ -79,9 +104,67 @@ Status CheckFields(const std::filesystem::path& path, int line_number, const Pcd
   return Status::Ok();
 }
 
+// ascii rows: one per point, each with exactly `values` numbers (PCL would accept short or long
+// rows and shift the columns).
+Status CheckAsciiRows(const std::filesystem::path& path, std::istream& in, int first_line,
+                      long long points, long long values) {
+  std::string line;
+  bool too_long = false;
+  long long rows = 0;
+  int line_number = first_line;
+  while (GetBoundedLine(in, &line, limits::kMaxLineBytes, &too_long)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::vector<std::string_view> tokens = SplitFields(line);
+    if (tokens.empty()) continue;
+    if (static_cast<long long>(tokens.size()) != values) {
+      return Status::ParseError(path, line_number,
+                                "expected " + std::to_string(values) +
+                                    " values (one per FIELDS x "
+                                    "COUNT), got " +
+                                    std::to_string(tokens.size()));
+    }
+    if (++rows > points) break;
+  }
+  if (too_long) return Status::ParseError(path, line_number + 1, "data line too long");
+  if (rows != points) {
+    return Status::ParseError(path, line_number,
+                              "the header declares " + std::to_string(points) + " points but " +
+                                  (rows > points ? "more" : std::to_string(rows)) + " rows follow");
+  }
+  return Status::Ok();
+}
+
+// binary_compressed: `compressed_size uncompressed_size` (uint32 each) then the LZF data. The
+// uncompressed size must be what the header declares and LZF cannot expand more than ~132x, so
+// a tiny file cannot make PCL allocate gigabytes.
+Status CheckCompressed(const std::filesystem::path& path, std::istream& in, long long body_bytes,
+                       long long expected_bytes) {
+  unsigned char sizes[8] = {};
+  in.read(reinterpret_cast<char*>(sizes), 8);
+  if (in.gcount() != 8) return Status::ParseError(path, 0, "binary_compressed data is truncated");
+  auto u32 = [&](int at) {
+    return static_cast<long long>(sizes[at]) | static_cast<long long>(sizes[at + 1]) << 8 |
+           static_cast<long long>(sizes[at + 2]) << 16 |
+           static_cast<long long>(sizes[at + 3]) << 24;
+  };
+  const long long compressed = u32(0), uncompressed = u32(4);
+  if (compressed > body_bytes - 8 || uncompressed != expected_bytes ||
+      uncompressed > compressed * limits::kMaxLzfExpansion + 64) {
+    return Status::ParseError(path, 0,
+                              "binary_compressed sizes do not fit: " + std::to_string(compressed) +
+                                  " compressed / " + std::to_string(uncompressed) +
+                                  " uncompressed bytes for " + std::to_string(expected_bytes) +
+                                  " declared, " + std::to_string(body_bytes) +
+                                  " bytes in the file");
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status CheckPcdHeader(const std::filesystem::path& path) {
+  LINELOC_RETURN_IF_ERROR(limits::CheckRegularFile(path, UINTMAX_MAX));
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::NotFound(path.string() + ": cannot open");
   PcdHeader header;
@@ -96,13 +179,19 @@ Status CheckPcdHeader(const std::filesystem::path& path) {
     LINELOC_RETURN_IF_ERROR(ParseLine(path, line_number, line, &header));
   }
   LINELOC_RETURN_IF_ERROR(CheckFields(path, line_number, header));
+  long long point_bytes = 0, values = 0;
+  for (size_t i = 0; i < header.fields.size(); ++i) {
+    point_bytes += header.sizes[i] * (header.counts.empty() ? 1 : header.counts[i]);
+    values += header.counts.empty() ? 1 : header.counts[i];
+  }
+  const long long points = header.width * header.height;
+  const long long header_bytes = static_cast<long long>(in.tellg());
+  const long long file_bytes = static_cast<long long>(std::filesystem::file_size(path));
+  if (header.data == "ascii") return CheckAsciiRows(path, in, line_number, points, values);
+  if (header.data == "binary_compressed") {
+    return CheckCompressed(path, in, file_bytes - header_bytes, point_bytes * points);
+  }
   if (header.data == "binary") {
-    long long point_bytes = 0;
-    for (size_t i = 0; i < header.fields.size(); ++i) {
-      point_bytes += header.sizes[i] * (header.counts.empty() ? 1 : header.counts[i]);
-    }
-    const long long header_bytes = static_cast<long long>(in.tellg());
-    const long long file_bytes = static_cast<long long>(std::filesystem::file_size(path));
     const long long expected = header_bytes + point_bytes * header.width * header.height;
     if (file_bytes < expected) {
       return Status::ParseError(

@@ -1,5 +1,7 @@
 #include "ply_reader.h"
 
+#include "lineloc/core/limits.h"
+
 #include "text_parse.h"
 
 #include <algorithm>
@@ -16,6 +18,8 @@ namespace lineloc::core::internal {
 namespace {
 
 enum class PlyFormat { kAscii, kBinaryLittle, kBinaryBig };
+
+constexpr int kMaxHeaderLines = 1000;
 
 struct PlyProperty {
   std::string name;
@@ -85,8 +89,9 @@ Status ParseHeader(const std::filesystem::path& path, std::istream& in, PlyHeade
     return Status::ParseError(path, header->header_lines, what);
   };
   bool in_vertex = false, seen_vertex = false, seen_format = false;
-  while (std::getline(in, line)) {
-    ++header->header_lines;
+  bool too_long = false;
+  while (GetBoundedLine(in, &line, limits::kMaxLineBytes, &too_long)) {
+    if (++header->header_lines > kMaxHeaderLines) return error("the header is too long");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (header->header_lines == 1) {
       if (line != "ply") return error("not a PLY file: expected 'ply' on the first line");
@@ -110,10 +115,17 @@ Status ParseHeader(const std::filesystem::path& path, std::istream& in, PlyHeade
         return error("unknown PLY format '" + format + "'");
       seen_format = true;
     } else if (keyword == "element") {
-      std::string name;
+      std::string name, count_text, extra;
       long long count = -1;
-      words >> name >> count;
-      if (count < 0) return error("expected 'element NAME COUNT'");
+      words >> name >> count_text;
+      if (!ParseInt64(count_text, &count) || count < 0 || (words >> extra)) {
+        return error("expected 'element NAME COUNT' with COUNT a whole number >= 0, got '" +
+                     count_text + "'");
+      }
+      if (count > limits::kMaxCloudPoints) {
+        return error("element count " + count_text + " is over the limit of " +
+                     std::to_string(limits::kMaxCloudPoints));
+      }
       if (name == "vertex") {
         if (seen_vertex) return error("a second vertex element");
         header->vertex_count = static_cast<size_t>(count);
@@ -152,16 +164,17 @@ Status ReadAsciiVertices(const std::filesystem::path& path, std::istream& in,
   std::string line;
   int line_number = header.header_lines;
   const size_t fields = header.vertex_properties.size();
-  cloud->points.reserve(header.vertex_count);
+  bool too_long = false;
   while (cloud->points.size() < header.vertex_count) {
-    if (!std::getline(in, line)) {
+    if (!GetBoundedLine(in, &line, limits::kMaxLineBytes, &too_long)) {
+      if (too_long) return Status::ParseError(path, line_number + 1, "vertex line too long");
       return Status::ParseError(path, line_number,
                                 "the file ends after " + std::to_string(cloud->points.size()) +
                                     " of " + std::to_string(header.vertex_count) + " vertices");
     }
     ++line_number;
     const std::vector<std::string_view> tokens = SplitFields(line);
-    if (tokens.size() < fields) {
+    if (tokens.size() != fields) {
       return Status::ParseError(path, line_number,
                                 "expected " + std::to_string(fields) + " vertex values, got " +
                                     std::to_string(tokens.size()));
@@ -216,13 +229,38 @@ Status ReadBinaryVertices(const std::filesystem::path& path, std::istream& in,
   return Status::Ok();
 }
 
+// The header's vertex count against what the rest of the file can hold, before allocating: a
+// binary vertex takes its stride, an ascii one at least two bytes per value ("0 0 0\n").
+Status CheckVertexCount(const std::filesystem::path& path, std::istream& in,
+                        const PlyHeader& header) {
+  const long long header_bytes = static_cast<long long>(in.tellg());
+  std::error_code ec;
+  const long long body =
+      static_cast<long long>(std::filesystem::file_size(path, ec)) - std::max(0LL, header_bytes);
+  long long stride = 0;
+  for (const PlyProperty& p : header.vertex_properties) stride += p.size;
+  const bool binary = header.format != PlyFormat::kAscii;
+  const long long per_vertex =
+      binary ? stride : 2 * static_cast<long long>(header.vertex_properties.size());
+  if (ec || static_cast<long long>(header.vertex_count) > body / std::max(1LL, per_vertex)) {
+    return Status::ParseError(path, header.header_lines,
+                              "the header declares " + std::to_string(header.vertex_count) +
+                                  " vertices but the file holds " + std::to_string(body) +
+                                  " bytes after the header (at least " +
+                                  std::to_string(per_vertex) + " per vertex)");
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status ReadPly(const std::filesystem::path& path, PointCloud* cloud) {
+  LINELOC_RETURN_IF_ERROR(limits::CheckRegularFile(path, UINTMAX_MAX));
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::NotFound(path.string() + ": cannot open");
   PlyHeader header;
   LINELOC_RETURN_IF_ERROR(ParseHeader(path, in, &header));
+  LINELOC_RETURN_IF_ERROR(CheckVertexCount(path, in, header));
   if (header.format == PlyFormat::kAscii) return ReadAsciiVertices(path, in, header, cloud);
   return ReadBinaryVertices(path, in, header, cloud);
 }

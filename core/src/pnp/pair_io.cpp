@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 namespace lineloc::core {
 namespace {
@@ -25,7 +26,7 @@ Status ReadPairsText(const std::filesystem::path& path, PointPairSet* set) {
     pair.pixel = {v[3], v[4]};
     set->pairs.push_back(pair);
   }
-  return Status::Ok();
+  return reader.EndStatus();
 }
 
 bool ReadVector(const nlohmann::json& j, int n, double* out) {
@@ -51,6 +52,25 @@ bool ReadLine(const nlohmann::json& p, LinePair* pair) {
          ReadVector(p["map_line"][1], 3, pair->line_in_map.p2.data()) &&
          ReadVector(p["segment"][0], 2, pair->segment.p1.data()) &&
          ReadVector(p["segment"][1], 2, pair->segment.p2.data());
+}
+
+// "map_line_id": a map line's 0-based index, or -1 (also when absent) for unknown.
+bool ReadLineId(const nlohmann::json& pair, int* id) {
+  *id = -1;
+  if (!pair.contains("map_line_id")) return true;
+  const nlohmann::json& value = pair["map_line_id"];
+  if (!value.is_number_integer()) return false;
+  const long long v = value.get<long long>();
+  if (v < -1 || v > std::numeric_limits<int>::max()) return false;
+  *id = static_cast<int>(v);
+  return true;
+}
+
+Status BadLineId(const std::filesystem::path& path, const char* what, size_t i) {
+  return Status::ParseError(path, 0,
+                            std::string(what) + " " + std::to_string(i + 1) +
+                                ": map_line_id must be a map line's 0-based index (an integer), "
+                                "or -1 when unknown");
 }
 
 Status ParsePairsJsonUnchecked(const std::string& text, const std::filesystem::path& path,
@@ -80,7 +100,7 @@ Status ParsePairsJsonUnchecked(const std::string& text, const std::filesystem::p
                                     ": expected {\"map_point\": [x, y, z], \"pixel\": "
                                     "[u, v]} with finite numbers");
     }
-    pair.map_line_id = j["pairs"][i].value("map_line_id", -1);
+    if (!ReadLineId(j["pairs"][i], &pair.map_line_id)) return BadLineId(path, "pair", i);
     set->pairs.push_back(pair);
   }
   const nlohmann::json lines = j.value("line_pairs", nlohmann::json::array());
@@ -92,7 +112,7 @@ Status ParsePairsJsonUnchecked(const std::string& text, const std::filesystem::p
                                     ": expected {\"map_line\": [[x, y, z], [x, y, z]], "
                                     "\"segment\": [[u, v], [u, v]]} with finite numbers");
     }
-    pair.map_line_id = lines[i].value("map_line_id", -1);
+    if (!ReadLineId(lines[i], &pair.map_line_id)) return BadLineId(path, "line pair", i);
     set->line_pairs.push_back(pair);
   }
   return Status::Ok();
@@ -183,12 +203,29 @@ Status WritePointPairs(const std::filesystem::path& path, const PointPairSet& se
   return WriteFileAtomic(path, PointPairsToJson(set));
 }
 
+namespace {
+std::vector<int> PairLineIds(const PointPairSet& set) {
+  std::vector<int> ids;
+  for (const PointPair& p : set.pairs) ids.push_back(p.map_line_id);
+  for (const LinePair& p : set.line_pairs) ids.push_back(p.map_line_id);
+  return ids;
+}
+}  // namespace
+
 Status CheckPairsAgainstMap(const PointPairSet& set, const LineMap& map,
                             const std::filesystem::path& pairs_path, const PnpOptions& options) {
   if (!set.map_fingerprint.empty() && set.map_fingerprint != MapFingerprint(map)) {
     return Status::InvalidArgument(pairs_path.string() + ": the pairs were labelled on map '" +
                                    set.map_name + "' (content hash " + set.map_fingerprint +
                                    "), not on this map (content hash " + MapFingerprint(map) + ")");
+  }
+  for (const int id : PairLineIds(set)) {
+    if (id >= static_cast<long long>(map.size())) {
+      return Status::InvalidArgument(pairs_path.string() + ": a pair names map line " +
+                                     std::to_string(id) + " but the map has " +
+                                     std::to_string(map.size()) + " lines (ids 0.." +
+                                     std::to_string(map.size() - 1) + ")");
+    }
   }
   auto distance = [&map](const Eigen::Vector3d& p) {
     double best = std::numeric_limits<double>::infinity();

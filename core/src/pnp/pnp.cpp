@@ -40,7 +40,9 @@ void PnpOptions::VisitFields(FieldVisitor* v) {
 }
 
 bool PnpOptions::IsValid(std::string* error) const {
-  if (min_pairs < 3) return *error = "pnp.min_pairs must be >= 3", false;
+  if (min_pairs < 3 || min_pairs > 100000) {
+    return *error = "pnp.min_pairs must be in [3, 100000]", false;
+  }
   if (!(max_rms_px > 0)) return *error = "pnp.max_rms_px must be positive", false;
   if (!(max_map_distance_m > 0)) return *error = "pnp.max_map_distance_m must be positive", false;
   if (ransac_min_pairs < 5) return *error = "pnp.ransac_min_pairs must be >= 5", false;

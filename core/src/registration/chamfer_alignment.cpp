@@ -205,7 +205,9 @@ bool ChamferAlignmentOptions::IsValid(std::string* error) const {
   if (!(search_truncation_px > 0) || !(search_sample_spacing_px >= 1)) {
     return fail("chamfer: search_truncation_px > 0, search_sample_spacing_px >= 1");
   }
-  if (iterations_per_stage < 1) return fail("chamfer.iterations_per_stage must be >= 1");
+  if (iterations_per_stage < 1 || iterations_per_stage > 1000) {
+    return fail("chamfer.iterations_per_stage must be in [1, 1000]");
+  }
   if (!(near_plane_m > 0)) return fail("chamfer.near_plane_m must be > 0");
   return true;
 }

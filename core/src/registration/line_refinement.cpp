@@ -58,10 +58,10 @@ void LineRefinementOptions::VisitFields(FieldVisitor* v) {
 }
 
 bool LineRefinementOptions::IsValid(std::string* error) const {
-  if (rounds < 1 || !(gate_shrink > 0 && gate_shrink <= 1) || min_pairs < 3) {
+  if (rounds < 1 || rounds > 100 || !(gate_shrink > 0 && gate_shrink <= 1) || min_pairs < 3) {
     if (error)
       *error =
-          "registration: refine_rounds >= 1, refine_gate_shrink in (0, 1], "
+          "registration: refine_rounds in [1, 100], refine_gate_shrink in (0, 1], "
           "refine_min_pairs >= 3";
     return false;
   }

@@ -60,9 +60,11 @@ Status WriteFrames(const fs::path& dir, const std::vector<SimulatedFrame>& frame
 
 }  // namespace
 
-Status WriteSimulation(const fs::path& dir, const Simulation& simulation,
-                       const SimulationOptions& options, const SimulationSources& sources,
-                       const Rigid3d& map_from_gt_world) {
+namespace {
+
+Status WriteSimulationFiles(const fs::path& dir, const Simulation& simulation,
+                            const SimulationOptions& options, const SimulationSources& sources,
+                            const Rigid3d& map_from_gt_world) {
   std::error_code ec;
   for (const fs::path& sub : {dir, dir / "lines", dir / "lines_truth"}) {
     fs::create_directories(sub, ec);
@@ -87,6 +89,18 @@ Status WriteSimulation(const fs::path& dir, const Simulation& simulation,
       DumpSections({MakeSection("simulation", "Noise models and seed.", &copy)});
   yaml += options_yaml.substr(options_yaml.find('\n') + 1) + StatisticsYaml(simulation.statistics);
   return WriteFileAtomic(dir / "simulation.yaml", yaml);
+}
+
+}  // namespace
+
+// Built in a temporary folder and renamed into place: a killed run never leaves a mix of two
+// seeds in `dir` (which track would accept).
+Status WriteSimulation(const fs::path& dir, const Simulation& simulation,
+                       const SimulationOptions& options, const SimulationSources& sources,
+                       const Rigid3d& map_from_gt_world) {
+  return WriteFolderAtomic(dir, [&](const fs::path& tmp) {
+    return WriteSimulationFiles(tmp, simulation, options, sources, map_from_gt_world);
+  });
 }
 
 }  // namespace lineloc::core

@@ -200,7 +200,7 @@ bool MatcherOptions::IsValid(std::string* error) const {
   if (!(min_overlap_ratio >= 0 && min_overlap_ratio <= 1)) {
     return fail("min_overlap_ratio must be in [0, 1]");
   }
-  if (max_pairs < 1) return fail("max_pairs must be >= 1");
+  if (max_pairs < 1 || max_pairs > 100000) return fail("max_pairs must be in [1, 100000]");
   if (!(min_line_length_px >= 0)) return fail("min_line_length_px must be >= 0");
   return true;
 }

@@ -177,8 +177,10 @@ bool PoseOptimizerOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!(huber_px > 0)) return fail("huber_px must be positive");
-  if (max_iterations < 1) return fail("max_iterations must be >= 1");
-  if (num_threads < 1) return fail("num_threads must be >= 1");
+  if (max_iterations < 1 || max_iterations > 1000) {
+    return fail("max_iterations must be in [1, 1000]");
+  }
+  if (num_threads < 1 || num_threads > 256) return fail("num_threads must be in [1, 256]");
   if (!(step_tolerance >= 0) || !(function_tolerance >= 0)) {
     return fail("tolerances must be >= 0");
   }

@@ -44,12 +44,14 @@ bool TrackerOptions::IsValid(std::string* error) const {
     if (error) *error = std::string("tracker: ") + what;
     return false;
   };
-  if (window_size < 0) return fail("window_size must be >= 0");
-  if (refinement_iterations < 1) return fail("refinement_iterations must be >= 1");
+  if (window_size < 0 || window_size > 1000) return fail("window_size must be in [0, 1000]");
+  if (refinement_iterations < 1 || refinement_iterations > 100) {
+    return fail("refinement_iterations must be in [1, 100]");
+  }
   if (!(refinement_shrink > 0 && refinement_shrink <= 1)) {
     return fail("refinement_shrink must be in (0, 1]");
   }
-  if (min_pairs < 1) return fail("min_pairs must be >= 1");
+  if (min_pairs < 1 || min_pairs > 100000) return fail("min_pairs must be in [1, 100000]");
   if (!(max_jump_m > 0) || !(max_jump_deg > 0)) return fail("max_jump_m, max_jump_deg must be > 0");
   return visibility.IsValid(error) && matcher.IsValid(error) && optimizer.IsValid(error);
 }

@@ -73,9 +73,12 @@ bool VisibilityOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!(near_plane_m > 0)) return fail("near_plane_m must be positive");
-  if (!(image_margin_px >= 0)) return fail("image_margin_px must be >= 0");
+  if (!(image_margin_px >= 0 && image_margin_px <= 10000)) {
+    return fail("image_margin_px must be in [0, 10000]");
+  }
   if (!(min_projected_length_px >= 0)) return fail("min_projected_length_px must be >= 0");
-  if (!(fixed_step > 0 && fixed_step <= 1)) return fail("fixed_step must be in (0, 1]");
+  // The stepped clipping walks 1 / fixed_step points per segment end.
+  if (!(fixed_step >= 1e-3 && fixed_step <= 1)) return fail("fixed_step must be in [0.001, 1]");
   return true;
 }
 

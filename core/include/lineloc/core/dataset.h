@@ -42,6 +42,9 @@ struct Dataset {
 
 struct DatasetLoadOptions {
   bool check_images_exist = true;  // every image named in data.csv must exist
+  // File names in data.csv / frames.csv must stay inside the dataset (no absolute paths, no
+  // `..` leaving it) unless this is set: a dataset does not make lineloc read elsewhere.
+  bool allow_paths_outside = false;
 
   void VisitFields(class FieldVisitor* v);
 };

@@ -6,6 +6,7 @@
 #include "lineloc/core/trajectory.h"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,11 @@ Status ReadTrajectory(const std::filesystem::path& path, Trajectory* trajectory)
 
 // Atomic text write: `path.tmp` then rename.
 Status WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
+// A multi-file output: `write` fills a fresh `dir.partial.<pid>`; only when it succeeds is that
+// folder renamed to `dir` (an old `dir` is moved aside first and removed after), so `dir` is
+// always one complete run, never a mix of two. On failure the partial folder is removed.
+Status WriteFolderAtomic(const std::filesystem::path& dir,
+                         const std::function<Status(const std::filesystem::path& tmp)>& write);
 Status ReadFileToString(const std::filesystem::path& path, std::string* content);
 
 }  // namespace lineloc::core

@@ -116,6 +116,14 @@ class ConfigFile {
   const std::filesystem::path& path() const { return path_; }
   // Fills the section's fields from the file; unknown keys in that section are errors.
   Status Apply(const ConfigSection& section) const;
+  // Fills only `key` of the section (when the file sets it).
+  Status ApplyKey(const ConfigSection& section, const std::string& key) const;
+  // Every `section.key` the file sets, in file order, with its 1-based line.
+  struct KeyLine {
+    std::string section, key;
+    int line = 0;
+  };
+  std::vector<KeyLine> Keys() const;
   // Errors for any top-level section of the file that is not among `known`.
   Status CheckSections(const std::vector<ConfigSection>& known) const;
 

@@ -20,7 +20,8 @@ class [[nodiscard]] Status {
     kParseError,
     kOutOfRange,
     kUnavailable,
-    kInternal
+    kInternal,
+    kIoError,  // a write failed (disk full, permissions): not the user's input
   };
 
   Status() = default;
@@ -40,6 +41,7 @@ class [[nodiscard]] Status {
   static Status Internal(std::string message) {
     return Status(Code::kInternal, std::move(message));
   }
+  static Status IoError(std::string message) { return Status(Code::kIoError, std::move(message)); }
   // "file:line: expectation" - the form every reader reports a bad line in. line <= 0 omits it.
   static Status ParseError(const std::filesystem::path& file, int line, const std::string& what);
 

@@ -20,7 +20,11 @@ struct Image {
   }
 };
 
+// The PNG file bytes of an image (stb_image_write); false with a message. The app writes them
+// with core::WriteFileAtomic (app/include/lineloc/app/png_output.h), never in place.
+[[nodiscard]] bool EncodePng(const Image& image, std::string* bytes, std::string* error);
 // Image files through stb_image_write / stb_image; false with a message naming the file.
+// WritePng writes in place: for tests and their diff images only.
 [[nodiscard]] bool WritePng(const std::filesystem::path& path, const Image& image,
                             std::string* error);
 // Reads PNG, JPEG, BMP, PGM... (stb_image), keeping the file's channels.
