@@ -22,11 +22,15 @@ std::vector<ConfigSection> LinelocConfig::Sections() {
 Status LinelocConfig::Load(const std::filesystem::path& path) {
   ConfigFile file;
   LINELOC_RETURN_IF_ERROR(file.Load(path));
-  const LinelocConfig before = *this;
-  const std::vector<ConfigSection> sections = Sections();
+  const LinelocConfig before = *this;  // a failed load leaves *this as it was
+  LinelocConfig loaded = before;
+  const std::vector<ConfigSection> sections = loaded.Sections();
   LINELOC_RETURN_IF_ERROR(file.CheckSections(sections));
   for (const ConfigSection& section : sections) LINELOC_RETURN_IF_ERROR(file.Apply(section));
-  if (Validate().ok()) return Status::Ok();
+  if (loaded.Validate().ok()) {
+    *this = loaded;
+    return Status::Ok();
+  }
   // A value out of range: replay the file's keys one at a time on the previous values; the key
   // after which the options stop being valid is the one named, with its line.
   LinelocConfig replay = before;
@@ -38,7 +42,7 @@ Status LinelocConfig::Load(const std::filesystem::path& path) {
     const Status status = replay.Validate();
     if (!status.ok()) return Status::ParseError(path, key.line, status.message());
   }
-  return Validate().WithContext(path.string() + ": ");
+  return loaded.Validate().WithContext(path.string() + ": ");
 }
 
 Status LinelocConfig::Validate() const {

@@ -193,7 +193,8 @@ TEST(Dataset, ReadsTheMicroEuroc) {
 TEST(Dataset, MissingImagesAndNonMonotonicStampsAreReported) {
   const auto dir = TempDir("dataset_bad");
   WriteFile(dir, "mav0/cam0/sensor.yaml",
-            "resolution: [752, 480]\nintrinsics: [458, 457, 367, 248]\n");
+            "resolution: [752, 480]\nintrinsics: [458, 457, 367, 248]\n"
+            "T_BS: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\n");
   WriteFile(dir, "mav0/cam0/data/100.png", "x");
   WriteFile(dir, "mav0/cam0/data.csv", "#timestamp [ns],filename\n100,100.png\n200,200.png\n");
   Dataset d;

@@ -42,7 +42,7 @@ TEST(ReliabilityPly, HugeOrMalformedVertexCountsAreErrorsNotAllocations) {
   EXPECT_ERROR_WITH(
       ReadPointCloud(WriteFile(dir, "a.ply", PlyHeader("4000000000", "binary_little_endian")),
                      &cloud),
-      "declares 4000000000 vertices");
+      "element count 4000000000 is over the limit");
   EXPECT_ERROR_WITH(
       ReadPointCloud(WriteFile(dir, "b.ply", PlyHeader("99999999999999999999999")), &cloud),
       "a whole number");
