@@ -5,6 +5,7 @@
 #include "lineloc/app/gui/gui_app.h"
 #include "lineloc/app/synth_sequence.h"
 #include "lineloc/app/track_inputs.h"
+#include "lineloc/core/limits.h"
 
 #include "assets_dir.h"
 #include <CLI/CLI.hpp>
@@ -45,9 +46,10 @@ int RunGuiCommand(GuiArgs args) {
     return ReportError("--backend '" + args.backend + "': expected one of " +
                        core::AllowedNames(gui::kGuiBackendNames, ", "));
   }
-  if (!args.size.empty() &&
-      std::sscanf(args.size.c_str(), "%dx%d", &args.gui.width, &args.gui.height) != 2) {
-    return ReportError("--size: expected WIDTHxHEIGHT, got '" + args.size + "'");
+  if (!args.size.empty()) {
+    const core::Status status =
+        core::limits::ParseImageSize(args.size, 1, 8192, &args.gui.width, &args.gui.height);
+    if (!status.ok()) return ReportError("--size " + status.message());
   }
   if (args.gui.width < 320 || args.gui.height < 240) {
     return ReportError("--size: at least 320x240");
@@ -60,7 +62,7 @@ int RunGuiCommand(GuiArgs args) {
   }
   TrackInputs inputs;
   const core::Status status = LoadTrackInputs(args.track, &inputs);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   return gui::RunGui(std::move(inputs), args.gui);
 }
 

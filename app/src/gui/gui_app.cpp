@@ -1,5 +1,6 @@
 #include "lineloc/app/gui/gui_app.h"
 
+#include "lineloc/app/png_output.h"
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/core/projection.h"
 
@@ -246,9 +247,9 @@ void GuiApp::Frame(const render::ScriptedInput* scripted) {
 }
 
 bool GuiApp::WriteScreenshot(const std::string& path) {
-  std::string error;
-  if (!render::WritePng(path, ui_target_->ReadColor(), &error)) {
-    std::fprintf(stderr, "lineloc: error: %s\n", error.c_str());
+  const core::Status status = WritePngAtomic(path, ui_target_->ReadColor());
+  if (!status.ok()) {
+    std::fprintf(stderr, "lineloc: error: %s\n", status.message().c_str());
     return false;
   }
   std::printf("wrote %s (%dx%d, GUI at frame %d)\n", path.c_str(), ui_target_->width(),
