@@ -116,7 +116,7 @@ int RunPnp(PnpArgs args) {
     if (map.empty()) return ReportError("--lines needs --map (the lines verify the map's pose)");
     std::vector<core::Segment2d> lines;
     status = core::ReadLines2d(args.lines, &lines);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     const core::PoseVerification v =
         core::VerifyPoseWithLines(map, calibration.camera, lines, cam_from_map, args.options);
     std::printf("%s\n", v.BriefReport().c_str());
@@ -128,7 +128,7 @@ int RunPnp(PnpArgs args) {
   }
   if (!args.json.empty()) {
     status = core::WriteFileAtomic(args.json, json.dump(2) + "\n");
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     std::printf("wrote %s\n", args.json.c_str());
   }
   if (!args.out.empty()) {

@@ -4,6 +4,7 @@
 #include "lineloc/app/dataset_bag.h"
 #include "lineloc/app/option_flags.h"
 #include "lineloc/app/synth_sequence.h"
+#include "lineloc/core/output.h"
 
 #include "assets_dir.h"
 #include <CLI/CLI.hpp>
@@ -27,7 +28,7 @@ struct SynthArgs {
 int RunSample() {
   RenderedSample sample;
   const core::Status status = EnsureRenderedSample(AssetsDir() / "sample" / "synth.yaml", &sample);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   if (sample.generated) std::fprintf(stderr, "rendered the sample in %.1f s\n", sample.seconds);
   std::printf("%s\n", sample.dataset.string().c_str());
   return kExitOk;
@@ -39,9 +40,12 @@ int RunSynth(const SynthArgs& args) {
   std::string error;
   if (!args.options.IsValid(&error)) return ReportError("lineloc synth: " + error);
   SynthSummary summary;
-  if (const core::Status s = WriteSynthSequence(args.out, args.options, &summary); !s.ok()) {
-    return ReportError(s);
-  }
+  // Built beside --out and renamed into place (an earlier synth output is replaced whole).
+  const core::Status written =
+      core::ReplaceFolder(args.out, "synth.yaml", [&](const std::filesystem::path& tmp) {
+        return WriteSynthSequence(tmp, args.options, &summary);
+      });
+  if (!written.ok()) return ReportError(written);
   std::printf("wrote %s: scene %s, seed %d, %d frames (752x480, %.0f Hz), path %.1f m\n",
               args.out.c_str(), args.options.scene.c_str(), args.options.seed, summary.frames,
               args.options.rate_hz, summary.path_length_m);

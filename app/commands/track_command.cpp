@@ -4,6 +4,7 @@
 #include "lineloc/app/sequence_runner.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/io.h"
+#include "lineloc/core/output.h"
 #include "lineloc/core/projection.h"
 #include "lineloc/core/tracking/tracker.h"
 
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -42,97 +44,133 @@ std::string CsvField(const std::string& text) {
   return quoted + "\"";
 }
 
-core::Status WriteStats(const TrackInputs& inputs, const std::string& path,
-                        const std::vector<SequenceStep>& frames) {
-  std::string csv =
-      "frame,timestamp_ns,pairs_before_refinement,pairs_after_refinement,window_frames,"
-      "window_pairs,cost_px2,min_hessian_eigenvalue,jump_m,jump_deg,fallback,fallback_detail,"
-      "confidence,match_ratio,inlier_ratio,residual_rms_px,recovery,time_ms\n";
+constexpr const char* kStatsHeader =
+    "frame,timestamp_ns,pairs_before_refinement,pairs_after_refinement,window_frames,"
+    "window_pairs,cost_px2,min_hessian_eigenvalue,jump_m,jump_deg,fallback,fallback_detail,"
+    "confidence,match_ratio,inlier_ratio,residual_rms_px,recovery,time_ms\n";
+
+// One --stats row (columns: kStatsHeader).
+std::string StatsRow(const TrackInputs& inputs, const SequenceStep& f) {
+  const core::FrameTrace& trace = f.result.trace;
+  const core::DatasetFrame& frame = inputs.frames[f.k];
+  const int window_pairs = trace.rounds.empty() ? 0 : trace.rounds.back().window_pairs;
+  const core::RecoveryAttempt& recovery = trace.recovery;
   char row[512];
-  for (const SequenceStep& f : frames) {
-    const core::FrameTrace& trace = f.result.trace;
-    const core::DatasetFrame& frame = inputs.frames[f.k];
-    const int window_pairs = trace.rounds.empty() ? 0 : trace.rounds.back().window_pairs;
-    const core::RecoveryAttempt& recovery = trace.recovery;
-    std::snprintf(row, sizeof(row),
-                  "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%s,%s,%s,%.3f,%.3f,%.3f,%s,%.3f\n",
-                  frame.index, static_cast<long long>(frame.timestamp_ns),
-                  trace.pairs_before_refinement, trace.pairs_after_refinement, trace.window_frames,
-                  window_pairs, trace.final_cost, trace.degeneracy.min_eigenvalue, trace.jump_m,
-                  trace.jump_deg, core::FallbackName(f.result.fallback),
-                  CsvField(f.result.fallback_detail).c_str(),
-                  core::ConfidenceName(trace.confidence), trace.evidence.match_ratio,
-                  trace.evidence.inlier_ratio, trace.evidence.residual_rms_px,
-                  !recovery.attempted ? "none"
-                  : recovery.accepted ? "accepted"
-                                      : "refused",
-                  f.track_ms);
-    csv += row;
-  }
-  return core::WriteFileAtomic(path, csv);
+  std::snprintf(
+      row, sizeof(row), "%d,%lld,%d,%d,%d,%d,%.6g,%.6g,%.6f,%.5f,%s,%s,%s,%.3f,%.3f,%.3f,%s,%.3f\n",
+      frame.index, static_cast<long long>(frame.timestamp_ns), trace.pairs_before_refinement,
+      trace.pairs_after_refinement, trace.window_frames, window_pairs, trace.final_cost,
+      trace.degeneracy.min_eigenvalue, trace.jump_m, trace.jump_deg,
+      core::FallbackName(f.result.fallback), CsvField(f.result.fallback_detail).c_str(),
+      core::ConfidenceName(trace.confidence), trace.evidence.match_ratio,
+      trace.evidence.inlier_ratio, trace.evidence.residual_rms_px,
+      !recovery.attempted ? "none"
+      : recovery.accepted ? "accepted"
+                          : "refused",
+      f.track_ms);
+  return row;
 }
 
-// Tracks every frame; the first one starts from the initial pose.
-core::Status TrackFrames(const TrackInputs& inputs, std::vector<SequenceStep>* steps) {
-  SequenceRunner runner(inputs);
-  ProgressBar progress(runner.frame_count());
-  int fallbacks = 0;
-  while (runner.next() < runner.frame_count()) {
-    SequenceStep& step = steps->emplace_back();
-    LINELOC_RETURN_IF_ERROR(runner.Next(&step));
-    if (!step.registration_report.empty()) {
-      std::fprintf(stderr, "first frame registered: %s\n", step.registration_report.c_str());
-    }
-    fallbacks += step.result.is_fallback();
-    progress.Update(runner.next(), fallbacks);
-  }
-  return core::Status::Ok();
-}
-
-// Translation RMSE against the ground truth in the map frame, no alignment; -1 without one.
-double TranslationRmse(const TrackInputs& inputs, const std::vector<SequenceStep>& stats, int* n) {
-  *n = 0;
-  if (!inputs.groundtruth_in_map) return -1.0;
-  double sum = 0.0;
-  for (size_t k = 0; k < stats.size(); ++k) {
-    const auto truth = core::GroundTruthAt(*inputs.groundtruth_in_map, inputs.frames[k].time_s);
-    if (!truth) continue;
-    sum += (stats[k].result.map_from_body.translation - truth->translation).squaredNorm();
-    ++*n;
-  }
-  return *n > 0 ? std::sqrt(sum / *n) : -1.0;
-}
-
-// The numbers of a run: printed, and written by --json (field names: docs/json.md).
+// The numbers of a run, added up frame by frame (nothing per frame is kept): printed, and
+// written by --json (field names: docs/json.md).
 struct TrackSummary {
   int frames = 0, fallbacks = 0, fallbacks_too_few = 0, fallbacks_jump = 0, fallbacks_failed = 0;
   int weak = 0, lost = 0, recovery_attempts = 0, recoveries = 0;  // confidence, recovery
   bool ends_lost = false;
-  double ms_per_frame = 0.0;
-  double rmse_m = -1.0;  // -1: no ground truth
+  double total_ms = 0.0;
+  double squared_error_sum = 0.0;  // translation vs ground truth, map frame, unaligned
   int rmse_frames = 0;
+
+  void Add(const TrackInputs& inputs, const SequenceStep& f) {
+    ++frames;
+    total_ms += f.track_ms;
+    fallbacks += f.result.is_fallback();
+    fallbacks_too_few += f.result.fallback == core::Fallback::kTooFewPairs;
+    fallbacks_jump += f.result.fallback == core::Fallback::kJumpGuard;
+    fallbacks_failed += f.result.fallback == core::Fallback::kSolverFailed;
+    weak += f.result.trace.confidence == core::Confidence::kWeak;
+    lost += f.result.trace.confidence == core::Confidence::kLost;
+    recovery_attempts += f.result.trace.recovery.attempted;
+    recoveries += f.result.trace.recovery.accepted;
+    ends_lost = f.result.trace.confidence == core::Confidence::kLost;
+    if (!inputs.groundtruth_in_map) return;
+    const auto truth = core::GroundTruthAt(*inputs.groundtruth_in_map, inputs.frames[f.k].time_s);
+    if (!truth) return;
+    squared_error_sum += (f.result.map_from_body.translation - truth->translation).squaredNorm();
+    ++rmse_frames;
+  }
+  double ms_per_frame() const { return frames > 0 ? total_ms / frames : 0.0; }
+  // Translation RMSE against the ground truth; -1 without one.
+  double rmse_m() const {
+    return rmse_frames > 0 ? std::sqrt(squared_error_sum / rmse_frames) : -1;
+  }
 };
 
-TrackSummary Summarise(const TrackInputs& inputs, const std::vector<SequenceStep>& stats) {
-  TrackSummary summary;
-  summary.frames = static_cast<int>(stats.size());
-  double total_ms = 0.0;
-  for (const SequenceStep& f : stats) {
-    total_ms += f.track_ms;
-    summary.fallbacks += f.result.is_fallback();
-    summary.fallbacks_too_few += f.result.fallback == core::Fallback::kTooFewPairs;
-    summary.fallbacks_jump += f.result.fallback == core::Fallback::kJumpGuard;
-    summary.fallbacks_failed += f.result.fallback == core::Fallback::kSolverFailed;
-    summary.weak += f.result.trace.confidence == core::Confidence::kWeak;
-    summary.lost += f.result.trace.confidence == core::Confidence::kLost;
-    summary.recovery_attempts += f.result.trace.recovery.attempted;
-    summary.recoveries += f.result.trace.recovery.accepted;
+// --out and --stats, written while the run goes (core::StreamingFile): a row per frame, so a
+// killed run leaves `X.partial` with every frame tracked so far; renamed to X at the end.
+class TrackOutputs {
+ public:
+  core::Status Open(const TrackArgs& args) {
+    if (!args.out.empty()) {
+      if (!core::ParseTrajectoryFormat(args.format, &format_)) {
+        return core::Status::InvalidArgument("--format '" + args.format +
+                                             "': expected tum, euroc or kitti");
+      }
+      core::Trajectory frames;
+      frames.target_frame = "map";
+      frames.source_frame = "body";
+      LINELOC_RETURN_IF_ERROR(trajectory_.Open(args.out));
+      LINELOC_RETURN_IF_ERROR(trajectory_.Append(core::TrajectoryHeader(frames, format_)));
+    }
+    if (!args.stats.empty()) {
+      LINELOC_RETURN_IF_ERROR(stats_.Open(args.stats));
+      LINELOC_RETURN_IF_ERROR(stats_.Append(kStatsHeader));
+    }
+    return core::Status::Ok();
   }
-  summary.ends_lost =
-      !stats.empty() && stats.back().result.trace.confidence == core::Confidence::kLost;
-  summary.ms_per_frame = stats.empty() ? 0.0 : total_ms / stats.size();
-  summary.rmse_m = TranslationRmse(inputs, stats, &summary.rmse_frames);
-  return summary;
+  core::Status Add(const TrackInputs& inputs, const SequenceStep& step) {
+    if (trajectory_.is_open()) {
+      const core::StampedPose pose{inputs.frames[step.k].time_s, step.result.map_from_body};
+      LINELOC_RETURN_IF_ERROR(trajectory_.Append(core::TrajectoryRow(pose, format_)));
+    }
+    if (stats_.is_open()) LINELOC_RETURN_IF_ERROR(stats_.Append(StatsRow(inputs, step)));
+    return core::Status::Ok();
+  }
+  core::Status Finish() {
+    if (trajectory_.is_open()) LINELOC_RETURN_IF_ERROR(trajectory_.Finish());
+    if (stats_.is_open()) LINELOC_RETURN_IF_ERROR(stats_.Finish());
+    return core::Status::Ok();
+  }
+  // " the frames tracked so far are in X.partial, Y.partial" while files are open.
+  std::string PartialNote() const {
+    std::string files;
+    for (const core::StreamingFile* f : {&trajectory_, &stats_}) {
+      if (f->is_open()) files += (files.empty() ? "" : ", ") + f->partial_path().string();
+    }
+    return files.empty() ? "" : " the frames tracked so far are in " + files;
+  }
+
+ private:
+  core::TrajectoryFormat format_ = core::TrajectoryFormat::kTum;
+  core::StreamingFile trajectory_, stats_;
+};
+
+// Tracks every frame (the first one starts from the initial pose), one SequenceStep at a time:
+// each frame's rows are written and added to the summary, then the step is reused.
+core::Status TrackFrames(const TrackInputs& inputs, TrackOutputs* outputs, TrackSummary* summary) {
+  SequenceRunner runner(inputs);
+  ProgressBar progress(runner.frame_count());
+  SequenceStep step;
+  while (runner.next() < runner.frame_count()) {
+    LINELOC_RETURN_IF_ERROR(runner.Next(&step));
+    if (!step.registration_report.empty()) {
+      std::fprintf(stderr, "first frame registered: %s\n", step.registration_report.c_str());
+    }
+    summary->Add(inputs, step);
+    LINELOC_RETURN_IF_ERROR(outputs->Add(inputs, step));
+    progress.Update(runner.next(), summary->fallbacks);
+  }
+  return core::Status::Ok();
 }
 
 void PrintSummary(const TrackInputs& inputs, const TrackSummary& summary) {
@@ -141,15 +179,15 @@ void PrintSummary(const TrackInputs& inputs, const TrackSummary& summary) {
               inputs.prior ? inputs.prior_source.c_str() : "none, constant velocity");
   std::printf(
       "  %.2f ms per frame; fallbacks %d (too few pairs %d, jump guard %d, solver failed %d)\n",
-      summary.ms_per_frame, summary.fallbacks, summary.fallbacks_too_few, summary.fallbacks_jump,
+      summary.ms_per_frame(), summary.fallbacks, summary.fallbacks_too_few, summary.fallbacks_jump,
       summary.fallbacks_failed);
   std::printf("  confidence: %d tracked, %d weak, %d lost; recoveries %d of %d attempts%s\n",
               summary.frames - summary.weak - summary.lost, summary.weak, summary.lost,
               summary.recoveries, summary.recovery_attempts,
               summary.ends_lost ? "; the run ENDS LOST" : "");
-  if (summary.rmse_m >= 0) {
+  if (summary.rmse_m() >= 0) {
     std::printf("  translation RMSE vs ground truth (map frame, unaligned, %d frames): %.4f m\n",
-                summary.rmse_frames, summary.rmse_m);
+                summary.rmse_frames, summary.rmse_m());
   }
 }
 
@@ -160,7 +198,7 @@ core::Status WriteSummaryJson(const std::string& path, const TrackInputs& inputs
       {"solver", core::SolverModeName(inputs.options.solver)},
       {"start", inputs.init_description},
       {"prior", inputs.prior ? nlohmann::ordered_json(inputs.prior_source) : nullptr},
-      {"ms_per_frame", summary.ms_per_frame},
+      {"ms_per_frame", summary.ms_per_frame()},
       {"fallbacks", summary.fallbacks},
       {"fallbacks_too_few_pairs", summary.fallbacks_too_few},
       {"fallbacks_jump_guard", summary.fallbacks_jump},
@@ -171,39 +209,29 @@ core::Status WriteSummaryJson(const std::string& path, const TrackInputs& inputs
       {"recovery_attempts", summary.recovery_attempts},
       {"recoveries", summary.recoveries},
       {"translation_rmse_m",
-       summary.rmse_m >= 0 ? nlohmann::ordered_json(summary.rmse_m) : nullptr},
+       summary.rmse_m() >= 0 ? nlohmann::ordered_json(summary.rmse_m()) : nullptr},
       {"rmse_frames", summary.rmse_frames}};
   return core::WriteFileAtomic(path, json.dump(2) + "\n");
-}
-
-core::Status WriteTrajectoryOut(const TrackArgs& args, const TrackInputs& inputs,
-                                const std::vector<SequenceStep>& stats) {
-  core::TrajectoryFormat format;
-  if (!core::ParseTrajectoryFormat(args.format, &format)) {
-    return core::Status::InvalidArgument("--format '" + args.format +
-                                         "': expected tum, euroc or kitti");
-  }
-  core::Trajectory trajectory;
-  trajectory.target_frame = "map";
-  trajectory.source_frame = "body";
-  for (size_t k = 0; k < stats.size(); ++k) {
-    trajectory.poses.push_back({inputs.frames[k].time_s, stats[k].result.map_from_body});
-  }
-  return core::WriteTrajectory(args.out, trajectory, format);
 }
 
 int RunTrack(const TrackArgs& args) {
   TrackInputs inputs;
   core::Status status = LoadTrackInputs(args, &inputs);
   if (!status.ok()) return ReportError(status);
-  std::vector<SequenceStep> stats;
-  status = TrackFrames(inputs, &stats);
+  TrackOutputs outputs;
+  TrackSummary summary;
+  status = outputs.Open(args);
+  if (status.ok()) status = TrackFrames(inputs, &outputs, &summary);
+  if (!status.ok()) {
+    const int code = ReportError(status);
+    if (!outputs.PartialNote().empty())
+      std::fprintf(stderr, "lineloc:%s\n", outputs.PartialNote().c_str());
+    return code;
+  }
+  status = outputs.Finish();
   if (!status.ok()) return ReportError(status);
-  const TrackSummary summary = Summarise(inputs, stats);
   PrintSummary(inputs, summary);
   if (!args.out.empty()) {
-    status = WriteTrajectoryOut(args, inputs, stats);
-    if (!status.ok()) return ReportError(status);
     std::printf("wrote %s (body in map, %s)\n", args.out.c_str(), args.format.c_str());
   }
   if (!args.json.empty()) {
@@ -211,11 +239,7 @@ int RunTrack(const TrackArgs& args) {
     if (!status.ok()) return ReportError(status);
     std::printf("wrote %s\n", args.json.c_str());
   }
-  if (!args.stats.empty()) {
-    status = WriteStats(inputs, args.stats, stats);
-    if (!status.ok()) return ReportError(status);
-    std::printf("wrote %s\n", args.stats.c_str());
-  }
+  if (!args.stats.empty()) std::printf("wrote %s\n", args.stats.c_str());
   return kExitOk;
 }
 

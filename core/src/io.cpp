@@ -1,16 +1,12 @@
 #include "lineloc/core/io.h"
 
 #include "lineloc/core/limits.h"
+#include "lineloc/core/output.h"
 
 #include "text_parse.h"
-#include <fcntl.h>
-#include <unistd.h>
 
-#include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -43,6 +39,17 @@ void ParseFrameHeader(const std::string& line, Trajectory* trajectory) {
   trajectory->target_frame = target;
 }
 
+// The frames from the file's first line when it is a '#' comment (read with a bounded line).
+void ReadFrameHeader(const std::filesystem::path& path, Trajectory* trajectory) {
+  std::ifstream head(path);
+  std::string first;
+  bool too_long = false;
+  if (internal::GetBoundedLine(head, &first, limits::kMaxLineBytes, &too_long) &&
+      first.rfind('#', 0) == 0) {
+    ParseFrameHeader(first, trajectory);
+  }
+}
+
 Status CheckSortedStamp(const LineReader& reader, const Trajectory& trajectory, double t) {
   if (!trajectory.poses.empty() && t <= trajectory.poses.back().time_s) {
     return reader.Error("timestamp " + FormatDouble(t, 17) +
@@ -64,89 +71,15 @@ Status CheckQuaternion(const LineReader& reader, const Eigen::Quaterniond& q) {
 bool HeaderMentionsNanoseconds(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::string line;
-  while (std::getline(in, line) && (line.empty() || line[0] == '#')) {
+  bool too_long = false;
+  while (internal::GetBoundedLine(in, &line, limits::kMaxLineBytes, &too_long) &&
+         (line.empty() || line[0] == '#')) {
     if (line.find("[ns]") != std::string::npos) return true;
   }
   return false;
 }
 
 }  // namespace
-
-Status ReadFileToString(const std::filesystem::path& path, std::string* content) {
-  LINELOC_RETURN_IF_ERROR(limits::CheckRegularFile(path, limits::kMaxWholeFileBytes));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Unavailable(path.string() + ": cannot open for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  *content = buffer.str();
-  return Status::Ok();
-}
-
-// Write-temp-then-rename: the content goes to a fresh `path.tmp.<pid>.<n>` in the same folder,
-// is flushed to disk (fsync), then renamed over `path`. A failure at any step removes the temp
-// file and leaves the old `path` untouched; it is an I/O error (Status::IoError), not bad input.
-Status WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
-  static std::atomic<unsigned> counter{0};
-  std::error_code ec;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-  const std::string tmp = path.string() + ".tmp." + std::to_string(::getpid()) + "." +
-                          std::to_string(counter.fetch_add(1));
-  auto fail = [&](const std::string& what, int error) {
-    ::unlink(tmp.c_str());
-    return Status::IoError(path.string() + ": " + what + ": " + std::strerror(error) +
-                           (error == ENOSPC ? " (disk full)" : ""));
-  };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return fail("cannot create a temporary file", errno);
-  size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = n < 0 ? errno : EIO;
-      ::close(fd);
-      return fail("write failed", error);
-    }
-    written += static_cast<size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    const int error = errno;
-    ::close(fd);
-    return fail("write failed", error);
-  }
-  if (::close(fd) != 0) return fail("write failed", errno);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) return fail("cannot replace the file", errno);
-  return Status::Ok();
-}
-
-Status WriteFolderAtomic(const std::filesystem::path& dir,
-                         const std::function<Status(const std::filesystem::path& tmp)>& write) {
-  namespace fs = std::filesystem;
-  const fs::path clean = dir.lexically_normal();
-  const fs::path target = clean.filename().empty() ? clean.parent_path() : clean;
-  const std::string pid = std::to_string(::getpid());
-  const fs::path tmp = target.string() + ".partial." + pid, old = target.string() + ".old." + pid;
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  fs::create_directories(tmp, ec);
-  if (ec) return Status::IoError(tmp.string() + ": cannot create the folder: " + ec.message());
-  const Status status = write(tmp);
-  if (!status.ok()) {
-    fs::remove_all(tmp, ec);
-    return status;
-  }
-  const bool had_old = fs::exists(target, ec);
-  if (had_old) fs::rename(target, old, ec);
-  if (!ec) fs::rename(tmp, target, ec);
-  if (ec) {
-    const std::string message = ec.message();
-    if (had_old && !fs::exists(target)) fs::rename(old, target, ec);
-    fs::remove_all(tmp, ec);
-    return Status::IoError(target.string() + ": cannot replace the folder: " + message);
-  }
-  if (had_old) fs::remove_all(old, ec);
-  return Status::Ok();
-}
 
 Status ReadLineMap(const std::filesystem::path& path, LineMap* map) {
   LineReader reader(path);
@@ -205,15 +138,7 @@ Status ReadTumTrajectory(const std::filesystem::path& path, Trajectory* trajecto
   LineReader reader(path);
   LINELOC_RETURN_IF_ERROR(reader.Open());
   trajectory->poses.clear();
-  {
-    std::ifstream head(path);
-    std::string first;
-    bool too_long = false;
-    if (internal::GetBoundedLine(head, &first, limits::kMaxLineBytes, &too_long) &&
-        first.rfind('#', 0) == 0) {
-      ParseFrameHeader(first, trajectory);
-    }
-  }
+  ReadFrameHeader(path, trajectory);
   std::string line;
   std::vector<double> v;
   while (reader.Next(&line)) {
@@ -231,17 +156,7 @@ Status ReadTumTrajectory(const std::filesystem::path& path, Trajectory* trajecto
 }
 
 Status WriteTumTrajectory(const std::filesystem::path& path, const Trajectory& trajectory) {
-  std::string out = "# " + trajectory.source_frame + " in " + trajectory.target_frame +
-                    ": timestamp(s) tx ty tz qx qy qz qw\n";
-  char buffer[256];
-  for (const StampedPose& p : trajectory.poses) {
-    const Eigen::Quaterniond& q = p.pose.rotation;
-    const Eigen::Vector3d& t = p.pose.translation;
-    std::snprintf(buffer, sizeof(buffer), "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", p.time_s,
-                  t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
-    out += buffer;
-  }
-  return WriteFileAtomic(path, out);
+  return WriteTrajectory(path, trajectory, TrajectoryFormat::kTum);
 }
 
 Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* trajectory) {
@@ -250,15 +165,7 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
   trajectory->poses.clear();
   trajectory->target_frame = "world";
   trajectory->source_frame = "body";
-  {
-    std::ifstream head(path);
-    std::string first;
-    bool too_long = false;
-    if (internal::GetBoundedLine(head, &first, limits::kMaxLineBytes, &too_long) &&
-        first.rfind('#', 0) == 0) {
-      ParseFrameHeader(first, trajectory);
-    }
-  }
+  ReadFrameHeader(path, trajectory);
   std::string line;
   std::vector<double> v;
   while (reader.Next(&line)) {
@@ -288,19 +195,7 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
 }
 
 Status WriteEurocTrajectory(const std::filesystem::path& path, const Trajectory& trajectory) {
-  std::string out = "# " + trajectory.source_frame + " in " + trajectory.target_frame + "\n" +
-                    "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],"
-                    "q_RS_y [],q_RS_z []\n";
-  char buffer[256];
-  for (const StampedPose& p : trajectory.poses) {
-    const Eigen::Quaterniond& q = p.pose.rotation;
-    const Eigen::Vector3d& t = p.pose.translation;
-    std::snprintf(buffer, sizeof(buffer), "%lld,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n",
-                  static_cast<long long>(std::llround(p.time_s * 1e9)), t.x(), t.y(), t.z(), q.w(),
-                  q.x(), q.y(), q.z());
-    out += buffer;
-  }
-  return WriteFileAtomic(path, out);
+  return WriteTrajectory(path, trajectory, TrajectoryFormat::kEuroc);
 }
 
 Status ReadKittiTrajectory(const std::filesystem::path& path, Trajectory* trajectory) {
@@ -330,16 +225,7 @@ Status ReadKittiTrajectory(const std::filesystem::path& path, Trajectory* trajec
 }
 
 Status WriteKittiTrajectory(const std::filesystem::path& path, const Trajectory& trajectory) {
-  std::string out;
-  for (const StampedPose& p : trajectory.poses) {
-    const Eigen::Matrix3d r = p.pose.rotation.toRotationMatrix();
-    const Eigen::Vector3d& t = p.pose.translation;
-    for (int row = 0; row < 3; ++row) {
-      for (int col = 0; col < 3; ++col) out += FormatDouble(r(row, col), 12) + " ";
-      out += FormatDouble(t[row], 12) + (row < 2 ? " " : "\n");
-    }
-  }
-  return WriteFileAtomic(path, out);
+  return WriteTrajectory(path, trajectory, TrajectoryFormat::kKitti);
 }
 
 namespace {
@@ -366,17 +252,53 @@ bool ParseTrajectoryFormat(const std::string& name, TrajectoryFormat* format) {
   return false;
 }
 
-Status WriteTrajectory(const std::filesystem::path& path, const Trajectory& trajectory,
-                       TrajectoryFormat format) {
+std::string TrajectoryHeader(const Trajectory& frames, TrajectoryFormat format) {
   switch (format) {
     case TrajectoryFormat::kEuroc:
-      return WriteEurocTrajectory(path, trajectory);
+      return "# " + frames.source_frame + " in " + frames.target_frame + "\n" +
+             "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],"
+             "q_RS_y [],q_RS_z []\n";
     case TrajectoryFormat::kKitti:
-      return WriteKittiTrajectory(path, trajectory);
+      return "";
     case TrajectoryFormat::kTum:
       break;
   }
-  return WriteTumTrajectory(path, trajectory);
+  return "# " + frames.source_frame + " in " + frames.target_frame +
+         ": timestamp(s) tx ty tz qx qy qz qw\n";
+}
+
+std::string TrajectoryRow(const StampedPose& p, TrajectoryFormat format) {
+  const Eigen::Quaterniond& q = p.pose.rotation;
+  const Eigen::Vector3d& t = p.pose.translation;
+  char buffer[256];
+  switch (format) {
+    case TrajectoryFormat::kEuroc:
+      std::snprintf(buffer, sizeof(buffer), "%lld,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n",
+                    static_cast<long long>(std::llround(p.time_s * 1e9)), t.x(), t.y(), t.z(),
+                    q.w(), q.x(), q.y(), q.z());
+      return buffer;
+    case TrajectoryFormat::kKitti: {
+      const Eigen::Matrix3d r = q.toRotationMatrix();
+      std::string out;
+      for (int row = 0; row < 3; ++row) {
+        for (int col = 0; col < 3; ++col) out += FormatDouble(r(row, col), 12) + " ";
+        out += FormatDouble(t[row], 12) + (row < 2 ? " " : "\n");
+      }
+      return out;
+    }
+    case TrajectoryFormat::kTum:
+      break;
+  }
+  std::snprintf(buffer, sizeof(buffer), "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", p.time_s,
+                t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+  return buffer;
+}
+
+Status WriteTrajectory(const std::filesystem::path& path, const Trajectory& trajectory,
+                       TrajectoryFormat format) {
+  std::string out = TrajectoryHeader(trajectory, format);
+  for (const StampedPose& p : trajectory.poses) out += TrajectoryRow(p, format);
+  return WriteFileAtomic(path, out);
 }
 
 Status ReadTrajectory(const std::filesystem::path& path, Trajectory* trajectory) {

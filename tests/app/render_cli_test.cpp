@@ -25,6 +25,32 @@ int RunRender(const std::string& args, std::string* output) {
 
 std::string Quote(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
+// What a map-view render shows: the background share, and pixels of the map line along x
+// (direction colour (255, 90, 90)), of the line along z ((90, 90, 255)) and of the white camera
+// frustums. A blank render, or one without the map lines, fails these counts.
+struct ViewContent {
+  double background_share = 1.0;
+  int red_line = 0, blue_line = 0, white = 0;
+};
+
+ViewContent ContentOf(const render::Image& image) {
+  ViewContent c;
+  const std::uint8_t* corner = image.At(0, 0);
+  const std::uint8_t bg[3] = {corner[0], corner[1], corner[2]};
+  int background = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.At(x, y);
+      background += p[0] == bg[0] && p[1] == bg[1] && p[2] == bg[2];
+      c.red_line += p[0] > 200 && p[1] < 140 && p[2] < 140;
+      c.blue_line += p[2] > 200 && p[0] < 140 && p[1] < 140;
+      c.white += p[0] > 225 && p[1] > 225 && p[2] > 225;
+    }
+  }
+  c.background_share = static_cast<double>(background) / (image.width * image.height);
+  return c;
+}
+
 TEST(RenderCli, BadInputIsExitTwoWithAMessage) {
   const auto dir = lineloc::testing::TempDir("render_cli_bad");
   const auto map = lineloc::testing::WriteFile(dir, "map.txt", "0 0 0 1 0 0\n0 0 0 0 1 0\n");
@@ -76,6 +102,15 @@ TEST(RenderCli, MapViewWithTrajectoryAndFrustumsWithoutADisplay) {
     ASSERT_TRUE(render::ReadImageFile(dir / (std::string(view) + ".png"), &image, &error)) << error;
     EXPECT_EQ(image.width, 320);
     EXPECT_EQ(image.height, 200);
+    // Content, not only the size: the 4 m line along x is long in the orbit and top views and
+    // partly in view behind the last pose (follow); the frustums are always there.
+    const ViewContent c = ContentOf(image);
+    EXPECT_LT(c.background_share, 0.97) << view;
+    // (Measured: background 0.92-0.95, red 396 / 266 / 87, blue 217 / 67 / 96, white >= 1046;
+    // the small axes gizmo alone is ~30 red pixels.)
+    EXPECT_GT(c.white, 500) << view;
+    EXPECT_GT(c.red_line, std::string(view) == "follow" ? 40 : 150) << view;
+    EXPECT_GT(c.blue_line, 30) << view;
   }
 }
 

@@ -8,6 +8,8 @@
 #include "test_support.h"
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -161,7 +163,14 @@ TEST(TrackCli, RealMapWithASyntheticTrajectory) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("tracked 12 frames (reference solver"), std::string::npos)
       << run.output;
-  EXPECT_NE(run.output.find("translation RMSE"), std::string::npos) << run.output;
+  // The RMSE printed must be small, not just printed (it was 0.024 m; a broken solver is metres).
+  const size_t at = run.output.find("translation RMSE");
+  ASSERT_NE(at, std::string::npos) << run.output;
+  const size_t colon = run.output.find("): ", at);
+  ASSERT_NE(colon, std::string::npos) << run.output;
+  const double rmse_m = std::atof(run.output.c_str() + colon + 3);
+  EXPECT_GT(rmse_m, 0.0) << run.output;
+  EXPECT_LT(rmse_m, 0.05) << run.output;
 }
 
 TEST(TrackCli, DetectsLinesOnRealEurocImages) {
@@ -190,6 +199,62 @@ TEST(TrackCli, DetectsLinesOnRealEurocImages) {
   const CommandRun none = Track(common);
   EXPECT_EQ(none.exit_code, 2) << none.output;
   EXPECT_NE(none.output.find("--lines DIR"), std::string::npos) << none.output;
+}
+
+// A frame whose lines file is corrupt (frame 25 of 40): frames 0..24 were tracked and written as
+// they went, so X.partial holds them (the name says incomplete); X itself is not written.
+TEST(TrackCli, StreamsRowsAndKeepsThemWhenARunStopsEarly) {
+  const SimulatedFolder folder("track_cli_stream", core::MakeSyntheticRoomMap(3, 12), 40);
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(folder.dir / "lines")) files.push_back(entry);
+  std::sort(files.begin(), files.end());
+  lineloc::testing::WriteFile(folder.dir / "lines", files[25].filename().string(), "1 2 x 4\n");
+  const fs::path out = folder.dir / "traj.tum", stats = folder.dir / "stats.csv";
+  const CommandRun run =
+      Track(folder.Args() + " --init gt --out " + out.string() + " --stats " + stats.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(files[25].filename().string() + ":1:"), std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("traj.tum.partial"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(CountLines(fs::path(out.string() + ".partial")), 25);
+  EXPECT_EQ(CountLines(fs::path(stats.string() + ".partial")), 26);  // header + 25 rows
+  core::Trajectory partial;
+  ASSERT_TRUE(core::ReadTumTrajectory(out.string() + ".partial", &partial).ok());
+  EXPECT_LT(core::TranslationDistance(partial.poses.back().pose, folder.groundtruth.poses[24].pose),
+            0.03);
+  // A complete run renames them into place and leaves no .partial behind.
+  lineloc::testing::WriteFile(folder.dir / "lines", files[25].filename().string(), "");
+  const CommandRun ok =
+      Track(folder.Args() + " --init gt --out " + out.string() + " --stats " + stats.string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_EQ(CountLines(out), 40);
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+  EXPECT_FALSE(fs::exists(stats.string() + ".partial"));
+}
+
+// The GUI on the same inputs: a bad frame or a corrupt --pairs file is printed on stderr with
+// the file and line, and the GUI exits 2 (it was exit 0 with nothing on stderr).
+TEST(GuiCli, InputErrorsArePrintedAndExitTwo) {
+  const SimulatedFolder folder("gui_cli_errors", core::MakeSyntheticRoomMap(3, 12), 6);
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(folder.dir / "lines")) files.push_back(entry);
+  std::sort(files.begin(), files.end());
+  const std::string gui = "gui --backend osmesa --frames 2 " + folder.Args();
+  const CommandRun good = lineloc::testing::RunLineloc(gui + " --frame 3");
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  lineloc::testing::WriteFile(folder.dir / "lines", files[2].filename().string(), "1 2 3\n");
+  const CommandRun bad_frame = lineloc::testing::RunLineloc(gui + " --frame 3");
+  EXPECT_EQ(bad_frame.exit_code, 2) << bad_frame.output;
+  EXPECT_NE(bad_frame.output.find("lineloc: error: "), std::string::npos) << bad_frame.output;
+  EXPECT_NE(bad_frame.output.find(files[2].filename().string() + ":1:"), std::string::npos)
+      << bad_frame.output;
+  const fs::path pairs = lineloc::testing::WriteFile(folder.dir, "pairs.json", "{\"pairs\": [1,");
+  const CommandRun bad_pairs =
+      lineloc::testing::RunLineloc(gui + " --frame 1 --pairs " + pairs.string());
+  EXPECT_EQ(bad_pairs.exit_code, 2) << bad_pairs.output;
+  EXPECT_NE(bad_pairs.output.find("lineloc: error: " + pairs.string()), std::string::npos)
+      << bad_pairs.output;
 }
 
 TEST(TrackCli, DetectNeedsImages) {

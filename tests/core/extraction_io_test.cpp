@@ -105,7 +105,7 @@ TEST(PointCloudIo, BadFilesNameFileAndExpectation) {
       {"shortascii.pcd",
        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\n"
        "POINTS 3\nDATA ascii\n1 2 3\n",
-       "not a readable PCD file"},
+       "shortascii.pcd:10: the header declares 3 points but 1 rows follow"},
       {"noply.ply", "solid cube\n", "expected 'ply'"},
       {"noend.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "end_header"},
       {"noz.ply",
@@ -119,7 +119,7 @@ TEST(PointCloudIo, BadFilesNameFileAndExpectation) {
       {"truncated.ply",
        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
        "property float z\nend_header\n1 2 3\n",
-       "ends after 1 of 3 vertices"},
+       "the header declares 3 vertices but the file holds 6 bytes after the header"},
       {"faces.ply",
        "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
        "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n",

@@ -7,6 +7,8 @@
 #include "test_support.h"
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace lineloc::core {
 namespace {
 
@@ -51,6 +53,39 @@ TEST(Pnp, RecoversASyntheticPose) {
   EXPECT_STREQ(PnpTerminationName(summary.termination),
                PnpTerminationName(PnpTermination::kTooLargeError));
   EXPECT_NE(s.message().find("worst is pair"), std::string::npos) << s.message();
+}
+
+// With pixel noise EPnP is not the least-squares pose: the joint refinement must lower the
+// reprojection RMS and bring the pose closer (deleting the refinement passed every noise-free
+// test). 12 pairs, 1 px Gaussian noise, fixed seed.
+TEST(Pnp, RefinementBeatsTheStartUnderPixelNoise) {
+  const Camera camera = lineloc::testing::EurocCam0();
+  const Rigid3d cam_from_map(QuaternionFromAxisAngle({0.1, 0.25, -0.05}),
+                             Eigen::Vector3d(-0.2, 0.1, 5.0));
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_real_distribution<double> spread(-1.5, 1.5);
+  PointPairSet set;
+  for (int i = 0; i < 12; ++i) {
+    PointPair pair;
+    pair.point_in_map = {spread(rng), spread(rng), spread(rng)};
+    pair.pixel = camera.PixelFromCam(cam_from_map * pair.point_in_map) +
+                 Eigen::Vector2d(noise(rng), noise(rng));
+    set.pairs.push_back(pair);
+  }
+  PnpOptions plain;
+  plain.refine = false;
+  Rigid3d start, refined;
+  PnpSummary start_summary, summary;
+  ASSERT_TRUE(SolvePnp(set, camera, plain, &start, &start_summary).ok()) << start_summary.message;
+  ASSERT_TRUE(SolvePnp(set, camera, PnpOptions(), &refined, &summary).ok()) << summary.message;
+  // The refined RMS is the least-squares one: below the start's and near the noise (a 2D error
+  // of 1 px per axis, less the 6 fitted degrees of freedom: ~sqrt(2 x 18/24) = 1.22 px).
+  EXPECT_LT(summary.rms_px_refined, 0.97 * start_summary.rms_px_refined)
+      << summary.rms_px_refined << " vs " << start_summary.rms_px_refined;
+  EXPECT_LT(summary.rms_px_refined, 1.6);
+  EXPECT_LT(TranslationDistance(refined, cam_from_map), TranslationDistance(start, cam_from_map));
+  EXPECT_LT(TranslationDistance(refined, cam_from_map), 0.05);
 }
 
 TEST(Pnp, PairsRoundTripThroughJsonAndCheckTheMap) {

@@ -6,9 +6,11 @@
 #include "lineloc/core/extraction/point_cloud.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/limits.h"
+#include "lineloc/core/output.h"
 #include "lineloc/core/pnp/pnp.h"
 #include "lineloc/core/sensor_yaml.h"
 
+#include "euroc_camera.h"
 #include "test_support.h"
 #include <gtest/gtest.h>
 
@@ -278,11 +280,11 @@ TEST(ReliabilityWriter, FailedWriteKeepsTheOldFileAndLeavesNoTemp) {
 
 TEST(ReliabilityWriter, FolderIsReplacedWholeOrNotAtAll) {
   const fs::path dir = TempDir("rel_folder") / "sim";
-  ASSERT_TRUE(WriteFolderAtomic(dir, [](const fs::path& tmp) {
+  ASSERT_TRUE(ReplaceFolder(dir, "a.txt", [](const fs::path& tmp) {
                 return WriteFileAtomic(tmp / "a.txt", "seed 1\n");
               }).ok());
   // A run that fails half way leaves the previous folder as it was, and no partial folder.
-  const Status failed = WriteFolderAtomic(dir, [](const fs::path& tmp) {
+  const Status failed = ReplaceFolder(dir, "a.txt", [](const fs::path& tmp) {
     Status s = WriteFileAtomic(tmp / "a.txt", "seed 2\n");
     return s.ok() ? Status::IoError("disk full") : s;
   });
@@ -293,11 +295,92 @@ TEST(ReliabilityWriter, FolderIsReplacedWholeOrNotAtAll) {
   int entries = 0;
   for (const auto& entry : fs::directory_iterator(dir.parent_path())) ++entries, (void)entry;
   EXPECT_EQ(entries, 1);
-  ASSERT_TRUE(WriteFolderAtomic(dir, [](const fs::path& tmp) {
-                return WriteFileAtomic(tmp / "b.txt", "seed 3\n");
+  ASSERT_TRUE(ReplaceFolder(dir, "a.txt", [](const fs::path& tmp) {
+                return WriteFileAtomic(tmp / "a.txt", "seed 3\n");
               }).ok());
-  EXPECT_FALSE(fs::exists(dir / "a.txt"));
-  EXPECT_TRUE(fs::exists(dir / "b.txt"));
+  ASSERT_TRUE(ReadFileToString(dir / "a.txt", &text).ok());
+  EXPECT_EQ(text, "seed 3\n");
+}
+
+TEST(ReliabilityWriter, AFolderThatIsNotAnEarlierOutputIsNeverReplaced) {
+  // `simulate --out ~` must not delete a home folder: only empty folders or earlier outputs
+  // (the marker file) are replaced.
+  const fs::path dir = TempDir("rel_folder_foreign") / "mine";
+  WriteFile(dir, "thesis.tex", "years of work\n");
+  bool called = false;
+  const Status refused = ReplaceFolder(dir, "simulation.yaml", [&](const fs::path&) {
+    called = true;
+    return Status::Ok();
+  });
+  EXPECT_ERROR_WITH(refused, "is not an earlier output of this command (no simulation.yaml");
+  EXPECT_FALSE(called);
+  EXPECT_TRUE(fs::exists(dir / "thesis.tex"));
+  fs::remove(dir / "thesis.tex");
+  EXPECT_TRUE(ReplaceFolder(dir, "simulation.yaml", [](const fs::path& tmp) {
+                return WriteFileAtomic(tmp / "simulation.yaml", "seed: 1\n");
+              }).ok());  // an empty folder is fine
+}
+
+TEST(ReliabilityWriter, StreamingFileKeepsItsRowsUntilFinishedAndThenRenames) {
+  const fs::path dir = TempDir("rel_stream");
+  const fs::path path = dir / "traj.tum";
+  ASSERT_TRUE(WriteFileAtomic(path, "old\n").ok());
+  {
+    StreamingFile file;
+    ASSERT_TRUE(file.Open(path).ok());
+    ASSERT_TRUE(file.Append("row 1\n").ok());
+    ASSERT_TRUE(file.Append("row 2\n").ok());
+    // Readable before the run ends (a kill here keeps both rows), the old file untouched.
+    std::string text;
+    ASSERT_TRUE(ReadFileToString(dir / "traj.tum.partial", &text).ok());
+    EXPECT_EQ(text, "row 1\nrow 2\n");
+    ASSERT_TRUE(ReadFileToString(path, &text).ok());
+    EXPECT_EQ(text, "old\n");
+  }  // not finished: stays .partial
+  EXPECT_TRUE(fs::exists(dir / "traj.tum.partial"));
+  StreamingFile file;
+  ASSERT_TRUE(file.Open(path).ok());
+  ASSERT_TRUE(file.Append("done\n").ok());
+  ASSERT_TRUE(file.Finish().ok());
+  std::string text;
+  ASSERT_TRUE(ReadFileToString(path, &text).ok());
+  EXPECT_EQ(text, "done\n");
+  EXPECT_FALSE(fs::exists(dir / "traj.tum.partial"));
+  // Rows written one at a time are the bytes WriteTrajectory writes.
+  Trajectory t;
+  t.source_frame = "body";
+  t.target_frame = "map";
+  t.poses.push_back({1.5, Rigid3d(Eigen::Quaterniond(0.6, 0.8, 0, 0), Eigen::Vector3d(1, 2, 3))});
+  t.poses.push_back({2.5, Rigid3d()});
+  for (const TrajectoryFormat format :
+       {TrajectoryFormat::kTum, TrajectoryFormat::kEuroc, TrajectoryFormat::kKitti}) {
+    ASSERT_TRUE(WriteTrajectory(dir / "whole.txt", t, format).ok());
+    std::string whole, rows = TrajectoryHeader(t, format);
+    for (const StampedPose& p : t.poses) rows += TrajectoryRow(p, format);
+    ASSERT_TRUE(ReadFileToString(dir / "whole.txt", &whole).ok());
+    EXPECT_EQ(rows, whole) << TrajectoryFormatName(format);
+  }
+}
+
+TEST(ReliabilityPnp, PairsAllAtOnePixelAreDegenerateNotConverged) {
+  // Every pair at one pixel "converged" with the camera 1e14 m away (exit 0).
+  const Camera camera = lineloc::testing::EurocCam0();
+  PointPairSet pairs;
+  for (int i = 0; i < 8; ++i) {
+    PointPair pair;
+    pair.point_in_map = Eigen::Vector3d(i % 3, i / 3, 0.3 * i);
+    pair.pixel = Eigen::Vector2d(100, 100);
+    pairs.pairs.push_back(pair);
+  }
+  Rigid3d cam_from_map;
+  PnpSummary summary;
+  EXPECT_ERROR_WITH(SolvePnp(pairs, camera, PnpOptions(), &cam_from_map, &summary),
+                    "degenerate pairs: their pixels all lie within");
+  EXPECT_NE(summary.termination, PnpTermination::kConverged);
+  // Nearly one pixel (within a pixel of it) is no better.
+  for (size_t i = 0; i < pairs.pairs.size(); ++i) pairs.pairs[i].pixel.x() += 0.1 * i;
+  EXPECT_ERROR_WITH(SolvePnp(pairs, camera, PnpOptions(), &cam_from_map, &summary),
+                    "degenerate pairs");
 }
 
 }  // namespace

@@ -24,11 +24,11 @@ class MatcherGates : public ::testing::Test {
     map_ = MapOf({{lift(100, 200), lift(300, 200)}});
     visible_ = Visible(map_);
   }
-  CandidateRecord::Gate GateOf(const Segment2d& line) {
+  CandidateRecord::Gate GateOf(const Segment2d& line,
+                               const MatcherOptions& options = MatcherOptions()) {
     std::vector<LineMatch> matches;
     std::vector<CandidateRecord> candidates;
-    MatchLines({line}, visible_, MakeSyntheticCamera(), Rigid3d(), MatcherOptions(), &matches,
-               &candidates);
+    MatchLines({line}, visible_, MakeSyntheticCamera(), Rigid3d(), options, &matches, &candidates);
     EXPECT_EQ(candidates.size(), 1u);
     EXPECT_EQ(matches.size(), candidates[0].gate == CandidateRecord::kAccepted ? 1u : 0u);
     return candidates.empty() ? CandidateRecord::kNotBest : candidates[0].gate;
@@ -46,6 +46,36 @@ TEST_F(MatcherGates, EachGateRejectsWhatItShould) {
   EXPECT_EQ(GateOf({{-200, 201}, {600, 201}}), G::kLength);   // 200 px < 0.5 x 800 px
   EXPECT_EQ(GateOf({{190, 201}, {390, 201}}), G::kAccepted);  // overlap 110 px >= 0.5 x 200
   EXPECT_EQ(GateOf({{290, 201}, {490, 201}}), G::kOverlap);   // overlap 10 px < 0.5 x 200
+}
+
+// The angle gate (10 degrees) probed just inside and just outside, both ways round and with the
+// segment's ends swapped: a halved gate, a lost abs() or a direction-sensitive angle fails here.
+TEST_F(MatcherGates, AngleGateJustInsideAndOutsideBothWays) {
+  using G = CandidateRecord;
+  // d0 (projected 3D ends to the infinite 2D line, 2 x 100 px x sin(angle)) widened so that the
+  // angle gate alone decides.
+  MatcherOptions wide;
+  wide.max_distance_px = 100.0;
+  const auto through_middle = [](double degrees, bool reversed) {
+    const double a = degrees * kDegToRad, half = 80.0;
+    const Eigen::Vector2d d(half * std::cos(a), half * std::sin(a)), c(200, 200);
+    return reversed ? Segment2d(c + d, c - d) : Segment2d(c - d, c + d);
+  };
+  for (const bool reversed : {false, true}) {
+    for (const double sign : {1.0, -1.0}) {
+      const auto gate = [&](double degrees) {
+        return GateOf(through_middle(sign * degrees, reversed), wide);
+      };
+      EXPECT_EQ(gate(9.5), G::kAccepted) << sign << reversed;
+      EXPECT_EQ(gate(10.5), G::kAngle) << sign << reversed;
+      EXPECT_EQ(gate(5.5), G::kAccepted) << sign << reversed;
+      // Nearly anti-parallel is nearly parallel: 180 - 9.5 degrees is 9.5 degrees off.
+      EXPECT_EQ(gate(170.5), G::kAccepted) << sign << reversed;
+      EXPECT_EQ(gate(169.5), G::kAngle) << sign << reversed;
+    }
+  }
+  // With the default d0 the 9.5 degree line is the distance gate's (33 px > 25).
+  EXPECT_EQ(GateOf(through_middle(9.5, false)), G::kDistance);
 }
 
 TEST(Matcher, BestCandidateAndBudget) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace lineloc::core {
 namespace {
 
@@ -57,6 +59,87 @@ TEST(Tracker, FollowsTheGroundTruthWithNoisyLines) {
     EXPECT_GT(trace.degeneracy.min_eigenvalue, 0.0);
     EXPECT_TRUE(result.cam_from_map.translation.isApprox(
         (sequence.body_from_cam.Inverse() * result.map_from_body.Inverse()).translation));
+  }
+}
+
+// Observations drawn without the tracker's visibility code (ObserveMapLines uses it): a plain
+// pinhole (no distortion: the synthetic camera has none), the near plane cut in 3D, then
+// Liang-Barsky against the image rectangle in 2D, lines shorter than 20 px dropped. A bug in
+// ComputeVisibleLines would be shared by the tracker and ObserveMapLines, never by this.
+std::vector<Segment2d> IndependentObservations(const LineMap& map, const Camera& camera,
+                                               const Rigid3d& cam_from_map) {
+  std::vector<Segment2d> lines;
+  for (const Segment3d& s : map.segments) {
+    Eigen::Vector3d a = cam_from_map * s.p1, b = cam_from_map * s.p2;
+    const double near = 0.1;
+    if (a.z() < near && b.z() < near) continue;
+    if (a.z() < near) a += (near - a.z()) / (b.z() - a.z()) * (b - a);
+    if (b.z() < near) b += (near - b.z()) / (a.z() - b.z()) * (a - b);
+    const Eigen::Vector2d pa(camera.fx * a.x() / a.z() + camera.cx,
+                             camera.fy * a.y() / a.z() + camera.cy);
+    const Eigen::Vector2d pb(camera.fx * b.x() / b.z() + camera.cx,
+                             camera.fy * b.y() / b.z() + camera.cy);
+    const Eigen::Vector2d d = pb - pa;
+    double t0 = 0, t1 = 1;
+    bool inside = true;
+    // p(t) = pa + t d inside 0 <= x <= w, 0 <= y <= h: each bound q + t p >= 0.
+    const double bounds[4][2] = {{d.x(), pa.x()},
+                                 {-d.x(), camera.width - pa.x()},
+                                 {d.y(), pa.y()},
+                                 {-d.y(), camera.height - pa.y()}};
+    for (const auto& [p, q] : bounds) {
+      if (p == 0) {
+        inside &= q >= 0;
+      } else if (p > 0) {
+        t0 = std::max(t0, -q / p);
+      } else {
+        t1 = std::min(t1, -q / p);
+      }
+    }
+    if (!inside || t0 >= t1) continue;
+    const Segment2d clipped(pa + t0 * d, pa + t1 * d);
+    if (clipped.Length() >= 20.0) lines.push_back(clipped);
+  }
+  return lines;
+}
+
+TEST(Tracker, FollowsTheGroundTruthOnIndependentlyDrawnObservations) {
+  Sequence sequence(30, 0.0, 0.001, true);
+  const Rigid3d cam_from_body = sequence.body_from_cam.Inverse();
+  int at_top = 0, at_bottom = 0, at_sides = 0;  // clipped endpoints on each border
+  for (size_t k = 0; k < sequence.frames.size(); ++k) {
+    const Rigid3d cam_from_map = cam_from_body * sequence.groundtruth.poses[k].pose.Inverse();
+    const std::vector<Segment2d> independent =
+        IndependentObservations(sequence.map, sequence.camera, cam_from_map);
+    // The tracker's generator sees the same segments (its clipping agrees with this one).
+    const std::vector<Segment2d>& own = sequence.frames[k].lines;
+    ASSERT_EQ(independent.size(), own.size()) << k;
+    for (const Segment2d& line : independent) {
+      double best = 1e9;
+      for (const Segment2d& other : own) {
+        best = std::min(best, std::max((line.p1 - other.p1).norm(), (line.p2 - other.p2).norm()));
+        best = std::min(best, std::max((line.p1 - other.p2).norm(), (line.p2 - other.p1).norm()));
+      }
+      EXPECT_LT(best, 1e-6) << k;
+      for (const Eigen::Vector2d& p : {line.p1, line.p2}) {
+        at_top += std::abs(p.y()) < 1e-6;
+        at_bottom += std::abs(p.y() - sequence.camera.height) < 1e-6;
+        at_sides += std::abs(p.x()) < 1e-6 || std::abs(p.x() - sequence.camera.width) < 1e-6;
+      }
+    }
+    sequence.frames[k].lines = independent;
+  }
+  EXPECT_GT(at_top, 5);  // every border was exercised
+  EXPECT_GT(at_bottom, 5);
+  EXPECT_GT(at_sides, 5);
+  Tracker tracker = sequence.MakeTracker();
+  for (size_t k = 1; k < sequence.frames.size(); ++k) {
+    const FrameResult result = tracker.Track(sequence.frames[k]);
+    const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
+    ASSERT_FALSE(result.is_fallback()) << k << ": " << result.fallback_detail;
+    // The prior's yaw drifts 0.03 degree per frame (0.87 by the end): following it fails here.
+    EXPECT_LT(TranslationDistance(result.map_from_body, truth), 0.012) << k;
+    EXPECT_LT(RotationDistanceDeg(result.map_from_body, truth), 0.25) << k;
   }
 }
 

@@ -61,6 +61,31 @@ TEST(Visibility, ClippedPartProjectsInsideTheImage) {
   EXPECT_GT(clipped, 3);
 }
 
+// A vertical line through the image (top and bottom borders, which KeptClippedAndCulled never
+// crosses) and a horizontal one, clipped exactly at the borders, then at the margin outside them.
+TEST(Visibility, ClipsAtTheTopAndBottomBordersAndAtTheMargin) {
+  const Camera camera = MakeSyntheticCamera();
+  const LineMap map = MapOf({
+      {{0.1, -20, 3}, {0.1, 20, 3}},  // 0: crosses the top and the bottom border
+      {{-20, 0.2, 3}, {20, 0.2, 3}},  // 1: crosses the left and the right border
+  });
+  for (const double margin : {0.0, 25.0}) {
+    VisibilityOptions options;
+    options.image_margin_px = margin;
+    const std::vector<VisibleLine> lines = Visible(map, options);
+    ASSERT_EQ(lines.size(), 2u);
+    for (const VisibleLine& line : lines) EXPECT_EQ(line.state, VisibleLine::kClipped);
+    const Segment2d& v = lines[0].projected;
+    EXPECT_NEAR(std::min(v.p1.y(), v.p2.y()), -margin, 1e-6) << margin;
+    EXPECT_NEAR(std::max(v.p1.y(), v.p2.y()), camera.height + margin, 1e-6) << margin;
+    EXPECT_NEAR(v.p1.x(), camera.cx + camera.fx * 0.1 / 3, 1e-6);  // u is unchanged
+    EXPECT_NEAR(v.p2.x(), v.p1.x(), 1e-6);
+    const Segment2d& h = lines[1].projected;
+    EXPECT_NEAR(std::min(h.p1.x(), h.p2.x()), -margin, 1e-6) << margin;
+    EXPECT_NEAR(std::max(h.p1.x(), h.p2.x()), camera.width + margin, 1e-6) << margin;
+  }
+}
+
 TEST(Visibility, FixedStepClippingIsTheOriginalRule) {
   VisibilityOptions options;
   options.fixed_step_clipping = true;

@@ -1,5 +1,6 @@
 #include "lineloc/app/gui/gui_app.h"
 
+#include "lineloc/app/command.h"
 #include "lineloc/app/png_output.h"
 #include "lineloc/app/scene_builder.h"
 #include "lineloc/core/projection.h"
@@ -42,11 +43,20 @@ bool GuiApp::CreateViews(std::string* error) {
   const Eigen::AlignedBox3d box = session_.inputs().map.Bounds();
   orbit_.Frame(box.min(), box.max());
   labelling_ = std::make_unique<LabellingUi>(session_, options_.pairs_path);
-  const std::string note = labelling_->Load();
+  std::string note;
+  const core::Status pairs = labelling_->Load(&note);
+  if (!pairs.ok()) ReportInputError(pairs);
   if (!note.empty()) panel_.message = note;
   const core::Status status = session_.GoTo(options_.start_frame);
-  if (!status.ok()) panel_.message = status.message();
+  if (!status.ok()) ReportInputError(status);
   return true;
+}
+
+// Shown in the side panel and printed on stderr (file:line: expectation); the GUI exits 2.
+void GuiApp::ReportInputError(const core::Status& status) {
+  panel_.message = status.message();
+  std::fprintf(stderr, "lineloc: error: %s\n", status.message().c_str());
+  input_error_ = true;
 }
 
 void GuiApp::LoadFrameImage(int k) {
@@ -69,7 +79,7 @@ void GuiApp::LoadFrameImage(int k) {
       status = UndistortedImage(grey, inputs.images->Describe(k), camera, &frame_image_);
     }
   }
-  if (!status.ok()) panel_.message = status.message();
+  if (!status.ok()) ReportInputError(status);
 }
 
 void GuiApp::RefreshScenes() {
@@ -108,7 +118,7 @@ void GuiApp::Apply(const UiActions& actions) {
   if (actions.goto_frame && *actions.goto_frame != session_.current()) {
     const core::Status status = session_.GoTo(*actions.goto_frame);
     if (!status.ok()) {
-      panel_.message = status.message();
+      ReportInputError(status);
       panel_.playing = false;
     }
     scenes_dirty_ = true;
@@ -316,7 +326,8 @@ int GuiApp::Run() {
     platform_->WaitEvents(scripted ? 0.0 : IdleWait());
   }
   if (player && !player->ok()) return 1;
-  return options_.screenshot.empty() || WriteScreenshot(options_.screenshot) ? 0 : 1;
+  if (!options_.screenshot.empty() && !WriteScreenshot(options_.screenshot)) return 1;
+  return input_error_ ? kExitBadInput : kExitOk;
 }
 
 int RunGui(TrackInputs inputs, const GuiOptions& options) {

@@ -102,6 +102,7 @@ class GuiApp {
   void HandleImageZoom();
   void HandleMapInput();
   bool WriteScreenshot(const std::string& path);
+  void ReportInputError(const core::Status& status);
   GuiProbe Probe(int frame) const;
   // Seconds the loop may sleep waiting for events after this frame (0: render the next now).
   double IdleWait() const;
@@ -127,6 +128,7 @@ class GuiApp {
   int frame_image_index_ = -1;
   int scene_frame_ = -2;  // the frame the views' scenes were built for
   bool scenes_dirty_ = true;
+  bool input_error_ = false;  // an input could not be read: reported, and the exit status is 2
 };
 
 }  // namespace lineloc::app::gui

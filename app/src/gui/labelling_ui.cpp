@@ -14,12 +14,13 @@ LabellingUi::LabellingUi(const DebugSession& session, const std::filesystem::pat
                                                session.inputs().dataset.camera(), pairs_path,
                                                session.inputs().map_path)) {}
 
-std::string LabellingUi::Load() {
-  std::string note;
-  const core::Status status = labeller_->Load(&note);
-  message_ = status.ok() ? note : status.message();
+core::Status LabellingUi::Load(std::string* note) {
+  core::Status unusable;
+  const core::Status status = labeller_->Load(note, &unusable);
+  message_ = status.ok() ? *note : status.message();
+  *note = message_;
   dirty_ = true;
-  return message_;
+  return status.ok() ? unusable : status;
 }
 
 void LabellingUi::Report(const core::Status& status) {

@@ -98,8 +98,9 @@ PairLabeller::PairLabeller(const core::LineMap& map, const core::Camera& camera,
       map_path_(std::move(map_path)),
       map_hash_(core::MapFingerprint(map)) {}
 
-core::Status PairLabeller::Load(std::string* note) {
+core::Status PairLabeller::Load(std::string* note, core::Status* unusable) {
   note->clear();
+  if (unusable) *unusable = core::Status::Ok();
   core::PointPairSet empty;
   empty.map_name = map_path_.string();
   empty.map_fingerprint = map_hash_;
@@ -109,10 +110,12 @@ core::Status PairLabeller::Load(std::string* note) {
   core::PointPairSet loaded = empty;
   if (std::filesystem::exists(requested_path_, ec)) {
     core::Status status = ReadForLabelling(requested_path_, &loaded);
+    const bool readable = status.ok();
     if (status.ok()) {
       status = core::CheckPairsAgainstMap(loaded, map_, requested_path_, options_);
     }
     if (!status.ok()) {
+      if (unusable && !readable) *unusable = status;  // another map's pairs: a note, no error
       // Never write over them: this map's labelling goes to its own file.
       const std::filesystem::path dir = requested_path_.parent_path();
       autosave_path_ = dir / (requested_path_.stem().string() + "." + map_hash_ + ".json");

@@ -2,6 +2,7 @@
 // rosbag_storage throws; every call into it is wrapped here and turned into a Status naming the
 // bag (STYLE 11: exceptions only inside adapters around throwing libraries).
 #include "lineloc/bag/bag.h"
+#include "lineloc/core/limits.h"
 
 #include "ros_messages.h"
 #include <opencv2/core.hpp>
@@ -82,6 +83,7 @@ Status ConvertImage(const sensor_msgs::Image& msg, core::GrayImage* image) {
     return Status::InvalidArgument("image encoding '" + e +
                                    "'; expected mono8, mono16, bgr8, rgb8, bgra8 or rgba8");
   }
+  LINELOC_RETURN_IF_ERROR(core::limits::CheckImageSize(msg.width, msg.height, "the image"));
   const std::size_t row_bytes = static_cast<std::size_t>(msg.width) * channels;
   if (msg.width == 0 || msg.height == 0 || msg.step < row_bytes ||
       msg.data.size() < static_cast<std::size_t>(msg.step) * msg.height) {
@@ -121,6 +123,8 @@ Status DecodeCompressed(const sensor_msgs::CompressedImage& msg, core::GrayImage
     return Status::InvalidArgument("compressed image (format '" + msg.format +
                                    "') could not be decoded; expected PNG or JPEG data");
   }
+  LINELOC_RETURN_IF_ERROR(
+      core::limits::CheckImageSize(grey.cols, grey.rows, "the decoded compressed image"));
   image->width = grey.cols;
   image->height = grey.rows;
   image->pixels.assign(grey.datastart, grey.dataend);

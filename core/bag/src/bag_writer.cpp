@@ -46,7 +46,7 @@ struct BagWriter::Impl {
     try {
       bag.write(topic, FromNanoseconds(stamp_ns), message);
     } catch (const std::exception& e) {
-      return Status::Unavailable(path + ": cannot write " + topic + " (" + e.what() + ")");
+      return Status::IoError(path + ": cannot write " + topic + " (" + e.what() + ")");
     }
     return Status::Ok();
   }
@@ -64,7 +64,7 @@ Status BagWriter::Open(const std::filesystem::path& path, std::unique_ptr<BagWri
   try {
     impl->bag.open(impl->path, rosbag::bagmode::Write);
   } catch (const std::exception& e) {
-    return Status::Unavailable(impl->path + ": cannot create the bag (" + e.what() + ")");
+    return Status::IoError(impl->path + ": cannot create the bag (" + e.what() + ")");
   }
   impl->open = true;
   writer->reset(new BagWriter(std::move(impl)));
@@ -132,7 +132,7 @@ Status BagWriter::Close() {
   try {
     impl_->bag.close();
   } catch (const std::exception& e) {
-    return Status::Unavailable(impl_->path + ": cannot finish the bag (" + e.what() + ")");
+    return Status::IoError(impl_->path + ": cannot finish the bag (" + e.what() + ")");
   }
   return Status::Ok();
 }

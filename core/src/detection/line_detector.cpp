@@ -2,6 +2,8 @@
 // post-processing of line_postprocess.cpp. The only file of the detector that sees OpenCV.
 #include "lineloc/core/detection/line_detector.h"
 
+#include "lineloc/core/limits.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -249,6 +251,8 @@ Status ReadGrayImage(const std::filesystem::path& path, GrayImage* image) {
     return Status::InvalidArgument(path.string() +
                                    ": cannot decode the image (expected a PNG, JPEG, ... file)");
   }
+  LINELOC_RETURN_IF_ERROR(
+      limits::CheckImageSize(grey.cols, grey.rows, path.string() + ": the image"));
   image->width = grey.cols;
   image->height = grey.rows;
   image->pixels.resize(static_cast<size_t>(grey.cols) * grey.rows);

@@ -303,6 +303,9 @@ Status SolvePnp(const PointPairSet& pairs, const Camera& camera, const PnpOption
                     std::to_string(summary->num_pairs));
   }
   const PnpProblem problem = internal::MakePnpProblem(pairs, camera);
+  if (const std::string why = internal::DegenerateImageSpread(problem); !why.empty()) {
+    return Fail(summary, PnpTermination::kNoSolution, why);
+  }
   std::vector<Rigid3d> starts;
   if (!FindStart(problem, options, summary, &starts)) {
     return Fail(summary, PnpTermination::kNoSolution,
@@ -350,6 +353,10 @@ Status SolvePnp(const PointPairSet& pairs, const Camera& camera, const PnpOption
     }
   }
   internal::AssessDegeneracy(problem, inliers, fit, summary);
+  if (const std::string why = internal::DegenerateDistance(problem, fit.cam_from_map);
+      !why.empty()) {
+    return Fail(summary, PnpTermination::kNoSolution, why);
+  }
   const auto worst = std::max_element(errors.begin(), errors.end());
   const int worst_pair = static_cast<int>(worst - errors.begin()) + 1;
   char buffer[256];

@@ -37,6 +37,53 @@ std::vector<Eigen::Vector3d> InlierPoints(const PnpProblem& problem,
 // planar when s1 < 3% of s3, and frontal when that plane's normal is within 20 degrees of the
 // optical axis. The Hessian J^T J is scaled to [rad, rad] (translation times the median depth)
 // before its condition number is taken.
+namespace {
+
+// Centroid and RMS distance from it.
+template <typename Vector>
+double RmsSpread(const std::vector<Vector>& points, Vector* mean) {
+  *mean = Vector::Zero();
+  for (const Vector& p : points) *mean += p / static_cast<double>(points.size());
+  double sum = 0.0;
+  for (const Vector& p : points) sum += (p - *mean).squaredNorm();
+  return points.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(points.size()));
+}
+
+}  // namespace
+
+std::string DegenerateImageSpread(const PnpProblem& problem) {
+  std::vector<Eigen::Vector2d> pixels = problem.pixels;
+  for (const Segment2d& s : problem.segments) {
+    pixels.push_back(s.p1);
+    pixels.push_back(s.p2);
+  }
+  Eigen::Vector2d mean;
+  const double spread = RmsSpread(pixels, &mean);
+  if (spread >= kMinPixelSpreadPx) return "";
+  char text[256];
+  std::snprintf(text, sizeof(text),
+                "degenerate pairs: their pixels all lie within %.2f px (RMS) of (%.1f, %.1f) "
+                "(undistorted); "
+                "expected pixels spread over the image (at least %.0f px RMS)",
+                spread, mean.x(), mean.y(), kMinPixelSpreadPx);
+  return text;
+}
+
+std::string DegenerateDistance(const PnpProblem& problem, const Rigid3d& cam_from_map) {
+  const std::vector<Eigen::Vector3d> points =
+      InlierPoints(problem, std::vector<bool>(problem.size(), true));
+  Eigen::Vector3d mean;
+  const double spread = RmsSpread(points, &mean);
+  const double distance = (cam_from_map.Inverse().translation - mean).norm();
+  if (std::isfinite(distance) && distance <= kMaxDistanceOverSpread * spread) return "";
+  char text[256];
+  std::snprintf(text, sizeof(text),
+                "degenerate pairs: the best fit puts the camera %.3g m from the labelled points, "
+                "which spread %.3g m; expected a camera within %.0f spreads of them",
+                distance, spread, kMaxDistanceOverSpread);
+  return text;
+}
+
 void AssessDegeneracy(const PnpProblem& problem, const std::vector<bool>& inliers,
                       const JointFit& fit, PnpSummary* summary) {
   const std::vector<Eigen::Vector3d> points = InlierPoints(problem, inliers);

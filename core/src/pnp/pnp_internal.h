@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace lineloc::core::internal {
@@ -59,6 +60,15 @@ bool TranslationForRotation(const PnpProblem& problem, const std::vector<bool>& 
 // fit; alternatives already in the summary make it kAmbiguous.
 void AssessDegeneracy(const PnpProblem& problem, const std::vector<bool>& inliers,
                       const JointFit& fit, PnpSummary* summary);
+
+// Hard degeneracies (an error, not a warning): "" when none. DegenerateImageSpread: the pairs'
+// pixels (points, segment ends) lie within kMinPixelSpreadPx RMS of one spot, which any camera
+// far enough away fits. DegenerateDistance: the fit puts the camera more than
+// kMaxDistanceOverSpread times the 3D points' RMS spread from their centroid.
+constexpr double kMinPixelSpreadPx = 3.0;
+constexpr double kMaxDistanceOverSpread = 1e4;
+std::string DegenerateImageSpread(const PnpProblem& problem);
+std::string DegenerateDistance(const PnpProblem& problem, const Rigid3d& cam_from_map);
 
 // Deterministic samples of SO(3) (uniform quaternions, fixed seed).
 std::vector<Eigen::Quaterniond> SampleRotations(int count);

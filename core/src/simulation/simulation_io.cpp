@@ -1,5 +1,6 @@
 // Writes a simulated sequence in the layout core LoadDataset reads (dataset.h).
 #include "lineloc/core/io.h"
+#include "lineloc/core/output.h"
 #include "lineloc/core/simulation/simulation.h"
 
 #include <cstdio>
@@ -95,11 +96,12 @@ Status WriteSimulationFiles(const fs::path& dir, const Simulation& simulation,
 }  // namespace
 
 // Built in a temporary folder and renamed into place: a killed run never leaves a mix of two
-// seeds in `dir` (which track would accept).
+// seeds in `dir` (which track would accept). Only an earlier simulation (simulation.yaml) or an
+// empty folder is replaced.
 Status WriteSimulation(const fs::path& dir, const Simulation& simulation,
                        const SimulationOptions& options, const SimulationSources& sources,
                        const Rigid3d& map_from_gt_world) {
-  return WriteFolderAtomic(dir, [&](const fs::path& tmp) {
+  return ReplaceFolder(dir, "simulation.yaml", [&](const fs::path& tmp) {
     return WriteSimulationFiles(tmp, simulation, options, sources, map_from_gt_world);
   });
 }

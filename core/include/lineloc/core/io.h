@@ -56,11 +56,11 @@ Status WriteTrajectory(const std::filesystem::path& path, const Trajectory& traj
 // per line KITTI, else TUM.
 Status ReadTrajectory(const std::filesystem::path& path, Trajectory* trajectory);
 
-// Atomic text write: `path.tmp` then rename.
+// Atomic write (core/src/atomic_io.cpp): a fresh `path.tmp.<pid>.<n>`, fsync, rename over
+// `path`; on failure the temp file is removed and the old `path` kept. Errors: Status::IoError.
 Status WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
-// A multi-file output: `write` fills a fresh `dir.partial.<pid>`; only when it succeeds is that
-// folder renamed to `dir` (an old `dir` is moved aside first and removed after), so `dir` is
-// always one complete run, never a mix of two. On failure the partial folder is removed.
+// A multi-file output into a new or empty `dir`: ReplaceFolder (output.h) with no marker, so an
+// existing folder with anything in it is refused, never deleted.
 Status WriteFolderAtomic(const std::filesystem::path& dir,
                          const std::function<Status(const std::filesystem::path& tmp)>& write);
 Status ReadFileToString(const std::filesystem::path& path, std::string* content);

@@ -41,8 +41,10 @@ class LabellingUi {
  public:
   LabellingUi(const DebugSession& session, const std::filesystem::path& pairs_path);
 
-  // Opens the pairs file; returns what the user should read (empty when nothing).
-  std::string Load();
+  // Opens the pairs file; `*note` is what the user should read (empty when nothing). The status
+  // is not Ok when the requested pairs file cannot be read (corrupt) or labelling cannot start:
+  // an input error (the GUI reports it on stderr and exits 2). Another map's pairs are a note.
+  core::Status Load(std::string* note);
 
   // Panel widgets (no I/O: actions come back); `labelling` is the on/off toggle.
   void DrawPanel(const DebugSession& session, bool* labelling, LabellingActions* actions);

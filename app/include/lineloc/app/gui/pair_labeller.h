@@ -57,8 +57,10 @@ class PairLabeller {
 
   // Opens the pairs file (and its journal `<file>.journal`): replays the history; pairs from
   // another map, or an unreadable file, are left byte-identical and labelling moves to the
-  // per-map file. `*note` tells the user what happened (empty when nothing to say).
-  [[nodiscard]] core::Status Load(std::string* note);
+  // per-map file. `*note` tells the user what happened (empty when nothing to say);
+  // `*unusable` (when given) is why the requested file could not be read (Ok when it could,
+  // also when it holds another map's pairs).
+  [[nodiscard]] core::Status Load(std::string* note, core::Status* unusable = nullptr);
 
   // The 3D side. kEndpoint: the end of map line `map_id` nearer to `near_in_map`; kAlongLine:
   // `near_in_map` itself (a point on the line); kLine: the line.
