@@ -88,18 +88,18 @@ void PrintSummary(const core::PnpSummary& summary, const core::Rigid3d& cam_from
 
 int RunPnp(PnpArgs args) {
   core::Status status = LoadPnpOptions(&args);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   core::CameraCalibration calibration;
   status = core::ReadCameraCalibration(args.camera, &calibration);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   core::PointPairSet pairs;
   status = core::ReadPointPairs(args.pairs, &pairs);
-  if (!status.ok()) return ReportError(status.message());
+  if (!status.ok()) return ReportError(status);
   core::LineMap map;
   if (!args.map.empty()) {
     status = core::ReadLineMap(args.map, &map);
     if (status.ok()) status = core::CheckPairsAgainstMap(pairs, map, args.pairs, args.options);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
   }
   core::Rigid3d cam_from_map;
   core::PnpSummary summary;
@@ -116,7 +116,7 @@ int RunPnp(PnpArgs args) {
     if (map.empty()) return ReportError("--lines needs --map (the lines verify the map's pose)");
     std::vector<core::Segment2d> lines;
     status = core::ReadLines2d(args.lines, &lines);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     const core::PoseVerification v =
         core::VerifyPoseWithLines(map, calibration.camera, lines, cam_from_map, args.options);
     std::printf("%s\n", v.BriefReport().c_str());
@@ -128,7 +128,7 @@ int RunPnp(PnpArgs args) {
   }
   if (!args.json.empty()) {
     status = core::WriteFileAtomic(args.json, json.dump(2) + "\n");
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     std::printf("wrote %s\n", args.json.c_str());
   }
   if (!args.out.empty()) {
@@ -137,7 +137,7 @@ int RunPnp(PnpArgs args) {
     trajectory.poses.push_back(
         {args.time_s, core::MapFromBody(cam_from_map, calibration.body_from_cam)});
     status = core::WriteTumTrajectory(args.out, trajectory);
-    if (!status.ok()) return ReportError(status.message());
+    if (!status.ok()) return ReportError(status);
     std::printf("wrote %s (body in map)\n", args.out.c_str());
   }
   return kExitOk;

@@ -1,5 +1,8 @@
 #include "lineloc/core/io.h"
 
+#include "lineloc/core/limits.h"
+#include "lineloc/core/output.h"
+
 #include "text_parse.h"
 
 #include <cmath>
@@ -13,6 +16,9 @@ namespace {
 
 using internal::LineReader;
 using internal::ParseNumbers;
+
+// Shorter map segments have no direction (a line map's endpoints are metres apart).
+constexpr double kMinSegmentLengthM = 1e-6;
 
 std::string FormatDouble(double v, int precision = 9) {
   char buffer[64];
@@ -31,6 +37,17 @@ void ParseFrameHeader(const std::string& line, Trajectory* trajectory) {
   if (!target.empty() && target.back() == ':') target.pop_back();
   trajectory->source_frame = source;
   trajectory->target_frame = target;
+}
+
+// The frames from the file's first line when it is a '#' comment (read with a bounded line).
+void ReadFrameHeader(const std::filesystem::path& path, Trajectory* trajectory) {
+  std::ifstream head(path);
+  std::string first;
+  bool too_long = false;
+  if (internal::GetBoundedLine(head, &first, limits::kMaxLineBytes, &too_long) &&
+      first.rfind('#', 0) == 0) {
+    ParseFrameHeader(first, trajectory);
+  }
 }
 
 Status CheckSortedStamp(const LineReader& reader, const Trajectory& trajectory, double t) {
@@ -54,40 +71,15 @@ Status CheckQuaternion(const LineReader& reader, const Eigen::Quaterniond& q) {
 bool HeaderMentionsNanoseconds(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::string line;
-  while (std::getline(in, line) && (line.empty() || line[0] == '#')) {
+  bool too_long = false;
+  while (internal::GetBoundedLine(in, &line, limits::kMaxLineBytes, &too_long) &&
+         (line.empty() || line[0] == '#')) {
     if (line.find("[ns]") != std::string::npos) return true;
   }
   return false;
 }
 
 }  // namespace
-
-Status ReadFileToString(const std::filesystem::path& path, std::string* content) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return Status::NotFound(path.string() + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Unavailable(path.string() + ": cannot open for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  *content = buffer.str();
-  return Status::Ok();
-}
-
-Status WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
-  std::error_code ec;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return Status::Unavailable(tmp.string() + ": cannot open for writing");
-    out << content;
-    out.flush();
-    if (!out) return Status::Unavailable(tmp.string() + ": write failed (disk full?)");
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return Status::Unavailable(path.string() + ": rename failed: " + ec.message());
-  return Status::Ok();
-}
 
 Status ReadLineMap(const std::filesystem::path& path, LineMap* map) {
   LineReader reader(path);
@@ -97,9 +89,13 @@ Status ReadLineMap(const std::filesystem::path& path, LineMap* map) {
   std::vector<double> v;
   while (reader.Next(&line)) {
     LINELOC_RETURN_IF_ERROR(ParseNumbers(reader, line, 6, 6, &v));
-    map->segments.emplace_back(Eigen::Vector3d(v[0], v[1], v[2]),
-                               Eigen::Vector3d(v[3], v[4], v[5]));
+    const Eigen::Vector3d p1(v[0], v[1], v[2]), p2(v[3], v[4], v[5]);
+    if (!((p2 - p1).norm() > kMinSegmentLengthM)) {
+      return reader.Error("the segment has zero length; expected two distinct endpoints");
+    }
+    map->segments.emplace_back(p1, p2);
   }
+  LINELOC_RETURN_IF_ERROR(reader.EndStatus());
   if (map->segments.empty()) {
     return Status::ParseError(path, 0, "no line segments; expected `x1 y1 z1 x2 y2 z2` per line");
   }
@@ -126,7 +122,7 @@ Status ReadLines2d(const std::filesystem::path& path, std::vector<Segment2d>* li
     LINELOC_RETURN_IF_ERROR(ParseNumbers(reader, line, 4, 4, &v));
     lines->emplace_back(Eigen::Vector2d(v[0], v[1]), Eigen::Vector2d(v[2], v[3]));
   }
-  return Status::Ok();
+  return reader.EndStatus();
 }
 
 Status WriteLines2d(const std::filesystem::path& path, const std::vector<Segment2d>& lines) {
@@ -142,11 +138,7 @@ Status ReadTumTrajectory(const std::filesystem::path& path, Trajectory* trajecto
   LineReader reader(path);
   LINELOC_RETURN_IF_ERROR(reader.Open());
   trajectory->poses.clear();
-  {
-    std::ifstream head(path);
-    std::string first;
-    if (std::getline(head, first) && first.rfind('#', 0) == 0) ParseFrameHeader(first, trajectory);
-  }
+  ReadFrameHeader(path, trajectory);
   std::string line;
   std::vector<double> v;
   while (reader.Next(&line)) {
@@ -156,6 +148,7 @@ Status ReadTumTrajectory(const std::filesystem::path& path, Trajectory* trajecto
     LINELOC_RETURN_IF_ERROR(CheckQuaternion(reader, q));
     trajectory->poses.push_back({v[0], Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3]))});
   }
+  LINELOC_RETURN_IF_ERROR(reader.EndStatus());
   if (trajectory->poses.empty()) {
     return Status::ParseError(path, 0, "no poses; expected `t tx ty tz qx qy qz qw` per line");
   }
@@ -163,17 +156,7 @@ Status ReadTumTrajectory(const std::filesystem::path& path, Trajectory* trajecto
 }
 
 Status WriteTumTrajectory(const std::filesystem::path& path, const Trajectory& trajectory) {
-  std::string out = "# " + trajectory.source_frame + " in " + trajectory.target_frame +
-                    ": timestamp(s) tx ty tz qx qy qz qw\n";
-  char buffer[256];
-  for (const StampedPose& p : trajectory.poses) {
-    const Eigen::Quaterniond& q = p.pose.rotation;
-    const Eigen::Vector3d& t = p.pose.translation;
-    std::snprintf(buffer, sizeof(buffer), "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", p.time_s,
-                  t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
-    out += buffer;
-  }
-  return WriteFileAtomic(path, out);
+  return WriteTrajectory(path, trajectory, TrajectoryFormat::kTum);
 }
 
 Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* trajectory) {
@@ -182,15 +165,16 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
   trajectory->poses.clear();
   trajectory->target_frame = "world";
   trajectory->source_frame = "body";
-  {
-    std::ifstream head(path);
-    std::string first;
-    if (std::getline(head, first) && first.rfind('#', 0) == 0) ParseFrameHeader(first, trajectory);
-  }
+  ReadFrameHeader(path, trajectory);
   std::string line;
   std::vector<double> v;
   while (reader.Next(&line)) {
-    const auto fields = internal::SplitFields(line);
+    std::vector<std::string_view> fields;
+    size_t empty = 0;
+    if (!internal::SplitCsvFields(line, &fields, &empty)) {
+      return reader.Error("field " + std::to_string(empty) +
+                          " is empty; expected `timestamp_ns, px, py, pz, qw, qx, qy, qz, ...`");
+    }
     long long stamp_ns = 0;
     if (fields.empty() || !internal::ParseInt64(fields[0], &stamp_ns)) {
       return reader.Error("expected an integer timestamp in nanoseconds in column 1");
@@ -202,6 +186,7 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
     LINELOC_RETURN_IF_ERROR(CheckQuaternion(reader, q));
     trajectory->poses.push_back({t, Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3]))});
   }
+  LINELOC_RETURN_IF_ERROR(reader.EndStatus());
   if (trajectory->poses.empty()) {
     return Status::ParseError(path, 0,
                               "no poses; expected `timestamp_ns, px, py, pz, qw, qx, qy, qz, ...`");
@@ -210,19 +195,7 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
 }
 
 Status WriteEurocTrajectory(const std::filesystem::path& path, const Trajectory& trajectory) {
-  std::string out = "# " + trajectory.source_frame + " in " + trajectory.target_frame + "\n" +
-                    "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],"
-                    "q_RS_y [],q_RS_z []\n";
-  char buffer[256];
-  for (const StampedPose& p : trajectory.poses) {
-    const Eigen::Quaterniond& q = p.pose.rotation;
-    const Eigen::Vector3d& t = p.pose.translation;
-    std::snprintf(buffer, sizeof(buffer), "%lld,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n",
-                  static_cast<long long>(std::llround(p.time_s * 1e9)), t.x(), t.y(), t.z(), q.w(),
-                  q.x(), q.y(), q.z());
-    out += buffer;
-  }
-  return WriteFileAtomic(path, out);
+  return WriteTrajectory(path, trajectory, TrajectoryFormat::kEuroc);
 }
 
 Status ReadKittiTrajectory(const std::filesystem::path& path, Trajectory* trajectory) {
@@ -244,6 +217,7 @@ Status ReadKittiTrajectory(const std::filesystem::path& path, Trajectory* trajec
     trajectory->poses.push_back(
         {t, Rigid3d(Eigen::Quaterniond(r).normalized(), Eigen::Vector3d(v[3], v[7], v[11]))});
   }
+  LINELOC_RETURN_IF_ERROR(reader.EndStatus());
   if (trajectory->poses.empty()) {
     return Status::ParseError(path, 0, "no poses; expected 12 numbers (KITTI 3x4) per line");
   }
@@ -251,16 +225,7 @@ Status ReadKittiTrajectory(const std::filesystem::path& path, Trajectory* trajec
 }
 
 Status WriteKittiTrajectory(const std::filesystem::path& path, const Trajectory& trajectory) {
-  std::string out;
-  for (const StampedPose& p : trajectory.poses) {
-    const Eigen::Matrix3d r = p.pose.rotation.toRotationMatrix();
-    const Eigen::Vector3d& t = p.pose.translation;
-    for (int row = 0; row < 3; ++row) {
-      for (int col = 0; col < 3; ++col) out += FormatDouble(r(row, col), 12) + " ";
-      out += FormatDouble(t[row], 12) + (row < 2 ? " " : "\n");
-    }
-  }
-  return WriteFileAtomic(path, out);
+  return WriteTrajectory(path, trajectory, TrajectoryFormat::kKitti);
 }
 
 namespace {
@@ -287,17 +252,53 @@ bool ParseTrajectoryFormat(const std::string& name, TrajectoryFormat* format) {
   return false;
 }
 
-Status WriteTrajectory(const std::filesystem::path& path, const Trajectory& trajectory,
-                       TrajectoryFormat format) {
+std::string TrajectoryHeader(const Trajectory& frames, TrajectoryFormat format) {
   switch (format) {
     case TrajectoryFormat::kEuroc:
-      return WriteEurocTrajectory(path, trajectory);
+      return "# " + frames.source_frame + " in " + frames.target_frame + "\n" +
+             "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],"
+             "q_RS_y [],q_RS_z []\n";
     case TrajectoryFormat::kKitti:
-      return WriteKittiTrajectory(path, trajectory);
+      return "";
     case TrajectoryFormat::kTum:
       break;
   }
-  return WriteTumTrajectory(path, trajectory);
+  return "# " + frames.source_frame + " in " + frames.target_frame +
+         ": timestamp(s) tx ty tz qx qy qz qw\n";
+}
+
+std::string TrajectoryRow(const StampedPose& p, TrajectoryFormat format) {
+  const Eigen::Quaterniond& q = p.pose.rotation;
+  const Eigen::Vector3d& t = p.pose.translation;
+  char buffer[256];
+  switch (format) {
+    case TrajectoryFormat::kEuroc:
+      std::snprintf(buffer, sizeof(buffer), "%lld,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n",
+                    static_cast<long long>(std::llround(p.time_s * 1e9)), t.x(), t.y(), t.z(),
+                    q.w(), q.x(), q.y(), q.z());
+      return buffer;
+    case TrajectoryFormat::kKitti: {
+      const Eigen::Matrix3d r = q.toRotationMatrix();
+      std::string out;
+      for (int row = 0; row < 3; ++row) {
+        for (int col = 0; col < 3; ++col) out += FormatDouble(r(row, col), 12) + " ";
+        out += FormatDouble(t[row], 12) + (row < 2 ? " " : "\n");
+      }
+      return out;
+    }
+    case TrajectoryFormat::kTum:
+      break;
+  }
+  std::snprintf(buffer, sizeof(buffer), "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", p.time_s,
+                t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+  return buffer;
+}
+
+Status WriteTrajectory(const std::filesystem::path& path, const Trajectory& trajectory,
+                       TrajectoryFormat format) {
+  std::string out = TrajectoryHeader(trajectory, format);
+  for (const StampedPose& p : trajectory.poses) out += TrajectoryRow(p, format);
+  return WriteFileAtomic(path, out);
 }
 
 Status ReadTrajectory(const std::filesystem::path& path, Trajectory* trajectory) {
@@ -305,6 +306,7 @@ Status ReadTrajectory(const std::filesystem::path& path, Trajectory* trajectory)
   LINELOC_RETURN_IF_ERROR(reader.Open());
   std::string line;
   if (!reader.Next(&line)) {
+    LINELOC_RETURN_IF_ERROR(reader.EndStatus());
     return Status::ParseError(path, 0, "empty file; expected a TUM, EuRoC or KITTI trajectory");
   }
   const auto fields = internal::SplitFields(line);

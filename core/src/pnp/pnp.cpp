@@ -40,7 +40,9 @@ void PnpOptions::VisitFields(FieldVisitor* v) {
 }
 
 bool PnpOptions::IsValid(std::string* error) const {
-  if (min_pairs < 3) return *error = "pnp.min_pairs must be >= 3", false;
+  if (min_pairs < 3 || min_pairs > 100000) {
+    return *error = "pnp.min_pairs must be in [3, 100000]", false;
+  }
   if (!(max_rms_px > 0)) return *error = "pnp.max_rms_px must be positive", false;
   if (!(max_map_distance_m > 0)) return *error = "pnp.max_map_distance_m must be positive", false;
   if (ransac_min_pairs < 5) return *error = "pnp.ransac_min_pairs must be >= 5", false;
@@ -301,6 +303,9 @@ Status SolvePnp(const PointPairSet& pairs, const Camera& camera, const PnpOption
                     std::to_string(summary->num_pairs));
   }
   const PnpProblem problem = internal::MakePnpProblem(pairs, camera);
+  if (const std::string why = internal::DegenerateImageSpread(problem); !why.empty()) {
+    return Fail(summary, PnpTermination::kNoSolution, why);
+  }
   std::vector<Rigid3d> starts;
   if (!FindStart(problem, options, summary, &starts)) {
     return Fail(summary, PnpTermination::kNoSolution,
@@ -348,6 +353,10 @@ Status SolvePnp(const PointPairSet& pairs, const Camera& camera, const PnpOption
     }
   }
   internal::AssessDegeneracy(problem, inliers, fit, summary);
+  if (const std::string why = internal::DegenerateDistance(problem, fit.cam_from_map);
+      !why.empty()) {
+    return Fail(summary, PnpTermination::kNoSolution, why);
+  }
   const auto worst = std::max_element(errors.begin(), errors.end());
   const int worst_pair = static_cast<int>(worst - errors.begin()) + 1;
   char buffer[256];

@@ -1,5 +1,6 @@
 // Writes a simulated sequence in the layout core LoadDataset reads (dataset.h).
 #include "lineloc/core/io.h"
+#include "lineloc/core/output.h"
 #include "lineloc/core/simulation/simulation.h"
 
 #include <cstdio>
@@ -60,9 +61,11 @@ Status WriteFrames(const fs::path& dir, const std::vector<SimulatedFrame>& frame
 
 }  // namespace
 
-Status WriteSimulation(const fs::path& dir, const Simulation& simulation,
-                       const SimulationOptions& options, const SimulationSources& sources,
-                       const Rigid3d& map_from_gt_world) {
+namespace {
+
+Status WriteSimulationFiles(const fs::path& dir, const Simulation& simulation,
+                            const SimulationOptions& options, const SimulationSources& sources,
+                            const Rigid3d& map_from_gt_world) {
   std::error_code ec;
   for (const fs::path& sub : {dir, dir / "lines", dir / "lines_truth"}) {
     fs::create_directories(sub, ec);
@@ -88,6 +91,19 @@ Status WriteSimulation(const fs::path& dir, const Simulation& simulation,
       DumpSections({MakeSection("simulation", "Noise models and seed.", &copy)});
   yaml += options_yaml.substr(options_yaml.find('\n') + 1) + StatisticsYaml(simulation.statistics);
   return WriteFileAtomic(dir / "simulation.yaml", yaml);
+}
+
+}  // namespace
+
+// Built in a temporary folder and renamed into place: a killed run never leaves a mix of two
+// seeds in `dir` (which track would accept). Only an earlier simulation (simulation.yaml) or an
+// empty folder is replaced.
+Status WriteSimulation(const fs::path& dir, const Simulation& simulation,
+                       const SimulationOptions& options, const SimulationSources& sources,
+                       const Rigid3d& map_from_gt_world) {
+  return ReplaceFolder(dir, "simulation.yaml", [&](const fs::path& tmp) {
+    return WriteSimulationFiles(tmp, simulation, options, sources, map_from_gt_world);
+  });
 }
 
 }  // namespace lineloc::core
