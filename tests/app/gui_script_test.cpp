@@ -6,7 +6,11 @@
 #include "test_support.h"
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace lineloc::app::gui {
 namespace {
@@ -18,6 +22,26 @@ lineloc::testing::CommandRun RunScript(const std::string& name, const std::strin
   const auto path = lineloc::testing::WriteFile(dir, "script.txt", script);
   return lineloc::testing::RunLineloc("gui --backend osmesa --script " + path.string() + " " +
                                       extra);
+}
+
+// The fields of each `dump` in a run's output, in order ("name = value" lines; a dump starts at
+// its first field, `caption`... in alphabetical order, so a new map starts at a repeated name).
+std::vector<std::map<std::string, std::string>> Dumps(const std::string& output) {
+  std::vector<std::map<std::string, std::string>> dumps;
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);) {
+    const size_t eq = line.find(" = ");
+    if (eq == std::string::npos) continue;
+    const std::string name = line.substr(0, eq);
+    if (dumps.empty() || dumps.back().count(name)) dumps.emplace_back();
+    dumps.back()[name] = line.substr(eq + 3);
+  }
+  return dumps;
+}
+
+double Field(const std::map<std::string, std::string>& dump, const std::string& name) {
+  const auto it = dump.find(name);
+  return it == dump.end() ? -1e300 : std::stod(it->second);
 }
 
 TEST(GuiScript, ParseErrorsNameTheLineAndExitTwo) {
@@ -166,6 +190,39 @@ TEST(GuiScript, ImageZoomKeepsThePixelUnderTheCursor) {
                              "assert image_zoom == 1\n",
                              "");
   EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Item 6: the iteration scrubber steps through every solver iterate of the frame ([ and ], the
+// slider); the image view draws the map lines at the scrubbed pose, so they move between the
+// round's start (the prediction) and its last iterate, and a new frame starts at the result.
+TEST(GuiScript, IterationScrubberDrawsTheMapAtEachIterate) {
+  const auto run = RunScript("scrub",
+                             "seek 5\n"
+                             "assert scrub_step == -1\n"
+                             "assert scrub_steps >= 3\n"
+                             "dump\n"
+                             "key [\n"
+                             "assert scrub_step >= 2\n"
+                             "assert caption contains iteration\n"
+                             "click widget scrub_slider 0.01 0.5\n"
+                             "assert scrub_step == 0\n"
+                             "assert scrub_round == 0\n"
+                             "assert scrub_iterate == 0\n"
+                             "dump\n"
+                             "key ]\n"
+                             "assert scrub_step == 1\n"
+                             "step 1\n"
+                             "assert scrub_step == -1\n");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto dumps = Dumps(run.output);
+  ASSERT_EQ(dumps.size(), 2u) << run.output;
+  const auto& result = dumps[0];
+  const auto& start = dumps[1];
+  // The start of round 0 is the prediction: a higher cost, and the map drawn elsewhere.
+  EXPECT_GT(Field(start, "scrub_cost"), Field(result, "scrub_cost"));
+  const double dx = Field(start, "map_overlay_mean_x") - Field(result, "map_overlay_mean_x");
+  const double dy = Field(start, "map_overlay_mean_y") - Field(result, "map_overlay_mean_y");
+  EXPECT_GT(std::hypot(dx, dy), 0.2) << run.output;
 }
 
 }  // namespace

@@ -80,6 +80,10 @@ void GuiApp::RefreshScenes() {
   labelling_->AddImageOverlay(session_, &image_scene.overlay);
   image_overlay_ = image_scene.overlay;
   shown_.caption = FrameCaption(session_, k);
+  if (const core::FrameResult* result = session_.Result(k)) {
+    const std::string scrub = ScrubText(result->trace, panel_.toggles);
+    if (!scrub.empty()) shown_.caption += "  |  " + scrub;
+  }
   image_pane_.renderer->SetScene(image_scene);
   render::Scene map_scene = BuildMapViewScene(session_, k, panel_.toggles);
   labelling_->AddMapScene(&map_scene);
@@ -110,6 +114,7 @@ void GuiApp::Apply(const UiActions& actions) {
       panel_.message = status.message();
       panel_.playing = false;
     }
+    panel_.toggles.scrub_step = -1;  // a new frame starts at its result
     scenes_dirty_ = true;
   }
   ApplyPnp(actions);
@@ -168,6 +173,7 @@ void GuiApp::HandleKeys() {
   if (ImGui::IsKeyPressed(render::kRawKeyF1, false)) help_open_ = !help_open_;
   for (const ImWchar c : io.InputQueueCharacters) {
     if (c == '?') help_open_ = !help_open_;
+    if (c == '[' || c == ']') StepScrubber(session_, c == ']' ? 1 : -1, &panel_.toggles);
   }
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) help_open_ = false;
 }

@@ -56,6 +56,7 @@ void GuiApp::DrawSidePanel(const GuiLayout& layout) {
   section("sequence", true, [&] { DrawSequencePanel(session_, &panel_, &actions); });
   section("frame", true, [&] {
     shown_.panel_frame = session_.current();
+    DrawIterationScrubber(session_, &panel_);
     DrawFramePanel(session_, panel_, &actions);
   });
   if (!shown_.sections["frame"]) shown_.panel_frame = session_.current();

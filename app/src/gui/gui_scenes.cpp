@@ -30,9 +30,52 @@ std::string FrameCaption(const DebugSession& session, int k) {
   return text;
 }
 
+namespace {
+
+// The camera the image view draws the map with: the scrubbed iterate's, else the result's.
+core::Rigid3d ShownCamFromMap(const DebugSession& session, const core::FrameResult& result,
+                              const ViewToggles& toggles) {
+  const auto step = ScrubbedStep(result.trace, toggles);
+  if (!step) return result.cam_from_map;
+  return core::CamFromMap(step->map_from_body, session.inputs().dataset.body_from_cam());
+}
+
+}  // namespace
+
+std::vector<IterationStep> IterationSteps(const core::FrameTrace& trace) {
+  std::vector<IterationStep> steps;
+  for (size_t r = 0; r < trace.rounds.size(); ++r) {
+    const auto& iterates = trace.rounds[r].summary.iterates;
+    for (size_t i = 0; i < iterates.size(); ++i) {
+      steps.push_back(
+          {static_cast<int>(r), static_cast<int>(i), iterates[i].map_from_body, iterates[i].cost});
+    }
+  }
+  return steps;
+}
+
+std::optional<IterationStep> ScrubbedStep(const core::FrameTrace& trace,
+                                          const ViewToggles& toggles) {
+  if (toggles.scrub_step < 0) return std::nullopt;
+  const std::vector<IterationStep> steps = IterationSteps(trace);
+  if (toggles.scrub_step >= static_cast<int>(steps.size())) return std::nullopt;
+  return steps[toggles.scrub_step];
+}
+
+std::string ScrubText(const core::FrameTrace& trace, const ViewToggles& toggles) {
+  const auto step = ScrubbedStep(trace, toggles);
+  if (!step) return "";
+  char text[128];
+  std::snprintf(
+      text, sizeof(text), "round %d iteration %d/%d, cost %.4g", step->round, step->iterate,
+      static_cast<int>(trace.rounds[step->round].summary.iterates.size()) - 1, step->cost);
+  return text;
+}
+
 const std::vector<core::LineMatch>& SelectedMatches(const core::FrameResult& result,
                                                     const ViewToggles& toggles) {
   const auto& rounds = result.trace.rounds;
+  if (const auto step = ScrubbedStep(result.trace, toggles)) return rounds[step->round].matches;
   if (toggles.round >= 0 && toggles.round < static_cast<int>(rounds.size())) {
     return rounds[toggles.round].matches;
   }
@@ -53,6 +96,7 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
   const core::FrameInput* input = session.Input(k);
   if (!result || !input) return scene;
   const core::FrameTrace& trace = result->trace;
+  const core::Rigid3d cam_from_map = ShownCamFromMap(session, *result, toggles);
   if (toggles.show_groundtruth_projection) {
     if (const auto gt = session.GroundTruthCamFromMap(k)) {
       for (const core::Segment3d& s : session.inputs().map.segments)
@@ -67,8 +111,8 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
       const render::Rgba color = v.map_id == toggles.selected_map_id     ? colors::kSelected
                                  : v.state == core::VisibleLine::kCulled ? colors::kMapCulled
                                                                          : colors::kMapVisible;
-      AddProjectedSegment(camera, result->cam_from_map, v.clipped_in_map, color,
-                          kMapPickOffset + v.map_id, &overlay);
+      AddProjectedSegment(camera, cam_from_map, v.clipped_in_map, color, kMapPickOffset + v.map_id,
+                          &overlay);
     }
   }
   std::vector<bool> matched(input->lines.size(), false);
@@ -79,7 +123,7 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
     if (!toggles.show_matches) continue;
     const bool selected =
         m.line2d_index == toggles.selected_line2d || m.map_id == toggles.selected_map_id;
-    AddProjectedSegment(camera, result->cam_from_map, m.map_segment,
+    AddProjectedSegment(camera, cam_from_map, m.map_segment,
                         selected ? colors::kSelected : colors::kMapMatched,
                         kMapPickOffset + m.map_id, &overlay);
   }
@@ -101,7 +145,7 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
   if (!drawn && toggles.selected_map_id >= 0 &&
       toggles.selected_map_id < static_cast<int>(map.size())) {
     render::Overlay2d selected;
-    AddProjectedSegment(camera, result->cam_from_map, map.segments[toggles.selected_map_id],
+    AddProjectedSegment(camera, cam_from_map, map.segments[toggles.selected_map_id],
                         colors::kSelected, kMapPickOffset + toggles.selected_map_id, &selected);
     overlay.segments.insert(overlay.segments.begin(), selected.segments.begin(),
                             selected.segments.end());
@@ -148,6 +192,12 @@ render::Scene BuildMapViewScene(const DebugSession& session, int k, const ViewTo
   if (result) {
     scene.frustums.push_back(
         FrustumDrawList(camera, result->cam_from_map.Inverse(), colors::kTracked, 0.35f));
+  }
+  if (const auto step = result ? ScrubbedStep(result->trace, toggles) : std::nullopt) {
+    const core::Rigid3d cam_from_map =
+        core::CamFromMap(step->map_from_body, session.inputs().dataset.body_from_cam());
+    scene.frustums.push_back(
+        FrustumDrawList(camera, cam_from_map.Inverse(), colors::kScrubbed, 0.35f));
   }
   if (const auto gt = session.GroundTruthCamFromMap(k)) {
     scene.frustums.push_back(FrustumDrawList(camera, gt->Inverse(), colors::kGroundTruth, 0.3f));

@@ -100,7 +100,7 @@ bool ParseArguments(const std::vector<std::string>& w, ScriptAction* a, std::str
       *expected = "seek K (K >= 0)";
       return n == 2 && ParseInt(w[1], &a->count) && a->count >= 0;
     case ScriptVerb::kKey:
-      *expected = "key NAME: left right space f1 ? escape";
+      *expected = "key NAME: left right space f1 escape ? [ ]";
       if (n != 2) return false;
       a->name = w[1];
       return ScriptKeyCode(a->name) != -1;
@@ -172,7 +172,7 @@ int ScriptKeyCode(const std::string& name) {
   if (name == "space") return ImGuiKey_Space;
   if (name == "escape") return ImGuiKey_Escape;
   if (name == "f1") return render::kRawKeyF1;
-  if (name == "?") return 0;  // typed as text
+  if (name == "?" || name == "[" || name == "]") return 0;  // typed as text
   return -1;
 }
 

@@ -193,8 +193,8 @@ void ScriptPlayer::Start(const ScriptAction& action) {
       return Idle(2);
     case ScriptVerb::kKey: {
       render::ScriptedInput down = At(mouse_);
-      if (action.name == "?") {
-        down.text = "?";
+      if (ScriptKeyCode(action.name) == 0) {  // a character
+        down.text = action.name;
       } else {
         down.keys_down.push_back(ScriptKeyCode(action.name));
       }
@@ -327,6 +327,23 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["hover_y"] = Num(a.shown_.hover_image_px ? a.shown_.hover_image_px->y() : -1);
   const core::FrameResult* result = a.session_.Result(a.session_.current());
   f["pairs"] = Num(result ? result->trace.pairs_after_refinement : -1);
+  // The iteration scrubber: the step, how many there are, its round, iterate and cost.
+  f["scrub_step"] = Num(t.scrub_step);
+  f["scrub_steps"] = Num(result ? IterationSteps(result->trace).size() : 0);
+  const auto step = result ? ScrubbedStep(result->trace, t) : std::nullopt;
+  f["scrub_round"] = Num(step ? step->round : -1);
+  f["scrub_iterate"] = Num(step ? step->iterate : -1);
+  f["scrub_cost"] = Num(step ? step->cost : result ? result->trace.final_cost : 0.0);
+  // Where the image view drew the map lines: the mean of their projected endpoints.
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (const render::Overlay2d::Segment& s : a.image_overlay_.segments) {
+    if (s.pick_index < kMapPickOffset) continue;
+    sum += (s.start + s.end).cast<double>();
+    n += 2;
+  }
+  f["map_overlay_mean_x"] = Num(n ? sum.x() / n : -1);
+  f["map_overlay_mean_y"] = Num(n ? sum.y() / n : -1);
   // The tiles: inside the display, and together covering all of it (nothing unpainted).
   bool inside = true;
   double area = 0;

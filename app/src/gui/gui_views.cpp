@@ -307,6 +307,7 @@ void GuiApp::DrawHelp() {
   static constexpr const char* kRows[][2] = {
       {"Left / Right", "previous / next frame (held: repeats)"},
       {"Space", "play / pause"},
+      {"[ / ]", "iteration scrubber: previous / next solver iterate of the frame"},
       {"F1 or ?", "this help; Escape closes it"},
       {"image: click", "select the 2D or map line under the cursor"},
       {"image: wheel", "zoom to the cursor (1x..32x)"},

@@ -175,6 +175,39 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
   if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
 }
 
+void StepScrubber(const DebugSession& session, int delta, ViewToggles* toggles) {
+  const core::FrameResult* result = session.Result(session.current());
+  if (!result) return;
+  // Positions 0..n-1 are the iterates, n is the result (scrub_step -1).
+  const int n = static_cast<int>(IterationSteps(result->trace).size());
+  const int at = toggles->scrub_step < 0 ? n : toggles->scrub_step;
+  const int next = std::clamp(at + delta, 0, n);
+  toggles->scrub_step = next == n ? -1 : next;
+}
+
+void DrawIterationScrubber(const DebugSession& session, PanelState* state) {
+  const core::FrameResult* result = session.Result(session.current());
+  if (!result) return;
+  ViewToggles& t = state->toggles;
+  const int n = static_cast<int>(IterationSteps(result->trace).size());
+  if (t.scrub_step >= n) t.scrub_step = -1;
+  int at = t.scrub_step < 0 ? n : t.scrub_step;
+  if (ImGui::Button("[##scrub back")) StepScrubber(session, -1, &t);
+  RememberItem(state, "scrub back");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - 8.0f);
+  if (ImGui::SliderInt("##iteration scrubber", &at, 0, n, at == n ? "result" : "iterate %d")) {
+    t.scrub_step = at >= n ? -1 : at;
+  }
+  RememberItem(state, "scrub slider");
+  ImGui::SameLine();
+  if (ImGui::Button("]##scrub forward")) StepScrubber(session, 1, &t);
+  RememberItem(state, "scrub forward");
+  const std::string text = ScrubText(result->trace, t);
+  ImGui::TextWrapped(
+      "%s", text.empty() ? "the result (keys [ ] step the solver iterates)" : text.c_str());
+}
+
 namespace {
 
 // The inspector's rows after the gate and selection filters, sorted by the table's sort spec.

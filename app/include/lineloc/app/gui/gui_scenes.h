@@ -7,7 +7,9 @@
 #include "lineloc/app/gui/pair_labeller.h"
 #include "lineloc/render/scene.h"
 
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace lineloc::app::gui {
 
@@ -19,7 +21,10 @@ struct ViewToggles {
   bool show_matches = true;  // matched pairs (2D line + its map line)
   bool show_groundtruth_projection = false;  // map lines projected with the ground-truth pose
   bool show_prior = true, show_tracked = true, show_groundtruth = true;  // trajectories
-  int round = -1;            // refinement round whose matches are shown; -1: the final ones
+  int round = -1;  // refinement round whose matches are shown; -1: the final ones
+  // Iteration scrubber: index into IterationSteps(trace) whose pose and round the image view
+  // draws the map at; -1: the result.
+  int scrub_step = -1;
   int selected_line2d = -1;  // highlighted 2D line (match inspector)
   int selected_map_id = -1;  // highlighted map line (picking)
   bool labelling = false;    // pair labelling: 2D lines hidden so clicks reach map lines
@@ -39,12 +44,29 @@ inline constexpr render::Rgba kSelected = {255, 60, 255, 255};
 inline constexpr render::Rgba kTracked = {60, 220, 230, 255};
 inline constexpr render::Rgba kPrior = {255, 150, 40, 255};
 inline constexpr render::Rgba kGroundTruth = {235, 235, 235, 255};
+inline constexpr render::Rgba kScrubbed = {255, 140, 200, 255};  // the camera at the scrubbed pose
 }  // namespace colors
+
+// One solver iterate of a frame: iterate `iterate` of refinement round `round` (0: the round's
+// start pose, then the pose after each accepted iteration) and its robust cost, px^2.
+struct IterationStep {
+  int round = 0, iterate = 0;
+  core::Rigid3d map_from_body;
+  double cost = 0.0;
+};
+// Every iterate of every round in solve order (rounds[r].summary.iterates flattened).
+std::vector<IterationStep> IterationSteps(const core::FrameTrace& trace);
+// The step the toggles scrub to in this trace; nullopt when scrub_step is -1 or out of range.
+std::optional<IterationStep> ScrubbedStep(const core::FrameTrace& trace,
+                                          const ViewToggles& toggles);
+// "round R iteration I/N, cost C" of the scrubbed step, "" when not scrubbing.
+std::string ScrubText(const core::FrameTrace& trace, const ViewToggles& toggles);
 
 // The image view's caption for frame k: frame number, pairs before/after refinement, outcome.
 std::string FrameCaption(const DebugSession& session, int k);
 
-// The matches of the round the toggles select (final matches by default).
+// The matches of the round the toggles select (final matches by default; the scrubbed step's
+// round while scrubbing).
 const std::vector<core::LineMatch>& SelectedMatches(const core::FrameResult& result,
                                                     const ViewToggles& toggles);
 

@@ -8,7 +8,7 @@
 //   size W H                       resize the window (headless: the display) to W x H
 //   step [N]                       go N frames forward (default 1), as the > button does
 //   seek K                         go to frame K
-//   key NAME                       press and release a key: left right space f1 ? escape
+//   key NAME                       press and release a key: left right space f1 escape ? [ ]
 //   click TARGET                   left click (press, release) at a target, see below
 //   rclick TARGET                  right click
 //   drag TARGET TARGET [right]     press at the first, move to the second, release
@@ -81,7 +81,8 @@ struct GuiScriptFile {
 [[nodiscard]] core::Status ParseGuiScriptText(const std::string& text, const std::string& name,
                                               GuiScriptFile* out);
 
-// Key names of `key`: left, right, space, f1, ?, escape. -1 for an unknown name.
+// Key names of `key`: left, right, space, f1, escape; ?, [ and ] are typed as text (code 0).
+// -1 for an unknown name.
 int ScriptKeyCode(const std::string& name);
 
 // `assert` comparison: numbers numerically when both sides parse as numbers, else as text

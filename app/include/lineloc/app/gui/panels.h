@@ -51,6 +51,11 @@ void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions
 void DrawLayersPanel(const DebugSession& session, PanelState* state);
 void DrawOptionsPanel(PanelState* state, UiActions* actions);
 void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActions* actions);
+// The iteration scrubber: a slider over every solver iterate of every refinement round of the
+// frame (last position: the result), its round, iteration and cost; keys [ and ] step it.
+void DrawIterationScrubber(const DebugSession& session, PanelState* state);
+// Steps the scrubber by `delta` iterates (from the result, -1 goes to the last iterate).
+void StepScrubber(const DebugSession& session, int delta, ViewToggles* toggles);
 // The candidate pairs of the frame: gate filter, "selected lines only", sortable columns, the
 // filtered count. Returns how many rows the table shows at once (layout tests).
 int DrawMatchInspector(const DebugSession& session, PanelState* state);
