@@ -99,12 +99,19 @@ void Renderer::Impl::DrawLines(const LineVertexBuffer& buffer, const std::vector
   program.Set("u_clip_from_world", clip_from_world);
   program.Set("u_viewport_px", Eigen::Vector2f(target.width(), target.height()));
   buffer.Bind();
+  // Colour pass: a line's alpha blends it over what is below (layer opacity); the colour
+  // target keeps alpha 1. The ID pass writes integers, which never blend.
+  if (!ids) {
+    gl.Enable(GL_BLEND);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
   for (const DrawRange& range : ranges) {
     program.Set("u_width_px", range.width_px);
     if (ids) program.Set("u_endpoint_px", range.pick_endpoints ? 6.0f : 0.0f);
     gl.DepthMask(range.depth_write ? GL_TRUE : GL_FALSE);
     gl.DrawArrays(GL_LINES, range.first, range.count);
   }
+  gl.Disable(GL_BLEND);
 }
 
 void Renderer::Impl::DrawImage() const {

@@ -6,6 +6,7 @@
 #include "test_support.h"
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -223,6 +224,62 @@ TEST(GuiScript, IterationScrubberDrawsTheMapAtEachIterate) {
   const double dx = Field(start, "map_overlay_mean_x") - Field(result, "map_overlay_mean_x");
   const double dy = Field(start, "map_overlay_mean_y") - Field(result, "map_overlay_mean_y");
   EXPECT_GT(std::hypot(dx, dy), 0.2) << run.output;
+}
+
+// Item 4: every layer has an opacity (the rendered pixel of a 2D line blends with the image at
+// 0.3), the layers added (prediction, Huber weights) draw, and the colour modes of the map and
+// the trajectory change what the map view draws.
+TEST(GuiScript, LayersHaveOpacityAndColourModes) {
+  const auto run = RunScript("layers",
+                             "seek 6\n"
+                             "dump\n"
+                             "layer lines2d 0.3\n"
+                             "assert layer.lines2d == 1\n"
+                             "assert layer.lines2d.opacity == 0.3\n"
+                             "dump\n"
+                             "layer lines2d off\n"
+                             "assert layer.lines2d == 0\n"
+                             "assert map_colors == state\n"
+                             "assert map_distinct_colors >= 3\n"
+                             "colors map height\n"
+                             "assert map_distinct_colors >= 8\n"
+                             "colors map never_matched\n"
+                             "assert map_distinct_colors == 2\n"
+                             "colors map match_count\n"
+                             "assert map_distinct_colors >= 3\n"
+                             "assert tracked_error_scalars == 0\n"
+                             "colors trajectory error\n"
+                             "assert tracked_error_scalars == 7\n"
+                             "assert weights_inliers == 0\n"
+                             "layer weights on\n"
+                             "assert weights_inliers >= 8\n"
+                             "layer map off\n"
+                             "assert map_distinct_colors == 0\n"
+                             "layer prediction 0.5\n"
+                             "assert layer.prediction == 1\n"
+                             "colors map rainbow\n");
+  EXPECT_EQ(run.exit_code, 1) << run.output;  // only the last line fails: an unknown mode
+  EXPECT_NE(run.output.find("script.txt:27: colors failed: unknown map colour mode 'rainbow'"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("assert failed"), std::string::npos) << run.output;
+  const auto dumps = Dumps(run.output);
+  ASSERT_EQ(dumps.size(), 2u) << run.output;
+  // Opaque, the line's pixel is exactly a 2D-line colour (the view at zoom 1 scales the image,
+  // so allow the filtering's few units); at 0.3 what lies below shows through.
+  auto rgb = [](const std::string& text) {
+    std::istringstream in(text);
+    double r = -1e3, g = -1e3, b = -1e3;
+    in >> r >> g >> b;
+    return std::array<double, 3>{r, g, b};
+  };
+  auto distance = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  };
+  const auto opaque = rgb(dumps[0].at("line2d0_rgb")), faded = rgb(dumps[1].at("line2d0_rgb"));
+  const double to_line = std::min(distance(opaque, {80, 230, 80}), distance(opaque, {240, 70, 60}));
+  EXPECT_LT(to_line, 40) << dumps[0].at("line2d0_rgb");
+  EXPECT_GT(distance(faded, opaque), 40) << dumps[1].at("line2d0_rgb");
 }
 
 }  // namespace

@@ -86,6 +86,11 @@ void GuiApp::RefreshScenes() {
   }
   image_pane_.renderer->SetScene(image_scene);
   render::Scene map_scene = BuildMapViewScene(session_, k, panel_.toggles);
+  shown_.map_line_colors =
+      map_scene.segments.empty() ? std::vector<render::Rgba>() : map_scene.segments.front().colors;
+  shown_.tracked_scalars = 0;
+  for (const render::Polyline& p : map_scene.polylines)
+    shown_.tracked_scalars = std::max(shown_.tracked_scalars, static_cast<int>(p.scalars.size()));
   labelling_->AddMapScene(&map_scene);
   map_pane_.renderer->SetScene(map_scene);
   image_pane_.dirty = map_pane_.dirty = true;

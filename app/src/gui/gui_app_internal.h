@@ -70,6 +70,8 @@ struct ShownState {
   int inspector_rows = 0;                // candidate rows the inspector can show at once
   std::string caption;                   // the image view's caption
   std::optional<Eigen::Vector2f> hover_image_px;  // image pixel under the mouse
+  std::vector<render::Rgba> map_line_colors;      // the map view's line map, as drawn
+  int tracked_scalars = 0;                        // per-pose scalars of the tracked trajectory
 };
 
 class GuiApp {

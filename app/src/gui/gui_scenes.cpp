@@ -82,6 +82,78 @@ const std::vector<core::LineMatch>& SelectedMatches(const core::FrameResult& res
   return result.trace.final_matches;
 }
 
+namespace {
+
+// The map lines of the image view at the shown pose: ground truth, prediction, then the visible
+// (and culled) lines by the map colour mode; each layer faded by its opacity.
+void AddMapLayers(const DebugSession& session, int k, const core::Rigid3d& cam_from_map,
+                  const ViewToggles& t, render::Overlay2d* overlay) {
+  const core::Camera& camera = session.inputs().dataset.camera();
+  const core::LineMap& map = session.inputs().map;
+  const core::FrameTrace& trace = session.Result(k)->trace;
+  if (t.on(Layer::kGtProjection)) {
+    if (const auto gt = session.GroundTruthCamFromMap(k)) {
+      const render::Rgba color = t.Tint(Layer::kGtProjection, colors::kGroundTruthProjection);
+      for (const core::Segment3d& s : map.segments)
+        AddProjectedSegment(camera, *gt, s, color, 0, overlay);
+    }
+  }
+  if (t.on(Layer::kPrediction)) {
+    const core::Rigid3d predicted =
+        core::CamFromMap(trace.predicted_map_from_body, session.inputs().dataset.body_from_cam());
+    const render::Rgba color = t.Tint(Layer::kPrediction, colors::kPrediction);
+    for (const core::VisibleLine& v : trace.visible_lines) {
+      if (v.state != core::VisibleLine::kCulled)
+        AddProjectedSegment(camera, predicted, v.clipped_in_map, color, 0, overlay);
+    }
+  }
+  const MapColoring coloring = ComputeMapColoring(session, k, t.map_colors);
+  for (const core::VisibleLine& v : trace.visible_lines) {
+    const bool culled = v.state == core::VisibleLine::kCulled;
+    const Layer layer = culled ? Layer::kCulled : Layer::kVisible;
+    if (!t.on(layer)) continue;
+    const render::Rgba color = v.map_id == t.selected_map_id ? colors::kSelected
+                               : culled                      ? colors::kMapCulled
+                                                             : coloring.Of(v.map_id, map);
+    AddProjectedSegment(camera, cam_from_map, v.clipped_in_map, t.Tint(layer, color),
+                        kMapPickOffset + v.map_id, overlay);
+  }
+}
+
+// The pairs: their map lines (yellow) with a leader line from the 2D line's middle to the map
+// line's; the Huber-weight layer recolours them inlier (weight 1) .. down-weighted (-> 0).
+void AddPairLayers(const DebugSession& session, const core::FrameResult& result,
+                   const core::Rigid3d& cam_from_map, const ViewToggles& t,
+                   render::Overlay2d* overlay) {
+  const core::Camera& camera = session.inputs().dataset.camera();
+  const double huber_px = session.options().optimizer.huber_px;
+  for (const core::LineMatch& m : SelectedMatches(result, t)) {
+    const bool selected = m.line2d_index == t.selected_line2d || m.map_id == t.selected_map_id;
+    const std::uint32_t pick = kMapPickOffset + m.map_id;
+    if (t.on(Layer::kMatches)) {
+      const render::Rgba color =
+          t.Tint(Layer::kMatches, selected ? colors::kSelected : colors::kMapMatched);
+      render::Overlay2d pair;
+      if (AddProjectedSegment(camera, cam_from_map, m.map_segment, color, pick, &pair)) {
+        const render::Overlay2d::Segment& s = pair.segments.back();
+        overlay->segments.push_back(s);
+        overlay->segments.push_back({ToF(m.observed.Midpoint()), 0.5f * (s.start + s.end),
+                                     WithOpacity(color, 0.6f * t[Layer::kMatches].opacity), 0});
+      }
+    }
+    if (!t.on(Layer::kWeights)) continue;
+    const auto w = PairHuberWeight(camera, cam_from_map, m, huber_px);
+    if (!w) continue;
+    const render::Rgba color =
+        *w >= 1.0 ? colors::kInlier
+                  : Mix(colors::kDownWeighted, colors::kMapMatched, static_cast<float>(*w));
+    AddProjectedSegment(camera, cam_from_map, m.map_segment, t.Tint(Layer::kWeights, color), pick,
+                        overlay);
+  }
+}
+
+}  // namespace
+
 render::Scene BuildImageViewScene(const DebugSession& session, int k, const render::Image& image,
                                   const ViewToggles& toggles) {
   render::Scene scene;
@@ -95,90 +167,108 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
   const core::FrameResult* result = session.Result(k);
   const core::FrameInput* input = session.Input(k);
   if (!result || !input) return scene;
-  const core::FrameTrace& trace = result->trace;
   const core::Rigid3d cam_from_map = ShownCamFromMap(session, *result, toggles);
-  if (toggles.show_groundtruth_projection) {
-    if (const auto gt = session.GroundTruthCamFromMap(k)) {
-      for (const core::Segment3d& s : session.inputs().map.segments)
-        AddProjectedSegment(camera, *gt, s, colors::kGroundTruthProjection, 0, &overlay);
-    }
-  }
-  if (toggles.show_visible) {
-    // The visibility step ran at the prediction; show the map at the result instead, through the
-    // final matches' 3D segments, plus every visible line re-projected at the result.
-    for (const core::VisibleLine& v : trace.visible_lines) {
-      if (v.state == core::VisibleLine::kCulled && !toggles.show_culled) continue;
-      const render::Rgba color = v.map_id == toggles.selected_map_id     ? colors::kSelected
-                                 : v.state == core::VisibleLine::kCulled ? colors::kMapCulled
-                                                                         : colors::kMapVisible;
-      AddProjectedSegment(camera, cam_from_map, v.clipped_in_map, color, kMapPickOffset + v.map_id,
-                          &overlay);
-    }
-  }
+  AddMapLayers(session, k, cam_from_map, toggles, &overlay);
+  AddPairLayers(session, *result, cam_from_map, toggles, &overlay);
   std::vector<bool> matched(input->lines.size(), false);
   for (const core::LineMatch& m : SelectedMatches(*result, toggles)) {
-    if (m.line2d_index >= 0 && m.line2d_index < static_cast<int>(matched.size())) {
+    if (m.line2d_index >= 0 && m.line2d_index < static_cast<int>(matched.size()))
       matched[m.line2d_index] = true;
-    }
-    if (!toggles.show_matches) continue;
-    const bool selected =
-        m.line2d_index == toggles.selected_line2d || m.map_id == toggles.selected_map_id;
-    AddProjectedSegment(camera, cam_from_map, m.map_segment,
-                        selected ? colors::kSelected : colors::kMapMatched,
-                        kMapPickOffset + m.map_id, &overlay);
   }
-  if (toggles.show_lines2d && !toggles.labelling) {
+  if (toggles.on(Layer::kLines2d) && !toggles.labelling) {
     for (size_t i = 0; i < input->lines.size(); ++i) {
       const bool selected = static_cast<int>(i) == toggles.selected_line2d;
-      AddSegment(input->lines[i],
-                 selected ? colors::kSelected
-                          : (matched[i] ? colors::kLine2dMatched : colors::kLine2dUnmatched),
+      const render::Rgba color = selected     ? colors::kSelected
+                                 : matched[i] ? colors::kLine2dMatched
+                                              : colors::kLine2dUnmatched;
+      AddSegment(input->lines[i], toggles.Tint(Layer::kLines2d, color),
                  static_cast<std::uint32_t>(i), &overlay);
     }
   }
-  // The selected map line also when the visibility step dropped it (else it is drawn above in
-  // the selection colour), first: under the other lines, so it never takes their clicks.
+  // The selected map line also when no layer drew it (culled, or its layer off), first: under
+  // the other lines, so it never takes their clicks.
   const core::LineMap& map = session.inputs().map;
-  bool drawn = !toggles.show_visible;
-  for (const core::VisibleLine& v : trace.visible_lines)
-    drawn |= v.map_id == toggles.selected_map_id;
-  if (!drawn && toggles.selected_map_id >= 0 &&
-      toggles.selected_map_id < static_cast<int>(map.size())) {
+  const int id = toggles.selected_map_id;
+  bool drawn = false;
+  for (const render::Overlay2d::Segment& s : overlay.segments)
+    drawn |= s.pick_index == kMapPickOffset + id;
+  if (!drawn && id >= 0 && id < static_cast<int>(map.size())) {
     render::Overlay2d selected;
-    AddProjectedSegment(camera, cam_from_map, map.segments[toggles.selected_map_id],
-                        colors::kSelected, kMapPickOffset + toggles.selected_map_id, &selected);
+    AddProjectedSegment(camera, cam_from_map, map.segments[id], colors::kSelected,
+                        kMapPickOffset + id, &selected);
     overlay.segments.insert(overlay.segments.begin(), selected.segments.begin(),
                             selected.segments.end());
   }
   return scene;
 }
 
+namespace {
+
+// Translation error against ground truth of every tracked frame (0 without ground truth), m.
+std::vector<float> TrackedErrors(const DebugSession& session) {
+  std::vector<float> errors;
+  for (int f = 0; f < session.tracked(); ++f) {
+    const auto gt = session.GroundTruthCamFromMap(f);
+    errors.push_back(gt ? static_cast<float>(core::TranslationDistance(
+                              session.Result(f)->cam_from_map.Inverse(), gt->Inverse()))
+                        : 0.0f);
+  }
+  return errors;
+}
+
+void AddTrajectories(const DebugSession& session, const ViewToggles& t, render::Scene* scene) {
+  if (t.on(Layer::kGroundTruth)) {
+    if (const auto gt = session.GroundTruthTrajectory()) {
+      scene->polylines.push_back(
+          TrajectoryDrawList(*gt, t.Tint(Layer::kGroundTruth, colors::kGroundTruth)));
+    }
+  }
+  if (t.on(Layer::kPrior)) {
+    if (const auto prior = session.PriorInMap())
+      scene->polylines.push_back(TrajectoryDrawList(*prior, t.Tint(Layer::kPrior, colors::kPrior)));
+  }
+  if (t.on(Layer::kTracked) && session.tracked() > 1) {
+    const bool error = t.trajectory_colors == TrajectoryColorMode::kError &&
+                       session.GroundTruthTrajectory().has_value();
+    scene->polylines.push_back(
+        TrajectoryDrawList(session.TrackedTrajectory(), t.Tint(Layer::kTracked, colors::kTracked),
+                           error ? TrackedErrors(session) : std::vector<float>()));
+    if (error) scene->polylines.back().scalar_min = 0.0f;  // 0 m .. the largest error
+  }
+}
+
+}  // namespace
+
 render::Scene BuildMapViewScene(const DebugSession& session, int k, const ViewToggles& toggles) {
   std::vector<core::Trajectory> none;
-  MapScene map_scene = BuildMapScene(session.inputs().map, none);
+  const core::LineMap& map = session.inputs().map;
+  MapScene map_scene = BuildMapScene(map, none);
   render::Scene scene = std::move(map_scene.scene);
-  // The base map in one dim colour, so the frame's matched lines stand out.
+  // The base map by the map colour mode (state: the frame's kept / clipped lines stand out).
+  const MapColoring coloring = ComputeMapColoring(session, k, toggles.map_colors);
   for (render::Segments3d& segments : scene.segments) {
+    if (!toggles.on(Layer::kMap)) segments.endpoints.clear();
     segments.colors.clear();
-    segments.color = colors::kMapCulled;
+    for (size_t i = 0; i < segments.endpoints.size() / 2; ++i) {
+      segments.colors.push_back(toggles.Tint(Layer::kMap, coloring.Of(static_cast<int>(i), map)));
+    }
   }
   const core::Camera& camera = session.inputs().dataset.camera();
   const core::FrameResult* result = session.Result(k);
-  if (result) {
+  if (result && toggles.on(Layer::kMatches)) {
     render::Segments3d matched;
-    matched.color = colors::kMapMatched;
     matched.width_px = 4.0f;
     matched.pick = render::PickKind::kMapLine;
     for (const core::LineMatch& m : SelectedMatches(*result, toggles)) {
       matched.endpoints.push_back(m.map_segment.p1.cast<float>());
       matched.endpoints.push_back(m.map_segment.p2.cast<float>());
       matched.pick_indices.push_back(static_cast<std::uint32_t>(m.map_id));
-      matched.colors.push_back(m.map_id == toggles.selected_map_id ? colors::kSelected
-                                                                   : colors::kMapMatched);
+      matched.colors.push_back(toggles.Tint(Layer::kMatches, m.map_id == toggles.selected_map_id
+                                                                 ? colors::kSelected
+                                                                 : colors::kMapMatched));
     }
     scene.segments.push_back(std::move(matched));
   }
-  const core::LineMap& map = session.inputs().map;
   if (toggles.selected_map_id >= 0 && toggles.selected_map_id < static_cast<int>(map.size())) {
     render::Segments3d selected;
     selected.color = colors::kSelected;
@@ -202,19 +292,7 @@ render::Scene BuildMapViewScene(const DebugSession& session, int k, const ViewTo
   if (const auto gt = session.GroundTruthCamFromMap(k)) {
     scene.frustums.push_back(FrustumDrawList(camera, gt->Inverse(), colors::kGroundTruth, 0.3f));
   }
-  if (toggles.show_groundtruth) {
-    if (const auto gt = session.GroundTruthTrajectory()) {
-      scene.polylines.push_back(TrajectoryDrawList(*gt, colors::kGroundTruth));
-    }
-  }
-  if (toggles.show_prior) {
-    if (const auto prior = session.PriorInMap()) {
-      scene.polylines.push_back(TrajectoryDrawList(*prior, colors::kPrior));
-    }
-  }
-  if (toggles.show_tracked && session.tracked() > 1) {
-    scene.polylines.push_back(TrajectoryDrawList(session.TrackedTrajectory(), colors::kTracked));
-  }
+  AddTrajectories(session, toggles, &scene);
   return scene;
 }
 

@@ -14,7 +14,7 @@ namespace {
 
 constexpr const char* kVerbNames[] = {"frames", "size",       "step",   "seek",  "key",
                                       "click",  "rclick",     "drag",   "wheel", "set",
-                                      "layer",  "screenshot", "assert", "dump"};
+                                      "layer",  "screenshot", "assert", "dump",  "colors"};
 constexpr const char* kTargetNames[] = {"screen", "image", "map", "widget", "mapline", "mapview"};
 constexpr const char* kOps[] = {"==", "!=", "<", "<=", ">", ">=", "contains"};
 
@@ -132,9 +132,20 @@ bool ParseArguments(const std::vector<std::string>& w, ScriptAction* a, std::str
       a->name = w[1];
       a->value = w[2];
       return true;
-    case ScriptVerb::kLayer:
-      *expected = "layer NAME on|off";
-      if (n != 3 || (w[2] != "on" && w[2] != "off")) return false;
+    case ScriptVerb::kLayer: {
+      *expected = "layer NAME on|off|OPACITY (0..1)";
+      float opacity = 0;
+      if (n != 3 || (w[2] != "on" && w[2] != "off" &&
+                     !(ParseFloat(w[2], &opacity) && opacity >= 0 && opacity <= 1))) {
+        return false;
+      }
+      a->name = w[1];
+      a->value = w[2];
+      return true;
+    }
+    case ScriptVerb::kColors:
+      *expected = "colors map|trajectory MODE";
+      if (n != 3 || (w[1] != "map" && w[1] != "trajectory")) return false;
       a->name = w[1];
       a->value = w[2];
       return true;
@@ -196,7 +207,8 @@ core::Status ParseGuiScriptText(const std::string& text, const std::string& name
     if (verb < 0) {
       return core::Status::InvalidArgument(where + "unknown action '" + words[0] +
                                            "'; expected one of frames size step seek key click "
-                                           "rclick drag wheel set layer screenshot assert dump");
+                                           "rclick drag wheel set layer colors screenshot assert "
+                                           "dump");
     }
     action.verb = static_cast<ScriptVerb>(verb);
     std::string expected;

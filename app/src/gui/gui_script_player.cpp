@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 namespace lineloc::app::gui {
 namespace {
@@ -56,16 +57,13 @@ class SetField final : public core::FieldVisitor {
   bool found_ = false, ok_ = false;
 };
 
-bool* LayerToggle(ViewToggles* t, const std::string& name) {
-  if (name == "lines2d") return &t->show_lines2d;
-  if (name == "matches") return &t->show_matches;
-  if (name == "visible") return &t->show_visible;
-  if (name == "culled") return &t->show_culled;
-  if (name == "gt_projection") return &t->show_groundtruth_projection;
-  if (name == "prior") return &t->show_prior;
-  if (name == "tracked") return &t->show_tracked;
-  if (name == "groundtruth") return &t->show_groundtruth;
-  return nullptr;
+// `layer NAME on|off|OPACITY`; false for an unknown layer.
+bool SetLayer(ViewToggles* t, const std::string& name, const std::string& value) {
+  Layer layer;
+  if (!core::ParseEnum(kLayerNames, name, &layer)) return false;
+  (*t)[layer].on = value != "off";
+  if (value != "on" && value != "off") (*t)[layer].opacity = std::strtof(value.c_str(), nullptr);
+  return true;
 }
 
 float DistanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a,
@@ -249,13 +247,26 @@ void ScriptPlayer::Start(const ScriptAction& action) {
       return Idle(2);
     }
     case ScriptVerb::kLayer: {
-      bool* toggle = LayerToggle(&a.panel_.toggles, action.name);
-      if (!toggle) {
-        return Fail(action, "unknown layer '" + action.name +
-                                "' (lines2d matches visible culled gt_projection prior tracked "
-                                "groundtruth)");
+      if (!SetLayer(&a.panel_.toggles, action.name, action.value)) {
+        return Fail(action, "unknown layer '" + action.name + "' (" +
+                                core::AllowedNames(kLayerNames, " ") + ")");
       }
-      *toggle = action.value == "on";
+      a.scenes_dirty_ = true;
+      return Idle(2);
+    }
+    case ScriptVerb::kColors: {
+      ViewToggles& t = a.panel_.toggles;
+      const bool ok =
+          action.name == "map"
+              ? core::ParseEnum(kMapColorModeNames, action.value, &t.map_colors)
+              : core::ParseEnum(kTrajectoryColorModeNames, action.value, &t.trajectory_colors);
+      if (!ok) {
+        return Fail(action, "unknown " + action.name + " colour mode '" + action.value + "' (" +
+                                (action.name == "map"
+                                     ? core::AllowedNames(kMapColorModeNames, " ")
+                                     : core::AllowedNames(kTrajectoryColorModeNames, " ")) +
+                                ")");
+      }
       a.scenes_dirty_ = true;
       return Idle(2);
     }
@@ -289,6 +300,41 @@ std::string Num(double v) {
 }
 
 }  // namespace
+
+// What the layers drew: distinct colours of the map view's line map, scalars of the tracked
+// trajectory, pairs drawn as inliers (Huber weight 1), and the screen pixel in the middle of 2D
+// line 0 ("r g b", as shown: opacity blends it with what lies below).
+void ScriptPlayer::LayerFields(const GuiApp& a, std::map<std::string, std::string>* f) {
+  std::set<std::uint32_t> distinct;
+  for (const render::Rgba& c : a.shown_.map_line_colors)
+    distinct.insert(c.r << 24 | c.g << 16 | c.b << 8 | c.a);
+  (*f)["map_distinct_colors"] = Num(distinct.size());
+  (*f)["tracked_error_scalars"] = Num(a.shown_.tracked_scalars);
+  int inliers = 0;
+  const float opacity = a.panel_.toggles[Layer::kWeights].opacity;
+  const render::Rgba inlier = WithOpacity(colors::kInlier, opacity);
+  for (const render::Overlay2d::Segment& s : a.image_overlay_.segments) {
+    if (s.pick_index < kMapPickOffset) continue;
+    inliers += s.color.r == inlier.r && s.color.g == inlier.g && s.color.b == inlier.b &&
+               s.color.a == inlier.a;
+  }
+  (*f)["weights_inliers"] = Num(inliers);
+  const core::FrameInput* input = a.session_.Input(a.session_.current());
+  std::string rgb = "none";
+  if (input && !input->lines.empty() && a.image_pane_.item_size.x > 0) {
+    // As shown on screen: the GUI's last frame at the line's middle.
+    const Eigen::Vector2d m = input->lines[0].Midpoint();
+    const ImVec2 at = a.image_pane_.ScreenOf(m.cast<float>() + Eigen::Vector2f(0.5f, 0.5f));
+    const render::Image image = a.ui_target_->ReadColor();
+    const float scale = image.width / std::max(1.0f, ImGui::GetIO().DisplaySize.x);
+    const int x = static_cast<int>(at.x * scale), y = static_cast<int>(at.y * scale);
+    if (x >= 0 && y >= 0 && x < image.width && y < image.height) {
+      const auto p = image.At(x, y);
+      rgb = Num(p[0]) + " " + Num(p[1]) + " " + Num(p[2]);
+    }
+  }
+  (*f)["line2d0_rgb"] = rgb;
+}
 
 std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   std::map<std::string, std::string> f;
@@ -376,11 +422,13 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["coverage"] =
       Num(area / std::max(1.0, static_cast<double>(io.DisplaySize.x) * io.DisplaySize.y));
   for (const auto& [name, open] : a.shown_.sections) f["section." + ScriptName(name)] = Num(open);
-  for (const char* layer : {"lines2d", "matches", "visible", "culled", "gt_projection", "prior",
-                            "tracked", "groundtruth"}) {
-    ViewToggles copy = t;
-    f[std::string("layer.") + layer] = Num(*LayerToggle(&copy, layer));
+  for (const auto& [layer, name] : kLayerNames) {
+    f[std::string("layer.") + name] = Num(t[layer].on);
+    f[std::string("layer.") + name + ".opacity"] = Num(t[layer].opacity);
   }
+  f["map_colors"] = core::NameOf(kMapColorModeNames, t.map_colors);
+  f["trajectory_colors"] = core::NameOf(kTrajectoryColorModeNames, t.trajectory_colors);
+  LayerFields(a, &f);
   return f;
 }
 

@@ -25,6 +25,10 @@ class ScriptPlayer {
   static std::map<std::string, std::string> StateFields(const GuiApp& app);
 
  private:
+  // The fields of the layers and colour modes (part of StateFields).
+  static void LayerFields(const GuiApp& app, std::map<std::string, std::string>* fields);
+
+ private:
   // Expands the action at index_ into frames_ (input actions) or performs it (direct ones).
   void Start(const ScriptAction& action);
   std::optional<Eigen::Vector2f> Resolve(const ScriptTarget& target, const ScriptAction& action);

@@ -30,6 +30,16 @@ void SameLineIfFits(const char* next) {
   if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
 }
 
+// A combo over an enum's name table.
+template <typename E, std::size_t N>
+void EnumCombo(const char* label, const core::EnumName<E> (&table)[N], E* value) {
+  if (!ImGui::BeginCombo(label, core::NameOf(table, *value))) return;
+  for (const core::EnumName<E>& row : table) {
+    if (ImGui::Selectable(row.name, row.value == *value)) *value = row.value;
+  }
+  ImGui::EndCombo();
+}
+
 }  // namespace
 
 std::string ScriptName(std::string name) {
@@ -69,11 +79,6 @@ void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions
   if (ImGui::SliderInt("##frame slider", &slider, 0, last, "frame %d") && slider != k)
     actions->goto_frame = slider;
   RememberItem(state, "frame slider");
-  ImGui::Checkbox("prior", &state->toggles.show_prior);
-  SameLineIfFits("tracked");
-  ImGui::Checkbox("tracked", &state->toggles.show_tracked);
-  SameLineIfFits("ground truth");
-  ImGui::Checkbox("ground truth", &state->toggles.show_groundtruth);
   if (ImGui::Button("frame map")) actions->frame_map_view = true;
   ImGui::SameLine();
   if (ImGui::Button("top down")) actions->top_down = true;
@@ -81,14 +86,23 @@ void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions
 
 void DrawLayersPanel(const DebugSession& session, PanelState* state) {
   ViewToggles& t = state->toggles;
-  ImGui::Checkbox("2D lines", &t.show_lines2d);
-  SameLineIfFits("matches");
-  ImGui::Checkbox("matches", &t.show_matches);
-  SameLineIfFits("visible map lines");
-  ImGui::Checkbox("visible map lines", &t.show_visible);
-  ImGui::Checkbox("culled map lines", &t.show_culled);
-  SameLineIfFits("map at ground truth");
-  ImGui::Checkbox("map at ground truth", &t.show_groundtruth_projection);
+  // One row per layer: its toggle, then its opacity.
+  if (ImGui::BeginTable("layer rows", 2, ImGuiTableFlags_SizingStretchProp)) {
+    for (const auto& [layer, name] : kLayerNames) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Checkbox(LayerLabel(layer), &t[layer].on);
+      RememberItem(state, std::string("layer ") + name);
+      ImGui::TableNextColumn();
+      ImGui::SetNextItemWidth(-FLT_MIN);
+      ImGui::SliderFloat((std::string("##opacity ") + name).c_str(), &t[layer].opacity, 0.0f, 1.0f,
+                         "opacity %.2f");
+      RememberItem(state, std::string("opacity ") + name);
+    }
+    ImGui::EndTable();
+  }
+  EnumCombo("map colours", kMapColorModeNames, &t.map_colors);
+  EnumCombo("trajectory colours", kTrajectoryColorModeNames, &t.trajectory_colors);
   const core::FrameResult* result = session.Result(session.current());
   const int rounds = result ? static_cast<int>(result->trace.rounds.size()) : 0;
   t.round = std::clamp(t.round, -1, rounds - 1);
@@ -349,17 +363,37 @@ void DrawLegend() {
   const std::pair<const char*, render::Rgba> entries[] = {
       {"2D line, matched", colors::kLine2dMatched},
       {"2D line, unmatched", colors::kLine2dUnmatched},
-      {"map line, visible", colors::kMapVisible},
-      {"map line, matched", colors::kMapMatched},
+      {"map line, kept (state colours)", colors::kMapVisible},
+      {"map line, clipped (state colours)", colors::kMapClipped},
+      {"map line, culled / not visible", colors::kMapCulled},
+      {"pair: map line and leader line", colors::kMapMatched},
+      {"map at the prediction", colors::kPrediction},
+      {"map at ground truth", colors::kGroundTruthProjection},
+      {"pair, Huber weight 1 (inlier)", colors::kInlier},
+      {"pair, down-weighted (weight -> 0)", colors::kDownWeighted},
+      {"map line never matched", colors::kNeverMatched},
       {"selected", colors::kSelected},
       {"tracked", colors::kTracked},
       {"VIO prior", colors::kPrior},
-      {"ground truth", colors::kGroundTruth}};
+      {"ground truth", colors::kGroundTruth},
+      {"camera at the scrubbed iterate", colors::kScrubbed}};
   for (const auto& [name, color] : entries) {
     ImGui::ColorButton(name, ToImVec4(color), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();
     ImGui::TextUnformatted(name);
   }
+  // The colour map of height, match count and trajectory error: low on the left.
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  constexpr int kSteps = 32;
+  const float w = std::max(64.0f, ImGui::GetContentRegionAvail().x * 0.5f) / kSteps;
+  for (int i = 0; i < kSteps; ++i) {
+    const ImVec4 c = ToImVec4(render::ColorMap(static_cast<float>(i) / (kSteps - 1)));
+    draw->AddRectFilled(ImVec2(at.x + i * w, at.y), ImVec2(at.x + (i + 1) * w, at.y + 12),
+                        ImGui::ColorConvertFloat4ToU32(c));
+  }
+  ImGui::Dummy(ImVec2(kSteps * w, 12));
+  ImGui::TextUnformatted("low -> high: height, match count, error");
 }
 
 }  // namespace lineloc::app::gui

@@ -4,9 +4,11 @@
 // lines, matches, in undistorted pixels) and the map view (map, trajectories, frustums).
 
 #include "lineloc/app/gui/debug_session.h"
+#include "lineloc/app/gui/gui_layers.h"
 #include "lineloc/app/gui/pair_labeller.h"
 #include "lineloc/render/scene.h"
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,12 +17,9 @@ namespace lineloc::app::gui {
 
 // What the views show; the panels edit it.
 struct ViewToggles {
-  bool show_culled = false;  // also draw map lines the visibility step dropped (dashed grey)
-  bool show_visible = true;  // projected visible map lines
-  bool show_lines2d = true;  // the frame's 2D lines
-  bool show_matches = true;  // matched pairs (2D line + its map line)
-  bool show_groundtruth_projection = false;  // map lines projected with the ground-truth pose
-  bool show_prior = true, show_tracked = true, show_groundtruth = true;  // trajectories
+  std::array<LayerState, kLayerCount> layers = DefaultLayers();
+  MapColorMode map_colors = MapColorMode::kState;
+  TrajectoryColorMode trajectory_colors = TrajectoryColorMode::kSolid;
   int round = -1;  // refinement round whose matches are shown; -1: the final ones
   // Iteration scrubber: index into IterationSteps(trace) whose pose and round the image view
   // draws the map at; -1: the result.
@@ -29,23 +28,15 @@ struct ViewToggles {
   int selected_map_id = -1;  // highlighted map line (picking)
   bool labelling = false;    // pair labelling: 2D lines hidden so clicks reach map lines
 
+  LayerState& operator[](Layer layer) { return layers[static_cast<int>(layer)]; }
+  const LayerState& operator[](Layer layer) const { return layers[static_cast<int>(layer)]; }
+  bool on(Layer layer) const { return (*this)[layer].on; }
+  // `color` faded by the layer's opacity.
+  render::Rgba Tint(Layer layer, render::Rgba color) const {
+    return WithOpacity(color, (*this)[layer].opacity);
+  }
   bool operator==(const ViewToggles&) const = default;
 };
-
-// Colours shared by the views and the legend.
-namespace colors {
-inline constexpr render::Rgba kLine2dMatched = {80, 230, 80, 255};
-inline constexpr render::Rgba kLine2dUnmatched = {240, 70, 60, 255};
-inline constexpr render::Rgba kMapVisible = {90, 160, 255, 255};
-inline constexpr render::Rgba kMapMatched = {255, 215, 40, 255};
-inline constexpr render::Rgba kMapCulled = {110, 110, 120, 255};
-inline constexpr render::Rgba kGroundTruthProjection = {255, 255, 255, 200};
-inline constexpr render::Rgba kSelected = {255, 60, 255, 255};
-inline constexpr render::Rgba kTracked = {60, 220, 230, 255};
-inline constexpr render::Rgba kPrior = {255, 150, 40, 255};
-inline constexpr render::Rgba kGroundTruth = {235, 235, 235, 255};
-inline constexpr render::Rgba kScrubbed = {255, 140, 200, 255};  // the camera at the scrubbed pose
-}  // namespace colors
 
 // One solver iterate of a frame: iterate `iterate` of refinement round `round` (0: the round's
 // start pose, then the pose after each accepted iteration) and its robust cost, px^2.

@@ -14,7 +14,9 @@
 //   drag TARGET TARGET [right]     press at the first, move to the second, release
 //   wheel TARGET STEPS             mouse wheel at a target (positive: zoom in)
 //   set SECTION.KEY VALUE          a tracker option as in the config file, then re-run the frame
-//   layer NAME on|off              a layer toggle (see `layer` names in docs/gui.md)
+//   layer NAME on|off|O            a layer on / off, or on at opacity O (0..1), docs/gui.md
+//   colors map|trajectory MODE     colour mode: map state|height|match_count|never_matched,
+//                                  trajectory solid|error
 //   screenshot PATH                PNG of the whole GUI as it is now
 //   assert FIELD OP VALUE          OP: == != < <= > >= contains; fails the run (exit 1)
 //   dump                           print every state field and its value (for writing asserts)
@@ -48,6 +50,7 @@ enum class ScriptVerb {
   kScreenshot,
   kAssert,
   kDump,
+  kColors,
 };
 const char* ScriptVerbName(ScriptVerb verb);
 
