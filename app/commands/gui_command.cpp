@@ -22,9 +22,32 @@ struct GuiArgs {
   std::string size;
   std::string backend = "auto";
   std::string script;
+  std::string session, save_session;
 };
 
+// `--session FILE`: its inputs replace the command line's (unless the command line names a
+// sequence), its window size is used unless --size is given. A file that cannot be read is
+// reported and the GUI opens on the command line's inputs, with the message in its status bar.
+void ReadSessionArgs(GuiArgs* args) {
+  if (args->session.empty()) return;
+  gui::GuiSession session;
+  const core::Status status = gui::ReadGuiSession(args->session, &session);
+  if (!status.ok()) {
+    std::fprintf(stderr, "lineloc: error: %s\n", status.message().c_str());
+    args->gui.startup_message = status.message();
+    return;
+  }
+  if (args->track.dataset.empty() && args->track.bag.empty()) args->track = session.inputs;
+  if (args->size.empty()) {
+    args->gui.width = session.width;
+    args->gui.height = session.height;
+  }
+  if (args->save_session.empty()) args->gui.session_path = args->session;
+  args->gui.session = std::move(session);
+}
+
 int RunGuiCommand(GuiArgs args) {
+  ReadSessionArgs(&args);
   const bool sequence = !args.track.dataset.empty() || !args.track.bag.empty();
   if (sequence == args.track.map.empty()) {
     return ReportError(
@@ -58,9 +81,15 @@ int RunGuiCommand(GuiArgs args) {
     if (!parsed.ok()) return ReportError(parsed.message());
     args.gui.script_file = std::move(script);
   }
+  if (!args.save_session.empty()) {
+    args.gui.session_path = args.save_session;
+    args.gui.save_session_at_end = true;
+  }
+  args.gui.track_args = args.track;
   TrackInputs inputs;
   const core::Status status = LoadTrackInputs(args.track, &inputs);
   if (!status.ok()) return ReportError(status.message());
+  if (args.gui.session) inputs.options = args.gui.session->opened;
   return gui::RunGui(std::move(inputs), args.gui);
 }
 
@@ -82,6 +111,10 @@ std::function<int()> SetupGui(CLI::App* sub) {
   sub->add_option("--pairs", args->gui.pairs_path,
                   "labelled 2D-3D pairs: loaded at start if present, autosaved after every change")
       ->capture_default_str();
+  sub->add_option("--session", args->session,
+                  "reopen a saved GUI session (inputs, options, frame, views, layers, layout)");
+  sub->add_option("--save-session", args->save_session,
+                  "the session file \"save session\" writes; also written when the GUI ends");
   sub->add_flag("--label", args->gui.labelling,
                 "start in pair-labelling mode (initial pose by PnP)");
   return [args] { return RunGuiCommand(*args); };

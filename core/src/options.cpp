@@ -1,5 +1,7 @@
 #include "lineloc/core/options.h"
 
+#include "lineloc/core/option_text.h"
+
 #include "yaml_util.h"
 
 #include <cmath>
@@ -42,63 +44,40 @@ class YamlReader final : public FieldVisitor {
   YamlReader(const std::filesystem::path& path, const YAML::Node& node, std::string section)
       : path_(path), node_(node), section_(std::move(section)) {}
 
+  // Scalars parse as their text, by the rules every option reader shares (option_text.h).
   void Field(const char* name, double* value, const char* /*doc*/) override {
     Read(
-        name,
-        [&](const YAML::Node& n) {
-          const double v = n.as<double>();
-          if (!std::isfinite(v)) return false;
-          *value = v;
-          return true;
-        },
-        "a finite number");
+        name, [&](const YAML::Node& n) { return ParseOptionText(n.Scalar(), value); },
+        OptionExpectation("double"));
   }
   void Field(const char* name, int* value, const char* /*doc*/) override {
     Read(
-        name,
-        [&](const YAML::Node& n) {
-          const double v = n.as<double>();
-          if (v != std::floor(v) || std::abs(v) > 2e9) return false;
-          *value = static_cast<int>(v);
-          return true;
-        },
-        "an integer");
+        name, [&](const YAML::Node& n) { return ParseOptionText(n.Scalar(), value); },
+        OptionExpectation("int"));
   }
   void Field(const char* name, bool* value, const char* /*doc*/) override {
     Read(
-        name,
-        [&](const YAML::Node& n) {
-          *value = n.as<bool>();
-          return true;
-        },
-        "true or false");
+        name, [&](const YAML::Node& n) { return ParseOptionText(n.Scalar(), value); },
+        OptionExpectation("bool"));
   }
   void Field(const char* name, std::string* value, const char* /*doc*/) override {
     Read(
         name,
         [&](const YAML::Node& n) {
-          *value = n.as<std::string>();
+          *value = n.Scalar();
           return true;
         },
-        "a string");
+        OptionExpectation("string"));
   }
   void Field(const char* name, const EnumField& value, const char* /*doc*/) override {
-    std::string allowed;
-    for (const char* n : value.names) allowed += (allowed.empty() ? "" : ", ") + std::string(n);
     std::string text;
     Read(
         name,
         [&](const YAML::Node& n) {
-          text = n.as<std::string>();
-          for (size_t i = 0; i < value.names.size(); ++i) {
-            if (text == value.names[i]) {
-              value.set(static_cast<int>(i));
-              return true;
-            }
-          }
-          return false;
+          text = n.Scalar();
+          return ParseOptionText(text, value);
         },
-        ("one of " + allowed).c_str(),
+        OptionExpectation(value),
         [&] { return text.empty() ? std::string() : ", not '" + text + "'"; });
   }
 
@@ -107,12 +86,12 @@ class YamlReader final : public FieldVisitor {
 
  private:
   template <typename F>
-  void Read(const char* name, F&& parse, const char* expected) {
+  void Read(const char* name, F&& parse, const std::string& expected) {
     Read(name, parse, expected, [] { return std::string(); });
   }
   // `got` says what was found, for the message (enums name the rejected spelling).
   template <typename F, typename G>
-  void Read(const char* name, F&& parse, const char* expected, G&& got) {
+  void Read(const char* name, F&& parse, const std::string& expected, G&& got) {
     seen_.insert(name);
     const YAML::Node n = node_[name];
     if (!n || !status_.ok()) return;

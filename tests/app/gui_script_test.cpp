@@ -282,5 +282,62 @@ TEST(GuiScript, LayersHaveOpacityAndColourModes) {
   EXPECT_GT(distance(faded, opaque), 40) << dumps[1].at("line2d0_rgb");
 }
 
+// Item 9: a session saved from the status bar reopens inputs, options, frame, views, layers
+// and layout exactly (the two dumps agree on every field that is not the mouse or the clock).
+TEST(GuiScript, SavedSessionReopensTheSameState) {
+  const auto dir = lineloc::testing::TempDir("gui_session_files");
+  const std::string file = (dir / "session.json").string();
+  const auto first = RunScript("session_save",
+                               "seek 7\n"
+                               "set matcher.max_distance_px 21\n"
+                               "layer lines2d 0.4\n"
+                               "layer prediction on\n"
+                               "colors map height\n"
+                               "wheel image 300 200 2\n"
+                               "drag map 200 150 map 260 170\n"
+                               "drag widget vertical_splitter screen 500 400\n"
+                               "key [\n"
+                               "click mapview 6\n"
+                               "click widget save_session\n"
+                               "assert message contains saved session\n"
+                               "dump\n",
+                               "--save-session " + file);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const auto second = RunScript("session_open", "dump\n", "--session " + file);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  const auto a = Dumps(first.output), b = Dumps(second.output);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  int compared = 0;
+  for (const auto& [name, value] : a[0]) {
+    if (name == "message" || name == "overflow_window" || name == "hover_x" || name == "hover_y" ||
+        name == "idle_wait" || name == "stale_frames" || name.rfind("window.help", 0) == 0) {
+      continue;
+    }
+    ASSERT_TRUE(b[0].count(name)) << name;
+    EXPECT_EQ(b[0].at(name), value) << name;
+    ++compared;
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_NE(a[0].at("edited_options_hash"), "0");
+  EXPECT_EQ(a[0].at("frame"), "7");
+  EXPECT_EQ(a[0].at("map_colors"), "height");
+}
+
+// A session file that is not JSON (or has a bad value) is reported with its line or key; the
+// GUI opens anyway (the sample) and shows the message.
+TEST(GuiScript, BadSessionFileIsReportedAndTheGuiRuns) {
+  const auto dir = lineloc::testing::TempDir("gui_bad_session_files");
+  const auto bad = lineloc::testing::WriteFile(dir, "bad.json", "{\n  \"frame\": 3,\n  oops\n}\n");
+  auto run = RunScript("bad_session", "assert message contains bad.json:3\nassert frame == 0\n",
+                       "--session " + bad.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const auto value = lineloc::testing::WriteFile(
+      dir, "value.json", "{\"lineloc_gui_session\": 1, \"layers\": {\"map\": {\"opacity\": 3}}}");
+  run = RunScript("bad_value", "assert message contains layers.map.opacity: expected a number\n",
+                  "--session " + value.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
 }  // namespace
 }  // namespace lineloc::app::gui

@@ -45,7 +45,54 @@ bool GuiApp::CreateViews(std::string* error) {
   if (!note.empty()) panel_.message = note;
   const core::Status status = session_.GoTo(options_.start_frame);
   if (!status.ok()) panel_.message = status.message();
+  if (options_.session) RestoreSession(*options_.session);
+  if (!options_.startup_message.empty()) panel_.message = options_.startup_message;
   return true;
+}
+
+// The frame is tracked with the options the session was opened with, then re-run with the
+// sliders' (a pure function of both, so the result is the one that was saved).
+void GuiApp::RestoreSession(const GuiSession& s) {
+  const core::Status status = session_.GoTo(s.frame);
+  if (!status.ok()) panel_.message = status.message();
+  panel_.edited = s.edited;
+  std::string error;
+  if (panel_.edited.IsValid(&error)) {
+    session_.Rerun(panel_.edited);
+  } else {
+    panel_.message = "session options: " + error;
+  }
+  panel_.toggles = s.toggles;
+  ratios_ = s.layout;
+  viewport_.zoom = s.image_zoom;
+  viewport_.centre = s.image_centre;
+  loupe_ = s.loupe;
+  orbit_ = s.orbit;
+  scenes_dirty_ = true;
+}
+
+GuiSession GuiApp::CurrentSession() const {
+  GuiSession s;
+  s.inputs = options_.track_args;
+  s.opened = session_.inputs().options;
+  s.edited = panel_.edited;
+  s.frame = std::max(0, session_.current());
+  const ImGuiIO& io = ImGui::GetIO();
+  s.width = static_cast<int>(io.DisplaySize.x);
+  s.height = static_cast<int>(io.DisplaySize.y);
+  s.layout = ratios_;
+  s.image_zoom = viewport_.zoom;
+  s.image_centre = viewport_.centre;
+  s.loupe = loupe_;
+  s.orbit = orbit_;
+  s.toggles = panel_.toggles;
+  s.toggles.labelling = false;
+  return s;
+}
+
+void GuiApp::SaveSession() {
+  const core::Status status = WriteGuiSession(options_.session_path, CurrentSession());
+  panel_.message = status.ok() ? "saved session " + options_.session_path : status.message();
 }
 
 void GuiApp::LoadFrameImage(int k) {
@@ -132,6 +179,7 @@ void GuiApp::Apply(const UiActions& actions) {
     orbit_.SetTopDown();
     map_pane_.dirty = true;
   }
+  if (actions.save_session) SaveSession();
   if (actions.reset_layout) {
     ratios_ = LayoutRatios();
     viewport_ = ImageViewport();
@@ -325,6 +373,7 @@ int GuiApp::Run() {
     Frame(scripted);
     platform_->WaitEvents(scripted ? 0.0 : IdleWait());
   }
+  if (options_.save_session_at_end) SaveSession();
   if (player && !player->ok()) return 1;
   return options_.screenshot.empty() || WriteScreenshot(options_.screenshot) ? 0 : 1;
 }

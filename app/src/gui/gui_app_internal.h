@@ -104,6 +104,10 @@ class GuiApp {
   void HandleImageZoom();
   void HandleMapInput();
   bool WriteScreenshot(const std::string& path);
+  // Sessions (gui_session.h): restore after the views exist; save writes options_.session_path.
+  void RestoreSession(const GuiSession& session);
+  GuiSession CurrentSession() const;
+  void SaveSession();
   GuiProbe Probe(int frame) const;
   // Seconds the loop may sleep waiting for events after this frame (0: render the next now).
   double IdleWait() const;

@@ -154,10 +154,15 @@ void GuiApp::DrawStatusBar(const Rect& rect) {
     }
   }
   // Right end: the layout reset and the help.
-  const float buttons_w = ImGui::CalcTextSize("reset layout help (F1)").x +
-                          4 * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemSpacing.x;
+  const float buttons_w = ImGui::CalcTextSize("save session reset layout help (F1)").x +
+                          6 * ImGui::GetStyle().FramePadding.x +
+                          2 * ImGui::GetStyle().ItemSpacing.x;
   const float right = ImGui::GetWindowContentRegionMax().x;
   ImGui::SetCursorPosX(std::max(ImGui::GetCursorPosX(), right - buttons_w));
+  if (ImGui::SmallButton("save session")) pending_.save_session = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("write %s", options_.session_path.c_str());
+  RememberItem(&panel_, "save session");
+  ImGui::SameLine();
   if (ImGui::SmallButton("reset layout")) pending_.reset_layout = true;
   RememberItem(&panel_, "reset layout");
   ImGui::SameLine();

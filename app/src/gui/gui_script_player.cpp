@@ -1,6 +1,7 @@
 #include "gui_script_player.h"
 
 #include "lineloc/core/config.h"
+#include "lineloc/core/option_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,51 +12,11 @@
 namespace lineloc::app::gui {
 namespace {
 
-// Sets the one field `key` of a section from text; `found` tells whether it exists.
-class SetField final : public core::FieldVisitor {
- public:
-  SetField(std::string key, std::string value) : key_(std::move(key)), value_(std::move(value)) {}
-  void Field(const char* name, double* v, const char*) override {
-    if (Match(name)) ok_ = Parse(&*v);
-  }
-  void Field(const char* name, int* v, const char*) override {
-    double d = 0;
-    if (Match(name) && (ok_ = Parse(&d))) *v = static_cast<int>(d);
-  }
-  void Field(const char* name, bool* v, const char*) override {
-    if (!Match(name)) return;
-    ok_ = value_ == "true" || value_ == "false" || value_ == "1" || value_ == "0";
-    *v = value_ == "true" || value_ == "1";
-  }
-  void Field(const char* name, std::string* v, const char*) override {
-    if (Match(name)) *v = value_, ok_ = true;
-  }
-  void Field(const char* name, const core::EnumField& v, const char*) override {
-    if (!Match(name)) return;
-    for (size_t i = 0; i < v.names.size(); ++i) {
-      if (value_ == v.names[i]) {
-        v.set(static_cast<int>(i));
-        ok_ = true;
-      }
-    }
-  }
-  bool found() const { return found_; }
-  bool ok() const { return ok_; }
-
- private:
-  bool Match(const char* name) {
-    if (key_ != name) return false;
-    found_ = true;
-    return true;
-  }
-  bool Parse(double* v) const {
-    char* end = nullptr;
-    *v = std::strtod(value_.c_str(), &end);
-    return !value_.empty() && *end == '\0';
-  }
-  std::string key_, value_;
-  bool found_ = false, ok_ = false;
-};
+std::string Num(double v) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.6g", v);
+  return text;
+}
 
 // `layer NAME on|off|OPACITY`; false for an unknown layer.
 bool SetLayer(ViewToggles* t, const std::string& name, const std::string& value) {
@@ -232,16 +193,16 @@ void ScriptPlayer::Start(const ScriptAction& action) {
     case ScriptVerb::kSet: {
       const std::string section = action.name.substr(0, action.name.find('.'));
       const std::string key = action.name.substr(action.name.find('.') + 1);
+      // The config file's sections, bound to the sliders' options (registration: recovery's).
       core::LinelocConfig config;
       config.tracker = a.panel_.edited;
-      SetField setter(key, action.value);
+      config.registration = config.tracker.recovery.registration;
+      core::Status status = core::Status::InvalidArgument("no option " + action.name);
       for (const core::ConfigSection& s : config.Sections()) {
-        if (s.name == section) s.visit(&setter);
+        if (s.name == section) status = core::SetOptionFromText(s, key, action.value);
       }
-      if (!setter.found() || !setter.ok()) {
-        return Fail(action, "no tracker option '" + action.name + "' taking '" + action.value +
-                                "' (see lineloc config --dump)");
-      }
+      if (!status.ok()) return Fail(action, status.message() + " (see lineloc config --dump)");
+      config.tracker.recovery.registration = config.registration;
       a.panel_.edited = config.tracker;
       a.pending_.rerun = true;
       return Idle(2);
@@ -287,19 +248,6 @@ void ScriptPlayer::Start(const ScriptAction& action) {
     }
   }
 }
-
-}  // namespace lineloc::app::gui
-
-namespace lineloc::app::gui {
-namespace {
-
-std::string Num(double v) {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.6g", v);
-  return text;
-}
-
-}  // namespace
 
 // What the layers drew: distinct colours of the map view's line map, scalars of the tracked
 // trajectory, pairs drawn as inliers (Huber weight 1), and the screen pixel in the middle of 2D
@@ -426,6 +374,9 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
     f[std::string("layer.") + name] = Num(t[layer].on);
     f[std::string("layer.") + name + ".opacity"] = Num(t[layer].opacity);
   }
+  // The sliders' options, as the session file writes them (equal text: equal options).
+  f["edited_options_hash"] = Num(
+      static_cast<double>(std::hash<std::string>()(TrackerOptionsJson(a.panel_.edited)) % 999983));
   f["map_colors"] = core::NameOf(kMapColorModeNames, t.map_colors);
   f["trajectory_colors"] = core::NameOf(kTrajectoryColorModeNames, t.trajectory_colors);
   LayerFields(a, &f);

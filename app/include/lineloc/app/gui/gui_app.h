@@ -1,6 +1,7 @@
 #pragma once
 
 #include "lineloc/app/gui/gui_script.h"
+#include "lineloc/app/gui/gui_session.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/options.h"
 #include "lineloc/core/status.h"
@@ -49,6 +50,13 @@ struct GuiOptions {
   GuiScript script;        // the input of every GUI frame (tests), headless or in a window
   // `--script FILE`, parsed: run to its end, then quit; exit 1 when an assert failed.
   std::optional<GuiScriptFile> script_file;
+  TrackArgs track_args;  // the input flags, for saved sessions
+  // `--session FILE`, read: the state to restore after the inputs are open.
+  std::optional<GuiSession> session;
+  // Where "save session" writes; with --save-session also written when the GUI ends.
+  std::string session_path = "lineloc_session.json";
+  bool save_session_at_end = false;
+  std::string startup_message;  // shown in the status bar at start (e.g. a bad session file)
 };
 
 // Runs the debugger on the inputs; returns a process exit code. Errors inside (a frame that

@@ -42,6 +42,7 @@ struct UiActions {
   LabellingActions labelling;   // the labelling panel's (LabellingUi::DrawPanel)
   bool register_frame = false;  // wide-basin registration of this frame, then restart from it
   bool reset_layout = false;    // splitters and image zoom back to their defaults
+  bool save_session = false;    // write the session file (status bar)
 
   bool operator==(const UiActions&) const = default;
 };
