@@ -339,5 +339,34 @@ TEST(GuiScript, BadSessionFileIsReportedAndTheGuiRuns) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
+// Item 8: pin the options as A, allow fewer pairs (B): the frame is re-run with both, side by side;
+// "keep A" puts A's options back and the frame shows A's result.
+TEST(GuiScript, WhatIfComparesPinnedOptionsAndKeepsEither) {
+  const auto run = RunScript("what_if",
+                             "seek 5\n"
+                             "click widget frame_header\n"
+                             "click widget layers_header\n"
+                             "click widget selection_header\n"
+                             "click widget what-if_header\n"
+                             "assert section.what-if == 1\n"
+                             "assert ab_pinned == 0\n"
+                             "click widget pin_a\n"
+                             "assert ab_pinned == 1\n"
+                             "set matcher.max_pairs 9\n"
+                             "dump\n"
+                             "click widget keep_a\n"
+                             "assert ab_pinned == 0\n"
+                             "dump\n");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto dumps = Dumps(run.output);
+  ASSERT_EQ(dumps.size(), 2u) << run.output;
+  const auto& compared = dumps[0];
+  EXPECT_GT(Field(compared, "ab_a_pairs"), Field(compared, "ab_b_pairs")) << run.output;
+  EXPECT_NE(Field(compared, "ab_a_cost"), Field(compared, "ab_b_cost"));
+  EXPECT_GE(Field(compared, "ab_delta_m"), 0.0);
+  // Kept A: the frame as shown is A's result again.
+  EXPECT_EQ(Field(dumps[1], "pairs"), Field(compared, "ab_a_pairs"));
+}
+
 }  // namespace
 }  // namespace lineloc::app::gui

@@ -40,6 +40,16 @@ void DebugSession::Rerun(const core::TrackerOptions& options) {
   runner_.Rerun(&records_.back());
 }
 
+std::optional<core::FrameResult> DebugSession::TryOptions(
+    const core::TrackerOptions& options) const {
+  if (current_ < 0) return std::nullopt;
+  core::TrackerOptions o = options;
+  o.record_candidates = true;
+  core::Tracker tracker(inputs_.map, inputs_.dataset.camera(), inputs_.dataset.body_from_cam(), o);
+  tracker.RestoreState(records_[current_].state_before);
+  return tracker.Track(records_[current_].input);
+}
+
 core::Status DebugSession::Reinitialize(const core::Rigid3d& map_from_body) {
   const int k = std::max(0, current_);
   SequenceStep step;

@@ -123,7 +123,8 @@ void GuiApp::RefreshScenes() {
   if (labelling_->TakeDirty()) scenes_dirty_ = true;
   if (!scenes_dirty_ && k == scene_frame_) return;
   LoadFrameImage(k);
-  render::Scene image_scene = BuildImageViewScene(session_, k, frame_image_, panel_.toggles);
+  render::Scene image_scene = BuildImageViewScene(
+      session_, k, frame_image_, panel_.toggles, what_if_.result_a ? &*what_if_.result_a : nullptr);
   labelling_->AddImageOverlay(session_, &image_scene.overlay);
   image_overlay_ = image_scene.overlay;
   shown_.caption = FrameCaption(session_, k);
@@ -170,6 +171,7 @@ void GuiApp::Apply(const UiActions& actions) {
     scenes_dirty_ = true;
   }
   ApplyPnp(actions);
+  ApplyWhatIf(actions);
   if (actions.frame_map_view) {
     const Eigen::AlignedBox3d box = session_.inputs().map.Bounds();
     orbit_.Frame(box.min(), box.max());
@@ -210,6 +212,21 @@ void GuiApp::ApplyPnp(const UiActions& actions) {
     scenes_dirty_ = true;
   }
   if (!status.ok()) panel_.message = status.message();
+}
+
+void GuiApp::ApplyWhatIf(const UiActions& actions) {
+  if (actions.pin_a) what_if_ = WhatIf{panel_.edited, -1, std::nullopt};
+  if (actions.keep_a && what_if_.a) {
+    panel_.edited = *what_if_.a;
+    session_.Rerun(panel_.edited);
+    scenes_dirty_ = true;
+  }
+  if (actions.keep_a || actions.keep_b) what_if_ = WhatIf();
+  if (what_if_.a && what_if_.frame != session_.current()) {
+    what_if_.result_a = session_.TryOptions(*what_if_.a);
+    what_if_.frame = session_.current();
+    scenes_dirty_ = true;
+  }
 }
 
 // Keys act unless a text field has the keyboard. ImGui 1.86 numbers keys by the platform's

@@ -97,6 +97,8 @@ class GuiApp {
   void RecordWindow(const std::string& role);
   void Apply(const UiActions& actions);
   void ApplyPnp(const UiActions& actions);
+  // Pins, keeps or refreshes the what-if comparison (A re-run on a new frame).
+  void ApplyWhatIf(const UiActions& actions);
   void RefreshScenes();
   void RenderViews();
   void LoadFrameImage(int k);
@@ -119,6 +121,7 @@ class GuiApp {
   LayoutRatios ratios_;
   ImageViewport viewport_;
   ShownState shown_;
+  WhatIf what_if_;
   bool help_open_ = false;
   bool loupe_ = false;
   int settle_frames_ = 3;  // frames still to render before the loop may sleep

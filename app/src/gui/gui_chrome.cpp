@@ -63,6 +63,7 @@ void GuiApp::DrawSidePanel(const GuiLayout& layout) {
   section("selection", true, [&] { DrawSelectionPanel(session_, panel_); });
   section("layers", true, [&] { DrawLayersPanel(session_, &panel_); });
   section("options", false, [&] { DrawOptionsPanel(&panel_, &actions); });
+  section("what-if", false, [&] { DrawWhatIfPanel(session_, what_if_, &panel_, &actions); });
   section("initial pose (PnP labelling)", options_.labelling,
           [&] { labelling_->DrawPanel(session_, &panel_.labelling, &actions.labelling); });
   section("view", false, [&] {

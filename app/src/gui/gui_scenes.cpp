@@ -155,7 +155,7 @@ void AddPairLayers(const DebugSession& session, const core::FrameResult& result,
 }  // namespace
 
 render::Scene BuildImageViewScene(const DebugSession& session, int k, const render::Image& image,
-                                  const ViewToggles& toggles) {
+                                  const ViewToggles& toggles, const core::FrameResult* pinned) {
   render::Scene scene;
   scene.grid.visible = false;
   scene.background = {16, 16, 20, 255};
@@ -169,6 +169,11 @@ render::Scene BuildImageViewScene(const DebugSession& session, int k, const rend
   if (!result || !input) return scene;
   const core::Rigid3d cam_from_map = ShownCamFromMap(session, *result, toggles);
   AddMapLayers(session, k, cam_from_map, toggles, &overlay);
+  if (pinned) {  // what-if A: its pairs' map lines at A's pose
+    for (const core::LineMatch& m : pinned->trace.final_matches)
+      AddProjectedSegment(camera, pinned->cam_from_map, m.map_segment, colors::kPinnedA, 0,
+                          &overlay);
+  }
   AddPairLayers(session, *result, cam_from_map, toggles, &overlay);
   std::vector<bool> matched(input->lines.size(), false);
   for (const core::LineMatch& m : SelectedMatches(*result, toggles)) {

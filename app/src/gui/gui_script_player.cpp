@@ -377,6 +377,17 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   // The sliders' options, as the session file writes them (equal text: equal options).
   f["edited_options_hash"] = Num(
       static_cast<double>(std::hash<std::string>()(TrackerOptionsJson(a.panel_.edited)) % 999983));
+  // What-if A/B: A pinned, both columns and the pose delta B - A.
+  const WhatIf& w = a.what_if_;
+  f["ab_pinned"] = Num(w.a.has_value());
+  const core::FrameResult* ra = w.result_a ? &*w.result_a : nullptr;
+  f["ab_a_pairs"] = Num(ra ? ra->trace.pairs_after_refinement : -1);
+  f["ab_a_cost"] = Num(ra ? ra->trace.final_cost : -1);
+  f["ab_b_pairs"] = Num(result ? result->trace.pairs_after_refinement : -1);
+  f["ab_b_cost"] = Num(result ? result->trace.final_cost : -1);
+  f["ab_delta_m"] = Num(ra && result ? core::TranslationDistance(ra->cam_from_map.Inverse(),
+                                                                 result->cam_from_map.Inverse())
+                                     : -1);
   f["map_colors"] = core::NameOf(kMapColorModeNames, t.map_colors);
   f["trajectory_colors"] = core::NameOf(kTrajectoryColorModeNames, t.trajectory_colors);
   LayerFields(a, &f);

@@ -29,6 +29,9 @@ class DebugSession {
   [[nodiscard]] core::Status GoTo(int k);
   // Re-runs the current frame with `options` from the state before it; drops later frames.
   void Rerun(const core::TrackerOptions& options);
+  // The current frame tracked again with `options` from the state before it, leaving the
+  // session as it is (what-if comparisons); nullopt before any frame is tracked.
+  std::optional<core::FrameResult> TryOptions(const core::TrackerOptions& options) const;
   // Restarts tracking at the current frame from `map_from_body` (e.g. a labelled PnP pose):
   // frames from the current one on are dropped and the current one is tracked again.
   [[nodiscard]] core::Status Reinitialize(const core::Rigid3d& map_from_body);

@@ -91,6 +91,7 @@ inline constexpr render::Rgba kSelected = {255, 60, 255, 255};
 inline constexpr render::Rgba kTracked = {60, 220, 230, 255};
 inline constexpr render::Rgba kPrior = {255, 150, 40, 255};
 inline constexpr render::Rgba kGroundTruth = {235, 235, 235, 255};
+inline constexpr render::Rgba kPinnedA = {255, 110, 30, 255};    // what-if A's pairs, at A's pose
 inline constexpr render::Rgba kScrubbed = {255, 140, 200, 255};  // the camera at the scrubbed pose
 }  // namespace colors
 

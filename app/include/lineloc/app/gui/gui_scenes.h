@@ -63,8 +63,10 @@ const std::vector<core::LineMatch>& SelectedMatches(const core::FrameResult& res
 
 // Image view of frame k: `image` (undistorted, may be empty for simulated sequences) with
 // overlays. Pick indices: 2D lines as themselves, map lines as 100000 + map id.
+// `pinned` (what-if A): its pairs are drawn at its own pose too.
 render::Scene BuildImageViewScene(const DebugSession& session, int k, const render::Image& image,
-                                  const ViewToggles& toggles);
+                                  const ViewToggles& toggles,
+                                  const core::FrameResult* pinned = nullptr);
 constexpr std::uint32_t kMapPickOffset = 100000;
 
 // Map view: the line map (matched lines of frame k highlighted), trajectories, frustums of the

@@ -15,6 +15,14 @@
 
 namespace lineloc::app::gui {
 
+// What-if A/B: options pinned as A; the frame re-run with them, next to the frame as shown
+// (B: the sliders' options).
+struct WhatIf {
+  std::optional<core::TrackerOptions> a;  // pinned; nullopt: no comparison
+  int frame = -1;                         // the frame result_a is of
+  std::optional<core::FrameResult> result_a;
+};
+
 struct PanelState {
   core::TrackerOptions edited;  // the options as the sliders show them
   bool live_rerun = true;       // re-run the frame while a slider moves
@@ -43,6 +51,9 @@ struct UiActions {
   bool register_frame = false;  // wide-basin registration of this frame, then restart from it
   bool reset_layout = false;    // splitters and image zoom back to their defaults
   bool save_session = false;    // write the session file (status bar)
+  bool pin_a = false;           // what-if: pin the sliders' options as A
+  bool keep_a = false;          // what-if: back to A (re-run the frame with it), unpin
+  bool keep_b = false;          // what-if: keep the sliders' options, unpin
 
   bool operator==(const UiActions&) const = default;
 };
@@ -63,5 +74,9 @@ int DrawMatchInspector(const DebugSession& session, PanelState* state);
 // Readout of the selected 2D line and map line: ids, endpoints, length, visibility, match.
 void DrawSelectionPanel(const DebugSession& session, const PanelState& state);
 void DrawLegend();
+// What-if A/B: pin, the two results side by side (pairs, cost, fallback, confidence, error
+// against ground truth, the pose delta B - A), keep either.
+void DrawWhatIfPanel(const DebugSession& session, const WhatIf& what_if, PanelState* state,
+                     UiActions* actions);
 
 }  // namespace lineloc::app::gui
