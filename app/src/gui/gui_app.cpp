@@ -140,6 +140,12 @@ void GuiApp::RefreshScenes() {
   for (const render::Polyline& p : map_scene.polylines)
     shown_.tracked_scalars = std::max(shown_.tracked_scalars, static_cast<int>(p.scalars.size()));
   labelling_->AddMapScene(&map_scene);
+  if (options_.map_extras) {
+    const render::Scene& extras = *options_.map_extras;
+    map_scene.clouds.insert(map_scene.clouds.end(), extras.clouds.begin(), extras.clouds.end());
+    map_scene.segments.insert(map_scene.segments.end(), extras.segments.begin(),
+                              extras.segments.end());
+  }
   map_pane_.renderer->SetScene(map_scene);
   image_pane_.dirty = map_pane_.dirty = true;
   scenes_dirty_ = false;
@@ -265,6 +271,7 @@ double GuiApp::IdleWait() const { return panel_.playing || settle_frames_ > 0 ? 
 void GuiApp::Frame(const render::ScriptedInput* scripted) {
   // First what the last frame asked for, so the panels and the views below show one state.
   const UiActions actions = std::exchange(pending_, UiActions());
+  if (options_.naive_redraw) scenes_dirty_ = true;
   const bool acted = !(actions == UiActions());
   Apply(actions);
   if (panel_.playing) {

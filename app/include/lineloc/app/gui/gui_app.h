@@ -6,10 +6,12 @@
 #include "lineloc/core/options.h"
 #include "lineloc/core/status.h"
 #include "lineloc/render/imgui_renderer.h"
+#include "lineloc/render/scene.h"
 
 #include <Eigen/Core>
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -57,6 +59,11 @@ struct GuiOptions {
   std::string session_path = "lineloc_session.json";
   bool save_session_at_end = false;
   std::string startup_message;  // shown in the status bar at start (e.g. a bad session file)
+  // Drawn in the map view besides the map (e.g. a LiDAR cloud; `lineloc-bench gui`).
+  std::shared_ptr<const render::Scene> map_extras;
+  // The naive baseline of `lineloc-bench gui`: every frame rebuilds and re-uploads both views'
+  // scenes and renders both, instead of only what changed.
+  bool naive_redraw = false;
 };
 
 // Runs the debugger on the inputs; returns a process exit code. Errors inside (a frame that
