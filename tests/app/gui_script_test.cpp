@@ -255,11 +255,13 @@ TEST(GuiScript, LayersHaveOpacityAndColourModes) {
                              "assert weights_inliers >= 8\n"
                              "layer map off\n"
                              "assert map_distinct_colors == 0\n"
+                             "assert map_frustums == 2\n"
                              "layer prediction 0.5\n"
                              "assert layer.prediction == 1\n"
+                             "assert map_frustums == 3\n"
                              "colors map rainbow\n");
   EXPECT_EQ(run.exit_code, 1) << run.output;  // only the last line fails: an unknown mode
-  EXPECT_NE(run.output.find("script.txt:27: colors failed: unknown map colour mode 'rainbow'"),
+  EXPECT_NE(run.output.find("script.txt:29: colors failed: unknown map colour mode 'rainbow'"),
             std::string::npos)
       << run.output;
   EXPECT_EQ(run.output.find("assert failed"), std::string::npos) << run.output;

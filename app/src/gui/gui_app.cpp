@@ -136,6 +136,7 @@ void GuiApp::RefreshScenes() {
   render::Scene map_scene = BuildMapViewScene(session_, k, panel_.toggles);
   shown_.map_line_colors =
       map_scene.segments.empty() ? std::vector<render::Rgba>() : map_scene.segments.front().colors;
+  shown_.map_frustums = static_cast<int>(map_scene.frustums.size());
   shown_.tracked_scalars = 0;
   for (const render::Polyline& p : map_scene.polylines)
     shown_.tracked_scalars = std::max(shown_.tracked_scalars, static_cast<int>(p.scalars.size()));

@@ -71,6 +71,7 @@ struct ShownState {
   std::string caption;                   // the image view's caption
   std::optional<Eigen::Vector2f> hover_image_px;  // image pixel under the mouse
   std::vector<render::Rgba> map_line_colors;      // the map view's line map, as drawn
+  int map_frustums = 0;                           // cameras drawn in the map view
   int tracked_scalars = 0;                        // per-pose scalars of the tracked trajectory
 };
 

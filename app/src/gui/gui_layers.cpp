@@ -102,6 +102,12 @@ render::Rgba MapColoring::Of(int id, const core::LineMap& map) const {
   return colors::kMapCulled;
 }
 
+render::Rgba WeightColor(double weight) {
+  return weight >= 1.0
+             ? colors::kInlier
+             : Mix(colors::kDownWeighted, colors::kMapMatched, static_cast<float>(weight));
+}
+
 std::optional<double> PairHuberWeight(const core::Camera& camera, const core::Rigid3d& cam_from_map,
                                       const core::LineMatch& match, double huber_px) {
   const auto s = core::ProjectPoint(camera, cam_from_map, match.map_segment.p1);

@@ -144,11 +144,8 @@ void AddPairLayers(const DebugSession& session, const core::FrameResult& result,
     if (!t.on(Layer::kWeights)) continue;
     const auto w = PairHuberWeight(camera, cam_from_map, m, huber_px);
     if (!w) continue;
-    const render::Rgba color =
-        *w >= 1.0 ? colors::kInlier
-                  : Mix(colors::kDownWeighted, colors::kMapMatched, static_cast<float>(*w));
-    AddProjectedSegment(camera, cam_from_map, m.map_segment, t.Tint(Layer::kWeights, color), pick,
-                        overlay);
+    AddProjectedSegment(camera, cam_from_map, m.map_segment,
+                        t.Tint(Layer::kWeights, WeightColor(*w)), pick, overlay);
   }
 }
 
@@ -242,6 +239,34 @@ void AddTrajectories(const DebugSession& session, const ViewToggles& t, render::
   }
 }
 
+// The map view's share of the prediction layer (the camera at the predicted pose, orange) and
+// of the weights layer (the pairs' map lines by Huber weight at the result).
+void AddMapViewPrediction(const DebugSession& session, const core::FrameResult& result,
+                          const ViewToggles& t, render::Scene* scene) {
+  const core::Camera& camera = session.inputs().dataset.camera();
+  const core::Rigid3d& body_from_cam = session.inputs().dataset.body_from_cam();
+  if (t.on(Layer::kPrediction)) {
+    const core::Rigid3d predicted =
+        core::CamFromMap(result.trace.predicted_map_from_body, body_from_cam);
+    scene->frustums.push_back(FrustumDrawList(
+        camera, predicted.Inverse(), t.Tint(Layer::kPrediction, colors::kPrediction), 0.3f));
+  }
+  if (!t.on(Layer::kWeights)) return;
+  render::Segments3d weighted;
+  weighted.width_px = 5.0f;
+  weighted.pick = render::PickKind::kMapLine;
+  const double huber_px = session.options().optimizer.huber_px;
+  for (const core::LineMatch& m : SelectedMatches(result, t)) {
+    const auto w = PairHuberWeight(camera, result.cam_from_map, m, huber_px);
+    if (!w) continue;
+    weighted.endpoints.push_back(m.map_segment.p1.cast<float>());
+    weighted.endpoints.push_back(m.map_segment.p2.cast<float>());
+    weighted.pick_indices.push_back(static_cast<std::uint32_t>(m.map_id));
+    weighted.colors.push_back(t.Tint(Layer::kWeights, WeightColor(*w)));
+  }
+  scene->segments.push_back(std::move(weighted));
+}
+
 }  // namespace
 
 render::Scene BuildMapViewScene(const DebugSession& session, int k, const ViewToggles& toggles) {
@@ -274,6 +299,7 @@ render::Scene BuildMapViewScene(const DebugSession& session, int k, const ViewTo
     }
     scene.segments.push_back(std::move(matched));
   }
+  if (result) AddMapViewPrediction(session, *result, toggles, &scene);
   if (toggles.selected_map_id >= 0 && toggles.selected_map_id < static_cast<int>(map.size())) {
     render::Segments3d selected;
     selected.color = colors::kSelected;

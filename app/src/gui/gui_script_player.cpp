@@ -258,6 +258,7 @@ void ScriptPlayer::LayerFields(const GuiApp& a, std::map<std::string, std::strin
     distinct.insert(c.r << 24 | c.g << 16 | c.b << 8 | c.a);
   (*f)["map_distinct_colors"] = Num(distinct.size());
   (*f)["tracked_error_scalars"] = Num(a.shown_.tracked_scalars);
+  (*f)["map_frustums"] = Num(a.shown_.map_frustums);
   int inliers = 0;
   const float opacity = a.panel_.toggles[Layer::kWeights].opacity;
   const render::Rgba inlier = WithOpacity(colors::kInlier, opacity);

@@ -113,6 +113,9 @@ struct MapColoring {
 };
 MapColoring ComputeMapColoring(const DebugSession& session, int k, MapColorMode mode);
 
+// The weights layer's colour: cyan for weight 1 (inlier), yellow -> pink as it falls to 0.
+render::Rgba WeightColor(double weight);
+
 // The Huber weight the solver gives a pair at cam_from_map: r = [l . p_s, l . p_e] the
 // distances (px) of the projected (undistorted pinhole) map endpoints to the observed infinite
 // line l (a^2 + b^2 = 1); w = 1 for |r| <= huber_px, else huber_px / |r| (the IRLS weight of
