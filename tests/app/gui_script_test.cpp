@@ -6,7 +6,12 @@
 #include "test_support.h"
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace lineloc::app::gui {
 namespace {
@@ -18,6 +23,26 @@ lineloc::testing::CommandRun RunScript(const std::string& name, const std::strin
   const auto path = lineloc::testing::WriteFile(dir, "script.txt", script);
   return lineloc::testing::RunLineloc("gui --backend osmesa --script " + path.string() + " " +
                                       extra);
+}
+
+// The fields of each `dump` in a run's output, in order ("name = value" lines; a dump starts at
+// its first field, `caption`... in alphabetical order, so a new map starts at a repeated name).
+std::vector<std::map<std::string, std::string>> Dumps(const std::string& output) {
+  std::vector<std::map<std::string, std::string>> dumps;
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);) {
+    const size_t eq = line.find(" = ");
+    if (eq == std::string::npos) continue;
+    const std::string name = line.substr(0, eq);
+    if (dumps.empty() || dumps.back().count(name)) dumps.emplace_back();
+    dumps.back()[name] = line.substr(eq + 3);
+  }
+  return dumps;
+}
+
+double Field(const std::map<std::string, std::string>& dump, const std::string& name) {
+  const auto it = dump.find(name);
+  return it == dump.end() ? -1e300 : std::stod(it->second);
 }
 
 TEST(GuiScript, ParseErrorsNameTheLineAndExitTwo) {
@@ -166,6 +191,183 @@ TEST(GuiScript, ImageZoomKeepsThePixelUnderTheCursor) {
                              "assert image_zoom == 1\n",
                              "");
   EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Item 6: the iteration scrubber steps through every solver iterate of the frame ([ and ], the
+// slider); the image view draws the map lines at the scrubbed pose, so they move between the
+// round's start (the prediction) and its last iterate, and a new frame starts at the result.
+TEST(GuiScript, IterationScrubberDrawsTheMapAtEachIterate) {
+  const auto run = RunScript("scrub",
+                             "seek 5\n"
+                             "assert scrub_step == -1\n"
+                             "assert scrub_steps >= 3\n"
+                             "dump\n"
+                             "key [\n"
+                             "assert scrub_step >= 2\n"
+                             "assert caption contains iteration\n"
+                             "click widget scrub_slider 0.01 0.5\n"
+                             "assert scrub_step == 0\n"
+                             "assert scrub_round == 0\n"
+                             "assert scrub_iterate == 0\n"
+                             "dump\n"
+                             "key ]\n"
+                             "assert scrub_step == 1\n"
+                             "step 1\n"
+                             "assert scrub_step == -1\n");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto dumps = Dumps(run.output);
+  ASSERT_EQ(dumps.size(), 2u) << run.output;
+  const auto& result = dumps[0];
+  const auto& start = dumps[1];
+  // The start of round 0 is the prediction: a higher cost, and the map drawn elsewhere.
+  EXPECT_GT(Field(start, "scrub_cost"), Field(result, "scrub_cost"));
+  const double dx = Field(start, "map_overlay_mean_x") - Field(result, "map_overlay_mean_x");
+  const double dy = Field(start, "map_overlay_mean_y") - Field(result, "map_overlay_mean_y");
+  EXPECT_GT(std::hypot(dx, dy), 0.2) << run.output;
+}
+
+// Item 4: every layer has an opacity (the rendered pixel of a 2D line blends with the image at
+// 0.3), the layers added (prediction, Huber weights) draw, and the colour modes of the map and
+// the trajectory change what the map view draws.
+TEST(GuiScript, LayersHaveOpacityAndColourModes) {
+  const auto run = RunScript("layers",
+                             "seek 6\n"
+                             "dump\n"
+                             "layer lines2d 0.3\n"
+                             "assert layer.lines2d == 1\n"
+                             "assert layer.lines2d.opacity == 0.3\n"
+                             "dump\n"
+                             "layer lines2d off\n"
+                             "assert layer.lines2d == 0\n"
+                             "assert map_colors == state\n"
+                             "assert map_distinct_colors >= 3\n"
+                             "colors map height\n"
+                             "assert map_distinct_colors >= 8\n"
+                             "colors map never_matched\n"
+                             "assert map_distinct_colors == 2\n"
+                             "colors map match_count\n"
+                             "assert map_distinct_colors >= 3\n"
+                             "assert tracked_error_scalars == 0\n"
+                             "colors trajectory error\n"
+                             "assert tracked_error_scalars == 7\n"
+                             "assert weights_inliers == 0\n"
+                             "layer weights on\n"
+                             "assert weights_inliers >= 8\n"
+                             "layer map off\n"
+                             "assert map_distinct_colors == 0\n"
+                             "assert map_frustums == 2\n"
+                             "layer prediction 0.5\n"
+                             "assert layer.prediction == 1\n"
+                             "assert map_frustums == 3\n"
+                             "colors map rainbow\n");
+  EXPECT_EQ(run.exit_code, 1) << run.output;  // only the last line fails: an unknown mode
+  EXPECT_NE(run.output.find("script.txt:29: colors failed: unknown map colour mode 'rainbow'"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("assert failed"), std::string::npos) << run.output;
+  const auto dumps = Dumps(run.output);
+  ASSERT_EQ(dumps.size(), 2u) << run.output;
+  // Opaque, the line's pixel is exactly a 2D-line colour (the view at zoom 1 scales the image,
+  // so allow the filtering's few units); at 0.3 what lies below shows through.
+  auto rgb = [](const std::string& text) {
+    std::istringstream in(text);
+    double r = -1e3, g = -1e3, b = -1e3;
+    in >> r >> g >> b;
+    return std::array<double, 3>{r, g, b};
+  };
+  auto distance = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  };
+  const auto opaque = rgb(dumps[0].at("line2d0_rgb")), faded = rgb(dumps[1].at("line2d0_rgb"));
+  const double to_line = std::min(distance(opaque, {80, 230, 80}), distance(opaque, {240, 70, 60}));
+  EXPECT_LT(to_line, 40) << dumps[0].at("line2d0_rgb");
+  EXPECT_GT(distance(faded, opaque), 40) << dumps[1].at("line2d0_rgb");
+}
+
+// Item 9: a session saved from the status bar reopens inputs, options, frame, views, layers
+// and layout exactly (the two dumps agree on every field that is not the mouse or the clock).
+TEST(GuiScript, SavedSessionReopensTheSameState) {
+  const auto dir = lineloc::testing::TempDir("gui_session_files");
+  const std::string file = (dir / "session.json").string();
+  const auto first = RunScript("session_save",
+                               "seek 7\n"
+                               "set matcher.max_distance_px 21\n"
+                               "layer lines2d 0.4\n"
+                               "layer prediction on\n"
+                               "colors map height\n"
+                               "wheel image 300 200 2\n"
+                               "drag map 200 150 map 260 170\n"
+                               "drag widget vertical_splitter screen 500 400\n"
+                               "key [\n"
+                               "click mapview 6\n"
+                               "click widget save_session\n"
+                               "assert message contains saved session\n"
+                               "dump\n",
+                               "--save-session " + file);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const auto second = RunScript("session_open", "dump\n", "--session " + file);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  const auto a = Dumps(first.output), b = Dumps(second.output);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  int compared = 0;
+  for (const auto& [name, value] : a[0]) {
+    if (name == "message" || name == "overflow_window" || name == "hover_x" || name == "hover_y" ||
+        name == "idle_wait" || name == "stale_frames" || name.rfind("window.help", 0) == 0) {
+      continue;
+    }
+    ASSERT_TRUE(b[0].count(name)) << name;
+    EXPECT_EQ(b[0].at(name), value) << name;
+    ++compared;
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_NE(a[0].at("edited_options_hash"), "0");
+  EXPECT_EQ(a[0].at("frame"), "7");
+  EXPECT_EQ(a[0].at("map_colors"), "height");
+}
+
+// A session file that is not JSON (or has a bad value) is reported with its line or key; the
+// GUI opens anyway (the sample) and shows the message.
+TEST(GuiScript, BadSessionFileIsReportedAndTheGuiRuns) {
+  const auto dir = lineloc::testing::TempDir("gui_bad_session_files");
+  const auto bad = lineloc::testing::WriteFile(dir, "bad.json", "{\n  \"frame\": 3,\n  oops\n}\n");
+  auto run = RunScript("bad_session", "assert message contains bad.json:3\nassert frame == 0\n",
+                       "--session " + bad.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const auto value = lineloc::testing::WriteFile(
+      dir, "value.json", "{\"lineloc_gui_session\": 1, \"layers\": {\"map\": {\"opacity\": 3}}}");
+  run = RunScript("bad_value", "assert message contains layers.map.opacity: expected a number\n",
+                  "--session " + value.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Item 8: pin the options as A, allow fewer pairs (B): the frame is re-run with both, side by side;
+// "keep A" puts A's options back and the frame shows A's result.
+TEST(GuiScript, WhatIfComparesPinnedOptionsAndKeepsEither) {
+  const auto run = RunScript("what_if",
+                             "seek 5\n"
+                             "click widget frame_header\n"
+                             "click widget layers_header\n"
+                             "click widget selection_header\n"
+                             "click widget what-if_header\n"
+                             "assert section.what-if == 1\n"
+                             "assert ab_pinned == 0\n"
+                             "click widget pin_a\n"
+                             "assert ab_pinned == 1\n"
+                             "set matcher.max_pairs 9\n"
+                             "dump\n"
+                             "click widget keep_a\n"
+                             "assert ab_pinned == 0\n"
+                             "dump\n");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto dumps = Dumps(run.output);
+  ASSERT_EQ(dumps.size(), 2u) << run.output;
+  const auto& compared = dumps[0];
+  EXPECT_GT(Field(compared, "ab_a_pairs"), Field(compared, "ab_b_pairs")) << run.output;
+  EXPECT_NE(Field(compared, "ab_a_cost"), Field(compared, "ab_b_cost"));
+  EXPECT_GE(Field(compared, "ab_delta_m"), 0.0);
+  // Kept A: the frame as shown is A's result again.
+  EXPECT_EQ(Field(dumps[1], "pairs"), Field(compared, "ab_a_pairs"));
 }
 
 }  // namespace

@@ -49,7 +49,54 @@ bool GuiApp::CreateViews(std::string* error) {
   if (!note.empty()) panel_.message = note;
   const core::Status status = session_.GoTo(options_.start_frame);
   if (!status.ok()) ReportInputError(status);
+  if (options_.session) RestoreSession(*options_.session);
+  if (!options_.startup_message.empty()) panel_.message = options_.startup_message;
   return true;
+}
+
+// The frame is tracked with the options the session was opened with, then re-run with the
+// sliders' (a pure function of both, so the result is the one that was saved).
+void GuiApp::RestoreSession(const GuiSession& s) {
+  const core::Status status = session_.GoTo(s.frame);
+  if (!status.ok()) panel_.message = status.message();
+  panel_.edited = s.edited;
+  std::string error;
+  if (panel_.edited.IsValid(&error)) {
+    session_.Rerun(panel_.edited);
+  } else {
+    panel_.message = "session options: " + error;
+  }
+  panel_.toggles = s.toggles;
+  ratios_ = s.layout;
+  viewport_.zoom = s.image_zoom;
+  viewport_.centre = s.image_centre;
+  loupe_ = s.loupe;
+  orbit_ = s.orbit;
+  scenes_dirty_ = true;
+}
+
+GuiSession GuiApp::CurrentSession() const {
+  GuiSession s;
+  s.inputs = options_.track_args;
+  s.opened = session_.inputs().options;
+  s.edited = panel_.edited;
+  s.frame = std::max(0, session_.current());
+  const ImGuiIO& io = ImGui::GetIO();
+  s.width = static_cast<int>(io.DisplaySize.x);
+  s.height = static_cast<int>(io.DisplaySize.y);
+  s.layout = ratios_;
+  s.image_zoom = viewport_.zoom;
+  s.image_centre = viewport_.centre;
+  s.loupe = loupe_;
+  s.orbit = orbit_;
+  s.toggles = panel_.toggles;
+  s.toggles.labelling = false;
+  return s;
+}
+
+void GuiApp::SaveSession() {
+  const core::Status status = WriteGuiSession(options_.session_path, CurrentSession());
+  panel_.message = status.ok() ? "saved session " + options_.session_path : status.message();
 }
 
 // Shown in the side panel and printed on stderr (file:line: expectation); the GUI exits 2.
@@ -87,13 +134,30 @@ void GuiApp::RefreshScenes() {
   if (labelling_->TakeDirty()) scenes_dirty_ = true;
   if (!scenes_dirty_ && k == scene_frame_) return;
   LoadFrameImage(k);
-  render::Scene image_scene = BuildImageViewScene(session_, k, frame_image_, panel_.toggles);
+  render::Scene image_scene = BuildImageViewScene(
+      session_, k, frame_image_, panel_.toggles, what_if_.result_a ? &*what_if_.result_a : nullptr);
   labelling_->AddImageOverlay(session_, &image_scene.overlay);
   image_overlay_ = image_scene.overlay;
   shown_.caption = FrameCaption(session_, k);
+  if (const core::FrameResult* result = session_.Result(k)) {
+    const std::string scrub = ScrubText(result->trace, panel_.toggles);
+    if (!scrub.empty()) shown_.caption += "  |  " + scrub;
+  }
   image_pane_.renderer->SetScene(image_scene);
   render::Scene map_scene = BuildMapViewScene(session_, k, panel_.toggles);
+  shown_.map_line_colors =
+      map_scene.segments.empty() ? std::vector<render::Rgba>() : map_scene.segments.front().colors;
+  shown_.map_frustums = static_cast<int>(map_scene.frustums.size());
+  shown_.tracked_scalars = 0;
+  for (const render::Polyline& p : map_scene.polylines)
+    shown_.tracked_scalars = std::max(shown_.tracked_scalars, static_cast<int>(p.scalars.size()));
   labelling_->AddMapScene(&map_scene);
+  if (options_.map_extras) {
+    const render::Scene& extras = *options_.map_extras;
+    map_scene.clouds.insert(map_scene.clouds.end(), extras.clouds.begin(), extras.clouds.end());
+    map_scene.segments.insert(map_scene.segments.end(), extras.segments.begin(),
+                              extras.segments.end());
+  }
   map_pane_.renderer->SetScene(map_scene);
   image_pane_.dirty = map_pane_.dirty = true;
   scenes_dirty_ = false;
@@ -121,9 +185,11 @@ void GuiApp::Apply(const UiActions& actions) {
       ReportInputError(status);
       panel_.playing = false;
     }
+    panel_.toggles.scrub_step = -1;  // a new frame starts at its result
     scenes_dirty_ = true;
   }
   ApplyPnp(actions);
+  ApplyWhatIf(actions);
   if (actions.frame_map_view) {
     const Eigen::AlignedBox3d box = session_.inputs().map.Bounds();
     orbit_.Frame(box.min(), box.max());
@@ -133,6 +199,7 @@ void GuiApp::Apply(const UiActions& actions) {
     orbit_.SetTopDown();
     map_pane_.dirty = true;
   }
+  if (actions.save_session) SaveSession();
   if (actions.reset_layout) {
     ratios_ = LayoutRatios();
     viewport_ = ImageViewport();
@@ -165,6 +232,21 @@ void GuiApp::ApplyPnp(const UiActions& actions) {
   if (!status.ok()) panel_.message = status.message();
 }
 
+void GuiApp::ApplyWhatIf(const UiActions& actions) {
+  if (actions.pin_a) what_if_ = WhatIf{panel_.edited, -1, std::nullopt};
+  if (actions.keep_a && what_if_.a) {
+    panel_.edited = *what_if_.a;
+    session_.Rerun(panel_.edited);
+    scenes_dirty_ = true;
+  }
+  if (actions.keep_a || actions.keep_b) what_if_ = WhatIf();
+  if (what_if_.a && what_if_.frame != session_.current()) {
+    what_if_.result_a = session_.TryOptions(*what_if_.a);
+    what_if_.frame = session_.current();
+    scenes_dirty_ = true;
+  }
+}
+
 // Keys act unless a text field has the keyboard. ImGui 1.86 numbers keys by the platform's
 // codes, so named keys go through GetKeyIndex (a bare ImGuiKey_* only works headless).
 void GuiApp::HandleKeys() {
@@ -179,6 +261,7 @@ void GuiApp::HandleKeys() {
   if (ImGui::IsKeyPressed(render::kRawKeyF1, false)) help_open_ = !help_open_;
   for (const ImWchar c : io.InputQueueCharacters) {
     if (c == '?') help_open_ = !help_open_;
+    if (c == '[' || c == ']') StepScrubber(session_, c == ']' ? 1 : -1, &panel_.toggles);
   }
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) help_open_ = false;
 }
@@ -200,6 +283,7 @@ double GuiApp::IdleWait() const { return panel_.playing || settle_frames_ > 0 ? 
 void GuiApp::Frame(const render::ScriptedInput* scripted) {
   // First what the last frame asked for, so the panels and the views below show one state.
   const UiActions actions = std::exchange(pending_, UiActions());
+  if (options_.naive_redraw) scenes_dirty_ = true;
   const bool acted = !(actions == UiActions());
   Apply(actions);
   if (panel_.playing) {
@@ -325,6 +409,7 @@ int GuiApp::Run() {
     Frame(scripted);
     platform_->WaitEvents(scripted ? 0.0 : IdleWait());
   }
+  if (options_.save_session_at_end) SaveSession();
   if (player && !player->ok()) return 1;
   if (!options_.screenshot.empty() && !WriteScreenshot(options_.screenshot)) return 1;
   return input_error_ ? kExitBadInput : kExitOk;

@@ -70,6 +70,9 @@ struct ShownState {
   int inspector_rows = 0;                // candidate rows the inspector can show at once
   std::string caption;                   // the image view's caption
   std::optional<Eigen::Vector2f> hover_image_px;  // image pixel under the mouse
+  std::vector<render::Rgba> map_line_colors;      // the map view's line map, as drawn
+  int map_frustums = 0;                           // cameras drawn in the map view
+  int tracked_scalars = 0;                        // per-pose scalars of the tracked trajectory
 };
 
 class GuiApp {
@@ -95,6 +98,8 @@ class GuiApp {
   void RecordWindow(const std::string& role);
   void Apply(const UiActions& actions);
   void ApplyPnp(const UiActions& actions);
+  // Pins, keeps or refreshes the what-if comparison (A re-run on a new frame).
+  void ApplyWhatIf(const UiActions& actions);
   void RefreshScenes();
   void RenderViews();
   void LoadFrameImage(int k);
@@ -103,6 +108,10 @@ class GuiApp {
   void HandleMapInput();
   bool WriteScreenshot(const std::string& path);
   void ReportInputError(const core::Status& status);
+  // Sessions (gui_session.h): restore after the views exist; save writes options_.session_path.
+  void RestoreSession(const GuiSession& session);
+  GuiSession CurrentSession() const;
+  void SaveSession();
   GuiProbe Probe(int frame) const;
   // Seconds the loop may sleep waiting for events after this frame (0: render the next now).
   double IdleWait() const;
@@ -114,6 +123,7 @@ class GuiApp {
   LayoutRatios ratios_;
   ImageViewport viewport_;
   ShownState shown_;
+  WhatIf what_if_;
   bool help_open_ = false;
   bool loupe_ = false;
   int settle_frames_ = 3;  // frames still to render before the loop may sleep

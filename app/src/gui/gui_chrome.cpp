@@ -56,12 +56,14 @@ void GuiApp::DrawSidePanel(const GuiLayout& layout) {
   section("sequence", true, [&] { DrawSequencePanel(session_, &panel_, &actions); });
   section("frame", true, [&] {
     shown_.panel_frame = session_.current();
+    DrawIterationScrubber(session_, &panel_);
     DrawFramePanel(session_, panel_, &actions);
   });
   if (!shown_.sections["frame"]) shown_.panel_frame = session_.current();
   section("selection", true, [&] { DrawSelectionPanel(session_, panel_); });
   section("layers", true, [&] { DrawLayersPanel(session_, &panel_); });
   section("options", false, [&] { DrawOptionsPanel(&panel_, &actions); });
+  section("what-if", false, [&] { DrawWhatIfPanel(session_, what_if_, &panel_, &actions); });
   section("initial pose (PnP labelling)", options_.labelling,
           [&] { labelling_->DrawPanel(session_, &panel_.labelling, &actions.labelling); });
   section("view", false, [&] {
@@ -153,10 +155,15 @@ void GuiApp::DrawStatusBar(const Rect& rect) {
     }
   }
   // Right end: the layout reset and the help.
-  const float buttons_w = ImGui::CalcTextSize("reset layout help (F1)").x +
-                          4 * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemSpacing.x;
+  const float buttons_w = ImGui::CalcTextSize("save session reset layout help (F1)").x +
+                          6 * ImGui::GetStyle().FramePadding.x +
+                          2 * ImGui::GetStyle().ItemSpacing.x;
   const float right = ImGui::GetWindowContentRegionMax().x;
   ImGui::SetCursorPosX(std::max(ImGui::GetCursorPosX(), right - buttons_w));
+  if (ImGui::SmallButton("save session")) pending_.save_session = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("write %s", options_.session_path.c_str());
+  RememberItem(&panel_, "save session");
+  ImGui::SameLine();
   if (ImGui::SmallButton("reset layout")) pending_.reset_layout = true;
   RememberItem(&panel_, "reset layout");
   ImGui::SameLine();

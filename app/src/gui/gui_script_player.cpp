@@ -1,71 +1,30 @@
 #include "gui_script_player.h"
 
 #include "lineloc/core/config.h"
+#include "lineloc/core/option_text.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 namespace lineloc::app::gui {
 namespace {
 
-// Sets the one field `key` of a section from text; `found` tells whether it exists.
-class SetField final : public core::FieldVisitor {
- public:
-  SetField(std::string key, std::string value) : key_(std::move(key)), value_(std::move(value)) {}
-  void Field(const char* name, double* v, const char*) override {
-    if (Match(name)) ok_ = Parse(&*v);
-  }
-  void Field(const char* name, int* v, const char*) override {
-    double d = 0;
-    if (Match(name) && (ok_ = Parse(&d))) *v = static_cast<int>(d);
-  }
-  void Field(const char* name, bool* v, const char*) override {
-    if (!Match(name)) return;
-    ok_ = value_ == "true" || value_ == "false" || value_ == "1" || value_ == "0";
-    *v = value_ == "true" || value_ == "1";
-  }
-  void Field(const char* name, std::string* v, const char*) override {
-    if (Match(name)) *v = value_, ok_ = true;
-  }
-  void Field(const char* name, const core::EnumField& v, const char*) override {
-    if (!Match(name)) return;
-    for (size_t i = 0; i < v.names.size(); ++i) {
-      if (value_ == v.names[i]) {
-        v.set(static_cast<int>(i));
-        ok_ = true;
-      }
-    }
-  }
-  bool found() const { return found_; }
-  bool ok() const { return ok_; }
+std::string Num(double v) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.6g", v);
+  return text;
+}
 
- private:
-  bool Match(const char* name) {
-    if (key_ != name) return false;
-    found_ = true;
-    return true;
-  }
-  bool Parse(double* v) const {
-    char* end = nullptr;
-    *v = std::strtod(value_.c_str(), &end);
-    return !value_.empty() && *end == '\0';
-  }
-  std::string key_, value_;
-  bool found_ = false, ok_ = false;
-};
-
-bool* LayerToggle(ViewToggles* t, const std::string& name) {
-  if (name == "lines2d") return &t->show_lines2d;
-  if (name == "matches") return &t->show_matches;
-  if (name == "visible") return &t->show_visible;
-  if (name == "culled") return &t->show_culled;
-  if (name == "gt_projection") return &t->show_groundtruth_projection;
-  if (name == "prior") return &t->show_prior;
-  if (name == "tracked") return &t->show_tracked;
-  if (name == "groundtruth") return &t->show_groundtruth;
-  return nullptr;
+// `layer NAME on|off|OPACITY`; false for an unknown layer.
+bool SetLayer(ViewToggles* t, const std::string& name, const std::string& value) {
+  Layer layer;
+  if (!core::ParseEnum(kLayerNames, name, &layer)) return false;
+  (*t)[layer].on = value != "off";
+  if (value != "on" && value != "off") (*t)[layer].opacity = std::strtof(value.c_str(), nullptr);
+  return true;
 }
 
 float DistanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a,
@@ -193,8 +152,8 @@ void ScriptPlayer::Start(const ScriptAction& action) {
       return Idle(2);
     case ScriptVerb::kKey: {
       render::ScriptedInput down = At(mouse_);
-      if (action.name == "?") {
-        down.text = "?";
+      if (ScriptKeyCode(action.name) == 0) {  // a character
+        down.text = action.name;
       } else {
         down.keys_down.push_back(ScriptKeyCode(action.name));
       }
@@ -234,28 +193,41 @@ void ScriptPlayer::Start(const ScriptAction& action) {
     case ScriptVerb::kSet: {
       const std::string section = action.name.substr(0, action.name.find('.'));
       const std::string key = action.name.substr(action.name.find('.') + 1);
+      // The config file's sections, bound to the sliders' options (registration: recovery's).
       core::LinelocConfig config;
       config.tracker = a.panel_.edited;
-      SetField setter(key, action.value);
+      config.registration = config.tracker.recovery.registration;
+      core::Status status = core::Status::InvalidArgument("no option " + action.name);
       for (const core::ConfigSection& s : config.Sections()) {
-        if (s.name == section) s.visit(&setter);
+        if (s.name == section) status = core::SetOptionFromText(s, key, action.value);
       }
-      if (!setter.found() || !setter.ok()) {
-        return Fail(action, "no tracker option '" + action.name + "' taking '" + action.value +
-                                "' (see lineloc config --dump)");
-      }
+      if (!status.ok()) return Fail(action, status.message() + " (see lineloc config --dump)");
+      config.tracker.recovery.registration = config.registration;
       a.panel_.edited = config.tracker;
       a.pending_.rerun = true;
       return Idle(2);
     }
     case ScriptVerb::kLayer: {
-      bool* toggle = LayerToggle(&a.panel_.toggles, action.name);
-      if (!toggle) {
-        return Fail(action, "unknown layer '" + action.name +
-                                "' (lines2d matches visible culled gt_projection prior tracked "
-                                "groundtruth)");
+      if (!SetLayer(&a.panel_.toggles, action.name, action.value)) {
+        return Fail(action, "unknown layer '" + action.name + "' (" +
+                                core::AllowedNames(kLayerNames, " ") + ")");
       }
-      *toggle = action.value == "on";
+      a.scenes_dirty_ = true;
+      return Idle(2);
+    }
+    case ScriptVerb::kColors: {
+      ViewToggles& t = a.panel_.toggles;
+      const bool ok =
+          action.name == "map"
+              ? core::ParseEnum(kMapColorModeNames, action.value, &t.map_colors)
+              : core::ParseEnum(kTrajectoryColorModeNames, action.value, &t.trajectory_colors);
+      if (!ok) {
+        return Fail(action, "unknown " + action.name + " colour mode '" + action.value + "' (" +
+                                (action.name == "map"
+                                     ? core::AllowedNames(kMapColorModeNames, " ")
+                                     : core::AllowedNames(kTrajectoryColorModeNames, " ")) +
+                                ")");
+      }
       a.scenes_dirty_ = true;
       return Idle(2);
     }
@@ -277,18 +249,41 @@ void ScriptPlayer::Start(const ScriptAction& action) {
   }
 }
 
-}  // namespace lineloc::app::gui
-
-namespace lineloc::app::gui {
-namespace {
-
-std::string Num(double v) {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.6g", v);
-  return text;
+// What the layers drew: distinct colours of the map view's line map, scalars of the tracked
+// trajectory, pairs drawn as inliers (Huber weight 1), and the screen pixel in the middle of 2D
+// line 0 ("r g b", as shown: opacity blends it with what lies below).
+void ScriptPlayer::LayerFields(const GuiApp& a, std::map<std::string, std::string>* f) {
+  std::set<std::uint32_t> distinct;
+  for (const render::Rgba& c : a.shown_.map_line_colors)
+    distinct.insert(c.r << 24 | c.g << 16 | c.b << 8 | c.a);
+  (*f)["map_distinct_colors"] = Num(distinct.size());
+  (*f)["tracked_error_scalars"] = Num(a.shown_.tracked_scalars);
+  (*f)["map_frustums"] = Num(a.shown_.map_frustums);
+  int inliers = 0;
+  const float opacity = a.panel_.toggles[Layer::kWeights].opacity;
+  const render::Rgba inlier = WithOpacity(colors::kInlier, opacity);
+  for (const render::Overlay2d::Segment& s : a.image_overlay_.segments) {
+    if (s.pick_index < kMapPickOffset) continue;
+    inliers += s.color.r == inlier.r && s.color.g == inlier.g && s.color.b == inlier.b &&
+               s.color.a == inlier.a;
+  }
+  (*f)["weights_inliers"] = Num(inliers);
+  const core::FrameInput* input = a.session_.Input(a.session_.current());
+  std::string rgb = "none";
+  if (input && !input->lines.empty() && a.image_pane_.item_size.x > 0) {
+    // As shown on screen: the GUI's last frame at the line's middle.
+    const Eigen::Vector2d m = input->lines[0].Midpoint();
+    const ImVec2 at = a.image_pane_.ScreenOf(m.cast<float>() + Eigen::Vector2f(0.5f, 0.5f));
+    const render::Image image = a.ui_target_->ReadColor();
+    const float scale = image.width / std::max(1.0f, ImGui::GetIO().DisplaySize.x);
+    const int x = static_cast<int>(at.x * scale), y = static_cast<int>(at.y * scale);
+    if (x >= 0 && y >= 0 && x < image.width && y < image.height) {
+      const auto p = image.At(x, y);
+      rgb = Num(p[0]) + " " + Num(p[1]) + " " + Num(p[2]);
+    }
+  }
+  (*f)["line2d0_rgb"] = rgb;
 }
-
-}  // namespace
 
 std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   std::map<std::string, std::string> f;
@@ -327,6 +322,23 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["hover_y"] = Num(a.shown_.hover_image_px ? a.shown_.hover_image_px->y() : -1);
   const core::FrameResult* result = a.session_.Result(a.session_.current());
   f["pairs"] = Num(result ? result->trace.pairs_after_refinement : -1);
+  // The iteration scrubber: the step, how many there are, its round, iterate and cost.
+  f["scrub_step"] = Num(t.scrub_step);
+  f["scrub_steps"] = Num(result ? IterationSteps(result->trace).size() : 0);
+  const auto step = result ? ScrubbedStep(result->trace, t) : std::nullopt;
+  f["scrub_round"] = Num(step ? step->round : -1);
+  f["scrub_iterate"] = Num(step ? step->iterate : -1);
+  f["scrub_cost"] = Num(step ? step->cost : result ? result->trace.final_cost : 0.0);
+  // Where the image view drew the map lines: the mean of their projected endpoints.
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (const render::Overlay2d::Segment& s : a.image_overlay_.segments) {
+    if (s.pick_index < kMapPickOffset) continue;
+    sum += (s.start + s.end).cast<double>();
+    n += 2;
+  }
+  f["map_overlay_mean_x"] = Num(n ? sum.x() / n : -1);
+  f["map_overlay_mean_y"] = Num(n ? sum.y() / n : -1);
   // The tiles: inside the display, and together covering all of it (nothing unpainted).
   bool inside = true;
   double area = 0;
@@ -359,11 +371,27 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["coverage"] =
       Num(area / std::max(1.0, static_cast<double>(io.DisplaySize.x) * io.DisplaySize.y));
   for (const auto& [name, open] : a.shown_.sections) f["section." + ScriptName(name)] = Num(open);
-  for (const char* layer : {"lines2d", "matches", "visible", "culled", "gt_projection", "prior",
-                            "tracked", "groundtruth"}) {
-    ViewToggles copy = t;
-    f[std::string("layer.") + layer] = Num(*LayerToggle(&copy, layer));
+  for (const auto& [layer, name] : kLayerNames) {
+    f[std::string("layer.") + name] = Num(t[layer].on);
+    f[std::string("layer.") + name + ".opacity"] = Num(t[layer].opacity);
   }
+  // The sliders' options, as the session file writes them (equal text: equal options).
+  f["edited_options_hash"] = Num(
+      static_cast<double>(std::hash<std::string>()(TrackerOptionsJson(a.panel_.edited)) % 999983));
+  // What-if A/B: A pinned, both columns and the pose delta B - A.
+  const WhatIf& w = a.what_if_;
+  f["ab_pinned"] = Num(w.a.has_value());
+  const core::FrameResult* ra = w.result_a ? &*w.result_a : nullptr;
+  f["ab_a_pairs"] = Num(ra ? ra->trace.pairs_after_refinement : -1);
+  f["ab_a_cost"] = Num(ra ? ra->trace.final_cost : -1);
+  f["ab_b_pairs"] = Num(result ? result->trace.pairs_after_refinement : -1);
+  f["ab_b_cost"] = Num(result ? result->trace.final_cost : -1);
+  f["ab_delta_m"] = Num(ra && result ? core::TranslationDistance(ra->cam_from_map.Inverse(),
+                                                                 result->cam_from_map.Inverse())
+                                     : -1);
+  f["map_colors"] = core::NameOf(kMapColorModeNames, t.map_colors);
+  f["trajectory_colors"] = core::NameOf(kTrajectoryColorModeNames, t.trajectory_colors);
+  LayerFields(a, &f);
   return f;
 }
 

@@ -30,6 +30,16 @@ void SameLineIfFits(const char* next) {
   if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
 }
 
+// A combo over an enum's name table.
+template <typename E, std::size_t N>
+void EnumCombo(const char* label, const core::EnumName<E> (&table)[N], E* value) {
+  if (!ImGui::BeginCombo(label, core::NameOf(table, *value))) return;
+  for (const core::EnumName<E>& row : table) {
+    if (ImGui::Selectable(row.name, row.value == *value)) *value = row.value;
+  }
+  ImGui::EndCombo();
+}
+
 }  // namespace
 
 std::string ScriptName(std::string name) {
@@ -69,11 +79,6 @@ void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions
   if (ImGui::SliderInt("##frame slider", &slider, 0, last, "frame %d") && slider != k)
     actions->goto_frame = slider;
   RememberItem(state, "frame slider");
-  ImGui::Checkbox("prior", &state->toggles.show_prior);
-  SameLineIfFits("tracked");
-  ImGui::Checkbox("tracked", &state->toggles.show_tracked);
-  SameLineIfFits("ground truth");
-  ImGui::Checkbox("ground truth", &state->toggles.show_groundtruth);
   if (ImGui::Button("frame map")) actions->frame_map_view = true;
   ImGui::SameLine();
   if (ImGui::Button("top down")) actions->top_down = true;
@@ -81,14 +86,23 @@ void DrawSequencePanel(const DebugSession& session, PanelState* state, UiActions
 
 void DrawLayersPanel(const DebugSession& session, PanelState* state) {
   ViewToggles& t = state->toggles;
-  ImGui::Checkbox("2D lines", &t.show_lines2d);
-  SameLineIfFits("matches");
-  ImGui::Checkbox("matches", &t.show_matches);
-  SameLineIfFits("visible map lines");
-  ImGui::Checkbox("visible map lines", &t.show_visible);
-  ImGui::Checkbox("culled map lines", &t.show_culled);
-  SameLineIfFits("map at ground truth");
-  ImGui::Checkbox("map at ground truth", &t.show_groundtruth_projection);
+  // One row per layer: its toggle, then its opacity.
+  if (ImGui::BeginTable("layer rows", 2, ImGuiTableFlags_SizingStretchProp)) {
+    for (const auto& [layer, name] : kLayerNames) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Checkbox(LayerLabel(layer), &t[layer].on);
+      RememberItem(state, std::string("layer ") + name);
+      ImGui::TableNextColumn();
+      ImGui::SetNextItemWidth(-FLT_MIN);
+      ImGui::SliderFloat((std::string("##opacity ") + name).c_str(), &t[layer].opacity, 0.0f, 1.0f,
+                         "opacity %.2f");
+      RememberItem(state, std::string("opacity ") + name);
+    }
+    ImGui::EndTable();
+  }
+  EnumCombo("map colours", kMapColorModeNames, &t.map_colors);
+  EnumCombo("trajectory colours", kTrajectoryColorModeNames, &t.trajectory_colors);
   const core::FrameResult* result = session.Result(session.current());
   const int rounds = result ? static_cast<int>(result->trace.rounds.size()) : 0;
   t.round = std::clamp(t.round, -1, rounds - 1);
@@ -173,6 +187,39 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
   if (ImGui::Button("register this frame and restart")) actions->register_frame = true;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("wide-basin registration from the current pose");
   if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
+}
+
+void StepScrubber(const DebugSession& session, int delta, ViewToggles* toggles) {
+  const core::FrameResult* result = session.Result(session.current());
+  if (!result) return;
+  // Positions 0..n-1 are the iterates, n is the result (scrub_step -1).
+  const int n = static_cast<int>(IterationSteps(result->trace).size());
+  const int at = toggles->scrub_step < 0 ? n : toggles->scrub_step;
+  const int next = std::clamp(at + delta, 0, n);
+  toggles->scrub_step = next == n ? -1 : next;
+}
+
+void DrawIterationScrubber(const DebugSession& session, PanelState* state) {
+  const core::FrameResult* result = session.Result(session.current());
+  if (!result) return;
+  ViewToggles& t = state->toggles;
+  const int n = static_cast<int>(IterationSteps(result->trace).size());
+  if (t.scrub_step >= n) t.scrub_step = -1;
+  int at = t.scrub_step < 0 ? n : t.scrub_step;
+  if (ImGui::Button("[##scrub back")) StepScrubber(session, -1, &t);
+  RememberItem(state, "scrub back");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - 8.0f);
+  if (ImGui::SliderInt("##iteration scrubber", &at, 0, n, at == n ? "result" : "iterate %d")) {
+    t.scrub_step = at >= n ? -1 : at;
+  }
+  RememberItem(state, "scrub slider");
+  ImGui::SameLine();
+  if (ImGui::Button("]##scrub forward")) StepScrubber(session, 1, &t);
+  RememberItem(state, "scrub forward");
+  const std::string text = ScrubText(result->trace, t);
+  ImGui::TextWrapped(
+      "%s", text.empty() ? "the result (keys [ ] step the solver iterates)" : text.c_str());
 }
 
 namespace {
@@ -312,21 +359,116 @@ void DrawSelectionPanel(const DebugSession& session, const PanelState& state) {
   }
 }
 
+namespace {
+
+// The numbers of one what-if column.
+struct WhatIfColumn {
+  int pairs = 0;
+  double cost = 0;
+  std::string outcome;
+  std::optional<double> error_m, error_deg;
+};
+
+WhatIfColumn ColumnOf(const DebugSession& session, const core::FrameResult& r) {
+  WhatIfColumn c;
+  c.pairs = r.trace.pairs_after_refinement;
+  c.cost = r.trace.final_cost;
+  c.outcome = std::string(core::ConfidenceName(r.trace.confidence)) +
+              (r.is_fallback() ? std::string(", ") + core::FallbackName(r.fallback) : "");
+  if (const auto gt = session.GroundTruthCamFromMap(session.current())) {
+    c.error_m = core::TranslationDistance(r.cam_from_map.Inverse(), gt->Inverse());
+    c.error_deg = core::RotationDistanceDeg(r.cam_from_map.Inverse(), gt->Inverse());
+  }
+  return c;
+}
+
+}  // namespace
+
+void DrawWhatIfPanel(const DebugSession& session, const WhatIf& what_if, PanelState* state,
+                     UiActions* actions) {
+  if (ImGui::Button("pin options as A")) actions->pin_a = true;
+  RememberItem(state, "pin a");
+  const core::FrameResult* b = session.Result(session.current());
+  if (!what_if.a || !what_if.result_a || !b) {
+    ImGui::TextWrapped(
+        "pin the current options as A, then move the sliders (B): the frame is "
+        "re-run with both");
+    return;
+  }
+  const WhatIfColumn ca = ColumnOf(session, *what_if.result_a), cb = ColumnOf(session, *b);
+  if (ImGui::BeginTable("what-if rows", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
+    for (const char* h : {"", "A (pinned)", "B (sliders)"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    auto row = [](const char* name, const std::string& a, const std::string& b) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(name);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(a.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(b.c_str());
+    };
+    auto num = [](const char* format, std::optional<double> v) {
+      if (!v) return std::string("-");
+      char text[64];
+      std::snprintf(text, sizeof(text), format, *v);
+      return std::string(text);
+    };
+    row("pairs", std::to_string(ca.pairs), std::to_string(cb.pairs));
+    row("cost (px^2)", num("%.4g", ca.cost), num("%.4g", cb.cost));
+    row("outcome", ca.outcome, cb.outcome);
+    row("error (m)", num("%.3f", ca.error_m), num("%.3f", cb.error_m));
+    row("error (deg)", num("%.2f", ca.error_deg), num("%.2f", cb.error_deg));
+    ImGui::EndTable();
+  }
+  const core::Rigid3d a_pose = what_if.result_a->cam_from_map.Inverse();
+  const core::Rigid3d b_pose = b->cam_from_map.Inverse();
+  ImGui::Text("pose B - A: %.3f m, %.2f deg", core::TranslationDistance(a_pose, b_pose),
+              core::RotationDistanceDeg(a_pose, b_pose));
+  ImGui::TextWrapped("orange in the image: A's pairs at A's pose");
+  if (ImGui::Button("keep A")) actions->keep_a = true;
+  RememberItem(state, "keep a");
+  ImGui::SameLine();
+  if (ImGui::Button("keep B")) actions->keep_b = true;
+  RememberItem(state, "keep b");
+}
+
 void DrawLegend() {
   const std::pair<const char*, render::Rgba> entries[] = {
       {"2D line, matched", colors::kLine2dMatched},
       {"2D line, unmatched", colors::kLine2dUnmatched},
-      {"map line, visible", colors::kMapVisible},
-      {"map line, matched", colors::kMapMatched},
+      {"map line, kept (state colours)", colors::kMapVisible},
+      {"map line, clipped (state colours)", colors::kMapClipped},
+      {"map line, culled / not visible", colors::kMapCulled},
+      {"pair: map line and leader line", colors::kMapMatched},
+      {"map at the prediction", colors::kPrediction},
+      {"map at ground truth", colors::kGroundTruthProjection},
+      {"pair, Huber weight 1 (inlier)", colors::kInlier},
+      {"pair, down-weighted (weight -> 0)", colors::kDownWeighted},
+      {"map line never matched", colors::kNeverMatched},
       {"selected", colors::kSelected},
       {"tracked", colors::kTracked},
       {"VIO prior", colors::kPrior},
-      {"ground truth", colors::kGroundTruth}};
+      {"ground truth", colors::kGroundTruth},
+      {"camera at the scrubbed iterate", colors::kScrubbed},
+      {"what-if A: its pairs at its pose", colors::kPinnedA}};
   for (const auto& [name, color] : entries) {
     ImGui::ColorButton(name, ToImVec4(color), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();
     ImGui::TextUnformatted(name);
   }
+  // The colour map of height, match count and trajectory error: low on the left.
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  constexpr int kSteps = 32;
+  const float w = std::max(64.0f, ImGui::GetContentRegionAvail().x * 0.5f) / kSteps;
+  for (int i = 0; i < kSteps; ++i) {
+    const ImVec4 c = ToImVec4(render::ColorMap(static_cast<float>(i) / (kSteps - 1)));
+    draw->AddRectFilled(ImVec2(at.x + i * w, at.y), ImVec2(at.x + (i + 1) * w, at.y + 12),
+                        ImGui::ColorConvertFloat4ToU32(c));
+  }
+  ImGui::Dummy(ImVec2(kSteps * w, 12));
+  ImGui::TextUnformatted("low -> high: height, match count, error");
 }
 
 }  // namespace lineloc::app::gui

@@ -1,14 +1,17 @@
 #pragma once
 
 #include "lineloc/app/gui/gui_script.h"
+#include "lineloc/app/gui/gui_session.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/core/options.h"
 #include "lineloc/core/status.h"
 #include "lineloc/render/imgui_renderer.h"
+#include "lineloc/render/scene.h"
 
 #include <Eigen/Core>
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -49,6 +52,18 @@ struct GuiOptions {
   GuiScript script;        // the input of every GUI frame (tests), headless or in a window
   // `--script FILE`, parsed: run to its end, then quit; exit 1 when an assert failed.
   std::optional<GuiScriptFile> script_file;
+  TrackArgs track_args;  // the input flags, for saved sessions
+  // `--session FILE`, read: the state to restore after the inputs are open.
+  std::optional<GuiSession> session;
+  // Where "save session" writes; with --save-session also written when the GUI ends.
+  std::string session_path = "lineloc_session.json";
+  bool save_session_at_end = false;
+  std::string startup_message;  // shown in the status bar at start (e.g. a bad session file)
+  // Drawn in the map view besides the map (e.g. a LiDAR cloud; `lineloc-bench gui`).
+  std::shared_ptr<const render::Scene> map_extras;
+  // The naive baseline of `lineloc-bench gui`: every frame rebuilds and re-uploads both views'
+  // scenes and renders both, instead of only what changed.
+  bool naive_redraw = false;
 };
 
 // Runs the debugger on the inputs; returns a process exit code. Errors inside (a frame that

@@ -8,13 +8,15 @@
 //   size W H                       resize the window (headless: the display) to W x H
 //   step [N]                       go N frames forward (default 1), as the > button does
 //   seek K                         go to frame K
-//   key NAME                       press and release a key: left right space f1 ? escape
+//   key NAME                       press and release a key: left right space f1 escape ? [ ]
 //   click TARGET                   left click (press, release) at a target, see below
 //   rclick TARGET                  right click
 //   drag TARGET TARGET [right]     press at the first, move to the second, release
 //   wheel TARGET STEPS             mouse wheel at a target (positive: zoom in)
 //   set SECTION.KEY VALUE          a tracker option as in the config file, then re-run the frame
-//   layer NAME on|off              a layer toggle (see `layer` names in docs/gui.md)
+//   layer NAME on|off|O            a layer on / off, or on at opacity O (0..1), docs/gui.md
+//   colors map|trajectory MODE     colour mode: map state|height|match_count|never_matched,
+//                                  trajectory solid|error
 //   screenshot PATH                PNG of the whole GUI as it is now
 //   assert FIELD OP VALUE          OP: == != < <= > >= contains; fails the run (exit 1)
 //   dump                           print every state field and its value (for writing asserts)
@@ -48,6 +50,7 @@ enum class ScriptVerb {
   kScreenshot,
   kAssert,
   kDump,
+  kColors,
 };
 const char* ScriptVerbName(ScriptVerb verb);
 
@@ -81,7 +84,8 @@ struct GuiScriptFile {
 [[nodiscard]] core::Status ParseGuiScriptText(const std::string& text, const std::string& name,
                                               GuiScriptFile* out);
 
-// Key names of `key`: left, right, space, f1, ?, escape. -1 for an unknown name.
+// Key names of `key`: left, right, space, f1, escape; ?, [ and ] are typed as text (code 0).
+// -1 for an unknown name.
 int ScriptKeyCode(const std::string& name);
 
 // `assert` comparison: numbers numerically when both sides parse as numbers, else as text
