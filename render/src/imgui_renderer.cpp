@@ -150,7 +150,9 @@ void ApplyScriptedInput(const ScriptedInput& input) {
     const int index = key >= 0 && key < ImGuiKey_COUNT ? io.KeyMap[key] : key;
     if (index >= 0 && index < IM_ARRAYSIZE(io.KeysDown)) io.KeysDown[index] = true;
   }
-  io.KeyCtrl = io.KeyShift = io.KeyAlt = io.KeySuper = false;
+  io.KeyCtrl = input.ctrl;
+  io.KeyShift = input.shift;
+  io.KeyAlt = io.KeySuper = false;
   for (char c : input.text) io.AddInputCharacter(static_cast<unsigned char>(c));
 }
 

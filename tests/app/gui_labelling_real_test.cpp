@@ -1,7 +1,8 @@
 // Issue 13, done means: on a real EuRoC micro frame (V1_room map, lines detected on the image),
 // from 0.5 m / 15 degrees and from 70 degrees off, pairs are labelled by scripted clicks in the
 // map view (3D) and the image view (2D, snapping on), solved, previewed and used; the pose comes
-// back within 3 cm / 0.5 degree of the ground truth. Undo, redo, delete and Esc are exercised.
+// back within 3 cm / 0.5 degree of the ground truth. Undo, redo (Ctrl+Z / Ctrl+Y; a plain Z does
+// nothing), delete and Esc are exercised.
 // (Line pairs are tested in core and through `lineloc pnp`; a scripted GUI run with them is not
 // written yet.)
 #include "lineloc/app/gui/debug_session.h"
@@ -31,6 +32,7 @@ struct Step {
   Eigen::Vector3d map_point = Eigen::Vector3d::Zero();
   Eigen::Vector2d image_px = Eigen::Vector2d::Zero();  // undistorted
   int key = 0;
+  bool ctrl = false;  // key held with Ctrl
 };
 constexpr int kFramesPerStep = 3;  // move, press, release
 
@@ -38,6 +40,7 @@ render::ScriptedInput StepInput(const Step& step, int phase, const GuiProbe& pro
   render::ScriptedInput input;
   if (step.kind == Step::kKey) {
     if (phase == 1) input.keys_down = {step.key};
+    input.ctrl = phase == 1 && step.ctrl;
     return input;
   }
   const auto screen = step.kind == Step::kMapClick ? probe.screen_from_map(step.map_point)
@@ -138,7 +141,8 @@ std::vector<Eigen::Vector3d> PlanPoints(const GuiProbe& probe, const core::Rigid
 
 struct Outcome {
   bool ran = false;
-  std::optional<core::Rigid3d> used_cam_from_map;  // the session's pose after "use"
+  std::optional<core::Rigid3d> handed_cam_from_map;  // what "use" handed to the tracker
+  std::optional<core::Rigid3d> used_cam_from_map;    // the session's pose after "use"
   int planned = 0;
   core::PointPairSet pairs;  // as saved in the pairs file
   core::Status solved;       // SolvePnp on them
@@ -206,6 +210,7 @@ Outcome RunScript(RealFrame frame, const core::Rigid3d& start_map_from_body,
       if (const core::FrameResult* r = probe.session->Result(0)) {
         outcome.used_cam_from_map = r->cam_from_map;
       }
+      outcome.handed_cam_from_map = probe.labelling->used_cam_from_map();
       return render::ScriptedInput();
     }
     return StepInput(steps[i], phase, probe);
@@ -219,9 +224,9 @@ Outcome RunScript(RealFrame frame, const core::Rigid3d& start_map_from_body,
   return outcome;
 }
 
-Step MapClick(const Eigen::Vector3d& p) { return {Step::kMapClick, p, {}, 0}; }
-Step ImageClick(const Eigen::Vector2d& px) { return {Step::kImageClick, {}, px, 0}; }
-Step Key(int key) { return {Step::kKey, {}, {}, key}; }
+Step MapClick(const Eigen::Vector3d& p) { return {Step::kMapClick, p, {}, 0, false}; }
+Step ImageClick(const Eigen::Vector2d& px) { return {Step::kImageClick, {}, px, 0, false}; }
+Step Key(int key, bool ctrl = false) { return {Step::kKey, {}, {}, key, ctrl}; }
 
 void ExpectNear(const core::Rigid3d& estimate, const core::Rigid3d& truth, const char* what) {
   EXPECT_LT(core::TranslationDistance(estimate.Inverse(), truth.Inverse()), 0.03) << what;
@@ -250,11 +255,16 @@ void LabelSixPointsFrom(const core::Rigid3d& offset, const std::string& name) {
       }
       steps.push_back(ImageClick(px));
     }
-    // Select pair 1 and delete it, undo, redo, undo: six pairs again.
-    for (int key : {int('1'), LabellingKeys::Delete(), LabellingKeys::Undo(), LabellingKeys::Redo(),
-                    LabellingKeys::Undo(), int('S'), int('U')}) {
-      steps.push_back(Key(key));
+    // Select pair 1 and delete it; a plain Z does nothing (was: undo); Ctrl+Z, Ctrl+Y, Ctrl+Z:
+    // six pairs again.
+    steps.push_back(Key('1'));
+    steps.push_back(Key(LabellingKeys::Delete()));
+    steps.push_back(Key(LabellingKeys::Undo()));
+    for (int key : {LabellingKeys::Undo(), LabellingKeys::Redo(), LabellingKeys::Undo()}) {
+      steps.push_back(Key(key, true));
     }
+    steps.push_back(Key('S'));
+    steps.push_back(Key('U'));
     return steps;
   };
   const Outcome outcome = RunScript(std::move(frame), start, dir / "pairs.json", plan);
@@ -262,10 +272,14 @@ void LabelSixPointsFrom(const core::Rigid3d& offset, const std::string& name) {
   ASSERT_TRUE(outcome.ran);
   ASSERT_EQ(outcome.pairs.pairs.size(), 6u) << "planned steps: " << outcome.planned;
   ASSERT_TRUE(outcome.solved.ok()) << outcome.solved.message();
-  // The PnP pose itself: 2.1 cm / 0.74 deg measured (six ends of one wall: the planar-frontal
-  // warning fires); tracking restarted from it reaches the issue's 3 cm / 0.5 deg.
-  EXPECT_LT(core::TranslationDistance(outcome.pnp_cam_from_map.Inverse(), truth.Inverse()), 0.03);
-  EXPECT_LT(core::RotationDistanceDeg(outcome.pnp_cam_from_map, truth), 1.0);
+  // The pose "use" handed to the tracker is the PnP of the saved pairs, within 3 cm / 0.5 deg
+  // (measured 1.0 cm / 0.31 deg); the tracked pose at the frame after "use" too (2.5 cm /
+  // 0.39 deg: the tracker ends where the image's lines put it).
+  ASSERT_TRUE(outcome.handed_cam_from_map) << "'use' handed no pose over";
+  ExpectNear(outcome.pnp_cam_from_map, truth, "PnP on the saved pairs");
+  ExpectNear(*outcome.handed_cam_from_map, truth, "the pose 'use' handed over");
+  EXPECT_LT(core::RotationDistanceDeg(*outcome.handed_cam_from_map, outcome.pnp_cam_from_map),
+            1e-6);
   ASSERT_TRUE(outcome.used_cam_from_map) << "no tracked result";
   ExpectNear(*outcome.used_cam_from_map, truth, "the pose tracking restarted from");
 }

@@ -118,8 +118,9 @@ TEST(PairLabeller, EditsUndoRedoDuplicatesAndCancelAreSavedAndRecovered) {
   EXPECT_EQ(again.pairs().size(), 3);
   ASSERT_TRUE(again.Redo().ok());  // the delete, still redoable
   EXPECT_EQ(again.pairs().size(), 2);
-  for (int i = 0; i < 20; ++i) ASSERT_TRUE(again.Undo().ok());
+  while (again.history().CanUndo()) ASSERT_TRUE(again.Undo().ok());
   EXPECT_EQ(again.pairs().size(), 0);
+  EXPECT_FALSE(again.Undo().ok()) << "nothing to undo is said, and writes nothing";
   PairLabeller emptied(map, camera, dir / "pairs.json", dir / "map.txt");
   ASSERT_TRUE(emptied.Load(&note).ok()) << "an emptied pairs file is still this map's file";
   EXPECT_EQ(emptied.autosave_path(), dir / "pairs.json");

@@ -38,6 +38,26 @@ TEST(LabelHistory, UndoRedoWalkTheWholeHistoryAndAnEditDropsTheRedoSteps) {
   EXPECT_FALSE(history.CanUndo());
 }
 
+// Was: opening a labelling session (the GUI does at every start, labelling on or off) wrote an
+// empty-history journal into the working directory.
+TEST(LabelHistory, OpeningWritesNothingUntilTheFirstEdit) {
+  const auto dir = lineloc::testing::TempDir("label_history_lazy");
+  const auto journal = dir / "pairs.json.journal";
+  LabelHistory history(journal);
+  ASSERT_TRUE(history.Open(WithPoints(1)).ok());
+  ASSERT_TRUE(history.Undo().ok());
+  EXPECT_FALSE(std::filesystem::exists(journal));
+  ASSERT_TRUE(history.Edit(WithPoints(2), "add").ok());
+  ASSERT_TRUE(std::filesystem::exists(journal));
+  LabelHistory reopened(journal);
+  int replayed = 0;
+  ASSERT_TRUE(reopened.Open(PointPairSet(), &replayed).ok());
+  EXPECT_EQ(replayed, 1);
+  EXPECT_EQ(reopened.current().pairs.size(), 2u);
+  ASSERT_TRUE(reopened.Undo().ok());
+  EXPECT_EQ(reopened.current().pairs.size(), 1u) << "the base is the state Open started from";
+}
+
 TEST(LabelHistory, AKilledSessionIsReplayedFromTheJournal) {
   const auto dir = lineloc::testing::TempDir("label_history_kill");
   const auto journal = dir / "pairs.json.journal";

@@ -260,6 +260,7 @@ GuiProbe GuiApp::Probe(int frame) const {
   GuiProbe probe;
   probe.frame = frame;
   probe.session = &session_;
+  probe.labelling = labelling_.get();
   probe.screen_from_image = [this](const Eigen::Vector2d& px) -> std::optional<Eigen::Vector2f> {
     if (image_pane_.item_size.x <= 0) return std::nullopt;
     const ImVec2 s = image_pane_.ScreenOf(px.cast<float>() + Eigen::Vector2f(0.5f, 0.5f));

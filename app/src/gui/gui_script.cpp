@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -100,10 +101,12 @@ bool ParseArguments(const std::vector<std::string>& w, ScriptAction* a, std::str
       *expected = "seek K (K >= 0)";
       return n == 2 && ParseInt(w[1], &a->count) && a->count >= 0;
     case ScriptVerb::kKey:
-      *expected = "key NAME: left right space f1 ? escape";
+      *expected =
+          "key NAME: left right space f1 ? escape delete, a letter or digit, with optional "
+          "ctrl+ / shift+ prefixes (ctrl+z)";
       if (n != 2) return false;
       a->name = w[1];
-      return ScriptKeyCode(a->name) != -1;
+      return ScriptKeyChord(a->name, nullptr, nullptr) != -1;
     case ScriptVerb::kClick:
     case ScriptVerb::kRightClick: {
       ScriptTarget t;
@@ -173,7 +176,30 @@ int ScriptKeyCode(const std::string& name) {
   if (name == "escape") return ImGuiKey_Escape;
   if (name == "f1") return render::kRawKeyF1;
   if (name == "?") return 0;  // typed as text
+  if (name == "delete") return ImGuiKey_Delete;
+  if (name.size() == 1 && std::isalnum(static_cast<unsigned char>(name[0]))) {
+    const char c = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
+    // Z and Y are read through ImGui's key map (undo / redo); other letters and digits by
+    // their ASCII code, which is also their GLFW key code.
+    if (c == 'Z') return ImGuiKey_Z;
+    if (c == 'Y') return ImGuiKey_Y;
+    return c;
+  }
   return -1;
+}
+
+int ScriptKeyChord(const std::string& chord, bool* ctrl, bool* shift) {
+  std::string rest = chord;
+  bool c = false, s = false;
+  for (bool more = true; more;) {
+    more = false;
+    if (rest.rfind("ctrl+", 0) == 0 && rest.size() > 5) rest = rest.substr(5), c = more = true;
+    if (rest.rfind("shift+", 0) == 0 && rest.size() > 6) rest = rest.substr(6), s = more = true;
+  }
+  if (ctrl) *ctrl = c;
+  if (shift) *shift = s;
+  if (rest == "?" && (c || s)) return -1;  // typed text takes no modifiers
+  return ScriptKeyCode(rest);
 }
 
 core::Status ParseGuiScriptText(const std::string& text, const std::string& name,

@@ -1,5 +1,6 @@
 #include "gui_script_player.h"
 
+#include "lineloc/app/gui/labelling_ui.h"
 #include "lineloc/core/config.h"
 
 #include <algorithm>
@@ -196,7 +197,7 @@ void ScriptPlayer::Start(const ScriptAction& action) {
       if (action.name == "?") {
         down.text = "?";
       } else {
-        down.keys_down.push_back(ScriptKeyCode(action.name));
+        down.keys_down.push_back(ScriptKeyChord(action.name, &down.ctrl, &down.shift));
       }
       frames_.push_back(down);
       return Idle(2);
@@ -327,6 +328,16 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["hover_y"] = Num(a.shown_.hover_image_px ? a.shown_.hover_image_px->y() : -1);
   const core::FrameResult* result = a.session_.Result(a.session_.current());
   f["pairs"] = Num(result ? result->trace.pairs_after_refinement : -1);
+  // Labelling (PairLabeller): pairs, the pending pick, selection, history, file, last message.
+  const PairLabeller& labeller = a.labelling_->labeller();
+  f["label.pairs"] = Num(labeller.pairs().size());
+  f["label.pending"] = Num(labeller.pending().has_value());
+  f["label.selected"] = Num(labeller.selected());
+  f["label.can_undo"] = Num(labeller.history().CanUndo());
+  f["label.can_redo"] = Num(labeller.history().CanRedo());
+  f["label.file"] = labeller.autosave_path().string();
+  f["label.message"] = a.labelling_->message();
+  f["label.solved"] = Num(a.labelling_->solved_cam_from_map().has_value());
   // The tiles: inside the display, and together covering all of it (nothing unpainted).
   bool inside = true;
   double area = 0;

@@ -319,7 +319,7 @@ void GuiApp::DrawHelp() {
       {"labelling: map click", "pick a map point (end, along a line or a whole line)"},
       {"labelling: image click", "place the picked point's pixel (snapped to a 2D line)"},
       {"labelling: right click, Esc", "cancel the pending pick"},
-      {"labelling: Z / Y, Delete, M", "undo / redo, delete or move the selected pair"},
+      {"labelling: Ctrl+Z / Ctrl+Y, Delete, M", "undo / redo, delete or move the selected pair"},
       {"timeline: click or drag", "seek to that frame"},
       {"splitters: drag", "resize the side panel and the image/map split"},
       {"inspector: click a row", "select both lines of the pair; click a header to sort"}};

@@ -148,9 +148,9 @@ void LabellingUi::ReadKeys(LabellingActions* actions) const {
   if (io.WantTextInput) return;
   auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); };
   if (pressed(ImGuiKey_Escape)) actions->cancel = true;
-  // Ctrl+Z / Ctrl+Y, or Z / Y alone (the labelling view has no text to edit).
-  if (pressed(ImGuiKey_Z)) actions->undo = true;
-  if (pressed(ImGuiKey_Y)) actions->redo = true;
+  // Ctrl+Z undoes; Ctrl+Y or Ctrl+Shift+Z redoes. Plain Z / Y do nothing.
+  if (io.KeyCtrl && pressed(ImGuiKey_Z)) (io.KeyShift ? actions->redo : actions->undo) = true;
+  if (io.KeyCtrl && pressed(ImGuiKey_Y)) actions->redo = true;
   if (pressed(ImGuiKey_Delete)) actions->delete_selected = true;
   if (io.KeyCtrl) return;
   if (ImGui::IsKeyPressed('S')) actions->solve = true;

@@ -158,31 +158,28 @@ void LabellingUi::Solve(const DebugSession& session) {
   const core::Status status = labeller_->Solve(&cam_from_map, &summary_);
   solved_.reset();
   verified_ = false;
+  verification_ = core::PoseVerification();
   if (!status.ok()) {
     message_ = status.message();
     return;
   }
   solved_ = cam_from_map;
-  verification_ = core::PoseVerification();
-  if (const core::FrameInput* input = session.Input(session.current())) {
-    verification_ = core::VerifyPoseWithLines(session.inputs().map, labeller_->camera(),
-                                              input->lines, cam_from_map, labeller_->options());
-    verified_ = verification_.verified;
-  }
+  const core::FrameInput* input = session.Input(session.current());
+  message_ = summary_.BriefReport();
+  if (!input) return;
+  const core::PnpOptions& options = labeller_->options();
+  auto verify = [&](const core::Rigid3d& pose) {
+    return core::VerifyPoseWithLines(session.inputs().map, labeller_->camera(), input->lines, pose,
+                                     options);
+  };
+  verification_ = verify(cam_from_map);
   // Several poses fitting equally: the detected lines choose (the one they support best).
-  if (!summary_.alternatives.empty() && session.Input(session.current())) {
-    for (const core::Rigid3d& alternative : summary_.alternatives) {
-      const core::PoseVerification v = core::VerifyPoseWithLines(
-          session.inputs().map, labeller_->camera(), session.Input(session.current())->lines,
-          alternative, labeller_->options());
-      if (v.supported_lines > verification_.supported_lines) {
-        verification_ = v;
-        solved_ = alternative;
-        verified_ = v.verified;
-      }
-    }
+  for (const core::Rigid3d& alternative : summary_.alternatives) {
+    const core::PoseVerification v = verify(alternative);
+    if (v.supported_lines > verification_.supported_lines) verification_ = v, solved_ = alternative;
   }
-  message_ = summary_.BriefReport() + "\n" + verification_.BriefReport();
+  verified_ = verification_.verified;
+  message_ += "\n" + verification_.BriefReport();
 }
 
 std::optional<core::Rigid3d> LabellingUi::Apply(const DebugSession& session,
@@ -211,6 +208,7 @@ std::optional<core::Rigid3d> LabellingUi::Apply(const DebugSession& session,
     return std::nullopt;
   }
   message_ += verified_ ? "\nused as the initial pose" : "\nused as the initial pose, UNVERIFIED";
+  used_ = solved_;
   return core::MapFromBody(*solved_, session.inputs().dataset.body_from_cam());
 }
 

@@ -281,6 +281,8 @@ core::Status PairLabeller::StartMoveSelected() {
 }
 
 core::Status PairLabeller::Undo() {
+  // Nothing to undo writes nothing (no pairs file appears from a stray Ctrl+Z).
+  if (!history_.CanUndo()) return core::Status::InvalidArgument("nothing to undo");
   LINELOC_RETURN_IF_ERROR(history_.Undo());
   selected_ = -1;
   moving_ = false;
@@ -288,6 +290,7 @@ core::Status PairLabeller::Undo() {
 }
 
 core::Status PairLabeller::Redo() {
+  if (!history_.CanRedo()) return core::Status::InvalidArgument("nothing to redo");
   LINELOC_RETURN_IF_ERROR(history_.Redo());
   selected_ = -1;
   moving_ = false;

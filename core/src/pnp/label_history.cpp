@@ -35,10 +35,9 @@ Status LabelHistory::Open(const PointPairSet& initial, int* replayed) {
     int steps = 0;
     LINELOC_RETURN_IF_ERROR(Replay(text, &steps));
     if (replayed) *replayed = steps;
-    return Status::Ok();
   }
-  nlohmann::json base = {{"op", "base"}, {"state", StateJson(initial)}};
-  return Append(base.dump());
+  // A new journal is written with the first edit (Edit): opening writes nothing.
+  return Status::Ok();
 }
 
 Status LabelHistory::Replay(const std::string& text, int* replayed) {
@@ -86,6 +85,12 @@ Status LabelHistory::Replay(const std::string& text, int* replayed) {
 }
 
 Status LabelHistory::Edit(const PointPairSet& state, const std::string& what) {
+  std::error_code ec;
+  if (!journal_path_.empty() && !std::filesystem::exists(journal_path_, ec)) {
+    // The first edit of a new journal: its base first (what Open started from).
+    const nlohmann::json base = {{"op", "base"}, {"state", StateJson(states_.front())}};
+    LINELOC_RETURN_IF_ERROR(Append(base.dump()));
+  }
   nlohmann::json record = {{"op", "edit"}, {"what", what}, {"state", StateJson(state)}};
   LINELOC_RETURN_IF_ERROR(Append(record.dump()));
   states_.resize(cursor_ + 1);

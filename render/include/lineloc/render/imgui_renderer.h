@@ -37,8 +37,9 @@ struct ScriptedInput {
   Eigen::Vector2f mouse_px = {-1.0f, -1.0f};   // -1: outside the window
   bool mouse_down[3] = {false, false, false};  // left, right, middle
   float wheel = 0.0f;
-  std::vector<int> keys_down;  // ImGuiKey_* values held during this frame
-  std::string text;            // characters typed during this frame
+  std::vector<int> keys_down;        // ImGuiKey_* values held during this frame
+  bool ctrl = false, shift = false;  // modifiers held during this frame
+  std::string text;                  // characters typed during this frame
 };
 
 // Named keys beyond ImGui 1.86's ImGuiKey_* (which has no function keys): raw key indices as

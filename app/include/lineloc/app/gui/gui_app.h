@@ -15,12 +15,14 @@
 namespace lineloc::app::gui {
 
 class DebugSession;
+class LabellingUi;
 
 // What a scripted (headless) run can see of the GUI to decide its next input: where an image
 // pixel of the camera view is on screen, and the session's state.
 struct GuiProbe {
   int frame = 0;  // GUI frames run so far
   const DebugSession* session = nullptr;
+  const LabellingUi* labelling = nullptr;  // the labelling panel's model and last solve
   // Screen position of an (undistorted) camera-image pixel; nullopt before the view is laid out.
   std::function<std::optional<Eigen::Vector2f>(const Eigen::Vector2d& image_px)> screen_from_image;
   // Screen position of a map point in the map view; nullopt when it is not in view.

@@ -8,7 +8,8 @@
 //   size W H                       resize the window (headless: the display) to W x H
 //   step [N]                       go N frames forward (default 1), as the > button does
 //   seek K                         go to frame K
-//   key NAME                       press and release a key: left right space f1 ? escape
+//   key NAME                       press and release a key: left right space f1 ? escape delete,
+//                                  a letter or digit; prefixes ctrl+ shift+ (key ctrl+z)
 //   click TARGET                   left click (press, release) at a target, see below
 //   rclick TARGET                  right click
 //   drag TARGET TARGET [right]     press at the first, move to the second, release
@@ -81,8 +82,12 @@ struct GuiScriptFile {
 [[nodiscard]] core::Status ParseGuiScriptText(const std::string& text, const std::string& name,
                                               GuiScriptFile* out);
 
-// Key names of `key`: left, right, space, f1, ?, escape. -1 for an unknown name.
+// Key names of `key`: left, right, space, f1, ?, escape, delete, a letter or digit (as the
+// labelling shortcuts read them). -1 for an unknown name.
 int ScriptKeyCode(const std::string& name);
+// A key name with optional `ctrl+` / `shift+` prefixes (`ctrl+z`, `ctrl+shift+z`): its code as
+// ScriptKeyCode, the modifiers in *ctrl / *shift (either may be null). -1 when unknown.
+int ScriptKeyChord(const std::string& chord, bool* ctrl, bool* shift);
 
 // `assert` comparison: numbers numerically when both sides parse as numbers, else as text
 // (== != contains). False with a reason in `why` when it does not hold.

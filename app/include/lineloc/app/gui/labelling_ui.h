@@ -33,8 +33,8 @@ struct LabellingActions {
 struct LabellingKeys {
   static int Escape();
   static int Delete();
-  static int Undo();  // Z
-  static int Redo();  // Y
+  static int Undo();  // Z, with Ctrl held
+  static int Redo();  // Y, with Ctrl held (or Z with Ctrl and Shift)
 };
 
 class LabellingUi {
@@ -46,9 +46,9 @@ class LabellingUi {
 
   // Panel widgets (no I/O: actions come back); `labelling` is the on/off toggle.
   void DrawPanel(const DebugSession& session, bool* labelling, LabellingActions* actions);
-  // Keyboard: Esc cancels, (Ctrl+)Z / (Ctrl+)Y undo / redo, Delete deletes the selected pair,
-  // M moves it, 1-9 select, S solves, U uses the (verified) pose, E / A / L pick line ends,
-  // points along lines, whole lines. Not while text is edited.
+  // Keyboard: Esc cancels, Ctrl+Z / Ctrl+Y (or Ctrl+Shift+Z) undo / redo, Delete deletes the
+  // selected pair, M moves it, 1-9 select, S solves, U uses the (verified) pose, E / A / L pick
+  // line ends, points along lines, whole lines. Not while text is edited.
   void ReadKeys(LabellingActions* actions) const;
   // Applies the actions; returns the body pose to restart tracking from, if "use" succeeded.
   std::optional<core::Rigid3d> Apply(const DebugSession& session, const LabellingActions& actions);
@@ -86,6 +86,8 @@ class LabellingUi {
   const std::optional<core::Rigid3d>& solved_cam_from_map() const { return solved_; }
   const core::PnpSummary& summary() const { return summary_; }
   const core::PoseVerification& verification() const { return verification_; }
+  // The cam_from_map the last successful "use" handed to the tracker.
+  const std::optional<core::Rigid3d>& used_cam_from_map() const { return used_; }
   const std::string& message() const { return message_; }
   bool snapping = true;
   bool preview = true;
@@ -98,6 +100,7 @@ class LabellingUi {
 
   std::unique_ptr<PairLabeller> labeller_;
   std::optional<core::Rigid3d> solved_;  // cam_from_map of the last successful solve
+  std::optional<core::Rigid3d> used_;
   core::PnpSummary summary_;
   core::PoseVerification verification_;
   bool verified_ = false;

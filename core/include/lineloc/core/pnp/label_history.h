@@ -22,7 +22,7 @@ class LabelHistory {
   explicit LabelHistory(std::filesystem::path journal_path = {});
 
   // Replays the journal when it exists (`*replayed` = steps after the base); else starts one
-  // whose base is `initial`.
+  // whose base is `initial`, written with the first Edit (opening alone writes no file).
   [[nodiscard]] Status Open(const PointPairSet& initial, int* replayed = nullptr);
 
   // A new state after an edit described by `what`; drops the redo steps.

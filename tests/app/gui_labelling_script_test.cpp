@@ -1,0 +1,119 @@
+// Labelling driven by `lineloc gui --script` on the bundled sample, headless (issue 13): picks,
+// Esc, undo / redo only with Ctrl, delete, the refused pairs file left byte-identical, and no
+// journal written before the first pair.
+#include "lineloc/core/io.h"
+#include "lineloc/core/pnp/pnp.h"
+
+#include "run_lineloc.h"
+#include "test_support.h"
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+namespace lineloc::app::gui {
+namespace {
+
+lineloc::testing::CommandRun RunScript(const std::filesystem::path& dir, const std::string& script,
+                                       const std::string& extra) {
+  const auto path = lineloc::testing::WriteFile(dir, "script.txt", script);
+  return lineloc::testing::RunLineloc("gui --backend osmesa --script " + path.string() + " " +
+                                      extra);
+}
+
+std::string Bytes(const std::filesystem::path& path) {
+  std::string text;
+  EXPECT_TRUE(core::ReadFileToString(path, &text).ok()) << path;
+  return text;
+}
+
+// One pick and one pixel: a pair. Then the edit keys, each checked.
+constexpr const char* kEditScript =
+    "click mapview 25\n"
+    "assert label.pending == 1\n"
+    "key escape\n"
+    "assert label.pending == 0\n"
+    "click image 300 200\n"
+    "assert label.pairs == 0\n"
+    "click mapview 25\n"
+    "click image 300 200\n"
+    "assert label.pairs == 1\n"
+    "click mapview 6\n"
+    "click image 420 260\n"
+    "assert label.pairs == 2\n"
+    "# plain Z / Y are no undo / redo (was: they were)\n"
+    "key z\n"
+    "assert label.pairs == 2\n"
+    "key ctrl+z\n"
+    "assert label.pairs == 1\n"
+    "key y\n"
+    "assert label.pairs == 1\n"
+    "key ctrl+y\n"
+    "assert label.pairs == 2\n"
+    "key ctrl+z\n"
+    "key ctrl+shift+z\n"
+    "assert label.pairs == 2\n"
+    "key 1\n"
+    "assert label.selected == 0\n"
+    "key delete\n"
+    "assert label.pairs == 1\n"
+    "key ctrl+z\n"
+    "assert label.pairs == 2\n"
+    "assert label.can_redo == 1\n";
+
+TEST(GuiLabellingScript, EscUndoRedoAndDeleteByKeys) {
+  const auto dir = lineloc::testing::TempDir("gui_label_script_edit");
+  const auto pairs = dir / "pairs.json";
+  const auto run = RunScript(dir, kEditScript, "--label --pairs " + pairs.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  core::PointPairSet saved;
+  ASSERT_TRUE(core::ReadPointPairs(pairs, &saved).ok());
+  EXPECT_EQ(saved.pairs.size(), 2u);
+}
+
+// A pairs file from another map is refused: it stays byte-identical, labelling goes to the
+// per-map file `<name>.<map-hash>.json` beside it.
+TEST(GuiLabellingScript, ARefusedPairsFileIsByteIdenticalAfterwards) {
+  const auto dir = lineloc::testing::TempDir("gui_label_script_refused");
+  const std::string other =
+      R"({"format": "lineloc-pairs-1", "map": "V2_room/line_3d.txt", "map_fingerprint": )"
+      R"("0123456789abcdef", "frame_time_s": 1.5, "pairs": [{"map_point": [1, 2, 3], )"
+      R"("pixel": [100.25, 200.5], "map_line_id": 4}]})"
+      "\n";
+  const auto pairs = lineloc::testing::WriteFile(dir, "pairs.json", other);
+  const auto run = RunScript(dir,
+                             "assert label.file != " + pairs.string() +
+                                 "\n"
+                                 "assert label.file contains .json\n"
+                                 "assert label.pairs == 0\n"
+                                 "click mapview 25\n"
+                                 "click image 300 200\n"
+                                 "assert label.pairs == 1\n"
+                                 "key ctrl+z\n"
+                                 "key ctrl+y\n",
+                             "--label --pairs " + pairs.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(Bytes(pairs), other) << "the refused pairs file changed";
+  int per_map = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("pairs.", 0) == 0 && name != "pairs.json" && entry.path().extension() == ".json")
+      ++per_map;
+  }
+  EXPECT_EQ(per_map, 1) << "labelling goes to one per-map file beside it";
+}
+
+// Was: every GUI start wrote an empty `lineloc_pairs.json.journal`, labelling on or off.
+TEST(GuiLabellingScript, NoJournalBeforeTheFirstPair) {
+  const auto dir = lineloc::testing::TempDir("gui_label_script_journal");
+  const auto pairs = dir / "lineloc_pairs.json";
+  auto run = RunScript(dir, "frames 3\n", "--pairs " + pairs.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  run = RunScript(dir, "frames 3\nkey ctrl+z\n", "--label --pairs " + pairs.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "lineloc_pairs.json.journal"));
+  EXPECT_FALSE(std::filesystem::exists(pairs));
+}
+
+}  // namespace
+}  // namespace lineloc::app::gui
