@@ -3,8 +3,8 @@
 // map view (3D) and the image view (2D, snapping on), solved, previewed and used; the pose comes
 // back within 3 cm / 0.5 degree of the ground truth. Undo, redo (Ctrl+Z / Ctrl+Y; a plain Z does
 // nothing), delete and Esc are exercised.
-// (Line pairs are tested in core and through `lineloc pnp`; a scripted GUI run with them is not
-// written yet.)
+// Three line pairs (pick mode L, a click on the detected segment) from 70 degrees off are solved
+// and used too, but do not reach 3 cm / 0.5 degree (see that test).
 #include "lineloc/app/gui/debug_session.h"
 #include "lineloc/app/gui/gui_app.h"
 #include "lineloc/app/gui/labelling_ui.h"
@@ -32,7 +32,8 @@ struct Step {
   Eigen::Vector3d map_point = Eigen::Vector3d::Zero();
   Eigen::Vector2d image_px = Eigen::Vector2d::Zero();  // undistorted
   int key = 0;
-  bool ctrl = false;  // key held with Ctrl
+  bool ctrl = false;   // key held with Ctrl
+  bool shift = false;  // ... with Shift
 };
 constexpr int kFramesPerStep = 3;  // move, press, release
 
@@ -41,6 +42,7 @@ render::ScriptedInput StepInput(const Step& step, int phase, const GuiProbe& pro
   if (step.kind == Step::kKey) {
     if (phase == 1) input.keys_down = {step.key};
     input.ctrl = phase == 1 && step.ctrl;
+    input.shift = phase == 1 && step.shift;
     return input;
   }
   const auto screen = step.kind == Step::kMapClick ? probe.screen_from_map(step.map_point)
@@ -142,6 +144,7 @@ std::vector<Eigen::Vector3d> PlanPoints(const GuiProbe& probe, const core::Rigid
 struct Outcome {
   bool ran = false;
   std::optional<core::Rigid3d> handed_cam_from_map;  // what "use" handed to the tracker
+  std::string message;                               // the labelling panel's last message
   std::optional<core::Rigid3d> used_cam_from_map;    // the session's pose after "use"
   int planned = 0;
   core::PointPairSet pairs;  // as saved in the pairs file
@@ -150,10 +153,16 @@ struct Outcome {
   core::Rigid3d pnp_cam_from_map;
 
   void Print(const char* name, const core::Rigid3d& truth) const {
+    std::printf("[%s] panel: %s\n", name, message.c_str());
     std::printf("[%s] %s\n  PnP error %.3f m, %.3f deg (%zu alternatives)", name,
                 summary.BriefReport().c_str(),
                 core::TranslationDistance(pnp_cam_from_map.Inverse(), truth.Inverse()),
                 core::RotationDistanceDeg(pnp_cam_from_map, truth), summary.alternatives.size());
+    if (handed_cam_from_map) {
+      std::printf("\n  handed over by use: %.3f m, %.3f deg",
+                  core::TranslationDistance(handed_cam_from_map->Inverse(), truth.Inverse()),
+                  core::RotationDistanceDeg(*handed_cam_from_map, truth));
+    }
     if (used_cam_from_map) {
       std::printf("; tracked after use: %.3f m, %.3f deg",
                   core::TranslationDistance(used_cam_from_map->Inverse(), truth.Inverse()),
@@ -211,6 +220,7 @@ Outcome RunScript(RealFrame frame, const core::Rigid3d& start_map_from_body,
         outcome.used_cam_from_map = r->cam_from_map;
       }
       outcome.handed_cam_from_map = probe.labelling->used_cam_from_map();
+      outcome.message = probe.labelling->message();
       return render::ScriptedInput();
     }
     return StepInput(steps[i], phase, probe);
@@ -224,9 +234,11 @@ Outcome RunScript(RealFrame frame, const core::Rigid3d& start_map_from_body,
   return outcome;
 }
 
-Step MapClick(const Eigen::Vector3d& p) { return {Step::kMapClick, p, {}, 0, false}; }
-Step ImageClick(const Eigen::Vector2d& px) { return {Step::kImageClick, {}, px, 0, false}; }
-Step Key(int key, bool ctrl = false) { return {Step::kKey, {}, {}, key, ctrl}; }
+Step MapClick(const Eigen::Vector3d& p) { return {Step::kMapClick, p, {}, 0, false, false}; }
+Step ImageClick(const Eigen::Vector2d& px) { return {Step::kImageClick, {}, px, 0, false, false}; }
+Step Key(int key, bool ctrl = false, bool shift = false) {
+  return {Step::kKey, {}, {}, key, ctrl, shift};
+}
 
 void ExpectNear(const core::Rigid3d& estimate, const core::Rigid3d& truth, const char* what) {
   EXPECT_LT(core::TranslationDistance(estimate.Inverse(), truth.Inverse()), 0.03) << what;
@@ -287,6 +299,123 @@ void LabelSixPointsFrom(const core::Rigid3d& offset, const std::string& name) {
 core::Rigid3d Offset(double angle_deg, const Eigen::Vector3d& axis, const Eigen::Vector3d& t) {
   return core::Rigid3d(
       core::QuaternionFromAxisAngle(axis.normalized() * angle_deg * core::kDegToRad), t);
+}
+
+// A map line with the detected segment along its image at the true pose.
+struct LineCandidate {
+  int map_id = -1;
+  core::Segment2d projected, detected;                     // undistorted px
+  Eigen::Vector3d click_in_map = Eigen::Vector3d::Zero();  // where to click it in the map view
+};
+
+// Map lines a user would label as line pairs: in view at the true pose (ends at most 150 px out of
+// the image), 60 px or longer, with a detected segment along them (direction within 3 deg, both
+// ends within 3 px of the projected line, overlapping), clear of other lines in the map view where
+// they are clicked (their middle); three of them, as far apart in image direction as possible.
+std::vector<LineCandidate> PlanLines(const GuiProbe& probe, const core::Rigid3d& cam_from_map) {
+  const DebugSession& s = *probe.session;
+  const core::Camera& camera = s.inputs().dataset.camera();
+  const auto& lines = s.Input(0)->lines;
+  const auto& segments = s.inputs().map.segments;
+  std::vector<LineCandidate> candidates;
+  int in_image = 0, detected = 0;
+  for (size_t id = 0; id < segments.size(); ++id) {
+    const Eigen::Vector3d a = cam_from_map * segments[id].p1, b = cam_from_map * segments[id].p2;
+    if (a.z() < 0.5 || b.z() < 0.5) continue;
+    const core::Segment2d projected(camera.UndistortedPixelFromCam(a),
+                                    camera.UndistortedPixelFromCam(b));
+    if (!camera.InImage(projected.p1, 150) || !camera.InImage(projected.p2, 150)) continue;
+    if (projected.Length() < 60) continue;
+    ++in_image;
+    const Eigen::Vector3d l = projected.Coefficients();
+    for (const core::Segment2d& d : lines) {
+      if (std::abs(d.Direction().dot(projected.Direction())) < std::cos(4 * core::kDegToRad))
+        continue;
+      if (std::abs(l.dot(d.p1.homogeneous())) > 5 || std::abs(l.dot(d.p2.homogeneous())) > 5)
+        continue;
+      const double t = (d.Midpoint() - projected.p1).dot(projected.Direction());
+      if (t < 0 || t > projected.Length() || d.Length() < 40) continue;
+      ++detected;
+      // A point of the line clear of the others in the map view, nearest its middle first.
+      for (double f : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8, 0.15, 0.85}) {
+        const Eigen::Vector3d p = segments[id].p1 + f * (segments[id].p2 - segments[id].p1);
+        if (!IsolatedInMapView(probe, p, &segments[id], 0.0, 3.0)) continue;
+        candidates.push_back({static_cast<int>(id), projected, d, p});
+        break;
+      }
+      break;
+    }
+  }
+  std::vector<LineCandidate> chosen;
+  while (chosen.size() < 3) {
+    int best = -1;
+    double best_score = -1;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      double score = candidates[i].detected.Length() / 1000.0;  // the longest first
+      for (const LineCandidate& c : chosen) {
+        const double cos = std::abs(c.detected.Direction().dot(candidates[i].detected.Direction()));
+        score = std::min(score, cos > std::cos(25 * core::kDegToRad) ? -1.0 : 1.0 - cos);
+      }
+      if (score > best_score) best_score = score, best = static_cast<int>(i);
+    }
+    if (best < 0 || best_score < 0) break;
+    chosen.push_back(candidates[best]);
+  }
+  std::printf("PlanLines: %d map lines in the image, %d along a detected one, %zu candidates;",
+              in_image, detected, candidates.size());
+  for (const LineCandidate& c : chosen) {
+    std::printf(" map line %d (%.0f px)", c.map_id, c.detected.Length());
+  }
+  std::printf("\n");
+  return chosen;
+}
+
+// Issue 13, done means: "the same from 3 line pairs": pick mode L, a map line clicked in the map
+// view, then a click on the detected segment along its image (snapping takes the whole segment);
+// three times; solve, use.
+TEST(GuiLabellingReal, ThreeLinePairsFromSeventyDegreesOff) {
+  LINELOC_REQUIRE_DATA();
+  RealFrame frame;
+  ASSERT_TRUE(LoadMicroFrame(&frame));
+  const core::Rigid3d truth = frame.true_cam_from_map;
+  const core::Rigid3d start =
+      frame.inputs.initial_map_from_body * Offset(70, {0.1, 0.2, 1}, {0.2, 0.1, 0.0});
+  const auto dir = lineloc::testing::TempDir("gui_label_lines_70deg");
+  int planned_lines = 0;
+  auto plan = [&](const GuiProbe& probe) {
+    const std::vector<LineCandidate> lines = PlanLines(probe, truth);
+    planned_lines = static_cast<int>(lines.size());
+    std::vector<Step> steps = {Key('L')};
+    for (const LineCandidate& c : lines) {
+      steps.push_back(MapClick(c.click_in_map));
+      steps.push_back(ImageClick(c.detected.Midpoint() + Eigen::Vector2d(0.8, -1.2)));
+    }
+    // U first: refused when the pose does not verify; then Shift+U ("use anyway").
+    steps.push_back(Key('S'));
+    steps.push_back(Key('U'));
+    steps.push_back(Key('U', false, true));
+    return steps;
+  };
+  const Outcome outcome = RunScript(std::move(frame), start, dir / "pairs.json", plan);
+  outcome.Print("gui_label_lines_70deg", truth);
+  ASSERT_TRUE(outcome.ran);
+  ASSERT_EQ(planned_lines, 3);
+  ASSERT_EQ(outcome.pairs.line_pairs.size(), 3u) << "planned steps: " << outcome.planned;
+  ASSERT_TRUE(outcome.solved.ok()) << outcome.solved.message();
+  // NOT the issue's 3 cm / 0.5 deg. Measured: PnP 10.7 cm / 1.6 deg, tracked after "use anyway"
+  // 9.0 cm / 1.25 deg. Three line pairs give six residuals for six unknowns: they fit exactly
+  // (RMS 0) whatever the detected segments' offset from the map lines (up to 5 px here, the
+  // ground truth's own agreement with the image), and only 7 of the 49 map lines in view have a
+  // detected segment along them. The pose does not verify (12 of 89 lines), so "use" refuses it
+  // and Shift+U ("use anyway") is needed. The bounds below guard what is measured.
+  EXPECT_NE(outcome.message.find("UNVERIFIED"), std::string::npos) << outcome.message;
+  ASSERT_TRUE(outcome.handed_cam_from_map) << "'use anyway' handed no pose over";
+  EXPECT_LT(core::TranslationDistance(outcome.handed_cam_from_map->Inverse(), truth.Inverse()),
+            0.15);
+  EXPECT_LT(core::RotationDistanceDeg(*outcome.handed_cam_from_map, truth), 2.5);
+  ASSERT_TRUE(outcome.used_cam_from_map) << "no tracked result";
+  EXPECT_LT(core::TranslationDistance(outcome.used_cam_from_map->Inverse(), truth.Inverse()), 0.15);
+  EXPECT_LT(core::RotationDistanceDeg(*outcome.used_cam_from_map, truth), 2.5);
 }
 
 TEST(GuiLabellingReal, SixPointPairsFromHalfAMetreAndFifteenDegreesOff) {

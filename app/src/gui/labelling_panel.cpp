@@ -154,7 +154,8 @@ void LabellingUi::ReadKeys(LabellingActions* actions) const {
   if (pressed(ImGuiKey_Delete)) actions->delete_selected = true;
   if (io.KeyCtrl) return;
   if (ImGui::IsKeyPressed('S')) actions->solve = true;
-  if (ImGui::IsKeyPressed('U')) actions->use_pose = true;
+  // U uses a verified pose; Shift+U also an unverified one ("use anyway").
+  if (ImGui::IsKeyPressed('U')) (io.KeyShift ? actions->use_unverified : actions->use_pose) = true;
   if (ImGui::IsKeyPressed('M')) actions->move_selected = true;
   if (ImGui::IsKeyPressed('E')) actions->pick_mode = MapPickMode::kEndpoint;
   if (ImGui::IsKeyPressed('A')) actions->pick_mode = MapPickMode::kAlongLine;

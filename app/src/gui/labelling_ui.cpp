@@ -173,10 +173,16 @@ void LabellingUi::Solve(const DebugSession& session) {
                                      options);
   };
   verification_ = verify(cam_from_map);
-  // Several poses fitting equally: the detected lines choose (the one they support best).
+  // Several poses fitting equally: the detected lines choose: one that verifies, then the
+  // larger supported fraction (a count would favour wrong poses that merely see more of the map:
+  // 14 of 296 lines against 16 of 59 at the truth on EuRoC V1_01 frame 0).
+  auto better = [](const core::PoseVerification& a, const core::PoseVerification& b) {
+    if (a.verified != b.verified) return a.verified;
+    return a.supported_ratio > b.supported_ratio;
+  };
   for (const core::Rigid3d& alternative : summary_.alternatives) {
     const core::PoseVerification v = verify(alternative);
-    if (v.supported_lines > verification_.supported_lines) verification_ = v, solved_ = alternative;
+    if (better(v, verification_)) verification_ = v, solved_ = alternative;
   }
   verified_ = verification_.verified;
   message_ += "\n" + verification_.BriefReport();

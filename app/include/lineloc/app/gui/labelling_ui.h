@@ -47,8 +47,9 @@ class LabellingUi {
   // Panel widgets (no I/O: actions come back); `labelling` is the on/off toggle.
   void DrawPanel(const DebugSession& session, bool* labelling, LabellingActions* actions);
   // Keyboard: Esc cancels, Ctrl+Z / Ctrl+Y (or Ctrl+Shift+Z) undo / redo, Delete deletes the
-  // selected pair, M moves it, 1-9 select, S solves, U uses the (verified) pose, E / A / L pick
-  // line ends, points along lines, whole lines. Not while text is edited.
+  // selected pair, M moves it, 1-9 select, S solves, U uses the (verified) pose (Shift+U: also
+  // unverified), E / A / L pick line ends, points along lines, whole lines. Not while text is
+  // edited.
   void ReadKeys(LabellingActions* actions) const;
   // Applies the actions; returns the body pose to restart tracking from, if "use" succeeded.
   std::optional<core::Rigid3d> Apply(const DebugSession& session, const LabellingActions& actions);
