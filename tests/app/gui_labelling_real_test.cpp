@@ -186,8 +186,9 @@ Outcome RunScript(RealFrame frame, const core::Rigid3d& start_map_from_body,
   options.pairs_path = pairs.string();
   // The docs' screenshot (docs/gui.md, Labelling) comes from this run.
   if (const char* shot = std::getenv("LINELOC_LABELLING_SCREENSHOT")) {
-    if (pairs.parent_path().filename().string().find("70deg") != std::string::npos) {
+    if (pairs.parent_path().filename().string().find("gui_label_70deg") != std::string::npos) {
       options.screenshot = shot;
+      options.height = 1440;  // tall enough for the side panel to show the pair table
     }
   }
   std::vector<Step> steps;

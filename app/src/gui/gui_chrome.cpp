@@ -54,13 +54,15 @@ void GuiApp::DrawSidePanel(const GuiLayout& layout) {
     ImGui::PopID();
   };
   section("sequence", true, [&] { DrawSequencePanel(session_, &panel_, &actions); });
-  section("frame", true, [&] {
+  // Started to label (--label): its section open, frame / selection / layers folded.
+  const bool others_open = !options_.labelling;
+  section("frame", others_open, [&] {
     shown_.panel_frame = session_.current();
     DrawFramePanel(session_, panel_, &actions);
   });
   if (!shown_.sections["frame"]) shown_.panel_frame = session_.current();
-  section("selection", true, [&] { DrawSelectionPanel(session_, panel_); });
-  section("layers", true, [&] { DrawLayersPanel(session_, &panel_); });
+  section("selection", others_open, [&] { DrawSelectionPanel(session_, panel_); });
+  section("layers", others_open, [&] { DrawLayersPanel(session_, &panel_); });
   section("options", false, [&] { DrawOptionsPanel(&panel_, &actions); });
   section("initial pose (PnP labelling)", options_.labelling,
           [&] { labelling_->DrawPanel(session_, &panel_.labelling, &actions.labelling); });
