@@ -29,8 +29,12 @@ std::string Bytes(const std::filesystem::path& path) {
 
 // One pick and one pixel: a pair. Then the edit keys, each checked.
 constexpr const char* kEditScript =
+    "# the pointer comes from line 6 to line 25: hovering highlights it, the click picks it\n"
+    "click mapview 6\n"
     "click mapview 25\n"
     "assert label.pending == 1\n"
+    "assert label.hover_map_id == 25\n"
+    "assert selected_map_id == 25\n"
     "key escape\n"
     "assert label.pending == 0\n"
     "click image 300 200\n"

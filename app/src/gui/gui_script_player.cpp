@@ -338,6 +338,7 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["label.file"] = labeller.autosave_path().string();
   f["label.message"] = a.labelling_->message();
   f["label.solved"] = Num(a.labelling_->solved_cam_from_map().has_value());
+  f["label.hover_map_id"] = Num(a.labelling_->hover_map_id());
   // The tiles: inside the display, and together covering all of it (nothing unpainted).
   bool inside = true;
   double area = 0;

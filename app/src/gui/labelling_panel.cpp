@@ -21,6 +21,7 @@ constexpr render::Rgba kPairPixel = {80, 230, 80, 255};
 constexpr render::Rgba kPairMapPoint = {255, 60, 255, 255};
 constexpr render::Rgba kPreview = {60, 220, 230, 255};
 constexpr render::Rgba kOutlier = {255, 70, 60, 255};
+constexpr render::Rgba kHover = {255, 255, 140, 255};
 
 Eigen::Vector2f ToF(const Eigen::Vector2d& v) { return v.cast<float>(); }
 
@@ -227,7 +228,7 @@ void LabellingUi::AddImageOverlay(const DebugSession& session, render::Overlay2d
 }
 
 // Map view: the pairs' 3D points as large magenta dots, line pairs' map lines thick, the pending
-// pick highlighted.
+// pick highlighted, the line under the cursor pale yellow.
 void LabellingUi::AddMapScene(render::Scene* scene) const {
   const core::PointPairSet& set = labeller_->pairs();
   render::PointCloud markers;
@@ -250,6 +251,16 @@ void LabellingUi::AddMapScene(render::Scene* scene) const {
     } else {
       markers.points.push_back(pending->point_in_map.cast<float>());
     }
+  }
+  if (hover_id_ >= 0 && hover_id_ < static_cast<int>(labeller_->map().size())) {
+    render::Segments3d hovered;  // under the cursor: what a click would pick
+    hovered.color = kHover;
+    hovered.width_px = 4.0f;
+    hovered.pick = render::PickKind::kMapLine;  // still picks as that line
+    hovered.pick_indices = {static_cast<std::uint32_t>(hover_id_)};
+    hovered.endpoints = {labeller_->map().segments[hover_id_].p1.cast<float>(),
+                         labeller_->map().segments[hover_id_].p2.cast<float>()};
+    scene->segments.push_back(std::move(hovered));
   }
   if (!markers.points.empty()) scene->clouds.push_back(std::move(markers));
   if (!lines.endpoints.empty()) scene->segments.push_back(std::move(lines));

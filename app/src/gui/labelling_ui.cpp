@@ -144,6 +144,9 @@ void LabellingUi::OnMapHover(std::optional<int> map_id, const render::ViewCamera
     hover = buffer;
   }
   hover_ = hover;
+  const int id = hover.empty() ? -1 : *map_id;
+  if (id != hover_id_) dirty_ = true;  // the highlight moves
+  hover_id_ = id;
 }
 
 bool LabellingUi::OnCancel() {

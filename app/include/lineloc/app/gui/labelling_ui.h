@@ -90,6 +90,8 @@ class LabellingUi {
   // The cam_from_map the last successful "use" handed to the tracker.
   const std::optional<core::Rigid3d>& used_cam_from_map() const { return used_; }
   const std::string& message() const { return message_; }
+  // The map line under the cursor in the map view (drawn highlighted there), -1 when none.
+  int hover_map_id() const { return hover_id_; }
   bool snapping = true;
   bool preview = true;
   MapPickMode pick_mode = MapPickMode::kEndpoint;
@@ -106,6 +108,7 @@ class LabellingUi {
   core::PoseVerification verification_;
   bool verified_ = false;
   std::string message_, hover_;
+  int hover_id_ = -1;  // the map line under the cursor in the map view, -1 when none
   SnapResult last_snap_;
   bool dirty_ = true;
 };
