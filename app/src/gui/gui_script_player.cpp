@@ -1,5 +1,6 @@
 #include "gui_script_player.h"
 
+#include "lineloc/app/gui/labelling_ui.h"
 #include "lineloc/core/config.h"
 #include "lineloc/core/option_text.h"
 
@@ -155,7 +156,7 @@ void ScriptPlayer::Start(const ScriptAction& action) {
       if (ScriptKeyCode(action.name) == 0) {  // a character
         down.text = action.name;
       } else {
-        down.keys_down.push_back(ScriptKeyCode(action.name));
+        down.keys_down.push_back(ScriptKeyChord(action.name, &down.ctrl, &down.shift));
       }
       frames_.push_back(down);
       return Idle(2);
@@ -339,6 +340,17 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   }
   f["map_overlay_mean_x"] = Num(n ? sum.x() / n : -1);
   f["map_overlay_mean_y"] = Num(n ? sum.y() / n : -1);
+  // Labelling (PairLabeller): pairs, the pending pick, selection, history, file, last message.
+  const PairLabeller& labeller = a.labelling_->labeller();
+  f["label.pairs"] = Num(labeller.pairs().size());
+  f["label.pending"] = Num(labeller.pending().has_value());
+  f["label.selected"] = Num(labeller.selected());
+  f["label.can_undo"] = Num(labeller.history().CanUndo());
+  f["label.can_redo"] = Num(labeller.history().CanRedo());
+  f["label.file"] = labeller.autosave_path().string();
+  f["label.message"] = a.labelling_->message();
+  f["label.solved"] = Num(a.labelling_->solved_cam_from_map().has_value());
+  f["label.hover_map_id"] = Num(a.labelling_->hover_map_id());
   // The tiles: inside the display, and together covering all of it (nothing unpainted).
   bool inside = true;
   double area = 0;

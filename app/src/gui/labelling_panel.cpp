@@ -21,6 +21,7 @@ constexpr render::Rgba kPairPixel = {80, 230, 80, 255};
 constexpr render::Rgba kPairMapPoint = {255, 60, 255, 255};
 constexpr render::Rgba kPreview = {60, 220, 230, 255};
 constexpr render::Rgba kOutlier = {255, 70, 60, 255};
+constexpr render::Rgba kHover = {255, 255, 140, 255};
 
 Eigen::Vector2f ToF(const Eigen::Vector2d& v) { return v.cast<float>(); }
 
@@ -148,13 +149,14 @@ void LabellingUi::ReadKeys(LabellingActions* actions) const {
   if (io.WantTextInput) return;
   auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); };
   if (pressed(ImGuiKey_Escape)) actions->cancel = true;
-  // Ctrl+Z / Ctrl+Y, or Z / Y alone (the labelling view has no text to edit).
-  if (pressed(ImGuiKey_Z)) actions->undo = true;
-  if (pressed(ImGuiKey_Y)) actions->redo = true;
+  // Ctrl+Z undoes; Ctrl+Y or Ctrl+Shift+Z redoes. Plain Z / Y do nothing.
+  if (io.KeyCtrl && pressed(ImGuiKey_Z)) (io.KeyShift ? actions->redo : actions->undo) = true;
+  if (io.KeyCtrl && pressed(ImGuiKey_Y)) actions->redo = true;
   if (pressed(ImGuiKey_Delete)) actions->delete_selected = true;
   if (io.KeyCtrl) return;
   if (ImGui::IsKeyPressed('S')) actions->solve = true;
-  if (ImGui::IsKeyPressed('U')) actions->use_pose = true;
+  // U uses a verified pose; Shift+U also an unverified one ("use anyway").
+  if (ImGui::IsKeyPressed('U')) (io.KeyShift ? actions->use_unverified : actions->use_pose) = true;
   if (ImGui::IsKeyPressed('M')) actions->move_selected = true;
   if (ImGui::IsKeyPressed('E')) actions->pick_mode = MapPickMode::kEndpoint;
   if (ImGui::IsKeyPressed('A')) actions->pick_mode = MapPickMode::kAlongLine;
@@ -226,7 +228,7 @@ void LabellingUi::AddImageOverlay(const DebugSession& session, render::Overlay2d
 }
 
 // Map view: the pairs' 3D points as large magenta dots, line pairs' map lines thick, the pending
-// pick highlighted.
+// pick highlighted, the line under the cursor pale yellow.
 void LabellingUi::AddMapScene(render::Scene* scene) const {
   const core::PointPairSet& set = labeller_->pairs();
   render::PointCloud markers;
@@ -249,6 +251,16 @@ void LabellingUi::AddMapScene(render::Scene* scene) const {
     } else {
       markers.points.push_back(pending->point_in_map.cast<float>());
     }
+  }
+  if (hover_id_ >= 0 && hover_id_ < static_cast<int>(labeller_->map().size())) {
+    render::Segments3d hovered;  // under the cursor: what a click would pick
+    hovered.color = kHover;
+    hovered.width_px = 4.0f;
+    hovered.pick = render::PickKind::kMapLine;  // still picks as that line
+    hovered.pick_indices = {static_cast<std::uint32_t>(hover_id_)};
+    hovered.endpoints = {labeller_->map().segments[hover_id_].p1.cast<float>(),
+                         labeller_->map().segments[hover_id_].p2.cast<float>()};
+    scene->segments.push_back(std::move(hovered));
   }
   if (!markers.points.empty()) scene->clouds.push_back(std::move(markers));
   if (!lines.endpoints.empty()) scene->segments.push_back(std::move(lines));

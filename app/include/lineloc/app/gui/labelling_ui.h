@@ -33,8 +33,8 @@ struct LabellingActions {
 struct LabellingKeys {
   static int Escape();
   static int Delete();
-  static int Undo();  // Z
-  static int Redo();  // Y
+  static int Undo();  // Z, with Ctrl held
+  static int Redo();  // Y, with Ctrl held (or Z with Ctrl and Shift)
 };
 
 class LabellingUi {
@@ -48,9 +48,10 @@ class LabellingUi {
 
   // Panel widgets (no I/O: actions come back); `labelling` is the on/off toggle.
   void DrawPanel(const DebugSession& session, bool* labelling, LabellingActions* actions);
-  // Keyboard: Esc cancels, (Ctrl+)Z / (Ctrl+)Y undo / redo, Delete deletes the selected pair,
-  // M moves it, 1-9 select, S solves, U uses the (verified) pose, E / A / L pick line ends,
-  // points along lines, whole lines. Not while text is edited.
+  // Keyboard: Esc cancels, Ctrl+Z / Ctrl+Y (or Ctrl+Shift+Z) undo / redo, Delete deletes the
+  // selected pair, M moves it, 1-9 select, S solves, U uses the (verified) pose (Shift+U: also
+  // unverified), E / A / L pick line ends, points along lines, whole lines. Not while text is
+  // edited.
   void ReadKeys(LabellingActions* actions) const;
   // Applies the actions; returns the body pose to restart tracking from, if "use" succeeded.
   std::optional<core::Rigid3d> Apply(const DebugSession& session, const LabellingActions& actions);
@@ -88,7 +89,11 @@ class LabellingUi {
   const std::optional<core::Rigid3d>& solved_cam_from_map() const { return solved_; }
   const core::PnpSummary& summary() const { return summary_; }
   const core::PoseVerification& verification() const { return verification_; }
+  // The cam_from_map the last successful "use" handed to the tracker.
+  const std::optional<core::Rigid3d>& used_cam_from_map() const { return used_; }
   const std::string& message() const { return message_; }
+  // The map line under the cursor in the map view (drawn highlighted there), -1 when none.
+  int hover_map_id() const { return hover_id_; }
   bool snapping = true;
   bool preview = true;
   MapPickMode pick_mode = MapPickMode::kEndpoint;
@@ -100,10 +105,12 @@ class LabellingUi {
 
   std::unique_ptr<PairLabeller> labeller_;
   std::optional<core::Rigid3d> solved_;  // cam_from_map of the last successful solve
+  std::optional<core::Rigid3d> used_;
   core::PnpSummary summary_;
   core::PoseVerification verification_;
   bool verified_ = false;
   std::string message_, hover_;
+  int hover_id_ = -1;  // the map line under the cursor in the map view, -1 when none
   SnapResult last_snap_;
   bool dirty_ = true;
 };
