@@ -24,8 +24,9 @@ struct MatcherOptions {
   // closest (smallest d) is kept with those collinear with it (both endpoints within collinear_px
   // of its line on average: fragments of one edge); the others (near-parallel copies: double
   // edges, texture, clutter) are rejected as ambiguous. 0: off (the paper's matcher; reference mode
-  // and registration). When a rejected one is within ambiguity_margin_px of the kept one's d,
-  // nobody can tell which is the edge: the whole group is rejected (docs/tracking.md).
+  // and registration). When a rejected one that is clearly another line (more than 2 collinear_px
+  // off) is within ambiguity_margin_px of the kept one's d, nobody can tell which is the edge: the
+  // whole group is rejected (docs/tracking.md).
   double collinear_px = 2.0;
   double ambiguity_margin_px = 10.0;
 
