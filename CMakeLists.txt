@@ -11,6 +11,9 @@ endif()
 
 option(LINELOC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LINELOC_BUILD_BENCH "Build lineloc-bench" ON)
+# libFuzzer harnesses of the readers (clang only; a build dir of its own: scripts/fuzz.sh). This
+# build then holds the harnesses and nothing else.
+option(LINELOC_FUZZ "Build only the libFuzzer harnesses (tests/fuzz)" OFF)
 set(LINELOC_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data"
     CACHE PATH "Default location of the real test data (overridden at run time by LINELOC_DATA)")
 
@@ -48,6 +51,11 @@ if(LINELOC_WITH_ROSBAG AND NOT LINELOC_ROSBAG_FOUND)
 endif()
 
 include(cmake/LinelocHelpers.cmake)
+
+if(LINELOC_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(shaders)
 add_subdirectory(core)

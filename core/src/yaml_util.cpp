@@ -32,6 +32,15 @@ Status Missing(const std::filesystem::path& path, const YAML::Node& parent, cons
                             "missing key '" + key + "', expected " + expected);
 }
 
+// yaml-cpp throws on a scalar's operator[] (a file with `projection_parameters: 3`), so every
+// accessor asks this first: anything but a mapping is reported with its line.
+Status CheckMapping(const std::filesystem::path& path, const YAML::Node& parent,
+                    const std::string& key, const std::string& expected) {
+  if (parent.IsMap()) return Status::Ok();
+  return Status::ParseError(path, LineOf(parent),
+                            "expected a mapping holding '" + key + "' (" + expected + ")");
+}
+
 bool ScalarToDouble(const YAML::Node& node, double* v) {
   if (!node.IsScalar()) return false;
   try {
@@ -46,6 +55,7 @@ bool ScalarToDouble(const YAML::Node& node, double* v) {
 
 Status GetDouble(const std::filesystem::path& path, const YAML::Node& parent,
                  const std::string& key, double* value) {
+  LINELOC_RETURN_IF_ERROR(CheckMapping(path, parent, key, "a number"));
   const YAML::Node node = parent[key];
   if (!node) return Missing(path, parent, key, "a number");
   if (!ScalarToDouble(node, value)) {
@@ -67,6 +77,7 @@ Status GetInt(const std::filesystem::path& path, const YAML::Node& parent, const
 
 Status GetString(const std::filesystem::path& path, const YAML::Node& parent,
                  const std::string& key, std::string* value) {
+  LINELOC_RETURN_IF_ERROR(CheckMapping(path, parent, key, "a string"));
   const YAML::Node node = parent[key];
   if (!node) return Missing(path, parent, key, "a string");
   if (!node.IsScalar()) {
@@ -78,8 +89,10 @@ Status GetString(const std::filesystem::path& path, const YAML::Node& parent,
 
 Status GetDoubles(const std::filesystem::path& path, const YAML::Node& parent,
                   const std::string& key, size_t count, std::vector<double>* values) {
+  const std::string expected = "a list of " + std::to_string(count) + " numbers";
+  LINELOC_RETURN_IF_ERROR(CheckMapping(path, parent, key, expected));
   const YAML::Node node = parent[key];
-  if (!node) return Missing(path, parent, key, "a list of " + std::to_string(count) + " numbers");
+  if (!node) return Missing(path, parent, key, expected);
   if (!node.IsSequence() || node.size() != count) {
     return Status::ParseError(
         path, LineOf(node),
@@ -98,9 +111,11 @@ Status GetDoubles(const std::filesystem::path& path, const YAML::Node& parent,
 
 Status GetMatrix(const std::filesystem::path& path, const YAML::Node& parent,
                  const std::string& key, int rows, int cols, std::vector<double>* row_major) {
-  const YAML::Node node = parent[key];
   const std::string shape = std::to_string(rows) + "x" + std::to_string(cols);
-  if (!node) return Missing(path, parent, key, "a " + shape + " matrix");
+  const std::string expected = "a " + shape + " matrix";
+  LINELOC_RETURN_IF_ERROR(CheckMapping(path, parent, key, expected));
+  const YAML::Node node = parent[key];
+  if (!node) return Missing(path, parent, key, expected);
   if (node.IsSequence()) return GetDoubles(path, parent, key, rows * cols, row_major);
   if (!node.IsMap()) {
     return Status::ParseError(path, LineOf(node), "'" + key + "' must be a " + shape + " matrix");
@@ -118,7 +133,14 @@ Status GetMatrix(const std::filesystem::path& path, const YAML::Node& parent,
 
 Status CheckKnownKeys(const std::filesystem::path& path, const YAML::Node& node,
                       const std::set<std::string>& known, const std::string& where) {
+  if (!node.IsMap())
+    return Status::ParseError(path, LineOf(node), "expected a mapping in " + where);
   for (const auto& entry : node) {
+    // A key may be any node in YAML (`[a, b]: 1`); only plain names are ever known.
+    if (!entry.first.IsScalar()) {
+      return Status::ParseError(path, LineOf(entry.first),
+                                "a key in " + where + " must be a plain name");
+    }
     const std::string key = entry.first.as<std::string>();
     if (!known.count(key)) {
       std::string list;

@@ -1,0 +1,60 @@
+// Inputs the fuzz harnesses (tests/fuzz, scripts/fuzz.sh) found that crashed a reader, each cut
+// down to what triggers it: the reader must now return an error naming the file and the line.
+#include "lineloc/core/sensor_yaml.h"
+
+#include "test_support.h"
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace lineloc::core {
+namespace {
+
+using lineloc::testing::TempDir;
+using lineloc::testing::WriteFile;
+
+// Reads `content` as the paper's sensor yaml; the status of the read.
+Status ReadPaperText(const std::string& name, const std::string& content) {
+  const auto path = WriteFile(TempDir("fuzz_found"), name, content);
+  CameraCalibration calibration;
+  PaperSettings settings;
+  return ReadPaperSensorYaml(path, &calibration, &settings);
+}
+
+// fuzz_paper_yaml: a scalar where a mapping of numbers belongs made yaml-cpp's operator[] throw
+// YAML::BadSubscript out of the reader (std::terminate).
+TEST(FuzzFound, PaperYamlScalarWhereAMappingBelongs) {
+  const Status status = ReadPaperText("scalar.yaml", "%YAML:1.0\nprojection_parameters: 3\n");
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("scalar.yaml:2:"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("expected a mapping holding 'fx'"), std::string::npos)
+      << status.message();
+  const Status dist = ReadPaperText("dist.yaml",
+                                    "projection_parameters: {fx: 1, fy: 1, cx: 0, cy: 0}\n"
+                                    "distortion_parameters: [1, 2]\n");
+  EXPECT_NE(dist.message().find("expected a mapping holding 'k1'"), std::string::npos)
+      << dist.message();
+}
+
+// fuzz_paper_yaml: a missing key under a mapping (a zombie node) must not be assigned to another
+// node (yaml-cpp's operator= throws YAML::InvalidNode on it).
+TEST(FuzzFound, PaperYamlMissingKeyInAMapping) {
+  const Status status =
+      ReadPaperText("missing.yaml", "projection_parameters:\n   \xf6x: 4.6e+02\n");
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("missing.yaml:2: missing key 'fx'"), std::string::npos)
+      << status.message();
+}
+
+// A YAML key that is itself a list or mapping (`[a, b]: 1`) made CheckKnownKeys' as<string>()
+// throw.
+TEST(FuzzFound, PaperYamlNonScalarKey) {
+  const Status status = ReadPaperText("key.yaml", "[fx, fy]: 1\nprojection_parameters: {}\n");
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("key.yaml:1: a key in the paper's sensor.yaml must be a plain"),
+            std::string::npos)
+      << status.message();
+}
+
+}  // namespace
+}  // namespace lineloc::core
