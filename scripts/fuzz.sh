@@ -29,6 +29,8 @@ if ((build)); then
   bash "$root/scripts/install_deps.sh" >/dev/null
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+  # -g puts the build folder into the hash; without this a second worktree never hits.
+  export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-true}"
   mkdir -p "$out"
   cmake -S "$root" -B "$out" -G Ninja -DLINELOC_FUZZ=ON -DCMAKE_BUILD_TYPE=Release \
     "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++-14 \

@@ -22,6 +22,7 @@ fi
 bash "$root/scripts/install_deps.sh"
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-true}"  # -g1 would put the folder into the hash
 san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 mkdir -p "$root/build-asan"
 cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=Release \
