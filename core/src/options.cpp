@@ -21,10 +21,22 @@ Status ConfigFile::Load(const std::filesystem::path& path) {
   auto impl = std::make_unique<Impl>();
   LINELOC_RETURN_IF_ERROR(internal::LoadYamlFile(path, &impl->root));
   for (const auto& entry : impl->root) {
+    // YAML allows any node as a key (`? {a: 1}`, `[a, b]: 1`); section names and option keys are
+    // plain names, checked here once so that nothing later converts a key that is not one.
+    if (!entry.first.IsScalar()) {
+      return Status::ParseError(path, internal::LineOf(entry.first),
+                                "a section name must be a plain name");
+    }
+    const std::string section = entry.first.as<std::string>();
     if (!entry.second.IsMap()) {
-      return Status::ParseError(
-          path, internal::LineOf(entry.first),
-          "section '" + entry.first.as<std::string>() + "' must be a mapping of option: value");
+      return Status::ParseError(path, internal::LineOf(entry.first),
+                                "section '" + section + "' must be a mapping of option: value");
+    }
+    for (const auto& key : entry.second) {
+      if (!key.first.IsScalar()) {
+        return Status::ParseError(path, internal::LineOf(key.first),
+                                  "a key in section '" + section + "' must be a plain name");
+      }
     }
   }
   impl_ = std::move(impl);

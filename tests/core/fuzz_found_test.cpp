@@ -1,5 +1,6 @@
 // Inputs the fuzz harnesses (tests/fuzz, scripts/fuzz.sh) found that crashed a reader, each cut
 // down to what triggers it: the reader must now return an error naming the file and the line.
+#include "lineloc/core/options.h"
 #include "lineloc/core/sensor_yaml.h"
 
 #include "test_support.h"
@@ -54,6 +55,24 @@ TEST(FuzzFound, PaperYamlNonScalarKey) {
   EXPECT_NE(status.message().find("key.yaml:1: a key in the paper's sensor.yaml must be a plain"),
             std::string::npos)
       << status.message();
+}
+
+// fuzz_config: a section name or option key that is a mapping (`? undistortion: end`, YAML's
+// complex key) made ConfigFile::Load's as<std::string>() throw YAML::TypedBadConversion.
+TEST(FuzzFound, ConfigKeysThatAreNotNames) {
+  const auto dir = TempDir("fuzz_found_config");
+  const std::pair<const char*, const char*> cases[] = {
+      {"#l\x8e\n? undistortion: end ", "section.yaml:2: a section name must be a plain name"},
+      {"detector:\n  [a, b]: 1\n", "key.yaml:2: a key in section 'detector' must be a plain name"},
+  };
+  const char* names[] = {"section.yaml", "key.yaml"};
+  for (int i = 0; i < 2; ++i) {
+    ConfigFile file;
+    const Status status = file.Load(WriteFile(dir, names[i], cases[i].first));
+    ASSERT_FALSE(status.ok()) << names[i];
+    EXPECT_NE(status.message().find(cases[i].second), std::string::npos) << status.message();
+    EXPECT_FALSE(file.loaded());
+  }
 }
 
 }  // namespace
