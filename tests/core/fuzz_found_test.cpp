@@ -1,5 +1,6 @@
 // Inputs the fuzz harnesses (tests/fuzz, scripts/fuzz.sh) found that crashed a reader, each cut
 // down to what triggers it: the reader must now return an error naming the file and the line.
+#include "lineloc/core/extraction/point_cloud.h"
 #include "lineloc/core/options.h"
 #include "lineloc/core/sensor_yaml.h"
 
@@ -73,6 +74,24 @@ TEST(FuzzFound, ConfigKeysThatAreNotNames) {
     EXPECT_NE(status.message().find(cases[i].second), std::string::npos) << status.message();
     EXPECT_FALSE(file.loaded());
   }
+}
+
+// fuzz_pcd: a binary PCD with HEIGHT 0 (PCL reads it as an empty cloud) made
+// pcl::fromPCLPointCloud2 bind a reference to points[0] of an empty vector (UBSan).
+TEST(FuzzFound, PcdWithHeightZero) {
+  const std::string pcd =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 0\n"
+      "POINTS 0\nDATA binary\n";
+  const auto path = WriteFile(TempDir("fuzz_found_pcd"), "height0.pcd", pcd);
+  PointCloud cloud;
+  const Status status = ReadPointCloud(path, &cloud);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("height0.pcd"), std::string::npos) << status.message();
+  // Said before PCL converts anything (the conversion is where the UB was; under
+  // scripts/test.sh --sanitize UBSan stops there).
+  EXPECT_NE(status.message().find("no points (WIDTH x HEIGHT is 0)"), std::string::npos)
+      << status.message();
+  EXPECT_TRUE(cloud.empty());
 }
 
 }  // namespace

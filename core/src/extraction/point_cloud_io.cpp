@@ -67,6 +67,11 @@ Status ReadPcd(const std::filesystem::path& path, PointCloud* cloud) {
           path, 0, std::string("PCD has no field '") + name + "'; expected FIELDS with x y z");
     }
   }
+  // WIDTH or HEIGHT 0: fromPCLPointCloud2 would bind a reference to points[0] of an empty vector
+  // (UB, found by fuzz_pcd), so an empty cloud stops here.
+  if (blob.width == 0 || blob.height == 0 || blob.data.empty()) {
+    return Status::ParseError(path, 0, "the cloud has no points (WIDTH x HEIGHT is 0)");
+  }
   pcl::PointCloud<pcl::PointXYZ> xyz;
   pcl::fromPCLPointCloud2(blob, xyz);
   cloud->points.resize(xyz.size());
