@@ -18,7 +18,7 @@ set(LINELOC_FUZZ_CORE_SOURCES
   ${core_src}/extraction/ply_reader.cpp ${core_src}/extraction/point_cloud_io.cpp
   ${core_src}/pnp/pair_io.cpp)
 # Files other work adds to the readers' code (kept optional so this list builds on either side).
-foreach(optional limits.cpp)
+foreach(optional limits.cpp atomic_io.cpp option_text.cpp)
   if(EXISTS ${core_src}/${optional})
     list(APPEND LINELOC_FUZZ_CORE_SOURCES ${core_src}/${optional})
   endif()
