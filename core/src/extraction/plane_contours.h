@@ -37,11 +37,16 @@ struct PlaneGrid {
   Eigen::Vector3d ToWorld(const Eigen::Vector2d& st) const {
     return origin + st.x() * u_axis + st.y() * v_axis;
   }
-  bool Occupied(const Eigen::Vector2d& st) const {
+  // Row-major index of the cell holding st, -1 outside the grid.
+  long CellIndex(const Eigen::Vector2d& st) const {
     const int col = static_cast<int>(std::floor((st.x() - min.x()) / cell));
     const int row = static_cast<int>(std::floor((st.y() - min.y()) / cell));
-    if (col < 0 || row < 0 || col >= cols || row >= rows) return false;
-    return occupied[static_cast<size_t>(row) * cols + col] != 0;
+    if (col < 0 || row < 0 || col >= cols || row >= rows) return -1;
+    return static_cast<long>(row) * cols + col;
+  }
+  bool Occupied(const Eigen::Vector2d& st) const {
+    const long index = CellIndex(st);
+    return index >= 0 && occupied[static_cast<size_t>(index)] != 0;
   }
 };
 

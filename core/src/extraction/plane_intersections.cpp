@@ -41,10 +41,9 @@ struct LineInGrid {
     const Eigen::Vector2d st = st0 + t * dir;
     for (int k = -steps; k <= steps; ++k) {
       const Eigen::Vector2d probe = st + (k * grid->cell) * side;
-      if (!grid->Occupied(probe)) continue;
-      const int col = static_cast<int>(std::floor((probe.x() - grid->min.x()) / grid->cell));
-      const int row = static_cast<int>(std::floor((probe.y() - grid->min.y()) / grid->cell));
-      const size_t cell = static_cast<size_t>(row) * grid->cols + col;
+      const long index = grid->CellIndex(probe);
+      if (index < 0 || !grid->occupied[index]) continue;
+      const size_t cell = static_cast<size_t>(index);
       if (grid->counts[cell] == 0) continue;  // filled by the closing only
       const Eigen::Vector2d mean = (grid->sums[cell] / grid->counts[cell]).cast<double>();
       if (std::abs((mean - st).dot(side)) <= reach) return true;
