@@ -3,7 +3,10 @@
 // seeded 1M-point cloud and 10k extra lines in the map view, with the camera moving (a left drag
 // in the map view every frame: the map view is rendered again) and still (no input). Against the
 // naive GUI loop in the same process: every frame rebuilds and re-uploads both views' scenes and
-// renders both (GuiOptions::naive_redraw). Runs alternate ours / naive so machine load hits both.
+// renders both and composites the whole GUI (GuiOptions::naive_redraw). Ours re-renders a view
+// only when it changed, composites only the GUI pixels that changed (render/ui_damage.h) and
+// draws a cloud's level of detail while the camera moves (GuiOptions::moving_points). Runs
+// alternate ours / naive so machine load hits both.
 #include "lineloc/app/gui/gui_app.h"
 #include "lineloc/app/track_inputs.h"
 #include "lineloc/render/gl.h"
@@ -88,14 +91,19 @@ int RunGuiBench(int argc, char** argv) {
   CLI::App app{"P5: GUI frame time, moving and still, vs the naive redraw-everything loop",
                "lineloc-bench gui"};
   const char* env = std::getenv("LINELOC_DATA");
-  std::string data = env ? env : "", backend = "osmesa", json_path;
+  std::string data = env ? env : "", backend = "osmesa", json_path, camera = "both";
   int points = 1000000, lines = 10000, frames = 30, rounds = 2;
+  size_t moving_points = gui::GuiOptions().moving_points;
   app.add_option("--data", data, "the data folder (LINELOC_DATA): euroc_v101_micro, euroc/V1_room");
   app.add_option("--backend", backend, "osmesa (headless) or glfw (a window, e.g. under Xvfb)");
   app.add_option("--points", points, "points of the extra cloud");
   app.add_option("--lines", lines, "extra lines");
   app.add_option("--frames", frames, "timed frames per run");
   app.add_option("--rounds", rounds, "rounds of (ours, naive) x (moving, still)");
+  app.add_option("--moving-points", moving_points,
+                 "ours: cloud points drawn while the camera moves (0: all)");
+  app.add_option("--camera", camera, "moving, still or both (default): which runs to time")
+      ->check(CLI::IsMember({"moving", "still", "both"}));
   app.add_option("--json", json_path, "write the named fields here");
   CLI11_PARSE(app, argc, argv);
   if (data.empty())
@@ -113,9 +121,11 @@ int RunGuiBench(int argc, char** argv) {
     return std::fprintf(stderr, "lineloc-bench gui: --backend osmesa or glfw\n"), 2;
   }
   options.map_extras = Extras(inputs.map, points, lines);
+  options.moving_points = moving_points;
   std::vector<Run> runs;
   for (int r = 0; r < rounds; ++r) {
     for (const bool moving : {true, false}) {
+      if (camera != "both" && moving != (camera == "moving")) continue;
       for (const bool naive : {false, true}) {
         Run run = TimeGui(inputs, options, naive, moving, frames);
         if (r == 0) {
@@ -131,7 +141,8 @@ int RunGuiBench(int argc, char** argv) {
   }
   nlohmann::json json = {{"width", options.width},         {"height", options.height},
                          {"map_lines", inputs.map.size()}, {"points", points},
-                         {"extra_lines", lines},           {"backend", backend}};
+                         {"extra_lines", lines},           {"backend", backend},
+                         {"moving_points", moving_points}};
   std::printf("%-6s %-7s %8s %8s %7s\n", "loop", "camera", "p50 ms", "p99 ms", "frames");
   for (const Run& run : runs) {
     const std::string key =

@@ -117,6 +117,13 @@ std::function<int()> SetupGui(CLI::App* sub) {
                   "reopen a saved GUI session (inputs, options, frame, views, layers, layout)");
   sub->add_option("--save-session", args->save_session,
                   "the session file \"save session\" writes; also written when the GUI ends");
+  sub->add_option("--moving-points", args->gui.moving_points,
+                  "cloud points drawn while the map camera moves (all once it stops; 0: always "
+                  "all)")
+      ->capture_default_str();
+  sub->add_flag("--full-redraw", args->gui.naive_redraw,
+                "render both views and composite the whole GUI every frame (the naive loop, "
+                "for comparisons; default: only what changed)");
   sub->add_flag("--label", args->gui.labelling,
                 "start in pair-labelling mode (initial pose by PnP)");
   return [args] { return RunGuiCommand(*args); };

@@ -1,5 +1,6 @@
 #include "lineloc/render/gui_platform.h"
 
+#include "lineloc/render/gl.h"
 #include "lineloc/render/renderer.h"
 
 #include <backends/imgui_impl_glfw.h>
@@ -137,14 +138,35 @@ std::unique_ptr<GuiPlatform> GuiPlatform::Create(const GuiPlatformOptions& optio
   return platform;
 }
 
-void GuiPlatform::Present(Renderer* target) {
+PixelRect GuiPlatform::Present(Renderer* target, const std::vector<std::uint64_t>& changed_textures,
+                               bool full) {
+  // The GUI background under the tiles (the colour of an empty Scene).
+  constexpr float kBackground[4] = {28 / 255.0f, 30 / 255.0f, 36 / 255.0f, 1.0f};
   int width = 0, height = 0;
   FramebufferSize(&width, &height);
-  target->BindColorTarget();
-  imgui_renderer_->RenderDrawData(ImGui::GetDrawData(), target->width(), target->height());
-  if (!interactive()) return;
-  target->PresentToDefaultFramebuffer(width, height);
-  context_->SwapBuffers();
+  ImDrawData* draw_data = ImGui::GetDrawData();
+  FrameDigest digest;
+  if (draw_data != nullptr) digest = DigestDrawData(*draw_data, target->width(), target->height());
+  const PixelRect all{0, 0, target->width(), target->height()};
+  const PixelRect region =
+      full || target != last_target_ ? all : DamageBetween(last_digest_, digest, changed_textures);
+  last_digest_ = std::move(digest);
+  last_target_ = target;
+  if (!region.empty()) {
+    target->BindColorTarget();
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.Scissor(region.x0, target->height() - region.y1, region.x1 - region.x0,
+               region.y1 - region.y0);
+    gl.ClearBufferfv(GL_COLOR, 0, kBackground);
+    gl.Disable(GL_SCISSOR_TEST);
+    imgui_renderer_->RenderDrawData(draw_data, target->width(), target->height(),
+                                    region == all ? nullptr : &region);
+  }
+  if (interactive()) {
+    target->PresentToDefaultFramebuffer(width, height);
+    context_->SwapBuffers();
+  }
+  return region;
 }
 
 }  // namespace lineloc::render

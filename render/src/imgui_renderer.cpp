@@ -1,10 +1,12 @@
 #include "lineloc/render/imgui_renderer.h"
 
 #include "lineloc/render/program.h"
+#include "lineloc/render/ui_damage.h"
 
 #include "gl_objects.h"
 #include <imgui.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cstddef>
 
@@ -64,7 +66,7 @@ std::unique_ptr<ImGuiRenderer> ImGuiRenderer::Create(std::string* error) {
 
 // Screen pixels (origin top left, DisplayPos offset) -> clip: an orthographic projection.
 void ImGuiRenderer::RenderDrawData(ImDrawData* draw_data, int framebuffer_width,
-                                   int framebuffer_height) {
+                                   int framebuffer_height, const PixelRect* region) {
   if (draw_data == nullptr || framebuffer_width <= 0 || framebuffer_height <= 0) return;
   const ImVec2 origin = draw_data->DisplayPos;
   const ImVec2 size = draw_data->DisplaySize;
@@ -107,8 +109,17 @@ void ImGuiRenderer::RenderDrawData(ImDrawData* draw_data, int framebuffer_width,
       const float x1 = (cmd.ClipRect.z - origin.x) * scale.x;
       const float y1 = (cmd.ClipRect.w - origin.y) * scale.y;
       if (x1 <= x0 || y1 <= y0) continue;
-      gl.Scissor(static_cast<GLint>(x0), static_cast<GLint>(framebuffer_height - y1),
-                 static_cast<GLsizei>(x1 - x0), static_cast<GLsizei>(y1 - y0));
+      // The command's scissor in GL pixels (bottom-left origin), cut to the region if any.
+      int sx0 = static_cast<GLint>(x0), sy0 = static_cast<GLint>(framebuffer_height - y1);
+      int sx1 = sx0 + static_cast<GLsizei>(x1 - x0), sy1 = sy0 + static_cast<GLsizei>(y1 - y0);
+      if (region != nullptr) {
+        sx0 = std::max(sx0, region->x0);
+        sx1 = std::min(sx1, region->x1);
+        sy0 = std::max(sy0, framebuffer_height - region->y1);
+        sy1 = std::min(sy1, framebuffer_height - region->y0);
+        if (sx1 <= sx0 || sy1 <= sy0) continue;
+      }
+      gl.Scissor(sx0, sy0, sx1 - sx0, sy1 - sy0);
       gl.BindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<intptr_t>(cmd.TextureId)));
       gl.DrawElementsBaseVertex(
           GL_TRIANGLES, static_cast<GLsizei>(cmd.ElemCount), kIndexType,

@@ -110,21 +110,23 @@ void PointSplat::Resize(int width, int height) {
 // Large clouds are split into contiguous (Morton-ordered, so spatially compact) chunks over half
 // the hardware threads (the other half rasterises the lines flushed before, in llvmpipe); the
 // per-pixel minimum is an atomic compare-and-swap, so the result is the same as one thread's.
-size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world, bool ids) {
+size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world, bool ids, size_t budget) {
   std::fill(keys_.begin(), keys_.end(), kEmpty);
   constexpr size_t kMinPointsPerThread = 200000;
+  const size_t stride =
+      budget > 0 && positions_.size() > budget ? (positions_.size() + budget - 1) / budget : 1;
   const size_t wanted =
       threads_ > 0 ? threads_ : std::min(std::thread::hardware_concurrency() / 2, 4u);
-  const size_t threads =
-      std::clamp<size_t>(wanted, 1, std::max<size_t>(positions_.size() / kMinPointsPerThread, 1));
+  const size_t threads = std::clamp<size_t>(
+      wanted, 1, std::max<size_t>(positions_.size() / stride / kMinPointsPerThread, 1));
   std::vector<size_t> drawn(threads, 0);
   auto work = [&](size_t t) {
     for (const Range& range : ranges_) {
       const size_t n = range.end - range.begin;
       const Range chunk{range.begin + n * t / threads, range.begin + n * (t + 1) / threads,
                         range.size_px};
-      drawn[t] += threads > 1 ? SplatRange<true>(chunk, clip_from_world)
-                              : SplatRange<false>(chunk, clip_from_world);
+      drawn[t] += threads > 1 ? SplatRange<true>(chunk, range.begin, stride, clip_from_world)
+                              : SplatRange<false>(chunk, range.begin, stride, clip_from_world);
     }
   };
   std::vector<std::thread> workers;
@@ -140,13 +142,16 @@ size_t PointSplat::Draw(const Eigen::Matrix4f& clip_from_world, bool ids) {
 // Per point: clip = M (x, y, z, 1); inside when |x|, |y|, |z| <= w; window pixel
 // ((x/w + 1) W / 2, (y/w + 1) H / 2), depth (z/w + 1) / 2; a size x size square centred there.
 template <bool kShared>
-size_t PointSplat::SplatRange(const Range& range, const Eigen::Matrix4f& clip_from_world) {
+size_t PointSplat::SplatRange(const Range& range, size_t cloud_begin, size_t stride,
+                              const Eigen::Matrix4f& clip_from_world) {
   const float* m = clip_from_world.data();  // column-major
   const float half_w = 0.5f * width_, half_h = 0.5f * height_;
   const int size = range.size_px;
   const int lo = -(size - 1) / 2;
   size_t drawn = 0;
-  for (size_t i = range.begin; i < range.end; ++i) {
+  // The cloud's points cloud_begin + j stride: the same subset however it is split over threads.
+  const size_t first = cloud_begin + (range.begin - cloud_begin + stride - 1) / stride * stride;
+  for (size_t i = first; i < range.end; i += stride) {
     const Eigen::Vector3f& p = positions_[i];
     const float w = m[3] * p.x() + m[7] * p.y() + m[11] * p.z() + m[15];
     if (!(w > 1e-6f)) continue;

@@ -23,8 +23,10 @@ class PointSplat {
   void SetClouds(const std::vector<PointCloud>& clouds);
   void Resize(int width, int height);
   // Splats every cloud and resolves colours (or pick ids); returns the number of points inside
-  // the view volume.
-  size_t Draw(const Eigen::Matrix4f& clip_from_world, bool ids);
+  // the view volume. With `budget` > 0 and more points than that, only every k-th point of each
+  // cloud in Morton order is drawn, k = ceil(points / budget): a level of detail whose points
+  // are spread over the cloud like the whole (one per run of k neighbours on the Z-curve).
+  size_t Draw(const Eigen::Matrix4f& clip_from_world, bool ids, size_t budget = 0);
 
   // Threads for clouds of more than 200k points; 0: half the hardware threads (at most 4).
   void set_threads(int threads) { threads_ = threads; }
@@ -37,8 +39,10 @@ class PointSplat {
     int size_px;
   };
   // kShared: other threads write the same keys (atomic minimum), else a plain minimum.
+  // Points cloud_begin + j stride of `range` (a part of the cloud starting at cloud_begin).
   template <bool kShared>
-  size_t SplatRange(const Range& range, const Eigen::Matrix4f& clip_from_world);
+  size_t SplatRange(const Range& range, size_t cloud_begin, size_t stride,
+                    const Eigen::Matrix4f& clip_from_world);
   void Resolve(bool ids);
 
   int width_ = 0, height_ = 0;

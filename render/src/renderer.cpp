@@ -26,6 +26,7 @@ struct Renderer::Impl {
   RenderStats stats;
   ViewCamera last_view;
   bool ids_current = false;  // the ID attachment holds the last frame's ids
+  size_t point_budget = 0;   // colour frames: at most about this many points (0: all)
 
   void AllocateSplat(int width, int height) {
     splat_buffers.Resize(width, height);
@@ -128,7 +129,7 @@ void Renderer::Impl::DrawImage() const {
 void Renderer::Impl::DrawPoints(const Eigen::Matrix4f& clip_from_world, bool ids) {
   if (splat_buffers.size() == 0) return;
   gl.Flush();
-  stats.points_drawn = splat_buffers.Draw(clip_from_world, ids);
+  stats.points_drawn = splat_buffers.Draw(clip_from_world, ids, ids ? 0 : point_budget);
   if (stats.points_drawn == 0) return;
   splat_texture.Upload(GL_RG_INTEGER, GL_UNSIGNED_INT, splat_buffers.resolved().data());
   splat->Use();
@@ -273,6 +274,7 @@ void Renderer::PresentToDefaultFramebuffer(int width, int height) const {
 }
 
 void Renderer::SetMeshExposure(float exposure) { impl_->mesh->set_exposure(exposure); }
+void Renderer::SetPointBudget(size_t points) { impl_->point_budget = points; }
 void Renderer::SetPointSplatThreads(int threads) { impl_->splat_buffers.set_threads(threads); }
 unsigned int Renderer::ColorTexture() const { return impl_->target.color_texture(); }
 int Renderer::width() const { return impl_->target.width(); }

@@ -8,6 +8,8 @@
 
 #include <array>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -170,6 +172,36 @@ TEST(GuiScript, IdleSleepsAndPlayDoesNot) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
+// P5: a frame composites only what changed: still, nothing; a map zoom, less than the whole
+// GUI; and the kept pixels are a full draw's: after a seek, a map drag, a layer, a selection and
+// a zoom (which changes only the map view's texture), the screenshot equals the one taken after
+// a resize round trip, which draws everything again.
+TEST(GuiScript, CompositingOnlyWhatChangedKeepsTheFullDrawsPixels) {
+  const auto dir = lineloc::testing::TempDir("gui_script_damage");
+  const std::string a = (dir / "a.png").string(), b = (dir / "b.png").string();
+  const auto run = RunScript("damage",
+                             "frames 3\nassert redrawn_px == 0\ndump\nwheel map 200 150 1\ndump\n"
+                             "seek 5\ndrag map 200 150 map 340 190\nlayer lines2d off\n"
+                             "click mapline 25\nassert selected_map_id == 25\nframes 2\n"
+                             "wheel map 200 150 -2\nframes 2\nassert redrawn_px == 0\n"
+                             "screenshot " +
+                                 a +
+                                 "\nsize 1000 650\nframes 2\nsize 1600 900\n"
+                                 "frames 3\nscreenshot " +
+                                 b + "\n");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto dumps = Dumps(run.output);
+  ASSERT_EQ(dumps.size(), 2u) << run.output;
+  const double zoom_px = Field(dumps[1], "redrawn_total_px") - Field(dumps[0], "redrawn_total_px");
+  EXPECT_GT(zoom_px, 0);
+  EXPECT_LT(zoom_px, 1600.0 * 900.0);
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  const std::string pa((std::istreambuf_iterator<char>(fa)), {});
+  const std::string pb((std::istreambuf_iterator<char>(fb)), {});
+  ASSERT_GT(pa.size(), 1000u);
+  EXPECT_TRUE(pa == pb) << "the damage-tracked GUI differs from a full draw: " << a << " " << b;
+}
+
 // Was: during play the side panel showed the previous frame's numbers.
 TEST(GuiScript, PlayShowsOneFrameInPanelAndViews) {
   const auto run = RunScript("stale",
@@ -313,7 +345,8 @@ TEST(GuiScript, SavedSessionReopensTheSameState) {
   int compared = 0;
   for (const auto& [name, value] : a[0]) {
     if (name == "message" || name == "overflow_window" || name == "hover_x" || name == "hover_y" ||
-        name == "idle_wait" || name == "stale_frames" || name.rfind("window.help", 0) == 0) {
+        name == "idle_wait" || name == "stale_frames" || name.rfind("window.help", 0) == 0 ||
+        name.rfind("redrawn", 0) == 0) {  // the compositor's work differs, not the state
       continue;
     }
     ASSERT_TRUE(b[0].count(name)) << name;

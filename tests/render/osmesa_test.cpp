@@ -194,6 +194,43 @@ TEST_F(OsmesaTest, TheNearestOfManyPointsOnOnePixelWins) {
   EXPECT_EQ(picked->index, static_cast<std::uint32_t>(nearest));
 }
 
+// The moving level of detail: a budget draws about that many points, spread over the whole
+// cloud (every k-th in Morton order covers each region of a uniform grid); budget 0 draws all,
+// and picking always sees every point.
+TEST_F(OsmesaTest, APointBudgetDrawsAStratifiedSubsetAndZeroDrawsAll) {
+  auto renderer = MakeRenderer();
+  Scene scene = EmptyScene();
+  PointCloud cloud;
+  cloud.color = {255, 255, 255, 255};
+  constexpr int kSide = 200;  // a 200 x 200 grid at depth 2 over pixels (5..155) x (5..115)
+  for (int j = 0; j < kSide; ++j) {
+    for (int i = 0; i < kSide; ++i) {
+      cloud.points.push_back({(i - kSide / 2 + 0.5f) * 0.015f, (j - kSide / 2 + 0.5f) * 0.011f, 2});
+    }
+  }
+  scene.clouds.push_back(cloud);
+  renderer->SetScene(scene);
+  renderer->SetPointBudget(4000);
+  renderer->Render(StraightView(kWidth, kHeight));
+  const size_t lod = renderer->stats().points_drawn;
+  EXPECT_EQ(lod, 4000u);  // every 10th of 40000
+  // Every 20 x 20 pixel block of the view has some of the subset's points.
+  const Image image = renderer->ReadColor();
+  for (int by = 0; by < kHeight; by += 20) {
+    for (int bx = 0; bx < kWidth; bx += 20) {
+      int lit = 0;
+      for (int y = by; y < by + 20; ++y)
+        for (int x = bx; x < bx + 20; ++x) lit += image.At(x, y)[0] > 128;
+      EXPECT_GT(lit, 5) << "block " << bx << "," << by;
+    }
+  }
+  const size_t all = static_cast<size_t>(kSide) * kSide;
+  EXPECT_TRUE(renderer->Pick(80, 60, 2).has_value());
+  renderer->SetPointBudget(0);
+  renderer->Render(StraightView(kWidth, kHeight));
+  EXPECT_EQ(renderer->stats().points_drawn, all);
+}
+
 TEST_F(OsmesaTest, ResizeChangesTheTargetAndRejectsNonsense) {
   auto renderer = MakeRenderer();
   std::string error;

@@ -266,15 +266,23 @@ void GuiApp::HandleKeys() {
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) help_open_ = false;
 }
 
-void GuiApp::RenderViews() {
+std::vector<std::uint64_t> GuiApp::RenderViews() {
+  std::vector<std::uint64_t> rendered;
   for (ViewPane* pane : {&image_pane_, &map_pane_}) {
     if (!pane->dirty) continue;
     const render::ViewCamera view =
         pane == &map_pane_ ? orbit_.View(pane->renderer->width(), pane->renderer->height())
                            : render::ViewCamera();
+    if (pane == &map_pane_) {
+      // A moving camera sees a level of detail, the still one every point (see Frame).
+      map_lod_ = map_moving_ && !options_.naive_redraw && options_.moving_points > 0;
+      pane->renderer->SetPointBudget(map_lod_ ? options_.moving_points : 0);
+    }
     pane->renderer->Render(view);
     pane->dirty = false;
+    rendered.push_back(pane->renderer->ColorTexture());
   }
+  return rendered;
 }
 
 // Was anything moving this frame (input, a changed scene, play)? Then render on; else sleep.
@@ -306,6 +314,7 @@ void GuiApp::Frame(const render::ScriptedInput* scripted) {
   shown_.layout = layout;
   panel_.toggles.labelling = panel_.labelling;
   const ViewToggles before = panel_.toggles;
+  map_moving_ = false;
   shown_.windows.clear();
   shown_.overflow_px = 0;
   HandleKeys();
@@ -319,9 +328,10 @@ void GuiApp::Frame(const render::ScriptedInput* scripted) {
   if (panel_.labelling) labelling_->ReadKeys(&pending_.labelling);
   ImGui::Render();
   if (!(before == panel_.toggles)) scenes_dirty_ = true;
-  RefreshScenes();  // selections made by clicks this frame
-  const bool drew_views = image_pane_.dirty || map_pane_.dirty;
-  RenderViews();
+  RefreshScenes();                                       // selections made by clicks this frame
+  if (map_lod_ && !map_moving_) map_pane_.dirty = true;  // stopped: draw the full detail
+  const std::vector<std::uint64_t> rendered = RenderViews();
+  const bool drew_views = !rendered.empty();
   shown_.view_frame = scene_frame_;
   if (shown_.panel_frame != shown_.view_frame) ++shown_.stale_frames;
   int fb_w = options_.width, fb_h = options_.height;
@@ -330,8 +340,9 @@ void GuiApp::Frame(const render::ScriptedInput* scripted) {
   if (ui_target_->width() != fb_w || ui_target_->height() != fb_h) {
     if (!ui_target_->Resize(fb_w, fb_h, &error)) panel_.message = error;
   }
-  ui_target_->Render(render::ViewCamera());
-  platform_->Present(ui_target_.get());
+  // Only what changed is composited again (the naive loop: everything).
+  shown_.redrawn = platform_->Present(ui_target_.get(), rendered, options_.naive_redraw);
+  shown_.redrawn_total_px += shown_.redrawn.area();
   const bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
                      ImGui::IsAnyMouseDown() ||
                      ImGui::IsKeyDown(ImGui::GetKeyIndex(ImGuiKey_Space)) ||

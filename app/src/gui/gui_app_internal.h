@@ -73,6 +73,8 @@ struct ShownState {
   std::vector<render::Rgba> map_line_colors;      // the map view's line map, as drawn
   int map_frustums = 0;                           // cameras drawn in the map view
   int tracked_scalars = 0;                        // per-pose scalars of the tracked trajectory
+  render::PixelRect redrawn;    // the GUI pixels composited again this frame (the rest were kept)
+  double redrawn_total_px = 0;  // the sum of redrawn's areas over all frames so far
 };
 
 class GuiApp {
@@ -101,7 +103,8 @@ class GuiApp {
   // Pins, keeps or refreshes the what-if comparison (A re-run on a new frame).
   void ApplyWhatIf(const UiActions& actions);
   void RefreshScenes();
-  void RenderViews();
+  // Renders the dirty views; returns the colour textures drawn again (for the compositor).
+  std::vector<std::uint64_t> RenderViews();
   void LoadFrameImage(int k);
   void HandleImageClick(const Eigen::Vector2i& px);
   void HandleImageZoom();
@@ -126,7 +129,9 @@ class GuiApp {
   WhatIf what_if_;
   bool help_open_ = false;
   bool loupe_ = false;
-  int settle_frames_ = 3;  // frames still to render before the loop may sleep
+  int settle_frames_ = 3;    // frames still to render before the loop may sleep
+  bool map_moving_ = false;  // the map camera moved this frame (drag, wheel)
+  bool map_lod_ = false;     // the map view shows the moving level of detail
   // Owns the GL and ImGui contexts: declared before every GL object so it is destroyed after.
   std::unique_ptr<render::GuiPlatform> platform_;
   ViewPane image_pane_, map_pane_;

@@ -319,6 +319,12 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["caption"] = a.shown_.caption;
   f["message"] = a.panel_.message;
   f["idle_wait"] = Num(a.IdleWait());
+  // The compositor and the map view's level of detail (GuiApp::Frame).
+  f["redrawn_px"] = Num(a.shown_.redrawn.area());
+  f["redrawn_total_px"] = Num(a.shown_.redrawn_total_px);
+  f["map_lod"] = Num(a.map_lod_);
+  f["map_points"] = Num(a.map_pane_.renderer->stats().points);
+  f["map_points_drawn"] = Num(a.map_pane_.renderer->stats().points_drawn);
   f["hover_x"] = Num(a.shown_.hover_image_px ? a.shown_.hover_image_px->x() : -1);
   f["hover_y"] = Num(a.shown_.hover_image_px ? a.shown_.hover_image_px->y() : -1);
   const core::FrameResult* result = a.session_.Result(a.session_.current());

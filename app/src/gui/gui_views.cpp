@@ -214,23 +214,23 @@ void GuiApp::DrawMapWindow(const Rect& rect) {
 void GuiApp::HandleMapInput() {
   const ImGuiIO& io = ImGui::GetIO();
   const float scale = io.DisplayFramebufferScale.x;
-  if (ImGui::IsItemActive()) {
+  const bool moved = io.MouseDelta.x != 0 || io.MouseDelta.y != 0;
+  if (ImGui::IsItemActive() && moved) {
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
       orbit_.Rotate(io.MouseDelta.x, io.MouseDelta.y);
-      map_pane_.dirty = true;
+      map_pane_.dirty = map_moving_ = true;
     }
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
       orbit_.Pan(io.MouseDelta.x * scale, io.MouseDelta.y * scale, map_pane_.renderer->height());
-      map_pane_.dirty = true;
+      map_pane_.dirty = map_moving_ = true;
     }
   }
   if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) {
     orbit_.Zoom(io.MouseWheel);
-    map_pane_.dirty = true;
+    map_pane_.dirty = map_moving_ = true;
   }
   // Labelling: a right click that does not pan cancels; hovering reads out the line and point.
   if (panel_.labelling && ClickedWithoutDrag(ImGuiMouseButton_Right)) labelling_->OnCancel();
-  const bool moved = io.MouseDelta.x != 0 || io.MouseDelta.y != 0;
   const bool clicked = ClickedWithoutDrag(ImGuiMouseButton_Left);
   if (!clicked && !(panel_.labelling && moved && ImGui::IsItemHovered())) return;
   const auto px = map_pane_.PixelAt(io.MousePos);

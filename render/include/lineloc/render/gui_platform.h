@@ -7,9 +7,12 @@
 
 #include "lineloc/render/context.h"
 #include "lineloc/render/imgui_renderer.h"
+#include "lineloc/render/ui_damage.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace lineloc::render {
 
@@ -44,9 +47,13 @@ class GuiPlatform {
   // time step. `scripted` (may be null) then overrides mouse, wheel and keys for this frame, in
   // a window too (scripted runs). Call before ImGui::NewFrame().
   virtual void NewFrame(const ScriptedInput* scripted) = 0;
-  // Draws ImGui::GetDrawData() over `target` (sized to the framebuffer by the caller) and, in a
-  // window, shows it and swaps buffers.
-  void Present(Renderer* target);
+  // Composites ImGui::GetDrawData() into `target` (sized to the framebuffer by the caller) over
+  // the GUI background, and in a window shows it and swaps buffers. Only the pixels that can
+  // differ from the last Present are drawn again (ui_damage.h): draw lists that changed and
+  // commands sampling a texture named in `changed_textures` (views rendered since); everything
+  // with `full`. The target must not be drawn into between Presents. Returns the pixels drawn.
+  PixelRect Present(Renderer* target, const std::vector<std::uint64_t>& changed_textures,
+                    bool full = false);
   // Window: sleeps until an event arrives or timeout_s passes (0: just polls). Headless: no-op.
   virtual void WaitEvents(double timeout_s) = 0;
   virtual bool ShouldClose() const { return context_->ShouldClose(); }
@@ -65,6 +72,8 @@ class GuiPlatform {
   // Destroyed last-but-one: the renderer's GL objects need the context alive.
   std::unique_ptr<Context> context_;
   std::unique_ptr<ImGuiRenderer> imgui_renderer_;
+  FrameDigest last_digest_;  // what the target holds, for the next Present's damage
+  const Renderer* last_target_ = nullptr;
 };
 
 }  // namespace lineloc::render

@@ -14,6 +14,8 @@ struct ImDrawData;
 
 namespace lineloc::render {
 
+struct PixelRect;
+
 class ImGuiRenderer {
  public:
   // Needs a current context and an ImGui context (ImGui::CreateContext); uploads the font atlas.
@@ -23,8 +25,10 @@ class ImGuiRenderer {
   ImGuiRenderer& operator=(const ImGuiRenderer&) = delete;
 
   // Draws ImGui::GetDrawData() into the bound framebuffer of framebuffer_width x height pixels
-  // (alpha blended, scissored; depth test off). Restores no state beyond what the renderer sets.
-  void RenderDrawData(ImDrawData* draw_data, int framebuffer_width, int framebuffer_height);
+  // (alpha blended, scissored; depth test off), only inside `region` when given (ui_damage.h).
+  // Restores no state beyond what the renderer sets.
+  void RenderDrawData(ImDrawData* draw_data, int framebuffer_width, int framebuffer_height,
+                      const PixelRect* region = nullptr);
 
  private:
   struct Impl;

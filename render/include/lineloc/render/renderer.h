@@ -53,6 +53,10 @@ class Renderer {
   // Scales the mesh's radiance before its gamma (a camera's exposure); 1 by default.
   void SetMeshExposure(float exposure);
 
+  // At most about this many cloud points in colour frames (a stratified subset, PointSplat),
+  // e.g. while a camera moves; 0 (default): all. Pick frames always draw all of them.
+  void SetPointBudget(size_t points);
+
   // Threads of the CPU point splat for clouds over 200k points; 0 (default): half the hardware
   // threads, at most 4, leaving the rest to llvmpipe's rasteriser.
   void SetPointSplatThreads(int threads);

@@ -63,6 +63,9 @@ struct GuiOptions {
   std::string startup_message;  // shown in the status bar at start (e.g. a bad session file)
   // Drawn in the map view besides the map (e.g. a LiDAR cloud; `lineloc-bench gui`).
   std::shared_ptr<const render::Scene> map_extras;
+  // Level of detail: while the map view's camera moves, at most about this many cloud points
+  // (a stratified subset); the first frame after it stops draws them all. 0: always all.
+  size_t moving_points = 200000;
   // The naive baseline of `lineloc-bench gui`: every frame rebuilds and re-uploads both views'
   // scenes and renders both, instead of only what changed.
   bool naive_redraw = false;
