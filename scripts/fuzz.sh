@@ -3,26 +3,39 @@
 # each for N seconds from its seed corpus (tests/fuzz/make_seeds.py) plus what earlier runs kept
 # (build-fuzz/corpus/<reader>/).
 #
-#   scripts/fuzz.sh [--seconds N] [--only NAME] [--no-build]
+#   scripts/fuzz.sh [--seconds N] [--runs N] [--timeout S] [--only NAME[,NAME...]] [--no-build]
 #
+# --seconds caps each reader's run (default 10); --runs N stops a reader after N executions (the
+# issue's long run: --runs 1000000 with a generous --seconds cap), whichever comes first.
+# --timeout S: an input running longer is a hang (default 5 s of wall time; give a long run at
+# low priority on a busy machine more, or the scheduler's pauses are reported as hangs).
 # Prints a row per reader: executions, exec/s, seconds, corpus files, result (ok, crash, timeout,
 # oom; a run stops at its first failure and the input is kept in build-fuzz/artifacts/<reader>/).
 # Exit status 1 when any reader failed. Each run: -max_len (4096; 8192 for dataset folders),
-# -rss_limit_mb=2048 (and a single allocation above it is an oom), -timeout=5 s per input.
+# -rss_limit_mb=2048 (and a single allocation above it is an oom), -timeout per input (--timeout).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds=10
+runs=-1
+timeout=5
 only=""
 build=1
 while (($#)); do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
+    --runs) runs="$2"; shift 2 ;;
+    --timeout) timeout="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
     --no-build) build=0; shift ;;
-    *) echo "usage: scripts/fuzz.sh [--seconds N] [--only NAME] [--no-build]" >&2; exit 2 ;;
+    *) echo "usage: scripts/fuzz.sh [--seconds N] [--runs N] [--timeout S] [--only NAME[,NAME...]]" \
+         "[--no-build]" >&2
+       exit 2 ;;
   esac
 done
 [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: --seconds takes a whole number > 0" >&2; exit 2; }
+[[ "$runs" == -1 || "$runs" =~ ^[1-9][0-9]*$ ]] ||
+  { echo "fuzz.sh: --runs takes a whole number > 0" >&2; exit 2; }
+[[ "$timeout" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: --timeout takes a whole number > 0" >&2; exit 2; }
 
 out="$root/build-fuzz"
 if ((build)); then
@@ -42,8 +55,12 @@ fi
 readers=()
 for bin in "$out"/fuzz/fuzz_*; do readers+=("$(basename "$bin" | sed 's/^fuzz_//')"); done
 if [[ -n "$only" ]]; then
-  [[ -x "$out/fuzz/fuzz_$only" ]] || { echo "fuzz.sh: no reader '$only'; readers: ${readers[*]}" >&2; exit 2; }
-  readers=("$only")
+  IFS=, read -r -a wanted <<<"$only"
+  for name in "${wanted[@]}"; do
+    [[ -x "$out/fuzz/fuzz_$name" ]] ||
+      { echo "fuzz.sh: no reader '$name'; readers: ${readers[*]}" >&2; exit 2; }
+  done
+  readers=("${wanted[@]}")
 fi
 
 rm -rf "$out/seeds"
@@ -57,8 +74,8 @@ for reader in "${readers[@]}"; do
   [[ "$reader" == dataset_* ]] && max_len=8192
   start=$(date +%s)
   set +e
-  "$out/fuzz/fuzz_$reader" -max_total_time="$seconds" -max_len="$max_len" -rss_limit_mb=2048 \
-    -timeout=5 -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" \
+  "$out/fuzz/fuzz_$reader" -max_total_time="$seconds" -runs="$runs" -max_len="$max_len" -rss_limit_mb=2048 \
+    -timeout="$timeout" -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" \
     "$out/seeds/$reader" >"$log" 2>&1
   status=$?
   set -e

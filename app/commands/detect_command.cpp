@@ -7,6 +7,7 @@
 #include "lineloc/core/dataset.h"
 #include "lineloc/core/detection/line_detector.h"
 #include "lineloc/core/io.h"
+#include "lineloc/core/output.h"
 #include "lineloc/core/sensor_yaml.h"
 
 #include <CLI/CLI.hpp>
@@ -14,6 +15,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 
 namespace lineloc::app {
 namespace {
@@ -177,36 +179,79 @@ core::Status LoadFrames(const DetectArgs& args, const core::DatasetLoadOptions& 
   return core::Status::Ok();
 }
 
+// Written into every --out / --overlay folder of a dataset run: such a folder is this command's
+// output and a later run may replace it whole; any other non-empty folder is refused.
+constexpr const char* kDetectMarker = "detect_output.json";
+
+core::Status WriteDetectMarker(const fs::path& dir, const DetectArgs& args) {
+  const nlohmann::ordered_json json = {{"written_by", "lineloc detect"},
+                                       {"input", args.dataset.empty() ? args.bag : args.dataset}};
+  return core::WriteFileAtomic(dir / kDetectMarker, json.dump(2) + "\n");
+}
+
+// Runs `write` with --out and --overlay pointing at folders built beside them (ReplaceFolder):
+// they are renamed into place only when every frame is written, so a kill, a full disk or a bad
+// frame leaves the old folders whole, never a mix of two runs.
+core::Status WithStagedFolders(const DetectArgs& args,
+                               const std::function<core::Status(const DetectArgs&)>& write) {
+  const auto stage_overlay = [&](DetectArgs staged) -> core::Status {
+    if (args.overlay.empty()) return write(staged);
+    if (args.overlay == args.out) {  // one folder for both: already staged
+      staged.overlay = staged.out;
+      return write(staged);
+    }
+    return core::ReplaceFolder(args.overlay, kDetectMarker, [&](const fs::path& tmp) {
+      staged.overlay = tmp.string();
+      LINELOC_RETURN_IF_ERROR(WriteDetectMarker(tmp, args));
+      return write(staged);
+    });
+  };
+  if (args.out.empty()) return stage_overlay(args);
+  return core::ReplaceFolder(args.out, kDetectMarker, [&](const fs::path& tmp) {
+    DetectArgs staged = args;
+    staged.out = tmp.string();
+    LINELOC_RETURN_IF_ERROR(WriteDetectMarker(tmp, args));
+    return stage_overlay(staged);
+  });
+}
+
+core::Status DetectFrames(const core::Dataset& dataset, const FrameImages& images,
+                          core::LineDetector* detector, const DetectArgs& args,
+                          DetectTotals* totals) {
+  const std::string input = args.dataset.empty() ? args.bag : args.dataset;
+  for (size_t k = 0; k < dataset.frames.size(); ++k) {
+    const core::DatasetFrame& frame = dataset.frames[k];
+    if (!images.Has(k)) {
+      return core::Status::InvalidArgument(input + ": frame " + std::to_string(frame.timestamp_ns) +
+                                           " has no image (a simulated sequence?)");
+    }
+    core::DetectionSummary summary;
+    std::vector<core::Segment2d> lines;
+    core::GrayImage image;
+    LINELOC_RETURN_IF_ERROR(images.Read(k, &image));
+    LINELOC_RETURN_IF_ERROR(ProcessImage(image, images.Describe(k),
+                                         std::to_string(frame.timestamp_ns), &dataset.camera(),
+                                         detector, args, &summary, &lines));
+    totals->Add(summary);
+  }
+  return core::Status::Ok();
+}
+
 int RunOnDataset(const DetectArgs& args, const core::LinelocConfig& config) {
   const core::LineDetectorOptions& options = config.detector;
   core::Dataset dataset;
   std::shared_ptr<const FrameImages> images;
   core::Status status = LoadFrames(args, config.dataset, &dataset, &images);
   if (!status.ok()) return ReportError(status);
-  const std::string input = args.dataset.empty() ? args.bag : args.dataset;
-  const core::Camera* camera = &dataset.camera();
   std::unique_ptr<core::LineDetector> detector;
-  status = core::LineDetector::Create(options, camera, &detector);
-  if (status.ok()) status = MakeOutputFolders(args);
+  status = core::LineDetector::Create(options, &dataset.camera(), &detector);
   if (!status.ok()) return ReportError(status);
   DetectTotals totals;
-  for (size_t k = 0; k < dataset.frames.size(); ++k) {
-    const core::DatasetFrame& frame = dataset.frames[k];
-    if (!images->Has(k)) {
-      return ReportError(input + ": frame " + std::to_string(frame.timestamp_ns) +
-                         " has no image (a simulated sequence?)");
-    }
-    core::DetectionSummary summary;
-    std::vector<core::Segment2d> lines;
-    core::GrayImage image;
-    status = images->Read(k, &image);
-    if (status.ok()) {
-      status = ProcessImage(image, images->Describe(k), std::to_string(frame.timestamp_ns), camera,
-                            detector.get(), args, &summary, &lines);
-    }
-    if (!status.ok()) return ReportError(status);
-    totals.Add(summary);
-  }
+  status = WithStagedFolders(args, [&](const DetectArgs& staged) {
+    return DetectFrames(dataset, *images, detector.get(), staged, &totals);
+  });
+  if (!status.ok()) return ReportError(status);
+  const std::string input = args.dataset.empty() ? args.bag : args.dataset;
   std::printf("%s: %d frames, %.1f lines per frame, %.2f ms per frame (%s)\n", input.c_str(),
               totals.frames, totals.PerFrame(totals.final_segments),
               totals.PerFrame(totals.detect_ms + totals.postprocess_ms),

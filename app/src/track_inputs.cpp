@@ -66,7 +66,6 @@ Status CheckImages(const TrackArgs& args, TrackInputs* inputs) {
     }
   }
   inputs->detect = true;
-  inputs->line_files.assign(inputs->frames.size(), fs::path());
   return Status::Ok();
 }
 
@@ -86,8 +85,8 @@ Status LoadSequence(const TrackArgs& args, TrackInputs* inputs) {
     LINELOC_RETURN_IF_ERROR(core::ReadCameraCalibration(args.camera, &inputs->dataset.calibration));
   }
   if (args.bag.empty()) {
-    inputs->frames = inputs->dataset.frames;
-    inputs->images = MakeFolderImages(inputs->frames);
+    inputs->frames = std::move(inputs->dataset.frames);
+    inputs->dataset.frames.clear();
     return Status::Ok();
   }
   if (args.dataset.empty() && args.camera.empty()) {
@@ -99,7 +98,6 @@ Status LoadSequence(const TrackArgs& args, TrackInputs* inputs) {
   LINELOC_RETURN_IF_ERROR(
       OpenBagImages(args.bag, args.image_topic, &inputs->frames, &inputs->images));
   inputs->dataset.kind = core::Dataset::Kind::kEuroc;  // a bag carries no 2D lines
-  inputs->dataset.frames = inputs->frames;
   if (inputs->dataset.root.empty()) inputs->dataset.root = fs::path(args.bag).parent_path();
   return Status::Ok();
 }
@@ -108,7 +106,9 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
   LINELOC_RETURN_IF_ERROR(LoadSequence(args, inputs));
   if (args.max_frames > 0 && static_cast<int>(inputs->frames.size()) > args.max_frames) {
     inputs->frames.resize(args.max_frames);
+    inputs->frames.shrink_to_fit();
   }
+  if (!inputs->images) inputs->images = MakeFolderImages(inputs->frames);
   const bool simulated = inputs->dataset.kind == core::Dataset::Kind::kSimulated;
   if (args.detect || !args.detector.empty()) return CheckImages(args, inputs);
   if (args.lines_dir.empty() && !simulated) {
@@ -117,18 +117,16 @@ Status LoadFrames(const TrackArgs& args, TrackInputs* inputs) {
         " carries no 2D lines; give --lines DIR with "
         "<timestamp_ns>.txt per frame, or --detect");
   }
-  for (const core::DatasetFrame& frame : inputs->frames) {
-    const fs::path file =
-        args.lines_dir.empty()
-            ? frame.lines_path
-            : fs::path(args.lines_dir) / (std::to_string(frame.timestamp_ns) + ".txt");
+  inputs->lines_dir = args.lines_dir;
+  for (size_t k = 0; k < inputs->frames.size(); ++k) {
+    const core::DatasetFrame& frame = inputs->frames[k];
+    const fs::path file = LinesFile(*inputs, k);
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) {
       return Status::NotFound("frame " + std::to_string(frame.index) + " (timestamp " +
                               std::to_string(frame.timestamp_ns) + "): lines file " +
                               file.string() + " does not exist; expected one file per frame");
     }
-    inputs->line_files.push_back(file);
   }
   return Status::Ok();
 }
@@ -164,7 +162,8 @@ Status LoadPrior(const TrackArgs& args, TrackInputs* inputs) {
     inputs->prior = std::move(prior);
     inputs->prior_source = args.prior;
   } else if (inputs->dataset.prior) {
-    inputs->prior = inputs->dataset.prior;
+    inputs->prior = std::move(inputs->dataset.prior);  // held once
+    inputs->dataset.prior.reset();
     inputs->prior_source = (inputs->dataset.root / "prior.tum").string();
   }
   if (!inputs->prior) return Status::Ok();
@@ -187,8 +186,10 @@ Status LoadPrior(const TrackArgs& args, TrackInputs* inputs) {
 
 Status LoadGroundTruth(const TrackArgs& args, TrackInputs* inputs) {
   if (!inputs->dataset.groundtruth) return Status::Ok();
+  // The ground truth is held once, in the map frame (dataset.groundtruth is released).
   if (inputs->dataset.kind == core::Dataset::Kind::kSimulated) {
-    inputs->groundtruth_in_map = inputs->dataset.groundtruth;
+    inputs->groundtruth_in_map = std::move(inputs->dataset.groundtruth);
+    inputs->dataset.groundtruth.reset();
     return Status::Ok();
   }
   core::Rigid3d map_from_gt_world;
@@ -200,6 +201,7 @@ Status LoadGroundTruth(const TrackArgs& args, TrackInputs* inputs) {
   }
   inputs->groundtruth_in_map =
       inputs->dataset.groundtruth->Transformed(map_from_gt_world, core::Rigid3d(), "map", "body");
+  inputs->dataset.groundtruth.reset();
   return Status::Ok();
 }
 
@@ -282,6 +284,12 @@ core::Status MakeFrameDetector(const TrackInputs& inputs,
   return core::LineDetector::Create(inputs.detector_options, &inputs.dataset.camera(), detector);
 }
 
+fs::path LinesFile(const TrackInputs& inputs, size_t k) {
+  const core::DatasetFrame& frame = inputs.frames[k];
+  if (inputs.lines_dir.empty()) return frame.lines_path;
+  return inputs.lines_dir / (std::to_string(frame.timestamp_ns) + ".txt");
+}
+
 core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetector* detector,
                             core::FrameInput* input) {
   if (k >= inputs.frames.size()) {
@@ -300,7 +308,7 @@ core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetec
     LINELOC_RETURN_IF_ERROR(detector->Detect(image.View(), &input->lines)
                                 .WithContext(inputs.images->Describe(k) + ": "));
   } else {
-    LINELOC_RETURN_IF_ERROR(core::ReadLines2d(inputs.line_files[k], &input->lines));
+    LINELOC_RETURN_IF_ERROR(core::ReadLines2d(LinesFile(inputs, k), &input->lines));
   }
   if (inputs.prior) {
     input->prior_map_from_body = inputs.prior->Interpolated(

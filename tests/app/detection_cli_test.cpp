@@ -5,9 +5,11 @@
 #include "test_support.h"
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace lineloc::app {
 namespace {
@@ -27,6 +29,41 @@ fs::path MicroCam0() { return DataDir() / "euroc_v101_micro/mav0/cam0"; }
 fs::path FirstFrame() {
   for (const auto& entry : fs::directory_iterator(MicroCam0() / "data")) return entry.path();
   return {};
+}
+
+// A three-frame EuRoC folder of the real frames first..first+2; `broken_third` replaces the third
+// image by text.
+fs::path SmallEuroc(const fs::path& dir, size_t first, bool broken_third) {
+  const fs::path cam0 = dir / "mav0/cam0";
+  fs::create_directories(cam0 / "data");
+  fs::copy_file(MicroCam0() / "sensor.yaml", cam0 / "sensor.yaml");
+  std::vector<fs::path> images;
+  for (const auto& entry : fs::directory_iterator(MicroCam0() / "data")) {
+    images.push_back(entry.path());
+  }
+  std::sort(images.begin(), images.end());  // data.csv needs increasing timestamps
+  images.erase(images.begin(), images.begin() + static_cast<std::ptrdiff_t>(first));
+  images.resize(3);
+  std::string csv = "#timestamp [ns],filename\n";
+  for (size_t k = 0; k < images.size(); ++k) {
+    const std::string name = images[k].filename().string();
+    if (k == 2 && broken_third) {
+      lineloc::testing::WriteFile(cam0 / "data", name, "not a png\n");
+    } else {
+      fs::copy_file(images[k], cam0 / "data" / name);
+    }
+    csv += images[k].stem().string() + "," + name + "\n";
+  }
+  lineloc::testing::WriteFile(cam0, "data.csv", csv);
+  return dir;
+}
+
+int CountFiles(const fs::path& dir, const std::string& extension) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    files += entry.path().extension() == extension;
+  }
+  return files;
 }
 
 TEST(DetectCli, WritesLinesAndOverlayForARealFrame) {
@@ -50,10 +87,44 @@ TEST(DetectCli, DatasetGivesOneFilePerFrame) {
   const DetectRun run = RunDetect("--dataset " + (DataDir() / "euroc_v101_micro").string() +
                                   " --detector fld --out " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  int files = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) files += entry.path().extension() == ".txt";
-  EXPECT_EQ(files, 95);
+  EXPECT_EQ(CountFiles(dir, ".txt"), 95);
+  EXPECT_TRUE(fs::exists(dir / "detect_output.json"));  // the marker of a detect output folder
   EXPECT_NE(run.output.find("95 frames"), std::string::npos) << run.output;
+}
+
+// Issue 15: a dataset run's folders are built beside --out / --overlay and renamed at the end.
+TEST(DetectCli, DatasetOutputFoldersAreReplacedWholeOrNotAtAll) {
+  LINELOC_REQUIRE_DATA();
+  const fs::path dir = TempDir("detect_cli_atomic");
+  const fs::path good = SmallEuroc(dir / "good", 0, false);
+  const fs::path bad = SmallEuroc(dir / "bad", 3, true);  // other frames: would add files
+  const std::string outs =
+      " --detector fld --out " + (dir / "lines").string() + " --overlay " + (dir / "png").string();
+  DetectRun run = RunDetect("--dataset " + good.string() + outs);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(CountFiles(dir / "lines", ".txt"), 3);
+  EXPECT_EQ(CountFiles(dir / "png", ".png"), 3);
+
+  // A run that fails at its third frame leaves the first run's folders whole.
+  run = RunDetect("--dataset " + bad.string() + outs);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_EQ(CountFiles(dir / "lines", ".txt"), 3);
+  EXPECT_EQ(CountFiles(dir / "png", ".png"), 3);
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+  }
+  // A rerun replaces its own output; a folder holding anything else is refused, untouched.
+  run = RunDetect("--dataset " + good.string() + outs);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const fs::path other = dir / "notes";
+  lineloc::testing::WriteFile(other, "todo.txt", "mine\n");
+  run = RunDetect("--dataset " + good.string() + " --detector fld --out " + other.string());
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find(other.string()), std::string::npos) << run.output;
+  std::string kept;
+  ASSERT_TRUE(core::ReadFileToString(other / "todo.txt", &kept).ok());
+  EXPECT_EQ(kept, "mine\n");
+  EXPECT_EQ(CountFiles(other, ".txt"), 1);
 }
 
 TEST(DetectCli, BadImagesAreClearErrors) {

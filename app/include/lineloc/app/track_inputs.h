@@ -54,10 +54,12 @@ struct TrackInputs {
   core::LineMap map;
   std::filesystem::path map_path;
   core::TrackerOptions options;
-  std::vector<core::DatasetFrame> frames;         // the frames to track (max_frames applied)
-  std::shared_ptr<const FrameImages> images;      // frame k's image: dataset files or a bag
-  std::vector<std::filesystem::path> line_files;  // one per frame, unless detect
-  bool detect = false;                            // lines from the images instead
+  // The frames to track (max_frames applied), moved out of dataset.frames: a long sequence's
+  // frame list is held once (issue 15: memory flat in the frames tracked).
+  std::vector<core::DatasetFrame> frames;
+  std::shared_ptr<const FrameImages> images;  // frame k's image: dataset files or a bag
+  std::filesystem::path lines_dir;            // --lines DIR: <timestamp_ns>.txt per frame
+  bool detect = false;                        // lines from the images instead
   core::LineDetectorOptions detector_options;
   std::optional<core::Trajectory> prior;               // body in the VIO frame
   std::string prior_source;                            // file name or "dataset"
@@ -75,7 +77,9 @@ struct TrackInputs {
 core::Status LoadTrackInputs(const TrackArgs& args, TrackInputs* inputs);
 
 // Frame k's tracker input: its 2D lines (detected on its image with `detector` when
-// inputs.detect, else read from inputs.line_files[k]) and its VIO prior.
+// inputs.detect, else read from LinesFile(inputs, k)) and its VIO prior.
+// Frame k's 2D lines file: --lines DIR's <timestamp_ns>.txt, else the dataset's.
+std::filesystem::path LinesFile(const TrackInputs& inputs, size_t k);
 core::Status LoadFrameInput(const TrackInputs& inputs, size_t k, core::LineDetector* detector,
                             core::FrameInput* input);
 // The detector for inputs.detect (nullptr otherwise).
