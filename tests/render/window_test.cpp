@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace lineloc::render {
 namespace {
@@ -43,6 +44,29 @@ void RerunUnderXvfb() {
   const int status = pclose(pipe);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << output;
   EXPECT_NE(output.find("[  PASSED  ] 1 test"), std::string::npos) << output;
+}
+
+struct WindowCounts {
+  int background = 0;    // the scene's clear colour (10, 20, 200)
+  int red_line = 0;      // the 5 px line (255, 0, 0), blended at its edges
+  int imgui_corner = 0;  // non-background pixels where the ImGui window is (top right)
+};
+
+// `rgba` as GL reads it (bottom row first).
+WindowCounts CountWindowPixels(const std::vector<std::uint8_t>& rgba, int width, int height) {
+  WindowCounts counts;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::uint8_t* p = &rgba[(static_cast<size_t>(y) * width + x) * 4];
+      const bool background = p[0] == 10 && p[1] == 20 && p[2] == 200;
+      counts.background += background;
+      counts.red_line += p[0] > 200 && p[1] < 60 && p[2] < 60;
+      const int top = height - 1 - y;
+      counts.imgui_corner +=
+          !background && x >= width - 105 && x < width - 15 && top >= 8 && top < 50;
+    }
+  }
+  return counts;
 }
 
 TEST(GlfwWindow, ThreeFramesWithSceneAndImGui) {
@@ -92,11 +116,15 @@ TEST(GlfwWindow, ThreeFramesWithSceneAndImGui) {
     ImGui::End();
     ImGui::Render();
     imgui->RenderDrawData(ImGui::GetDrawData(), width, height);
-    // The back buffer holds the blitted scene: its corner is the background colour.
-    std::uint8_t corner[4] = {0, 0, 0, 0};
+    // The whole back buffer: the blitted scene (background, the red line across the middle) and
+    // the ImGui window in the top-right corner (one corner pixel let a blank present pass).
+    std::vector<std::uint8_t> rgba(static_cast<size_t>(width) * height * 4);
     gl.ReadBuffer(GL_BACK);
-    gl.ReadPixels(2, 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, corner);
-    EXPECT_EQ(corner[2], 200) << "frame " << frame;
+    gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    const WindowCounts counts = CountWindowPixels(rgba, width, height);
+    EXPECT_GT(counts.background, width * height / 2) << "frame " << frame;
+    EXPECT_GT(counts.red_line, 3 * width / 2) << "frame " << frame;  // 5 px wide, ~half across
+    EXPECT_GT(counts.imgui_corner, 500) << "frame " << frame;
     EXPECT_EQ(GlErrorString("window frame"), "");
     context->SwapBuffers();
     context->PollEvents();
