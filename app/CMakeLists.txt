@@ -16,8 +16,10 @@ file(GLOB LINELOC_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(lineloc main.cpp ${LINELOC_COMMAND_SOURCES})
 target_link_libraries(lineloc PRIVATE lineloc_app CLI11::CLI11)
 # Where `lineloc gui` finds the bundled sample when run without arguments (LINELOC_ASSETS
-# overrides it at run time).
-target_compile_definitions(lineloc PRIVATE LINELOC_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# overrides it at run time). On the one file that needs it, so that the other command files'
+# compile lines carry no path of this checkout (ccache hits across checkouts and worktrees).
+set_source_files_properties(commands/assets_dir.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LINELOC_ASSETS_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 lineloc_set_warnings(lineloc)
 set_target_properties(lineloc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

@@ -11,10 +11,14 @@ lineloc_add_test(lineloc_core_tests SOURCES ${LINELOC_CORE_TESTS} DEPS lineloc_c
 target_link_libraries(lineloc_core_tests PRIVATE ${OpenCV_LIBS})
 
 file(GLOB LINELOC_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
-lineloc_add_test(lineloc_app_tests SOURCES ${LINELOC_APP_TESTS} support/run_lineloc.cpp
-  DEPS lineloc_app LABELS app)
-target_compile_definitions(lineloc_app_tests PRIVATE
+# The paths of this checkout are compiled into run_lineloc.cpp alone (its own library): on the
+# test files' compile lines they would make every file of a second checkout miss ccache.
+add_library(lineloc_run_support STATIC support/run_lineloc.cpp)
+target_include_directories(lineloc_run_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(lineloc_run_support PRIVATE
   LINELOC_BINARY="$<TARGET_FILE:lineloc>" LINELOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+lineloc_add_test(lineloc_app_tests SOURCES ${LINELOC_APP_TESTS}
+  DEPS lineloc_app lineloc_run_support LABELS app)
 add_dependencies(lineloc_app_tests lineloc)
 
 file(GLOB LINELOC_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)

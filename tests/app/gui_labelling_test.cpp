@@ -5,6 +5,7 @@
 #include "lineloc/core/pnp/pnp.h"
 #include "lineloc/core/sensor_yaml.h"
 
+#include "run_lineloc.h"
 #include "test_support.h"
 #include <gtest/gtest.h>
 
@@ -45,8 +46,8 @@ std::vector<Click> PlanClicks(const DebugSession& session, const core::Rigid3d& 
 TEST(GuiLabelling, SimulatedClicksRecoverTheTruePose) {
   const auto dir = lineloc::testing::TempDir("gui_labelling");
   TrackArgs args;
-  args.dataset = std::string(LINELOC_SOURCE_DIR) + "/assets/sample/sequence";
-  args.map = std::string(LINELOC_SOURCE_DIR) + "/assets/sample/room_lines.txt";
+  args.dataset = lineloc::testing::SourceDir() + "/assets/sample/sequence";
+  args.map = lineloc::testing::SourceDir() + "/assets/sample/room_lines.txt";
   TrackInputs inputs;
   ASSERT_TRUE(LoadTrackInputs(args, &inputs).ok());
   const core::Rigid3d true_map_from_body = inputs.initial_map_from_body;

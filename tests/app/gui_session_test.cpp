@@ -15,8 +15,8 @@ namespace {
 
 TrackInputs SampleInputs() {
   TrackArgs args;
-  args.dataset = std::string(LINELOC_SOURCE_DIR) + "/assets/sample/sequence";
-  args.map = std::string(LINELOC_SOURCE_DIR) + "/assets/sample/room_lines.txt";
+  args.dataset = lineloc::testing::SourceDir() + "/assets/sample/sequence";
+  args.map = lineloc::testing::SourceDir() + "/assets/sample/room_lines.txt";
   TrackInputs inputs;
   const core::Status status = LoadTrackInputs(args, &inputs);
   EXPECT_TRUE(status.ok()) << status.message();

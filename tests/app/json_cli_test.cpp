@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using lineloc::testing::RunLineloc;
 
-const fs::path kSample = fs::path(LINELOC_SOURCE_DIR) / "assets/sample";
+const fs::path kSample = fs::path(lineloc::testing::SourceDir()) / "assets/sample";
 
 nlohmann::json ReadJson(const fs::path& path) {
   std::ifstream in(path);

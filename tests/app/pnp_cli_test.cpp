@@ -44,7 +44,7 @@ TEST(CliPnpJson, CorridorPoseWithinFiveCentimetres) {
 TEST(CliPnpJson, LinePairsInThePairsFile) {
   const auto dir = lineloc::testing::TempDir("pnp_cli_lines");
   const std::string camera_yaml =
-      std::string(LINELOC_SOURCE_DIR) + "/assets/sample/sequence/camera.yaml";
+      lineloc::testing::SourceDir() + "/assets/sample/sequence/camera.yaml";
   core::CameraCalibration calibration;
   ASSERT_TRUE(core::ReadCameraCalibration(camera_yaml, &calibration).ok());
   const core::Camera& camera = calibration.camera;

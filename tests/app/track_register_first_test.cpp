@@ -21,7 +21,7 @@ double RmseFromSummary(const std::string& output) {
 
 TEST(TrackRegisterFirst, RecoversARoughStart) {
   const auto dir = lineloc::testing::TempDir("track_register_first");
-  const std::string sequence = std::string(LINELOC_SOURCE_DIR) + "/assets/sample/sequence";
+  const std::string sequence = lineloc::testing::SourceDir() + "/assets/sample/sequence";
   core::Trajectory truth;
   ASSERT_TRUE(core::ReadTumTrajectory(sequence + "/groundtruth.tum", &truth).ok());
   core::Trajectory start;
@@ -33,7 +33,7 @@ TEST(TrackRegisterFirst, RecoversARoughStart) {
   start.poses.push_back({truth.poses[0].time_s, rough});
   ASSERT_TRUE(core::WriteTumTrajectory(dir / "start.tum", start).ok());
   const std::string args =
-      "track --dataset " + sequence + " --map " + std::string(LINELOC_SOURCE_DIR) +
+      "track --dataset " + sequence + " --map " + lineloc::testing::SourceDir() +
       "/assets/sample/room_lines.txt --max-frames 40 --init tum:" + (dir / "start.tum").string();
   const auto plain = lineloc::testing::RunLineloc(args);
   const auto registered = lineloc::testing::RunLineloc(args + " --register-first");

@@ -26,4 +26,6 @@ CommandRun RunLineloc(const std::string& args) {
   return run;
 }
 
+std::string SourceDir() { return LINELOC_SOURCE_DIR; }
+
 }  // namespace lineloc::testing
