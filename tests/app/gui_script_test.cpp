@@ -138,7 +138,10 @@ TEST(GuiScript, ArrowKeysInAWindowUnderXvfb) {
       lineloc::testing::WriteFile(dir, "script.txt",
                                   "key right\nkey right\nassert frame == 2\nkey space\nframes 3\n"
                                   "key space\nassert frame >= 4\nsize 1000 650\nframes 5\n"
-                                  "assert layout_inside == 1\n");
+                                  "assert layout_inside == 1\nassert coverage >= 0.9999\n"
+                                  "key [\nassert scrub_step >= 0\nsize 1920 1080\nframes 5\n"
+                                  "assert layout_inside == 1\nassert coverage >= 0.9999\n"
+                                  "assert display_w == 1920\n");
   const std::string args = "gui --backend glfw --size 1200x750 --script " + path.string();
   const auto run = have_display ? lineloc::testing::RunLineloc(args)
                                 : lineloc::testing::RunLineloc("__xvfb__ " + args);
@@ -371,6 +374,22 @@ TEST(GuiScript, BadSessionFileIsReportedAndTheGuiRuns) {
       dir, "value.json", "{\"lineloc_gui_session\": 1, \"layers\": {\"map\": {\"opacity\": 3}}}");
   run = RunScript("bad_value", "assert message contains layers.map.opacity: expected a number\n",
                   "--session " + value.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// Found by real clicks under Xvfb (xdotool, docs/gui.md "Real input"): an opacity slider takes a
+// click at a point of its track and a drag along it; the layer's opacity follows.
+TEST(GuiScript, OpacitySlidersFollowAClickAndADrag) {
+  const auto run = RunScript("opacity",
+                             "click widget frame_header\n"
+                             "click widget opacity_lines2d 0.3 0.5\n"
+                             "assert layer.lines2d.opacity >= 0.25\n"
+                             "assert layer.lines2d.opacity <= 0.35\n"
+                             "drag widget opacity_map 0.9 0.5 widget opacity_map 0.2 0.5\n"
+                             "assert layer.map.opacity >= 0.15\n"
+                             "assert layer.map.opacity <= 0.25\n"
+                             "assert layer.map == 1\n"
+                             "assert layer.matches.opacity == 1\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 

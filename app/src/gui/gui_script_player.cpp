@@ -371,6 +371,10 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
     area += static_cast<double>(r.w) * r.h;
   }
   f["layout_inside"] = Num(inside);
+  // Where each named widget was (screen units): for scripts, and for real clicks (xdotool).
+  for (const auto& [name, r] : a.panel_.widgets) {
+    f["widget." + name] = Num(r.x) + " " + Num(r.y) + " " + Num(r.w) + " " + Num(r.h);
+  }
   // Every tile where the layout puts it (a drag that moved a window breaks this).
   const GuiLayout& l = a.shown_.layout;
   const std::pair<const char*, Rect> tiles[] = {{"side", l.side},
