@@ -5,7 +5,8 @@
 // naive GUI loop in the same process: every frame rebuilds and re-uploads both views' scenes and
 // renders both and composites the whole GUI (GuiOptions::naive_redraw). Ours re-renders a view
 // only when it changed, composites only the GUI pixels that changed (render/ui_damage.h) and
-// draws a cloud's level of detail while the camera moves (GuiOptions::moving_points). Runs
+// draws a level of detail of the cloud and the 10k lines while the camera moves
+// (GuiOptions::moving_points, moving_lines). Runs
 // alternate ours / naive so machine load hits both.
 #include "lineloc/app/gui/gui_app.h"
 #include "lineloc/app/track_inputs.h"
@@ -94,6 +95,7 @@ int RunGuiBench(int argc, char** argv) {
   std::string data = env ? env : "", backend = "osmesa", json_path, camera = "both";
   int points = 1000000, lines = 10000, frames = 30, rounds = 2;
   size_t moving_points = gui::GuiOptions().moving_points;
+  size_t moving_lines = gui::GuiOptions().moving_lines;
   app.add_option("--data", data, "the data folder (LINELOC_DATA): euroc_v101_micro, euroc/V1_room");
   app.add_option("--backend", backend, "osmesa (headless) or glfw (a window, e.g. under Xvfb)");
   app.add_option("--points", points, "points of the extra cloud");
@@ -102,6 +104,8 @@ int RunGuiBench(int argc, char** argv) {
   app.add_option("--rounds", rounds, "rounds of (ours, naive) x (moving, still)");
   app.add_option("--moving-points", moving_points,
                  "ours: cloud points drawn while the camera moves (0: all)");
+  app.add_option("--moving-lines", moving_lines,
+                 "ours: segments of each large set drawn while the camera moves (0: all)");
   app.add_option("--camera", camera, "moving, still or both (default): which runs to time")
       ->check(CLI::IsMember({"moving", "still", "both"}));
   app.add_option("--json", json_path, "write the named fields here");
@@ -122,6 +126,7 @@ int RunGuiBench(int argc, char** argv) {
   }
   options.map_extras = Extras(inputs.map, points, lines);
   options.moving_points = moving_points;
+  options.moving_lines = moving_lines;
   std::vector<Run> runs;
   for (int r = 0; r < rounds; ++r) {
     for (const bool moving : {true, false}) {
@@ -142,7 +147,7 @@ int RunGuiBench(int argc, char** argv) {
   nlohmann::json json = {{"width", options.width},         {"height", options.height},
                          {"map_lines", inputs.map.size()}, {"points", points},
                          {"extra_lines", lines},           {"backend", backend},
-                         {"moving_points", moving_points}};
+                         {"moving_points", moving_points}, {"moving_lines", moving_lines}};
   std::printf("%-6s %-7s %8s %8s %7s\n", "loop", "camera", "p50 ms", "p99 ms", "frames");
   for (const Run& run : runs) {
     const std::string key =

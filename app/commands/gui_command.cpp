@@ -121,6 +121,9 @@ std::function<int()> SetupGui(CLI::App* sub) {
                   "cloud points drawn while the map camera moves (all once it stops; 0: always "
                   "all)")
       ->capture_default_str();
+  sub->add_option("--moving-lines", args->gui.moving_lines,
+                  "segments of each set over 4096 drawn while the map camera moves (0: all)")
+      ->capture_default_str();
   sub->add_flag("--full-redraw", args->gui.naive_redraw,
                 "render both views and composite the whole GUI every frame (the naive loop, "
                 "for comparisons; default: only what changed)");

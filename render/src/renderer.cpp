@@ -27,6 +27,7 @@ struct Renderer::Impl {
   ViewCamera last_view;
   bool ids_current = false;  // the ID attachment holds the last frame's ids
   size_t point_budget = 0;   // colour frames: at most about this many points (0: all)
+  size_t line_budget = 0;    // colour frames: segments of each spread set at most (0: all)
 
   void AllocateSplat(int width, int height) {
     splat_buffers.Resize(width, height);
@@ -110,7 +111,11 @@ void Renderer::Impl::DrawLines(const LineVertexBuffer& buffer, const std::vector
     program.Set("u_width_px", range.width_px);
     if (ids) program.Set("u_endpoint_px", range.pick_endpoints ? 6.0f : 0.0f);
     gl.DepthMask(range.depth_write ? GL_TRUE : GL_FALSE);
-    gl.DrawArrays(GL_LINES, range.first, range.count);
+    // Level of detail: a spread set's prefix of line_budget segments (colour frames only).
+    const int count = range.spread && !ids && line_budget > 0
+                          ? std::min(range.count, static_cast<int>(2 * line_budget))
+                          : range.count;
+    gl.DrawArrays(GL_LINES, range.first, count);
   }
   gl.Disable(GL_BLEND);
 }
@@ -275,6 +280,7 @@ void Renderer::PresentToDefaultFramebuffer(int width, int height) const {
 
 void Renderer::SetMeshExposure(float exposure) { impl_->mesh->set_exposure(exposure); }
 void Renderer::SetPointBudget(size_t points) { impl_->point_budget = points; }
+void Renderer::SetLineBudget(size_t segments) { impl_->line_budget = segments; }
 void Renderer::SetPointSplatThreads(int threads) { impl_->splat_buffers.set_threads(threads); }
 unsigned int Renderer::ColorTexture() const { return impl_->target.color_texture(); }
 int Renderer::width() const { return impl_->target.width(); }

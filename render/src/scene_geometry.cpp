@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 #include <string>
 
 namespace lineloc::render {
@@ -54,11 +55,22 @@ void AddGrid(const Grid& grid, LineBatch* batch) {
   MarkLastRangeUnderlay(batch);
 }
 
+// A step coprime with n near n / golden ratio: j -> j * step mod n visits every index once, and
+// each prefix of that order is spread evenly over 0..n-1 (a Weyl sequence).
+size_t SpreadStep(size_t n) {
+  size_t step = std::max<size_t>(1, static_cast<size_t>(0.6180339887 * n));
+  while (std::gcd(step, n) != 1) ++step;
+  return step;
+}
+
 void AddSegments(const Segments3d& set, LineBatch* batch) {
+  const size_t count = set.endpoints.size() / 2;
+  const bool spread = count > kSpreadSegments;
+  const size_t step = spread ? SpreadStep(count) : 1;
   AddRange(set.width_px, set.pick_endpoints && set.pick != PickKind::kNone, batch,
            [&](std::vector<LineVertex>* out) {
-             const size_t count = set.endpoints.size() / 2;
-             for (size_t i = 0; i < count; ++i) {
+             for (size_t j = 0; j < count; ++j) {
+               const size_t i = spread ? j * step % count : j;
                const Rgba color = i < set.colors.size() ? set.colors[i] : set.color;
                const std::uint32_t index =
                    i < set.pick_indices.size() ? set.pick_indices[i] : static_cast<uint32_t>(i);
@@ -66,6 +78,7 @@ void AddSegments(const Segments3d& set, LineBatch* batch) {
                           EncodePickId(set.pick, index), out);
              }
            });
+  if (spread && !batch->ranges.empty()) batch->ranges.back().spread = true;
 }
 
 void AddPolyline(const Polyline& line, LineBatch* batch) {

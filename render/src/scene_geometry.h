@@ -24,7 +24,12 @@ struct DrawRange {
   float width_px = 1.0f;
   bool pick_endpoints = false;
   bool depth_write = true;  // false: depth-tested but never hides later geometry (the grid)
+  // Large segment sets (over kSpreadSegments) are stored in a spread order: any prefix of the
+  // range is a subset spread over the whole set, which a level of detail may draw alone.
+  bool spread = false;
 };
+
+inline constexpr size_t kSpreadSegments = 4096;
 
 struct LineBatch {
   std::vector<LineVertex> vertices;  // GL_LINES pairs

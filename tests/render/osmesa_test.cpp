@@ -231,6 +231,43 @@ TEST_F(OsmesaTest, APointBudgetDrawsAStratifiedSubsetAndZeroDrawsAll) {
   EXPECT_EQ(renderer->stats().points_drawn, all);
 }
 
+// The lines' level of detail: a set of over 4096 segments under a budget draws that many, spread
+// over the whole set (here 6000 short vertical segments side by side over the view's width:
+// every 20-pixel column block keeps some); budget 0 draws them all.
+TEST_F(OsmesaTest, ALineBudgetDrawsASpreadSubsetOfALargeSet) {
+  auto renderer = MakeRenderer();
+  Scene scene = EmptyScene();
+  Segments3d set;
+  set.color = {255, 255, 255, 255};
+  set.width_px = 1.0f;
+  constexpr int kCount = 6000;
+  for (int i = 0; i < kCount; ++i) {
+    const float x = (i + 0.5f) / kCount * 3.2f - 1.6f;  // pixels 0..160 at depth 2
+    const float y = (i % 3 - 1) * 0.3f;                 // three rows, 15 px apart
+    set.endpoints.push_back({x, y - 0.05f, 2.0f});
+    set.endpoints.push_back({x, y + 0.05f, 2.0f});
+  }
+  scene.segments.push_back(set);
+  renderer->SetScene(scene);
+  auto lit_per_block = [&] {
+    const Image image = renderer->ReadColor();
+    std::vector<int> lit(kWidth / 20, 0);
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) lit[x / 20] += image.At(x, y)[0] > 128;
+    return lit;
+  };
+  renderer->SetLineBudget(40);  // about 5 per 20-pixel block
+  renderer->Render(StraightView(kWidth, kHeight));
+  const std::vector<int> lod = lit_per_block();
+  renderer->SetLineBudget(0);
+  renderer->Render(StraightView(kWidth, kHeight));
+  const std::vector<int> all = lit_per_block();
+  for (size_t b = 0; b < lod.size(); ++b) {
+    EXPECT_GT(lod[b], 0) << "block " << b;           // the subset covers the whole width
+    EXPECT_LT(lod[b], all[b] / 2) << "block " << b;  // and is a small part of the set
+  }
+}
+
 TEST_F(OsmesaTest, ResizeChangesTheTargetAndRejectsNonsense) {
   auto renderer = MakeRenderer();
   std::string error;

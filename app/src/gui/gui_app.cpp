@@ -275,8 +275,10 @@ std::vector<std::uint64_t> GuiApp::RenderViews() {
                            : render::ViewCamera();
     if (pane == &map_pane_) {
       // A moving camera sees a level of detail, the still one every point (see Frame).
-      map_lod_ = map_moving_ && !options_.naive_redraw && options_.moving_points > 0;
+      map_lod_ = map_moving_ && !options_.naive_redraw &&
+                 (options_.moving_points > 0 || options_.moving_lines > 0);
       pane->renderer->SetPointBudget(map_lod_ ? options_.moving_points : 0);
+      pane->renderer->SetLineBudget(map_lod_ ? options_.moving_lines : 0);
     }
     pane->renderer->Render(view);
     pane->dirty = false;

@@ -56,6 +56,9 @@ class Renderer {
   // At most about this many cloud points in colour frames (a stratified subset, PointSplat),
   // e.g. while a camera moves; 0 (default): all. Pick frames always draw all of them.
   void SetPointBudget(size_t points);
+  // At most this many segments of each segment set of over 4096 (such sets are stored in a
+  // spread order, so the drawn ones cover the whole set) in colour frames; 0 (default): all.
+  void SetLineBudget(size_t segments);
 
   // Threads of the CPU point splat for clouds over 200k points; 0 (default): half the hardware
   // threads, at most 4, leaving the rest to llvmpipe's rasteriser.

@@ -66,6 +66,9 @@ struct GuiOptions {
   // Level of detail: while the map view's camera moves, at most about this many cloud points
   // (a stratified subset); the first frame after it stops draws them all. 0: always all.
   size_t moving_points = 200000;
+  // Likewise segments of each large segment set (over 4096, e.g. a cloud's extracted lines; a
+  // spread subset): at most this many while moving. 0: always all.
+  size_t moving_lines = 3000;
   // The naive baseline of `lineloc-bench gui`: every frame rebuilds and re-uploads both views'
   // scenes and renders both, instead of only what changed.
   bool naive_redraw = false;
