@@ -2,6 +2,8 @@
 // test per defect found by hand under Xvfb (issue 12), each able to fail on the old GUI.
 #include "lineloc/app/gui/gui_script.h"
 
+#include "lineloc/core/tracking/matcher.h"
+
 #include "run_lineloc.h"
 #include "test_support.h"
 #include <gtest/gtest.h>
@@ -390,6 +392,17 @@ TEST(GuiScript, OpacitySlidersFollowAClickAndADrag) {
                              "assert layer.map.opacity <= 0.25\n"
                              "assert layer.map == 1\n"
                              "assert layer.matches.opacity == 1\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// The inspector's gate filter offers every gate the core names (a new gate shows up by itself).
+TEST(GuiScript, GateFilterListsEveryCoreGate) {
+  std::string script = "frames 1\n";
+  for (int g = 0; g <= core::CandidateRecord::kOverBudget; ++g) {
+    script += std::string("assert inspector_gates contains ") +
+              core::GateName(static_cast<core::CandidateRecord::Gate>(g)) + "\n";
+  }
+  const auto run = RunScript("gates", script + "assert inspector_gates contains all\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 

@@ -320,6 +320,9 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["message"] = a.panel_.message;
   f["idle_wait"] = Num(a.IdleWait());
   // The compositor and the map view's level of detail (GuiApp::Frame).
+  std::string gates;
+  for (const std::string& name : GateFilterNames()) gates += (gates.empty() ? "" : " ") + name;
+  f["inspector_gates"] = gates;  // the gate filter's entries
   f["redrawn_px"] = Num(a.shown_.redrawn.area());
   f["redrawn_total_px"] = Num(a.shown_.redrawn_total_px);
   f["map_lod"] = Num(a.map_lod_);

@@ -264,14 +264,32 @@ std::vector<int> InspectorRows(const std::vector<core::CandidateRecord>& candida
 
 }  // namespace
 
+std::vector<std::string> GateFilterNames() {
+  std::vector<std::string> names = {"all"};
+  // The core's gate names in enum order; GateName answers "unknown" past the last gate.
+  for (int g = 0;; ++g) {
+    const std::string name = core::GateName(static_cast<core::CandidateRecord::Gate>(g));
+    if (name == "unknown") break;
+    names.push_back(name);
+  }
+  return names;
+}
+
 int DrawMatchInspector(const DebugSession& session, PanelState* state) {
   const core::FrameResult* result = session.Result(session.current());
   if (!result) return 0;
   const auto& candidates = result->trace.final_candidates;
-  const char* gates = "all\0accepted\0angle\0distance\0length\0overlap\0not best\0over budget\0";
+  static const std::vector<std::string> gates = GateFilterNames();
   int filter = state->gate_filter + 1;
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
-  if (ImGui::Combo("gate", &filter, gates)) state->gate_filter = filter - 1;
+  auto gate_name = [](void* names, int i, const char** out) {
+    *out = (*static_cast<const std::vector<std::string>*>(names))[i].c_str();
+    return true;
+  };
+  if (ImGui::Combo("gate", &filter, gate_name, const_cast<std::vector<std::string>*>(&gates),
+                   static_cast<int>(gates.size()))) {
+    state->gate_filter = filter - 1;
+  }
   SameLineIfFits("selected lines only");
   ImGui::Checkbox("selected lines only", &state->selected_only);
   RememberItem(state, "selected only");

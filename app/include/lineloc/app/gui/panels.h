@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace lineloc::app::gui {
 
@@ -71,6 +72,9 @@ void StepScrubber(const DebugSession& session, int delta, ViewToggles* toggles);
 // The candidate pairs of the frame: gate filter, "selected lines only", sortable columns, the
 // filtered count. Returns how many rows the table shows at once (layout tests).
 int DrawMatchInspector(const DebugSession& session, PanelState* state);
+// The inspector's gate filter entries: "all", then every gate the core names (core::GateName),
+// in CandidateRecord::Gate order (gate_filter = entry - 1).
+std::vector<std::string> GateFilterNames();
 // Readout of the selected 2D line and map line: ids, endpoints, length, visibility, match.
 void DrawSelectionPanel(const DebugSession& session, const PanelState& state);
 void DrawLegend();
