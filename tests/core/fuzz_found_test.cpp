@@ -94,5 +94,35 @@ TEST(FuzzFound, PcdWithHeightZero) {
   EXPECT_TRUE(cloud.empty());
 }
 
+// fuzz_pcd (session 4 long run): a COUNT past the range of long long stopped the header's word
+// reader, which left COUNT empty (= 1 per field) and passed; PCL then read the word itself as a
+// huge count: `lineloc info` took 16.8 GB and 197 s before bad_alloc. Now a header error at once.
+TEST(FuzzFound, PcdCountPastTheRangeOfANumber) {
+  const std::string header_start = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
+  const std::string rest = "WIDTH 4\nHEIGHT 1\nPOINTS 4\nDATA ascii\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  const auto dir = TempDir("fuzz_found_pcd_count");
+  for (const std::string& count :
+       {"COUNT 18888888888888888888888888 1 1", "COUNT 1 1 x", "COUNT 1 1 1.5"}) {
+    const auto path = WriteFile(dir, "count.pcd", header_start + count + "\n" + rest);
+    PointCloud cloud;
+    const Status status = ReadPointCloud(path, &cloud);
+    ASSERT_FALSE(status.ok()) << count;
+    EXPECT_NE(status.message().find("count.pcd:5"), std::string::npos) << status.message();
+    EXPECT_NE(status.message().find("COUNT"), std::string::npos) << status.message();
+  }
+  const auto path = WriteFile(dir, "size.pcd",
+                              "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 99999999999999999999999\n"
+                              "TYPE F F F\nCOUNT 1 1 1\n" +
+                                  rest);
+  PointCloud cloud;
+  const Status status = ReadPointCloud(path, &cloud);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("size.pcd:3"), std::string::npos) << status.message();
+  // The valid file with COUNT 1 1 1 still reads.
+  const auto good = WriteFile(dir, "good.pcd", header_start + "COUNT 1 1 1\n" + rest);
+  ASSERT_TRUE(ReadPointCloud(good, &cloud).ok());
+  EXPECT_EQ(cloud.size(), 4u);
+}
+
 }  // namespace
 }  // namespace lineloc::core

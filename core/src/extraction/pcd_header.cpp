@@ -5,6 +5,7 @@
 #include "../text_parse.h"
 
 #include <algorithm>
+#include <charconv>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -23,12 +24,27 @@ struct PcdHeader {
   std::string data;
 };
 
-template <typename T>
-std::vector<T> Words(std::istringstream& in) {
-  std::vector<T> values;
-  T value;
-  while (in >> value) values.push_back(value);
-  return values;
+// The rest of the line as words.
+void Words(std::istringstream& in, std::vector<std::string>* words) {
+  words->clear();
+  std::string word;
+  while (in >> word) words->push_back(word);
+}
+
+// The rest of the line as whole numbers; false when a word is not one as a whole (e.g. a COUNT
+// past the range of long long: a stream would stop there and leave the list short or empty,
+// and PCL's own parser would read the word as a huge count and allocate for it).
+bool Words(std::istringstream& in, std::vector<long long>* values) {
+  values->clear();
+  std::string word;
+  while (in >> word) {
+    long long value = 0;
+    const char* end = word.data() + word.size();
+    const auto [ptr, ec] = std::from_chars(word.data(), end, value);
+    if (ec != std::errc() || ptr != end) return false;
+    values->push_back(value);
+  }
+  return true;
 }
 
 Status ParseLine(const std::filesystem::path& path, int line_number, const std::string& line,
@@ -39,13 +55,13 @@ Status ParseLine(const std::filesystem::path& path, int line_number, const std::
   auto error = [&](const std::string& what) { return Status::ParseError(path, line_number, what); };
   if (keyword == "VERSION" || keyword == "VIEWPOINT") return Status::Ok();
   if (keyword == "FIELDS")
-    header->fields = Words<std::string>(words);
+    Words(words, &header->fields);
   else if (keyword == "TYPE")
-    header->types = Words<std::string>(words);
-  else if (keyword == "SIZE")
-    header->sizes = Words<long long>(words);
-  else if (keyword == "COUNT")
-    header->counts = Words<long long>(words);
+    Words(words, &header->types);
+  else if (keyword == "SIZE" && !Words(words, &header->sizes))
+    return error("SIZE: expected whole numbers, one per field");
+  else if (keyword == "COUNT" && !Words(words, &header->counts))
+    return error("COUNT: expected whole numbers 1..4096, one per field");
   else if (keyword == "WIDTH" && !(words >> header->width))
     return error("expected WIDTH N");
   else if (keyword == "HEIGHT" && !(words >> header->height))
@@ -54,7 +70,8 @@ Status ParseLine(const std::filesystem::path& path, int line_number, const std::
     return error("expected POINTS N");
   else if (keyword == "DATA")
     words >> header->data;
-  else if (keyword != "WIDTH" && keyword != "HEIGHT" && keyword != "POINTS") {
+  else if (keyword != "WIDTH" && keyword != "HEIGHT" && keyword != "POINTS" && keyword != "SIZE" &&
+           keyword != "COUNT") {
     return error(
         "not a PCD header line (expected VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, "
         "HEIGHT, VIEWPOINT, POINTS or DATA): '" +
