@@ -61,6 +61,9 @@ core::Status MakeVariants(const std::string& names, const core::TrackerOptions& 
     } else if (name == "paper") {
       variant.options.vio.in_window = false;
       variant.options.recovery.enabled = false;
+      variant.options.matcher.collinear_px = 0.0;  // the paper's matcher and refinement
+      variant.options.refinement_iterations = 2;
+      variant.options.refinement_shrink = 0.8;
     } else {
       return core::Status::InvalidArgument("--compare: unknown variant '" + name +
                                            "'; expected window0 and/or paper");

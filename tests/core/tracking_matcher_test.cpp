@@ -6,6 +6,8 @@
 #include "hand_made_view.h"
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace lineloc::core {
 namespace {
 
@@ -76,6 +78,40 @@ TEST_F(MatcherGates, AngleGateJustInsideAndOutsideBothWays) {
   }
   // With the default d0 the 9.5 degree line is the distance gate's (33 px > 25).
   EXPECT_EQ(GateOf(through_middle(9.5, false)), G::kDistance);
+}
+
+// The map-side rule: 2D lines matched to one map line must be collinear with the closest one.
+TEST_F(MatcherGates, NearParallelCopiesOfOneMapLineAreAmbiguous) {
+  using G = CandidateRecord;
+  MatcherOptions options;
+  options.collinear_px = 2.0;
+  options.ambiguity_margin_px = 8.0;
+  const auto gates = [&](const std::vector<Segment2d>& lines, const MatcherOptions& o) {
+    std::vector<LineMatch> matches;
+    std::vector<CandidateRecord> candidates;
+    MatchLines(lines, visible_, MakeSyntheticCamera(), Rigid3d(), o, &matches, &candidates);
+    std::vector<G::Gate> out;
+    for (const CandidateRecord& c : candidates) out.push_back(c.gate);
+    EXPECT_EQ(matches.size(), std::count(out.begin(), out.end(), G::kAccepted));
+    return out;
+  };
+  // The edge (d = 2 px), a collinear fragment (0.5 px off its line) and a copy 9 px off (d = 20):
+  // the copy is rejected; it is 18 px worse than the edge (> margin), so the edge stays.
+  const std::vector<Segment2d> lines = {
+      {{120, 201}, {280, 201}}, {{150, 201.5}, {200, 201.5}}, {{120, 210}, {280, 210}}};
+  EXPECT_EQ(gates(lines, options),
+            (std::vector<G::Gate>{G::kAccepted, G::kAccepted, G::kAmbiguous}));
+  // A copy 5 px off (d = 8, within the margin of the edge's 2): nobody can tell, all rejected.
+  EXPECT_EQ(gates({{{120, 201}, {280, 201}}, {{120, 196}, {280, 196}}}, options),
+            (std::vector<G::Gate>{G::kAmbiguous, G::kAmbiguous}));
+  // A piece 3 px off (d = 6): rejected, but as a noisy fragment (< 2 collinear_px) it does not
+  // make the group ambiguous.
+  EXPECT_EQ(gates({{{120, 201}, {280, 201}}, {{150, 204}, {200, 204}}}, options),
+            (std::vector<G::Gate>{G::kAccepted, G::kAmbiguous}));
+  // Off (the paper's matcher): every line keeps its match.
+  options.collinear_px = 0.0;
+  EXPECT_EQ(gates(lines, options),
+            (std::vector<G::Gate>{G::kAccepted, G::kAccepted, G::kAccepted}));
 }
 
 TEST(Matcher, BestCandidateAndBudget) {

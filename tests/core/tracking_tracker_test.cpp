@@ -48,7 +48,7 @@ TEST(Tracker, FollowsTheGroundTruthWithNoisyLines) {
     EXPECT_EQ(trace.prediction_source, PredictionSource::kVio);
     EXPECT_EQ(trace.visible_lines.size(), sequence.map.size());
     EXPECT_GT(trace.visibility.kept + trace.visibility.clipped, 20);
-    ASSERT_EQ(trace.rounds.size(), 2u);
+    ASSERT_EQ(trace.rounds.size(), size_t(tracker.options().refinement_iterations));
     EXPECT_LT(trace.rounds[1].max_distance_px, trace.rounds[0].max_distance_px);
     EXPECT_LE(trace.pairs_before_refinement, 40);
     EXPECT_GE(trace.pairs_after_refinement, 8);
@@ -219,6 +219,7 @@ TEST_P(TrackerModes, ReferenceModeReachesTheSamePoseFromTheSameState) {
   // mode's joint window with VIO factors is a different problem by design.
   TrackerOptions fast_options;
   fast_options.vio.in_window = false;
+  fast_options.matcher.collinear_px = 0.0;  // reference mode uses the paper's matcher
   Tracker tracker = sequence.MakeTracker(fast_options);
   TrackerOptions reference = tracker.options();
   reference.solver = SolverMode::kReference;
@@ -281,9 +282,9 @@ TEST(Tracker, RerunFromTheSavedStateIsDeterministic) {
   ExpectSameResult(first, rerun(options));
   TrackerOptions tight = options;
   tight.matcher.max_distance_px = 8.0;
-  tight.refinement_iterations = 3;
+  tight.refinement_iterations = options.refinement_iterations == 2 ? 3 : 2;
   const FrameResult changed = rerun(tight);
-  EXPECT_EQ(changed.trace.rounds.size(), 3u);
+  EXPECT_EQ(changed.trace.rounds.size(), size_t(tight.refinement_iterations));
   EXPECT_NE(changed.map_from_body.translation, first.map_from_body.translation);
   ExpectSameResult(first, rerun(options));
   // The state after the re-run is the state after the first run: the next frame agrees too.

@@ -100,6 +100,49 @@ void ApplyBudget(const MatcherOptions& options, std::vector<LineMatch>* matches,
   matches->resize(options.max_pairs);
 }
 
+// The map-side rule (MatcherOptions::collinear_px): the 2D lines matched to one map line are
+// grouped; the closest (smallest d = d_s + d_e) is the group's edge; a member whose endpoints are
+// on average more than collinear_px from the edge's infinite line cannot be the same image line
+// and is rejected; if a clearly separate one (more than 2 collinear_px off: a noisy fragment is
+// not) is within ambiguity_margin_px of the edge's d, the group is ambiguous and rejected whole.
+// Rejected accepted candidates are marked kAmbiguous.
+void RejectAmbiguous(const MatcherOptions& options, size_t lines2d, std::vector<LineMatch>* matches,
+                     std::vector<CandidateRecord>* candidates) {
+  if (!(options.collinear_px > 0) || matches->size() < 2) return;
+  std::vector<int> order(matches->size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  const auto by_map_then_d = [&](int a, int b) {
+    const LineMatch &x = (*matches)[a], &y = (*matches)[b];
+    if (x.map_id != y.map_id) return x.map_id < y.map_id;
+    return x.distance_px != y.distance_px ? x.distance_px < y.distance_px : a < b;
+  };
+  std::sort(order.begin(), order.end(), by_map_then_d);
+  std::vector<char> rejected(lines2d, 0);
+  for (size_t g0 = 0, g1 = 0; g0 < order.size(); g0 = g1) {
+    const LineMatch& edge = (*matches)[order[g0]];
+    for (g1 = g0 + 1; g1 < order.size() && (*matches)[order[g1]].map_id == edge.map_id;) ++g1;
+    const Eigen::Vector3d l = edge.observed.Coefficients();
+    bool ambiguous = false;
+    for (size_t k = g0 + 1; k < g1; ++k) {
+      const LineMatch& m = (*matches)[order[k]];
+      const double offset = 0.5 * (std::abs(l.dot(m.observed.p1.homogeneous())) +
+                                   std::abs(l.dot(m.observed.p2.homogeneous())));
+      if (offset <= options.collinear_px) continue;
+      rejected[m.line2d_index] = 1;
+      ambiguous |= offset > 2.0 * options.collinear_px &&
+                   m.distance_px - edge.distance_px < options.ambiguity_margin_px;
+    }
+    for (size_t k = g0; k < g1 && ambiguous; ++k) rejected[(*matches)[order[k]].line2d_index] = 1;
+  }
+  std::erase_if(*matches, [&](const LineMatch& m) { return rejected[m.line2d_index] != 0; });
+  if (!candidates) return;
+  for (CandidateRecord& r : *candidates) {
+    if (r.gate == CandidateRecord::kAccepted && rejected[r.line2d_index]) {
+      r.gate = CandidateRecord::kAmbiguous;
+    }
+  }
+}
+
 // Shared by both matchers. `for_each_candidate(i, o, visit)` calls visit(j, q1, q2) for the
 // visible lines j worth testing against 2D line i (all of them, or an angle bucket); the best is
 // the smallest distance, ties to the smallest j, as a scan in map order gives.
@@ -143,6 +186,7 @@ void MatchWith(const std::vector<Segment2d>& lines2d, const std::vector<VisibleL
                         visible[best].clipped_in_map, best_record.angle_deg,
                         best_record.distance_px, best_record.overlap_px});
   }
+  RejectAmbiguous(options, lines2d.size(), matches, candidates);
   ApplyBudget(options, matches, candidates);
 }
 
@@ -202,6 +246,8 @@ bool MatcherOptions::IsValid(std::string* error) const {
   }
   if (max_pairs < 1 || max_pairs > 100000) return fail("max_pairs must be in [1, 100000]");
   if (!(min_line_length_px >= 0)) return fail("min_line_length_px must be >= 0");
+  if (!(collinear_px >= 0)) return fail("collinear_px must be >= 0 (0: off)");
+  if (!(ambiguity_margin_px >= 0)) return fail("ambiguity_margin_px must be >= 0");
   return true;
 }
 
@@ -215,6 +261,11 @@ void MatcherOptions::VisitFields(FieldVisitor* v) {
            "overlap must be at least this times the shorter of the two segments");
   v->Field("max_pairs", &max_pairs, "M0: pairs kept per frame, largest overlap first");
   v->Field("min_line_length_px", &min_line_length_px, "2D lines shorter than this are ignored, px");
+  v->Field("collinear_px", &collinear_px,
+           "2D lines matched to one map line: keep the closest and those within this of its line "
+           "(fragments); reject the others as ambiguous (near-parallel copies), px; 0: off");
+  v->Field("ambiguity_margin_px", &ambiguity_margin_px,
+           "a rejected copy within this of the kept line's d: reject the whole group, px");
 }
 
 MatcherOptions MatcherOptions::Shrunk(double factor) const {
@@ -240,6 +291,8 @@ const char* GateName(CandidateRecord::Gate gate) {
       return "not-best";
     case CandidateRecord::kOverBudget:
       return "over-budget";
+    case CandidateRecord::kAmbiguous:
+      return "ambiguous";
   }
   return "unknown";
 }

@@ -117,9 +117,11 @@ void Tracker::Match(const FrameInput& frame, const std::vector<VisibleLine>& vis
                     std::vector<LineMatch>* matches,
                     std::vector<CandidateRecord>* candidates) const {
   std::vector<CandidateRecord>* records = options_.record_candidates ? candidates : nullptr;
-  if (options_.solver == SolverMode::kReference) {
-    MatchLinesBruteForce(frame.lines, visible, camera_, CamFromMap(map_from_body), gates, matches,
-                         records);
+  if (options_.solver == SolverMode::kReference) {  // the original matcher: no ambiguity rule
+    MatcherOptions original = gates;
+    original.collinear_px = 0.0;
+    MatchLinesBruteForce(frame.lines, visible, camera_, CamFromMap(map_from_body), original,
+                         matches, records);
   } else {
     MatchLines(frame.lines, visible, camera_, CamFromMap(map_from_body), gates, matches, records);
   }

@@ -116,7 +116,7 @@ struct LineRefinementOptions {
   double gate_shrink = 0.8;
   int min_pairs = 8;  // fewer pairs: the round's pose is kept and refinement stops
   VisibilityOptions visibility;
-  MatcherOptions matcher;
+  MatcherOptions matcher{.collinear_px = 0.0};  // registration keeps the paper's matcher
   PoseOptimizerOptions optimizer;
 
   void VisitFields(FieldVisitor* v);  // this struct's own fields

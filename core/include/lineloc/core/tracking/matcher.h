@@ -20,6 +20,15 @@ struct MatcherOptions {
   double min_overlap_ratio = 0.5;   // overlap >= ratio x the shorter of the two, px
   int max_pairs = 40;               // M0: pairs kept per frame, largest overlap first
   double min_line_length_px = 0.0;  // 2D lines shorter than this are not matched
+  // One map line projects to one image line: of the 2D lines matched to one map line, the
+  // closest (smallest d) is kept with those collinear with it (both endpoints within collinear_px
+  // of its line on average: fragments of one edge); the others (near-parallel copies: double
+  // edges, texture, clutter) are rejected as ambiguous. 0: off (the paper's matcher; reference mode
+  // and registration). When a rejected one that is clearly another line (more than 2 collinear_px
+  // off) is within ambiguity_margin_px of the kept one's d, nobody can tell which is the edge: the
+  // whole group is rejected (docs/tracking.md).
+  double collinear_px = 2.0;
+  double ambiguity_margin_px = 10.0;
 
   bool IsValid(std::string* error) const;
   void VisitFields(FieldVisitor* v);
@@ -41,7 +50,16 @@ struct LineMatch {
 // Every (2D line, visible 3D line) pair the matcher looked at, for the trace. Gates are tested
 // in the order angle, distance, length, overlap; the first that fails is recorded.
 struct CandidateRecord {
-  enum Gate { kAccepted, kAngle, kDistance, kLength, kOverlap, kNotBest, kOverBudget };
+  enum Gate {
+    kAccepted,
+    kAngle,
+    kDistance,
+    kLength,
+    kOverlap,
+    kNotBest,
+    kOverBudget,
+    kAmbiguous  // another 2D line, not collinear with this one, matched the same map line better
+  };
   int line2d_index = -1;
   int map_id = -1;
   float angle_deg = 0;
@@ -52,8 +70,9 @@ struct CandidateRecord {
 const char* GateName(CandidateRecord::Gate gate);
 
 // For each 2D line the visible 3D line of smallest d among those passing every gate; then the
-// max_pairs pairs of largest overlap (stable order: ties keep 2D line order). The 3D lines are
-// projected with cam_from_map. `candidates` (optional) receives every pair looked at.
+// map-side ambiguity rule (MatcherOptions::collinear_px); then the max_pairs pairs of largest
+// overlap (stable order: ties keep 2D line order). The 3D lines are projected with cam_from_map.
+// `candidates` (optional) receives every pair looked at.
 void MatchLines(const std::vector<Segment2d>& lines2d, const std::vector<VisibleLine>& visible,
                 const Camera& camera, const Rigid3d& cam_from_map, const MatcherOptions& options,
                 std::vector<LineMatch>* matches,

@@ -15,14 +15,16 @@ class FieldVisitor;
 // The VIO's relative-motion noise (config section `vio`): the error of the relative motion over
 // dt seconds is taken as zero-mean with independent axes,
 //   sigma_rot^2(dt) = rotation^2 dt,  sigma_trans^2(dt) = translation^2 dt + (velocity dt)^2,
-// a random walk plus a velocity error that is constant over a short window. The defaults match
-// `lineloc simulate`'s default prior (translation walk 0.02 m/sqrt(s), yaw bias ~2e-4 rad/s).
+// a random walk plus a velocity error that is constant over a short window. The defaults are those
+// of the worse VIO of the stress/hard profiles (translation walk 0.1 m/sqrt(s), velocity error
+// 0.05 m/s): over-trusting the VIO biases the window (5x tighter diverged on hard), a looser model
+// costs nothing on the default profile (docs/tracking.md).
 struct VioNoiseOptions {
   bool in_window = true;  // fast mode: estimate the window poses jointly with these factors;
                           // false: the VIO relative motion is exact (the paper; reference mode)
   double rotation_rad_sqrt_s = 1e-3;
-  double translation_m_sqrt_s = 0.02;
-  double velocity_m_s = 0.01;
+  double translation_m_sqrt_s = 0.1;
+  double velocity_m_s = 0.05;
   double min_dt_s = 1e-3;  // a shorter step counts as this long (no infinite weight)
 
   bool IsValid(std::string* error) const;
