@@ -286,7 +286,7 @@ void LabelSixPointsFrom(const core::Rigid3d& offset, const std::string& name) {
   ASSERT_EQ(outcome.pairs.pairs.size(), 6u) << "planned steps: " << outcome.planned;
   ASSERT_TRUE(outcome.solved.ok()) << outcome.solved.message();
   // The pose "use" handed to the tracker is the PnP of the saved pairs, within 3 cm / 0.5 deg
-  // (measured 1.0 cm / 0.31 deg); the tracked pose at the frame after "use" too (2.5 cm /
+  // (measured 1.0 cm / 0.31 deg); the tracked pose at the frame after "use" too (2.3 cm /
   // 0.39 deg: the tracker ends where the image's lines put it).
   ASSERT_TRUE(outcome.handed_cam_from_map) << "'use' handed no pose over";
   ExpectNear(outcome.pnp_cam_from_map, truth, "PnP on the saved pairs");

@@ -1,5 +1,6 @@
-// `lineloc track --register-first`: a start 3 degrees / 10 cm off, which plain tracking does not
-// recover from, is registered on the first frame (wide basin) and then tracks.
+// `lineloc track --register-first`: a start 5 degrees / 20 cm off, which plain tracking does not
+// recover from in time (measured: 0.58 m RMSE over the 40 frames; from 3 degrees / 10 cm it now
+// recovers by itself, 0.062 m), is registered on the first frame (wide basin) and then tracks.
 #include "lineloc/core/io.h"
 
 #include "run_lineloc.h"
@@ -25,11 +26,12 @@ TEST(TrackRegisterFirst, RecoversARoughStart) {
   core::Trajectory truth;
   ASSERT_TRUE(core::ReadTumTrajectory(sequence + "/groundtruth.tum", &truth).ok());
   core::Trajectory start;
-  // Turned 3 degrees about the vertical in place, and moved 10 cm.
+  // Turned 5 degrees about the vertical in place, and moved 20 cm (the 5 deg / 20 cm
+  // basin).
   const core::Rigid3d& true_start = truth.poses[0].pose;
   const core::Rigid3d rough(
-      core::QuaternionFromAxisAngle({0, 0, 3.0 * core::kDegToRad}) * true_start.rotation,
-      true_start.translation + Eigen::Vector3d(0.07, -0.07, 0.02));
+      core::QuaternionFromAxisAngle({0, 0, 5.0 * core::kDegToRad}) * true_start.rotation,
+      true_start.translation + Eigen::Vector3d(0.14, -0.14, 0.04));
   start.poses.push_back({truth.poses[0].time_s, rough});
   ASSERT_TRUE(core::WriteTumTrajectory(dir / "start.tum", start).ok());
   const std::string args =

@@ -59,8 +59,8 @@ struct RecoveryOptions {
 // has one section each (visibility, matcher, optimizer, tracker).
 struct TrackerOptions {
   int window_size = 10;            // N: previous keyframes whose pairs join the current frame's
-  int refinement_iterations = 3;   // solve rounds; each is followed by re-matching
-  double refinement_shrink = 0.6;  // theta0 and d0 are multiplied by this after every round
+  int refinement_iterations = 2;   // solve rounds; each is followed by re-matching
+  double refinement_shrink = 0.8;  // theta0 and d0 are multiplied by this after every round
   int min_pairs = 8;               // fewer pairs in the current frame: take the prediction
   double max_jump_m = 0.8;         // guard: the solution may differ from the predicted motion by
   double max_jump_deg = 10.0;      //   at most this much, else the prediction is taken
