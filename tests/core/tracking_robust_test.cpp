@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace lineloc::core {
@@ -140,9 +141,38 @@ TEST(RobustTracker, EndpointBehindTheCameraIsDroppedAndTheSolveIsCorrect) {
   EXPECT_LT(TranslationDistance(poses[0], truth), 1e-3);
 }
 
+// A frame with fewer than min_pairs pairs of its own: the joint window solves it (the window's
+// pairs and the VIO factor constrain it) and keeps its pairs for later windows; the paper's
+// window (VIO exact, the current frame alone counts) takes the prediction; a frame without any
+// pair is a fallback either way.
+TEST(RobustTracker, JointWindowSolvesAFrameWithFewPairs) {
+  const Sequence sequence(14, 0.004);
+  const auto track_sparse = [&](const TrackerOptions& options, size_t lines) {
+    Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+    for (int k = 1; k < 12; ++k) tracker.Track(sequence.frames[k]);
+    FrameInput sparse = sequence.frames[12];
+    sparse.lines.resize(std::min(lines, sparse.lines.size()));
+    return tracker.Track(sparse);
+  };
+  TrackerOptions joint;
+  const FrameResult solved = track_sparse(joint, 5);
+  ASSERT_GE(solved.trace.pairs_before_refinement, 1);
+  ASSERT_LT(solved.trace.pairs_before_refinement, joint.min_pairs);
+  EXPECT_FALSE(solved.is_fallback()) << solved.fallback_detail;
+  EXPECT_GT(solved.trace.window_frames, 0);
+  EXPECT_FALSE(solved.trace.final_matches.empty());
+  EXPECT_LT(TranslationDistance(solved.map_from_body, sequence.groundtruth.poses[12].pose), 0.01);
+  EXPECT_NE(solved.trace.confidence, Confidence::kTracked);  // thin evidence: weak at best
+  EXPECT_EQ(track_sparse(joint, 0).fallback, Fallback::kTooFewPairs);
+  TrackerOptions paper;
+  paper.vio.in_window = false;
+  EXPECT_EQ(track_sparse(paper, 5).fallback, Fallback::kTooFewPairs);
+}
+
 // Forced loss: the tracker's state is moved 3 degrees / 10 cm off mid-sequence, beyond what its
-// tight gates (d0 6 px) capture; the frames after it are not tracked, the recovery registers a
-// frame (wide basin), verifies it and tracking resumes on the true pose.
+// tight gates (d0 6 px) capture, and its window's pairs are dropped (with them the joint window
+// pulls its poses back by itself); the frames after it are not tracked, once lost the recovery
+// registers a frame (wide basin), verifies it and tracking resumes on the true pose.
 TEST(RobustTracker, RecoversAfterAForcedLoss) {
   const Sequence sequence(40);
   TrackerOptions options;
@@ -157,6 +187,7 @@ TEST(RobustTracker, RecoversAfterAForcedLoss) {
     f.map_from_body =
         Rigid3d(QuaternionFromAxisAngle({0, 0, 3 * kDegToRad}) * f.map_from_body.rotation,
                 f.map_from_body.translation + Eigen::Vector3d(0.08, -0.05, 0.03));
+    f.matches.clear();
   }
   tracker.RestoreState(state);
   int recovered_at = -1, not_tracked = 0;

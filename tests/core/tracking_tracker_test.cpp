@@ -178,10 +178,14 @@ TEST(Tracker, ConstantVelocityWithoutPrior) {
   }
 }
 
+// The paper's window (VIO exact): fewer than min_pairs current-frame pairs take the prediction.
+// (The joint window counts the window's pairs too: tracking_robust_test.cpp.)
 TEST(Tracker, TooFewPairsTakesThePrediction) {
   Sequence sequence(5, 0.0, 0.0, true);
   sequence.frames[3].lines.resize(5);
-  Tracker tracker = sequence.MakeTracker();
+  TrackerOptions options;
+  options.vio.in_window = false;
+  Tracker tracker = sequence.MakeTracker(options);
   for (int k = 1; k < 3; ++k) tracker.Track(sequence.frames[k]);
   const FrameResult result = tracker.Track(sequence.frames[3]);
   EXPECT_EQ(result.fallback, Fallback::kTooFewPairs) << result.fallback_detail;

@@ -64,7 +64,9 @@ void TrackerOptions::VisitFields(FieldVisitor* v) {
            "solve rounds per keyframe; each is followed by re-matching with shrunk gates");
   v->Field("refinement_shrink", &refinement_shrink,
            "theta0 and d0 are multiplied by this after every round");
-  v->Field("min_pairs", &min_pairs, "fewer current-frame pairs: take the motion prediction");
+  v->Field("min_pairs", &min_pairs,
+           "fewer pairs (joint window: the frame's and the window frames'; the frame needs one): "
+           "take the motion prediction");
   v->Field("max_jump_m", &max_jump_m,
            "guard: largest difference between solved and predicted motion, metres");
   v->Field("max_jump_deg", &max_jump_deg,
@@ -145,6 +147,16 @@ bool Tracker::JointWindow() const {
 }
 
 namespace {
+
+// The previous frames' pairs of a joint window (frames 1..; frame 0 is the current one): they
+// count towards min_pairs, the current pose being tied to them by VIO factors.
+int PreviousFramePairs(const WindowProblem& joint) {
+  int pairs = 0;
+  for (size_t f = 1; f < joint.frames.size(); ++f) {
+    pairs += static_cast<int>(joint.frames[f].observations.size());
+  }
+  return pairs;
+}
 
 void AppendPairs(const std::vector<LineMatch>& matches, int frame, PoseProblem* problem) {
   for (const LineMatch& match : matches) {
@@ -236,6 +248,12 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
   // them once more there starved the window under a poor VIO prior (stress run: 0.16 -> 1.7 m).
   double shrink = 1.0;
   int solved_rounds = 0;
+  // Joint window: the current pose is tied to the window's by a VIO factor, so a frame with few
+  // pairs of its own is still constrained (the window's pairs, the VIO covariance); it is solved
+  // when the window problem as a whole has min_pairs and the frame at least one. Taking the
+  // prediction instead dropped the frame's pairs from later windows: on sparse frames (hard
+  // V2_03) the window emptied within a few frames and the track drifted off (docs/tracking.md).
+  const int window_pairs = JointWindow() ? PreviousFramePairs(window.joint) : 0;
   for (int index = 0; index < options_.refinement_iterations; ++index) {
     RefinementRound& round = trace.rounds.emplace_back();
     const MatcherOptions gates = options_.matcher.Shrunk(shrink);
@@ -245,9 +263,10 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
     Match(frame, trace.visible_lines, estimate, gates, &round.matches, &round.candidates);
     const int pairs = static_cast<int>(round.matches.size());
     if (index == 0) trace.pairs_before_refinement = pairs;
-    if (pairs < options_.min_pairs) {
-      trace.note = "round " + std::to_string(index) + " has " + std::to_string(pairs) + " < " +
-                   std::to_string(options_.min_pairs) + " pairs";
+    if (pairs < 1 || pairs + window_pairs < options_.min_pairs) {
+      trace.note = "round " + std::to_string(index) + " has " + std::to_string(pairs) + " pairs (" +
+                   std::to_string(window_pairs) + " in the window), need " +
+                   std::to_string(options_.min_pairs);
       break;
     }
     if (!SolveRound(window, &round, &estimate)) {  // the gates stay: no solution to shrink around
@@ -261,8 +280,10 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
   }
   result->map_from_body = estimate;
   if (solved_rounds == 0) {
-    result->fallback = trace.pairs_before_refinement < options_.min_pairs ? Fallback::kTooFewPairs
-                                                                          : Fallback::kSolverFailed;
+    const int first = trace.pairs_before_refinement;
+    result->fallback = first < 1 || first + window_pairs < options_.min_pairs
+                           ? Fallback::kTooFewPairs
+                           : Fallback::kSolverFailed;
     result->fallback_detail = trace.note;
     return;
   }
@@ -306,7 +327,10 @@ FrameResult Tracker::Track(const FrameInput& frame) {
   }
   Evaluate(frame, &result);
   const RecoveryOptions& recovery = options_.recovery;
+  // Only a lost frame is worth a registration (~0.3 s): a weak one has thin evidence, and the
+  // registration has no more (the same lines) to verify a better pose with.
   if (recovery.enabled && trace.mode == SolverMode::kFast &&
+      trace.confidence == Confidence::kLost &&
       trace.evidence.weak_run >= recovery.after_weak_frames &&
       state_.frames_since_recovery >= recovery.min_interval_frames) {
     Recover(frame, &result);
