@@ -16,7 +16,7 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
   v->Field("enabled", &enabled,
            "fast mode: register the frame (wide basin) after weak/lost frames, verify, resume");
   v->Field("after_weak_frames", &after_weak_frames,
-           "attempt once this many frames in a row are not tracked and the frame is lost");
+           "attempt once this many frames in a row are not tracked");
   v->Field("min_interval_frames", &min_interval_frames,
            "at most one attempt per this many frames (registration costs ~0.3 s)");
 }

@@ -327,10 +327,7 @@ FrameResult Tracker::Track(const FrameInput& frame) {
   }
   Evaluate(frame, &result);
   const RecoveryOptions& recovery = options_.recovery;
-  // Only a lost frame is worth a registration (~0.3 s): a weak one has thin evidence, and the
-  // registration has no more (the same lines) to verify a better pose with.
   if (recovery.enabled && trace.mode == SolverMode::kFast &&
-      trace.confidence == Confidence::kLost &&
       trace.evidence.weak_run >= recovery.after_weak_frames &&
       state_.frames_since_recovery >= recovery.min_interval_frames) {
     Recover(frame, &result);

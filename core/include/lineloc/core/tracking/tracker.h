@@ -40,8 +40,7 @@ struct ConfidenceOptions {
 };
 
 // Automatic recovery (config section `recovery`), fast mode only: the reference mode keeps the
-// original behaviour. Once `after_weak_frames` frames in a row are not tracked and the frame is
-// lost (a weak frame's thin evidence could not verify a registration either), the frame is
+// original behaviour. Once `after_weak_frames` frames in a row are not tracked, the frame is
 // registered (RegisterFrame, the wide basin) from the tracker's pose; the registered pose is
 // accepted only when its own evidence says tracked and beats the tracker's (verification), and
 // tracking resumes from it with a fresh window. At most one attempt per `min_interval_frames`.
@@ -62,10 +61,9 @@ struct TrackerOptions {
   int window_size = 10;            // N: previous keyframes whose pairs join the current frame's
   int refinement_iterations = 2;   // solve rounds; each is followed by re-matching
   double refinement_shrink = 0.8;  // theta0 and d0 are multiplied by this after every round
-  int min_pairs = 8;  // fewer pairs in the first round (joint window: the frame's and the window
-                      // frames'; the frame needs one): take the prediction
-  double max_jump_m = 0.8;     // guard: the solution may differ from the predicted motion by
-  double max_jump_deg = 10.0;  //   at most this much, else the prediction is taken
+  int min_pairs = 8;               // fewer pairs in the current frame: take the prediction
+  double max_jump_m = 0.8;         // guard: the solution may differ from the predicted motion by
+  double max_jump_deg = 10.0;      //   at most this much, else the prediction is taken
   SolverMode solver = SolverMode::kFast;  // kReference: the original configuration
   bool record_candidates = true;          // the trace keeps every candidate pair (for the GUI)
 
@@ -109,7 +107,7 @@ const char* PredictionSourceName(PredictionSource source);
 // Why a frame's result is the prediction rather than a solve (kNone: it was solved).
 enum class Fallback {
   kNone,
-  kTooFewPairs,   // the first round left fewer than min_pairs (joint window: with the window's)
+  kTooFewPairs,   // the first round's matching left fewer than min_pairs
   kSolverFailed,  // every round ended without a usable solution (or a later round starved)
   kJumpGuard,     // the solved motion differs from the predicted one by more than the guard
 };
