@@ -3,8 +3,8 @@
 // map view (3D) and the image view (2D, snapping on), solved, previewed and used; the pose comes
 // back within 3 cm / 0.5 degree of the ground truth. Undo, redo (Ctrl+Z / Ctrl+Y; a plain Z does
 // nothing), delete and Esc are exercised.
-// Three line pairs (pick mode L, a click on the detected segment) from 70 degrees off are solved
-// and used too, but do not reach 3 cm / 0.5 degree (see that test).
+// Three line pairs (pick mode L, a click on the detected segment) from 70 degrees off too: their
+// PnP alone is loose; the polish against the frame's detected lines brings it within the bounds.
 #include "lineloc/app/gui/debug_session.h"
 #include "lineloc/app/gui/gui_app.h"
 #include "lineloc/app/gui/labelling_ui.h"
@@ -151,6 +151,8 @@ struct Outcome {
   core::Status solved;       // SolvePnp on them
   core::PnpSummary summary;
   core::Rigid3d pnp_cam_from_map;
+  core::PnpPolish polish;                // the GUI's polish of its solve
+  std::optional<core::Rigid3d> gui_pnp;  // the GUI's pose before the polish
 
   void Print(const char* name, const core::Rigid3d& truth) const {
     std::printf("[%s] panel: %s\n", name, message.c_str());
@@ -158,6 +160,12 @@ struct Outcome {
                 summary.BriefReport().c_str(),
                 core::TranslationDistance(pnp_cam_from_map.Inverse(), truth.Inverse()),
                 core::RotationDistanceDeg(pnp_cam_from_map, truth), summary.alternatives.size());
+    if (gui_pnp) {
+      std::printf("\n  GUI PnP before the polish: %.3f m, %.3f deg",
+                  core::TranslationDistance(gui_pnp->Inverse(), truth.Inverse()),
+                  core::RotationDistanceDeg(*gui_pnp, truth));
+    }
+    std::printf("\n  %s", polish.BriefReport().c_str());
     if (handed_cam_from_map) {
       std::printf("\n  handed over by use: %.3f m, %.3f deg",
                   core::TranslationDistance(handed_cam_from_map->Inverse(), truth.Inverse()),
@@ -221,6 +229,8 @@ Outcome RunScript(RealFrame frame, const core::Rigid3d& start_map_from_body,
         outcome.used_cam_from_map = r->cam_from_map;
       }
       outcome.handed_cam_from_map = probe.labelling->used_cam_from_map();
+      outcome.polish = probe.labelling->polish();
+      outcome.gui_pnp = probe.labelling->pnp_cam_from_map();
       outcome.message = probe.labelling->message();
       return render::ScriptedInput();
     }
@@ -285,13 +295,17 @@ void LabelSixPointsFrom(const core::Rigid3d& offset, const std::string& name) {
   ASSERT_TRUE(outcome.ran);
   ASSERT_EQ(outcome.pairs.pairs.size(), 6u) << "planned steps: " << outcome.planned;
   ASSERT_TRUE(outcome.solved.ok()) << outcome.solved.message();
-  // The pose "use" handed to the tracker is the PnP of the saved pairs, within 3 cm / 0.5 deg
-  // (measured 1.0 cm / 0.31 deg); the tracked pose at the frame after "use" too (2.5 cm /
-  // 0.39 deg: the tracker ends where the image's lines put it).
+  // The PnP of the saved pairs is within 3 cm / 0.5 deg (measured 1.0 cm / 0.31 deg: the clicks
+  // follow the ground truth's projections); the pose "use" hands to the tracker is its polish
+  // against the frame's detected lines (2.0 cm / 0.35 deg: where the image's lines put it, as
+  // the tracker at the frame after "use", 2.5 cm / 0.38 deg, and RegisterFrame from the ground
+  // truth itself, 2.6 cm / 0.39 deg: the ground truth is ~3 px off this image).
   ASSERT_TRUE(outcome.handed_cam_from_map) << "'use' handed no pose over";
   ExpectNear(outcome.pnp_cam_from_map, truth, "PnP on the saved pairs");
   ExpectNear(*outcome.handed_cam_from_map, truth, "the pose 'use' handed over");
-  EXPECT_LT(core::RotationDistanceDeg(*outcome.handed_cam_from_map, outcome.pnp_cam_from_map),
+  // "use" hands over the polished pose.
+  EXPECT_TRUE(outcome.polish.accepted) << outcome.polish.BriefReport();
+  EXPECT_LT(core::RotationDistanceDeg(*outcome.handed_cam_from_map, outcome.polish.cam_from_map),
             1e-6);
   ASSERT_TRUE(outcome.used_cam_from_map) << "no tracked result";
   ExpectNear(*outcome.used_cam_from_map, truth, "the pose tracking restarted from");
@@ -373,7 +387,7 @@ std::vector<LineCandidate> PlanLines(const GuiProbe& probe, const core::Rigid3d&
 
 // Issue 13, done means: "the same from 3 line pairs": pick mode L, a map line clicked in the map
 // view, then a click on the detected segment along its image (snapping takes the whole segment);
-// three times; solve, use.
+// three times; solve (with the polish), use.
 TEST(GuiLabellingReal, ThreeLinePairsFromSeventyDegreesOff) {
   LINELOC_REQUIRE_DATA();
   RealFrame frame;
@@ -391,10 +405,9 @@ TEST(GuiLabellingReal, ThreeLinePairsFromSeventyDegreesOff) {
       steps.push_back(MapClick(c.click_in_map));
       steps.push_back(ImageClick(c.detected.Midpoint() + Eigen::Vector2d(0.8, -1.2)));
     }
-    // U first: refused when the pose does not verify; then Shift+U ("use anyway").
+    // Solve, then use: the polish makes the pose verify, so a plain U takes it.
     steps.push_back(Key('S'));
     steps.push_back(Key('U'));
-    steps.push_back(Key('U', false, true));
     return steps;
   };
   const Outcome outcome = RunScript(std::move(frame), start, dir / "pairs.json", plan);
@@ -403,20 +416,22 @@ TEST(GuiLabellingReal, ThreeLinePairsFromSeventyDegreesOff) {
   ASSERT_EQ(planned_lines, 3);
   ASSERT_EQ(outcome.pairs.line_pairs.size(), 3u) << "planned steps: " << outcome.planned;
   ASSERT_TRUE(outcome.solved.ok()) << outcome.solved.message();
-  // NOT the issue's 3 cm / 0.5 deg. Measured: PnP 10.7 cm / 1.6 deg, tracked after "use anyway"
-  // 9.0 cm / 1.25 deg. Three line pairs give six residuals for six unknowns: they fit exactly
-  // (RMS 0) whatever the detected segments' offset from the map lines (up to 5 px here, the
-  // ground truth's own agreement with the image), and only 7 of the 49 map lines in view have a
-  // detected segment along them. The pose does not verify (12 of 89 lines), so "use" refuses it
-  // and Shift+U ("use anyway") is needed. The bounds below guard what is measured.
-  EXPECT_NE(outcome.message.find("UNVERIFIED"), std::string::npos) << outcome.message;
-  ASSERT_TRUE(outcome.handed_cam_from_map) << "'use anyway' handed no pose over";
-  EXPECT_LT(core::TranslationDistance(outcome.handed_cam_from_map->Inverse(), truth.Inverse()),
-            0.15);
-  EXPECT_LT(core::RotationDistanceDeg(*outcome.handed_cam_from_map, truth), 2.5);
+  // Three line pairs give six residuals for six unknowns: they fit exactly (RMS 0) whatever the
+  // detected segments' offset from the map lines (up to 5 px here, the ground truth's own
+  // agreement with the image), so the pairs' PnP alone is 10.7 cm / 1.6 deg off and does not
+  // verify (12 of 89 lines). The polish against all detected lines (chamfer alignment, then
+  // matching with the three pairs kept in the cost) brings it to 2.8 cm / 0.36 deg, verified, and
+  // "use" takes it; tracked after "use": 2.6 cm / 0.39 deg.
+  const double pnp_deg = core::RotationDistanceDeg(outcome.pnp_cam_from_map, truth);
+  EXPECT_GT(pnp_deg, 1.0) << "the pairs alone were expected to leave the pose loose";
+  EXPECT_TRUE(outcome.polish.accepted) << outcome.polish.BriefReport();
+  EXPECT_TRUE(outcome.polish.after.verified) << outcome.polish.BriefReport();
+  EXPECT_EQ(outcome.message.find("UNVERIFIED"), std::string::npos) << outcome.message;
+  EXPECT_NE(outcome.message.find("used as the initial pose"), std::string::npos) << outcome.message;
+  ASSERT_TRUE(outcome.handed_cam_from_map) << "'use' handed no pose over";
+  ExpectNear(*outcome.handed_cam_from_map, truth, "the pose 'use' handed over");
   ASSERT_TRUE(outcome.used_cam_from_map) << "no tracked result";
-  EXPECT_LT(core::TranslationDistance(outcome.used_cam_from_map->Inverse(), truth.Inverse()), 0.15);
-  EXPECT_LT(core::RotationDistanceDeg(*outcome.used_cam_from_map, truth), 2.5);
+  ExpectNear(*outcome.used_cam_from_map, truth, "the pose tracking restarted from");
 }
 
 TEST(GuiLabellingReal, SixPointPairsFromHalfAMetreAndFifteenDegreesOff) {

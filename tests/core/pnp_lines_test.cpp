@@ -159,3 +159,92 @@ TEST(PnpLines, VerificationAgainstDetectedLinesTellsARightPoseFromAWrongOne) {
 
 }  // namespace
 }  // namespace lineloc::core
+
+namespace lineloc::core {
+namespace {
+
+// "Detected" lines of a scene: the images of 80% of its map lines (undistorted px) at `pose`.
+std::vector<Segment2d> DetectedAt(const LineScene& scene, const Rigid3d& pose) {
+  std::vector<Segment2d> detected;
+  for (size_t i = 0; i < scene.map.size(); ++i) {
+    if (i % 5 == 4) continue;
+    const Segment3d& s = scene.map.segments[i];
+    detected.push_back({scene.camera.UndistortedPixelFromCam(pose * s.p1),
+                        scene.camera.UndistortedPixelFromCam(pose * s.p2)});
+  }
+  return detected;
+}
+
+// Four line pairs drawn 1.5 px beside the images of their map lines: they fit a wrong pose
+// (about 17 cm off at 5 m depth).
+PointPairSet ShiftedLinePairs(const LineScene& scene) {
+  PointPairSet set;
+  for (int i : {0, 1, 2, 3}) {
+    LinePair pair = scene.Line(i);
+    const Eigen::Vector2d d = (pair.segment.p2 - pair.segment.p1).normalized();
+    const Eigen::Vector2d normal(-d.y(), d.x());
+    pair.segment = {pair.segment.p1 + 1.5 * normal, pair.segment.p2 + 1.5 * normal};
+    set.line_pairs.push_back(pair);
+  }
+  return set;
+}
+
+TEST(PnpPolish, AllDetectedLinesCorrectALooseLabelledPoseAndTheResultIsVerified) {
+  const LineScene scene(40, 11);
+  const std::vector<Segment2d> detected = DetectedAt(scene, scene.cam_from_map);
+  const PointPairSet set = ShiftedLinePairs(scene);
+  PnpOptions options;
+  Rigid3d pnp;
+  PnpSummary summary;
+  ASSERT_TRUE(SolvePnp(set, scene.camera, options, &pnp, &summary).ok()) << summary.BriefReport();
+  const double pnp_deg = RotationDistanceDeg(pnp, scene.cam_from_map);
+  const PnpPolish polish =
+      PolishPoseWithLines(set, summary, scene.map, scene.camera, detected, pnp, options);
+  ASSERT_TRUE(polish.attempted);
+  EXPECT_TRUE(polish.accepted) << polish.BriefReport();
+  EXPECT_TRUE(polish.after.verified) << polish.BriefReport();
+  EXPECT_GE(polish.matches, 25) << polish.BriefReport();
+  EXPECT_EQ(static_cast<int>(polish.lines.size()), polish.matches);
+  EXPECT_EQ(static_cast<int>(polish.pair_errors_px.size()), set.size());
+  EXPECT_LT(polish.lines_rms_px_after, polish.lines_rms_px_before) << polish.BriefReport();
+  // The drawn pairs are 1.5 px off, so the pose they alone give is wrong; 32 exact detected lines
+  // outweigh them (measured 0.20 -> 0.08 deg).
+  const double polished_deg = RotationDistanceDeg(polish.cam_from_map, scene.cam_from_map);
+  EXPECT_LT(polished_deg, 0.5 * pnp_deg) << "PnP " << pnp_deg << " deg, polished " << polished_deg;
+  EXPECT_LT(TranslationDistance(polish.cam_from_map.Inverse(), scene.cam_from_map.Inverse()),
+            0.5 * TranslationDistance(pnp.Inverse(), scene.cam_from_map.Inverse()) + 1e-3);
+}
+
+TEST(PnpPolish, IsRefusedWhenTheDetectedLinesPullTheLabelledPoseAway) {
+  const LineScene scene(40, 11);
+  const PointPairSet set = ShiftedLinePairs(scene);
+  PnpOptions options;
+  Rigid3d pnp;
+  PnpSummary summary;
+  ASSERT_TRUE(SolvePnp(set, scene.camera, options, &pnp, &summary).ok()) << summary.BriefReport();
+  // The image's lines belong to a pose 4 degrees away: the labelled pairs disagree with it.
+  const Rigid3d other =
+      Rigid3d(QuaternionFromAxisAngle({0.0, 0.07, 0.0}), Eigen::Vector3d::Zero()) *
+      scene.cam_from_map;
+  options.polish_max_distance_px = 80.0;  // so that the far lines match at all
+  const PnpPolish pulled = PolishPoseWithLines(set, summary, scene.map, scene.camera,
+                                               DetectedAt(scene, other), pnp, options);
+  ASSERT_TRUE(pulled.attempted);
+  EXPECT_FALSE(pulled.accepted) << pulled.BriefReport();
+  EXPECT_FALSE(pulled.message.empty());
+  EXPECT_EQ(pulled.cam_from_map.translation, pnp.translation) << "a refused polish keeps the pose";
+  // Too few detected lines: refused, named.
+  std::vector<Segment2d> few = DetectedAt(scene, scene.cam_from_map);
+  few.resize(5);
+  options = PnpOptions();
+  const PnpPolish sparse =
+      PolishPoseWithLines(set, summary, scene.map, scene.camera, few, pnp, options);
+  EXPECT_FALSE(sparse.accepted);
+  EXPECT_NE(sparse.message.find("detected lines matched"), std::string::npos) << sparse.message;
+  options.polish = false;
+  EXPECT_FALSE(
+      PolishPoseWithLines(set, summary, scene.map, scene.camera, few, pnp, options).attempted);
+}
+
+}  // namespace
+}  // namespace lineloc::core

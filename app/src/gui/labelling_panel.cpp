@@ -44,7 +44,9 @@ void DrawPairTable(const LabellingUi& ui, LabellingActions* actions) {
   const core::PnpSummary& summary = ui.summary();
   const bool solved = ui.solved_cam_from_map().has_value() &&
                       static_cast<int>(summary.errors_px.size()) == set.size();
-  if (!ImGui::BeginTable("pairs##labelling", 5,
+  const core::PnpPolish& polish = ui.polish();
+  const bool polished = solved && static_cast<int>(polish.pair_errors_px.size()) == set.size();
+  if (!ImGui::BeginTable("pairs##labelling", 6,
                          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
                              ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY,
                          ImVec2(0, 170))) {
@@ -53,8 +55,9 @@ void DrawPairTable(const LabellingUi& ui, LabellingActions* actions) {
   ImGui::TableSetupColumn("#");
   ImGui::TableSetupColumn("3D point / line (m)");
   ImGui::TableSetupColumn("pixel (raw)");
-  ImGui::TableSetupColumn("err px");
+  ImGui::TableSetupColumn("PnP px");
   ImGui::TableSetupColumn("in");
+  ImGui::TableSetupColumn("polished px");
   ImGui::TableHeadersRow();
   const int points = static_cast<int>(set.pairs.size());
   for (int i = 0; i < set.size(); ++i) {
@@ -82,8 +85,41 @@ void DrawPairTable(const LabellingUi& ui, LabellingActions* actions) {
     if (solved) ImGui::Text("%.2f", summary.errors_px[i]);
     ImGui::TableNextColumn();
     if (solved) ImGui::TextUnformatted(summary.inliers[i] ? "yes" : "NO");
+    ImGui::TableNextColumn();
+    if (polished) ImGui::Text("%.2f", polish.pair_errors_px[i]);
   }
   ImGui::EndTable();
+}
+
+// The polish's matched detected lines, each with its residual before and after (its verdict is
+// in the message below).
+void DrawPolish(const core::PnpPolish& polish) {
+  if (!polish.attempted || polish.lines.empty() ||
+      !ImGui::TreeNode("polish##labelling", "matched lines (%zu)", polish.lines.size())) {
+    return;
+  }
+  if (ImGui::BeginTable("polish lines##labelling", 4,
+                        ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
+                            ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY,
+                        ImVec2(0, 130))) {
+    for (const char* name : {"map line", "2D line", "before px", "after px"}) {
+      ImGui::TableSetupColumn(name);
+    }
+    ImGui::TableHeadersRow();
+    for (const core::PolishedLine& l : polish.lines) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", l.map_id);
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", l.line2d_index);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", l.before_px);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", l.after_px);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::TreePop();
 }
 
 }  // namespace
@@ -131,8 +167,10 @@ void LabellingUi::DrawPanel(const DebugSession& session, bool* labelling,
     if (ImGui::Button("use anyway")) actions->use_unverified = true;
   }
   if (solved_) {
-    ImGui::Text("RMS %.2f px, %d/%d inliers, %s", summary_.rms_px_refined, summary_.num_inliers,
-                summary_.num_pairs, verified_ ? "verified" : "NOT verified");
+    ImGui::Text("RMS %.2f px, %d/%d inliers, %s%s", summary_.rms_px_refined, summary_.num_inliers,
+                summary_.num_pairs, verified_ ? "verified" : "NOT verified",
+                polish_.accepted ? " (polished)" : "");
+    DrawPolish(polish_);
   }
   if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
 }

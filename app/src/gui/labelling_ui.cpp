@@ -161,6 +161,8 @@ void LabellingUi::Solve(const DebugSession& session) {
   core::Rigid3d cam_from_map;
   const core::Status status = labeller_->Solve(&cam_from_map, &summary_);
   solved_.reset();
+  pnp_.reset();
+  polish_ = core::PnpPolish();
   verified_ = false;
   verification_ = core::PoseVerification();
   if (!status.ok()) {
@@ -188,8 +190,15 @@ void LabellingUi::Solve(const DebugSession& session) {
     const core::PoseVerification v = verify(alternative);
     if (better(v, verification_)) verification_ = v, solved_ = alternative;
   }
+  // Then the polish against all of the frame's detected lines; it replaces the pose only when
+  // supported (the report says why not otherwise).
+  pnp_ = solved_;
+  polish_ = core::PolishPoseWithLines(labeller_->pairs(), summary_, session.inputs().map,
+                                      labeller_->camera(), input->lines, *solved_, options);
+  if (polish_.accepted) solved_ = polish_.cam_from_map, verification_ = polish_.after;
   verified_ = verification_.verified;
   message_ += "\n" + verification_.BriefReport();
+  if (polish_.attempted) message_ += "\n" + polish_.BriefReport();
 }
 
 std::optional<core::Rigid3d> LabellingUi::Apply(const DebugSession& session,

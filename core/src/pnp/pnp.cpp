@@ -37,6 +37,23 @@ void PnpOptions::VisitFields(FieldVisitor* v) {
            "verification: fraction of visible map lines that must be supported");
   v->Field("verify_min_supported_lines", &verify_min_supported_lines,
            "verification: fewest supported map lines for a verified pose");
+  v->Field("polish", &polish,
+           "polish the labelled pose against all detected lines of the frame (GUI labelling)");
+  v->Field("polish_chamfer", &polish_chamfer,
+           "polish: start with registration's chamfer alignment (no rotation search)");
+  v->Field("polish_rounds", &polish_rounds, "polish: rounds of matching and solving");
+  v->Field("polish_max_distance_px", &polish_max_distance_px,
+           "polish: first round's matching distance gate (d_s + d_e), px");
+  v->Field("polish_max_angle_deg", &polish_max_angle_deg,
+           "polish: first round's matching angle gate, degrees");
+  v->Field("polish_gate_shrink", &polish_gate_shrink, "polish: gates multiplied by this per round");
+  v->Field("polish_min_matches", &polish_min_matches, "polish: fewest matched detected lines");
+  v->Field("polish_max_matches", &polish_max_matches, "polish: matched lines kept per round");
+  v->Field("polish_huber_px", &polish_huber_px, "polish: Huber width of every residual, px");
+  v->Field("polish_max_rotation_deg", &polish_max_rotation_deg,
+           "polish: a polish turning the pose farther than this is refused, degrees");
+  v->Field("polish_max_translation_m", &polish_max_translation_m,
+           "polish: a polish moving the camera farther than this is refused, metres");
 }
 
 bool PnpOptions::IsValid(std::string* error) const {
@@ -54,6 +71,16 @@ bool PnpOptions::IsValid(std::string* error) const {
   }
   if (!(verify_min_supported_ratio >= 0 && verify_min_supported_ratio <= 1)) {
     return *error = "pnp.verify_min_supported_ratio must lie in [0, 1]", false;
+  }
+  if (polish_rounds < 1 || polish_rounds > 100 || !(polish_gate_shrink > 0) ||
+      !(polish_gate_shrink <= 1) || polish_min_matches < 3 ||
+      polish_max_matches < polish_min_matches || !(polish_max_distance_px > 0) ||
+      !(polish_max_angle_deg > 0) || !(polish_huber_px > 0) || !(polish_max_rotation_deg > 0) ||
+      !(polish_max_translation_m > 0)) {
+    return *error =
+               "pnp.polish_rounds must be in [1, 100], polish_gate_shrink in (0, 1], "
+               "polish_min_matches >= 3 and <= polish_max_matches, the other polish_* positive",
+           false;
   }
   return true;
 }

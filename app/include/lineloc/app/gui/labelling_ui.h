@@ -89,6 +89,10 @@ class LabellingUi {
   const std::optional<core::Rigid3d>& solved_cam_from_map() const { return solved_; }
   const core::PnpSummary& summary() const { return summary_; }
   const core::PoseVerification& verification() const { return verification_; }
+  // The polish of the last solve against the frame's detected lines (PolishPoseWithLines); when
+  // accepted, solved_cam_from_map() is its pose and pnp_cam_from_map() the labelled pairs' own.
+  const core::PnpPolish& polish() const { return polish_; }
+  const std::optional<core::Rigid3d>& pnp_cam_from_map() const { return pnp_; }
   // The cam_from_map the last successful "use" handed to the tracker.
   const std::optional<core::Rigid3d>& used_cam_from_map() const { return used_; }
   const std::string& message() const { return message_; }
@@ -105,6 +109,8 @@ class LabellingUi {
 
   std::unique_ptr<PairLabeller> labeller_;
   std::optional<core::Rigid3d> solved_;  // cam_from_map of the last successful solve
+  std::optional<core::Rigid3d> pnp_;     // ... before the polish
+  core::PnpPolish polish_;
   std::optional<core::Rigid3d> used_;
   core::PnpSummary summary_;
   core::PoseVerification verification_;

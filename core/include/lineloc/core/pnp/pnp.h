@@ -69,6 +69,22 @@ struct PnpOptions {
   // the true pose (EuRoC V1_01 frame 0: 16 of 59 lines at the ground truth, 6 at 2 degrees off).
   double verify_min_supported_ratio = 0.15;  // of the visible map lines, to verify the pose
   int verify_min_supported_lines = 10;
+  // Polish (PolishPoseWithLines): the labelled pose refined against all of the frame's detected
+  // lines, the labelled pairs kept in the cost; accepted only when the result is supported.
+  bool polish = true;
+  // First registration's coarse stage (directional chamfer alignment to the detected lines, no
+  // rotation search): it needs no correspondences, so a start a degree or two off is drawn into
+  // the image's basin before lines are matched.
+  bool polish_chamfer = true;
+  int polish_rounds = 3;                   // then rounds of (visibility, matching, joint solve)
+  double polish_max_distance_px = 25.0;    // first round's distance gate (d_s + d_e), px
+  double polish_max_angle_deg = 10.0;      // first round's angle gate, degrees
+  double polish_gate_shrink = 0.8;         // both gates multiplied by this after every round
+  int polish_min_matches = 10;             // fewer matched lines: no polish
+  int polish_max_matches = 40;             // matched lines kept per round, largest overlap first
+  double polish_huber_px = 3.0;            // Huber width of every residual, px
+  double polish_max_rotation_deg = 3.0;    // a polish that turns the pose farther is refused
+  double polish_max_translation_m = 0.25;  // ... or moves the camera farther
 
   void VisitFields(FieldVisitor* v);
   bool IsValid(std::string* error) const;
@@ -140,6 +156,47 @@ struct PoseVerification {
 PoseVerification VerifyPoseWithLines(const LineMap& map, const Camera& camera,
                                      const std::vector<Segment2d>& lines,
                                      const Rigid3d& cam_from_map, const PnpOptions& options);
+
+// One detected line matched in the polish's last round, and its residual (RMS distance of the
+// projected map ends to the detected line, undistorted px) before and after.
+struct PolishedLine {
+  int map_id = -1;
+  int line2d_index = -1;
+  double before_px = 0.0;
+  double after_px = 0.0;
+};
+
+// What PolishPoseWithLines did. `cam_from_map` is the polished pose (the start when refused).
+struct PnpPolish {
+  bool attempted = false;  // options.polish, and detected lines were given
+  bool accepted = false;
+  Rigid3d cam_from_map;
+  int rounds = 0;   // rounds run
+  int matches = 0;  // matched detected lines of the last round
+  double lines_rms_px_before = 0.0, lines_rms_px_after = 0.0;  // of those matches
+  double pairs_rms_px_before = 0.0, pairs_rms_px_after = 0.0;  // of the labelled pairs
+  std::vector<double> pair_errors_px;  // per labelled pair at the polished pose (as errors_px)
+  std::vector<PolishedLine> lines;
+  PoseVerification before, after;
+  double rotation_deg = 0.0, translation_m = 0.0;  // the polish's move
+  std::string message;                             // accepted, or why refused
+
+  std::string BriefReport() const;
+};
+
+// Polishes a labelled pose `start` (SolvePnp's, with `summary` its inlier flags) against all of
+// the frame's detected lines (undistorted px): the chamfer alignment (polish_chamfer), then
+// rounds of the tracker's visibility and matcher at
+// gates shrinking by polish_gate_shrink, each a joint robust Levenberg-Marquardt on the matched
+// lines' point-to-line residuals and the inlier pairs' residuals (a few labelled pairs alone
+// leave the pose loose: 3 line pairs give 6 residuals for 6 unknowns). Accepted only when the
+// polished pose verifies (VerifyPoseWithLines) with no fewer supported map lines than the start,
+// every inlier pair stays within inlier_threshold_px, and the move stays within
+// polish_max_rotation_deg / polish_max_translation_m.
+PnpPolish PolishPoseWithLines(const PointPairSet& pairs, const PnpSummary& summary,
+                              const LineMap& map, const Camera& camera,
+                              const std::vector<Segment2d>& lines, const Rigid3d& start,
+                              const PnpOptions& options);
 
 // Checks that the pairs belong to `map`: the fingerprint matches when both are known, and every
 // point (and line pair's map line) lies within max_map_distance_m of some map line.
