@@ -197,8 +197,10 @@ void LabellingUi::Solve(const DebugSession& session) {
                                       labeller_->camera(), input->lines, *solved_, options);
   if (polish_.accepted) solved_ = polish_.cam_from_map, verification_ = polish_.after;
   verified_ = verification_.verified;
-  message_ += "\n" + verification_.BriefReport();
-  if (polish_.attempted) message_ += "\n" + polish_.BriefReport();
+  // Appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on "literal" + std::string.
+  message_ += '\n';
+  message_ += verification_.BriefReport();
+  if (polish_.attempted) message_ += '\n', message_ += polish_.BriefReport();
 }
 
 std::optional<core::Rigid3d> LabellingUi::Apply(const DebugSession& session,
