@@ -25,7 +25,11 @@ namespace fs = std::filesystem;
 struct E2eArgs {
   std::vector<std::string> scenes = {"office"};
   std::vector<int> seeds = {1, 2, 3};
-  int frames = 300;
+  // 90 s at 20 Hz: a real EuRoC flight lasts 1.5-2.5 min. The prior's drift grows with time
+  // (office seeds 1-6: 0.05-0.12 m ATE after 15 s, 0.22-0.30 m after 90 s), and "5x below the
+  // prior" means something only once it has drifted as far as a real VIO does.
+  int frames = 1800;
+  bool reuse = false;  // keep a folder already rendered with the same options (synth.yaml)
   std::string detector = "fld";
   std::string out = "/tmp/lineloc_e2e";
   std::string json;
@@ -113,9 +117,10 @@ core::StatusOr<E2eRun> RunOne(const E2eArgs& args, const std::string& scene, int
   synth.frames = args.frames;
   app::SynthSummary summary;
   const Stopwatch synth_watch;
-  LINELOC_RETURN_IF_ERROR(app::WriteSynthSequence(dir, synth, &summary));
-  run.synth_s = synth_watch.ElapsedMs() / 1e3;
-  run.path_m = summary.path_length_m;
+  if (!args.reuse || !app::SynthFolderMatches(dir, synth)) {
+    LINELOC_RETURN_IF_ERROR(app::WriteSynthSequence(dir, synth, &summary));
+    run.synth_s = synth_watch.ElapsedMs() / 1e3;
+  }
   // Everything below reads the files, as the command-line chain would.
   core::PointCloud cloud;
   LINELOC_RETURN_IF_ERROR(core::ReadPointCloud(dir / "scan.ply", &cloud));
@@ -141,6 +146,7 @@ core::StatusOr<E2eRun> RunOne(const E2eArgs& args, const std::string& scene, int
   core::Trajectory prior;
   LINELOC_RETURN_IF_ERROR(core::ReadTumTrajectory(dir / "prior.tum", &prior));
   run.frames = static_cast<int>(dataset.frames.size());
+  run.path_m = dataset.groundtruth->PathLength();
   std::vector<std::vector<core::Segment2d>> lines;
   LINELOC_RETURN_IF_ERROR(DetectAll(dataset, args.detector, &lines, &run));
   LINELOC_RETURN_IF_ERROR(Track(dataset, extracted, lines, prior, &run.extracted));
@@ -178,8 +184,9 @@ nlohmann::json RunJson(const E2eRun& r) {
   return {{"scene", r.scene},
           {"seed", r.seed},
           {"frames", r.frames},
+          {"duration_s", r.frames / app::SynthOptions().rate_hz},
           {"path_length_m", r.path_m},
-          {"synth_s", r.synth_s},
+          {"synth_s", r.synth_s},  // 0: reused (--reuse)
           {"extract_s", r.extract_s},
           {"map_lines", r.map_lines},
           {"true_lines", r.true_lines},
@@ -215,6 +222,8 @@ int RunE2e(int argc, char** argv) {
   app.add_option("--frames", args.frames, "frames per sequence")->capture_default_str();
   app.add_option("--detector", args.detector, "2D line detector")->capture_default_str();
   app.add_option("--out", args.out, "folder for the sequences")->capture_default_str();
+  app.add_flag("--reuse", args.reuse,
+               "keep a sequence already in --out rendered with the same options (its synth.yaml)");
   app.add_option("--json", args.json, "write the results here");
   CLI11_PARSE(app, argc, argv);
   const Stopwatch total;

@@ -70,6 +70,43 @@ TEST(CliSynth, AFolderThatInfoExtractAndTrackReadAsItIs) {
   }
 }
 
+// "prior ATE 0.0301 m (unaligned)" from `lineloc synth`.
+double PriorAte(const std::string& output) {
+  const size_t at = output.find("prior ATE ");
+  return at == std::string::npos ? -1.0 : std::atof(output.c_str() + at + 10);
+}
+
+// The whole chain on a seed the extractor and tracker were not tuned on, as the README runs it:
+// synth -> extract-lines with the scanner's viewpoints -> track --detector fld with the extracted
+// map and the dataset's prior. A 12 s flight at --supersample 1 keeps it to a minute of CPU; the
+// goals of issue 14 (docs/synth.md) are measured on 90 s flights by `lineloc-bench e2e`.
+TEST(CliSynth, EndToEndWithTheExtractedMapOnAnUnseenSeed) {
+  const fs::path dir = lineloc::testing::TempDir("cli_synth_e2e");
+  const std::string out = (dir / "office").string();
+  const auto synth =
+      RunLineloc("synth --out " + out + " --scene office --frames 240 --supersample 1 --seed 7");
+  ASSERT_EQ(synth.exit_code, 0) << synth.output;
+  const auto extract =
+      RunLineloc("extract-lines --quiet --cloud " + out + "/scan.ply" + " --viewpoints " + out +
+                 "/scan_viewpoints.txt --out " + out + "/map.txt");
+  ASSERT_EQ(extract.exit_code, 0) << extract.output;
+  core::LineMap extracted, truth, scanned;
+  ASSERT_TRUE(core::ReadLineMap(out + "/map.txt", &extracted).ok());
+  ASSERT_TRUE(core::ReadLineMap(out + "/true_lines.txt", &truth).ok());
+  ASSERT_TRUE(core::ReadLineMap(out + "/scanned_lines.txt", &scanned).ok());
+  // Issue 14's extraction goal: recall (of what the scanner saw) and precision >= 0.9.
+  EXPECT_GE(core::EvaluateLineMap(extracted, scanned).recall, 0.9);
+  EXPECT_GE(core::EvaluateLineMap(extracted, truth).precision, 0.9);
+
+  const auto track = RunLineloc("track --dataset " + out + " --map " + out +
+                                "/map.txt --detector fld --out " + out + "/tracked.tum");
+  ASSERT_EQ(track.exit_code, 0) << track.output;
+  const double prior = PriorAte(synth.output), tracked = TrackedRmse(track.output);
+  ASSERT_GT(prior, 0.0) << synth.output;
+  EXPECT_LE(tracked, 0.03) << track.output;
+  EXPECT_LE(tracked, 0.5 * prior) << "prior " << prior << "\n" << track.output;
+}
+
 TEST(CliSynth, DeterministicPerSeed) {
   const fs::path dir = lineloc::testing::TempDir("cli_synth_seed");
   for (const char* run : {"a", "b"}) {

@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <future>
+#include <map>
 #include <random>
+#include <sstream>
 
 namespace lineloc::app {
 namespace {
@@ -69,21 +71,35 @@ std::string EurocGroundTruthCsv(const core::Trajectory& map_from_body) {
   return out;
 }
 
+// The options as synth.yaml's `key: value` lines, one string per key (SynthFolderMatches compares
+// them with a folder's synth.yaml).
+std::vector<std::string> OptionLines(const SynthOptions& o) {
+  char text[640];
+  std::snprintf(text, sizeof(text),
+                "scene: %s\nseed: %d\nframes: %d\nrate_hz: %g\nsupersample: %d\nread_noise: %g\n"
+                "shot_noise: %g\nexposure_swing: %g\nmotion_blur_s: %g\nscan_step_deg: %g\n"
+                "range_sigma_m: %g\nmotion_blur_samples: %d\ntexture_size: %d\n",
+                o.scene.c_str(), o.seed, o.frames, o.rate_hz, o.supersample, o.read_noise,
+                o.shot_noise, o.exposure_swing, o.motion_blur_s, o.scan_step_deg, o.range_sigma_m,
+                o.motion_blur_samples, o.texture_size);
+  std::vector<std::string> lines;
+  std::istringstream stream(text);
+  for (std::string line; std::getline(stream, line);) lines.push_back(line);
+  return lines;
+}
+
 std::string DescriptionYaml(const SynthOptions& o, const core::SynthScene& scene,
                             const SynthSummary& s) {
-  char text[1024];
+  std::string yaml = "# lineloc synth: a rendered synthetic sequence (docs/synth.md)\n";
+  for (const std::string& line : OptionLines(o)) yaml += line + "\n";
+  char text[640];
   std::snprintf(text, sizeof(text),
-                "# lineloc synth: a rendered synthetic sequence (docs/synth.md)\nscene: %s\n"
-                "seed: %d\nframes: %d\nrate_hz: %g\nsupersample: %d\nread_noise: %g\n"
-                "shot_noise: %g\nexposure_swing: %g\nmotion_blur_s: %g\nscan_step_deg: %g\n"
-                "range_sigma_m: %g\nquads: %zu\nmaterials: %zu\ntrue_edges: %d\n"
-                "scan_points: %zu\nscanner_stations: %zu\npath_length_m: %.3f\n"
-                "prior_ate_m: %.4f\nframes_in: groundtruth.tum is the body (IMU) in the map\n",
-                core::SynthSceneName(scene.kind), o.seed, o.frames, o.rate_hz, o.supersample,
-                o.read_noise, o.shot_noise, o.exposure_swing, o.motion_blur_s, o.scan_step_deg,
-                o.range_sigma_m, scene.quads.size(), scene.materials.size(), s.true_edges,
-                s.scan_points, scene.scanner_stations.size(), s.path_length_m, s.prior_ate_m);
-  return text;
+                "quads: %zu\nmaterials: %zu\ntrue_edges: %d\nscan_points: %zu\n"
+                "scanner_stations: %zu\npath_length_m: %.3f\nprior_ate_m: %.4f\n"
+                "frames_in: groundtruth.tum is the body (IMU) in the map\n",
+                scene.quads.size(), scene.materials.size(), s.true_edges, s.scan_points,
+                scene.scanner_stations.size(), s.path_length_m, s.prior_ate_m);
+  return yaml + text;
 }
 
 // The camera poses inside frame k's exposure (one without motion blur).
@@ -248,6 +264,24 @@ core::Status WriteSynthSequence(const fs::path& dir, const SynthOptions& o, Synt
       core::WriteFileAtomic(dir / "synth.yaml", DescriptionYaml(o, scene, *summary)));
   summary->total_s = Since(start);
   return core::Status::Ok();
+}
+
+bool SynthFolderMatches(const fs::path& dir, const SynthOptions& options) {
+  std::string text;
+  if (!core::ReadFileToString(dir / "synth.yaml", &text).ok()) return false;
+  std::map<std::string, std::string> written;  // key -> its line
+  std::istringstream stream(text);
+  for (std::string line; std::getline(stream, line);) {
+    const size_t colon = line.find(':');
+    if (colon != std::string::npos && line[0] != '#') written[line.substr(0, colon)] = line;
+  }
+  // A key synth.yaml lacks (written before it was recorded) was at its default.
+  const std::vector<std::string> wanted = OptionLines(options), defaults = OptionLines({});
+  for (size_t i = 0; i < wanted.size(); ++i) {
+    const auto it = written.find(wanted[i].substr(0, wanted[i].find(':')));
+    if ((it == written.end() ? defaults[i] : it->second) != wanted[i]) return false;
+  }
+  return true;
 }
 
 }  // namespace lineloc::app

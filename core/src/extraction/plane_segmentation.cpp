@@ -97,6 +97,8 @@ PlaneAccumulator GrowRegion(int seed, int id, GrowState* state, std::vector<int>
 // Voxels left over join the adjacent plane they are nearest to (within max_plane_distance_m).
 // Every other adjacent plane within that distance shares the voxel for its contour (creases and
 // wall crossings then leave no gap in either plane's grid): pairs (voxel, plane) in *shared.
+// Each pass reaches one voxel further: into creases, and into the sparse or obliquely scanned
+// parts of a surface whose normals are too noisy for the growing (a corner half in shadow).
 void AbsorbVoxels(const LineExtractionOptions& options, const VoxelCloud& voxels,
                   const std::vector<PlaneRegion>& planes, std::vector<int>* labels,
                   std::vector<std::pair<int, int>>* shared) {
@@ -134,17 +136,22 @@ int FindRoot(std::vector<int>* parent, int i) {
   return i;
 }
 
-// Regions with nearly equal planes become one (they are one surface split by a gap).
+// Regions with nearly equal planes become one (they are one surface split by a gap). The
+// smaller region's centroid must lie within max_plane_distance_m of the larger one's plane: the
+// larger fit is the better one, and a narrow strip's plane (the part of a wall beside a corner)
+// may tilt by a degree, which moves it by several centimetres at the far region's centroid.
 std::vector<int> CoplanarGroups(const LineExtractionOptions& options,
-                                const std::vector<PlaneRegion>& planes) {
+                                const std::vector<PlaneRegion>& planes,
+                                const std::vector<double>& sizes) {
   const double cos_angle = std::cos(options.coplanar_angle_deg * M_PI / 180.0);
   std::vector<int> parent(planes.size());
   std::iota(parent.begin(), parent.end(), 0);
   for (size_t a = 0; a < planes.size(); ++a) {
     for (size_t b = a + 1; b < planes.size(); ++b) {
       if (std::abs(planes[a].normal.dot(planes[b].normal)) < cos_angle) continue;
-      if (std::abs(planes[a].SignedDistance(planes[b].centroid)) > options.max_plane_distance_m ||
-          std::abs(planes[b].SignedDistance(planes[a].centroid)) > options.max_plane_distance_m) {
+      const PlaneRegion& larger = sizes[a] >= sizes[b] ? planes[a] : planes[b];
+      const PlaneRegion& smaller = sizes[a] >= sizes[b] ? planes[b] : planes[a];
+      if (std::abs(larger.SignedDistance(smaller.centroid)) > options.max_plane_distance_m) {
         continue;
       }
       parent[FindRoot(&parent, static_cast<int>(a))] = FindRoot(&parent, static_cast<int>(b));
@@ -264,7 +271,9 @@ std::vector<PlaneRegion> SegmentPlanes(const LineExtractionOptions& options,
   std::vector<PlaneRegion> grown(fits.size());
   for (size_t i = 0; i < fits.size(); ++i) SetPlane(fits[i], &grown[i]);
   // Merge coplanar regions before absorbing, so that absorption sees the merged planes.
-  const std::vector<int> group = CoplanarGroups(options, grown);
+  std::vector<double> sizes(fits.size());
+  for (size_t i = 0; i < fits.size(); ++i) sizes[i] = fits[i].count;
+  const std::vector<int> group = CoplanarGroups(options, grown, sizes);
   std::vector<int> merged_id(fits.size(), -1);
   std::vector<PlaneAccumulator> merged_fits;
   for (size_t i = 0; i < fits.size(); ++i) {

@@ -52,6 +52,11 @@ struct SynthSummary {
 core::Status WriteSynthSequence(const std::filesystem::path& dir, const SynthOptions& options,
                                 SynthSummary* summary);
 
+// True when DIR holds a complete sequence (its synth.yaml, written last) rendered with these
+// options: rendering is deterministic per options, so `lineloc-bench e2e --reuse` need not
+// render it again.
+bool SynthFolderMatches(const std::filesystem::path& dir, const SynthOptions& options);
+
 // Reads a synth description (a lineloc config file with one section `synth`, keys as
 // SynthOptions), e.g. assets/sample/synth.yaml.
 core::Status ReadSynthDescription(const std::filesystem::path& path, SynthOptions* options);

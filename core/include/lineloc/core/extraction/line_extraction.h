@@ -37,8 +37,11 @@ struct LineExtractionOptions {
   double min_plane_area_m2 = 0.05;
   // Unassigned voxels next to a plane join the nearest one within max_plane_distance_m; passes of
   // that (each reaches one voxel further towards creases).
-  int absorb_passes = 4;
-  // Planes this close in normal (degrees) and offset (max_plane_distance_m) are one plane.
+  // 12: sparse parts of a surface (seen from one far station) are reached voxel by voxel; with 4
+  // the office scans' creases in such parts were cut (recall of the scanned edges -1 %).
+  int absorb_passes = 12;
+  // Planes this close in normal (degrees) are one plane when the smaller one's centroid is within
+  // max_plane_distance_m of the larger one's plane.
   double coplanar_angle_deg = 3.0;
   // Occupancy-grid cell for contours, metres; 0 = 2 * voxel_size_m.
   double contour_cell_m = 0.0;
