@@ -33,6 +33,21 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
+// Thread CPU time (CLOCK_THREAD_CPUTIME_ID): insensitive to the load of the shared machine,
+// exact for single-threaded work.
+class ThreadCpuStopwatch {
+ public:
+  ThreadCpuStopwatch() : start_(Now()) {}
+  double ElapsedMs() const { return Now() - start_; }
+
+ private:
+  static double Now();
+  double start_;
+};
+
+// The 1-minute load average (/proc/loadavg); -1 when it cannot be read.
+double LoadAverage();
+
 // Writes the JSON atomically; prints an error and returns false on failure.
 bool WriteJson(const std::string& path, const nlohmann::json& json);
 // Peak resident set size of this process, MiB (from /proc/self/status VmHWM).

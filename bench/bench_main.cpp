@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <map>
 
@@ -36,6 +37,21 @@ bool WriteJson(const std::string& path, const nlohmann::json& json) {
   const core::Status status = core::WriteFileAtomic(path, json.dump(2) + "\n");
   if (!status.ok()) std::fprintf(stderr, "lineloc-bench: error: %s\n", status.message().c_str());
   return status.ok();
+}
+
+double ThreadCpuStopwatch::Now() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+double LoadAverage() {
+  double load = -1.0;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
+    std::fclose(f);
+  }
+  return load;
 }
 
 double PeakRssMb() {

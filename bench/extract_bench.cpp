@@ -26,14 +26,6 @@ void ResetPeakRss() {
   clear << "5";
 }
 
-// 1-minute load average: the machine is shared, and wall times depend on it.
-double LoadAverage() {
-  std::ifstream in("/proc/loadavg");
-  double load = 0.0;
-  in >> load;
-  return load;
-}
-
 struct SizeResult {
   size_t points = 0;
   double area_m2 = 0.0;

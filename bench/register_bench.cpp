@@ -11,6 +11,7 @@
 #include "bench.h"
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -31,6 +32,7 @@ struct RegisterArgs {
   int max_pairs = 40;
   std::string config;
   double huber_px = 3.0;
+  std::vector<int> only;  // frame indices (after --frame-step) to run; empty: all
 };
 
 struct Frame {
@@ -57,7 +59,7 @@ core::Rigid3d Perturbed(const core::Rigid3d& cam_from_map, double rot_deg, doubl
 struct Errors {
   std::vector<double> t_m, r_deg, opt_t_m, opt_r_deg;
   int converged = 0, success = 0, runs = 0;
-  std::vector<double> ms;
+  std::vector<double> ms, cpu_ms;  // wall and thread CPU time of the perturbed registrations
 };
 
 void Score(const core::Rigid3d& result, const core::Rigid3d& optimum, const core::Rigid3d& gt,
@@ -84,6 +86,9 @@ nlohmann::json Fields(const Errors& e) {
           {"optimum_t_err_median_m", Percentile(e.opt_t_m, 50)},
           {"optimum_r_err_median_deg", Percentile(e.opt_r_deg, 50)},
           {"register_ms_p50", Percentile(e.ms, 50)},
+          {"register_ms_p99", Percentile(e.ms, 99)},
+          {"register_cpu_ms_p50", Percentile(e.cpu_ms, 50)},
+          {"register_cpu_ms_p99", Percentile(e.cpu_ms, 99)},
           {"frames", e.runs}};
 }
 
@@ -134,6 +139,12 @@ core::Status RunDetector(const RegisterArgs& args, const core::Camera& camera,
   std::mt19937 rng(args.seed);
   core::Rigid3d sequence_pose;
   for (size_t i = 0; i < frames.size(); ++i) {
+    const bool selected =
+        args.only.empty() || std::find(args.only.begin(), args.only.end(), i) != args.only.end();
+    if (!selected) {  // the same start for every frame with and without --only
+      Perturbed(frames[i].cam_from_map_gt, args.rot_deg, args.trans_m, &rng);
+      continue;
+    }
     std::vector<core::Segment2d> lines;
     LINELOC_RETURN_IF_ERROR(detector->Detect(frames[i].image.View(), &lines));
     run->lines_per_frame += static_cast<double>(lines.size()) / frames.size();
@@ -144,15 +155,59 @@ core::Status RunDetector(const RegisterArgs& args, const core::Camera& camera,
     if (args.verbose) std::printf("frame %zu from gt: %s\n", i, summary.BriefReport().c_str());
     core::Rigid3d result = Perturbed(gt, args.rot_deg, args.trans_m, &rng);
     if (i == 0) sequence_pose = result;
+    if (args.verbose) {
+      // Analysis: the error against the optimum after each stage from this start.
+      const core::Rigid3d start = result;
+      auto err = [&](const core::Rigid3d& p) {
+        const core::Rigid3d a = p.Inverse(), o = optimum.Inverse();
+        std::printf(" %.3f m %.2f deg |", core::TranslationDistance(a, o),
+                    core::RotationDistanceDeg(a, o));
+      };
+      std::printf("frame %zu stages:", i);
+      err(start);
+      core::RegistrationOptions staged = options;
+      staged.refinement.enabled = false;
+      staged.chamfer.local_alignment = false;
+      core::Rigid3d p = start;
+      LINELOC_RETURN_IF_ERROR(core::RegisterFrame(map, camera, lines, staged, &p));
+      err(p);
+      staged.chamfer.local_alignment = true;
+      p = start;
+      LINELOC_RETURN_IF_ERROR(core::RegisterFrame(map, camera, lines, staged, &p));
+      err(p);
+      std::printf("\n");
+    }
     Stopwatch watch;
-    LINELOC_RETURN_IF_ERROR(core::RegisterFrame(map, camera, lines, options, &result));
+    ThreadCpuStopwatch cpu_watch;
+    core::RegistrationSummary perturbed_summary;
+    LINELOC_RETURN_IF_ERROR(
+        core::RegisterFrame(map, camera, lines, options, &result, &perturbed_summary));
+    run->single.cpu_ms.push_back(cpu_watch.ElapsedMs());
     run->single.ms.push_back(watch.ElapsedMs());
+    if (args.verbose) {
+      const core::Rigid3d a = result.Inverse(), o = optimum.Inverse();
+      std::printf("frame %zu perturbed: final %.3f m %.2f deg: %s\n", i,
+                  core::TranslationDistance(a, o), core::RotationDistanceDeg(a, o),
+                  perturbed_summary.BriefReport().c_str());
+    }
     Score(result, optimum, gt, &run->single);
     // The sequence: identity motion prior, each frame starts from the previous result.
+    if (!args.only.empty()) continue;
     LINELOC_RETURN_IF_ERROR(core::RegisterFrame(map, camera, lines, options, &sequence_pose));
     Score(sequence_pose, optimum, gt, &run->sequence);
   }
   return core::Status::Ok();
+}
+
+void PrintRow(const std::string& name, const nlohmann::json& f) {
+  auto get = [&f](const char* key) { return f[key].get<double>(); };
+  std::printf(
+      "%-12s %6.3f %6.3f %8.4f %8.4f %8.3f %8.3f %8.4f %8.3f %7.3f %7.1f %8.0f/%8.0f %8.0f/%8.0f\n",
+      name.c_str(), get("converged_rate"), get("success_rate"), get("t_err_median_m"),
+      get("t_err_p90_m"), get("r_err_median_deg"), get("r_err_p90_deg"),
+      get("optimum_t_err_median_m"), get("optimum_r_err_median_deg"),
+      f["sequence"]["success_rate"].get<double>(), get("lines_per_frame"), get("register_ms_p50"),
+      get("register_ms_p99"), get("register_cpu_ms_p50"), get("register_cpu_ms_p99"));
 }
 
 int RunRegister(int argc, char** argv) {
@@ -174,6 +229,8 @@ int RunRegister(int argc, char** argv) {
   app.add_option("--config", args.config, "lineloc config (its detector section is used)");
   app.add_option("--max-pairs", args.max_pairs, "refinement: pairs kept per round (M0)");
   app.add_option("--huber", args.huber_px, "refinement: Huber width, px");
+  app.add_option("--only", args.only, "frame indices to run (no sequence), e.g. 7,21")
+      ->delimiter(',');
   app.add_flag("--verbose", args.verbose, "print each frame's registration summary");
   app.add_option("--json", args.json, "write the named fields here");
   CLI11_PARSE(app, argc, argv);
@@ -187,8 +244,9 @@ int RunRegister(int argc, char** argv) {
                          {"trans_m", args.trans_m},
                          {"frames", frames.size()},
                          {"coarse_alignment", args.coarse}};
-  std::printf("%-12s %6s %6s %8s %8s %8s %8s %8s %8s %7s %7s\n", "detector", "conv", "succ",
-              "t_med_m", "t_p90_m", "r_med", "r_p90", "opt_t_m", "opt_r", "seq_ok", "lines");
+  std::printf("%-12s %6s %6s %8s %8s %8s %8s %8s %8s %7s %7s %17s %17s\n", "detector", "conv",
+              "succ", "t_med_m", "t_p90_m", "r_med", "r_p90", "opt_t_m", "opt_r", "seq_ok", "lines",
+              "wall_ms_p50/p99", "cpu_ms_p50/p99");
   for (const std::string& name : args.detectors) {
     DetectorRun run;
     if (status.ok()) status = RunDetector(args, dataset.camera(), map, frames, name, &run);
@@ -199,17 +257,16 @@ int RunRegister(int argc, char** argv) {
     nlohmann::json fields = Fields(run.single);
     fields["lines_per_frame"] = run.lines_per_frame;
     fields["sequence"] = Fields(run.sequence);
-    fields["sequence"]["final_t_err_m"] = run.sequence.t_m.back();
-    fields["sequence"]["final_r_err_deg"] = run.sequence.r_deg.back();
+    if (run.sequence.runs > 0) {
+      fields["sequence"]["final_t_err_m"] = run.sequence.t_m.back();
+      fields["sequence"]["final_r_err_deg"] = run.sequence.r_deg.back();
+    }
     json[name] = fields;
-    std::printf("%-12s %6.3f %6.3f %8.4f %8.4f %8.3f %8.3f %8.4f %8.3f %7.3f %7.1f\n", name.c_str(),
-                fields["converged_rate"].get<double>(), fields["success_rate"].get<double>(),
-                fields["t_err_median_m"].get<double>(), fields["t_err_p90_m"].get<double>(),
-                fields["r_err_median_deg"].get<double>(), fields["r_err_p90_deg"].get<double>(),
-                fields["optimum_t_err_median_m"].get<double>(),
-                fields["optimum_r_err_median_deg"].get<double>(),
-                fields["sequence"]["success_rate"].get<double>(), run.lines_per_frame);
+    PrintRow(name, fields);
   }
+  json["load_average_1min"] = LoadAverage();
+  std::printf("load average %.2f (wall times depend on it; the CPU times far less)\n",
+              json["load_average_1min"].get<double>());
   if (!args.json.empty() && !WriteJson(args.json, json)) return 1;
   return 0;
 }

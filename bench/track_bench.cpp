@@ -36,22 +36,6 @@ fs::path FindV1Map() {
   return {};
 }
 
-// CPU time of the calling thread, ms: insensitive to other processes on a loaded machine, and
-// exact for single-threaded work (the fast mode, the reference mode with 1 Ceres thread).
-class ThreadCpuStopwatch {
- public:
-  ThreadCpuStopwatch() : start_(Now()) {}
-  double ElapsedMs() const { return Now() - start_; }
-
- private:
-  static double Now() {
-    timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-  }
-  double start_;
-};
-
 struct Scenario {
   const char* name;
   double noise_px;
@@ -136,16 +120,6 @@ ScenarioResult RunScenario(const core::LineMap& map, const core::Trajectory& tra
   }
   if (timed > 0) result.mean_pairs /= timed;
   return result;
-}
-
-// The 1-minute load average: the reference mode's 2 Ceres threads suffer most on a busy machine.
-double LoadAverage() {
-  double load = -1.0;
-  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
-    if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
-    std::fclose(f);
-  }
-  return load;
 }
 
 void PrintRow(const char* name, const ScenarioResult& r) {

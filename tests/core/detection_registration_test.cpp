@@ -131,37 +131,76 @@ TEST(Registration, LeavesThePoseWithoutLines) {
 namespace lineloc::core {
 namespace {
 
+// A real frame of euroc_v101_micro: the map, its ground-truth pose and its detected lines
+// (default detector).
+struct RealFrame {
+  Dataset dataset;
+  LineMap map;
+  Rigid3d map_from_cam_gt;
+  std::vector<Segment2d> lines;
+};
+
+void LoadRealFrame(size_t index, RealFrame* f) {
+  ASSERT_TRUE(LoadDataset(lineloc::testing::DataDir() / "euroc_v101_micro", &f->dataset).ok());
+  ASSERT_TRUE(ReadLineMap(lineloc::testing::DataDir() / "euroc/V1_room/line_3d.txt", &f->map).ok());
+  ASSERT_GT(f->dataset.frames.size(), index);
+  const DatasetFrame& frame = f->dataset.frames[index];
+  // data/README.md: V1_01 vicon2gt ground truth with the identity bias is body in map.
+  const auto map_from_body = f->dataset.groundtruth->AtOrBefore(frame.time_s);
+  ASSERT_TRUE(map_from_body.has_value());
+  f->map_from_cam_gt = *map_from_body * f->dataset.body_from_cam();
+  GrayImage image;
+  ASSERT_TRUE(ReadGrayImage(frame.image_path, &image).ok());
+  std::unique_ptr<LineDetector> detector;
+  ASSERT_TRUE(LineDetector::Create(LineDetectorOptions(), &f->dataset.camera(), &detector).ok());
+  ASSERT_TRUE(detector->Detect(image.View(), &f->lines).ok());
+}
+
 // A real EuRoC frame: detect with the default detector, register from ground truth moved by
 // 3 deg / 10 cm; the result lies within protocol B's success bounds (5 cm, 1 deg).
 TEST(RegistrationReal, RealFrameFromThreeDegreesAndTenCentimetres) {
   LINELOC_REQUIRE_DATA();
-  Dataset dataset;
-  ASSERT_TRUE(LoadDataset(lineloc::testing::DataDir() / "euroc_v101_micro", &dataset).ok());
-  LineMap map;
-  ASSERT_TRUE(ReadLineMap(lineloc::testing::DataDir() / "euroc/V1_room/line_3d.txt", &map).ok());
-  const DatasetFrame& frame = dataset.frames[40];
-  // data/README.md: V1_01 vicon2gt ground truth with the identity bias is body in map.
-  const auto map_from_body = dataset.groundtruth->AtOrBefore(frame.time_s);
-  ASSERT_TRUE(map_from_body.has_value());
-  const Rigid3d map_from_cam_gt = *map_from_body * dataset.body_from_cam();
-  GrayImage image;
-  ASSERT_TRUE(ReadGrayImage(frame.image_path, &image).ok());
-  std::unique_ptr<LineDetector> detector;
-  ASSERT_TRUE(LineDetector::Create(LineDetectorOptions(), &dataset.camera(), &detector).ok());
-  std::vector<Segment2d> lines;
-  ASSERT_TRUE(detector->Detect(image.View(), &lines).ok());
+  RealFrame f;
+  ASSERT_NO_FATAL_FAILURE(LoadRealFrame(40, &f));
   std::mt19937 rng(4);
   for (int trial = 0; trial < 2; ++trial) {
-    Rigid3d cam_from_map = Perturb(map_from_cam_gt.Inverse(), 3.0, 0.10, &rng);
+    Rigid3d cam_from_map = Perturb(f.map_from_cam_gt.Inverse(), 3.0, 0.10, &rng);
     RegistrationSummary summary;
-    ASSERT_TRUE(
-        RegisterFrame(map, dataset.camera(), lines, RegistrationOptions(), &cam_from_map, &summary)
-            .ok());
-    EXPECT_LT(TranslationDistance(cam_from_map.Inverse(), map_from_cam_gt), 0.05)
+    ASSERT_TRUE(RegisterFrame(f.map, f.dataset.camera(), f.lines, RegistrationOptions(),
+                              &cam_from_map, &summary)
+                    .ok());
+    EXPECT_LT(TranslationDistance(cam_from_map.Inverse(), f.map_from_cam_gt), 0.05)
         << summary.BriefReport();
-    EXPECT_LT(RotationDistanceDeg(cam_from_map.Inverse(), map_from_cam_gt), 1.0)
+    EXPECT_LT(RotationDistanceDeg(cam_from_map.Inverse(), f.map_from_cam_gt), 1.0)
         << summary.BriefReport();
   }
+}
+
+// Frame 25 from protocol B's seed-1 start at 5 deg / 20 cm: without the translation hypotheses
+// the result stays 8 cm / 1.3 deg from the optimum (the rotation search absorbs the translation
+// error into a rotation); with them it reaches the optimum (1 cm / 0.2 deg, the bench's
+// "converged").
+TEST(RegistrationReal, TranslationHypothesesLeaveTheRotationTranslationValley) {
+  LINELOC_REQUIRE_DATA();
+  constexpr size_t kFrame = 25;
+  RealFrame f;
+  ASSERT_NO_FATAL_FAILURE(LoadRealFrame(kFrame, &f));
+  const Rigid3d cam_from_map_gt = f.map_from_cam_gt.Inverse();
+  RegistrationOptions options;
+  options.refinement.rounds = 4;  // the bench's setting
+  options.chamfer.hypothesis_shift_m = 0.15;
+  Rigid3d optimum = cam_from_map_gt;
+  ASSERT_TRUE(RegisterFrame(f.map, f.dataset.camera(), f.lines, options, &optimum).ok());
+  // Perturb draws like lineloc-bench register's Perturbed: the bench's start for frame kFrame.
+  std::mt19937 rng(1);
+  Rigid3d result;
+  for (size_t i = 0; i <= kFrame; ++i) result = Perturb(cam_from_map_gt, 5.0, 0.2, &rng);
+  RegistrationSummary summary;
+  ASSERT_TRUE(RegisterFrame(f.map, f.dataset.camera(), f.lines, options, &result, &summary).ok());
+  EXPECT_EQ(summary.chamfer.hypotheses, 9);
+  EXPECT_LT(TranslationDistance(result.Inverse(), optimum.Inverse()), 0.01)
+      << summary.BriefReport();
+  EXPECT_LT(RotationDistanceDeg(result.Inverse(), optimum.Inverse()), 0.2) << summary.BriefReport();
 }
 
 }  // namespace

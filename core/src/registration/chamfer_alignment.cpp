@@ -2,8 +2,10 @@
 #include "lineloc/core/options.h"
 #include "lineloc/core/registration/registration.h"
 
+#include "chamfer_system.h"
 #include "map_samples.h"
 #include "rotation_search.h"
+#include "translation_hypotheses.h"
 #include <Eigen/Dense>
 
 #include <chrono>
@@ -11,21 +13,7 @@
 #include <cstdio>
 
 namespace lineloc::core {
-namespace {
-
-using internal::MapSample;
-using internal::ProjectSample;
-using internal::SampleMapLines;
-
-// The truncated cost of a pose and, when asked, its Gauss-Newton system in the left
-// perturbation cam_from_map <- (Exp(w), v) * cam_from_map, tangent [w, v].
-struct ChamferSystem {
-  double cost = 0.0;  // sum of min(d, tau)^2 over the samples in view, tau^2 for the rest
-  int in_view = 0, inliers = 0;
-  double inlier_sq = 0.0;
-  Eigen::Matrix<double, 6, 6> h = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
-};
+namespace internal {
 
 ChamferSystem Evaluate(const std::vector<MapSample>& samples, const Camera& camera,
                        const LineDistanceField& field, const Rigid3d& cam_from_map, double tau,
@@ -99,6 +87,14 @@ int AlignStage(const std::vector<MapSample>& samples, const Camera& camera,
   return iterations;
 }
 
+}  // namespace internal
+namespace {
+
+using internal::ChamferSystem;
+using internal::Evaluate;
+using internal::MapSample;
+using internal::SampleMapLines;
+
 double MsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
@@ -124,6 +120,9 @@ ChamferAlignmentSummary AlignToLineField(const LineMap& map, const Camera& camer
   if (options.rotation_search) {
     internal::SearchRotation(map, camera, field, options, cam_from_map, &summary);
   }
+  if (options.hypothesis_shift_m > 0.0) {
+    internal::SelectTranslationHypothesis(map, camera, field, options, cam_from_map, &summary);
+  }
   for (double tau = options.start_truncation_px;
        options.local_alignment && tau >= options.end_truncation_px - 1e-9;
        tau *= options.truncation_shrink) {
@@ -147,6 +146,12 @@ std::string ChamferAlignmentSummary::BriefReport() const {
                 start.inliers, start.samples, start.rms_px, search_start_score, search_best_score,
                 search_rotation_deg, search_ms);
   std::string text = head;
+  if (hypotheses > 0) {
+    char hyp[96];
+    std::snprintf(hyp, sizeof(hyp), " hypotheses: %d of %d, shift %.2f m (%.0f ms);",
+                  hypothesis_chosen, hypotheses, hypothesis_shift_m, hypothesis_ms);
+    text += hyp;
+  }
   for (const ChamferStageReport& s : stages) {
     char stage[96];
     std::snprintf(stage, sizeof(stage), " [tau %.0f px: %d/%d in, rms %.1f px]", s.truncation_px,
@@ -168,6 +173,11 @@ void ChamferAlignmentOptions::VisitFields(FieldVisitor* v) {
   v->Field("search_truncation_px", &search_truncation_px, "rotation search score truncation, px");
   v->Field("search_sample_spacing_px", &search_sample_spacing_px,
            "rotation search map sample spacing, px");
+  v->Field("hypothesis_shift_m", &hypothesis_shift_m,
+           "translation hypotheses after the search: grid step, m (0: none)");
+  v->Field("hypothesis_steps", &hypothesis_steps, "translation hypotheses: grid steps each side");
+  v->Field("hypothesis_depth", &hypothesis_depth,
+           "translation hypotheses also along the optical axis");
   v->Field("local_alignment", &local_alignment, "chamfer Levenberg-Marquardt after the search");
   v->Field("orientation_bins", &orientation_bins, "direction bins of 180/bins degrees");
   v->Field("field_scale", &field_scale, "distance field resolution, field px per image px");
@@ -204,6 +214,10 @@ bool ChamferAlignmentOptions::IsValid(std::string* error) const {
   }
   if (!(search_truncation_px > 0) || !(search_sample_spacing_px >= 1)) {
     return fail("chamfer: search_truncation_px > 0, search_sample_spacing_px >= 1");
+  }
+  if (!(hypothesis_shift_m >= 0 && hypothesis_shift_m <= 2) || hypothesis_steps < 1 ||
+      hypothesis_steps > 3) {
+    return fail("chamfer: hypothesis_shift_m in [0, 2], hypothesis_steps in [1, 3]");
   }
   if (iterations_per_stage < 1 || iterations_per_stage > 1000) {
     return fail("chamfer.iterations_per_stage must be in [1, 1000]");

@@ -40,6 +40,15 @@ struct ChamferAlignmentOptions {
   int search_refine_levels = 2;  // each: step / 3 over +-2 steps around the best
   double search_truncation_px = 10.0;
   double search_sample_spacing_px = 15.0;
+  // Translation hypotheses after the search: the search absorbs a start translation error into
+  // a compensating rotation and the alignment then tends to stay in that rotation-translation
+  // valley. Camera shifts on a grid of hypothesis_steps * hypothesis_shift_m (lateral; also along
+  // the optical axis with hypothesis_depth), each with the rotation cancelling its first-order
+  // image motion, are aligned on the sparse search samples and the lowest truncated cost wins
+  // (the unshifted pose competes). hypothesis_shift_m 0 skips this (the earlier scheme).
+  double hypothesis_shift_m = 0.0;
+  int hypothesis_steps = 1;
+  bool hypothesis_depth = false;
   // Then Levenberg-Marquardt on the truncated squared distances, truncation shrinking.
   bool local_alignment = true;
   int orientation_bins = 8;        // of 180 / bins degrees; lines also fill the nearest neighbour
@@ -69,6 +78,10 @@ struct ChamferAlignmentSummary {
   double search_best_score = 0.0;
   double search_rotation_deg = 0.0;  // angle of the rotation the search applied
   double search_ms = 0.0;
+  int hypotheses = 0;               // translation hypotheses tried (0: none)
+  int hypothesis_chosen = 0;        // index of the winner, 0 = unshifted
+  double hypothesis_shift_m = 0.0;  // the winner's shift
+  double hypothesis_ms = 0.0;
   std::vector<ChamferStageReport> stages;
   int iterations = 0;
   double field_ms = 0.0;
