@@ -104,7 +104,7 @@ core::Status LoadFrames(const RegisterArgs& args, core::Dataset* dataset, core::
     // data/README.md: V1_01 vicon2gt ground truth with the identity bias is body in map.
     const auto map_from_body = dataset->groundtruth->AtOrBefore(f.time_s);
     if (!map_from_body) {
-      return core::Status::OutOfRange(f.image_path.string() + ": no ground truth at its time");
+      return core::Status::OutOfRange(f.image_path + ": no ground truth at its time");
     }
     Frame frame;
     frame.cam_from_map_gt = (*map_from_body * dataset->body_from_cam()).Inverse();

@@ -107,14 +107,15 @@ int RunImageView(const RenderArgs& args, const core::LineMap& map) {
   std::string error;
   if (!args.size.empty() && !ParseSize(args.size, &width, &height, &error))
     return ReportError(error);
-  const std::string caption = frame.image_path.filename().string() + "  frame " +
-                              std::to_string(args.frame) + "  pose " + args.pose_from + "  " +
-                              std::to_string(map.size()) + " map lines";
+  const std::string caption = std::filesystem::path(frame.image_path).filename().string() +
+                              "  frame " + std::to_string(args.frame) + "  pose " + args.pose_from +
+                              "  " + std::to_string(map.size()) + " map lines";
   const core::Rigid3d cam_from_map = map_from_cam.Inverse();
   render::Scene scene = BuildImageScene(map, dataset.camera(), cam_from_map, image, caption);
   // 2D lines (undistorted pixels): --lines2d, else the frame's own lines file if it has one.
-  const std::filesystem::path lines2d =
-      !args.lines2d_path.empty() ? std::filesystem::path(args.lines2d_path) : frame.lines_path;
+  const std::filesystem::path lines2d = !args.lines2d_path.empty()
+                                            ? std::filesystem::path(args.lines2d_path)
+                                            : std::filesystem::path(frame.lines_path);
   if (!lines2d.empty()) {
     std::vector<core::Segment2d> segments;
     if (status = core::ReadLines2d(lines2d, &segments); !status.ok()) {

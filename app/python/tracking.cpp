@@ -126,8 +126,8 @@ py::dict LoadDataset(const std::string& path) {
   for (const core::DatasetFrame& frame : dataset.frames) {
     times.push_back(frame.time_s);
     stamps.push_back(frame.timestamp_ns);
-    lines.push_back(frame.lines_path.string());
-    images.push_back(frame.image_path.string());
+    lines.push_back(frame.lines_path);
+    images.push_back(frame.image_path);
   }
   py::dict d;
   d["times"] = py::array_t<double>(static_cast<py::ssize_t>(times.size()), times.data());

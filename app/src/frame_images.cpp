@@ -16,7 +16,7 @@ class FolderImages : public FrameImages {
     return core::ReadGrayImage(frames_[k].image_path, image);
   }
   std::string Describe(size_t k) const override {
-    return k < frames_.size() ? frames_[k].image_path.string() : "frame " + std::to_string(k);
+    return k < frames_.size() ? frames_[k].image_path : "frame " + std::to_string(k);
   }
 
  private:

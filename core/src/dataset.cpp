@@ -80,7 +80,7 @@ Status ReadFrameList(const fs::path& csv, const fs::path& dir, bool check_exist,
     if (check_exist && !fs::exists(file, ec)) {
       return reader.Error("names " + file.string() + ", which does not exist");
     }
-    (lines ? frame.lines_path : frame.image_path) = file;
+    (lines ? frame.lines_path : frame.image_path) = file.string();
     frames->push_back(std::move(frame));
   }
   LINELOC_RETURN_IF_ERROR(reader.EndStatus());

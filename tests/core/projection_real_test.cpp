@@ -29,7 +29,7 @@ bool LoadScene(int frame, Scene* scene) {
   const auto map_from_body = scene->dataset.groundtruth->AtOrBefore(f.time_s);
   if (!map_from_body) return false;
   scene->cam_from_map = (*map_from_body * scene->dataset.body_from_cam()).Inverse();
-  scene->image = cv::imread(f.image_path.string(), cv::IMREAD_GRAYSCALE);
+  scene->image = cv::imread(f.image_path, cv::IMREAD_GRAYSCALE);
   return !scene->image.empty();
 }
 

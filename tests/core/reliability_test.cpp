@@ -231,7 +231,7 @@ TEST(ReliabilityDataset, ImagePathsStayInsideTheDatasetUnlessAsked) {
   WriteFile(dir, "mav0/cam0/data.csv", "#t,f\n100,/etc/passwd\n200,sub/../200.png\n");
   options.allow_paths_outside = true;
   ASSERT_TRUE(LoadDataset(dir, &d, options).ok());
-  EXPECT_EQ(d.frames[0].image_path, fs::path("/etc/passwd"));
+  EXPECT_EQ(fs::path(d.frames[0].image_path), fs::path("/etc/passwd"));
   WriteFile(dir, "mav0/cam0/data.csv", "#t,f\n100,,\n");
   EXPECT_ERROR_WITH(LoadDataset(dir, &d, options), "data.csv:2: field 2 is empty");
 }

@@ -16,8 +16,11 @@ struct DatasetFrame {
   int index = 0;
   std::int64_t timestamp_ns = 0;
   double time_s = 0.0;
-  std::filesystem::path image_path;  // empty for simulated sequences
-  std::filesystem::path lines_path;  // 2D lines file, when the sequence carries them
+  // Full paths as plain strings: a std::filesystem::path keeps a list of its components, each a
+  // path of its own (~300-450 B per frame for a typical folder), which made a 30k-frame list
+  // tens of MB (issue 15: memory flat in the sequence length). Both convert to a path implicitly.
+  std::string image_path;  // empty for simulated sequences
+  std::string lines_path;  // 2D lines file, when the sequence carries them
 };
 
 // A camera sequence. Two layouts are read:
