@@ -124,5 +124,28 @@ TEST(FuzzFound, PcdCountPastTheRangeOfANumber) {
   EXPECT_EQ(cloud.size(), 4u);
 }
 
+// fuzz_pcd (session 4): blank lines before the header made PCL's PCDReader::read SEGV on a
+// binary file (exit 139 from `lineloc info`); a repeated keyword is taken by PCL as its last.
+TEST(FuzzFound, PcdBlankHeaderLinesAndRepeatedKeywords) {
+  const std::string header =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
+      "POINTS 1\nDATA binary\n";
+  const std::string body(12, '\0');
+  const auto dir = TempDir("fuzz_found_pcd_blank");
+  PointCloud cloud;
+  auto path = WriteFile(dir, "blank.pcd", "\n\r\n" + header + body);
+  Status status = ReadPointCloud(path, &cloud);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("blank.pcd:1: blank line"), std::string::npos)
+      << status.message();
+  path = WriteFile(dir, "twice.pcd", "POINTS 0\n" + header + body);
+  status = ReadPointCloud(path, &cloud);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("POINTS given twice"), std::string::npos) << status.message();
+  path = WriteFile(dir, "good.pcd", "# .PCD v0.7\n" + header + body);
+  ASSERT_TRUE(ReadPointCloud(path, &cloud).ok());
+  EXPECT_EQ(cloud.size(), 1u);
+}
+
 }  // namespace
 }  // namespace lineloc::core

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -186,13 +187,26 @@ Status CheckPcdHeader(const std::filesystem::path& path) {
   if (!in) return Status::NotFound(path.string() + ": cannot open");
   PcdHeader header;
   std::string line;
+  std::set<std::string> seen;
   int line_number = 0;
   while (header.data.empty()) {
     if (!std::getline(in, line) || ++line_number > kMaxHeaderLines) {
       return Status::ParseError(path, 0, "not a readable PCD file: no DATA line in the header");
     }
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
+    // PCL misplaces the data after blank header lines (a SEGV in PCDReader::read on a binary
+    // file, found by fuzz_pcd) and takes the last of a repeated keyword: refuse both here.
+    if (line.find_first_not_of(" \t") == std::string::npos) {
+      return Status::ParseError(path, line_number,
+                                "blank line in the PCD header; expected one header entry per "
+                                "line up to DATA");
+    }
+    if (line[0] == '#') continue;
+    const std::string keyword = line.substr(0, line.find_first_of(" \t"));
+    if (!seen.insert(keyword).second) {
+      return Status::ParseError(path, line_number,
+                                "header entry " + keyword + " given twice; expected each once");
+    }
     LINELOC_RETURN_IF_ERROR(ParseLine(path, line_number, line, &header));
   }
   LINELOC_RETURN_IF_ERROR(CheckFields(path, line_number, header));
