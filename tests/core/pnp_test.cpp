@@ -7,6 +7,7 @@
 #include "test_support.h"
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace lineloc::core {
@@ -127,6 +128,67 @@ TEST(Pnp, PairsRoundTripThroughJsonAndCheckTheMap) {
                          "[{\"map_line\": [[0, 0, 0]], \"segment\": [[1, 2], [3, 4]]}]}"),
                      &back);
   EXPECT_NE(s.message().find("bad_line.json: line pair 1: expected"), std::string::npos)
+      << s.message();
+}
+
+// Issue 13: a cloud point (on no map line) rides in the pairs file as "source": "cloud"; the map
+// check accepts it inside the map's box, refuses it outside or not finite, and still refuses
+// another map's pairs by their content hash. Files without "source" are map-line points.
+TEST(Pnp, CloudPointPairsRoundTripAndAreCheckedAgainstTheMapsBox) {
+  const auto dir = lineloc::testing::TempDir("pnp_cloud_pairs");
+  LineMap map;
+  map.segments.push_back({{0, 0, 0}, {4, 0, 0}});
+  map.segments.push_back({{0, 0, 0}, {0, 3, 2}});
+  PointPairSet set;
+  set.map_fingerprint = MapFingerprint(map);
+  set.pairs.push_back({{2, 0, 0}, {100, 200}, 0});
+  // 1.8 m from the nearer line, inside the box [0, 4] x [0, 3] x [0, 2].
+  set.pairs.push_back({{2, 1.5, 1.0}, {300.25, 150.5}, -1, PairSource::kCloud});
+  ASSERT_TRUE(WritePointPairs(dir / "pairs.json", set).ok());
+  std::string text;
+  ASSERT_TRUE(ReadFileToString(dir / "pairs.json", &text).ok());
+  EXPECT_NE(text.find("\"source\": \"cloud\""), std::string::npos) << text;
+  PointPairSet back;
+  ASSERT_TRUE(ReadPointPairs(dir / "pairs.json", &back).ok());
+  ASSERT_EQ(back.pairs.size(), 2u);
+  EXPECT_EQ(back.pairs[0].source, PairSource::kMapLine);
+  EXPECT_EQ(back.pairs[1].source, PairSource::kCloud);
+  EXPECT_EQ(back.pairs[1].map_line_id, -1);
+  EXPECT_EQ(back.pairs[1].point_in_map, Eigen::Vector3d(2, 1.5, 1.0));
+  EXPECT_EQ(back.pairs[1].pixel, Eigen::Vector2d(300.25, 150.5));
+  const std::filesystem::path path = dir / "pairs.json";
+  Status s = CheckPairsAgainstMap(back, map, path, PnpOptions());
+  EXPECT_TRUE(s.ok()) << s.message();
+  // The same point labelled as on a map line is refused (1.8 m from the nearer line).
+  PointPairSet as_line = back;
+  as_line.pairs[1].source = PairSource::kMapLine;
+  s = CheckPairsAgainstMap(as_line, map, path, PnpOptions());
+  EXPECT_NE(s.message().find("pair 2's 3D point is 1.80 m"), std::string::npos) << s.message();
+  // 1.2 m above the box: outside the 1 m margin.
+  PointPairSet outside = back;
+  outside.pairs[1].point_in_map = {2, 1.5, 3.2};
+  s = CheckPairsAgainstMap(outside, map, path, PnpOptions());
+  EXPECT_NE(s.message().find("pair 2's cloud point (2.00, 1.50, 3.20) lies 1.20 m outside"),
+            std::string::npos)
+      << s.message();
+  outside.pairs[1].point_in_map.z() = std::numeric_limits<double>::quiet_NaN();
+  s = CheckPairsAgainstMap(outside, map, path, PnpOptions());
+  EXPECT_NE(s.message().find("pair 2's cloud point is not finite"), std::string::npos);
+  LineMap other = map;
+  other.segments[0].p2.x() = 4.5;
+  s = CheckPairsAgainstMap(back, other, path, PnpOptions());
+  EXPECT_NE(s.message().find("not on this map"), std::string::npos) << s.message();
+  // A file written before cloud points (no "source"), and a bad source.
+  const std::string old_file =
+      "{\"format\": \"lineloc-pairs-1\", \"pairs\": [{\"map_point\": [2, 0, 0], \"pixel\": "
+      "[1, 2], \"map_line_id\": 0}]}";
+  ASSERT_TRUE(ReadPointPairs(lineloc::testing::WriteFile(dir, "old.json", old_file), &back).ok());
+  EXPECT_EQ(back.pairs[0].source, PairSource::kMapLine);
+  std::string bad = old_file;
+  bad.insert(bad.find("\"map_line_id\""), "\"source\": \"lidar\", ");
+  s = ReadPointPairs(lineloc::testing::WriteFile(dir, "bad_source.json", bad), &back);
+  EXPECT_NE(s.message().find("pair 1: \"source\" must be one of map_line, cloud"),
+            std::string::npos)
       << s.message();
 }
 

@@ -66,6 +66,14 @@ bool ReadLineId(const nlohmann::json& pair, int* id) {
   return true;
 }
 
+// "source": "map_line" (also when absent: files before cloud points) or "cloud".
+bool ReadSource(const nlohmann::json& pair, PairSource* source) {
+  *source = PairSource::kMapLine;
+  if (!pair.contains("source")) return true;
+  return pair["source"].is_string() &&
+         ParseEnum(kPairSourceNames, pair["source"].get<std::string>(), source);
+}
+
 Status BadLineId(const std::filesystem::path& path, const char* what, size_t i) {
   return Status::ParseError(path, 0,
                             std::string(what) + " " + std::to_string(i + 1) +
@@ -101,6 +109,11 @@ Status ParsePairsJsonUnchecked(const std::string& text, const std::filesystem::p
                                     "[u, v]} with finite numbers");
     }
     if (!ReadLineId(j["pairs"][i], &pair.map_line_id)) return BadLineId(path, "pair", i);
+    if (!ReadSource(j["pairs"][i], &pair.source)) {
+      return Status::ParseError(path, 0,
+                                "pair " + std::to_string(i + 1) + ": \"source\" must be one of " +
+                                    AllowedNames(kPairSourceNames, ", "));
+    }
     set->pairs.push_back(pair);
   }
   const nlohmann::json lines = j.value("line_pairs", nlohmann::json::array());
@@ -186,7 +199,8 @@ std::string PointPairsToJson(const PointPairSet& set) {
     j["pairs"].push_back(
         {{"map_point", {p.point_in_map.x(), p.point_in_map.y(), p.point_in_map.z()}},
          {"pixel", {p.pixel.x(), p.pixel.y()}},
-         {"map_line_id", p.map_line_id}});
+         {"map_line_id", p.map_line_id},
+         {"source", NameOf(kPairSourceNames, p.source)}});
   }
   if (!set.line_pairs.empty()) j["line_pairs"] = nlohmann::json::array();
   for (const LinePair& l : set.line_pairs) {
@@ -209,6 +223,27 @@ std::vector<int> PairLineIds(const PointPairSet& set) {
   for (const PointPair& p : set.pairs) ids.push_back(p.map_line_id);
   for (const LinePair& p : set.line_pairs) ids.push_back(p.map_line_id);
   return ids;
+}
+
+// A cloud point lies on no map line: finite, and at most max_cloud_outside_m outside the map's
+// bounding box (its distance to the box: the norm of the per-axis excess).
+Status CheckCloudPoint(const Eigen::Vector3d& p, size_t i, const LineMap& map,
+                       const std::filesystem::path& pairs_path, const PnpOptions& options) {
+  char buffer[256];
+  if (!p.allFinite()) {
+    std::snprintf(buffer, sizeof(buffer), ": pair %zu's cloud point is not finite", i + 1);
+    return Status::InvalidArgument(pairs_path.string() + buffer);
+  }
+  const Eigen::AlignedBox3d box = map.Bounds();
+  const Eigen::Vector3d excess =
+      (box.min() - p).cwiseMax(p - box.max()).cwiseMax(Eigen::Vector3d::Zero());
+  if (!box.isEmpty() && excess.norm() <= options.max_cloud_outside_m) return Status::Ok();
+  std::snprintf(buffer, sizeof(buffer),
+                ": pair %zu's cloud point (%.2f, %.2f, %.2f) lies %.2f m outside the map's "
+                "bounding box (limit %.2f m, pnp.max_cloud_outside_m); are these pairs from "
+                "another map?",
+                i + 1, p.x(), p.y(), p.z(), excess.norm(), options.max_cloud_outside_m);
+  return Status::InvalidArgument(pairs_path.string() + buffer);
 }
 }  // namespace
 
@@ -245,7 +280,12 @@ Status CheckPairsAgainstMap(const PointPairSet& set, const LineMap& map,
     }
   }
   for (size_t i = 0; i < set.pairs.size(); ++i) {
-    const double best = distance(set.pairs[i].point_in_map);
+    const PointPair& pair = set.pairs[i];
+    if (pair.source == PairSource::kCloud) {
+      LINELOC_RETURN_IF_ERROR(CheckCloudPoint(pair.point_in_map, i, map, pairs_path, options));
+      continue;
+    }
+    const double best = distance(pair.point_in_map);
     if (best > options.max_map_distance_m) {
       char buffer[256];
       std::snprintf(buffer, sizeof(buffer),

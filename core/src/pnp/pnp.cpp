@@ -20,6 +20,9 @@ void PnpOptions::VisitFields(FieldVisitor* v) {
   v->Field("max_rms_px", &max_rms_px, "largest accepted RMS reprojection error, pixels");
   v->Field("max_map_distance_m", &max_map_distance_m,
            "a labelled 3D point farther than this from every map line is rejected, metres");
+  v->Field("max_cloud_outside_m", &max_cloud_outside_m,
+           "a labelled cloud point farther than this outside the map's bounding box is rejected, "
+           "metres");
   v->Field("ransac_min_pairs", &ransac_min_pairs, "from this many pairs on, RANSAC flags outliers");
   v->Field("inlier_threshold_px", &inlier_threshold_px,
            "a pair whose error exceeds this is an outlier, pixels");
@@ -62,6 +65,9 @@ bool PnpOptions::IsValid(std::string* error) const {
   }
   if (!(max_rms_px > 0)) return *error = "pnp.max_rms_px must be positive", false;
   if (!(max_map_distance_m > 0)) return *error = "pnp.max_map_distance_m must be positive", false;
+  if (!(max_cloud_outside_m >= 0)) {
+    return *error = "pnp.max_cloud_outside_m must be zero or positive", false;
+  }
   if (ransac_min_pairs < 5) return *error = "pnp.ransac_min_pairs must be >= 5", false;
   if (!(inlier_threshold_px > 0)) return *error = "pnp.inlier_threshold_px must be positive", false;
   if (multi_start_rotations < 1) return *error = "pnp.multi_start_rotations must be >= 1", false;

@@ -22,11 +22,18 @@
 
 namespace lineloc::core {
 
+// Where a point pair's 3D point was picked: on a map line (an end, or a point along it), or a
+// point of the point cloud the map was made from (anywhere in the map's box, on no line).
+enum class PairSource { kMapLine, kCloud };
+inline constexpr EnumName<PairSource> kPairSourceNames[] = {{PairSource::kMapLine, "map_line"},
+                                                            {PairSource::kCloud, "cloud"}};
+
 // One hand-labelled 2D-3D point pair for the initial pose.
 struct PointPair {
   Eigen::Vector3d point_in_map = Eigen::Vector3d::Zero();
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // raw (distorted) image pixel
-  int map_line_id = -1;  // the map line the point was picked on, -1 when unknown
+  int map_line_id = -1;  // the map line the point was picked on, -1 when unknown (and cloud)
+  PairSource source = PairSource::kMapLine;
 };
 
 // One hand-labelled line pair: a map line and a segment drawn along its image. The segment's
@@ -57,6 +64,9 @@ struct PnpOptions {
   bool refine = true;                // joint Levenberg-Marquardt refinement after the start
   double max_rms_px = 8.0;           // a solution reprojecting worse than this is an error
   double max_map_distance_m = 0.10;  // a point farther than this from every map line is an error
+  // A cloud point (PairSource::kCloud) lies on no map line; it must lie within the map's bounding
+  // box grown by this much (the cloud covers surfaces beyond the outermost extracted lines).
+  double max_cloud_outside_m = 1.0;
   int ransac_min_pairs = 6;          // from this many pairs on, RANSAC flags outliers
   double inlier_threshold_px = 6.0;  // a pair whose error exceeds this is an outlier
   int multi_start_rotations = 600;   // rotation samples of the multi-start solver (line pairs)
@@ -198,8 +208,9 @@ PnpPolish PolishPoseWithLines(const PointPairSet& pairs, const PnpSummary& summa
                               const std::vector<Segment2d>& lines, const Rigid3d& start,
                               const PnpOptions& options);
 
-// Checks that the pairs belong to `map`: the fingerprint matches when both are known, and every
-// point (and line pair's map line) lies within max_map_distance_m of some map line.
+// Checks that the pairs belong to `map`: the fingerprint matches when both are known, every
+// map-line point (and line pair's map line) lies within max_map_distance_m of some map line, and
+// every cloud point is finite and within max_cloud_outside_m of the map's bounding box.
 Status CheckPairsAgainstMap(const PointPairSet& pairs, const LineMap& map,
                             const std::filesystem::path& pairs_path, const PnpOptions& options);
 
@@ -208,7 +219,8 @@ std::string MapFingerprint(const LineMap& map);
 
 // Pair files: the authors' text layout `X Y Z u v` per line, or lineloc's JSON
 // {"format": "lineloc-pairs-1", "map": ..., "map_fingerprint": ..., "frame_time_s": ...,
-//  "pairs": [{"map_point": [x, y, z], "pixel": [u, v], "map_line_id": id}, ...],
+//  "pairs": [{"map_point": [x, y, z], "pixel": [u, v], "map_line_id": id,
+//             "source": "map_line" | "cloud"}, ...],   ("source" optional: map_line)
 //  "line_pairs": [{"map_line": [[x, y, z], [x, y, z]], "segment": [[u, v], [u, v]],
 //                  "map_line_id": id}, ...]}   (pixels raw; "line_pairs" optional).
 // The layout is chosen by the extension (.json) or content.
