@@ -24,6 +24,7 @@ struct GuiArgs {
   std::string backend = "auto";
   std::string script;
   std::string session, save_session;
+  std::string cloud;  // --cloud FILE
 };
 
 // `--session FILE`: its inputs replace the command line's (unless the command line names a
@@ -87,6 +88,13 @@ int RunGuiCommand(GuiArgs args) {
     args.gui.session_path = args.save_session;
     args.gui.save_session_at_end = true;
   }
+  if (!args.cloud.empty()) {
+    auto cloud = std::make_shared<core::PointCloud>();
+    const core::Status read = core::ReadPointCloud(args.cloud, cloud.get());
+    if (!read.ok()) return ReportError("--cloud " + read.message());
+    std::printf("cloud %s: %zu points\n", args.cloud.c_str(), cloud->size());
+    args.gui.cloud = std::move(cloud);
+  }
   args.gui.track_args = args.track;
   TrackInputs inputs;
   const core::Status status = LoadTrackInputs(args.track, &inputs);
@@ -127,6 +135,9 @@ std::function<int()> SetupGui(CLI::App* sub) {
   sub->add_flag("--full-redraw", args->gui.naive_redraw,
                 "render both views and composite the whole GUI every frame (the naive loop, "
                 "for comparisons; default: only what changed)");
+  sub->add_option("--cloud", args->cloud,
+                  "point cloud (.pcd / .ply, map frame) drawn in the map view; labelling can "
+                  "pick its points (pick mode \"cloud point\", key C)");
   sub->add_flag("--label", args->gui.labelling,
                 "start in pair-labelling mode (initial pose by PnP)");
   return [args] { return RunGuiCommand(*args); };

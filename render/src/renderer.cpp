@@ -235,7 +235,7 @@ Image Renderer::ReadRed() const {
   return image;
 }
 
-std::optional<PickId> Renderer::Pick(int x, int y, int radius_px) {
+std::optional<PickId> Renderer::Pick(int x, int y, int radius_px, std::optional<PickKind> only) {
   if (!impl_->ids_current) {
     impl_->DrawFrame(impl_->last_view, RenderTarget::Pass::kIds);
     impl_->ids_current = true;
@@ -257,10 +257,11 @@ std::optional<PickId> Renderer::Pick(int x, int y, int radius_px) {
     for (int i = 0; i < w; ++i) {
       const GLuint id = ids[static_cast<size_t>(j) * w + i];
       const int dx = x0 + i - x, dy = y0 + j - gl_y, distance = dx * dx + dy * dy;
-      if (id != 0 && distance < best_distance) {
-        best_distance = distance;
-        best = DecodePickId(id);
-      }
+      if (id == 0 || distance >= best_distance) continue;
+      const PickId decoded = DecodePickId(id);
+      if (only && decoded.kind != *only) continue;
+      best_distance = distance;
+      best = decoded;
     }
   }
   return best;

@@ -1,6 +1,7 @@
 // Labelling driven by `lineloc gui --script` on the bundled sample, headless (issue 13): picks,
 // Esc, undo / redo only with Ctrl, delete, the refused pairs file left byte-identical, and no
 // journal written before the first pair.
+#include "lineloc/core/extraction/point_cloud.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp/pnp.h"
 
@@ -105,6 +106,42 @@ TEST(GuiLabellingScript, ARefusedPairsFileIsByteIdenticalAfterwards) {
       ++per_map;
   }
   EXPECT_EQ(per_map, 1) << "labelling goes to one per-map file beside it";
+}
+
+// `--cloud`: pick mode "cloud point" (key C) takes the cloud point under the cursor in the map
+// view (script target `cloudpoint I`); the pair is saved with "source": "cloud". A cloud file
+// that cannot be read is an input error (exit 2, naming the file).
+TEST(GuiLabellingScript, PicksACloudPointFromTheCloudFlag) {
+  const auto dir = lineloc::testing::TempDir("gui_label_script_cloud");
+  core::PointCloud cloud;  // the bundled room spans (0, 0, 0)-(5, 4.1, 2.6): its middle first
+  cloud.points = {{2.5f, 2.05f, 1.3f}, {1.0f, 1.0f, 0.0f}, {4.0f, 3.0f, 2.6f}};
+  ASSERT_TRUE(core::WritePointCloud(dir / "cloud.ply", cloud).ok());
+  const auto pairs = dir / "pairs.json";
+  const auto run =
+      RunScript(dir,
+                "assert label.pick_mode == line end\n"
+                "key c\n"
+                "assert label.pick_mode contains cloud\n"
+                "# the pointer comes from point 1 to point 0: hovering highlights it\n"
+                "click cloudpoint 1\n"
+                "assert label.pending_cloud_index == 1\n"
+                "click cloudpoint 0\n"
+                "assert label.hover_cloud_index == 0\n"
+                "assert label.hover contains cloud point 0\n"
+                "assert label.pending_cloud_index == 0\n"
+                "click image 300 200\n"
+                "assert label.pairs == 1\n"
+                "assert label.cloud_pairs == 1\n",
+                "--label --cloud " + (dir / "cloud.ply").string() + " --pairs " + pairs.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  core::PointPairSet saved;
+  ASSERT_TRUE(core::ReadPointPairs(pairs, &saved).ok());
+  ASSERT_EQ(saved.pairs.size(), 1u);
+  EXPECT_EQ(saved.pairs[0].source, core::PairSource::kCloud);
+  EXPECT_LT((saved.pairs[0].point_in_map - Eigen::Vector3d(2.5, 2.05, 1.3)).norm(), 1e-6);
+  const auto missing = RunScript(dir, "frames 2\n", "--cloud " + (dir / "none.ply").string());
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("none.ply"), std::string::npos) << missing.output;
 }
 
 // Was: every GUI start wrote an empty `lineloc_pairs.json.journal`, labelling on or off.

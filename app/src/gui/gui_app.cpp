@@ -43,6 +43,13 @@ bool GuiApp::CreateViews(std::string* error) {
   const Eigen::AlignedBox3d box = session_.inputs().map.Bounds();
   orbit_.Frame(box.min(), box.max());
   labelling_ = std::make_unique<LabellingUi>(session_, options_.pairs_path);
+  if (options_.cloud) {
+    labelling_->SetCloud(options_.cloud);
+    cloud_draw_.points = options_.cloud->points;
+    cloud_draw_.color = {150, 150, 160, 255};
+    cloud_draw_.size_px = 2;
+    cloud_draw_.pick = render::PickKind::kPoint;
+  }
   std::string note;
   const core::Status pairs = labelling_->Load(&note);
   if (!pairs.ok()) ReportInputError(pairs);
@@ -151,6 +158,9 @@ void GuiApp::RefreshScenes() {
   shown_.tracked_scalars = 0;
   for (const render::Polyline& p : map_scene.polylines)
     shown_.tracked_scalars = std::max(shown_.tracked_scalars, static_cast<int>(p.scalars.size()));
+  // The cloud before the labelling's markers: a marker over a cloud point at the same depth
+  // leaves that point's id in the ID buffer (the splat keeps the earlier point on a tie).
+  if (!cloud_draw_.points.empty()) map_scene.clouds.push_back(cloud_draw_);
   labelling_->AddMapScene(&map_scene);
   if (options_.map_extras) {
     const render::Scene& extras = *options_.map_extras;

@@ -109,6 +109,7 @@ class GuiApp {
   void HandleImageClick(const Eigen::Vector2i& px);
   void HandleImageZoom();
   void HandleMapInput();
+  void HandleMapCloudPick(const Eigen::Vector2f& px, bool clicked);
   bool WriteScreenshot(const std::string& path);
   void ReportInputError(const core::Status& status);
   // Sessions (gui_session.h): restore after the views exist; save writes options_.session_path.
@@ -140,6 +141,7 @@ class GuiApp {
   render::OrbitCamera orbit_;
   render::Image frame_image_;
   render::Overlay2d image_overlay_;  // the image view's overlay as last built (script targets)
+  render::PointCloud cloud_draw_;    // --cloud as drawn in the map view (pickable: kPoint)
   int frame_image_index_ = -1;
   int scene_frame_ = -2;  // the frame the views' scenes were built for
   bool scenes_dirty_ = true;

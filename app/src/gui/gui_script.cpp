@@ -16,7 +16,8 @@ namespace {
 constexpr const char* kVerbNames[] = {"frames", "size",       "step",   "seek",  "key",
                                       "click",  "rclick",     "drag",   "wheel", "set",
                                       "layer",  "screenshot", "assert", "dump",  "colors"};
-constexpr const char* kTargetNames[] = {"screen", "image", "map", "widget", "mapline", "mapview"};
+constexpr const char* kTargetNames[] = {"screen",  "image",   "map",       "widget",
+                                        "mapline", "mapview", "cloudpoint"};
 constexpr const char* kOps[] = {"==", "!=", "<", "<=", ">", ">=", "contains"};
 
 bool ParseInt(const std::string& text, int* value) {
@@ -39,7 +40,8 @@ bool ParseFloat(const std::string& text, float* value) {
 bool ParseTarget(const std::vector<std::string>& words, size_t* i, ScriptTarget* target,
                  std::string* expected) {
   *expected =
-      "a target: screen X Y | image X Y | map X Y | widget NAME [FX FY] | mapline ID | mapview ID";
+      "a target: screen X Y | image X Y | map X Y | widget NAME [FX FY] | mapline ID | mapview ID "
+      "| cloudpoint INDEX";
   if (*i >= words.size()) return false;
   const std::string& kind = words[(*i)++];
   // Two numbers at words[*i], words[*i + 1], consumed when both parse.
@@ -58,6 +60,7 @@ bool ParseTarget(const std::vector<std::string>& words, size_t* i, ScriptTarget*
     switch (target->kind) {
       case TargetKind::kMapLine:
       case TargetKind::kMapViewLine:
+      case TargetKind::kCloudPoint:
         return *i < words.size() && ParseInt(words[(*i)++], &target->id) && target->id >= 0;
       case TargetKind::kWidget:
         if (*i >= words.size()) return false;

@@ -93,6 +93,21 @@ void ScriptPlayer::Fail(const ScriptAction& action, const std::string& why) {
                ScriptVerbName(action.verb), why.c_str());
 }
 
+// The orbit view's pinhole (OpenCV axes) at the map pane's renderer size, then back to screen
+// units through the pane's scale; nullopt behind the view's camera.
+std::optional<Eigen::Vector2f> ScriptPlayer::MapViewScreen(const Eigen::Vector3d& p_in_map) const {
+  const GuiApp& a = *app_;
+  const render::Renderer& r = *a.map_pane_.renderer;
+  const render::ViewCamera view = a.orbit_.View(r.width(), r.height());
+  const Eigen::Vector3d p = view.cam_from_world * p_in_map;
+  if (p.z() <= view.near_m) return std::nullopt;
+  const Eigen::Vector2f px(
+      static_cast<float>(view.intrinsics.fx * p.x() / p.z() + view.intrinsics.cx),
+      static_cast<float>(view.intrinsics.fy * p.y() / p.z() + view.intrinsics.cy));
+  const ImVec2 s = a.map_pane_.ScreenOf(px);
+  return Eigen::Vector2f(s.x, s.y);
+}
+
 std::optional<Eigen::Vector2f> ScriptPlayer::Resolve(const ScriptTarget& t,
                                                      const ScriptAction& action) {
   const GuiApp& a = *app_;
@@ -120,17 +135,14 @@ std::optional<Eigen::Vector2f> ScriptPlayer::Resolve(const ScriptTarget& t,
     case TargetKind::kMapViewLine: {
       const core::LineMap& map = a.session_.inputs().map;
       if (t.id >= static_cast<int>(map.size())) break;
-      // The orbit view's pinhole (OpenCV axes) at the pane's renderer size, then back to screen
-      // units through the pane's scale.
-      const render::Renderer& r = *a.map_pane_.renderer;
-      const render::ViewCamera view = a.orbit_.View(r.width(), r.height());
-      const Eigen::Vector3d p = view.cam_from_world * map.segments[t.id].Midpoint();
-      if (p.z() <= view.near_m) break;
-      const Eigen::Vector2f px(
-          static_cast<float>(view.intrinsics.fx * p.x() / p.z() + view.intrinsics.cx),
-          static_cast<float>(view.intrinsics.fy * p.y() / p.z() + view.intrinsics.cy));
-      const ImVec2 s = a.map_pane_.ScreenOf(px);
-      return Eigen::Vector2f(s.x, s.y);
+      if (const auto s = MapViewScreen(map.segments[t.id].Midpoint())) return s;
+      break;
+    }
+    case TargetKind::kCloudPoint: {
+      const auto& cloud = a.options_.cloud;
+      if (!cloud || t.id >= static_cast<int>(cloud->size())) break;
+      if (const auto s = MapViewScreen(cloud->points[t.id].cast<double>())) return s;
+      break;
     }
   }
   Fail(action, std::string("no such ") + TargetKindName(t.kind) + " on screen: '" + t.name +
@@ -360,6 +372,13 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["label.message"] = a.labelling_->message();
   f["label.solved"] = Num(a.labelling_->solved_cam_from_map().has_value());
   f["label.hover_map_id"] = Num(a.labelling_->hover_map_id());
+  f["label.hover_cloud_index"] = Num(a.labelling_->hover_cloud_index());
+  f["label.hover"] = a.labelling_->hover_text();
+  f["label.pick_mode"] = MapPickModeName(a.labelling_->pick_mode);
+  f["label.pending_cloud_index"] = Num(labeller.pending() ? labeller.pending()->cloud_index : -1);
+  f["label.cloud_pairs"] = Num(
+      std::count_if(labeller.pairs().pairs.begin(), labeller.pairs().pairs.end(),
+                    [](const core::PointPair& p) { return p.source == core::PairSource::kCloud; }));
   // The tiles: inside the display, and together covering all of it (nothing unpainted).
   bool inside = true;
   double area = 0;

@@ -32,6 +32,7 @@ class ScriptPlayer {
   // Expands the action at index_ into frames_ (input actions) or performs it (direct ones).
   void Start(const ScriptAction& action);
   std::optional<Eigen::Vector2f> Resolve(const ScriptTarget& target, const ScriptAction& action);
+  std::optional<Eigen::Vector2f> MapViewScreen(const Eigen::Vector3d& p_in_map) const;
   void Fail(const ScriptAction& action, const std::string& why);
   void Idle(int n);
 

@@ -235,6 +235,11 @@ void GuiApp::HandleMapInput() {
   if (!clicked && !(panel_.labelling && moved && ImGui::IsItemHovered())) return;
   const auto px = map_pane_.PixelAt(io.MousePos);
   if (!px) return;
+  if (panel_.labelling && labelling_->pick_mode == MapPickMode::kCloudPoint &&
+      labelling_->has_cloud()) {
+    HandleMapCloudPick(*px, clicked);
+    return;
+  }
   const auto pick = map_pane_.renderer->Pick(static_cast<int>(px->x()), static_cast<int>(px->y()),
                                              static_cast<int>(4 * scale));
   const bool on_line = pick && pick->kind == render::PickKind::kMapLine;
@@ -256,6 +261,24 @@ void GuiApp::HandleMapInput() {
           ? std::nullopt
           : std::optional<bool>(pick->part == render::PickPart::kStart);
   labelling_->OnMapClick(map_id, at_start, view, at);
+}
+
+// Pick mode "cloud point": the ID buffer's nearest cloud point (map lines over it do not count).
+void GuiApp::HandleMapCloudPick(const Eigen::Vector2f& px, bool clicked) {
+  const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
+  const auto pick = map_pane_.renderer->Pick(static_cast<int>(px.x()), static_cast<int>(px.y()),
+                                             static_cast<int>(4 * scale), render::PickKind::kPoint);
+  const std::optional<std::uint32_t> index =
+      pick ? std::optional<std::uint32_t>(pick->index) : std::nullopt;
+  const render::ViewCamera view =
+      orbit_.View(map_pane_.renderer->width(), map_pane_.renderer->height());
+  const Eigen::Vector2d at = px.cast<double>() - Eigen::Vector2d(0.5, 0.5);
+  if (!clicked) {
+    labelling_->OnMapCloudHover(index, view, at);
+    return;
+  }
+  scenes_dirty_ = true;
+  labelling_->OnMapCloudClick(index, view, at);
 }
 
 // The gaps between the tiles: drag to move the side panel's edge or the image/map border.

@@ -30,6 +30,9 @@ const char* Instruction(const PairLabeller& labeller) {
   if (!labeller.pending()) {
     return "click a map line in the map view (or in the image) to pick its 3D side";
   }
+  if (labeller.pending()->mode == MapPickMode::kCloudPoint) {
+    return "now click that cloud point in the image (Esc / right click cancels)";
+  }
   if (labeller.pending()->mode != MapPickMode::kLine) {
     return "now click that point in the image (Esc / right click cancels)";
   }
@@ -130,11 +133,13 @@ void LabellingUi::DrawPanel(const DebugSession& session, bool* labelling,
   ImGui::Checkbox("label pairs (clicks in both views)", labelling);
   int mode = static_cast<int>(pick_mode);
   ImGui::TextUnformatted("map click picks:");
-  for (MapPickMode m : {MapPickMode::kEndpoint, MapPickMode::kAlongLine, MapPickMode::kLine}) {
+  for (MapPickMode m : {MapPickMode::kEndpoint, MapPickMode::kAlongLine, MapPickMode::kLine,
+                        MapPickMode::kCloudPoint}) {
+    if (m == MapPickMode::kCloudPoint && !has_cloud()) continue;  // no --cloud
     ImGui::SameLine();
     ImGui::RadioButton(MapPickModeName(m), &mode, static_cast<int>(m));
   }
-  pick_mode = static_cast<MapPickMode>(mode);
+  if (mode != static_cast<int>(pick_mode)) actions->pick_mode = static_cast<MapPickMode>(mode);
   ImGui::Checkbox("snap to detected ends / intersections", &snapping);
   ImGui::SameLine();
   ImGui::Checkbox("preview", &preview);
@@ -199,6 +204,7 @@ void LabellingUi::ReadKeys(LabellingActions* actions) const {
   if (ImGui::IsKeyPressed('E')) actions->pick_mode = MapPickMode::kEndpoint;
   if (ImGui::IsKeyPressed('A')) actions->pick_mode = MapPickMode::kAlongLine;
   if (ImGui::IsKeyPressed('L')) actions->pick_mode = MapPickMode::kLine;
+  if (ImGui::IsKeyPressed('C') && has_cloud()) actions->pick_mode = MapPickMode::kCloudPoint;
   for (int n = 0; n < 9; ++n) {
     if (ImGui::IsKeyPressed('1' + n)) actions->select = n;
   }
@@ -299,6 +305,14 @@ void LabellingUi::AddMapScene(render::Scene* scene) const {
     hovered.endpoints = {labeller_->map().segments[hover_id_].p1.cast<float>(),
                          labeller_->map().segments[hover_id_].p2.cast<float>()};
     scene->segments.push_back(std::move(hovered));
+  }
+  if (cloud_ && hover_cloud_ >= 0 && hover_cloud_ < static_cast<int>(cloud_->size())) {
+    render::PointCloud hovered;  // the cloud point a click would pick
+    hovered.color = kHover;
+    hovered.size_px = 9;
+    hovered.pick = render::PickKind::kNone;
+    hovered.points = {cloud_->points[hover_cloud_]};
+    scene->clouds.push_back(std::move(hovered));
   }
   if (!markers.points.empty()) scene->clouds.push_back(std::move(markers));
   if (!lines.endpoints.empty()) scene->segments.push_back(std::move(lines));

@@ -58,7 +58,7 @@ bool LabellingUi::OnImageClick(const DebugSession& session, const Eigen::Vector2
     Report(labeller_->PlacePixel(last_snap_.pixel, time_s));
     return true;
   }
-  if (!map_id) return false;
+  if (!map_id || pick_mode == MapPickMode::kCloudPoint) return false;
   const core::FrameResult* result = session.Result(k);
   if (!result) return false;
   // A map line clicked in the image: its end (or point) nearest the click at the shown pose.
@@ -146,8 +146,60 @@ void LabellingUi::OnMapHover(std::optional<int> map_id, const render::ViewCamera
   }
   hover_ = hover;
   const int id = hover.empty() ? -1 : *map_id;
-  if (id != hover_id_) dirty_ = true;  // the highlight moves
+  if (id != hover_id_ || hover_cloud_ >= 0) dirty_ = true;  // the highlight moves
   hover_id_ = id;
+  hover_cloud_ = -1;
+}
+
+std::optional<Eigen::Vector3d> LabellingUi::CloudPointAt(std::optional<std::uint32_t> index,
+                                                         const render::ViewCamera& view,
+                                                         const Eigen::Vector2d& px) const {
+  if (!index || !cloud_ || *index >= cloud_->size()) return std::nullopt;
+  const Eigen::Vector3d p = cloud_->points[*index].cast<double>();
+  // The ID buffer's index is that of a point cloud of the map view; it is this cloud's only if
+  // this cloud's point of that index is drawn there (another cloud's ids would land elsewhere).
+  const Eigen::Vector3d c = view.cam_from_world * p;
+  if (!p.allFinite() || c.z() <= view.near_m) return std::nullopt;
+  const render::Intrinsics& k = view.intrinsics;
+  const Eigen::Vector2d q(k.fx * c.x() / c.z() + k.cx, k.fy * c.y() / c.z() + k.cy);
+  if ((q - px).norm() > 12.0) return std::nullopt;
+  return p;
+}
+
+// The cloud point under the cursor and its distance to the nearest map line (a cloud point on
+// no line is what this mode is for).
+void LabellingUi::OnMapCloudHover(std::optional<std::uint32_t> index,
+                                  const render::ViewCamera& view, const Eigen::Vector2d& px) {
+  const std::optional<Eigen::Vector3d> p = CloudPointAt(index, view, px);
+  const int id = p ? static_cast<int>(*index) : -1;
+  if (id != hover_cloud_ || hover_id_ >= 0) dirty_ = true;  // the highlight moves
+  hover_cloud_ = id;
+  hover_id_ = -1;
+  hover_.clear();
+  if (!p) return;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const core::Segment3d& s : labeller_->map().segments) {
+    nearest = std::min(nearest, s.DistanceToSegment(*p));
+  }
+  char buffer[160];
+  std::snprintf(buffer, sizeof(buffer),
+                "cloud point %d (%.3f, %.3f, %.3f), %.2f m from the nearest map line", id, p->x(),
+                p->y(), p->z(), nearest);
+  hover_ = buffer;
+}
+
+bool LabellingUi::OnMapCloudClick(std::optional<std::uint32_t> index,
+                                  const render::ViewCamera& view, const Eigen::Vector2d& px) {
+  const std::optional<Eigen::Vector3d> p = CloudPointAt(index, view, px);
+  if (!p) {
+    message_ = "no cloud point under the cursor";
+    dirty_ = true;
+    return false;
+  }
+  labeller_->PickCloudPoint(static_cast<int>(*index), *p);
+  message_.clear();
+  dirty_ = true;
+  return true;
 }
 
 bool LabellingUi::OnCancel() {
@@ -205,7 +257,12 @@ void LabellingUi::Solve(const DebugSession& session) {
 
 std::optional<core::Rigid3d> LabellingUi::Apply(const DebugSession& session,
                                                 const LabellingActions& actions) {
-  if (actions.pick_mode) pick_mode = *actions.pick_mode;
+  if (actions.pick_mode && *actions.pick_mode != pick_mode) {
+    pick_mode = *actions.pick_mode;
+    hover_cloud_ = hover_id_ = -1;  // the other mode's highlight and readout go
+    hover_.clear();
+    dirty_ = true;
+  }
   if (actions.select) labeller_->Select(*actions.select);
   if (actions.cancel) OnCancel();
   if (actions.delete_selected) Report(labeller_->DeleteSelected());

@@ -16,6 +16,8 @@ const char* MapPickModeName(MapPickMode mode) {
       return "point on a line";
     case MapPickMode::kLine:
       return "whole line";
+    case MapPickMode::kCloudPoint:
+      return "cloud point";
   }
   return "unknown";
 }
@@ -144,7 +146,17 @@ core::Status PairLabeller::Load(std::string* note, core::Status* unusable) {
   return core::Status::Ok();
 }
 
+void PairLabeller::PickCloudPoint(int index, const Eigen::Vector3d& p_in_map) {
+  PendingPick pick;
+  pick.mode = MapPickMode::kCloudPoint;
+  pick.point_in_map = p_in_map;
+  pick.cloud_index = index;
+  pending_ = pick;
+  moving_ = false;
+}
+
 void PairLabeller::PickMap(MapPickMode mode, int map_id, const Eigen::Vector3d& near_in_map) {
+  if (mode == MapPickMode::kCloudPoint) return;  // PickCloudPoint
   if (map_id < 0 || map_id >= static_cast<int>(map_.size())) return;
   const core::Segment3d& s = map_.segments[map_id];
   PendingPick pick;
@@ -205,6 +217,7 @@ core::Status PairLabeller::PlacePixel(const Eigen::Vector2d& undistorted_px, dou
   core::PointPair pair;
   pair.point_in_map = pending_->point_in_map;
   pair.map_line_id = pending_->map_line_id;
+  if (pending_->mode == MapPickMode::kCloudPoint) pair.source = core::PairSource::kCloud;
   pair.pixel = camera_.DistortPixel(undistorted_px);
   const std::string duplicate = DuplicateOf(pair, -1);
   if (!duplicate.empty()) {

@@ -39,8 +39,10 @@ class Renderer {
   // Its red channel only (one channel, row 0 at the top): grey scenes at a third of the cost.
   Image ReadRed() const;
   // The pickable item nearest to pixel (x, y) (top-left origin) within radius_px, if any, in
-  // the last rendered frame. The first pick after a frame draws that frame's ID buffer.
-  std::optional<PickId> Pick(int x, int y, int radius_px = 3);
+  // the last rendered frame; with `only`, the nearest item of that kind (e.g. a cloud point
+  // between map lines). The first pick after a frame draws that frame's ID buffer.
+  std::optional<PickId> Pick(int x, int y, int radius_px = 3,
+                             std::optional<PickKind> only = std::nullopt);
   // Binds the target with only the colour attachment, viewport set: draw ImGui on top here.
   void BindColorTarget() const;
   // Copies the colour target to the window's default framebuffer (glfw), scaled to its size.

@@ -3,6 +3,7 @@
 #include "lineloc/app/gui/gui_script.h"
 #include "lineloc/app/gui/gui_session.h"
 #include "lineloc/app/track_inputs.h"
+#include "lineloc/core/extraction/point_cloud.h"
 #include "lineloc/core/options.h"
 #include "lineloc/core/status.h"
 #include "lineloc/render/imgui_renderer.h"
@@ -61,6 +62,9 @@ struct GuiOptions {
   std::string session_path = "lineloc_session.json";
   bool save_session_at_end = false;
   std::string startup_message;  // shown in the status bar at start (e.g. a bad session file)
+  // `--cloud FILE`: the point cloud the map was made from, drawn in the map view; with it the
+  // labelling's pick mode "cloud point" (C) takes a cloud point as a pair's 3D side.
+  std::shared_ptr<const core::PointCloud> cloud;
   // Drawn in the map view besides the map (e.g. a LiDAR cloud; `lineloc-bench gui`).
   std::shared_ptr<const render::Scene> map_extras;
   // Level of detail: while the map view's camera moves, at most about this many cloud points

@@ -55,7 +55,7 @@ enum class ScriptVerb {
 };
 const char* ScriptVerbName(ScriptVerb verb);
 
-enum class TargetKind { kScreen, kImage, kMap, kWidget, kMapLine, kMapViewLine };
+enum class TargetKind { kScreen, kImage, kMap, kWidget, kMapLine, kMapViewLine, kCloudPoint };
 const char* TargetKindName(TargetKind kind);
 
 struct ScriptTarget {

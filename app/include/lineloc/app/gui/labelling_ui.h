@@ -6,6 +6,7 @@
 
 #include "lineloc/app/gui/debug_session.h"
 #include "lineloc/app/gui/pair_labeller.h"
+#include "lineloc/core/extraction/point_cloud.h"
 #include "lineloc/render/scene.h"
 #include "lineloc/render/view.h"
 
@@ -64,6 +65,18 @@ class LabellingUi {
   // so) and the click's ray from `view` at pixel `px` of a width x height view.
   bool OnMapClick(std::optional<int> map_id, std::optional<bool> at_start,
                   const render::ViewCamera& view, const Eigen::Vector2d& px);
+  // Pick mode "cloud point": a left click in the map view on cloud point `index` (the ID
+  // buffer's nearest point within a few pixels of `px`, nullopt when none). Taken only when that
+  // point of the cloud projects near the click (the ID is checked against the cloud).
+  bool OnMapCloudClick(std::optional<std::uint32_t> index, const render::ViewCamera& view,
+                       const Eigen::Vector2d& px);
+  // Hover in pick mode "cloud point": highlights the point and reads it out.
+  void OnMapCloudHover(std::optional<std::uint32_t> index, const render::ViewCamera& view,
+                       const Eigen::Vector2d& px);
+  // The point cloud of `lineloc gui --cloud` (drawn in the map view by the app); none: no
+  // cloud-point pick mode.
+  void SetCloud(std::shared_ptr<const core::PointCloud> cloud) { cloud_ = std::move(cloud); }
+  bool has_cloud() const { return cloud_ && !cloud_->empty(); }
   // Right click or Esc: cancels a pending pick. True if there was one.
   bool OnCancel();
   // Hover readout in the map view (the line and point under the cursor), "" when none.
@@ -98,6 +111,10 @@ class LabellingUi {
   const std::string& message() const { return message_; }
   // The map line under the cursor in the map view (drawn highlighted there), -1 when none.
   int hover_map_id() const { return hover_id_; }
+  // The cloud point under the cursor in the map view (pick mode "cloud point"), -1 when none.
+  int hover_cloud_index() const { return hover_cloud_; }
+  // The map view's hover readout (the line or cloud point under the cursor), "" when none.
+  const std::string& hover_text() const { return hover_; }
   bool snapping = true;
   bool preview = true;
   MapPickMode pick_mode = MapPickMode::kEndpoint;
@@ -106,6 +123,10 @@ class LabellingUi {
  private:
   void Solve(const DebugSession& session);
   void Report(const core::Status& status);
+  // Cloud point `index` when it exists and projects within a few pixels of `px` in `view`.
+  std::optional<Eigen::Vector3d> CloudPointAt(std::optional<std::uint32_t> index,
+                                              const render::ViewCamera& view,
+                                              const Eigen::Vector2d& px) const;
 
   std::unique_ptr<PairLabeller> labeller_;
   std::optional<core::Rigid3d> solved_;  // cam_from_map of the last successful solve
@@ -116,7 +137,9 @@ class LabellingUi {
   core::PoseVerification verification_;
   bool verified_ = false;
   std::string message_, hover_;
-  int hover_id_ = -1;  // the map line under the cursor in the map view, -1 when none
+  int hover_id_ = -1;     // the map line under the cursor in the map view, -1 when none
+  int hover_cloud_ = -1;  // the cloud point under the cursor (pick mode "cloud point")
+  std::shared_ptr<const core::PointCloud> cloud_;
   SnapResult last_snap_;
   bool dirty_ = true;
 };

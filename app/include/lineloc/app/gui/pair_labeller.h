@@ -14,9 +14,10 @@ namespace lineloc::app::gui {
 
 // What a click in the map view picks.
 enum class MapPickMode {
-  kEndpoint,   // the map line's end nearest to the click: a point pair
-  kAlongLine,  // the point of the map line nearest to the click ray: a point pair
-  kLine,       // the whole map line: a line pair (then a detected line or two clicks)
+  kEndpoint,    // the map line's end nearest to the click: a point pair
+  kAlongLine,   // the point of the map line nearest to the click ray: a point pair
+  kLine,        // the whole map line: a line pair (then a detected line or two clicks)
+  kCloudPoint,  // a point of the loaded point cloud (on no map line): a point pair
 };
 const char* MapPickModeName(MapPickMode mode);
 
@@ -40,7 +41,8 @@ SnapResult SnapToDetectedLines(const Eigen::Vector2d& pixel,
 struct PendingPick {
   MapPickMode mode = MapPickMode::kEndpoint;
   Eigen::Vector3d point_in_map = Eigen::Vector3d::Zero();  // point picks
-  int map_line_id = -1;
+  int map_line_id = -1;                                    // -1 for a cloud point
+  int cloud_index = -1;                      // kCloudPoint: the point's index in the cloud
   std::optional<Eigen::Vector2d> first_end;  // line picks: the first clicked end (undistorted)
 };
 
@@ -65,6 +67,8 @@ class PairLabeller {
   // The 3D side. kEndpoint: the end of map line `map_id` nearer to `near_in_map`; kAlongLine:
   // `near_in_map` itself (a point on the line); kLine: the line.
   void PickMap(MapPickMode mode, int map_id, const Eigen::Vector3d& near_in_map);
+  // The 3D side is point `index` of the point cloud, at `p_in_map` (a pair with source kCloud).
+  void PickCloudPoint(int index, const Eigen::Vector3d& p_in_map);
   // The 2D side, undistorted pixels (stored raw, the convention of pair files). With a pending
   // point: completes the pair. With a pending line: the first click is one end, the second
   // completes the pair. With no pending pick and a pair being moved: its new pixel.
