@@ -1,7 +1,9 @@
-// `lineloc pnp --json` on the authors' corridor pairs (BENCHMARKS.md C), and line pairs in a
-// pairs file.
+// `lineloc pnp --json` on the authors' corridor pairs (BENCHMARKS.md C), line pairs in a pairs
+// file, and `--polish` against the lines detected on a real EuRoC frame (--image).
+#include "lineloc/app/track_inputs.h"
 #include "lineloc/core/io.h"
 #include "lineloc/core/pnp/pnp.h"
+#include "lineloc/core/projection.h"
 #include "lineloc/core/sensor_yaml.h"
 
 #include "run_lineloc.h"
@@ -76,6 +78,103 @@ TEST(CliPnpJson, LinePairsInThePairsFile) {
                           j["camera_center_in_map"][2].get<double>());
   EXPECT_LT((c - map_from_cam.translation).norm(), 1e-4) << text;
   EXPECT_LT(j["rms_px"].get<double>(), 1e-3) << text;
+}
+
+// Six map line ends spread over the frame (farthest-point order over their true pixels), each
+// clicked a few pixels off as a user would; raw pixels, as pairs files hold them.
+core::PointPairSet ClickedPairs(const core::LineMap& map, const core::Camera& camera,
+                                const core::Rigid3d& truth) {
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector2d>> ends;
+  for (const core::Segment3d& s : map.segments) {
+    for (const Eigen::Vector3d& p : {s.p1, s.p2}) {
+      const Eigen::Vector3d c = truth * p;
+      const Eigen::Vector2d px =
+          c.z() > 0.5 ? camera.UndistortedPixelFromCam(c) : Eigen::Vector2d();
+      if (c.z() > 0.5 && camera.InImage(px, -40)) ends.emplace_back(p, px);
+    }
+  }
+  const Eigen::Vector2d offsets[6] = {{1.5, -1},  {-1.5, 1},  {1, 1.5},
+                                      {-1, -1.5}, {1.5, 0.5}, {-1.5, -0.5}};
+  core::PointPairSet set;
+  std::vector<Eigen::Vector2d> chosen;
+  while (set.pairs.size() < 6 && !ends.empty()) {
+    size_t best = 0;
+    double best_d = -1;
+    for (size_t i = 0; i < ends.size(); ++i) {
+      double d = 1e9;
+      for (const Eigen::Vector2d& q : chosen) d = std::min(d, (ends[i].second - q).norm());
+      if (d > best_d) best_d = d, best = i;
+    }
+    chosen.push_back(ends[best].second);
+    const Eigen::Vector2d px = ends[best].second + offsets[set.pairs.size()];
+    set.pairs.push_back({ends[best].first, camera.DistortPixel(px), -1});
+  }
+  return set;
+}
+
+// Issue 13: `--polish` (the GUI labelling's PolishPoseWithLines) from the CLI, the lines
+// detected on the frame's image: the pose verifies and lands within 3 cm / 0.5 deg of the
+// ground truth; before / after are in --json and --out writes the polished pose.
+TEST(CliPnpPolish, PolishesAgainstTheLinesDetectedOnTheImage) {
+  LINELOC_REQUIRE_DATA();
+  const auto dir = lineloc::testing::TempDir("pnp_cli_polish");
+  TrackArgs args;
+  args.dataset = (DataDir() / "euroc_v101_micro").string();
+  args.map = (DataDir() / "euroc/V1_room/line_3d.txt").string();
+  args.max_frames = 1;
+  args.detect = true;  // the dataset has no lines files (the ground truth and camera are used)
+  TrackInputs inputs;
+  const core::Status loaded = LoadTrackInputs(args, &inputs);
+  ASSERT_TRUE(loaded.ok()) << loaded.message();
+  const core::Rigid3d truth =
+      core::CamFromMap(inputs.initial_map_from_body, inputs.dataset.body_from_cam());
+  ASSERT_TRUE(core::WritePointPairs(dir / "pairs.json",
+                                    ClickedPairs(inputs.map, inputs.dataset.camera(), truth))
+                  .ok());
+  const std::string cam0 = args.dataset + "/mav0/cam0";
+  const std::string common = "pnp --pairs " + (dir / "pairs.json").string() + " --camera " + cam0 +
+                             "/sensor.yaml --map " + args.map;
+  const CommandRun no_lines = RunLineloc(common + " --polish");
+  EXPECT_EQ(no_lines.exit_code, 2) << no_lines.output;
+  EXPECT_NE(no_lines.output.find("--polish needs"), std::string::npos) << no_lines.output;
+  const CommandRun run =
+      RunLineloc(common + " --polish --image " + cam0 + "/data/1403715273262142976.png --json " +
+                 (dir / "out.json").string() + " --out " + (dir / "pose.tum").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::printf("%s", run.output.c_str());
+  std::string text;
+  ASSERT_TRUE(core::ReadFileToString(dir / "out.json", &text).ok());
+  const nlohmann::json j = nlohmann::json::parse(text);
+  auto pose = [](const nlohmann::json& p) {
+    const auto& q = p["rotation_xyzw"];
+    const auto& t = p["translation"];
+    return core::Rigid3d(
+        Eigen::Quaterniond(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(),
+                           q[2].get<double>()),
+        Eigen::Vector3d(t[0].get<double>(), t[1].get<double>(), t[2].get<double>()));
+  };
+  const core::Rigid3d before = pose(j["cam_from_map"]);
+  const nlohmann::json& polish = j["polish"];
+  ASSERT_TRUE(polish["accepted"].get<bool>()) << text;
+  EXPECT_TRUE(polish["verification"]["after"]["verified"].get<bool>()) << text;
+  EXPECT_EQ(polish["per_pair_px_after"].size(), 6u);
+  const core::Rigid3d after = pose(polish["cam_from_map_after"]);
+  std::printf("PnP %.3f m / %.3f deg, polished %.3f m / %.3f deg from the ground truth\n",
+              core::TranslationDistance(before.Inverse(), truth.Inverse()),
+              core::RotationDistanceDeg(before, truth),
+              core::TranslationDistance(after.Inverse(), truth.Inverse()),
+              core::RotationDistanceDeg(after, truth));
+  // Measured: PnP 8.0 cm / 1.68 deg (six clicks 1-1.8 px off), not verified (11 of 84 lines);
+  // polished 1.8 cm / 0.37 deg, verified (14 of 80), 15 detected lines matched.
+  EXPECT_GT(core::RotationDistanceDeg(before, truth), 1.0) << "the clicks were meant to be off";
+  EXPECT_LT(core::TranslationDistance(after.Inverse(), truth.Inverse()), 0.03);
+  EXPECT_LT(core::RotationDistanceDeg(after, truth), 0.5);
+  core::Trajectory written;
+  ASSERT_TRUE(core::ReadTumTrajectory(dir / "pose.tum", &written).ok());
+  ASSERT_EQ(written.poses.size(), 1u);
+  const core::Rigid3d written_cam =
+      core::CamFromMap(written.poses[0].pose, inputs.dataset.body_from_cam());
+  EXPECT_LT(core::RotationDistanceDeg(written_cam, after), 1e-6) << "--out: the polished pose";
 }
 
 }  // namespace
