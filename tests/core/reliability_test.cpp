@@ -75,11 +75,15 @@ TEST(ReliabilityPcd, BadSizesCountsAndRowsAreErrors) {
   EXPECT_ERROR_WITH(
       ReadPointCloud(WriteFile(dir, "s.pcd", Pcd("-1 4 4", "1 1 1", "ascii") + "0 0 0\n1 1 1\n"),
                      &cloud),
-      "SIZE of field 'x' is -1");
+      "s.pcd:4: SIZE of field 'x' is -1");  // the SIZE line, not the DATA line
   EXPECT_ERROR_WITH(
       ReadPointCloud(WriteFile(dir, "c.pcd", Pcd("4 4 4", "-1 1 1", "ascii") + "0 0 0\n1 1 1\n"),
                      &cloud),
-      "COUNT of field 'x' is -1");
+      "c.pcd:6: COUNT of field 'x' is -1");
+  std::string points = Pcd("4 4 4", "1 1 1", "ascii") + "0 0 0\n1 1 1\n";
+  points.replace(points.find("POINTS 2"), 8, "POINTS 3");
+  EXPECT_ERROR_WITH(ReadPointCloud(WriteFile(dir, "p.pcd", points), &cloud),
+                    "p.pcd:10: POINTS != WIDTH * HEIGHT");
   // ascii rows with 2 or 5 values were accepted (columns shifted).
   EXPECT_ERROR_WITH(
       ReadPointCloud(WriteFile(dir, "r2.pcd", Pcd("4 4 4", "1 1 1", "ascii") + "0 0\n1 1 1\n"),

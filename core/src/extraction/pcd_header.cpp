@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <fstream>
-#include <set>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,6 +23,7 @@ struct PcdHeader {
   std::vector<std::string> types;
   long long width = -1, height = -1, points = -1;
   std::string data;
+  std::map<std::string, int> line_of;  // keyword -> its header line, so errors name that line
 };
 
 // The rest of the line as words.
@@ -54,6 +55,10 @@ Status ParseLine(const std::filesystem::path& path, int line_number, const std::
   std::string keyword;
   words >> keyword;
   auto error = [&](const std::string& what) { return Status::ParseError(path, line_number, what); };
+  // PCL takes the last of a repeated keyword: refuse repeats here.
+  if (!header->line_of.emplace(keyword, line_number).second) {
+    return error("header entry " + keyword + " given twice; expected each once");
+  }
   if (keyword == "VERSION" || keyword == "VIEWPOINT") return Status::Ok();
   if (keyword == "FIELDS")
     Words(words, &header->fields);
@@ -81,41 +86,57 @@ Status ParseLine(const std::filesystem::path& path, int line_number, const std::
   return Status::Ok();
 }
 
-Status CheckFields(const std::filesystem::path& path, int line_number, const PcdHeader& h) {
-  auto error = [&](const std::string& what) { return Status::ParseError(path, line_number, what); };
+// Errors name the line of the entry they are about (`keyword`; the DATA line when absent).
+Status CheckFields(const std::filesystem::path& path, int data_line, const PcdHeader& h) {
+  auto line_of = [&](const char* keyword) {
+    const auto it = h.line_of.find(keyword);
+    return it == h.line_of.end() ? data_line : it->second;
+  };
+  auto error = [&](const std::string& what, const char* keyword = "DATA") {
+    return Status::ParseError(path, line_of(keyword), what);
+  };
   const size_t n = h.fields.size();
   if (n == 0 || h.sizes.size() != n || h.types.size() != n) {
     return error("FIELDS, SIZE and TYPE must list the same number of entries");
   }
-  if (!h.counts.empty() && h.counts.size() != n) return error("COUNT must list one per field");
+  if (!h.counts.empty() && h.counts.size() != n) {
+    return error("COUNT must list one per field", "COUNT");
+  }
   for (size_t i = 0; i < n; ++i) {
     const long long size = h.sizes[i], count = h.counts.empty() ? 1 : h.counts[i];
     const std::string& type = h.types[i];
     if (size != 1 && size != 2 && size != 4 && size != 8) {
       return error("SIZE of field '" + h.fields[i] + "' is " + std::to_string(size) +
-                   "; expected 1, 2, 4 or 8");
+                       "; expected 1, 2, 4 or 8",
+                   "SIZE");
     }
     if (type != "F" && type != "I" && type != "U") {
-      return error("TYPE of field '" + h.fields[i] + "' is '" + type + "'; expected F, I or U");
+      return error("TYPE of field '" + h.fields[i] + "' is '" + type + "'; expected F, I or U",
+                   "TYPE");
     }
-    if (type == "F" && size != 4 && size != 8) return error("a TYPE F field has SIZE 4 or 8");
+    if (type == "F" && size != 4 && size != 8)
+      return error("a TYPE F field has SIZE 4 or 8", "SIZE");
     if (count < 1 || count > 4096) {
-      return error("COUNT of field '" + h.fields[i] + "' is " + std::to_string(count) +
-                   "; expected 1..4096");
+      return error(
+          "COUNT of field '" + h.fields[i] + "' is " + std::to_string(count) + "; expected 1..4096",
+          "COUNT");
     }
   }
   for (const char* name : {"x", "y", "z"}) {
     if (std::find(h.fields.begin(), h.fields.end(), name) == h.fields.end()) {
-      return error(std::string("PCD has no field '") + name + "'; expected FIELDS with x y z");
+      return error(std::string("PCD has no field '") + name + "'; expected FIELDS with x y z",
+                   "FIELDS");
     }
   }
   if (h.width < 0 || h.height < 0) return error("expected WIDTH and HEIGHT before DATA");
   if (h.width > limits::kMaxCloudPoints || h.height > limits::kMaxCloudPoints ||
       (h.height > 0 && h.width > limits::kMaxCloudPoints / h.height)) {
     return error("WIDTH * HEIGHT is over the limit of " + std::to_string(limits::kMaxCloudPoints) +
-                 " points");
+                     " points",
+                 "WIDTH");
   }
-  if (h.points >= 0 && h.points != h.width * h.height) return error("POINTS != WIDTH * HEIGHT");
+  if (h.points >= 0 && h.points != h.width * h.height)
+    return error("POINTS != WIDTH * HEIGHT", "POINTS");
   if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed") {
     return error("DATA must be ascii, binary or binary_compressed, got '" + h.data + "'");
   }
@@ -187,7 +208,6 @@ Status CheckPcdHeader(const std::filesystem::path& path) {
   if (!in) return Status::NotFound(path.string() + ": cannot open");
   PcdHeader header;
   std::string line;
-  std::set<std::string> seen;
   int line_number = 0;
   while (header.data.empty()) {
     if (!std::getline(in, line) || ++line_number > kMaxHeaderLines) {
@@ -195,18 +215,13 @@ Status CheckPcdHeader(const std::filesystem::path& path) {
     }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     // PCL misplaces the data after blank header lines (a SEGV in PCDReader::read on a binary
-    // file, found by fuzz_pcd) and takes the last of a repeated keyword: refuse both here.
+    // file, found by fuzz_pcd): refuse them here.
     if (line.find_first_not_of(" \t") == std::string::npos) {
       return Status::ParseError(path, line_number,
                                 "blank line in the PCD header; expected one header entry per "
                                 "line up to DATA");
     }
     if (line[0] == '#') continue;
-    const std::string keyword = line.substr(0, line.find_first_of(" \t"));
-    if (!seen.insert(keyword).second) {
-      return Status::ParseError(path, line_number,
-                                "header entry " + keyword + " given twice; expected each once");
-    }
     LINELOC_RETURN_IF_ERROR(ParseLine(path, line_number, line, &header));
   }
   LINELOC_RETURN_IF_ERROR(CheckFields(path, line_number, header));
