@@ -54,17 +54,6 @@ int RunGuiCommand(GuiArgs args) {
     return ReportError(
         "lineloc gui: give --map and --dataset (or --bag), or neither for the sample");
   }
-  if (!sequence) {
-    RenderedSample sample;
-    const core::Status status =
-        EnsureRenderedSample(AssetsDir() / "sample" / "synth.yaml", &sample);
-    if (!status.ok()) return ReportError("the bundled sample: " + status.message());
-    if (sample.generated) std::printf("rendered the bundled sample in %.1f s\n", sample.seconds);
-    args.track.dataset = sample.dataset.string();
-    args.track.map = sample.map.string();
-    if (args.track.detector.empty() && args.track.lines_dir.empty()) args.track.detector = "fld";
-    std::printf("opening the bundled sample %s\n", args.track.dataset.c_str());
-  }
   if (!core::ParseEnum(gui::kGuiBackendNames, args.backend, &args.gui.backend)) {
     return ReportError("--backend '" + args.backend + "': expected one of " +
                        core::AllowedNames(gui::kGuiBackendNames, ", "));
@@ -86,6 +75,18 @@ int RunGuiCommand(GuiArgs args) {
   if (!args.save_session.empty()) {
     args.gui.session_path = args.save_session;
     args.gui.save_session_at_end = true;
+  }
+  // The sample is rendered (seconds on first use) only once the arguments are known to be good.
+  if (!sequence) {
+    RenderedSample sample;
+    const core::Status status =
+        EnsureRenderedSample(AssetsDir() / "sample" / "synth.yaml", &sample);
+    if (!status.ok()) return ReportError("the bundled sample: " + status.message());
+    if (sample.generated) std::printf("rendered the bundled sample in %.1f s\n", sample.seconds);
+    args.track.dataset = sample.dataset.string();
+    args.track.map = sample.map.string();
+    if (args.track.detector.empty() && args.track.lines_dir.empty()) args.track.detector = "fld";
+    std::printf("opening the bundled sample %s\n", args.track.dataset.c_str());
   }
   args.gui.track_args = args.track;
   TrackInputs inputs;

@@ -32,6 +32,9 @@ TEST(ReliabilityCli, GuiSizesOutOfRangeAreBadInput) {
   ExpectFailsQuickly("gui --size 100000x100000 --frames 1", 2, "1..8192 pixels each");
   ExpectFailsQuickly("gui --size 4294967999x500 --frames 1", 2, "'4294967999x500'");
   ExpectFailsQuickly("gui --size -5x500 --frames 1", 2, "WIDTHxHEIGHT");
+  // A bad argument fails before the bundled sample is opened (rendering it takes seconds).
+  const CommandRun run = RunLineloc("gui --size 100000x100000 --frames 1");
+  EXPECT_EQ(run.output.find("bundled sample"), std::string::npos) << run.output;
 }
 
 TEST(ReliabilityCli, DevicesAreNotReadWithoutEnd) {
