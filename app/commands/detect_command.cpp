@@ -25,6 +25,11 @@ namespace fs = std::filesystem;
 struct DetectArgs {
   std::string image, dataset, camera, config, detector, undistortion, out, overlay, json;
   std::string bag, image_topic = "/cam0/image_raw";
+
+  // The one input given (the command checks there is exactly one).
+  const std::string& Input() const {
+    return !image.empty() ? image : !dataset.empty() ? dataset : bag;
+  }
 };
 
 // Sums over the frames of a run: printed, and written by --json (field names: docs/json.md).
@@ -48,9 +53,7 @@ core::Status WriteDetectJson(const DetectArgs& args, const core::LineDetectorOpt
                              const DetectTotals& t) {
   if (args.json.empty()) return core::Status::Ok();
   const nlohmann::ordered_json json = {
-      {"input", !args.image.empty()     ? args.image
-                : !args.dataset.empty() ? args.dataset
-                                        : args.bag},
+      {"input", args.Input()},
       {"detector", core::DetectorName(options.detector)},
       {"undistortion", core::UndistortionModeName(options.undistortion)},
       {"frames", t.frames},
@@ -184,8 +187,7 @@ core::Status LoadFrames(const DetectArgs& args, const core::DatasetLoadOptions& 
 constexpr const char* kDetectMarker = "detect_output.json";
 
 core::Status WriteDetectMarker(const fs::path& dir, const DetectArgs& args) {
-  const nlohmann::ordered_json json = {{"written_by", "lineloc detect"},
-                                       {"input", args.dataset.empty() ? args.bag : args.dataset}};
+  const nlohmann::ordered_json json = {{"written_by", "lineloc detect"}, {"input", args.Input()}};
   return core::WriteFileAtomic(dir / kDetectMarker, json.dump(2) + "\n");
 }
 
@@ -218,7 +220,7 @@ core::Status WithStagedFolders(const DetectArgs& args,
 core::Status DetectFrames(const core::Dataset& dataset, const FrameImages& images,
                           core::LineDetector* detector, const DetectArgs& args,
                           DetectTotals* totals) {
-  const std::string input = args.dataset.empty() ? args.bag : args.dataset;
+  const std::string& input = args.Input();
   for (size_t k = 0; k < dataset.frames.size(); ++k) {
     const core::DatasetFrame& frame = dataset.frames[k];
     if (!images.Has(k)) {
@@ -251,8 +253,7 @@ int RunOnDataset(const DetectArgs& args, const core::LinelocConfig& config) {
     return DetectFrames(dataset, *images, detector.get(), staged, &totals);
   });
   if (!status.ok()) return ReportError(status);
-  const std::string input = args.dataset.empty() ? args.bag : args.dataset;
-  std::printf("%s: %d frames, %.1f lines per frame, %.2f ms per frame (%s)\n", input.c_str(),
+  std::printf("%s: %d frames, %.1f lines per frame, %.2f ms per frame (%s)\n", args.Input().c_str(),
               totals.frames, totals.PerFrame(totals.final_segments),
               totals.PerFrame(totals.detect_ms + totals.postprocess_ms),
               core::DetectorName(options.detector));
