@@ -196,7 +196,11 @@ Outcome RunScript(RealFrame frame, const core::Rigid3d& start_map_from_body,
   if (const char* shot = std::getenv("LINELOC_LABELLING_SCREENSHOT")) {
     if (pairs.parent_path().filename().string().find("gui_label_70deg") != std::string::npos) {
       options.screenshot = shot;
-      options.height = 1440;  // tall enough for the side panel to show the pair table
+      options.height = 1440;  // the labelling section whole, above the match inspector
+      // LINELOC_LABELLING_SCREENSHOT_SIZE=WxH (default 1400x1440) looks at other sizes.
+      if (const char* size = std::getenv("LINELOC_LABELLING_SCREENSHOT_SIZE")) {
+        std::sscanf(size, "%dx%d", &options.width, &options.height);
+      }
     }
   }
   std::vector<Step> steps;

@@ -322,7 +322,8 @@ void GuiApp::Frame(const render::ScriptedInput* scripted) {
   panel_.widgets.clear();
   const ImGuiIO& io = ImGui::GetIO();
   const GuiLayout layout = ComputeLayout(io.DisplaySize.x, io.DisplaySize.y, ratios_,
-                                         ImGui::GetTextLineHeightWithSpacing());
+                                         ImGui::GetTextLineHeightWithSpacing(),
+                                         panel_.labelling ? kLabellingSidePx : 320.0f);
   shown_.layout = layout;
   panel_.toggles.labelling = panel_.labelling;
   const ViewToggles before = panel_.toggles;

@@ -32,11 +32,14 @@ void GuiApp::DrawSidePanel(const GuiLayout& layout) {
   Place(layout.side);
   ImGui::Begin("lineloc###side", nullptr, kTile | ImGuiWindowFlags_NoScrollbar);
   RecordWindow("side");
-  // The inspector keeps at least 10 rows (or 40 % of the panel) below the scrolling sections.
+  // The inspector keeps at least 10 rows (or 40 % of the panel) below the scrolling sections;
+  // while labelling, about 12 rows (at most 30 % of the panel): the pair table, the solve's
+  // verdict and the polish need the room.
   const float row_h = ImGui::GetTextLineHeightWithSpacing() + 2.0f;
+  const float avail_h = ImGui::GetContentRegionAvail().y;
   const float inspector_h =
-      std::min(ImGui::GetContentRegionAvail().y * 0.65f,
-               std::max(ImGui::GetContentRegionAvail().y * 0.45f, 15.0f * row_h));
+      panel_.labelling ? std::min(avail_h * 0.3f, 13.0f * row_h)
+                       : std::min(avail_h * 0.65f, std::max(avail_h * 0.45f, 15.0f * row_h));
   ImGui::BeginChild("sections", ImVec2(0, -inspector_h));
   UiActions& actions = pending_;
   // Each section's widgets live in their own ID scope: no label can clash with a header.

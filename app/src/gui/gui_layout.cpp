@@ -5,16 +5,20 @@
 
 namespace lineloc::app::gui {
 
-GuiLayout ComputeLayout(float width, float height, const LayoutRatios& ratios, float line_height) {
+GuiLayout ComputeLayout(float width, float height, const LayoutRatios& ratios, float line_height,
+                        float min_side_w) {
   GuiLayout l;
   const float status_h = std::max(32.0f, line_height + 8.0f);  // ImGui's minimum window size
   const float timeline_h = std::clamp(0.11f * height, 3.0f * line_height, 140.0f);
   const float top_h = std::max(1.0f, height - status_h - timeline_h);
   l.status = {0, height - status_h, width, status_h};
   l.timeline = {0, top_h, width, timeline_h};
-  // Side panel: the ratio, but never under 280 units or over what leaves 200 for the views.
-  const float side_w = std::clamp(std::clamp(ratios.side, 0.1f, 0.9f) * width, 320.0f,
-                                  std::max(320.0f, width - 200.0f - kSplitterPx));
+  // Side panel: the ratio, but never under min_side_w (at least 320) units or over what leaves
+  // 200 for the views.
+  const float min_w = std::max(320.0f, min_side_w);
+  const float max_w = std::max(320.0f, width - 200.0f - kSplitterPx);
+  const float side_w =
+      std::clamp(std::clamp(ratios.side, 0.1f, 0.9f) * width, std::min(min_w, max_w), max_w);
   l.side = {0, 0, std::min(side_w, width), top_h};
   const float views_x = l.side.right() + kSplitterPx;
   const float views_w = std::max(1.0f, width - views_x);

@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace lineloc::app::gui {
@@ -41,6 +42,15 @@ const char* Instruction(const PairLabeller& labeller) {
              : "click the detected line (snapping) or the first end of the line in the image";
 }
 
+// Continues the row when an item `width` wide (plus its label spacing) still fits, else wraps:
+// the panel's narrowest width must not cut the radio buttons off.
+void SameLineIfFits(float width) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float right =
+      ImGui::GetItemRectMax().x + style.ItemSpacing.x + width + style.ItemInnerSpacing.x;
+  if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+}
+
 void DrawPairTable(const LabellingUi& ui, LabellingActions* actions) {
   const PairLabeller& labeller = ui.labeller();
   const core::PointPairSet& set = labeller.pairs();
@@ -49,15 +59,21 @@ void DrawPairTable(const LabellingUi& ui, LabellingActions* actions) {
                       static_cast<int>(summary.errors_px.size()) == set.size();
   const core::PnpPolish& polish = ui.polish();
   const bool polished = solved && static_cast<int>(polish.pair_errors_px.size()) == set.size();
-  if (!ImGui::BeginTable("pairs##labelling", 6,
-                         ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
-                             ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY,
-                         ImVec2(0, 170))) {
+  // Fixed columns as wide as their content; a panel narrower than the table scrolls sideways
+  // (was: the last column, "polished px", was cut off at the panel's edge).
+  const float rows = static_cast<float>(std::min(set.size(), 8) + 1);
+  const float height = (rows + 0.6f) * ImGui::GetTextLineHeightWithSpacing() + 8.0f;
+  if (!ImGui::BeginTable(
+          "pairs##labelling", 6,
+          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit |
+              ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX,
+          ImVec2(0, std::max(height, 4.0f * ImGui::GetTextLineHeightWithSpacing())))) {
     return;
   }
+  ImGui::TableSetupScrollFreeze(1, 1);  // the pair's name and the header stay in view
   ImGui::TableSetupColumn("#");
   ImGui::TableSetupColumn("3D point / line (m)");
-  ImGui::TableSetupColumn("pixel (raw)");
+  ImGui::TableSetupColumn("raw pixel");
   ImGui::TableSetupColumn("PnP px");
   ImGui::TableSetupColumn("in");
   ImGui::TableSetupColumn("polished px");
@@ -74,7 +90,8 @@ void DrawPairTable(const LabellingUi& ui, LabellingActions* actions) {
     ImGui::TableNextColumn();
     if (i < points) {
       const core::PointPair& p = set.pairs[i];
-      ImGui::Text("%.3f %.3f %.3f", p.point_in_map.x(), p.point_in_map.y(), p.point_in_map.z());
+      ImGui::Text("%.2f %.2f %.2f%s", p.point_in_map.x(), p.point_in_map.y(), p.point_in_map.z(),
+                  p.source == core::PairSource::kCloud ? " (cloud)" : "");
       ImGui::TableNextColumn();
       ImGui::Text("%.1f %.1f", p.pixel.x(), p.pixel.y());
     } else {
@@ -136,12 +153,12 @@ void LabellingUi::DrawPanel(const DebugSession& session, bool* labelling,
   for (MapPickMode m : {MapPickMode::kEndpoint, MapPickMode::kAlongLine, MapPickMode::kLine,
                         MapPickMode::kCloudPoint}) {
     if (m == MapPickMode::kCloudPoint && !has_cloud()) continue;  // no --cloud
-    ImGui::SameLine();
+    SameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize(MapPickModeName(m)).x);
     ImGui::RadioButton(MapPickModeName(m), &mode, static_cast<int>(m));
   }
   if (mode != static_cast<int>(pick_mode)) actions->pick_mode = static_cast<MapPickMode>(mode);
   ImGui::Checkbox("snap to detected ends / intersections", &snapping);
-  ImGui::SameLine();
+  SameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("preview").x);
   ImGui::Checkbox("preview", &preview);
   ImGui::TextWrapped("%s", *labelling ? Instruction(*labeller_) : "turn on to label pairs");
   ImGui::TextWrapped(

@@ -37,8 +37,13 @@ struct GuiLayout {
 
 inline constexpr float kSplitterPx = 6.0f;
 
-// Tiles a display of width x height. Minimum sizes win over the ratios (side panel >= 320,
-// views >= 120 tall); the ratios are clamped to [0.1, 0.9]. `line_height` is the UI font's.
-GuiLayout ComputeLayout(float width, float height, const LayoutRatios& ratios, float line_height);
+// Tiles a display of width x height. Minimum sizes win over the ratios (side panel >= 320, or
+// min_side_w when that is larger and the views keep 200; views >= 120 tall); the ratios are
+// clamped to [0.1, 0.9]. `line_height` is the UI font's.
+GuiLayout ComputeLayout(float width, float height, const LayoutRatios& ratios, float line_height,
+                        float min_side_w = 320.0f);
+
+// The side panel's minimum while labelling: the pair table's six columns fit unclipped.
+inline constexpr float kLabellingSidePx = 480.0f;
 
 }  // namespace lineloc::app::gui
