@@ -26,6 +26,7 @@ struct RegisterArgs {
   int frame_step = 1;
   bool coarse = true;
   bool verbose = false;
+  bool hypotheses = false;  // --hypotheses: each hypothesis run to the end (costly analysis)
   bool search = true, local = true, refine = true;
   double d0_px = 25.0;
   int rounds = 4;
@@ -119,6 +120,34 @@ struct DetectorRun {
   double lines_per_frame = 0;
 };
 
+// Analysis (--verbose): every translation hypothesis of a registration, its error against the
+// optimum after its sparse alignment and after the rest of the pipeline run from it, with its
+// truncated cost and line support at both points. One "hyp" line each, for scripts.
+core::Status PrintHypotheses(size_t frame, const core::LineMap& map, const core::Camera& camera,
+                             const std::vector<core::Segment2d>& lines,
+                             const core::RegistrationOptions& options, const core::Rigid3d& optimum,
+                             const core::RegistrationSummary& summary) {
+  core::RegistrationOptions rest = options;
+  rest.chamfer.rotation_search = false;
+  rest.chamfer.hypothesis_shift_m = 0.0;
+  const core::Rigid3d o = optimum.Inverse();
+  for (size_t k = 0; k < summary.chamfer.hypothesis_reports.size(); ++k) {
+    const core::HypothesisReport& h = summary.chamfer.hypothesis_reports[k];
+    core::Rigid3d full = h.cam_from_map;
+    LINELOC_RETURN_IF_ERROR(core::RegisterFrame(map, camera, lines, rest, &full));
+    const double full_support =
+        core::ScoreLineSupport(map, camera, lines, full, options.chamfer.support_distance_px,
+                               options.chamfer.support_angle_deg)
+            .Fraction();
+    const core::Rigid3d a = h.cam_from_map.Inverse(), f = full.Inverse();
+    std::printf("hyp %zu %zu %.3f %.2f %.1f %.4f %.3f %.2f %.4f%s\n", frame, k,
+                core::TranslationDistance(a, o), core::RotationDistanceDeg(a, o), h.cost, h.support,
+                core::TranslationDistance(f, o), core::RotationDistanceDeg(f, o), full_support,
+                static_cast<int>(k) == summary.chamfer.hypothesis_chosen ? " *" : "");
+  }
+  return core::Status::Ok();
+}
+
 core::Status RunDetector(const RegisterArgs& args, const core::Camera& camera,
                          const core::LineMap& map, const std::vector<Frame>& frames,
                          const std::string& detector_name, DetectorRun* run) {
@@ -189,6 +218,10 @@ core::Status RunDetector(const RegisterArgs& args, const core::Camera& camera,
       std::printf("frame %zu perturbed: final %.3f m %.2f deg: %s\n", i,
                   core::TranslationDistance(a, o), core::RotationDistanceDeg(a, o),
                   perturbed_summary.BriefReport().c_str());
+      if (args.hypotheses) {
+        LINELOC_RETURN_IF_ERROR(
+            PrintHypotheses(i, map, camera, lines, options, optimum, perturbed_summary));
+      }
     }
     Score(result, optimum, gt, &run->single);
     // The sequence: identity motion prior, each frame starts from the previous result.
@@ -232,6 +265,8 @@ int RunRegister(int argc, char** argv) {
   app.add_option("--only", args.only, "frame indices to run (no sequence), e.g. 7,21")
       ->delimiter(',');
   app.add_flag("--verbose", args.verbose, "print each frame's registration summary");
+  app.add_flag("--hypotheses", args.hypotheses,
+               "with --verbose: one 'hyp' line per translation hypothesis, run to the end");
   app.add_option("--json", args.json, "write the named fields here");
   CLI11_PARSE(app, argc, argv);
   core::SetOpenCvThreads(1);

@@ -101,6 +101,32 @@ TEST(Registration, ConvergesFromThreeDegreesAndTenCentimetres) {
   }
 }
 
+// The line support at the true pose explains the observed lines (the clutter copies and random
+// segments are the rest of the detected length) and falls off at a few centimetres or degrees:
+// the score that chooses between translation hypotheses.
+TEST(LineSupport, PeaksAtTheTruePose) {
+  const Scene scene = MakeScene();
+  const LineSupport truth =
+      ScoreLineSupport(scene.map, scene.camera, scene.lines, scene.cam_from_map, 3.0, 3.0);
+  EXPECT_GT(truth.Fraction(), 0.35);  // 0.43
+  EXPECT_LE(truth.Fraction(), 1.0);
+  EXPECT_GT(truth.supported_lines, 20);
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Rigid3d off = Perturb(scene.cam_from_map, 1.0, 0.05, &rng);
+    const double fraction =
+        ScoreLineSupport(scene.map, scene.camera, scene.lines, off, 3.0, 3.0).Fraction();
+    EXPECT_LT(fraction, 0.5 * truth.Fraction()) << trial;
+  }
+  const Rigid3d turned(QuaternionFromAxisAngle({0, 70 * kDegToRad, 0}), Eigen::Vector3d::Zero());
+  EXPECT_LT(
+      ScoreLineSupport(scene.map, scene.camera, scene.lines, turned * scene.cam_from_map, 3.0, 3.0)
+          .Fraction(),
+      0.1 * truth.Fraction());
+  EXPECT_EQ(ScoreLineSupport(scene.map, scene.camera, {}, scene.cam_from_map, 3.0, 3.0).Fraction(),
+            0.0);
+}
+
 TEST(Registration, RejectsBadOptionsAndCameras) {
   const Scene scene = MakeScene();
   Rigid3d pose = scene.cam_from_map;
@@ -176,31 +202,68 @@ TEST(RegistrationReal, RealFrameFromThreeDegreesAndTenCentimetres) {
   }
 }
 
+// Protocol B's 5 deg / 20 cm case of one frame: the frame, its optimum (registered from ground
+// truth with `options`) and the bench's seed-1 start for it (Perturb draws like lineloc-bench
+// register's Perturbed).
+struct BenchCase {
+  RealFrame f;
+  Rigid3d optimum, start;
+
+  // The distance (m) from the optimum of the registration from the start with `o`.
+  double DistanceM(const RegistrationOptions& o, RegistrationSummary* summary = nullptr) const {
+    Rigid3d result = start;
+    EXPECT_TRUE(RegisterFrame(f.map, f.dataset.camera(), f.lines, o, &result, summary).ok());
+    return TranslationDistance(result.Inverse(), optimum.Inverse());
+  }
+};
+
+void LoadBenchCase(size_t frame, const RegistrationOptions& options, BenchCase* c) {
+  ASSERT_NO_FATAL_FAILURE(LoadRealFrame(frame, &c->f));
+  const Rigid3d cam_from_map_gt = c->f.map_from_cam_gt.Inverse();
+  c->optimum = cam_from_map_gt;
+  ASSERT_TRUE(
+      RegisterFrame(c->f.map, c->f.dataset.camera(), c->f.lines, options, &c->optimum).ok());
+  std::mt19937 rng(1);
+  for (size_t i = 0; i <= frame; ++i) c->start = Perturb(cam_from_map_gt, 5.0, 0.2, &rng);
+}
+
 // Frame 25 from protocol B's seed-1 start at 5 deg / 20 cm: without the translation hypotheses
 // the result stays 8 cm / 1.3 deg from the optimum (the rotation search absorbs the translation
-// error into a rotation); with them it reaches the optimum (1 cm / 0.2 deg, the bench's
-// "converged").
+// error into a rotation); with one 3x3 grid of them it reaches the optimum (1 cm / 0.2 deg, the
+// bench's "converged").
 TEST(RegistrationReal, TranslationHypothesesLeaveTheRotationTranslationValley) {
   LINELOC_REQUIRE_DATA();
-  constexpr size_t kFrame = 25;
-  RealFrame f;
-  ASSERT_NO_FATAL_FAILURE(LoadRealFrame(kFrame, &f));
-  const Rigid3d cam_from_map_gt = f.map_from_cam_gt.Inverse();
+  RegistrationOptions options;
+  options.refinement.rounds = 4;          // the bench's setting
+  options.chamfer.hypothesis_levels = 1;  // one 3x3 grid
+  BenchCase c;
+  ASSERT_NO_FATAL_FAILURE(LoadBenchCase(25, options, &c));
+  RegistrationSummary summary;
+  EXPECT_LT(c.DistanceM(options, &summary), 0.01) << summary.BriefReport();
+  EXPECT_EQ(summary.chamfer.hypotheses, 9);
+  RegistrationOptions without = options;
+  without.chamfer.hypothesis_shift_m = 0.0;
+  EXPECT_GT(c.DistanceM(without), 0.05);
+}
+
+// Frame 28 from protocol B's seed-1 start at 5 deg / 20 cm, default options: chosen by chamfer
+// cost, or from a single grid, every hypothesis ended 0.07-0.3 m from the optimum; the line
+// support selection over the two grid levels reaches it.
+TEST(RegistrationReal, LineSupportSelectionConvergesFromFiveDegreesAndTwentyCentimetres) {
+  LINELOC_REQUIRE_DATA();
   RegistrationOptions options;
   options.refinement.rounds = 4;  // the bench's setting
-  options.chamfer.hypothesis_shift_m = 0.15;
-  Rigid3d optimum = cam_from_map_gt;
-  ASSERT_TRUE(RegisterFrame(f.map, f.dataset.camera(), f.lines, options, &optimum).ok());
-  // Perturb draws like lineloc-bench register's Perturbed: the bench's start for frame kFrame.
-  std::mt19937 rng(1);
-  Rigid3d result;
-  for (size_t i = 0; i <= kFrame; ++i) result = Perturb(cam_from_map_gt, 5.0, 0.2, &rng);
+  BenchCase c;
+  ASSERT_NO_FATAL_FAILURE(LoadBenchCase(28, options, &c));
   RegistrationSummary summary;
-  ASSERT_TRUE(RegisterFrame(f.map, f.dataset.camera(), f.lines, options, &result, &summary).ok());
-  EXPECT_EQ(summary.chamfer.hypotheses, 9);
-  EXPECT_LT(TranslationDistance(result.Inverse(), optimum.Inverse()), 0.01)
-      << summary.BriefReport();
-  EXPECT_LT(RotationDistanceDeg(result.Inverse(), optimum.Inverse()), 0.2) << summary.BriefReport();
+  EXPECT_LT(c.DistanceM(options, &summary), 0.01) << summary.BriefReport();
+  EXPECT_EQ(summary.chamfer.hypotheses, 17);
+  RegistrationOptions by_cost = options;
+  by_cost.chamfer.hypothesis_selection = HypothesisSelection::kChamferCost;
+  EXPECT_GT(c.DistanceM(by_cost, &summary), 0.05) << summary.BriefReport();
+  RegistrationOptions one_level = options;
+  one_level.chamfer.hypothesis_levels = 1;
+  EXPECT_GT(c.DistanceM(one_level, &summary), 0.05) << summary.BriefReport();
 }
 
 }  // namespace

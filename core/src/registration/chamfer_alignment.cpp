@@ -120,7 +120,7 @@ ChamferAlignmentSummary AlignToLineField(const LineMap& map, const Camera& camer
   if (options.rotation_search) {
     internal::SearchRotation(map, camera, field, options, cam_from_map, &summary);
   }
-  if (options.hypothesis_shift_m > 0.0) {
+  if (options.rotation_search && options.hypothesis_shift_m > 0.0) {
     internal::SelectTranslationHypothesis(map, camera, field, options, cam_from_map, &summary);
   }
   for (double tau = options.start_truncation_px;
@@ -178,6 +178,14 @@ void ChamferAlignmentOptions::VisitFields(FieldVisitor* v) {
   v->Field("hypothesis_steps", &hypothesis_steps, "translation hypotheses: grid steps each side");
   v->Field("hypothesis_depth", &hypothesis_depth,
            "translation hypotheses also along the optical axis");
+  v->Field("hypothesis_levels", &hypothesis_levels,
+           "translation hypotheses: coarse-to-fine grids, the step halved each");
+  v->Field("hypothesis_selection", &hypothesis_selection, kHypothesisSelectionNames,
+           "translation hypotheses: the winner by line support or by chamfer cost");
+  v->Field("support_distance_px", &support_distance_px,
+           "hypothesis selection: line support endpoint tolerance, px");
+  v->Field("support_angle_deg", &support_angle_deg,
+           "hypothesis selection: line support angle gate, deg");
   v->Field("local_alignment", &local_alignment, "chamfer Levenberg-Marquardt after the search");
   v->Field("orientation_bins", &orientation_bins, "direction bins of 180/bins degrees");
   v->Field("field_scale", &field_scale, "distance field resolution, field px per image px");
@@ -218,6 +226,13 @@ bool ChamferAlignmentOptions::IsValid(std::string* error) const {
   if (!(hypothesis_shift_m >= 0 && hypothesis_shift_m <= 2) || hypothesis_steps < 1 ||
       hypothesis_steps > 3) {
     return fail("chamfer: hypothesis_shift_m in [0, 2], hypothesis_steps in [1, 3]");
+  }
+  if (hypothesis_levels < 1 || hypothesis_levels > 4) {
+    return fail("chamfer.hypothesis_levels: 1..4");
+  }
+  if (!(support_distance_px > 0 && support_distance_px <= 50) ||
+      !(support_angle_deg > 0 && support_angle_deg <= 45)) {
+    return fail("chamfer: support_distance_px in (0, 50], support_angle_deg in (0, 45]");
   }
   if (iterations_per_stage < 1 || iterations_per_stage > 1000) {
     return fail("chamfer.iterations_per_stage must be in [1, 1000]");

@@ -23,6 +23,7 @@ struct LineDistanceField::Impl {
   double bin_width_deg = 22.5;
   std::vector<cv::Mat> distance;  // per bin, CV_32F, field px
   cv::Mat footprint;              // CV_8U, 1 where the field pixel maps inside the raw image
+  std::vector<Segment2d> lines;
 
   int Bin(double direction_deg) const {
     const int bins = static_cast<int>(distance.size());
@@ -48,6 +49,7 @@ LineDistanceField::LineDistanceField(const Camera& camera, const std::vector<Seg
   impl_->scale = options.field_scale;
   impl_->margin_px = options.field_margin_px;
   impl_->bin_width_deg = 180.0 / bins;
+  impl_->lines = lines;
   const int cols =
       static_cast<int>(std::ceil((camera.width + 2 * impl_->margin_px) * impl_->scale));
   const int rows =
@@ -94,6 +96,8 @@ bool LineDistanceField::InFootprint(const Eigen::Vector2d& pixel) const {
   if (c < 0 || r < 0 || c >= impl_->footprint.cols || r >= impl_->footprint.rows) return false;
   return impl_->footprint.at<std::uint8_t>(r, c) != 0;
 }
+
+const std::vector<Segment2d>& LineDistanceField::lines() const { return impl_->lines; }
 
 int LineDistanceField::bins() const { return static_cast<int>(impl_->distance.size()); }
 

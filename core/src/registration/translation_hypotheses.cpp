@@ -50,6 +50,35 @@ std::vector<Eigen::Vector3d> ShiftGrid(double shift_m, int n, bool depth) {
   return shifts;
 }
 
+// The hypothesis `shift` about `centre`: shifted with its compensating rotation, aligned on the
+// samples with the truncation schedule, scored.
+HypothesisReport AlignHypothesis(const LineMap& map, const Camera& camera,
+                                 const LineDistanceField& field,
+                                 const ChamferAlignmentOptions& options,
+                                 const std::vector<MapSample>& samples,
+                                 const Eigen::Matrix3d& compensation, const Rigid3d& centre,
+                                 const Eigen::Vector3d& shift) {
+  Eigen::Matrix<double, 6, 1> step;
+  step << compensation * shift, shift;
+  Rigid3d pose = ApplyStep(step, centre);
+  for (double tau = options.start_truncation_px; tau >= options.end_truncation_px - 1e-9;
+       tau *= options.truncation_shrink) {
+    AlignStage(samples, camera, field, tau, options, &pose);
+    if (options.truncation_shrink >= 1.0) break;
+  }
+  HypothesisReport report;
+  report.shift = shift;
+  report.cam_from_map = pose;
+  // The same samples for every hypothesis, so the costs compare (reported, not selected on).
+  report.cost = Evaluate(samples, camera, field, pose, options.search_truncation_px,
+                         options.near_plane_m, false)
+                    .cost;
+  report.support = ScoreLineSupport(map, camera, field.lines(), pose, options.support_distance_px,
+                                    options.support_angle_deg)
+                       .Fraction();
+  return report;
+}
+
 }  // namespace
 
 void SelectTranslationHypothesis(const LineMap& map, const Camera& camera,
@@ -57,35 +86,40 @@ void SelectTranslationHypothesis(const LineMap& map, const Camera& camera,
                                  const ChamferAlignmentOptions& options, Rigid3d* cam_from_map,
                                  ChamferAlignmentSummary* summary) {
   const auto start = std::chrono::steady_clock::now();
-  const double near = options.near_plane_m;
   const std::vector<MapSample> samples =
       SampleMapLines(map, camera, *cam_from_map, options.search_sample_spacing_px, options);
-  const Eigen::Matrix3d compensation = CompensatingRotation(samples, camera, *cam_from_map, near);
-  const std::vector<Eigen::Vector3d> shifts =
-      ShiftGrid(options.hypothesis_shift_m, options.hypothesis_steps, options.hypothesis_depth);
-  double best_cost = 0.0;
-  Rigid3d best = *cam_from_map;
-  for (size_t i = 0; i < shifts.size(); ++i) {
-    Eigen::Matrix<double, 6, 1> step;
-    step << compensation * shifts[i], shifts[i];
-    Rigid3d pose = ApplyStep(step, *cam_from_map);
-    for (double tau = options.start_truncation_px; tau >= options.end_truncation_px - 1e-9;
-         tau *= options.truncation_shrink) {
-      AlignStage(samples, camera, field, tau, options, &pose);
-      if (options.truncation_shrink >= 1.0) break;
-    }
-    // The same samples for every hypothesis, so the costs compare.
-    const double cost =
-        Evaluate(samples, camera, field, pose, options.search_truncation_px, near, false).cost;
-    if (i == 0 || cost < best_cost) {
-      best_cost = cost;
-      best = pose;
-      summary->hypothesis_chosen = static_cast<int>(i);
-      summary->hypothesis_shift_m = shifts[i].norm();
+  const Rigid3d start_pose = *cam_from_map;
+  Rigid3d best = start_pose;
+  // Higher is better: the support fraction, or the negated cost.
+  auto score = [&options](const HypothesisReport& r) {
+    return options.hypothesis_selection == HypothesisSelection::kLineSupport ? r.support : -r.cost;
+  };
+  double best_score = 0.0;
+  summary->hypothesis_reports.clear();
+  // Coarse to fine: each level a grid about the best so far with half the previous step.
+  for (int level = 0; level < options.hypothesis_levels; ++level) {
+    const Rigid3d centre = best;
+    const Eigen::Matrix3d compensation =
+        CompensatingRotation(samples, camera, centre, options.near_plane_m);
+    const std::vector<Eigen::Vector3d> shifts =
+        ShiftGrid(options.hypothesis_shift_m / (1 << level), options.hypothesis_steps,
+                  options.hypothesis_depth);
+    for (size_t i = level == 0 ? 0 : 1; i < shifts.size(); ++i) {  // the centre is scored
+      HypothesisReport report =
+          AlignHypothesis(map, camera, field, options, samples, compensation, centre, shifts[i]);
+      report.level = level;
+      summary->hypothesis_reports.push_back(report);
+      // Ties keep the earlier (the unshifted first).
+      if (summary->hypothesis_reports.size() == 1 || score(report) > best_score) {
+        best_score = score(report);
+        best = report.cam_from_map;
+        summary->hypothesis_chosen = static_cast<int>(summary->hypothesis_reports.size()) - 1;
+      }
     }
   }
   *cam_from_map = best;
-  summary->hypotheses = static_cast<int>(shifts.size());
+  summary->hypothesis_shift_m = TranslationDistance(best.Inverse(), start_pose.Inverse());
+  summary->hypotheses = static_cast<int>(summary->hypothesis_reports.size());
   summary->hypothesis_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

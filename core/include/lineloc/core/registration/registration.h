@@ -28,6 +28,15 @@ namespace lineloc::core {
 
 class FieldVisitor;
 
+// How the translation hypotheses are compared (ChamferAlignmentOptions).
+enum class HypothesisSelection {
+  kLineSupport,  // the highest line support (ScoreLineSupport), the default
+  kChamferCost,  // the lowest truncated chamfer cost (the first scheme: barely discriminates)
+};
+inline constexpr EnumName<HypothesisSelection> kHypothesisSelectionNames[] = {
+    {HypothesisSelection::kLineSupport, "line_support"},
+    {HypothesisSelection::kChamferCost, "chamfer_cost"}};
+
 struct ChamferAlignmentOptions {
   bool enabled = true;
   // Rotation search first: a grid of camera rotations about the start (+-range, step), then
@@ -40,15 +49,22 @@ struct ChamferAlignmentOptions {
   int search_refine_levels = 2;  // each: step / 3 over +-2 steps around the best
   double search_truncation_px = 10.0;
   double search_sample_spacing_px = 15.0;
-  // Translation hypotheses after the search: the search absorbs a start translation error into
-  // a compensating rotation and the alignment then tends to stay in that rotation-translation
-  // valley. Camera shifts on a grid of hypothesis_steps * hypothesis_shift_m (lateral; also along
-  // the optical axis with hypothesis_depth), each with the rotation cancelling its first-order
-  // image motion, are aligned on the sparse search samples and the lowest truncated cost wins
-  // (the unshifted pose competes). hypothesis_shift_m 0 skips this (the earlier scheme).
-  double hypothesis_shift_m = 0.0;
+  // Translation hypotheses after the search (only with rotation_search): the search absorbs a
+  // start translation error into a compensating rotation and the alignment then tends to stay in
+  // that rotation-translation valley. Camera shifts on a grid of hypothesis_steps *
+  // hypothesis_shift_m (lateral; also along the optical axis with hypothesis_depth), each with
+  // the rotation cancelling its first-order image motion, are aligned on the sparse search
+  // samples; the unshifted pose competes. hypothesis_shift_m 0 skips this (the earlier scheme).
+  double hypothesis_shift_m = 0.15;
   int hypothesis_steps = 1;
   bool hypothesis_depth = false;
+  // Coarse to fine: each further level a grid about the best so far, the step halved.
+  int hypothesis_levels = 2;
+  // The winner is the hypothesis with the highest line support (ScoreLineSupport below) at these
+  // tolerances; the truncated chamfer cost barely tells a compensating rotation from the truth.
+  HypothesisSelection hypothesis_selection = HypothesisSelection::kLineSupport;
+  double support_distance_px = 3.0;
+  double support_angle_deg = 3.0;
   // Then Levenberg-Marquardt on the truncated squared distances, truncation shrinking.
   bool local_alignment = true;
   int orientation_bins = 8;        // of 180 / bins degrees; lines also fill the nearest neighbour
@@ -72,6 +88,15 @@ struct ChamferStageReport {
   double rms_px = 0.0;  // RMS distance of the inliers
 };
 
+// One translation hypothesis after its sparse alignment (for analysis).
+struct HypothesisReport {
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // camera-frame point shift, m
+  Rigid3d cam_from_map;                             // after the alignment
+  double cost = 0.0;                                // truncated cost at search_truncation_px
+  double support = 0.0;                             // line support fraction (the selection)
+  int level = 0;                                    // of the coarse-to-fine grids
+};
+
 struct ChamferAlignmentSummary {
   ChamferStageReport start;         // the start pose scored at the last stage's truncation
   double search_start_score = 0.0;  // rotation search score of the start and the best rotation
@@ -79,9 +104,10 @@ struct ChamferAlignmentSummary {
   double search_rotation_deg = 0.0;  // angle of the rotation the search applied
   double search_ms = 0.0;
   int hypotheses = 0;               // translation hypotheses tried (0: none)
-  int hypothesis_chosen = 0;        // index of the winner, 0 = unshifted
-  double hypothesis_shift_m = 0.0;  // the winner's shift
+  int hypothesis_chosen = 0;        // index into hypothesis_reports, 0 = unshifted
+  double hypothesis_shift_m = 0.0;  // the winner's camera centre from the start, m
   double hypothesis_ms = 0.0;
+  std::vector<HypothesisReport> hypothesis_reports;
   std::vector<ChamferStageReport> stages;
   int iterations = 0;
   double field_ms = 0.0;
@@ -107,6 +133,7 @@ class LineDistanceField {
   // True when the undistorted pixel maps inside the raw image, where detections can exist.
   bool InFootprint(const Eigen::Vector2d& pixel) const;
   int bins() const;
+  const std::vector<Segment2d>& lines() const;  // the detected lines it was built from
 
  private:
   struct Impl;
@@ -120,6 +147,24 @@ ChamferAlignmentSummary AlignToLineField(const LineMap& map, const Camera& camer
                                          const LineDistanceField& field,
                                          const ChamferAlignmentOptions& options,
                                          Rigid3d* cam_from_map);
+
+// How much of a frame's detected line length the map explains at a pose: a detected segment is
+// supported by a visible map line (projected at the pose) when their angle is below
+// max_angle_deg and both its endpoints lie within tol_px of the map line's infinite line; its
+// support is the length of its stretch that overlaps the projected map segment, weighted by
+// 1 - e / tol_px (e the larger endpoint distance), from its best map line. Unlike a chamfer cost
+// this is normalised by a pose-independent total (the detected length), so poses compare; a
+// rotation that compensates a translation error fits the lines of one depth and loses the others
+// at a few pixels' tolerance.
+struct LineSupport {
+  double supported_px = 0.0;
+  double total_px = 0.0;  // total detected length
+  int supported_lines = 0;
+  double Fraction() const { return total_px > 0.0 ? supported_px / total_px : 0.0; }
+};
+LineSupport ScoreLineSupport(const LineMap& map, const Camera& camera,
+                             const std::vector<Segment2d>& lines, const Rigid3d& cam_from_map,
+                             double tol_px, double max_angle_deg);
 
 // The fine stage: rounds of (visibility, the tracker's MatchLines, OptimizePose) at the current
 // pose, gates multiplied by gate_shrink after every round (the paper's scheme on one frame).
