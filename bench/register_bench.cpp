@@ -226,8 +226,15 @@ core::Status RunDetector(const RegisterArgs& args, const core::Camera& camera,
     Score(result, optimum, gt, &run->single);
     // The sequence: identity motion prior, each frame starts from the previous result.
     if (!args.only.empty()) continue;
-    LINELOC_RETURN_IF_ERROR(core::RegisterFrame(map, camera, lines, options, &sequence_pose));
+    core::RegistrationSummary sequence_summary;
+    LINELOC_RETURN_IF_ERROR(
+        core::RegisterFrame(map, camera, lines, options, &sequence_pose, &sequence_summary));
     Score(sequence_pose, optimum, gt, &run->sequence);
+    if (args.verbose) {
+      std::printf("frame %zu sequence: %.3f m %.2f deg from ground truth: %s\n", i,
+                  run->sequence.t_m.back(), run->sequence.r_deg.back(),
+                  sequence_summary.BriefReport().c_str());
+    }
   }
   return core::Status::Ok();
 }
