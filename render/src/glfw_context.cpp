@@ -36,13 +36,20 @@ void* GlfwProcAddress(const char* name) {
 
 // Key presses per window since the last TakeKeyPresses. Installed before ImGui_ImplGlfw, which
 // chains to the callback it finds.
-std::vector<int>& KeyPresses() {
-  static std::vector<int> presses;
+std::vector<Context::KeyPress>& KeyPresses() {
+  static std::vector<Context::KeyPress> presses;
   return presses;
 }
 
-void RecordKeyPress(GLFWwindow*, int key, int, int action, int) {
-  if (action == GLFW_PRESS && key >= 0) KeyPresses().push_back(key);
+int PortableMods(int glfw_mods) {
+  return ((glfw_mods & GLFW_MOD_CONTROL) ? Context::kModCtrl : 0) |
+         ((glfw_mods & GLFW_MOD_SHIFT) ? Context::kModShift : 0) |
+         ((glfw_mods & GLFW_MOD_ALT) ? Context::kModAlt : 0) |
+         ((glfw_mods & GLFW_MOD_SUPER) ? Context::kModSuper : 0);
+}
+
+void RecordKeyPress(GLFWwindow*, int key, int, int action, int mods) {
+  if (action == GLFW_PRESS && key >= 0) KeyPresses().push_back({key, PortableMods(mods)});
 }
 
 class GlfwContext final : public Context {
@@ -70,7 +77,16 @@ class GlfwContext final : public Context {
       glfwPollEvents();
     }
   }
-  std::vector<int> TakeKeyPresses() override { return std::exchange(KeyPresses(), {}); }
+  std::vector<KeyPress> TakeKeyPresses() override { return std::exchange(KeyPresses(), {}); }
+  int ModifiersDown() const override {
+    auto down = [this](int a, int b) {
+      return glfwGetKey(window_, a) == GLFW_PRESS || glfwGetKey(window_, b) == GLFW_PRESS;
+    };
+    return (down(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL) ? kModCtrl : 0) |
+           (down(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT) ? kModShift : 0) |
+           (down(GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT) ? kModAlt : 0) |
+           (down(GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER) ? kModSuper : 0);
+  }
   void SetWindowSize(int width, int height) override { glfwSetWindowSize(window_, width, height); }
   bool ShouldClose() const override { return glfwWindowShouldClose(window_) != 0; }
   void FramebufferSize(int* width, int* height) const override {

@@ -20,6 +20,14 @@ bool HasDisplay() {
   return false;
 }
 
+// ImGui's modifier flags from kMod* bits: or-ed in (a tap's), or set (the keys down).
+void SetModifiers(int mods, bool add, ImGuiIO* io) {
+  io->KeyCtrl = (add && io->KeyCtrl) || (mods & Context::kModCtrl) != 0;
+  io->KeyShift = (add && io->KeyShift) || (mods & Context::kModShift) != 0;
+  io->KeyAlt = (add && io->KeyAlt) || (mods & Context::kModAlt) != 0;
+  io->KeySuper = (add && io->KeySuper) || (mods & Context::kModSuper) != 0;
+}
+
 // A window: ImGui_ImplGlfw feeds events, display size and framebuffer scale.
 class GlfwGuiPlatform final : public GuiPlatform {
  public:
@@ -37,13 +45,17 @@ class GlfwGuiPlatform final : public GuiPlatform {
     ImGui_ImplGlfw_NewFrame();
     // A key pressed and released between two frames (a quick tap while a frame renders) is
     // held down for this one frame, so IsKeyPressed sees it; released again next frame.
+    // Its modifiers are held with it (xdotool's Ctrl+Z releases both before the next frame: the
+    // tapped Z alone was a plain Z, so undo / redo by keys failed now and then).
     ImGuiIO& io = ImGui::GetIO();
     for (int key : held_taps_) io.KeysDown[key] = false;
+    if (!held_taps_.empty()) SetModifiers(context().ModifiersDown(), false, &io);
     held_taps_.clear();
-    for (int key : context().TakeKeyPresses()) {
-      if (key < IM_ARRAYSIZE(io.KeysDown) && !io.KeysDown[key]) {
-        io.KeysDown[key] = true;
-        held_taps_.push_back(key);
+    for (const Context::KeyPress& press : context().TakeKeyPresses()) {
+      if (press.key < IM_ARRAYSIZE(io.KeysDown) && !io.KeysDown[press.key]) {
+        io.KeysDown[press.key] = true;
+        held_taps_.push_back(press.key);
+        SetModifiers(press.mods, true, &io);
       }
     }
     if (scripted != nullptr) ApplyScriptedInput(*scripted);

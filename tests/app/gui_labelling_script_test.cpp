@@ -144,6 +144,48 @@ TEST(GuiLabellingScript, PicksACloudPointFromTheCloudFlag) {
   EXPECT_NE(missing.output.find("none.ply"), std::string::npos) << missing.output;
 }
 
+// The labelling session docs/gui/real_labelling.py clicks through in a real window under Xvfb
+// (docs/gui/labelling_session.txt: map ends picked in the map view, pixels with snapping, Esc,
+// a cloud point, undo / redo, delete, solve, use), run headless at both sizes it was checked at.
+// Found by those real clicks: xdotool's Ctrl+Z / Ctrl+Y were taken for plain Z / Y now and then
+// (the tapped key was held for a frame, its Ctrl not: GlfwGuiPlatform now holds both).
+TEST(GuiLabellingScript, ARealLabellingSessionAtTwoSizes) {
+  const auto dir = lineloc::testing::TempDir("gui_label_script_session");
+  // The cloud of the real run (docs/gui/real_labelling.py's room_cloud, the same loops in
+  // double): a 0.4 m grid on the faces of the room's box; the session picks point 158.
+  core::PointCloud cloud;
+  const double hi[3] = {5.0, 4.1, 2.6};
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (const double side : {0.0, hi[axis]}) {
+      for (double a = 0.2; a < hi[u]; a += 0.4) {
+        for (double b = 0.2; b < hi[v]; b += 0.4) {
+          Eigen::Vector3d p;
+          p[axis] = side;
+          p[u] = a;
+          p[v] = b;
+          cloud.points.push_back(p.cast<float>());
+        }
+      }
+    }
+  }
+  ASSERT_EQ(cloud.size(), 548u);
+  ASSERT_LT((cloud.points[158] - Eigen::Vector3f(2.6f, 0.0f, 0.6f)).norm(), 1e-3f);
+  ASSERT_TRUE(core::WritePointCloud(dir / "room_cloud.ply", cloud).ok());
+  const std::string session = lineloc::testing::SourceDir() + "/docs/gui/labelling_session.txt";
+  for (const char* size : {"1000x650", "1920x1080"}) {
+    const auto pairs = dir / (std::string("pairs_") + size + ".json");
+    const auto run = lineloc::testing::RunLineloc(
+        "gui --backend osmesa --size " + std::string(size) + " --label --cloud " +
+        (dir / "room_cloud.ply").string() + " --pairs " + pairs.string() + " --script " + session);
+    EXPECT_EQ(run.exit_code, 0) << size << "\n" << run.output;
+    core::PointPairSet saved;
+    ASSERT_TRUE(core::ReadPointPairs(pairs, &saved).ok());
+    EXPECT_EQ(saved.pairs.size(), 7u) << size;
+    EXPECT_EQ(saved.pairs.back().source, core::PairSource::kCloud) << size;
+  }
+}
+
 // Was: every GUI start wrote an empty `lineloc_pairs.json.journal`, labelling on or off.
 TEST(GuiLabellingScript, NoJournalBeforeTheFirstPair) {
   const auto dir = lineloc::testing::TempDir("gui_label_script_journal");

@@ -16,8 +16,9 @@ namespace {
 constexpr const char* kVerbNames[] = {"frames", "size",       "step",   "seek",  "key",
                                       "click",  "rclick",     "drag",   "wheel", "set",
                                       "layer",  "screenshot", "assert", "dump",  "colors"};
-constexpr const char* kTargetNames[] = {"screen",  "image",   "map",       "widget",
-                                        "mapline", "mapview", "cloudpoint"};
+constexpr const char* kTargetNames[] = {"screen",     "image",     "map",        "widget",
+                                        "mapline",    "mapview",   "cloudpoint", "mapend",
+                                        "mapviewend", "imagepoint"};
 constexpr const char* kOps[] = {"==", "!=", "<", "<=", ">", ">=", "contains"};
 
 bool ParseInt(const std::string& text, int* value) {
@@ -41,7 +42,7 @@ bool ParseTarget(const std::vector<std::string>& words, size_t* i, ScriptTarget*
                  std::string* expected) {
   *expected =
       "a target: screen X Y | image X Y | map X Y | widget NAME [FX FY] | mapline ID | mapview ID "
-      "| cloudpoint INDEX";
+      "| cloudpoint INDEX | mapend ID 0|1 | mapviewend ID 0|1 | imagepoint X Y Z";
   if (*i >= words.size()) return false;
   const std::string& kind = words[(*i)++];
   // Two numbers at words[*i], words[*i + 1], consumed when both parse.
@@ -62,6 +63,20 @@ bool ParseTarget(const std::vector<std::string>& words, size_t* i, ScriptTarget*
       case TargetKind::kMapViewLine:
       case TargetKind::kCloudPoint:
         return *i < words.size() && ParseInt(words[(*i)++], &target->id) && target->id >= 0;
+      case TargetKind::kMapEnd:
+      case TargetKind::kMapViewEnd: {  // ID, then 0 (its first end) or 1
+        int end = -1;
+        if (*i + 2 > words.size() || !ParseInt(words[*i], &target->id) ||
+            !ParseInt(words[*i + 1], &end) || target->id < 0 || (end != 0 && end != 1)) {
+          return false;
+        }
+        target->x = static_cast<float>(end);
+        *i += 2;
+        return true;
+      }
+      case TargetKind::kImagePoint:
+        if (*i >= words.size() || !two_floats(&target->x, &target->y)) return false;
+        return ParseFloat(words[(*i)++], &target->z);
       case TargetKind::kWidget:
         if (*i >= words.size()) return false;
         target->name = words[(*i)++];

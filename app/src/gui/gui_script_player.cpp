@@ -108,6 +108,19 @@ std::optional<Eigen::Vector2f> ScriptPlayer::MapViewScreen(const Eigen::Vector3d
   return Eigen::Vector2f(s.x, s.y);
 }
 
+// A map point in the image view at the shown pose (undistorted pixels, zoom aware).
+std::optional<Eigen::Vector2f> ScriptPlayer::ImageViewScreen(
+    const Eigen::Vector3d& p_in_map) const {
+  const GuiApp& a = *app_;
+  const core::FrameResult* result = a.session_.Result(a.session_.current());
+  if (!result) return std::nullopt;
+  const Eigen::Vector3d c = result->cam_from_map * p_in_map;
+  if (c.z() <= 0.05) return std::nullopt;
+  const Eigen::Vector2d px = a.session_.inputs().dataset.camera().UndistortedPixelFromCam(c);
+  const ImVec2 s = a.image_pane_.ScreenOf(px.cast<float>() + Eigen::Vector2f(0.5f, 0.5f));
+  return Eigen::Vector2f(s.x, s.y);
+}
+
 std::optional<Eigen::Vector2f> ScriptPlayer::Resolve(const ScriptTarget& t,
                                                      const ScriptAction& action) {
   const GuiApp& a = *app_;
@@ -138,6 +151,18 @@ std::optional<Eigen::Vector2f> ScriptPlayer::Resolve(const ScriptTarget& t,
       if (const auto s = MapViewScreen(map.segments[t.id].Midpoint())) return s;
       break;
     }
+    case TargetKind::kMapViewEnd:
+    case TargetKind::kMapEnd: {
+      const core::LineMap& map = a.session_.inputs().map;
+      if (t.id >= static_cast<int>(map.size())) break;
+      const Eigen::Vector3d& end = t.x < 0.5f ? map.segments[t.id].p1 : map.segments[t.id].p2;
+      const auto s = t.kind == TargetKind::kMapViewEnd ? MapViewScreen(end) : ImageViewScreen(end);
+      if (s) return s;
+      break;
+    }
+    case TargetKind::kImagePoint:
+      if (const auto s = ImageViewScreen(Eigen::Vector3d(t.x, t.y, t.z))) return s;
+      break;
     case TargetKind::kCloudPoint: {
       const auto& cloud = a.options_.cloud;
       if (!cloud || t.id >= static_cast<int>(cloud->size())) break;
@@ -303,6 +328,10 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   const ImGuiIO& io = ImGui::GetIO();
   const ViewToggles& t = a.panel_.toggles;
   f["frame"] = Num(a.session_.current());
+  // Where the script's pointer is (screen units): after `click TARGET`, that target's position,
+  // for driving a real window at the same size (docs/gui/real_labelling.py).
+  f["mouse_x"] = Num(io.MousePos.x);
+  f["mouse_y"] = Num(io.MousePos.y);
   f["tracked"] = Num(a.session_.tracked());
   f["frame_count"] = Num(a.session_.frame_count());
   f["playing"] = Num(a.panel_.playing);
@@ -374,6 +403,7 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["label.hover_map_id"] = Num(a.labelling_->hover_map_id());
   f["label.hover_cloud_index"] = Num(a.labelling_->hover_cloud_index());
   f["label.hover"] = a.labelling_->hover_text();
+  f["label.last_snap"] = SnapKindName(a.labelling_->last_snap().kind);
   f["label.pick_mode"] = MapPickModeName(a.labelling_->pick_mode);
   f["label.pending_cloud_index"] = Num(labeller.pending() ? labeller.pending()->cloud_index : -1);
   f["label.cloud_pairs"] = Num(

@@ -33,6 +33,7 @@ class ScriptPlayer {
   void Start(const ScriptAction& action);
   std::optional<Eigen::Vector2f> Resolve(const ScriptTarget& target, const ScriptAction& action);
   std::optional<Eigen::Vector2f> MapViewScreen(const Eigen::Vector3d& p_in_map) const;
+  std::optional<Eigen::Vector2f> ImageViewScreen(const Eigen::Vector3d& p_in_map) const;
   void Fail(const ScriptAction& action, const std::string& why);
   void Idle(int n);
 

@@ -33,9 +33,18 @@ class Context {
   virtual void PollEvents() {}
   // Sleeps until an event arrives or timeout_s passes, then processes events (glfw); no-op else.
   virtual void WaitEvents(double /*timeout_s*/) {}
-  // Keys (platform codes) pressed since the last call, in order (glfw); empty else. A press
-  // and release between two frames would otherwise never be seen as down.
-  virtual std::vector<int> TakeKeyPresses() { return {}; }
+  // Keys (platform codes) pressed since the last call, in order, each with the modifier keys
+  // held with it (kMod* bits) (glfw); empty else. A press and release between two frames would
+  // otherwise never be seen as down (nor a Ctrl+Z typed faster than a frame as Ctrl+Z: Ctrl is
+  // released too by then).
+  static constexpr int kModCtrl = 1, kModShift = 2, kModAlt = 4, kModSuper = 8;
+  struct KeyPress {
+    int key = 0;
+    int mods = 0;  // kMod* bits
+  };
+  virtual std::vector<KeyPress> TakeKeyPresses() { return {}; }
+  // The modifier keys down now (kMod* bits) (glfw); 0 else.
+  virtual int ModifiersDown() const { return 0; }
   // Asks the window manager for a new window size in screen units (glfw); no-op else.
   virtual void SetWindowSize(int /*width*/, int /*height*/) {}
   virtual bool ShouldClose() const { return false; }

@@ -55,12 +55,26 @@ enum class ScriptVerb {
 };
 const char* ScriptVerbName(ScriptVerb verb);
 
-enum class TargetKind { kScreen, kImage, kMap, kWidget, kMapLine, kMapViewLine, kCloudPoint };
+// kMapEnd / kMapViewEnd: an end of a map line (x: 0 its first, 1 its second) in the image view at
+// the shown pose / in the map view.
+enum class TargetKind {
+  kScreen,
+  kImage,
+  kMap,
+  kWidget,
+  kMapLine,
+  kMapViewLine,
+  kCloudPoint,
+  kMapEnd,
+  kMapViewEnd,
+  kImagePoint,  // a map point (x, y, z) in the image view at the shown pose
+};
 const char* TargetKindName(TargetKind kind);
 
 struct ScriptTarget {
   TargetKind kind = TargetKind::kScreen;
   float x = 0.5f, y = 0.5f;  // screen/image/map coordinates, or fractions of a widget's box
+  float z = 0.0f;            // kImagePoint: the map point (x, y, z)
   std::string name;          // widget name
   int id = -1;               // map line id
 };

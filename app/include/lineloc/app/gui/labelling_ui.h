@@ -115,6 +115,8 @@ class LabellingUi {
   int hover_cloud_index() const { return hover_cloud_; }
   // The map view's hover readout (the line or cloud point under the cursor), "" when none.
   const std::string& hover_text() const { return hover_; }
+  // What the last image click of a pair snapped to.
+  const SnapResult& last_snap() const { return last_snap_; }
   bool snapping = true;
   bool preview = true;
   MapPickMode pick_mode = MapPickMode::kEndpoint;
