@@ -350,7 +350,8 @@ TEST(GuiScript, SavedSessionReopensTheSameState) {
   int compared = 0;
   for (const auto& [name, value] : a[0]) {
     if (name == "message" || name == "overflow_window" || name == "hover_x" || name == "hover_y" ||
-        name == "idle_wait" || name == "stale_frames" || name.rfind("window.help", 0) == 0 ||
+        name == "mouse_x" || name == "mouse_y" || name == "idle_wait" || name == "stale_frames" ||
+        name.rfind("window.help", 0) == 0 ||
         name.rfind("redrawn", 0) == 0) {  // the compositor's work differs, not the state
       continue;
     }

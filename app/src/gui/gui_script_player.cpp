@@ -330,8 +330,9 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["frame"] = Num(a.session_.current());
   // Where the script's pointer is (screen units): after `click TARGET`, that target's position,
   // for driving a real window at the same size (docs/gui/real_labelling.py).
-  f["mouse_x"] = Num(io.MousePos.x);
-  f["mouse_y"] = Num(io.MousePos.y);
+  const bool mouse = ImGui::IsMousePosValid(&io.MousePos);  // -1: no pointer yet
+  f["mouse_x"] = Num(mouse ? io.MousePos.x : -1);
+  f["mouse_y"] = Num(mouse ? io.MousePos.y : -1);
   f["tracked"] = Num(a.session_.tracked());
   f["frame_count"] = Num(a.session_.frame_count());
   f["playing"] = Num(a.panel_.playing);
