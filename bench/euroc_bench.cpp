@@ -30,7 +30,7 @@ std::vector<std::string> SplitList(const std::string& text) {
 }
 
 struct EurocArgs {
-  std::string data_dir, json_path, config_path, out_dir;
+  std::string data_dir, json_path, config_path, out_dir, frames_dir;
   std::string sequences =
       "V1_01_easy,V1_02_medium,V1_03_difficult,V2_01_easy,V2_02_medium,V2_03_difficult";
   std::string seeds = "1,2,3";
@@ -93,7 +93,7 @@ struct Job {
 core::Status RunJobs(const std::vector<Job>& jobs, const core::SimulationOptions& base,
                      const core::TrackerOptions& tracker,
                      const std::vector<TrackerVariant>& variants, const std::string& out_dir,
-                     int threads, std::vector<RunResult>* runs) {
+                     const std::string& frames_dir, int threads, std::vector<RunResult>* runs) {
   runs->assign(jobs.size(), RunResult());
   std::vector<core::Status> statuses(jobs.size());
   std::atomic<size_t> next{0};
@@ -102,8 +102,8 @@ core::Status RunJobs(const std::vector<Job>& jobs, const core::SimulationOptions
     for (size_t i; (i = next++) < jobs.size();) {
       core::SimulationOptions simulation = base;
       simulation.seed = jobs[i].seed;
-      core::StatusOr<RunResult> run =
-          RunSequence(*jobs[i].inputs, simulation, tracker, variants, jobs[i].start, out_dir);
+      core::StatusOr<RunResult> run = RunSequence(*jobs[i].inputs, simulation, tracker, variants,
+                                                  jobs[i].start, out_dir, frames_dir);
       std::lock_guard<std::mutex> lock(print);
       if (!run.ok()) {
         statuses[i] =
@@ -167,6 +167,9 @@ int RunEuroc(int argc, char** argv) {
   app.add_option("--config", args.config_path, "lineloc config for the tracker's options");
   app.add_option("--out-dir", args.out_dir,
                  "also write each run's simulated sequence and tracked trajectory here");
+  app.add_option("--frames-dir", args.frames_dir,
+                 "write <sequence>_seed<N>_<start>_frames.csv here: per frame the error against "
+                 "the ground truth, the evidence and confidence, the matches' truth, stage times");
   app.add_option("--sim-config", args.simulation_config,
                  "YAML with a `simulation:` section overriding the noise models (a simulation.yaml "
                  "written by lineloc simulate works); the seeds come from --seeds");
@@ -223,8 +226,8 @@ int RunEuroc(int argc, char** argv) {
     }
   }
   std::vector<RunResult> runs;
-  if (const core::Status s =
-          RunJobs(jobs, simulation, config.tracker, variants, args.out_dir, args.threads, &runs);
+  if (const core::Status s = RunJobs(jobs, simulation, config.tracker, variants, args.out_dir,
+                                     args.frames_dir, args.threads, &runs);
       !s.ok()) {
     std::fprintf(stderr, "lineloc-bench: error: %s\n", s.message().c_str());
     return 2;

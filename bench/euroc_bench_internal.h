@@ -71,7 +71,8 @@ core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
                                       const core::SimulationOptions& simulation,
                                       const core::TrackerOptions& tracker_options,
                                       const std::vector<TrackerVariant>& variants,
-                                      const std::string& start, const std::string& out_dir);
+                                      const std::string& start, const std::string& out_dir,
+                                      const std::string& frames_dir);
 void PrintRun(const RunResult& run);
 
 // Per sequence and start, means over seeds.

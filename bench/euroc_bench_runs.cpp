@@ -111,7 +111,48 @@ namespace {
 
 struct Counters {
   double correct = 0, clutter = 0, parallel = 0, matches = 0;
+  std::vector<std::string> frame_rows;  // --frames-dir: one CSV row per tracked frame
 };
+
+constexpr const char* kFrameColumns =
+    "frame,time_s,error_m,error_deg,confidence,fallback,pairs,expected,inliers,inlier_ratio,"
+    "rms_px,spread,correct,clutter,window_frames,window_pairs,recovery,visibility_ms,"
+    "matching_ms,solve_ms,evaluate_ms,recovery_ms,total_ms,iterations,excess_after_5";
+
+// One row of --frames-dir's CSV: the frame's error against the simulated ground truth, its
+// evidence and confidence, its matches' truth and the stage times.
+std::string FrameRow(size_t k, const core::Simulation& sim, const core::FrameResult& r) {
+  double correct = 0, clutter = 0, parallel = 0, total = 0;
+  ScoreMatches(sim.frames[k], r, &correct, &clutter, &parallel, &total);
+  const core::Rigid3d& gt = sim.groundtruth.poses[k].pose;
+  const core::FrameTrace& t = r.trace;
+  const core::ConfidenceEvidence& e = t.evidence;
+  const core::FrameTiming& ms = t.timing;
+  const int window_pairs = t.rounds.empty() ? 0 : t.rounds.back().window_pairs;
+  // The solver's iterations (all rounds) and, in the last round, how much of the cost the
+  // iterations after the fifth still removed (relative to the final cost).
+  int iterations = 0;
+  for (const core::RefinementRound& round : t.rounds) iterations += round.summary.num_iterations;
+  double excess = 0.0;
+  if (!t.rounds.empty() && t.rounds.back().summary.iterates.size() > 6) {
+    const auto& it = t.rounds.back().summary.iterates;
+    excess = (it[5].cost - it.back().cost) / std::max(1e-12, it.back().cost);
+  }
+  const char* recovery = !t.recovery.attempted ? "none"
+                         : t.recovery.accepted ? "accepted"
+                                               : "refused";
+  char row[512];
+  std::snprintf(row, sizeof(row),
+                "%zu,%.6f,%.5f,%.4f,%s,%s,%d,%d,%d,%.3f,%.3f,%.3f,%.0f,%.0f,%d,%d,%s,%.4f,%.4f,"
+                "%.4f,%.4f,%.4f,%.4f,%d,%.3g",
+                k, t.time_s, core::TranslationDistance(r.map_from_body, gt),
+                core::RotationDistanceDeg(r.map_from_body, gt), core::ConfidenceName(t.confidence),
+                core::FallbackName(r.fallback), e.pairs, e.expected_pairs, e.inliers,
+                e.inlier_ratio, e.residual_rms_px, e.direction_spread, correct, clutter,
+                t.window_frames, window_pairs, recovery, ms.visibility_ms, ms.matching_ms,
+                ms.solve_ms, ms.evaluate_ms, ms.recovery_ms, ms.total_ms, iterations, excess);
+  return row;
+}
 
 // Lost episodes: maximal runs of lost frames; recovered when a tracked frame follows.
 void CountEpisodes(const std::vector<core::Confidence>& confidence, TrackStats* stats) {
@@ -134,6 +175,21 @@ void CountEpisodes(const std::vector<core::Confidence>& confidence, TrackStats* 
   stats->ends_lost = !confidence.empty() && confidence.back() == core::Confidence::kLost;
   stats->frames_to_recover =
       stats->recovered_episodes > 0 ? double(recovered_frames) / stats->recovered_episodes : 0.0;
+}
+
+// --frames-dir: <sequence>_seed<N>_<start>_frames.csv, the main tracker's frames.
+core::Status WriteFrameRows(const std::string& dir, const RunResult& run,
+                            const std::vector<std::string>& rows) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  const fs::path path = fs::path(dir) / (run.sequence + "_seed" + std::to_string(run.seed) + "_" +
+                                         run.start + "_frames.csv");
+  std::FILE* file = std::fopen(path.string().c_str(), "w");
+  if (!file) return core::Status::IoError(path.string() + ": cannot write");
+  std::fprintf(file, "%s\n", kFrameColumns);
+  for (const std::string& row : rows) std::fprintf(file, "%s\n", row.c_str());
+  return std::fclose(file) == 0 ? core::Status::Ok()
+                                : core::Status::IoError(path.string() + ": write failed");
 }
 
 // Tracks the simulated frames 1.. from the start pose at frame 0.
@@ -167,6 +223,7 @@ TrackStats TrackSimulation(const SequenceInputs& inputs, const core::Simulation&
     if (counters) {
       ScoreMatches(sim.frames[k], result, &counters->correct, &counters->clutter,
                    &counters->parallel, &counters->matches);
+      counters->frame_rows.push_back(FrameRow(k, sim, result));
     }
     tracked->poses.push_back({input.time_s, result.map_from_body});
   }
@@ -189,7 +246,8 @@ core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
                                       const core::SimulationOptions& simulation,
                                       const core::TrackerOptions& tracker_options,
                                       const std::vector<TrackerVariant>& variants,
-                                      const std::string& start, const std::string& out_dir) {
+                                      const std::string& start, const std::string& out_dir,
+                                      const std::string& frames_dir) {
   core::Simulation sim;
   LINELOC_RETURN_IF_ERROR(core::Simulate(inputs.map, inputs.calibration, inputs.world_from_body,
                                          inputs.map_from_gt_world, simulation, &sim));
@@ -225,6 +283,7 @@ core::StatusOr<RunResult> RunSequence(const SequenceInputs& inputs,
   }
   if (!out_dir.empty())
     LINELOC_RETURN_IF_ERROR(WriteRun(out_dir, inputs, sim, simulation, tracked, run));
+  if (!frames_dir.empty()) LINELOC_RETURN_IF_ERROR(WriteFrameRows(frames_dir, run, c.frame_rows));
   return run;
 }
 

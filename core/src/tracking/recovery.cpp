@@ -2,14 +2,26 @@
 #include "lineloc/core/options.h"
 #include "lineloc/core/tracking/tracker.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 
 namespace lineloc::core {
 
 bool RecoveryOptions::IsValid(std::string* error) const {
-  if (after_weak_frames >= 1 && min_interval_frames >= 1) return registration.IsValid(error);
-  if (error) *error = "recovery: after_weak_frames and min_interval_frames must be >= 1";
-  return false;
+  const auto fail = [&](const char* what) {
+    if (error) *error = std::string("recovery: ") + what;
+    return false;
+  };
+  if (after_weak_frames < 1 || min_interval_frames < 1) {
+    return fail("after_weak_frames and min_interval_frames must be >= 1");
+  }
+  if (max_interval_frames < min_interval_frames) {
+    return fail("max_interval_frames must be >= min_interval_frames");
+  }
+  if (!(accept_sigma >= 0)) return fail("accept_sigma must be >= 0");
+  return registration.IsValid(error);
 }
 
 void RecoveryOptions::VisitFields(FieldVisitor* v) {
@@ -18,12 +30,34 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
   v->Field("after_weak_frames", &after_weak_frames,
            "attempt once this many frames in a row are not tracked");
   v->Field("min_interval_frames", &min_interval_frames,
-           "at most one attempt per this many frames (registration costs ~0.3 s)");
+           "at most one attempt per interval, this long at first (registration costs ~0.3 s)");
+  v->Field("max_interval_frames", &max_interval_frames,
+           "the interval doubles after every refused attempt up to this; back to the minimum "
+           "after an accepted one or this many frames without an attempt");
+  v->Field("accept_sigma", &accept_sigma,
+           "accept when the registered pose fits more pairs than the tracker's by this times "
+           "sqrt(sum of both counts) (and at least one more)");
 }
 
-// Registers the frame from the tracker's pose, then verifies: the registered pose's own evidence
-// (matched with the normal gates at that pose) must say tracked and have more fitting pairs than
-// the tracker's result. A false registration (e.g. 70 degrees off) fits few of the expected pairs.
+// The frame's evidence at `map_from_body`: matched with `gates` against the lines visible there,
+// judged as a solved frame (Evaluate).
+void Tracker::Verify(const FrameInput& frame, const Rigid3d& map_from_body,
+                     const MatcherOptions& gates, FrameResult* out) const {
+  out->map_from_body = map_from_body;
+  ComputeVisibleLines(map_, camera_, CamFromMap(map_from_body), options_.visibility,
+                      &out->trace.visible_lines);
+  out->trace.visibility = CountVisibility(out->trace.visible_lines);
+  Match(frame, out->trace.visible_lines, map_from_body, gates, &out->trace.final_matches,
+        &out->trace.final_candidates);
+  Evaluate(frame, out);
+}
+
+// Registers the frame from the tracker's pose, then verifies: at the registered pose the frame is
+// matched with the normal gates and judged like any frame; accepted when that says tracked and it
+// fits more pairs than the tracker's result, by accept_sigma * sqrt(sum of both counts). A false
+// registration (e.g. 70 degrees off) fits few of the expected pairs. (Scoring both poses with the
+// final re-match's tighter gates refused most of the registrations that ended excursions: hard
+// V2_01 diverged, docs/tracking.md.)
 void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   RecoveryAttempt& attempt = result->trace.recovery;
   attempt.attempted = true;
@@ -34,22 +68,24 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
                                       &cam_from_map, &summary);
   FrameResult candidate;
   candidate.map_from_body = (body_from_cam_ * cam_from_map).Inverse();
-  if (status.ok() && candidate.map_from_body.translation.allFinite()) {
-    VisibilityOptions visibility = options_.visibility;
-    ComputeVisibleLines(map_, camera_, cam_from_map, visibility, &candidate.trace.visible_lines);
-    candidate.trace.visibility = CountVisibility(candidate.trace.visible_lines);
-    Match(frame, candidate.trace.visible_lines, candidate.map_from_body, options_.matcher,
-          &candidate.trace.final_matches, &candidate.trace.final_candidates);
-    Evaluate(frame, &candidate);
-  }
+  const bool registered = status.ok() && candidate.map_from_body.translation.allFinite();
+  if (registered) Verify(frame, candidate.map_from_body, options_.matcher, &candidate);
+  const ConfidenceEvidence& e = candidate.trace.evidence;
   attempt.registered_map_from_body = candidate.map_from_body;
-  attempt.evidence = candidate.trace.evidence;
-  attempt.accepted = status.ok() && candidate.trace.confidence == Confidence::kTracked &&
-                     candidate.trace.evidence.inliers > result->trace.evidence.inliers;
+  attempt.evidence = e;
+  attempt.tracker_inliers = result->trace.evidence.inliers;
+  const double margin =
+      options_.recovery.accept_sigma * std::sqrt(double(e.inliers + attempt.tracker_inliers));
+  const bool better =
+      e.inliers > attempt.tracker_inliers && e.inliers >= attempt.tracker_inliers + margin;
+  attempt.accepted = registered && candidate.trace.confidence == Confidence::kTracked && better;
+  char detail[160];
+  std::snprintf(detail, sizeof(detail),
+                "refused: the registered pose is %s and fits %d pairs, the tracker's %d",
+                ConfidenceName(candidate.trace.confidence), e.inliers, attempt.tracker_inliers);
   attempt.detail = !status.ok()       ? status.message()
                    : attempt.accepted ? summary.BriefReport()
-                                      : "refused: the registered pose's evidence is " +
-                                            std::string(ConfidenceName(candidate.trace.confidence));
+                                      : detail;
   if (attempt.accepted) {
     result->map_from_body = candidate.map_from_body;
     result->fallback = Fallback::kNone;

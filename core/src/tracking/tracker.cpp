@@ -4,6 +4,7 @@
 #include "lineloc/core/status.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -148,6 +149,11 @@ bool Tracker::JointWindow() const {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
 // The previous frames' pairs of a joint window (frames 1..; frame 0 is the current one): they
 // count towards min_pairs, the current pose being tied to them by VIO factors.
 int PreviousFramePairs(const WindowProblem& joint) {
@@ -236,8 +242,10 @@ bool Tracker::SolveRound(const Window& window, RefinementRound* round, Rigid3d* 
 void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
                     FrameResult* result) const {
   FrameTrace& trace = result->trace;
+  const Clock::time_point build = Clock::now();
   Window window;
   BuildWindowProblem(frame, &window);
+  trace.timing.solve_ms += MsSince(build);
   trace.window_frames = static_cast<int>(window.fixed.cam_from_current_body.size()) - 1;
   for (size_t f = 1; f < window.joint.frames.size(); ++f) {
     trace.window_frames += !window.joint.frames[f].observations.empty();
@@ -260,7 +268,9 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
     round.max_angle_deg = gates.max_angle_deg;
     round.max_distance_px = gates.max_distance_px;
     round.start_map_from_body = estimate;
+    const Clock::time_point match = Clock::now();
     Match(frame, trace.visible_lines, estimate, gates, &round.matches, &round.candidates);
+    trace.timing.matching_ms += MsSince(match);
     const int pairs = static_cast<int>(round.matches.size());
     if (index == 0) trace.pairs_before_refinement = pairs;
     if (pairs < 1 || pairs + window_pairs < options_.min_pairs) {
@@ -269,7 +279,10 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
                    std::to_string(options_.min_pairs);
       break;
     }
-    if (!SolveRound(window, &round, &estimate)) {  // the gates stay: no solution to shrink around
+    const Clock::time_point solve = Clock::now();
+    const bool solved = SolveRound(window, &round, &estimate);
+    trace.timing.solve_ms += MsSince(solve);
+    if (!solved) {  // the gates stay: no solution to shrink around
       trace.note = "solver failed in round " + std::to_string(index) + ": " + round.summary.message;
       continue;
     }
@@ -287,13 +300,16 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
     result->fallback_detail = trace.note;
     return;
   }
+  const Clock::time_point match = Clock::now();
   Match(frame, trace.visible_lines, estimate, options_.matcher.Shrunk(shrink), &trace.final_matches,
         &trace.final_candidates);
+  trace.timing.matching_ms += MsSince(match);
   trace.pairs_after_refinement = static_cast<int>(trace.final_matches.size());
 }
 
 FrameResult Tracker::Track(const FrameInput& frame) {
   LINELOC_CHECK(state_.initialized);
+  const Clock::time_point start = Clock::now();
   FrameResult result;
   FrameTrace& trace = result.trace;
   trace.time_s = frame.time_s;
@@ -306,6 +322,7 @@ FrameResult Tracker::Track(const FrameInput& frame) {
   ComputeVisibleLines(map_, camera_, CamFromMap(prediction.map_from_body), visibility,
                       &trace.visible_lines);
   trace.visibility = CountVisibility(trace.visible_lines);
+  trace.timing.visibility_ms = MsSince(start);
   Solve(frame, prediction, &result);
   // Guard: the solved motion since the last frame against the predicted one.
   const Rigid3d& last = state_.window.back().map_from_body;
@@ -325,15 +342,25 @@ FrameResult Tracker::Track(const FrameInput& frame) {
     trace.final_matches.clear();
     trace.pairs_after_refinement = 0;
   }
+  const Clock::time_point evaluate = Clock::now();
   Evaluate(frame, &result);
+  trace.timing.evaluate_ms = MsSince(evaluate);
   const RecoveryOptions& recovery = options_.recovery;
+  const int interval =
+      state_.recovery_interval > 0 ? state_.recovery_interval : recovery.min_interval_frames;
   if (recovery.enabled && trace.mode == SolverMode::kFast &&
       trace.evidence.weak_run >= recovery.after_weak_frames &&
-      state_.frames_since_recovery >= recovery.min_interval_frames) {
+      state_.frames_since_recovery >= interval) {
     Recover(frame, &result);
+    // Rate limit: a refused attempt doubles the interval (RecoveryOptions).
+    trace.recovery.interval_frames = trace.recovery.accepted
+                                         ? recovery.min_interval_frames
+                                         : std::min(recovery.max_interval_frames, 2 * interval);
   }
   result.cam_from_map = CamFromMap(result.map_from_body);
   Commit(frame, result);
+  trace.timing.recovery_ms = trace.recovery.ms;
+  trace.timing.total_ms = MsSince(start);
   return result;
 }
 
@@ -343,6 +370,11 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   const double dt = frame.time_s - last.time_s;
   const RecoveryAttempt& recovery = result.trace.recovery;
   state_.frames_since_recovery = recovery.attempted ? 0 : state_.frames_since_recovery + 1;
+  if (recovery.attempted) {
+    state_.recovery_interval = recovery.interval_frames;
+  } else if (state_.frames_since_recovery > options_.recovery.max_interval_frames) {
+    state_.recovery_interval = 0;  // a long time without an attempt: back to the minimum
+  }
   if (recovery.accepted) {  // the window's poses and pairs belong to the lost track
     state_.window.clear();
     state_.angular_rate.setZero();

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace lineloc::core {
 namespace {
@@ -88,6 +89,15 @@ PoseDegeneracy WindowDegeneracy(const WindowProblem& problem, double huber_px,
   return ComputePoseDegeneracy(all, huber_px, map_from_body_0);
 }
 
+// True when every VIO factor ties consecutive frames (the tracker's chain): the Hessian is then
+// block tridiagonal in 6x6 blocks.
+bool IsChain(const WindowProblem& problem) {
+  for (const RelativeMotionFactor& m : problem.motions) {
+    if (std::abs(m.i - m.j) != 1) return false;
+  }
+  return true;
+}
+
 bool Consistent(const WindowProblem& problem, size_t poses) {
   if (problem.frames.empty() || problem.frames.size() != poses) return false;
   for (const PoseProblem& frame : problem.frames) {
@@ -136,6 +146,38 @@ Vector6d VioNoiseOptions::Sigma(double dt_s) const {
   Vector6d sigma;
   sigma << rotation, rotation, rotation, translation, translation, translation;
   return sigma;
+}
+
+// Solves H x = b for a symmetric block-tridiagonal H (diagonal blocks A_f, sub-diagonal blocks
+// B_f = H(f, f-1)) by block LDL^T, the block Thomas algorithm: S_0 = A_0, z_0 = b_0;
+// C_f = B_f S_{f-1}^-1, S_f = A_f - C_f B_f^T, z_f = b_f - C_f z_{f-1}; then backwards
+// x_f = S_f^-1 (z_f - B_{f+1}^T x_{f+1}). O(F 6^3) against the dense LDLT's O((6F)^3 / 3): for
+// the default window (F = 11) ~20x fewer flops. False when a pivot S_f is not positive definite.
+bool SolveBlockTridiagonal(const Eigen::MatrixXd& h, const Eigen::VectorXd& b, Eigen::VectorXd* x) {
+  const int n = static_cast<int>(h.rows() / 6);
+  std::vector<Eigen::LDLT<Matrix6d>> pivots(n);
+  std::vector<Vector6d> z(n);
+  pivots[0].compute(h.block<6, 6>(0, 0));
+  z[0] = b.segment<6>(0);
+  for (int f = 0; f < n; ++f) {
+    if (f > 0) {
+      const Matrix6d below = h.block<6, 6>(6 * f, 6 * f - 6);  // B_f
+      const Matrix6d c = pivots[f - 1].solve(below.transpose()).transpose();
+      pivots[f].compute(h.block<6, 6>(6 * f, 6 * f) - c * below.transpose());
+      z[f] = b.segment<6>(6 * f) - c * z[f - 1];
+    }
+    if (pivots[f].info() != Eigen::Success || !pivots[f].isPositive() ||
+        !(pivots[f].vectorD().minCoeff() > 0)) {
+      return false;
+    }
+  }
+  x->resize(6 * n);
+  x->segment<6>(6 * (n - 1)) = pivots[n - 1].solve(z[n - 1]);
+  for (int f = n - 2; f >= 0; --f) {
+    const Matrix6d below = h.block<6, 6>(6 * f + 6, 6 * f);  // B_{f+1}
+    x->segment<6>(6 * f) = pivots[f].solve(z[f] - below.transpose() * x->segment<6>(6 * f + 6));
+  }
+  return x->allFinite();
 }
 
 // E = D^-1 T_i T_j^-1 with D the VIO's body_i_from_body_j, T = body_from_map. Perturbing
@@ -191,12 +233,17 @@ PoseOptimizerSummary OptimizeWindow(const WindowProblem& input, const PoseOptimi
   double lambda = 1e-4;
   summary.termination = PoseOptimizerSummary::Termination::kMaxIterations;
   std::vector<Rigid3d> candidate(poses.size());
+  const bool chain = IsChain(problem);
+  Eigen::MatrixXd damped;
+  Eigen::VectorXd delta;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     bool accepted = false;
     while (!accepted && lambda < 1e12) {
-      Eigen::MatrixXd damped = hessian;
+      damped = hessian;
       damped.diagonal() += lambda * hessian.diagonal().cwiseMax(1e-9);
-      const Eigen::VectorXd delta = damped.ldlt().solve(-gradient);
+      if (!chain || !SolveBlockTridiagonal(damped, -gradient, &delta)) {
+        delta = damped.ldlt().solve(-gradient);
+      }
       if (!delta.allFinite()) break;
       for (size_t f = 0; f < poses.size(); ++f)
         candidate[f] = Retract(poses[f], delta.segment<6>(6 * f));

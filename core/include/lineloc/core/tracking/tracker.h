@@ -41,17 +41,26 @@ struct ConfidenceOptions {
 
 // Automatic recovery (config section `recovery`), fast mode only: the reference mode keeps the
 // original behaviour. Once `after_weak_frames` frames in a row are not tracked, the frame is
-// registered (RegisterFrame, the wide basin) from the tracker's pose; the registered pose is
-// accepted only when its own evidence says tracked and beats the tracker's (verification), and
-// tracking resumes from it with a fresh window. At most one attempt per `min_interval_frames`.
+// registered (RegisterFrame, the wide basin) from the tracker's pose. Verification: at the
+// registered pose the frame is matched with the normal gates and judged like any frame; the pose
+// is accepted only when that says tracked and it fits more pairs than the tracker's result by
+// accept_sigma * sqrt(sum of both counts) (0: any more); tracking then resumes from it with a
+// fresh window. Rate limit: at most one attempt per interval, which starts at
+// `min_interval_frames` and doubles after every refused attempt up to `max_interval_frames`
+// (back to the minimum after an accepted attempt, or when the track went longer than
+// max_interval_frames without one). The default keeps the interval fixed (max = min): backing
+// off to 160 frames let hard V2_01 diverge (docs/tracking.md), the attempts during an excursion
+// are what end it.
 struct RecoveryOptions {
   bool enabled = true;
   int after_weak_frames = 3;
   int min_interval_frames = 20;
+  int max_interval_frames = 20;
+  double accept_sigma = 0.0;
   RegistrationOptions registration;  // LinelocConfig copies its `registration` section here
 
   bool IsValid(std::string* error) const;
-  void VisitFields(FieldVisitor* v);  // enabled, after_weak_frames, min_interval_frames
+  void VisitFields(FieldVisitor* v);  // this struct's own fields (registration aside)
 };
 
 // The per-keyframe pipeline: prediction -> visibility -> matching -> window optimisation ->
@@ -132,7 +141,19 @@ struct RecoveryAttempt {
   double ms = 0.0;        // registration and verification
   Rigid3d registered_map_from_body;
   ConfidenceEvidence evidence;  // of the registered pose (the verification)
+  int tracker_inliers = 0;      // the tracker's result's fitting pairs (its evidence)
+  int interval_frames = 0;      // the rate limit after this attempt
   std::string detail;           // why it was refused, or the registration's report
+};
+
+// Wall time of Track()'s stages, ms (steady clock; the bench's per-stage breakdown).
+struct FrameTiming {
+  double visibility_ms = 0.0;  // prediction and visible lines
+  double matching_ms = 0.0;    // every round's matching and the final re-match
+  double solve_ms = 0.0;       // window building and the solver, every round
+  double evaluate_ms = 0.0;    // the confidence
+  double recovery_ms = 0.0;    // registration and verification (RecoveryAttempt::ms)
+  double total_ms = 0.0;       // Track() as a whole
 };
 
 // Everything a frame's result came from, read-only, for the GUI and the stats.
@@ -156,6 +177,7 @@ struct FrameTrace {
   Confidence confidence = Confidence::kTracked;
   ConfidenceEvidence evidence;
   RecoveryAttempt recovery;
+  FrameTiming timing;
 };
 
 struct FrameResult {
@@ -186,6 +208,7 @@ struct TrackerState {
   int frames_tracked = 0;
   int weak_run = 0;                     // non-tracked frames in a row up to the last one
   int frames_since_recovery = 1 << 20;  // frames since the last recovery attempt
+  int recovery_interval = 0;            // the current rate limit, frames (0: min_interval_frames)
 };
 
 class Tracker {
@@ -218,6 +241,8 @@ class Tracker {
   bool SolveRound(const Window& window, RefinementRound* round, Rigid3d* estimate) const;
   void Evaluate(const FrameInput& frame, FrameResult* result) const;
   void Recover(const FrameInput& frame, FrameResult* result) const;
+  void Verify(const FrameInput& frame, const Rigid3d& map_from_body, const MatcherOptions& gates,
+              FrameResult* out) const;
   void Commit(const FrameInput& frame, const FrameResult& result);
   Rigid3d CamFromMap(const Rigid3d& map_from_body) const;
   void Match(const FrameInput& frame, const std::vector<VisibleLine>& visible,

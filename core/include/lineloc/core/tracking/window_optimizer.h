@@ -58,6 +58,12 @@ PoseOptimizerSummary OptimizeWindow(const WindowProblem& problem,
                                     const PoseOptimizerOptions& options,
                                     std::vector<Rigid3d>* map_from_body);
 
+// Solves H x = b for a symmetric positive definite H that is block tridiagonal in 6x6 blocks
+// (the window's chain of VIO factors between consecutive frames) by block LDL^T in O(F 6^3).
+// False when a pivot block is not positive definite (the caller then solves densely). Exposed
+// for tests.
+bool SolveBlockTridiagonal(const Eigen::MatrixXd& h, const Eigen::VectorXd& b, Eigen::VectorXd* x);
+
 // The factor's residual e and (optional) its 6x6 Jacobians in the left-perturbation tangents of
 // body_i_from_map and body_j_from_map. Exposed for tests.
 Eigen::Matrix<double, 6, 1> RelativeMotionResidual(const RelativeMotionFactor& factor,
