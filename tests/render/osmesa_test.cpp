@@ -186,7 +186,8 @@ TEST_F(OsmesaTest, TheNearestOfManyPointsOnOnePixelWins) {
   renderer->SetScene(scene);
   renderer->Render(StraightView(kWidth, kHeight));
   EXPECT_EQ(renderer->stats().points_drawn, static_cast<size_t>(count));
-  const std::uint8_t* centre = renderer->ReadColor().At(80, 60);
+  const Image color = renderer->ReadColor();  // kept: At() points into it (ASan found a temporary)
+  const std::uint8_t* centre = color.At(80, 60);
   EXPECT_EQ(centre[0], 255);
   EXPECT_EQ(centre[2], 0);
   const auto picked = renderer->Pick(80, 60, 0);
