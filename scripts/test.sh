@@ -36,4 +36,10 @@ cd "$root/build-asan"
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizer_suppressions/lsan.txt:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --output-on-failure -j "$jobs" --timeout 1800 -LE 'package|python'
+# Tests that open a real GLFW window under Xvfb: Mesa unloads its GLX driver before LeakSanitizer
+# reports, so the driver's few kept bytes (2 x 56) show unsymbolized and no suppression can name
+# them. Those run with ASan and UBSan but without the leak check; everything else checks leaks.
+windows='GlfwWindow\.|GuiWindow\.RunsUnderXvfb|GuiScript\.ArrowKeysInAWindowUnderXvfb'
+ctest --output-on-failure -j "$jobs" --timeout 1800 -LE 'package|python' -E "$windows"
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" \
+  ctest --output-on-failure -j "$jobs" --timeout 1800 -LE 'package|python' -R "$windows"
