@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include <cstdlib>
+#include <deque>
 #include <vector>
 
 namespace lineloc::render {
@@ -44,23 +45,36 @@ class GlfwGuiPlatform final : public GuiPlatform {
   void NewFrame(const ScriptedInput* scripted) override {
     ImGui_ImplGlfw_NewFrame();
     // A key pressed and released between two frames (a quick tap while a frame renders) is
-    // held down for this one frame, so IsKeyPressed sees it; released again next frame.
-    // Its modifiers are held with it (xdotool's Ctrl+Z releases both before the next frame: the
-    // tapped Z alone was a plain Z, so undo / redo by keys failed now and then).
+    // held down for one frame, so IsKeyPressed sees it; released again next frame. Its
+    // modifiers are held with it (xdotool's Ctrl+Z releases both before the next frame). Taps
+    // are taken one per frame, in order: two taps between two frames (Ctrl+Z, then Ctrl+Y) were
+    // both down in one frame and the app acted on one of them.
     ImGuiIO& io = ImGui::GetIO();
-    for (int key : held_taps_) io.KeysDown[key] = false;
-    if (!held_taps_.empty()) SetModifiers(context().ModifiersDown(), false, &io);
-    held_taps_.clear();
-    for (const Context::KeyPress& press : context().TakeKeyPresses()) {
-      if (press.key < IM_ARRAYSIZE(io.KeysDown) && !io.KeysDown[press.key]) {
-        io.KeysDown[press.key] = true;
-        held_taps_.push_back(press.key);
-        SetModifiers(press.mods, true, &io);
+    if (held_tap_ >= 0) {
+      io.KeysDown[held_tap_] = false;
+      SetModifiers(context().ModifiersDown(), false, &io);
+      held_tap_ = -1;
+    }
+    for (const Context::KeyPress& press : context().TakeKeyPresses())
+      pending_taps_.push_back(press);
+    while (!pending_taps_.empty()) {
+      const Context::KeyPress press = pending_taps_.front();
+      pending_taps_.pop_front();
+      // Out of ImGui's table, or still held for real (ImGui sees that press itself).
+      if (press.key < 0 || press.key >= IM_ARRAYSIZE(io.KeysDown) || io.KeysDown[press.key]) {
+        continue;
       }
+      io.KeysDown[press.key] = true;
+      held_tap_ = press.key;
+      SetModifiers(press.mods, true, &io);
+      break;
     }
     if (scripted != nullptr) ApplyScriptedInput(*scripted);
   }
-  void WaitEvents(double timeout_s) override { context().WaitEvents(timeout_s); }
+  void WaitEvents(double timeout_s) override {
+    if (!pending_taps_.empty()) return;  // queued taps: the next frame takes one, now
+    context().WaitEvents(timeout_s);
+  }
   void FramebufferSize(int* width, int* height) const override {
     context().FramebufferSize(width, height);
   }
@@ -68,7 +82,8 @@ class GlfwGuiPlatform final : public GuiPlatform {
 
  private:
   bool started_ = false;
-  std::vector<int> held_taps_;  // keys held down this frame for a tap
+  int held_tap_ = -1;                           // the key held down this frame for a tap
+  std::deque<Context::KeyPress> pending_taps_;  // taps not yet shown to ImGui, oldest first
 };
 
 // Headless: a display of a fixed (scriptable) size, a fixed time step, framebuffer scale 1.
