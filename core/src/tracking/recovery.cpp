@@ -37,6 +37,9 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
   v->Field("accept_sigma", &accept_sigma,
            "accept when the registered pose fits more pairs than the tracker's by this times "
            "sqrt(sum of both counts) (and at least one more)");
+  v->Field("translation_hypotheses", &translation_hypotheses,
+           "register with the registration section's translation hypotheses (off: its "
+           "hypothesis_shift_m is taken as 0 here; on, hard V1_03 diverged)");
 }
 
 // The frame's evidence at `map_from_body`: matched with `gates` against the lines visible there,
@@ -64,8 +67,10 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   const auto start = std::chrono::steady_clock::now();
   Rigid3d cam_from_map = CamFromMap(result->map_from_body);
   RegistrationSummary summary;
-  const Status status = RegisterFrame(map_, camera_, frame.lines, options_.recovery.registration,
-                                      &cam_from_map, &summary);
+  RegistrationOptions registration = options_.recovery.registration;
+  if (!options_.recovery.translation_hypotheses) registration.chamfer.hypothesis_shift_m = 0.0;
+  const Status status =
+      RegisterFrame(map_, camera_, frame.lines, registration, &cam_from_map, &summary);
   FrameResult candidate;
   candidate.map_from_body = (body_from_cam_ * cam_from_map).Inverse();
   const bool registered = status.ok() && candidate.map_from_body.translation.allFinite();

@@ -57,6 +57,11 @@ struct RecoveryOptions {
   int min_interval_frames = 20;
   int max_interval_frames = 20;
   double accept_sigma = 0.0;
+  // The registration's translation hypotheses (on by default for `register` and the GUI) make
+  // the wide basin wider but let recovery accept more wrong poses: with them hard V1_03 seed 1
+  // diverged (3.95 m, was 0.098) and V2_01 ended 0.78 m (was 0.088). Off: recovery registers
+  // as before them.
+  bool translation_hypotheses = false;
   RegistrationOptions registration;  // LinelocConfig copies its `registration` section here
 
   bool IsValid(std::string* error) const;
