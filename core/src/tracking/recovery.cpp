@@ -21,6 +21,9 @@ bool RecoveryOptions::IsValid(std::string* error) const {
     return fail("max_interval_frames must be >= min_interval_frames");
   }
   if (!(accept_sigma >= 0)) return fail("accept_sigma must be >= 0");
+  if (!(max_jump_sigma >= 0 && max_jump_sigma <= 1e3)) {
+    return fail("max_jump_sigma must be in [0, 1000]");
+  }
   return registration.IsValid(error);
 }
 
@@ -37,6 +40,10 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
   v->Field("accept_sigma", &accept_sigma,
            "accept when the registered pose fits more pairs than the tracker's by this times "
            "sqrt(sum of both counts) (and at least one more)");
+  v->Field(
+      "max_jump_sigma", &max_jump_sigma,
+      "refuse a registered pose farther from the tracker's than this times its uncertainty "
+      "(tracker.jump_floor_m grown by the vio drift since the last tracked frame); 0: no limit");
   v->Field("translation_hypotheses", &translation_hypotheses,
            "register with the registration section's translation hypotheses (off: its "
            "hypothesis_shift_m is taken as 0 here; on, hard V1_03 diverged)");
@@ -83,11 +90,22 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
       options_.recovery.accept_sigma * std::sqrt(double(e.inliers + attempt.tracker_inliers));
   const bool better =
       e.inliers > attempt.tracker_inliers && e.inliers >= attempt.tracker_inliers + margin;
-  attempt.accepted = registered && candidate.trace.confidence == Confidence::kTracked && better;
-  char detail[160];
+  attempt.jump_m = (candidate.map_from_body.translation - result->map_from_body.translation).norm();
+  const double jump_sigma = options_.recovery.max_jump_sigma;
+  if (jump_sigma > 0) attempt.max_jump_m = PlausibleJumpM(jump_sigma, frame.time_s);
+  const bool plausible = attempt.max_jump_m == 0.0 || attempt.jump_m <= attempt.max_jump_m;
+  attempt.accepted =
+      registered && candidate.trace.confidence == Confidence::kTracked && better && plausible;
+  char detail[200];
   std::snprintf(detail, sizeof(detail),
                 "refused: the registered pose is %s and fits %d pairs, the tracker's %d",
                 ConfidenceName(candidate.trace.confidence), e.inliers, attempt.tracker_inliers);
+  if (registered && !plausible) {
+    std::snprintf(detail, sizeof(detail),
+                  "refused: the registered pose is %.3f m from the tracker's, more than the %.3f m "
+                  "the time since the last tracked frame allows",
+                  attempt.jump_m, attempt.max_jump_m);
+  }
   attempt.detail = !status.ok()       ? status.message()
                    : attempt.accepted ? summary.BriefReport()
                                       : detail;

@@ -54,6 +54,10 @@ bool TrackerOptions::IsValid(std::string* error) const {
   }
   if (min_pairs < 1 || min_pairs > 100000) return fail("min_pairs must be in [1, 100000]");
   if (!(max_jump_m > 0) || !(max_jump_deg > 0)) return fail("max_jump_m, max_jump_deg must be > 0");
+  if (!(max_jump_sigma >= 0 && max_jump_sigma <= 1e3) ||
+      !(jump_floor_m >= 0 && jump_floor_m <= 1e3)) {
+    return fail("max_jump_sigma and jump_floor_m must be in [0, 1000]");
+  }
   return visibility.IsValid(error) && matcher.IsValid(error) && optimizer.IsValid(error) &&
          vio.IsValid(error) && confidence.IsValid(error) && recovery.IsValid(error);
 }
@@ -72,6 +76,13 @@ void TrackerOptions::VisitFields(FieldVisitor* v) {
            "guard: largest difference between solved and predicted motion, metres");
   v->Field("max_jump_deg", &max_jump_deg,
            "guard: largest difference between solved and predicted rotation, degrees");
+  v->Field(
+      "max_jump_sigma", &max_jump_sigma,
+      "joint window guard: the solved position may differ from the prediction by at most this "
+      "times sqrt(jump_floor_m^2 + sigma_t^2), sigma_t the vio translation sigma since the last "
+      "tracked frame; 0: max_jump_m only");
+  v->Field("jump_floor_m", &jump_floor_m,
+           "the last tracked pose's own uncertainty in that guard (and recovery's), metres");
   v->Field("solver", &solver, kSolverModeNames,
            "fast: analytic LM, exact clipping; reference: the original configuration (Ceres, "
            "brute-force matching, 0.1-step clipping)");
@@ -92,10 +103,17 @@ void Tracker::Initialize(double time_s, const Rigid3d& map_from_body,
   state_ = TrackerState();
   state_.initialized = true;
   state_.window.push_back({time_s, map_from_body, prior_from_body, {}});
+  state_.last_tracked_time_s = time_s;
 }
 
 Rigid3d Tracker::CamFromMap(const Rigid3d& map_from_body) const {
   return cam_from_body_ * map_from_body.Inverse();
+}
+
+double Tracker::PlausibleJumpM(double sigma, double time_s) const {
+  const double drift = options_.vio.Sigma(time_s - state_.last_tracked_time_s)[3];
+  const double floor = options_.jump_floor_m;
+  return sigma * std::sqrt(floor * floor + drift * drift);
 }
 
 // VIO motion when both this frame and the last one have a prior; else the last velocity.
@@ -208,6 +226,25 @@ void Tracker::BuildWindowProblem(const FrameInput& frame, Window* window) const 
     window->joint.motions.push_back({index, index - 1,
                                      window_frame.prior_from_body->Inverse() * newer_prior,
                                      options_.vio.Sigma(newer_time - window_frame.time_s)});
+  }
+  // The motion prior on every three consecutive frames of the joint window (frame 0 newest).
+  std::vector<double> times = {frame.time_s};
+  for (int i = count - 1; i >= oldest && JointWindow(); --i)
+    times.push_back(state_.window[i].time_s);
+  // Only after a tracked frame: after weak or lost ones the window's estimates carry the
+  // excursion's velocity, and the prior carried it on (hard V1_03 seeds 2 and 3 diverged, 5.6 and
+  // 5.0 m, with the prior on every frame; docs/tracking.md).
+  const double acceleration =
+      state_.last_confidence == Confidence::kTracked ? options_.vio.acceleration_m_s2 : 0.0;
+  for (size_t a = 0; acceleration > 0 && a + 2 < window->joint.frames.size(); ++a) {
+    SmoothnessFactor s;
+    s.a = static_cast<int>(a);
+    s.b = s.a + 1;
+    s.c = s.a + 2;
+    s.dt_ab = std::max(options_.vio.min_dt_s, times[a] - times[a + 1]);
+    s.dt_bc = std::max(options_.vio.min_dt_s, times[a + 1] - times[a + 2]);
+    s.sigma_m_s = acceleration * 0.5 * (s.dt_ab + s.dt_bc);
+    window->joint.smoothness.push_back(s);
   }
 }
 
@@ -329,8 +366,13 @@ FrameResult Tracker::Track(const FrameInput& frame) {
   const Rigid3d solved_motion = last.Inverse() * result.map_from_body;
   trace.jump_m = TranslationDistance(solved_motion, prediction.body_prev_from_body);
   trace.jump_deg = RotationDistanceDeg(solved_motion, prediction.body_prev_from_body);
+  const double jump_sigma = options_.max_jump_sigma;
+  const double max_jump_m =
+      JointWindow() && jump_sigma > 0
+          ? std::min(options_.max_jump_m, PlausibleJumpM(jump_sigma, frame.time_s))
+          : options_.max_jump_m;
   if (!result.is_fallback() &&
-      (trace.jump_m > options_.max_jump_m || trace.jump_deg > options_.max_jump_deg)) {
+      (trace.jump_m > max_jump_m || trace.jump_deg > options_.max_jump_deg)) {
     result.fallback = Fallback::kJumpGuard;
     char detail[96];
     std::snprintf(detail, sizeof(detail), "%.3f m, %.2f deg from the prediction", trace.jump_m,
@@ -391,6 +433,8 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   }
   ++state_.frames_tracked;
   state_.weak_run = result.trace.evidence.weak_run;
+  if (result.trace.confidence == Confidence::kTracked) state_.last_tracked_time_s = frame.time_s;
+  state_.last_confidence = result.trace.confidence;
 }
 
 }  // namespace lineloc::core

@@ -39,6 +39,11 @@ Rigid3d Retract(const Rigid3d& body_from_map, const Vector6d& delta) {
   return Rigid3d(QuaternionFromAxisAngle(delta.head<3>()), delta.tail<3>()) * body_from_map;
 }
 
+// The body position of body_from_map = (R, t): -R^T t.
+Eigen::Vector3d Position(const Rigid3d& body_from_map) {
+  return -(body_from_map.rotation.conjugate() * body_from_map.translation);
+}
+
 // H, g and the cost of the whole window at body_from_map (one per frame).
 double BuildJointSystem(const WindowProblem& problem, double huber_px,
                         const std::vector<Rigid3d>& body_from_map, Eigen::MatrixXd* hessian,
@@ -68,6 +73,24 @@ double BuildJointSystem(const WindowProblem& problem, double huber_px,
     gradient->segment<6>(6 * m.i) += wji.transpose() * e;
     gradient->segment<6>(6 * m.j) += wjj.transpose() * e;
   }
+  for (const SmoothnessFactor& s : problem.smoothness) {
+    const Eigen::Vector3d e = SmoothnessResidual(s, body_from_map);
+    const double w = 1.0 / (s.sigma_m_s * s.sigma_m_s);
+    cost += 0.5 * w * e.squaredNorm();
+    // d p / d b = -R^T for the left perturbation (Exp(a), b) of body_from_map = (R, t), p = -R^T t
+    // (the rotation part a does not move the position).
+    const int frames[3] = {s.a, s.b, s.c};
+    const double scale[3] = {-1.0 / s.dt_ab, 1.0 / s.dt_ab + 1.0 / s.dt_bc, -1.0 / s.dt_bc};
+    Eigen::Matrix3d j[3];
+    for (int k = 0; k < 3; ++k)
+      j[k] = scale[k] * body_from_map[frames[k]].RotationMatrix().transpose();
+    for (int k = 0; k < 3; ++k) {
+      gradient->segment<3>(6 * frames[k] + 3) += w * j[k].transpose() * e;
+      for (int l = 0; l < 3; ++l) {
+        hessian->block<3, 3>(6 * frames[k] + 3, 6 * frames[l] + 3) += w * j[k].transpose() * j[l];
+      }
+    }
+  }
   return cost;
 }
 
@@ -89,13 +112,16 @@ PoseDegeneracy WindowDegeneracy(const WindowProblem& problem, double huber_px,
   return ComputePoseDegeneracy(all, huber_px, map_from_body_0);
 }
 
-// True when every VIO factor ties consecutive frames (the tracker's chain): the Hessian is then
-// block tridiagonal in 6x6 blocks.
-bool IsChain(const WindowProblem& problem) {
-  for (const RelativeMotionFactor& m : problem.motions) {
-    if (std::abs(m.i - m.j) != 1) return false;
+// The half bandwidth of the window's Hessian, in entries: the farthest pair of frames one factor
+// ties, in 6x6 blocks (1 for the tracker's chain of VIO factors, 2 with the motion prior).
+int HalfBandwidth(const WindowProblem& problem) {
+  int blocks = 0;
+  for (const RelativeMotionFactor& m : problem.motions)
+    blocks = std::max(blocks, std::abs(m.i - m.j));
+  for (const SmoothnessFactor& s : problem.smoothness) {
+    blocks = std::max(blocks, std::max({s.a, s.b, s.c}) - std::min({s.a, s.b, s.c}));
   }
-  return true;
+  return 6 * blocks + 5;
 }
 
 bool Consistent(const WindowProblem& problem, size_t poses) {
@@ -108,19 +134,30 @@ bool Consistent(const WindowProblem& problem, size_t poses) {
     if (m.i < 0 || m.j < 0 || m.i >= n || m.j >= n || m.i == m.j || !(m.sigma.minCoeff() > 0))
       return false;
   }
+  for (const SmoothnessFactor& s : problem.smoothness) {
+    const int n = static_cast<int>(poses);
+    for (int f : {s.a, s.b, s.c}) {
+      if (f < 0 || f >= n) return false;
+    }
+    if (s.a == s.b || s.b == s.c || s.a == s.c || !(s.dt_ab > 0) || !(s.dt_bc > 0) ||
+        !(s.sigma_m_s > 0)) {
+      return false;
+    }
+  }
   return true;
 }
 
 }  // namespace
 
 bool VioNoiseOptions::IsValid(std::string* error) const {
-  if (rotation_rad_sqrt_s > 0 && translation_m_sqrt_s > 0 && velocity_m_s >= 0 && min_dt_s > 0) {
+  if (rotation_rad_sqrt_s > 0 && translation_m_sqrt_s > 0 && velocity_m_s >= 0 && min_dt_s > 0 &&
+      acceleration_m_s2 >= 0 && acceleration_m_s2 <= 1e3) {
     return true;
   }
   if (error) {
     *error =
         "vio: rotation_rad_sqrt_s, translation_m_sqrt_s and min_dt_s must be > 0, velocity_m_s "
-        ">= 0";
+        ">= 0, acceleration_m_s2 in [0, 1000]";
   }
   return false;
 }
@@ -136,6 +173,9 @@ void VioNoiseOptions::VisitFields(FieldVisitor* v) {
   v->Field("velocity_m_s", &velocity_m_s,
            "VIO velocity error, m/s: adds (velocity dt)^2 to the translation variance");
   v->Field("min_dt_s", &min_dt_s, "shorter VIO steps count as this long, seconds");
+  v->Field("acceleration_m_s2", &acceleration_m_s2,
+           "motion prior: sigma of the body's acceleration in a constant-velocity factor on every "
+           "three consecutive window frames, m/s^2; 0: off");
 }
 
 Vector6d VioNoiseOptions::Sigma(double dt_s) const {
@@ -148,34 +188,37 @@ Vector6d VioNoiseOptions::Sigma(double dt_s) const {
   return sigma;
 }
 
-// Solves H x = b for a symmetric block-tridiagonal H (diagonal blocks A_f, sub-diagonal blocks
-// B_f = H(f, f-1)) by block LDL^T, the block Thomas algorithm: S_0 = A_0, z_0 = b_0;
-// C_f = B_f S_{f-1}^-1, S_f = A_f - C_f B_f^T, z_f = b_f - C_f z_{f-1}; then backwards
-// x_f = S_f^-1 (z_f - B_{f+1}^T x_{f+1}). O(F 6^3) against the dense LDLT's O((6F)^3 / 3): for
-// the default window (F = 11) ~20x fewer flops. False when a pivot S_f is not positive definite.
-bool SolveBlockTridiagonal(const Eigen::MatrixXd& h, const Eigen::VectorXd& b, Eigen::VectorXd* x) {
-  const int n = static_cast<int>(h.rows() / 6);
-  std::vector<Eigen::LDLT<Matrix6d>> pivots(n);
-  std::vector<Vector6d> z(n);
-  pivots[0].compute(h.block<6, 6>(0, 0));
-  z[0] = b.segment<6>(0);
-  for (int f = 0; f < n; ++f) {
-    if (f > 0) {
-      const Matrix6d below = h.block<6, 6>(6 * f, 6 * f - 6);  // B_f
-      const Matrix6d c = pivots[f - 1].solve(below.transpose()).transpose();
-      pivots[f].compute(h.block<6, 6>(6 * f, 6 * f) - c * below.transpose());
-      z[f] = b.segment<6>(6 * f) - c * z[f - 1];
-    }
-    if (pivots[f].info() != Eigen::Success || !pivots[f].isPositive() ||
-        !(pivots[f].vectorD().minCoeff() > 0)) {
-      return false;
+// Solves H x = b for a symmetric positive definite H whose entries vanish farther than
+// half_bandwidth from the diagonal, by Cholesky restricted to the band: H = L L^T with L(i, k) = 0
+// for i - k > w, then L y = b, L^T x = y. O(n w^2) against the dense LDLT's O(n^3 / 3): for the
+// default window (n = 66) with the motion prior (w = 17) ~25x fewer flops, without it (w = 11)
+// ~60x. False when a pivot is not positive (the caller then solves densely).
+bool SolveBanded(const Eigen::MatrixXd& h, const Eigen::VectorXd& b, int half_bandwidth,
+                 Eigen::VectorXd* x) {
+  const int n = static_cast<int>(h.rows());
+  const int w = std::clamp(half_bandwidth, 0, std::max(0, n - 1));
+  if (h.cols() != n || b.size() != n) return false;
+  Eigen::MatrixXd l = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < n; ++j) {
+    const int k0 = std::max(0, j - w);
+    const double pivot = h(j, j) - l.row(j).segment(k0, j - k0).squaredNorm();
+    if (!(pivot > 0) || !std::isfinite(pivot)) return false;
+    l(j, j) = std::sqrt(pivot);
+    for (int i = j + 1; i <= std::min(n - 1, j + w); ++i) {
+      const int k1 = std::max(0, i - w);
+      const double dot = l.row(i).segment(k1, j - k1).dot(l.row(j).segment(k1, j - k1));
+      l(i, j) = (h(i, j) - dot) / l(j, j);
     }
   }
-  x->resize(6 * n);
-  x->segment<6>(6 * (n - 1)) = pivots[n - 1].solve(z[n - 1]);
-  for (int f = n - 2; f >= 0; --f) {
-    const Matrix6d below = h.block<6, 6>(6 * f + 6, 6 * f);  // B_{f+1}
-    x->segment<6>(6 * f) = pivots[f].solve(z[f] - below.transpose() * x->segment<6>(6 * f + 6));
+  Eigen::VectorXd y(n);
+  for (int i = 0; i < n; ++i) {
+    const int k0 = std::max(0, i - w);
+    y(i) = (b(i) - l.row(i).segment(k0, i - k0).dot(y.segment(k0, i - k0))) / l(i, i);
+  }
+  x->resize(n);
+  for (int i = n - 1; i >= 0; --i) {
+    const int count = std::min(n - 1, i + w) - i;
+    (*x)(i) = (y(i) - l.col(i).segment(i + 1, count).dot(x->segment(i + 1, count))) / l(i, i);
   }
   return x->allFinite();
 }
@@ -198,6 +241,14 @@ Vector6d RelativeMotionResidual(const RelativeMotionFactor& factor, const Rigid3
     if (jacobian_j) *jacobian_j = -l * Adjoint(e);
   }
   return residual;
+}
+
+Eigen::Vector3d SmoothnessResidual(const SmoothnessFactor& factor,
+                                   const std::vector<Rigid3d>& body_from_map) {
+  const Eigen::Vector3d a = Position(body_from_map[factor.a]);
+  const Eigen::Vector3d b = Position(body_from_map[factor.b]);
+  const Eigen::Vector3d c = Position(body_from_map[factor.c]);
+  return (a - b) / factor.dt_ab - (b - c) / factor.dt_bc;
 }
 
 PoseOptimizerSummary OptimizeWindow(const WindowProblem& input, const PoseOptimizerOptions& options,
@@ -233,7 +284,7 @@ PoseOptimizerSummary OptimizeWindow(const WindowProblem& input, const PoseOptimi
   double lambda = 1e-4;
   summary.termination = PoseOptimizerSummary::Termination::kMaxIterations;
   std::vector<Rigid3d> candidate(poses.size());
-  const bool chain = IsChain(problem);
+  const int half_bandwidth = HalfBandwidth(problem);
   Eigen::MatrixXd damped;
   Eigen::VectorXd delta;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
@@ -241,7 +292,7 @@ PoseOptimizerSummary OptimizeWindow(const WindowProblem& input, const PoseOptimi
     while (!accepted && lambda < 1e12) {
       damped = hessian;
       damped.diagonal() += lambda * hessian.diagonal().cwiseMax(1e-9);
-      if (!chain || !SolveBlockTridiagonal(damped, -gradient, &delta)) {
+      if (!SolveBanded(damped, -gradient, half_bandwidth, &delta)) {
         delta = damped.ldlt().solve(-gradient);
       }
       if (!delta.allFinite()) break;

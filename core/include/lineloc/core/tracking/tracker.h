@@ -57,6 +57,9 @@ struct RecoveryOptions {
   int min_interval_frames = 20;
   int max_interval_frames = 20;
   double accept_sigma = 0.0;
+  // Plausibility: the registered pose may move the body at most max_jump_sigma x the tracker's
+  // uncertainty (TrackerOptions::jump_floor_m) from the tracker's pose; 0 = no limit.
+  double max_jump_sigma = 3.0;
   // The registration's translation hypotheses (on by default for `register` and the GUI) make
   // the wide basin wider but let recovery accept more wrong poses: with them hard V1_03 seed 1
   // diverged (3.95 m, was 0.098) and V2_01 ended 0.78 m (was 0.088). Off: recovery registers
@@ -78,6 +81,12 @@ struct TrackerOptions {
   int min_pairs = 8;               // fewer pairs in the current frame: take the prediction
   double max_jump_m = 0.8;         // guard: the solution may differ from the predicted motion by
   double max_jump_deg = 10.0;      //   at most this much, else the prediction is taken
+  // Joint window: the solved position may also differ from the prediction by at most
+  // max_jump_sigma x sqrt(jump_floor_m^2 + sigma_t^2), sigma_t the vio translation sigma over the
+  // time since the last tracked frame (the prediction's uncertainty: the last tracked pose's own,
+  // jump_floor_m, grown by the VIO's drift since); 0 = only max_jump_m.
+  double max_jump_sigma = 3.0;
+  double jump_floor_m = 0.05;
   SolverMode solver = SolverMode::kFast;  // kReference: the original configuration
   bool record_candidates = true;          // the trace keeps every candidate pair (for the GUI)
 
@@ -147,6 +156,8 @@ struct RecoveryAttempt {
   Rigid3d registered_map_from_body;
   ConfidenceEvidence evidence;  // of the registered pose (the verification)
   int tracker_inliers = 0;      // the tracker's result's fitting pairs (its evidence)
+  double jump_m = 0.0;          // body translation from the tracker's pose to the registered one
+  double max_jump_m = 0.0;      // what the plausibility limit allowed (0: no limit)
   int interval_frames = 0;      // the rate limit after this attempt
   std::string detail;           // why it was refused, or the registration's report
 };
@@ -211,9 +222,11 @@ struct TrackerState {
   Eigen::Vector3d angular_rate = Eigen::Vector3d::Zero();
   Eigen::Vector3d linear_rate = Eigen::Vector3d::Zero();
   int frames_tracked = 0;
-  int weak_run = 0;                     // non-tracked frames in a row up to the last one
-  int frames_since_recovery = 1 << 20;  // frames since the last recovery attempt
-  int recovery_interval = 0;            // the current rate limit, frames (0: min_interval_frames)
+  int weak_run = 0;                  // non-tracked frames in a row up to the last one
+  double last_tracked_time_s = 0.0;  // the last frame judged tracked (or the start)
+  Confidence last_confidence = Confidence::kTracked;  // of the last frame
+  int frames_since_recovery = 1 << 20;                // frames since the last recovery attempt
+  int recovery_interval = 0;  // the current rate limit, frames (0: min_interval_frames)
 };
 
 class Tracker {
@@ -250,6 +263,8 @@ class Tracker {
               FrameResult* out) const;
   void Commit(const FrameInput& frame, const FrameResult& result);
   Rigid3d CamFromMap(const Rigid3d& map_from_body) const;
+  // sigma x the prediction's uncertainty at time_s (TrackerOptions::max_jump_sigma), metres.
+  double PlausibleJumpM(double sigma, double time_s) const;
   void Match(const FrameInput& frame, const std::vector<VisibleLine>& visible,
              const Rigid3d& map_from_body, const MatcherOptions& gates,
              std::vector<LineMatch>* matches, std::vector<CandidateRecord>* candidates) const;

@@ -26,6 +26,10 @@ struct VioNoiseOptions {
   double translation_m_sqrt_s = 0.1;
   double velocity_m_s = 0.05;
   double min_dt_s = 1e-3;  // a shorter step counts as this long (no infinite weight)
+  // The motion prior: sigma of the body's acceleration (m/s^2) in a constant-velocity factor on
+  // every three consecutive window frames (SmoothnessFactor); 0 = off. 0.7: the per-axis RMS
+  // acceleration of the EuRoC ground truths at 20 Hz is 0.35-1.13 m/s^2 (docs/tracking.md).
+  double acceleration_m_s2 = 0.7;
 
   bool IsValid(std::string* error) const;
   void VisitFields(FieldVisitor* v);
@@ -40,6 +44,18 @@ struct RelativeMotionFactor {
   Eigen::Matrix<double, 6, 1> sigma = Eigen::Matrix<double, 6, 1>::Ones();
 };
 
+// Constant velocity over three consecutive frames a (newest), b, c of the window: the body
+// positions p = map_from_body.translation change velocity by
+//   e = (p_a - p_b) / dt_ab - (p_b - p_c) / dt_bc   (m/s)
+// with sigma = acceleration sigma x (dt_ab + dt_bc) / 2 on each axis. The VIO's relative motion
+// carries white noise between frames (a position random walk) while the body moves smoothly: this
+// ties the current position to the velocity of the frames before it.
+struct SmoothnessFactor {
+  int a = 0, b = 1, c = 2;  // window frames, a newest
+  double dt_ab = 0.05, dt_bc = 0.05;
+  double sigma_m_s = 1.0;
+};
+
 // The joint window problem: one unknown map_from_body per frame (frame 0: the current keyframe),
 // each frame's own line pairs (frames[n], a PoseProblem with one camera, cam_from_body), tied by
 // VIO relative-motion factors. Cost
@@ -48,6 +64,7 @@ struct RelativeMotionFactor {
 struct WindowProblem {
   std::vector<PoseProblem> frames;
   std::vector<RelativeMotionFactor> motions;
+  std::vector<SmoothnessFactor> smoothness;
 };
 
 // Levenberg-Marquardt on the 6F x 6F normal equations (analytic Jacobians, left perturbations
@@ -58,12 +75,15 @@ PoseOptimizerSummary OptimizeWindow(const WindowProblem& problem,
                                     const PoseOptimizerOptions& options,
                                     std::vector<Rigid3d>* map_from_body);
 
-// Solves H x = b for a symmetric positive definite H that is block tridiagonal in 6x6 blocks
-// (the window's chain of VIO factors between consecutive frames) by block LDL^T in O(F 6^3).
-// False when a pivot block is not positive definite (the caller then solves densely). Exposed
-// for tests.
-bool SolveBlockTridiagonal(const Eigen::MatrixXd& h, const Eigen::VectorXd& b, Eigen::VectorXd* x);
-
+// Solves H x = b for a symmetric positive definite H with H(i, j) = 0 for |i - j| >
+// half_bandwidth (the window: 6 x the farthest pair of frames one factor ties, + 5) by Cholesky
+// restricted to the band, O(n w^2). False when a pivot is not positive (the caller then solves
+// densely). Exposed for tests.
+bool SolveBanded(const Eigen::MatrixXd& h, const Eigen::VectorXd& b, int half_bandwidth,
+                 Eigen::VectorXd* x);
+// The motion prior's residual e (m/s) at body_from_map (one per window frame). Exposed for tests.
+Eigen::Vector3d SmoothnessResidual(const SmoothnessFactor& factor,
+                                   const std::vector<Rigid3d>& body_from_map);
 // The factor's residual e and (optional) its 6x6 Jacobians in the left-perturbation tangents of
 // body_i_from_map and body_j_from_map. Exposed for tests.
 Eigen::Matrix<double, 6, 1> RelativeMotionResidual(const RelativeMotionFactor& factor,
