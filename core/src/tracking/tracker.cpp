@@ -213,8 +213,10 @@ void Tracker::BuildWindowProblem(const FrameInput& frame, Window* window) const 
                                           *frame.prior_map_from_body);
     AppendPairs(window_frame.matches, index, &fixed);
   }
+  std::vector<double> times = {frame.time_s};  // of the joint window's frames, newest first
   for (int i = count - 1; i >= oldest && JointWindow(); --i) {  // frame f is tied to f - 1
     const WindowFrame& window_frame = state_.window[i];
+    times.push_back(window_frame.time_s);
     const bool newest = i == count - 1;
     const Rigid3d& newer_prior =
         newest ? *frame.prior_map_from_body : *state_.window[i + 1].prior_from_body;
@@ -228,9 +230,6 @@ void Tracker::BuildWindowProblem(const FrameInput& frame, Window* window) const 
                                      options_.vio.Sigma(newer_time - window_frame.time_s)});
   }
   // The motion prior on every three consecutive frames of the joint window (frame 0 newest).
-  std::vector<double> times = {frame.time_s};
-  for (int i = count - 1; i >= oldest && JointWindow(); --i)
-    times.push_back(state_.window[i].time_s);
   // Only after a tracked frame: after weak or lost ones the window's estimates carry the
   // excursion's velocity, and the prior carried it on (hard V1_03 seeds 2 and 3 diverged, 5.6 and
   // 5.0 m, with the prior on every frame; docs/tracking.md).
