@@ -12,7 +12,10 @@
 # Prints a row per reader: executions, exec/s, seconds, corpus files, result (ok, crash, timeout,
 # oom; a run stops at its first failure and the input is kept in build-fuzz/artifacts/<reader>/).
 # Exit status 1 when any reader failed. Each run: -max_len (4096; 8192 for dataset folders),
-# -rss_limit_mb=2048 (and a single allocation above it is an oom), -timeout per input (--timeout).
+# -rss_limit_mb=2048 (and a single allocation above it is an oom), -timeout per input (--timeout),
+# -purge_allocator_interval=-1: libFuzzer purges the allocator every second once RSS passes half
+# the limit, and the thousands of madvise calls and page faults that follow made long runs 5-8x
+# slower after ~500k executions (2000 -> 250 exec/s; strace: 10k madvise calls in 5 s).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds=10
@@ -75,6 +78,7 @@ for reader in "${readers[@]}"; do
   start=$(date +%s)
   set +e
   "$out/fuzz/fuzz_$reader" -max_total_time="$seconds" -runs="$runs" -max_len="$max_len" -rss_limit_mb=2048 \
+    -purge_allocator_interval=-1 \
     -timeout="$timeout" -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" \
     "$out/seeds/$reader" >"$log" 2>&1
   status=$?
