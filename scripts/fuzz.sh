@@ -14,8 +14,8 @@
 # Exit status 1 when any reader failed. Each run: -max_len (4096; 8192 for dataset folders),
 # -rss_limit_mb=2048 (and a single allocation above it is an oom), -timeout per input (--timeout),
 # -purge_allocator_interval=-1: libFuzzer purges the allocator every second once RSS passes half
-# the limit, and the thousands of madvise calls and page faults that follow made long runs 5-8x
-# slower after ~500k executions (2000 -> 250 exec/s; strace: 10k madvise calls in 5 s).
+# the limit (about 500k executions into a long run); the madvise calls and page faults that follow
+# took 45 % of the CPU (strace: 10k madvise calls in 5 s; 14 % kernel time without the purge).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds=10
