@@ -396,6 +396,40 @@ TEST(GuiScript, OpacitySlidersFollowAClickAndADrag) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
+// Issue 11 in the GUI: the caption and the frame panel say the frame's confidence (a solved frame
+// the evidence contradicts was shown as "tracked"), and the robust tracker's knobs are sliders a
+// click moves: the motion prior to 0 (off), recovery off, each re-running the frame.
+TEST(GuiScript, CaptionSaysTheConfidenceAndTheRobustKnobsAreClickable) {
+  const auto run = RunScript("confidence",
+                             "seek 3\n"
+                             "assert confidence == tracked\n"
+                             "assert caption contains tracked\n"
+                             "assert recovery == none\n"
+                             "click widget frame_header\n"
+                             "click widget selection_header\n"
+                             "click widget layers_header\n"
+                             "click widget options_header\n"
+                             "wheel widget options_header -10\n"  // the knobs are below the fold
+                             "assert option.vio.acceleration_m_s2 == 0.7\n"
+                             "click widget motion_prior 0.0 0.5\n"
+                             "assert option.vio.acceleration_m_s2 < 0.05\n"
+                             "assert option.recovery.enabled == 1\n"
+                             "click widget recovery\n"
+                             "assert option.recovery.enabled == 0\n"
+                             "click widget jump_sigma 0.0 0.5\n"
+                             "assert option.tracker.max_jump_sigma < 0.1\n"
+                             "size 1000 650\n"
+                             "assert layout_matches == 1\n"
+                             "assert confidence == tracked\n"
+                             // No pair fits within 0.01 px: the solved frame is lost.
+                             "set confidence.inlier_px 0.01\n"
+                             "assert confidence == lost\n"
+                             "assert caption contains LOST\n"
+                             "size 1920 1080\n"
+                             "assert layout_matches == 1\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
 // The inspector's gate filter offers every gate the core names (a new gate shows up by itself).
 TEST(GuiScript, GateFilterListsEveryCoreGate) {
   std::string script = "frames 1\n";

@@ -22,11 +22,18 @@ std::string FrameCaption(const DebugSession& session, int k) {
   const core::FrameResult* result = session.Result(k);
   if (!result) return "frame " + std::to_string(k) + ": not tracked";
   char text[256];
+  // The confidence, not "tracked" for any solved frame: a solve the evidence contradicts says
+  // LOST (a frame registered 70 degrees off was shown as tracked).
+  const core::Confidence confidence = result->trace.confidence;
+  std::string state = confidence == core::Confidence::kTracked ? "tracked"
+                      : confidence == core::Confidence::kWeak  ? "WEAK"
+                                                               : "LOST";
+  if (result->is_fallback())
+    state += std::string("  FALLBACK: ") + core::FallbackName(result->fallback);
+  if (result->trace.recovery.accepted) state += "  recovered";
   std::snprintf(text, sizeof(text), "frame %d/%d  pairs %d->%d  %s", k, session.frame_count() - 1,
                 result->trace.pairs_before_refinement, result->trace.pairs_after_refinement,
-                result->is_fallback()
-                    ? (std::string("FALLBACK: ") + core::FallbackName(result->fallback)).c_str()
-                    : "tracked");
+                state.c_str());
   return text;
 }
 

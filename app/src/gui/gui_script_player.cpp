@@ -4,6 +4,8 @@
 #include "lineloc/core/config.h"
 #include "lineloc/core/option_text.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -374,6 +376,10 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["hover_y"] = Num(a.shown_.hover_image_px ? a.shown_.hover_image_px->y() : -1);
   const core::FrameResult* result = a.session_.Result(a.session_.current());
   f["pairs"] = Num(result ? result->trace.pairs_after_refinement : -1);
+  f["confidence"] = result ? core::ConfidenceName(result->trace.confidence) : "none";
+  f["recovery"] = !result || !result->trace.recovery.attempted ? "none"
+                  : result->trace.recovery.accepted            ? "accepted"
+                                                               : "refused";
   // The iteration scrubber: the step, how many there are, its round, iterate and cost.
   f["scrub_step"] = Num(t.scrub_step);
   f["scrub_steps"] = Num(result ? IterationSteps(result->trace).size() : 0);
@@ -453,6 +459,16 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   // The sliders' options, as the session file writes them (equal text: equal options).
   f["edited_options_hash"] = Num(
       static_cast<double>(std::hash<std::string>()(TrackerOptionsJson(a.panel_.edited)) % 999983));
+  // Each slider option as `option.SECTION.KEY` (numbers as numbers, booleans 1 / 0).
+  const nlohmann::json options = nlohmann::json::parse(TrackerOptionsJson(a.panel_.edited));
+  for (const auto& [section, fields] : options.items()) {
+    for (const auto& [key, value] : fields.items()) {
+      f["option." + section + "." + key] = value.is_boolean()  ? Num(value.get<bool>())
+                                           : value.is_number() ? Num(value.get<double>())
+                                           : value.is_string() ? value.get<std::string>()
+                                                               : value.dump();
+    }
+  }
   // What-if A/B: A pinned, both columns and the pose delta B - A.
   const WhatIf& w = a.what_if_;
   f["ab_pinned"] = Num(w.a.has_value());

@@ -125,6 +125,17 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   changed |= SliderDouble("gate shrink", &o.refinement_shrink, 0.3, 1.0, "%.2f");
   changed |= ImGui::SliderInt("min pairs", &o.min_pairs, 3, 40);
   changed |= SliderDouble("max jump (m)", &o.max_jump_m, 0.05, 3.0, "%.2f");
+  // The robust tracker's knobs (docs/tracking.md, fifth pass): 0 turns each off.
+  changed |= SliderDouble("jump sigma", &o.max_jump_sigma, 0.0, 10.0, "%.1f");
+  RememberItem(state, "jump sigma");
+  changed |= SliderDouble("motion prior (m/s^2)", &o.vio.acceleration_m_s2, 0.0, 3.0, "%.2f");
+  RememberItem(state, "motion prior");
+  changed |= ImGui::Checkbox("recovery", &o.recovery.enabled);
+  RememberItem(state, "recovery");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
+  changed |= SliderDouble("recovery jump sigma", &o.recovery.max_jump_sigma, 0.0, 10.0, "%.1f");
+  RememberItem(state, "recovery jump sigma");
   int mode = o.solver == core::SolverMode::kReference ? 1 : 0;
   if (ImGui::Combo("solver", &mode, "fast\0reference\0")) {
     o.solver = mode == 1 ? core::SolverMode::kReference : core::SolverMode::kFast;
@@ -158,6 +169,23 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
   ImGui::TextWrapped("pairs %d -> %d, window %d frames, cost %.3g", t.pairs_before_refinement,
                      t.pairs_after_refinement, t.window_frames, t.final_cost);
   ImGui::TextWrapped("jump vs prediction: %.3f m, %.2f deg", t.jump_m, t.jump_deg);
+  // The confidence and what it was decided from (docs/tracking.md, "Confidence").
+  const core::ConfidenceEvidence& e = t.evidence;
+  const ImVec4 confidence_color =
+      t.confidence == core::Confidence::kTracked ? ImVec4(0.5f, 0.9f, 0.5f, 1)
+      : t.confidence == core::Confidence::kWeak  ? ImVec4(1, 0.8f, 0.2f, 1)
+                                                 : ImVec4(1, 0.35f, 0.3f, 1);
+  ImGui::PushStyleColor(ImGuiCol_Text, confidence_color);
+  ImGui::TextWrapped(
+      "%s: %d of %d expected pairs, %d fit (%.0f %%), rms %.2f px, spread %.2f, "
+      "weak run %d",
+      core::ConfidenceName(t.confidence), e.pairs, e.expected_pairs, e.inliers,
+      100.0 * e.inlier_ratio, e.residual_rms_px, e.direction_spread, e.weak_run);
+  ImGui::PopStyleColor();
+  if (t.recovery.attempted) {
+    ImGui::TextWrapped("recovery %s (%.0f ms): %s", t.recovery.accepted ? "accepted" : "refused",
+                       t.recovery.ms, t.recovery.detail.c_str());
+  }
   if (result->is_fallback()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.5f, 0.2f, 1));
     ImGui::TextWrapped("fallback: %s (%s)", core::FallbackName(result->fallback),
