@@ -9,6 +9,7 @@
 #include "test_support.h"
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace lineloc::core {
@@ -264,6 +265,39 @@ TEST(RegistrationReal, LineSupportSelectionConvergesFromFiveDegreesAndTwentyCent
   RegistrationOptions one_level = options;
   one_level.chamfer.hypothesis_levels = 1;
   EXPECT_GT(c.DistanceM(one_level, &summary), 0.05) << summary.BriefReport();
+}
+
+// Frame 26 from protocol B's seed-1 start at 5 deg / 20 cm: the shrinking rounds end one pair
+// apart from the optimum's (22 against 21) and 2.3 cm / 0.44 deg from it; the settle rounds
+// (re-match at the result with the last gates until the pairs repeat) reach the optimum.
+TEST(RegistrationReal, SettleRoundsEndAtTheOptimumsFixedPoint) {
+  LINELOC_REQUIRE_DATA();
+  RegistrationOptions options;
+  options.refinement.rounds = 4;  // the bench's setting
+  ASSERT_EQ(options.refinement.settle_rounds, 3);
+  BenchCase settled;
+  ASSERT_NO_FATAL_FAILURE(LoadBenchCase(26, options, &settled));
+  RegistrationSummary summary;
+  EXPECT_LT(settled.DistanceM(options, &summary), 0.01) << summary.BriefReport();
+  EXPECT_LE(summary.refinement.size(), 7u);
+  // The result is a fixed point: matching there with the last gates gives the solved pairs.
+  Rigid3d result = settled.start;
+  ASSERT_TRUE(RegisterFrame(settled.f.map, settled.f.dataset.camera(), settled.f.lines, options,
+                            &result, &summary)
+                  .ok());
+  std::vector<VisibleLine> visible;
+  ComputeVisibleLines(settled.f.map, settled.f.dataset.camera(), result,
+                      options.refinement.visibility, &visible);
+  std::vector<LineMatch> matches;
+  MatchLines(settled.f.lines, visible, settled.f.dataset.camera(), result,
+             options.refinement.matcher.Shrunk(std::pow(options.refinement.gate_shrink, 3)),
+             &matches);
+  EXPECT_EQ(static_cast<int>(matches.size()), summary.final_pairs);
+  RegistrationOptions paper = options;
+  paper.refinement.settle_rounds = 0;
+  BenchCase plain;
+  ASSERT_NO_FATAL_FAILURE(LoadBenchCase(26, paper, &plain));
+  EXPECT_GT(plain.DistanceM(paper, &summary), 0.015) << summary.BriefReport();
 }
 
 }  // namespace

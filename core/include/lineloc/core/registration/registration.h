@@ -172,6 +172,10 @@ struct LineRefinementOptions {
   bool enabled = true;
   int rounds = 2;  // the paper's 2-3; more rounds drift along the weak direction here
   double gate_shrink = 0.8;
+  // Then up to this many rounds at the last gates, stopping once re-matching at the result
+  // gives the same pairs (a fixed point of match and solve): two starts that end one pair apart
+  // otherwise end a few centimetres apart (docs/detection.md); 0: the paper's rounds only.
+  int settle_rounds = 3;
   int min_pairs = 8;  // fewer pairs: the round's pose is kept and refinement stops
   VisibilityOptions visibility;
   MatcherOptions matcher{.collinear_px = 0.0};  // registration keeps the paper's matcher
