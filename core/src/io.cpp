@@ -67,6 +67,15 @@ Status CheckQuaternion(const LineReader& reader, const Eigen::Quaterniond& q) {
   return Status::Ok();
 }
 
+Status CheckPosition(const LineReader& reader, const Eigen::Vector3d& p) {
+  if (!(p.cwiseAbs().maxCoeff() <= limits::kMaxCoordinateM)) {
+    return reader.Error("position (" + FormatDouble(p.x(), 6) + ", " + FormatDouble(p.y(), 6) +
+                        ", " + FormatDouble(p.z(), 6) +
+                        ") is out of range; expected metres within +-1e6 on each axis");
+  }
+  return Status::Ok();
+}
+
 // True when a '#' line before the first data line contains "[ns]" (the EuRoC column header).
 bool HeaderMentionsNanoseconds(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -146,6 +155,7 @@ Status ReadTumTrajectory(const std::filesystem::path& path, Trajectory* trajecto
     LINELOC_RETURN_IF_ERROR(CheckSortedStamp(reader, *trajectory, v[0]));
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     LINELOC_RETURN_IF_ERROR(CheckQuaternion(reader, q));
+    LINELOC_RETURN_IF_ERROR(CheckPosition(reader, Eigen::Vector3d(v[1], v[2], v[3])));
     trajectory->poses.push_back({v[0], Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3]))});
   }
   LINELOC_RETURN_IF_ERROR(reader.EndStatus());
@@ -184,6 +194,7 @@ Status ReadEurocGroundTruth(const std::filesystem::path& path, Trajectory* traje
     LINELOC_RETURN_IF_ERROR(CheckSortedStamp(reader, *trajectory, t));
     const Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
     LINELOC_RETURN_IF_ERROR(CheckQuaternion(reader, q));
+    LINELOC_RETURN_IF_ERROR(CheckPosition(reader, Eigen::Vector3d(v[1], v[2], v[3])));
     trajectory->poses.push_back({t, Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3]))});
   }
   LINELOC_RETURN_IF_ERROR(reader.EndStatus());
@@ -214,6 +225,7 @@ Status ReadKittiTrajectory(const std::filesystem::path& path, Trajectory* trajec
                           FormatDouble(error, 3) + "); expected KITTI `r11 r12 r13 tx r21 ... tz`");
     }
     const double t = static_cast<double>(trajectory->poses.size());
+    LINELOC_RETURN_IF_ERROR(CheckPosition(reader, Eigen::Vector3d(v[3], v[7], v[11])));
     trajectory->poses.push_back(
         {t, Rigid3d(Eigen::Quaterniond(r).normalized(), Eigen::Vector3d(v[3], v[7], v[11]))});
   }

@@ -57,7 +57,10 @@ TEST(ReliabilityCli, EvalPlotOfAHugeCoordinateEnds) {
   const CommandRun run = RunLineloc("eval --est " + est_path.string() + " --gt " +
                                     gt_path.string() + " --plot " + (dir / "plot.png").string());
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 20.0);
-  EXPECT_NE(run.exit_code, -1) << run.output;
+  // Then it exited 0 with "reference path is inf m": the coordinate is out of range, line 8.
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("gt.tum:8: position (1e+300, 0, 0) is out of range"), std::string::npos)
+      << run.output;
 }
 
 TEST(ReliabilityCli, AFailedWriteIsAnIoErrorWithItsOwnExitStatus) {

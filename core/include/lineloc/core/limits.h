@@ -22,6 +22,9 @@ constexpr std::uintmax_t kMaxWholeFileBytes = 256u << 20;
 constexpr long long kMaxCloudPoints = 1LL << 31;
 // LZF (PCD binary_compressed) expands at most ~132x (a 2-byte back-reference copies 264 bytes).
 constexpr long long kMaxLzfExpansion = 132;
+// A position in a trajectory (TUM, EuRoC, KITTI), metres per axis: 1000 km. A ground truth
+// with a 1e300 coordinate overflowed the path length and the ATE to inf (and exited 0).
+constexpr double kMaxCoordinateM = 1e6;
 
 // "`what` is WxH; expected 1..16384 pixels each" unless both sides lie in [1, kMaxImageSide].
 Status CheckImageSize(long long width, long long height, const std::string& what);
