@@ -12,21 +12,33 @@
 namespace lineloc::core {
 namespace {
 
+// H = J^T J + I for a random J whose rows each reach `reach` consecutive frames (6 columns each)
+// of a window of 11 frames, and a random right-hand side: a symmetric positive definite matrix
+// with 6x6 blocks up to reach - 1 off the diagonal (2: the VIO chain; 3: with the motion prior).
+struct BandedSystem {
+  Eigen::MatrixXd h;
+  Eigen::VectorXd b;
+};
+BandedSystem RandomBandedSystem(int reach, unsigned seed) {
+  std::mt19937 random(seed);
+  std::normal_distribution<double> normal;
+  const int frames = 11, n = 6 * frames, width = 6 * reach;
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(reach * n, n);
+  for (int r = 0; r < reach * n; ++r) {
+    const int f = std::min(frames - reach, r / width);
+    for (int c = 6 * f; c < 6 * f + width; ++c) j(r, c) = normal(random);
+  }
+  BandedSystem s{j.transpose() * j + Eigen::MatrixXd::Identity(n, n), Eigen::VectorXd(n)};
+  for (int k = 0; k < n; ++k) s.b[k] = normal(random);
+  return s;
+}
+
 // A random symmetric positive definite matrix with 6x6 blocks on the diagonal and next to it
 // (the window's chain of VIO factors): the block solve must give the dense solution.
 TEST(WindowSolver, BlockTridiagonalSolveMatchesDense) {
-  std::mt19937 random(7);
-  std::normal_distribution<double> normal;
-  const int frames = 11, n = 6 * frames;
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(2 * n, n);  // H = J^T J + I, J banded
-  for (int r = 0; r < 2 * n; ++r) {
-    const int f = std::min(frames - 2, r / 12);
-    for (int c = 6 * f; c < 6 * f + 12; ++c) j(r, c) = normal(random);
-  }
-  const Eigen::MatrixXd h = j.transpose() * j + Eigen::MatrixXd::Identity(n, n);
+  const auto [h, b] = RandomBandedSystem(2, 7);
+  const int n = static_cast<int>(h.rows());
   ASSERT_TRUE(h.block(0, 12, 6, n - 12).isZero());  // block tridiagonal
-  Eigen::VectorXd b(n);
-  for (int k = 0; k < n; ++k) b[k] = normal(random);
   Eigen::VectorXd x;
   ASSERT_TRUE(SolveBanded(h, b, 11, &x));
   const Eigen::VectorXd dense = h.ldlt().solve(b);
@@ -42,19 +54,10 @@ TEST(WindowSolver, BlockTridiagonalSolveMatchesDense) {
 // (half bandwidth 17) must give the dense solution; with the band taken one block narrower the
 // solve no longer matches (so the bandwidth is really used).
 TEST(WindowSolver, BandedSolveOfTheMotionPriorsBandMatchesDense) {
-  std::mt19937 random(11);
-  std::normal_distribution<double> normal;
-  const int frames = 11, n = 6 * frames;
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3 * n, n);  // rows reach three consecutive frames
-  for (int r = 0; r < 3 * n; ++r) {
-    const int f = std::min(frames - 3, r / 18);
-    for (int c = 6 * f; c < 6 * f + 18; ++c) j(r, c) = normal(random);
-  }
-  const Eigen::MatrixXd h = j.transpose() * j + Eigen::MatrixXd::Identity(n, n);
+  const auto [h, b] = RandomBandedSystem(3, 11);
+  const int n = static_cast<int>(h.rows());
   ASSERT_TRUE(h.block(0, 18, 6, n - 18).isZero());
   ASSERT_FALSE(h.block(0, 12, 6, 6).isZero());
-  Eigen::VectorXd b(n);
-  for (int k = 0; k < n; ++k) b[k] = normal(random);
   Eigen::VectorXd x;
   ASSERT_TRUE(SolveBanded(h, b, 17, &x));
   const Eigen::VectorXd dense = h.ldlt().solve(b);
