@@ -1,12 +1,49 @@
 #include "test_support.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <string>
+#include <vector>
 
 namespace lineloc::testing {
+namespace {
+
+// The folders TempDir made, removed when the test process ends: the suite left ~190 folders
+// (~190 MB of simulated sequences, images, maps) in /tmp per run (7.7 GB after a day's runs).
+// Kept when a test of the process failed (a golden test writes its diff there) or with
+// LINELOC_KEEP_TEST_DIRS=1.
+class TempDirRegistry {
+ public:
+  ~TempDirRegistry() {
+    const char* keep = std::getenv("LINELOC_KEEP_TEST_DIRS");
+    if ((keep && *keep && std::string(keep) != "0") || getpid() != owner_ ||
+        ::testing::UnitTest::GetInstance()->Failed()) {
+      return;
+    }
+    std::error_code ec;
+    for (const std::filesystem::path& dir : dirs_) std::filesystem::remove_all(dir, ec);
+  }
+  void Add(const std::filesystem::path& dir) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    dirs_.push_back(dir);
+  }
+
+ private:
+  const pid_t owner_ = getpid();  // a forked child that exits must not remove them
+  std::mutex mutex_;
+  std::vector<std::filesystem::path> dirs_;
+};
+
+TempDirRegistry& Registry() {
+  static TempDirRegistry registry;
+  return registry;
+}
+
+}  // namespace
 
 std::filesystem::path DataDir() {
   std::error_code ec;
@@ -27,6 +64,7 @@ std::filesystem::path TempDir(const std::string& name) {
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
   std::filesystem::create_directories(dir);
+  Registry().Add(dir);
   return dir;
 }
 

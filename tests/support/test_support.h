@@ -9,7 +9,8 @@ namespace lineloc::testing {
 // when neither exists; tests then GTEST_SKIP() with RequireData().
 std::filesystem::path DataDir();
 
-// A fresh, empty folder for one test's files (under the temp dir, unique to this process).
+// A fresh, empty folder for one test's files (under the temp dir, unique to this process),
+// removed when the process ends unless one of its tests failed or LINELOC_KEEP_TEST_DIRS=1.
 std::filesystem::path TempDir(const std::string& name);
 
 // Writes `content` to `dir/name` and returns the path.
