@@ -71,7 +71,8 @@ Status CheckPosition(const LineReader& reader, const Eigen::Vector3d& p) {
   if (!(p.cwiseAbs().maxCoeff() <= limits::kMaxCoordinateM)) {
     return reader.Error("position (" + FormatDouble(p.x(), 6) + ", " + FormatDouble(p.y(), 6) +
                         ", " + FormatDouble(p.z(), 6) +
-                        ") is out of range; expected metres within +-1e6 on each axis");
+                        ") is out of range; expected metres within +-" +
+                        FormatDouble(limits::kMaxCoordinateM, 6) + " on each axis");
   }
   return Status::Ok();
 }

@@ -97,14 +97,15 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   attempt.accepted =
       registered && candidate.trace.confidence == Confidence::kTracked && better && plausible;
   char detail[200];
-  std::snprintf(detail, sizeof(detail),
-                "refused: the registered pose is %s and fits %d pairs, the tracker's %d",
-                ConfidenceName(candidate.trace.confidence), e.inliers, attempt.tracker_inliers);
   if (registered && !plausible) {
     std::snprintf(detail, sizeof(detail),
                   "refused: the registered pose is %.3f m from the tracker's, more than the %.3f m "
                   "the time since the last tracked frame allows",
                   attempt.jump_m, attempt.max_jump_m);
+  } else {
+    std::snprintf(detail, sizeof(detail),
+                  "refused: the registered pose is %s and fits %d pairs, the tracker's %d",
+                  ConfidenceName(candidate.trace.confidence), e.inliers, attempt.tracker_inliers);
   }
   attempt.detail = !status.ok()       ? status.message()
                    : attempt.accepted ? summary.BriefReport()
