@@ -416,6 +416,8 @@ TEST(GuiScript, CaptionSaysTheConfidenceAndTheRobustKnobsAreClickable) {
                              "assert option.recovery.enabled == 1\n"
                              "click widget recovery\n"
                              "assert option.recovery.enabled == 0\n"
+                             "click widget recovery_jump_sigma 0.0 0.5\n"
+                             "assert option.recovery.max_jump_sigma < 0.1\n"
                              "click widget jump_sigma 0.0 0.5\n"
                              "assert option.tracker.max_jump_sigma < 0.1\n"
                              "size 1000 650\n"
