@@ -117,7 +117,8 @@ struct Counters {
 constexpr const char* kFrameColumns =
     "frame,time_s,error_m,error_deg,confidence,fallback,pairs,expected,inliers,inlier_ratio,"
     "rms_px,spread,correct,clutter,window_frames,window_pairs,recovery,visibility_ms,"
-    "matching_ms,solve_ms,evaluate_ms,recovery_ms,total_ms,iterations,excess_after_5";
+    "matching_ms,solve_ms,evaluate_ms,recovery_ms,total_ms,iterations,excess_after_5,visible_true,"
+    "observed_true";
 
 // One row of --frames-dir's CSV: the frame's error against the simulated ground truth, its
 // evidence and confidence, its matches' truth and the stage times.
@@ -144,13 +145,14 @@ std::string FrameRow(size_t k, const core::Simulation& sim, const core::FrameRes
   char row[512];
   std::snprintf(row, sizeof(row),
                 "%zu,%.6f,%.5f,%.4f,%s,%s,%d,%d,%d,%.3f,%.3f,%.3f,%.0f,%.0f,%d,%d,%s,%.4f,%.4f,"
-                "%.4f,%.4f,%.4f,%.4f,%d,%.3g",
+                "%.4f,%.4f,%.4f,%.4f,%d,%.3g,%d,%d",
                 k, t.time_s, core::TranslationDistance(r.map_from_body, gt),
                 core::RotationDistanceDeg(r.map_from_body, gt), core::ConfidenceName(t.confidence),
                 core::FallbackName(r.fallback), e.pairs, e.expected_pairs, e.inliers,
                 e.inlier_ratio, e.residual_rms_px, e.direction_spread, correct, clutter,
                 t.window_frames, window_pairs, recovery, ms.visibility_ms, ms.matching_ms,
-                ms.solve_ms, ms.evaluate_ms, ms.recovery_ms, ms.total_ms, iterations, excess);
+                ms.solve_ms, ms.evaluate_ms, ms.recovery_ms, ms.total_ms, iterations, excess,
+                sim.frames[k].visible_lines, sim.frames[k].observed_lines);
   return row;
 }
 

@@ -203,6 +203,67 @@ TEST(RobustTracker, RecoversAfterAForcedLoss) {
   EXPECT_LT(TranslationDistance(result.map_from_body, sequence.groundtruth.poses[39].pose), 0.01);
 }
 
+// A slow false lock alternates tracked and weak frames and never makes a run of
+// after_weak_frames: here every other frame has no lines (weak: the prediction is taken), so the
+// weak run never passes 1. recent_weak_frames of the last recent_frames frames trigger the attempt.
+TEST(RobustTracker, AlternatingWeakFramesTriggerARecovery) {
+  Sequence sequence(30);
+  for (size_t k = 1; k < sequence.frames.size(); k += 2) sequence.frames[k].lines.clear();
+  const auto first_attempt = [&](const TrackerOptions& options) {
+    Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+    for (size_t k = 1; k < sequence.frames.size(); ++k) {
+      const FrameResult result = tracker.Track(sequence.frames[k]);
+      EXPECT_LE(result.trace.evidence.weak_run, 1) << k;
+      if (result.trace.recovery.attempted) return static_cast<int>(k);
+    }
+    return -1;
+  };
+  TrackerOptions options;
+  options.recovery.recent_frames = 10;
+  options.recovery.recent_weak_frames = 4;
+  // Frames 1, 3, 5, 7 are weak: the fourth of the last ten is frame 7.
+  EXPECT_EQ(first_attempt(options), 7);
+  options.recovery.recent_weak_frames = 0;  // off: the run of 3 alone never comes
+  EXPECT_EQ(first_attempt(options), -1);
+}
+
+// The joint window's rotation guard: a frame whose lines were seen from a pose turned 2 degrees
+// away from what the VIO says (and no window pairs) is refused (the prediction is taken,
+// kJumpGuard) where the paper's 10 degree limit alone let the solve follow them.
+TEST(RobustTracker, TheRotationGuardRefusesATurnTheVioDoesNotSee) {
+  const Sequence sequence(12);
+  Trajectory turned = sequence.groundtruth;
+  Rigid3d& pose = turned.poses[10].pose;
+  pose.rotation = pose.rotation * QuaternionFromAxisAngle({0, 0, 2 * kDegToRad});
+  SyntheticSequenceOptions scene;
+  scene.noise_px = 0.5;
+  const std::vector<FrameInput> seen =
+      MakeSyntheticFrames(sequence.map, sequence.camera, sequence.body_from_cam, turned, scene);
+  FrameInput frame = sequence.frames[10];
+  frame.lines = seen[10].lines;
+  const auto track = [&](const TrackerOptions& options) {
+    Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+    for (int k = 1; k < 10; ++k) {
+      EXPECT_EQ(tracker.Track(sequence.frames[k]).trace.confidence, Confidence::kTracked) << k;
+    }
+    // Without the window's pairs (they would hold the pose by themselves) the frame's own lines
+    // decide, as in a stretch of clutter.
+    TrackerState state = tracker.SaveState();
+    for (WindowFrame& f : state.window) f.matches.clear();
+    tracker.RestoreState(state);
+    return tracker.Track(frame);
+  };
+  TrackerOptions options;
+  options.recovery.enabled = false;
+  const FrameResult guarded = track(options);
+  EXPECT_EQ(guarded.fallback, Fallback::kJumpGuard) << guarded.fallback_detail;
+  EXPECT_LT(RotationDistanceDeg(guarded.map_from_body, sequence.groundtruth.poses[10].pose), 0.1);
+  options.jump_floor_deg = 0.0;  // max_jump_deg (10) only
+  const FrameResult followed = track(options);
+  EXPECT_EQ(followed.fallback, Fallback::kNone);
+  EXPECT_GT(RotationDistanceDeg(followed.map_from_body, sequence.groundtruth.poses[10].pose), 1.0);
+}
+
 TEST(SimulationProfiles, StressDriftsMoreAndDefaultKeepsItsDraws) {
   SimulationOptions defaults;
   SimulationOptions same = defaults;

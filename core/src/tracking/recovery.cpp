@@ -17,6 +17,10 @@ bool RecoveryOptions::IsValid(std::string* error) const {
   if (after_weak_frames < 1 || min_interval_frames < 1) {
     return fail("after_weak_frames and min_interval_frames must be >= 1");
   }
+  if (recent_frames < 1 || recent_frames > 64 || recent_weak_frames < 0 ||
+      recent_weak_frames > recent_frames) {
+    return fail("recent_frames must be in [1, 64], recent_weak_frames in [0, recent_frames]");
+  }
   if (max_interval_frames < min_interval_frames) {
     return fail("max_interval_frames must be >= min_interval_frames");
   }
@@ -32,6 +36,11 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
            "fast mode: register the frame (wide basin) after weak/lost frames, verify, resume");
   v->Field("after_weak_frames", &after_weak_frames,
            "attempt once this many frames in a row are not tracked");
+  v->Field("recent_frames", &recent_frames,
+           "also attempt when recent_weak_frames of the last this many frames were not tracked "
+           "(at most 64)");
+  v->Field("recent_weak_frames", &recent_weak_frames,
+           "see recent_frames (a slow false lock alternates tracked and weak frames); 0: off");
   v->Field("min_interval_frames", &min_interval_frames,
            "at most one attempt per interval, this long at first (registration costs ~0.3 s)");
   v->Field("max_interval_frames", &max_interval_frames,

@@ -4,6 +4,7 @@
 #include "lineloc/core/status.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -55,8 +56,9 @@ bool TrackerOptions::IsValid(std::string* error) const {
   if (min_pairs < 1 || min_pairs > 100000) return fail("min_pairs must be in [1, 100000]");
   if (!(max_jump_m > 0) || !(max_jump_deg > 0)) return fail("max_jump_m, max_jump_deg must be > 0");
   if (!(max_jump_sigma >= 0 && max_jump_sigma <= 1e3) ||
-      !(jump_floor_m >= 0 && jump_floor_m <= 1e3)) {
-    return fail("max_jump_sigma and jump_floor_m must be in [0, 1000]");
+      !(jump_floor_m >= 0 && jump_floor_m <= 1e3) ||
+      !(jump_floor_deg >= 0 && jump_floor_deg <= 1e3)) {
+    return fail("max_jump_sigma, jump_floor_m and jump_floor_deg must be in [0, 1000]");
   }
   return visibility.IsValid(error) && matcher.IsValid(error) && optimizer.IsValid(error) &&
          vio.IsValid(error) && confidence.IsValid(error) && recovery.IsValid(error);
@@ -83,6 +85,9 @@ void TrackerOptions::VisitFields(FieldVisitor* v) {
       "tracked frame; 0: max_jump_m only");
   v->Field("jump_floor_m", &jump_floor_m,
            "the last tracked pose's own uncertainty in that guard (and recovery's), metres");
+  v->Field("jump_floor_deg", &jump_floor_deg,
+           "joint window guard on the rotation: at most max_jump_sigma times sqrt(jump_floor_deg^2 "
+           "+ vio rotation sigma^2) from the predicted rotation, degrees; 0: max_jump_deg only");
   v->Field("solver", &solver, kSolverModeNames,
            "fast: analytic LM, exact clipping; reference: the original configuration (Ceres, "
            "brute-force matching, 0.1-step clipping)");
@@ -114,6 +119,22 @@ double Tracker::PlausibleJumpM(double sigma, double time_s) const {
   const double drift = options_.vio.Sigma(time_s - state_.last_tracked_time_s)[3];
   const double floor = options_.jump_floor_m;
   return sigma * std::sqrt(floor * floor + drift * drift);
+}
+
+double Tracker::PlausibleJumpDeg(double sigma, double time_s) const {
+  const double drift = options_.vio.Sigma(time_s - state_.last_tracked_time_s)[0] * 180.0 / M_PI;
+  const double floor = options_.jump_floor_deg;
+  return sigma * std::sqrt(floor * floor + drift * drift);
+}
+
+// At least recovery.recent_weak_frames of the last recovery.recent_frames frames, this one
+// included, not tracked.
+bool Tracker::RecentlyWeak(const FrameTrace& trace) const {
+  const RecoveryOptions& o = options_.recovery;
+  if (o.recent_weak_frames <= 0) return false;
+  std::uint64_t mask = (state_.recent_weak << 1) | (trace.confidence != Confidence::kTracked);
+  if (o.recent_frames < 64) mask &= (std::uint64_t(1) << o.recent_frames) - 1;
+  return std::popcount(mask) >= o.recent_weak_frames;
 }
 
 // VIO motion when both this frame and the last one have a prior; else the last velocity.
@@ -366,12 +387,18 @@ FrameResult Tracker::Track(const FrameInput& frame) {
   trace.jump_m = TranslationDistance(solved_motion, prediction.body_prev_from_body);
   trace.jump_deg = RotationDistanceDeg(solved_motion, prediction.body_prev_from_body);
   const double jump_sigma = options_.max_jump_sigma;
+  const bool sigma_guard = JointWindow() && jump_sigma > 0;
   const double max_jump_m =
-      JointWindow() && jump_sigma > 0
-          ? std::min(options_.max_jump_m, PlausibleJumpM(jump_sigma, frame.time_s))
-          : options_.max_jump_m;
-  if (!result.is_fallback() &&
-      (trace.jump_m > max_jump_m || trace.jump_deg > options_.max_jump_deg)) {
+      sigma_guard ? std::min(options_.max_jump_m, PlausibleJumpM(jump_sigma, frame.time_s))
+                  : options_.max_jump_m;
+  // Joint window: also the rotation (hard V2_01 seed 5 turned 12 degrees in 2-5 degree steps on
+  // 1-4 clutter pairs per frame while lost; docs/tracking.md), when the VIO predicted it (a
+  // constant-velocity prediction knows nothing of a turn).
+  const double max_jump_deg =
+      sigma_guard && options_.jump_floor_deg > 0 && prediction.source == PredictionSource::kVio
+          ? std::min(options_.max_jump_deg, PlausibleJumpDeg(jump_sigma, frame.time_s))
+          : options_.max_jump_deg;
+  if (!result.is_fallback() && (trace.jump_m > max_jump_m || trace.jump_deg > max_jump_deg)) {
     result.fallback = Fallback::kJumpGuard;
     char detail[96];
     std::snprintf(detail, sizeof(detail), "%.3f m, %.2f deg from the prediction", trace.jump_m,
@@ -390,7 +417,7 @@ FrameResult Tracker::Track(const FrameInput& frame) {
   const int interval =
       state_.recovery_interval > 0 ? state_.recovery_interval : recovery.min_interval_frames;
   if (recovery.enabled && trace.mode == SolverMode::kFast &&
-      trace.evidence.weak_run >= recovery.after_weak_frames &&
+      (trace.evidence.weak_run >= recovery.after_weak_frames || RecentlyWeak(trace)) &&
       state_.frames_since_recovery >= interval) {
     Recover(frame, &result);
     // Rate limit: a refused attempt doubles the interval (RecoveryOptions).
@@ -432,6 +459,8 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   }
   ++state_.frames_tracked;
   state_.weak_run = result.trace.evidence.weak_run;
+  state_.recent_weak =
+      (state_.recent_weak << 1) | std::uint64_t{result.trace.confidence != Confidence::kTracked};
   if (result.trace.confidence == Confidence::kTracked) state_.last_tracked_time_s = frame.time_s;
   state_.last_confidence = result.trace.confidence;
 }

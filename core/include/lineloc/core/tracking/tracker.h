@@ -9,6 +9,7 @@
 #include "lineloc/core/tracking/visibility.h"
 #include "lineloc/core/tracking/window_optimizer.h"
 
+#include <cstdint>
 #include <deque>
 #include <optional>
 #include <string>
@@ -54,6 +55,12 @@ struct ConfidenceOptions {
 struct RecoveryOptions {
   bool enabled = true;
   int after_weak_frames = 3;
+  // Also attempt when at least recent_weak_frames of the last recent_frames frames (this one
+  // included) were not tracked: a slow false lock onto near-parallel lines alternates tracked and
+  // weak frames and never makes a run of after_weak_frames (hard V2_01 seed 12 slid 1.2 m in 4 s
+  // that way); recent_weak_frames 0: off.
+  int recent_frames = 20;
+  int recent_weak_frames = 8;
   int min_interval_frames = 20;
   int max_interval_frames = 20;
   double accept_sigma = 0.0;
@@ -87,6 +94,11 @@ struct TrackerOptions {
   // jump_floor_m, grown by the VIO's drift since); 0 = only max_jump_m.
   double max_jump_sigma = 3.0;
   double jump_floor_m = 0.05;
+  // The same guard on the rotation: at most max_jump_sigma x sqrt(jump_floor_deg^2 + vio rotation
+  // sigma^2) from the predicted rotation (3 x 0.33 = 1 degree per frame after a tracked one; the
+  // VIO's own relative rotation is good to ~0.01 degree per frame); only when the VIO predicted
+  // the frame. 0: max_jump_deg only.
+  double jump_floor_deg = 0.33;
   SolverMode solver = SolverMode::kFast;  // kReference: the original configuration
   bool record_candidates = true;          // the trace keeps every candidate pair (for the GUI)
 
@@ -223,6 +235,7 @@ struct TrackerState {
   Eigen::Vector3d linear_rate = Eigen::Vector3d::Zero();
   int frames_tracked = 0;
   int weak_run = 0;                  // non-tracked frames in a row up to the last one
+  std::uint64_t recent_weak = 0;     // bit k set: the frame k + 1 frames back was not tracked
   double last_tracked_time_s = 0.0;  // the last frame judged tracked (or the start)
   Confidence last_confidence = Confidence::kTracked;  // of the last frame
   int frames_since_recovery = 1 << 20;                // frames since the last recovery attempt
@@ -265,6 +278,8 @@ class Tracker {
   Rigid3d CamFromMap(const Rigid3d& map_from_body) const;
   // sigma x the prediction's uncertainty at time_s (TrackerOptions::max_jump_sigma), metres.
   double PlausibleJumpM(double sigma, double time_s) const;
+  double PlausibleJumpDeg(double sigma, double time_s) const;
+  bool RecentlyWeak(const FrameTrace& trace) const;
   void Match(const FrameInput& frame, const std::vector<VisibleLine>& visible,
              const Rigid3d& map_from_body, const MatcherOptions& gates,
              std::vector<LineMatch>* matches, std::vector<CandidateRecord>* candidates) const;
