@@ -405,6 +405,7 @@ TEST(GuiScript, CaptionSaysTheConfidenceAndTheRobustKnobsAreClickable) {
                              "assert confidence == tracked\n"
                              "assert caption contains tracked\n"
                              "assert recovery == none\n"
+                             "assert recent_weak == 0\n"
                              "click widget frame_header\n"
                              "click widget selection_header\n"
                              "click widget layers_header\n"
@@ -427,6 +428,7 @@ TEST(GuiScript, CaptionSaysTheConfidenceAndTheRobustKnobsAreClickable) {
                              "set confidence.inlier_px 0.01\n"
                              "assert confidence == lost\n"
                              "assert caption contains LOST\n"
+                             "assert recent_weak >= 1\n"
                              "size 1920 1080\n"
                              "assert layout_matches == 1\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;

@@ -377,6 +377,7 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   const core::FrameResult* result = a.session_.Result(a.session_.current());
   f["pairs"] = Num(result ? result->trace.pairs_after_refinement : -1);
   f["confidence"] = result ? core::ConfidenceName(result->trace.confidence) : "none";
+  f["recent_weak"] = Num(result ? result->trace.evidence.recent_weak : -1);
   f["recovery"] = !result || !result->trace.recovery.attempted ? "none"
                   : result->trace.recovery.accepted            ? "accepted"
                                                                : "refused";

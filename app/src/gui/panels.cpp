@@ -178,9 +178,10 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
   ImGui::PushStyleColor(ImGuiCol_Text, confidence_color);
   ImGui::TextWrapped(
       "%s: %d of %d expected pairs, %d fit (%.0f %%), rms %.2f px, spread %.2f, "
-      "weak run %d",
+      "weak run %d, not tracked %d of the last %d",
       core::ConfidenceName(t.confidence), e.pairs, e.expected_pairs, e.inliers,
-      100.0 * e.inlier_ratio, e.residual_rms_px, e.direction_spread, e.weak_run);
+      100.0 * e.inlier_ratio, e.residual_rms_px, e.direction_spread, e.weak_run, e.recent_weak,
+      session.options().recovery.recent_frames);
   ImGui::PopStyleColor();
   if (t.recovery.attempted) {
     ImGui::TextWrapped("recovery %s (%.0f ms): %s", t.recovery.accepted ? "accepted" : "refused",

@@ -5,7 +5,9 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace lineloc::core {
 namespace {
@@ -120,6 +122,11 @@ void Tracker::Evaluate(const FrameInput& frame, FrameResult* result) const {
                                   : Confidence::kWeak;
   e.weak_run = trace.confidence == Confidence::kTracked ? 0 : state_.weak_run + 1;
   if (e.weak_run >= o.lost_after_weak_frames) trace.confidence = Confidence::kLost;
+  const int recent = std::clamp(options_.recovery.recent_frames, 1, 64);
+  std::uint64_t mask =
+      (state_.recent_weak << 1) | std::uint64_t{trace.confidence != Confidence::kTracked};
+  if (recent < 64) mask &= (std::uint64_t{1} << recent) - 1;
+  e.recent_weak = std::popcount(mask);
 }
 
 }  // namespace lineloc::core

@@ -4,7 +4,6 @@
 #include "lineloc/core/status.h"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -128,13 +127,10 @@ double Tracker::PlausibleJumpDeg(double sigma, double time_s) const {
 }
 
 // At least recovery.recent_weak_frames of the last recovery.recent_frames frames, this one
-// included, not tracked.
+// included, not tracked (ConfidenceEvidence::recent_weak, counted by Evaluate).
 bool Tracker::RecentlyWeak(const FrameTrace& trace) const {
-  const RecoveryOptions& o = options_.recovery;
-  if (o.recent_weak_frames <= 0) return false;
-  std::uint64_t mask = (state_.recent_weak << 1) | (trace.confidence != Confidence::kTracked);
-  if (o.recent_frames < 64) mask &= (std::uint64_t(1) << o.recent_frames) - 1;
-  return std::popcount(mask) >= o.recent_weak_frames;
+  const int needed = options_.recovery.recent_weak_frames;
+  return needed > 0 && trace.evidence.recent_weak >= needed;
 }
 
 // VIO motion when both this frame and the last one have a prior; else the last velocity.

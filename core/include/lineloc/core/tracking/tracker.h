@@ -157,7 +157,8 @@ struct ConfidenceEvidence {
   double inlier_ratio = 0.0;
   double residual_rms_px = 0.0;  // over the pairs
   double direction_spread = 0.0;
-  int weak_run = 0;  // non-tracked frames in a row, this one included
+  int weak_run = 0;     // non-tracked frames in a row, this one included
+  int recent_weak = 0;  // non-tracked frames among the last recovery.recent_frames, this one too
 };
 
 // A recovery attempt on this frame (FrameTrace::recovery).
