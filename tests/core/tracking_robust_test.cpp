@@ -264,6 +264,93 @@ TEST(RobustTracker, TheRotationGuardRefusesATurnTheVioDoesNotSee) {
   EXPECT_GT(RotationDistanceDeg(followed.map_from_body, sequence.groundtruth.poses[10].pose), 1.0);
 }
 
+// Weak frames' solves can carry the tracker's pose farther than the VIO drift since the last
+// tracked frame (hard V2_03 seed 2: a registration 7 cm from the truth refused as 0.63 m from the
+// tracker's pose). Here the window's poses are moved 15 cm (pairs dropped) right after a tracked
+// frame: the registration finds the true pose, 14 cm from the tracker's where 0.12 m are
+// plausible. With recovery.dead_reckoning_anchor (the default) it is also measured from the VIO
+// dead reckoning from the last tracked frame (the true pose here) and accepted; without, refused.
+TEST(RobustTracker, ARegistrationNearTheVioDeadReckoningIsPlausible) {
+  const Sequence sequence(30);
+  const auto first_attempt = [&](const TrackerOptions& options) {
+    Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+    for (int k = 1; k < 10; ++k) {
+      EXPECT_EQ(tracker.Track(sequence.frames[k]).trace.confidence, Confidence::kTracked) << k;
+    }
+    TrackerState state = tracker.SaveState();
+    for (WindowFrame& f : state.window) {
+      f.map_from_body.translation += Eigen::Vector3d(0.10, -0.09, 0.06);  // 15 cm
+      f.matches.clear();
+    }
+    tracker.RestoreState(state);
+    for (int k = 10; k < 30; ++k) {
+      FrameResult result = tracker.Track(sequence.frames[k]);
+      if (result.trace.recovery.attempted) return result;
+    }
+    ADD_FAILURE() << "no recovery attempt";
+    return FrameResult();
+  };
+  TrackerOptions options;
+  options.matcher.max_distance_px = 6.0;  // the tracker alone does not capture 15 cm
+  options.jump_floor_m = 0.01;
+  const FrameResult anchored = first_attempt(options);
+  const RecoveryAttempt& a = anchored.trace.recovery;
+  EXPECT_LT(a.max_jump_m, 0.13);
+  EXPECT_GT(a.jump_m, a.max_jump_m) << "the registration is implausible from the tracker's pose";
+  ASSERT_GE(a.dead_reckoning_jump_m, 0.0);
+  EXPECT_LT(a.dead_reckoning_jump_m, 0.02);
+  EXPECT_TRUE(a.accepted) << a.detail;
+  EXPECT_EQ(anchored.trace.confidence, Confidence::kTracked);
+  options.recovery.dead_reckoning_anchor = false;
+  const FrameResult refused = first_attempt(options);
+  EXPECT_FALSE(refused.trace.recovery.accepted);
+  EXPECT_LT(refused.trace.recovery.dead_reckoning_jump_m, 0.0);
+  EXPECT_NE(refused.trace.recovery.detail.find("m from the tracker's"), std::string::npos)
+      << refused.trace.recovery.detail;
+}
+
+// The recovery's rotation limit: from frame 10 on, the lines are seen from poses turned 2 degrees
+// from what the VIO says (with tight gates the tracker matches none of them: the frames go weak).
+// The registration follows the lines: turned 2 degrees from both the tracker's pose and the dead
+// reckoning, more than the 1 degree plausible: refused. Without the plausibility limits
+// (recovery.max_jump_sigma 0) it is accepted.
+TEST(RobustTracker, ARegistrationTurnedMoreThanTheVioAllowsIsRefused) {
+  const Sequence sequence(30);
+  Trajectory turned = sequence.groundtruth;
+  for (size_t k = 10; k < turned.poses.size(); ++k) {
+    Rigid3d& pose = turned.poses[k].pose;
+    pose.rotation = pose.rotation * QuaternionFromAxisAngle({0, 0, 2 * kDegToRad});
+  }
+  SyntheticSequenceOptions scene;
+  scene.noise_px = 0.5;
+  const std::vector<FrameInput> seen =
+      MakeSyntheticFrames(sequence.map, sequence.camera, sequence.body_from_cam, turned, scene);
+  std::vector<FrameInput> frames = sequence.frames;
+  for (size_t k = 10; k < frames.size(); ++k) frames[k].lines = seen[k].lines;
+  const auto first_attempt = [&](const TrackerOptions& options) {
+    Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+    for (size_t k = 1; k < frames.size(); ++k) {
+      FrameResult result = tracker.Track(frames[k]);
+      if (result.trace.recovery.attempted) return result;
+    }
+    ADD_FAILURE() << "no recovery attempt";
+    return FrameResult();
+  };
+  TrackerOptions options;
+  options.matcher.max_distance_px = 6.0;  // the turned lines (~16 px off) do not match: weak
+  const FrameResult guarded = first_attempt(options);
+  const RecoveryAttempt& a = guarded.trace.recovery;
+  EXPECT_NEAR(a.max_jump_deg, 1.0, 0.1);
+  EXPECT_GT(a.jump_deg, 1.5);
+  EXPECT_GT(a.dead_reckoning_jump_deg, 1.5);
+  EXPECT_FALSE(a.accepted);
+  EXPECT_NE(a.detail.find("turned"), std::string::npos) << a.detail;
+  options.recovery.max_jump_sigma = 0.0;
+  const FrameResult unlimited = first_attempt(options);
+  EXPECT_TRUE(unlimited.trace.recovery.accepted) << unlimited.trace.recovery.detail;
+  EXPECT_GT(unlimited.trace.recovery.jump_deg, 1.5);
+}
+
 TEST(SimulationProfiles, StressDriftsMoreAndDefaultKeepsItsDraws) {
   SimulationOptions defaults;
   SimulationOptions same = defaults;

@@ -52,7 +52,12 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
   v->Field(
       "max_jump_sigma", &max_jump_sigma,
       "refuse a registered pose farther from the tracker's than this times its uncertainty "
-      "(tracker.jump_floor_m grown by the vio drift since the last tracked frame); 0: no limit");
+      "(tracker.jump_floor_m grown by the vio drift since the last tracked frame), or turned "
+      "more than this times sqrt(tracker.jump_floor_deg^2 + vio rotation sigma^2); 0: no limit");
+  v->Field("dead_reckoning_anchor", &dead_reckoning_anchor,
+           "a registered pose is also plausible within those limits of the VIO dead reckoning "
+           "from the last tracked frame (the weak frames since can carry the tracker's pose "
+           "farther than the VIO drift)");
   v->Field("translation_hypotheses", &translation_hypotheses,
            "register with the registration section's translation hypotheses (off: its "
            "hypothesis_shift_m is taken as 0 here; on, hard V1_03 diverged)");
@@ -99,18 +104,44 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
       options_.recovery.accept_sigma * std::sqrt(double(e.inliers + attempt.tracker_inliers));
   const bool better =
       e.inliers > attempt.tracker_inliers && e.inliers >= attempt.tracker_inliers + margin;
-  attempt.jump_m = (candidate.map_from_body.translation - result->map_from_body.translation).norm();
+  // Plausible when close enough to the tracker's pose, or to the VIO dead reckoning from the last
+  // tracked frame, in translation and in rotation (each limit 0: none).
+  const Rigid3d& registered_pose = candidate.map_from_body;
+  attempt.jump_m = TranslationDistance(registered_pose, result->map_from_body);
+  attempt.jump_deg = RotationDistanceDeg(registered_pose, result->map_from_body);
   const double jump_sigma = options_.recovery.max_jump_sigma;
-  if (jump_sigma > 0) attempt.max_jump_m = PlausibleJumpM(jump_sigma, frame.time_s);
-  const bool plausible = attempt.max_jump_m == 0.0 || attempt.jump_m <= attempt.max_jump_m;
+  if (jump_sigma > 0) {
+    attempt.max_jump_m = PlausibleJumpM(jump_sigma, frame.time_s);
+    if (options_.jump_floor_deg > 0)
+      attempt.max_jump_deg = PlausibleJumpDeg(jump_sigma, frame.time_s);
+  }
+  const std::optional<Rigid3d> dead_reckoning =
+      options_.recovery.dead_reckoning_anchor ? DeadReckoning(frame) : std::nullopt;
+  if (dead_reckoning) {
+    attempt.dead_reckoning_jump_m = TranslationDistance(registered_pose, *dead_reckoning);
+    attempt.dead_reckoning_jump_deg = RotationDistanceDeg(registered_pose, *dead_reckoning);
+  }
+  const auto within = [](double jump, double anchored, double limit) {
+    return limit == 0.0 || jump <= limit || (anchored >= 0.0 && anchored <= limit);
+  };
+  const bool plausible_m =
+      within(attempt.jump_m, attempt.dead_reckoning_jump_m, attempt.max_jump_m);
+  const bool plausible_deg =
+      within(attempt.jump_deg, attempt.dead_reckoning_jump_deg, attempt.max_jump_deg);
+  const bool plausible = plausible_m && plausible_deg;
   attempt.accepted =
       registered && candidate.trace.confidence == Confidence::kTracked && better && plausible;
   char detail[200];
-  if (registered && !plausible) {
+  if (registered && !plausible_m) {
     std::snprintf(detail, sizeof(detail),
                   "refused: the registered pose is %.3f m from the tracker's, more than the %.3f m "
                   "the time since the last tracked frame allows",
                   attempt.jump_m, attempt.max_jump_m);
+  } else if (registered && !plausible_deg) {
+    std::snprintf(detail, sizeof(detail),
+                  "refused: the registered pose is turned %.2f deg from the tracker's, more than "
+                  "the %.2f deg the time since the last tracked frame allows",
+                  attempt.jump_deg, attempt.max_jump_deg);
   } else {
     std::snprintf(detail, sizeof(detail),
                   "refused: the registered pose is %s and fits %d pairs, the tracker's %d",

@@ -108,6 +108,8 @@ void Tracker::Initialize(double time_s, const Rigid3d& map_from_body,
   state_.initialized = true;
   state_.window.push_back({time_s, map_from_body, prior_from_body, {}});
   state_.last_tracked_time_s = time_s;
+  state_.last_tracked_map_from_body = map_from_body;
+  state_.last_tracked_prior = prior_from_body;
 }
 
 Rigid3d Tracker::CamFromMap(const Rigid3d& map_from_body) const {
@@ -124,6 +126,14 @@ double Tracker::PlausibleJumpDeg(double sigma, double time_s) const {
   const double drift = options_.vio.Sigma(time_s - state_.last_tracked_time_s)[0] * 180.0 / M_PI;
   const double floor = options_.jump_floor_deg;
   return sigma * std::sqrt(floor * floor + drift * drift);
+}
+
+// The last tracked pose moved by the VIO motion since: where the VIO alone puts the body, with
+// the uncertainty PlausibleJumpM / Deg model. None without both priors.
+std::optional<Rigid3d> Tracker::DeadReckoning(const FrameInput& frame) const {
+  if (!frame.prior_map_from_body || !state_.last_tracked_prior) return std::nullopt;
+  return state_.last_tracked_map_from_body * state_.last_tracked_prior->Inverse() *
+         *frame.prior_map_from_body;
 }
 
 // At least recovery.recent_weak_frames of the last recovery.recent_frames frames, this one
@@ -457,7 +467,11 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   state_.weak_run = result.trace.evidence.weak_run;
   state_.recent_weak =
       (state_.recent_weak << 1) | std::uint64_t{result.trace.confidence != Confidence::kTracked};
-  if (result.trace.confidence == Confidence::kTracked) state_.last_tracked_time_s = frame.time_s;
+  if (result.trace.confidence == Confidence::kTracked) {
+    state_.last_tracked_time_s = frame.time_s;
+    state_.last_tracked_map_from_body = result.map_from_body;
+    state_.last_tracked_prior = frame.prior_map_from_body;
+  }
   state_.last_confidence = result.trace.confidence;
 }
 

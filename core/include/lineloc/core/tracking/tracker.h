@@ -65,8 +65,15 @@ struct RecoveryOptions {
   int max_interval_frames = 20;
   double accept_sigma = 0.0;
   // Plausibility: the registered pose may move the body at most max_jump_sigma x the tracker's
-  // uncertainty (TrackerOptions::jump_floor_m) from the tracker's pose; 0 = no limit.
+  // uncertainty (TrackerOptions::jump_floor_m grown by the VIO drift since the last tracked
+  // frame) from the tracker's pose, and turn it at most max_jump_sigma x sqrt(jump_floor_deg^2 +
+  // VIO rotation sigma^2) (when TrackerOptions::jump_floor_deg > 0); 0 = no limit. With
+  // dead_reckoning_anchor the registered pose is also plausible when it is that close to the
+  // VIO dead reckoning from the last tracked frame: the weak frames' solves since can carry the
+  // tracker's pose farther than the VIO drift (hard V2_03 seed 2: a registration 0.07 m from
+  // the truth refused as 0.63 m from the tracker's pose; docs/tracking.md, eighth pass).
   double max_jump_sigma = 3.0;
+  bool dead_reckoning_anchor = true;
   // The registration's translation hypotheses (on by default for `register` and the GUI) make
   // the wide basin wider but let recovery accept more wrong poses: with them hard V1_03 seed 1
   // diverged (3.95 m, was 0.098) and V2_01 ended 0.78 m (was 0.088). Off: recovery registers
@@ -170,9 +177,14 @@ struct RecoveryAttempt {
   ConfidenceEvidence evidence;  // of the registered pose (the verification)
   int tracker_inliers = 0;      // the tracker's result's fitting pairs (its evidence)
   double jump_m = 0.0;          // body translation from the tracker's pose to the registered one
-  double max_jump_m = 0.0;      // what the plausibility limit allowed (0: no limit)
-  int interval_frames = 0;      // the rate limit after this attempt
-  std::string detail;           // why it was refused, or the registration's report
+  double jump_deg = 0.0;        // and rotation
+  double max_jump_m = 0.0;      // what the plausibility limits allowed (0: no limit)
+  double max_jump_deg = 0.0;
+  // From the VIO dead reckoning since the last tracked frame (RecoveryOptions::
+  // dead_reckoning_anchor; -1: not used).
+  double dead_reckoning_jump_m = -1.0, dead_reckoning_jump_deg = -1.0;
+  int interval_frames = 0;  // the rate limit after this attempt
+  std::string detail;       // why it was refused, or the registration's report
 };
 
 // Wall time of Track()'s stages, ms (steady clock; the bench's per-stage breakdown).
@@ -235,9 +247,11 @@ struct TrackerState {
   Eigen::Vector3d angular_rate = Eigen::Vector3d::Zero();
   Eigen::Vector3d linear_rate = Eigen::Vector3d::Zero();
   int frames_tracked = 0;
-  int weak_run = 0;                  // non-tracked frames in a row up to the last one
-  std::uint64_t recent_weak = 0;     // bit k set: the frame k + 1 frames back was not tracked
-  double last_tracked_time_s = 0.0;  // the last frame judged tracked (or the start)
+  int weak_run = 0;                    // non-tracked frames in a row up to the last one
+  std::uint64_t recent_weak = 0;       // bit k set: the frame k + 1 frames back was not tracked
+  double last_tracked_time_s = 0.0;    // the last frame judged tracked (or the start)
+  Rigid3d last_tracked_map_from_body;  // its pose
+  std::optional<Rigid3d> last_tracked_prior;          // and its VIO prior
   Confidence last_confidence = Confidence::kTracked;  // of the last frame
   int frames_since_recovery = 1 << 20;                // frames since the last recovery attempt
   int recovery_interval = 0;  // the current rate limit, frames (0: min_interval_frames)
@@ -281,6 +295,7 @@ class Tracker {
   double PlausibleJumpM(double sigma, double time_s) const;
   double PlausibleJumpDeg(double sigma, double time_s) const;
   bool RecentlyWeak(const FrameTrace& trace) const;
+  std::optional<Rigid3d> DeadReckoning(const FrameInput& frame) const;
   void Match(const FrameInput& frame, const std::vector<VisibleLine>& visible,
              const Rigid3d& map_from_body, const MatcherOptions& gates,
              std::vector<LineMatch>* matches, std::vector<CandidateRecord>* candidates) const;
