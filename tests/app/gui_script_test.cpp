@@ -434,6 +434,30 @@ TEST(GuiScript, CaptionSaysTheConfidenceAndTheRobustKnobsAreClickable) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
+// A recovery attempt in the frame panel: with recovery after one weak frame and no pair fitting
+// within 0.01 px, re-running the frame registers it and refuses the result (it fits nothing); the
+// panel's plausibility line has its numbers: the distance from the tracker's pose and from the
+// VIO dead reckoning (the last tracked frame is the one before), the limits (3 sigma of 5 cm /
+// 0.33 deg grown by the VIO drift over one frame).
+TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
+  const auto run = RunScript("recovery_plausibility",
+                             "seek 3\n"
+                             "assert recovery == none\n"
+                             "set recovery.after_weak_frames 1\n"
+                             "set confidence.inlier_px 0.01\n"
+                             "assert confidence == lost\n"
+                             "assert recovery == refused\n"
+                             "assert recovery_jump_m >= 0\n"
+                             "assert recovery_dead_reckoning_m >= 0\n"
+                             "assert recovery_max_jump_m > 0.15\n"
+                             "assert recovery_max_jump_m < 0.2\n"
+                             "assert recovery_max_jump_deg > 0.9\n"
+                             "assert recovery_max_jump_deg < 1.1\n"
+                             "size 1000 650\n"
+                             "assert layout_matches == 1\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
 // The inspector's gate filter offers every gate the core names (a new gate shows up by itself).
 TEST(GuiScript, GateFilterListsEveryCoreGate) {
   std::string script = "frames 1\n";

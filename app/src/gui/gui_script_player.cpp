@@ -381,6 +381,13 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["recovery"] = !result || !result->trace.recovery.attempted ? "none"
                   : result->trace.recovery.accepted            ? "accepted"
                                                                : "refused";
+  // Its plausibility (the frame panel's "registered ... from the tracker's pose" line).
+  const core::RecoveryAttempt* attempt = result ? &result->trace.recovery : nullptr;
+  f["recovery_jump_m"] = Num(attempt ? attempt->jump_m : -1);
+  f["recovery_jump_deg"] = Num(attempt ? attempt->jump_deg : -1);
+  f["recovery_max_jump_m"] = Num(attempt ? attempt->max_jump_m : -1);
+  f["recovery_max_jump_deg"] = Num(attempt ? attempt->max_jump_deg : -1);
+  f["recovery_dead_reckoning_m"] = Num(attempt ? attempt->dead_reckoning_jump_m : -1);
   // The iteration scrubber: the step, how many there are, its round, iterate and cost.
   f["scrub_step"] = Num(t.scrub_step);
   f["scrub_steps"] = Num(result ? IterationSteps(result->trace).size() : 0);

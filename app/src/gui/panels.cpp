@@ -186,6 +186,18 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
   if (t.recovery.attempted) {
     ImGui::TextWrapped("recovery %s (%.0f ms): %s", t.recovery.accepted ? "accepted" : "refused",
                        t.recovery.ms, t.recovery.detail.c_str());
+    // Its plausibility: how far the registered pose is from the tracker's and from the VIO dead
+    // reckoning since the last tracked frame, against the limits (0: none).
+    const core::RecoveryAttempt& a = t.recovery;
+    char anchored[64] = "no dead reckoning";
+    if (a.dead_reckoning_jump_m >= 0) {
+      std::snprintf(anchored, sizeof(anchored), "%.3f m / %.2f deg from the dead reckoning",
+                    a.dead_reckoning_jump_m, a.dead_reckoning_jump_deg);
+    }
+    ImGui::TextWrapped(
+        "registered %.3f m / %.2f deg from the tracker's pose, %s; limits %.3f m / "
+        "%.2f deg (0: none)",
+        a.jump_m, a.jump_deg, anchored, a.max_jump_m, a.max_jump_deg);
   }
   if (result->is_fallback()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.5f, 0.2f, 1));
