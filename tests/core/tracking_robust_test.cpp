@@ -312,8 +312,8 @@ TEST(RobustTracker, ARegistrationNearTheVioDeadReckoningIsPlausible) {
 // The recovery's rotation limit: from frame 10 on, the lines are seen from poses turned 2 degrees
 // from what the VIO says (with tight gates the tracker matches none of them: the frames go weak).
 // The registration follows the lines: turned 2 degrees from both the tracker's pose and the dead
-// reckoning, more than the 1 degree plausible: refused. Without the plausibility limits
-// (recovery.max_jump_sigma 0) it is accepted.
+// reckoning, more than the 1 degree plausible: refused. With the translation limit only
+// (recovery.check_rotation false) or none (recovery.max_jump_sigma 0) it is accepted.
 TEST(RobustTracker, ARegistrationTurnedMoreThanTheVioAllowsIsRefused) {
   const Sequence sequence(30);
   Trajectory turned = sequence.groundtruth;
@@ -345,6 +345,11 @@ TEST(RobustTracker, ARegistrationTurnedMoreThanTheVioAllowsIsRefused) {
   EXPECT_GT(a.dead_reckoning_jump_deg, 1.5);
   EXPECT_FALSE(a.accepted);
   EXPECT_NE(a.detail.find("turned"), std::string::npos) << a.detail;
+  options.recovery.check_rotation = false;  // the translation limit alone lets it through
+  const FrameResult translation_only = first_attempt(options);
+  EXPECT_TRUE(translation_only.trace.recovery.accepted) << translation_only.trace.recovery.detail;
+  EXPECT_EQ(translation_only.trace.recovery.max_jump_deg, 0.0);
+  options.recovery.check_rotation = true;
   options.recovery.max_jump_sigma = 0.0;
   const FrameResult unlimited = first_attempt(options);
   EXPECT_TRUE(unlimited.trace.recovery.accepted) << unlimited.trace.recovery.detail;

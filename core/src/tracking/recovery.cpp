@@ -58,6 +58,9 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
            "a registered pose is also plausible within those limits of the VIO dead reckoning "
            "from the last tracked frame (the weak frames since can carry the tracker's pose "
            "farther than the VIO drift)");
+  v->Field("check_rotation", &check_rotation,
+           "refuse a registered pose turned more than max_jump_sigma x sqrt(tracker."
+           "jump_floor_deg^2 + vio rotation sigma^2) from both anchors; false: translation only");
   v->Field("translation_hypotheses", &translation_hypotheses,
            "register with the registration section's translation hypotheses (off: its "
            "hypothesis_shift_m is taken as 0 here; on, hard V1_03 diverged)");
@@ -112,7 +115,7 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   const double jump_sigma = options_.recovery.max_jump_sigma;
   if (jump_sigma > 0) {
     attempt.max_jump_m = PlausibleJumpM(jump_sigma, frame.time_s);
-    if (options_.jump_floor_deg > 0)
+    if (options_.recovery.check_rotation && options_.jump_floor_deg > 0)
       attempt.max_jump_deg = PlausibleJumpDeg(jump_sigma, frame.time_s);
   }
   const std::optional<Rigid3d> dead_reckoning =

@@ -67,13 +67,15 @@ struct RecoveryOptions {
   // Plausibility: the registered pose may move the body at most max_jump_sigma x the tracker's
   // uncertainty (TrackerOptions::jump_floor_m grown by the VIO drift since the last tracked
   // frame) from the tracker's pose, and turn it at most max_jump_sigma x sqrt(jump_floor_deg^2 +
-  // VIO rotation sigma^2) (when TrackerOptions::jump_floor_deg > 0); 0 = no limit. With
+  // VIO rotation sigma^2) (when check_rotation and TrackerOptions::jump_floor_deg > 0); 0 = no
+  // limit. With
   // dead_reckoning_anchor the registered pose is also plausible when it is that close to the
   // VIO dead reckoning from the last tracked frame: the weak frames' solves since can carry the
   // tracker's pose farther than the VIO drift (hard V2_03 seed 2: a registration 0.07 m from
   // the truth refused as 0.63 m from the tracker's pose; docs/tracking.md, eighth pass).
   double max_jump_sigma = 3.0;
   bool dead_reckoning_anchor = true;
+  bool check_rotation = true;  // the rotation limit above (false: the translation only)
   // The registration's translation hypotheses (on by default for `register` and the GUI) make
   // the wide basin wider but let recovery accept more wrong poses: with them hard V1_03 seed 1
   // diverged (3.95 m, was 0.098) and V2_01 ended 0.78 m (was 0.088). Off: recovery registers
