@@ -107,8 +107,8 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
       options_.recovery.accept_sigma * std::sqrt(double(e.inliers + attempt.tracker_inliers));
   const bool better =
       e.inliers > attempt.tracker_inliers && e.inliers >= attempt.tracker_inliers + margin;
-  // Plausible when close enough to the tracker's pose, or to the VIO dead reckoning from the last
-  // tracked frame, in translation and in rotation (each limit 0: none).
+  // Plausible when close enough, in translation and in rotation (each limit 0: none), to one
+  // anchor: the tracker's pose or the VIO dead reckoning from the last tracked frame.
   const Rigid3d& registered_pose = candidate.map_from_body;
   attempt.jump_m = TranslationDistance(registered_pose, result->map_from_body);
   attempt.jump_deg = RotationDistanceDeg(registered_pose, result->map_from_body);
@@ -124,23 +124,25 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
     attempt.dead_reckoning_jump_m = TranslationDistance(registered_pose, *dead_reckoning);
     attempt.dead_reckoning_jump_deg = RotationDistanceDeg(registered_pose, *dead_reckoning);
   }
-  const auto within = [](double jump, double anchored, double limit) {
-    return limit == 0.0 || jump <= limit || (anchored >= 0.0 && anchored <= limit);
+  const auto within = [](double jump, double limit) {
+    return limit == 0.0 || (jump >= 0.0 && jump <= limit);  // jump -1: no such anchor
   };
-  const bool plausible_m =
-      within(attempt.jump_m, attempt.dead_reckoning_jump_m, attempt.max_jump_m);
-  const bool plausible_deg =
-      within(attempt.jump_deg, attempt.dead_reckoning_jump_deg, attempt.max_jump_deg);
-  const bool plausible = plausible_m && plausible_deg;
+  const bool near_tracker =
+      within(attempt.jump_m, attempt.max_jump_m) && within(attempt.jump_deg, attempt.max_jump_deg);
+  const bool near_dead_reckoning = within(attempt.dead_reckoning_jump_m, attempt.max_jump_m) &&
+                                   within(attempt.dead_reckoning_jump_deg, attempt.max_jump_deg);
+  const bool plausible = near_tracker || near_dead_reckoning;
+  // For the message: the limit the tracker's pose missed (translation first).
+  const bool plausible_m = within(attempt.jump_m, attempt.max_jump_m);
   attempt.accepted =
       registered && candidate.trace.confidence == Confidence::kTracked && better && plausible;
   char detail[200];
-  if (registered && !plausible_m) {
+  if (registered && !plausible && !plausible_m) {
     std::snprintf(detail, sizeof(detail),
                   "refused: the registered pose is %.3f m from the tracker's, more than the %.3f m "
                   "the time since the last tracked frame allows",
                   attempt.jump_m, attempt.max_jump_m);
-  } else if (registered && !plausible_deg) {
+  } else if (registered && !plausible) {
     std::snprintf(detail, sizeof(detail),
                   "refused: the registered pose is turned %.2f deg from the tracker's, more than "
                   "the %.2f deg the time since the last tracked frame allows",
