@@ -293,6 +293,8 @@ TEST(RobustTracker, ARegistrationNearTheVioDeadReckoningIsPlausible) {
   TrackerOptions options;
   options.matcher.max_distance_px = 6.0;  // the tracker alone does not capture 15 cm
   options.jump_floor_m = 0.01;
+  options.recovery.window_hypotheses = 0;  // the registration's plausibility alone (they would
+                                           // move the window back, see below)
   const FrameResult anchored = first_attempt(options);
   const RecoveryAttempt& a = anchored.trace.recovery;
   EXPECT_LT(a.max_jump_m, 0.13);
@@ -354,6 +356,61 @@ TEST(RobustTracker, ARegistrationTurnedMoreThanTheVioAllowsIsRefused) {
   const FrameResult unlimited = first_attempt(options);
   EXPECT_TRUE(unlimited.trace.recovery.accepted) << unlimited.trace.recovery.detail;
   EXPECT_GT(unlimited.trace.recovery.jump_deg, 1.5);
+}
+
+// A window slid along the camera's optical axis (a slow false lock moves the whole window
+// along the depth, hard V2_01): the window's poses, the last tracked pose and with it the dead
+// reckoning are moved 30 cm back, beyond the tight gates (d0 3 px) and beyond what the
+// plausibility limits allow a registration. Window hypotheses move the whole window along the
+// axis, re-match every frame and solve it: the shift back fits far more pairs, is accepted and
+// the window is kept (moved, re-matched), not restarted. Without them the attempt is refused.
+TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
+  const Sequence sequence(30);
+  const auto first_attempt = [&](const TrackerOptions& options, int* window_frames) {
+    Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+    for (int k = 1; k < 12; ++k) {
+      EXPECT_EQ(tracker.Track(sequence.frames[k]).trace.confidence, Confidence::kTracked) << k;
+    }
+    TrackerState state = tracker.SaveState();
+    const Rigid3d newest = state.window.back().map_from_body * sequence.body_from_cam;
+    const Eigen::Vector3d slide = -0.3 * newest.RotationMatrix().col(2);  // 30 cm back
+    for (WindowFrame& f : state.window) f.map_from_body.translation += slide;
+    state.last_tracked_map_from_body.translation += slide;
+    tracker.RestoreState(state);
+    for (int k = 12; k < 30; ++k) {
+      FrameResult result = tracker.Track(sequence.frames[k]);
+      if (result.trace.recovery.attempted) {
+        *window_frames = static_cast<int>(tracker.SaveState().window.size());
+        return std::make_pair(k, result);
+      }
+    }
+    ADD_FAILURE() << "no recovery attempt";
+    return std::make_pair(-1, FrameResult());
+  };
+  TrackerOptions options;
+  // With tight gates (d0 3 px) neither the tracker nor the unmoved window re-matched captures
+  // 30 cm; nor may the registration (which finds the true pose) jump that far.
+  options.matcher.max_distance_px = 3.0;
+  options.jump_floor_m = 0.01;
+  ASSERT_EQ(options.recovery.window_hypotheses, 4);  // the default
+  int window_frames = 0;
+  const auto [k, moved] = first_attempt(options, &window_frames);
+  ASSERT_GE(k, 0);
+  const RecoveryAttempt& a = moved.trace.recovery;
+  EXPECT_TRUE(a.accepted) << a.detail;
+  EXPECT_TRUE(a.window_accepted);
+  EXPECT_GE(a.window_shift_m, 0.2);  // forward again, along the optical axis
+  EXPECT_LE(a.window_shift_m, 0.4);
+  EXPECT_GT(a.window_score, 3 * a.window_base_score);
+  EXPECT_NE(a.detail.find("window moved +0."), std::string::npos) << a.detail;
+  EXPECT_LT(TranslationDistance(moved.map_from_body, sequence.groundtruth.poses[k].pose), 0.01);
+  EXPECT_EQ(window_frames, options.window_size) << "the window is kept, not restarted";
+  options.recovery.window_hypotheses = 0;
+  const auto [k0, refused] = first_attempt(options, &window_frames);
+  EXPECT_EQ(k0, k);
+  EXPECT_FALSE(refused.trace.recovery.accepted) << refused.trace.recovery.detail;
+  EXPECT_EQ(refused.trace.recovery.window_shift_m, 0.0);
+  EXPECT_GT(TranslationDistance(refused.map_from_body, sequence.groundtruth.poses[k].pose), 0.2);
 }
 
 TEST(SimulationProfiles, StressDriftsMoreAndDefaultKeepsItsDraws) {

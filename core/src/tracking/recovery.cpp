@@ -28,6 +28,13 @@ bool RecoveryOptions::IsValid(std::string* error) const {
   if (!(max_jump_sigma >= 0 && max_jump_sigma <= 1e3)) {
     return fail("max_jump_sigma must be in [0, 1000]");
   }
+  if (window_hypotheses < 0 || window_hypotheses > 20 || !(window_hypothesis_step_m > 0) ||
+      !(window_hypothesis_step_m <= 10) || !(window_accept_ratio >= 1) ||
+      !(window_accept_sigma >= 0)) {
+    return fail(
+        "window_hypotheses must be in [0, 20], window_hypothesis_step_m in (0, 10], "
+        "window_accept_ratio >= 1, window_accept_sigma >= 0");
+  }
   return registration.IsValid(error);
 }
 
@@ -64,6 +71,17 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
   v->Field("translation_hypotheses", &translation_hypotheses,
            "register with the registration section's translation hypotheses (off: its "
            "hypothesis_shift_m is taken as 0 here; on, hard V1_03 diverged)");
+  v->Field("window_hypotheses", &window_hypotheses,
+           "joint window, when the registration is not accepted: move the whole window along "
+           "the optical axis by +-k x window_hypothesis_step_m (k = 1..this), re-match and "
+           "solve each; 0: off");
+  v->Field("window_hypothesis_step_m", &window_hypothesis_step_m,
+           "spacing of those hypotheses, metres");
+  v->Field("window_accept_ratio", &window_accept_ratio,
+           "accept the best when its frames fit this times as many pairs (no max_pairs budget) "
+           "as the unmoved window re-matched the same way");
+  v->Field("window_accept_sigma", &window_accept_sigma,
+           "and at least this times sqrt(sum of both counts) more");
 }
 
 // The frame's evidence at `map_from_body`: matched with `gates` against the lines visible there,
@@ -164,8 +182,28 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
     result->trace.confidence = Confidence::kTracked;
     result->trace.evidence = candidate.trace.evidence;
   }
+  if (!attempt.accepted && options_.recovery.window_hypotheses > 0 && JointWindow() &&
+      frame.prior_map_from_body) {
+    TryWindowHypotheses(frame, result);
+  }
   attempt.ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The frames' fitting pairs of matches at map_from_body (residual RMS below inlier_px).
+int Tracker::FittingPairs(const std::vector<LineMatch>& matches,
+                          const Rigid3d& map_from_body) const {
+  PoseProblem problem;
+  problem.SetIntrinsics(camera_);
+  problem.cam_from_current_body.assign(1, cam_from_body_);
+  const Rigid3d body_from_map = map_from_body.Inverse();
+  int fitting = 0;
+  for (const LineMatch& m : matches) {
+    const PoseObservation o{0, m.observed.Coefficients(), m.map_segment.p1, m.map_segment.p2};
+    const double s = PoseResiduals(problem, o, body_from_map).squaredNorm() / 2.0;
+    fitting += std::isfinite(s) && std::sqrt(s) < options_.confidence.inlier_px;
+  }
+  return fitting;
 }
 
 }  // namespace lineloc::core

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace lineloc::core {
 
@@ -106,7 +107,7 @@ void Tracker::Initialize(double time_s, const Rigid3d& map_from_body,
                          const std::optional<Rigid3d>& prior_from_body) {
   state_ = TrackerState();
   state_.initialized = true;
-  state_.window.push_back({time_s, map_from_body, prior_from_body, {}});
+  state_.window.push_back({time_s, map_from_body, prior_from_body, {}, {}});
   state_.last_tracked_time_s = time_s;
   state_.last_tracked_map_from_body = map_from_body;
   state_.last_tracked_prior = prior_from_body;
@@ -300,6 +301,121 @@ bool Tracker::SolveRound(const Window& window, RefinementRound* round, Rigid3d* 
   return true;
 }
 
+// The joint window at `shift` (map frame): the window's frames and the current one (at
+// `current`) moved by it, every frame re-matched at its pose and the window solved, rounds like
+// Solve's; then each frame is re-matched with the last gates (its pairs) and scored with the
+// normal gates and no max_pairs budget (the frames' fitting pairs, summed). Frames are in the
+// joint window's order: 0 the current one, then the window's newest first.
+struct Tracker::Reassociation {
+  bool ok = false;
+  int score = 0;
+  std::vector<Rigid3d> poses;
+  std::vector<std::vector<LineMatch>> matches;
+};
+
+void Tracker::Reassociate(const FrameInput& frame, const Rigid3d& current,
+                          const Eigen::Vector3d& shift, Reassociation* out) const {
+  Window window;
+  BuildWindowProblem(frame, &window);
+  const int frames = static_cast<int>(window.joint.frames.size());
+  const int count = static_cast<int>(state_.window.size());
+  std::vector<const std::vector<Segment2d>*> lines(frames);
+  lines[0] = &frame.lines;
+  for (int f = 1; f < frames; ++f) lines[f] = &state_.window[count - f].lines;
+  std::vector<Rigid3d> poses = window.starts;
+  poses[0] = current;
+  for (Rigid3d& pose : poses) pose.translation += shift;
+  out->matches.assign(frames, {});
+  PoseOptimizerOptions optimizer = options_.optimizer;
+  optimizer.mode = options_.solver;
+  std::vector<VisibleLine> visible;
+  const auto match = [&](int f, const MatcherOptions& gates, std::vector<LineMatch>* matches) {
+    ComputeVisibleLines(map_, camera_, CamFromMap(poses[f]), options_.visibility, &visible);
+    MatchLines(*lines[f], visible, camera_, CamFromMap(poses[f]), gates, matches, nullptr);
+  };
+  double shrink = 1.0;
+  for (int round = 0; round < options_.refinement_iterations; ++round) {
+    WindowProblem problem = window.joint;
+    int pairs = 0;
+    for (int f = 0; f < frames; ++f) {
+      match(f, options_.matcher.Shrunk(shrink), &out->matches[f]);
+      problem.frames[f].observations.clear();
+      AppendPairs(out->matches[f], 0, &problem.frames[f]);
+      pairs += static_cast<int>(out->matches[f].size());
+    }
+    if (out->matches[0].empty() || pairs < options_.min_pairs) return;
+    if (!OptimizeWindow(problem, optimizer, &poses).IsSolutionUsable()) return;
+    shrink *= options_.refinement_shrink;
+  }
+  MatcherOptions unbudgeted = options_.matcher;
+  unbudgeted.max_pairs = std::numeric_limits<int>::max();
+  std::vector<LineMatch> all;
+  out->score = 0;
+  for (int f = 0; f < frames; ++f) {
+    match(f, options_.matcher.Shrunk(shrink), &out->matches[f]);
+    MatchLines(*lines[f], visible, camera_, CamFromMap(poses[f]), unbudgeted, &all, nullptr);
+    out->score += FittingPairs(all, poses[f]);
+  }
+  out->poses = std::move(poses);
+  out->ok = true;
+}
+
+// Window hypotheses (RecoveryOptions::window_hypotheses): the window moved along the camera's
+// optical axis, re-matched and solved; the best replaces the window when its frames fit clearly
+// more pairs than the unmoved window re-matched the same way (docs/tracking.md, ninth pass).
+void Tracker::TryWindowHypotheses(const FrameInput& frame, FrameResult* result) const {
+  const RecoveryOptions& o = options_.recovery;
+  RecoveryAttempt& attempt = result->trace.recovery;
+  Reassociation base;  // not ok (no pairs where the window is): its score is 0
+  Reassociate(frame, result->map_from_body, Eigen::Vector3d::Zero(), &base);
+  const Eigen::Vector3d axis = (result->map_from_body * body_from_cam_).RotationMatrix().col(2);
+  Reassociation best;
+  double best_shift = 0.0;
+  for (int k = 1; k <= o.window_hypotheses; ++k) {
+    for (const double sign : {-1.0, 1.0}) {
+      const double shift = sign * k * o.window_hypothesis_step_m;
+      Reassociation candidate;
+      Reassociate(frame, result->map_from_body, shift * axis, &candidate);
+      if (candidate.ok && (!best.ok || candidate.score > best.score)) {
+        best = std::move(candidate);
+        best_shift = shift;
+      }
+    }
+  }
+  if (!best.ok) return;
+  attempt.window_shift_m = best_shift;
+  attempt.window_score = best.score;
+  attempt.window_base_score = base.score;
+  const double margin = o.window_accept_sigma * std::sqrt(double(best.score + base.score));
+  if (!(best.score >= o.window_accept_ratio * base.score && best.score >= base.score + margin &&
+        best.score > base.score)) {
+    return;
+  }
+  FrameResult candidate;
+  Verify(frame, best.poses[0], options_.matcher, &candidate);
+  if (candidate.trace.confidence == Confidence::kLost) return;
+  attempt.accepted = true;
+  attempt.window_accepted = true;
+  attempt.registered_map_from_body = best.poses[0];
+  attempt.evidence = candidate.trace.evidence;
+  attempt.jump_m = TranslationDistance(best.poses[0], result->map_from_body);
+  attempt.jump_deg = RotationDistanceDeg(best.poses[0], result->map_from_body);
+  char detail[160];
+  std::snprintf(detail, sizeof(detail),
+                "window moved %+.2f m along the optical axis: %d fitting pairs, unmoved %d",
+                best_shift, best.score, base.score);
+  attempt.detail = detail;
+  attempt.window_poses.assign(best.poses.begin() + 1, best.poses.end());
+  attempt.window_matches.assign(best.matches.begin() + 1, best.matches.end());
+  result->map_from_body = best.poses[0];
+  result->fallback = Fallback::kNone;
+  result->fallback_detail.clear();
+  result->trace.final_matches = best.matches[0];
+  result->trace.pairs_after_refinement = static_cast<int>(best.matches[0].size());
+  result->trace.confidence = candidate.trace.confidence;
+  result->trace.evidence = candidate.trace.evidence;
+}
+
 // Rounds of (match at the current estimate, solve); stops early when a round's re-matching
 // leaves fewer than min_pairs. Fills result->map_from_body (the estimate) and the trace.
 void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
@@ -449,7 +565,19 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   } else if (state_.frames_since_recovery > options_.recovery.max_interval_frames) {
     state_.recovery_interval = 0;  // a long time without an attempt: back to the minimum
   }
-  if (recovery.accepted) {  // the window's poses and pairs belong to the lost track
+  if (recovery.window_accepted) {  // the window moved: its new poses and pairs, newest first
+    const int count = static_cast<int>(state_.window.size());
+    for (size_t f = 0; f < recovery.window_poses.size() && static_cast<int>(f) < count; ++f) {
+      WindowFrame& moved = state_.window[count - 1 - f];
+      moved.map_from_body = recovery.window_poses[f];
+      moved.matches = recovery.window_matches[f];
+    }
+    const Rigid3d motion = state_.window.back().map_from_body.Inverse() * result.map_from_body;
+    if (dt > 0) {
+      state_.angular_rate = AxisAngleFromQuaternion(motion.rotation) / dt;
+      state_.linear_rate = motion.translation / dt;
+    }
+  } else if (recovery.accepted) {  // the window's poses and pairs belong to the lost track
     state_.window.clear();
     state_.angular_rate.setZero();
     state_.linear_rate.setZero();
@@ -458,8 +586,8 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
     state_.angular_rate = AxisAngleFromQuaternion(motion.rotation) / dt;
     state_.linear_rate = motion.translation / dt;
   }
-  state_.window.push_back(
-      {frame.time_s, result.map_from_body, frame.prior_map_from_body, result.trace.final_matches});
+  state_.window.push_back({frame.time_s, result.map_from_body, frame.prior_map_from_body,
+                           result.trace.final_matches, frame.lines});
   while (static_cast<int>(state_.window.size()) > std::max(1, options_.window_size)) {
     state_.window.pop_front();
   }

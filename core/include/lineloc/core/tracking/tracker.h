@@ -81,6 +81,18 @@ struct RecoveryOptions {
   // diverged (3.95 m, was 0.098) and V2_01 ended 0.78 m (was 0.088). Off: recovery registers
   // as before them.
   bool translation_hypotheses = false;
+  // Window hypotheses (joint window only), tried when the registration is not accepted: the
+  // whole window and the current frame moved along the camera's optical axis by +-k x
+  // window_hypothesis_step_m (k = 1..window_hypotheses), every frame re-matched at its moved pose
+  // and the window solved again; the best is accepted when its frames fit (without the max_pairs
+  // budget) window_accept_ratio times as many pairs as the unmoved window re-matched the same
+  // way, and window_accept_sigma x sqrt(sum of both) more. The window is kept (moved, with its
+  // new pairs). A slow false lock onto near-parallel lines slides the whole window along the
+  // depth, which the frame's own evidence and the VIO hardly see (docs/tracking.md, ninth pass).
+  int window_hypotheses = 4;
+  double window_hypothesis_step_m = 0.1;
+  double window_accept_ratio = 1.2;
+  double window_accept_sigma = 3.0;
   RegistrationOptions registration;  // LinelocConfig copies its `registration` section here
 
   bool IsValid(std::string* error) const;
@@ -187,6 +199,14 @@ struct RecoveryAttempt {
   double dead_reckoning_jump_m = -1.0, dead_reckoning_jump_deg = -1.0;
   int interval_frames = 0;  // the rate limit after this attempt
   std::string detail;       // why it was refused, or the registration's report
+  // Window hypotheses (RecoveryOptions::window_hypotheses): the best shift tried (metres along
+  // the optical axis; 0 when none was tried), the fitting pairs of the moved and the unmoved
+  // window, and, when accepted, the window's new poses and pairs (newest first).
+  double window_shift_m = 0.0;
+  int window_score = 0, window_base_score = 0;
+  bool window_accepted = false;
+  std::vector<Rigid3d> window_poses;
+  std::vector<std::vector<LineMatch>> window_matches;
 };
 
 // Wall time of Track()'s stages, ms (steady clock; the bench's per-stage breakdown).
@@ -238,6 +258,7 @@ struct WindowFrame {
   Rigid3d map_from_body;                   // the tracker's estimate
   std::optional<Rigid3d> prior_from_body;  // the VIO pose, in the VIO frame
   std::vector<LineMatch> matches;          // its final pairs (empty for fallback frames)
+  std::vector<Segment2d> lines;            // its 2D lines (re-matched by window hypotheses)
 };
 
 // What Track() depends on besides its input and options: copy it to re-run a frame.
@@ -291,6 +312,11 @@ class Tracker {
   void Recover(const FrameInput& frame, FrameResult* result) const;
   void Verify(const FrameInput& frame, const Rigid3d& map_from_body, const MatcherOptions& gates,
               FrameResult* out) const;
+  struct Reassociation;
+  void Reassociate(const FrameInput& frame, const Rigid3d& current, const Eigen::Vector3d& shift,
+                   Reassociation* out) const;
+  void TryWindowHypotheses(const FrameInput& frame, FrameResult* result) const;
+  int FittingPairs(const std::vector<LineMatch>& matches, const Rigid3d& map_from_body) const;
   void Commit(const FrameInput& frame, const FrameResult& result);
   Rigid3d CamFromMap(const Rigid3d& map_from_body) const;
   // sigma x the prediction's uncertainty at time_s (TrackerOptions::max_jump_sigma), metres.
