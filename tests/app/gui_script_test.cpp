@@ -458,6 +458,37 @@ TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
+// Window hypotheses in the frame panel: a recovery attempt after one weak frame (no frame is
+// tracked when its matched directions must spread 0.99) whose registration is refused tries the
+// window moved along the optical axis; on the sample's well-tracked frame no shift fits clearly
+// more pairs than the unmoved window, so nothing is accepted and the panel says so. The "window hypotheses" slider
+// (clicked at its left end: 0) turns them off and the frame re-runs without them.
+TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
+  const auto run = RunScript("window_hypotheses",
+                             "seek 3\n"
+                             "set recovery.after_weak_frames 1\n"
+                             "set confidence.min_direction_spread 0.99\n"
+                             "assert confidence == weak\n"
+                             "assert recovery == refused\n"
+                             "assert recovery_window_accepted == 0\n"
+                             "assert recovery_window_base_score > 20\n"
+                             "assert recovery_window_score > 20\n"
+                             "assert recovery_window_shift_m != 0\n"
+                             "click widget frame_header\n"
+                             "click widget selection_header\n"
+                             "click widget layers_header\n"
+                             "click widget options_header\n"
+                             "wheel widget options_header -10\n"
+                             "assert option.recovery.window_hypotheses == 4\n"
+                             "click widget window_hypotheses 0.0 0.5\n"
+                             "assert option.recovery.window_hypotheses == 0\n"
+                             "assert recovery == refused\n"
+                             "assert recovery_window_shift_m == 0\n"
+                             "size 1000 650\n"
+                             "assert layout_matches == 1\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
 // The inspector's gate filter offers every gate the core names (a new gate shows up by itself).
 TEST(GuiScript, GateFilterListsEveryCoreGate) {
   std::string script = "frames 1\n";

@@ -388,6 +388,11 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["recovery_max_jump_m"] = Num(attempt ? attempt->max_jump_m : -1);
   f["recovery_max_jump_deg"] = Num(attempt ? attempt->max_jump_deg : -1);
   f["recovery_dead_reckoning_m"] = Num(attempt ? attempt->dead_reckoning_jump_m : -1);
+  // Its window hypotheses (the panel's "window hypotheses" line; shift 0: none tried).
+  f["recovery_window_shift_m"] = Num(attempt ? attempt->window_shift_m : 0);
+  f["recovery_window_score"] = Num(attempt ? attempt->window_score : -1);
+  f["recovery_window_base_score"] = Num(attempt ? attempt->window_base_score : -1);
+  f["recovery_window_accepted"] = Num(attempt ? int(attempt->window_accepted) : 0);
   // The iteration scrubber: the step, how many there are, its round, iterate and cost.
   f["scrub_step"] = Num(t.scrub_step);
   f["scrub_steps"] = Num(result ? IterationSteps(result->trace).size() : 0);

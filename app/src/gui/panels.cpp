@@ -136,6 +136,8 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
   changed |= SliderDouble("recovery jump sigma", &o.recovery.max_jump_sigma, 0.0, 10.0, "%.1f");
   RememberItem(state, "recovery jump sigma");
+  changed |= ImGui::SliderInt("window hypotheses", &o.recovery.window_hypotheses, 0, 8);
+  RememberItem(state, "window hypotheses");
   int mode = o.solver == core::SolverMode::kReference ? 1 : 0;
   if (ImGui::Combo("solver", &mode, "fast\0reference\0")) {
     o.solver = mode == 1 ? core::SolverMode::kReference : core::SolverMode::kFast;
@@ -198,6 +200,15 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
         "registered %.3f m / %.2f deg from the tracker's pose, %s; limits %.3f m / "
         "%.2f deg (0: none)",
         a.jump_m, a.jump_deg, anchored, a.max_jump_m, a.max_jump_deg);
+    // Window hypotheses (tried when the registration was not accepted): the best shift of the
+    // whole window along the optical axis and its fitting pairs against the unmoved window's.
+    if (a.window_shift_m != 0.0) {
+      ImGui::TextWrapped(
+          "window hypotheses: best %+.2f m along the optical axis, %d fitting pairs, unmoved "
+          "%d (%s)",
+          a.window_shift_m, a.window_score, a.window_base_score,
+          a.window_accepted ? "accepted, the window moved" : "not enough");
+    }
   }
   if (result->is_fallback()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.5f, 0.2f, 1));
