@@ -461,8 +461,9 @@ TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
 // Window hypotheses in the frame panel: a recovery attempt after one weak frame (no frame is
 // tracked when its matched directions must spread 0.99) whose registration is refused tries the
 // window moved along the optical axis; on the sample's well-tracked frame no shift fits clearly
-// more pairs than the unmoved window, so nothing is accepted and the panel says so. The "window hypotheses" slider
-// (clicked at its left end: 0) turns them off and the frame re-runs without them.
+// more pairs than the unmoved window, so nothing is accepted and the panel says so. The "window
+// hypotheses" slider (clicked at its left end: 0) turns them off and the frame re-runs without
+// them.
 TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
   const auto run = RunScript("window_hypotheses",
                              "seek 3\n"
