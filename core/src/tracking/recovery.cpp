@@ -190,20 +190,4 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The frames' fitting pairs of matches at map_from_body (residual RMS below inlier_px).
-int Tracker::FittingPairs(const std::vector<LineMatch>& matches,
-                          const Rigid3d& map_from_body) const {
-  PoseProblem problem;
-  problem.SetIntrinsics(camera_);
-  problem.cam_from_current_body.assign(1, cam_from_body_);
-  const Rigid3d body_from_map = map_from_body.Inverse();
-  int fitting = 0;
-  for (const LineMatch& m : matches) {
-    const PoseObservation o{0, m.observed.Coefficients(), m.map_segment.p1, m.map_segment.p2};
-    const double s = PoseResiduals(problem, o, body_from_map).squaredNorm() / 2.0;
-    fitting += std::isfinite(s) && std::sqrt(s) < options_.confidence.inlier_px;
-  }
-  return fitting;
-}
-
 }  // namespace lineloc::core

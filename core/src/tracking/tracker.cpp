@@ -3,11 +3,12 @@
 #include "lineloc/core/options.h"
 #include "lineloc/core/status.h"
 
+#include "tracker_internal.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 namespace lineloc::core {
 
@@ -176,19 +177,6 @@ void Tracker::Match(const FrameInput& frame, const std::vector<VisibleLine>& vis
   }
 }
 
-// The window: the previous keyframes' pairs. Reference mode, or vio.in_window off (the paper):
-// `fixed`, one PoseProblem whose frame n reaches the current body through body_n_from_body_t, the
-// VIO relative motion taken as exact. Fast mode with vio.in_window: `joint`, the window poses
-// are unknowns too, each with its own pairs, tied by VIO factors between consecutive frames with
-// the VIO noise model's covariance (window_optimizer.h). Either way only window frames reached
-// through VIO priors are used (newest first, up to the first without one; none when the current
-// frame has no prior): relative motion from the estimates would only pull towards the prediction.
-struct Tracker::Window {
-  PoseProblem fixed;
-  WindowProblem joint;
-  std::vector<Rigid3d> starts;  // joint: the window frames' estimates (frame 0: set per round)
-};
-
 bool Tracker::JointWindow() const {
   return options_.solver == SolverMode::kFast && options_.vio.in_window;
 }
@@ -208,13 +196,6 @@ int PreviousFramePairs(const WindowProblem& joint) {
     pairs += static_cast<int>(joint.frames[f].observations.size());
   }
   return pairs;
-}
-
-void AppendPairs(const std::vector<LineMatch>& matches, int frame, PoseProblem* problem) {
-  for (const LineMatch& match : matches) {
-    problem->observations.push_back(
-        {frame, match.observed.Coefficients(), match.map_segment.p1, match.map_segment.p2});
-  }
 }
 
 }  // namespace
@@ -239,7 +220,7 @@ void Tracker::BuildWindowProblem(const FrameInput& frame, Window* window) const 
     const int index = static_cast<int>(fixed.cam_from_current_body.size());
     fixed.cam_from_current_body.push_back(cam_from_body_ * window_frame.prior_from_body->Inverse() *
                                           *frame.prior_map_from_body);
-    AppendPairs(window_frame.matches, index, &fixed);
+    internal::AppendPairs(window_frame.matches, index, &fixed);
   }
   std::vector<double> times = {frame.time_s};  // of the joint window's frames, newest first
   for (int i = count - 1; i >= oldest && JointWindow(); --i) {  // frame f is tied to f - 1
@@ -251,7 +232,7 @@ void Tracker::BuildWindowProblem(const FrameInput& frame, Window* window) const 
     const double newer_time = newest ? frame.time_s : state_.window[i + 1].time_s;
     const int index = static_cast<int>(window->joint.frames.size());
     window->joint.frames.push_back(single);
-    AppendPairs(window_frame.matches, 0, &window->joint.frames.back());
+    internal::AppendPairs(window_frame.matches, 0, &window->joint.frames.back());
     window->starts.push_back(window_frame.map_from_body);
     window->joint.motions.push_back({index, index - 1,
                                      window_frame.prior_from_body->Inverse() * newer_prior,
@@ -283,7 +264,7 @@ bool Tracker::SolveRound(const Window& window, RefinementRound* round, Rigid3d* 
   Rigid3d solved = *estimate;
   if (JointWindow()) {
     WindowProblem problem = window.joint;
-    AppendPairs(round->matches, 0, &problem.frames[0]);
+    internal::AppendPairs(round->matches, 0, &problem.frames[0]);
     std::vector<Rigid3d> poses = window.starts;
     poses[0] = *estimate;
     round->window_pairs = 0;
@@ -292,128 +273,13 @@ bool Tracker::SolveRound(const Window& window, RefinementRound* round, Rigid3d* 
     solved = poses[0];
   } else {
     PoseProblem problem = window.fixed;
-    AppendPairs(round->matches, 0, &problem);
+    internal::AppendPairs(round->matches, 0, &problem);
     round->window_pairs = static_cast<int>(problem.observations.size());
     round->summary = OptimizePose(problem, optimizer, &solved);
   }
   if (!round->summary.IsSolutionUsable()) return false;
   *estimate = solved;
   return true;
-}
-
-// The joint window at `shift` (map frame): the window's frames and the current one (at
-// `current`) moved by it, every frame re-matched at its pose and the window solved, rounds like
-// Solve's; then each frame is re-matched with the last gates (its pairs) and scored with the
-// normal gates and no max_pairs budget (the frames' fitting pairs, summed). Frames are in the
-// joint window's order: 0 the current one, then the window's newest first.
-struct Tracker::Reassociation {
-  bool ok = false;
-  int score = 0;
-  std::vector<Rigid3d> poses;
-  std::vector<std::vector<LineMatch>> matches;
-};
-
-void Tracker::Reassociate(const FrameInput& frame, const Rigid3d& current,
-                          const Eigen::Vector3d& shift, Reassociation* out) const {
-  Window window;
-  BuildWindowProblem(frame, &window);
-  const int frames = static_cast<int>(window.joint.frames.size());
-  const int count = static_cast<int>(state_.window.size());
-  std::vector<const std::vector<Segment2d>*> lines(frames);
-  lines[0] = &frame.lines;
-  for (int f = 1; f < frames; ++f) lines[f] = &state_.window[count - f].lines;
-  std::vector<Rigid3d> poses = window.starts;
-  poses[0] = current;
-  for (Rigid3d& pose : poses) pose.translation += shift;
-  out->matches.assign(frames, {});
-  PoseOptimizerOptions optimizer = options_.optimizer;
-  optimizer.mode = options_.solver;
-  std::vector<VisibleLine> visible;
-  const auto match = [&](int f, const MatcherOptions& gates, std::vector<LineMatch>* matches) {
-    ComputeVisibleLines(map_, camera_, CamFromMap(poses[f]), options_.visibility, &visible);
-    MatchLines(*lines[f], visible, camera_, CamFromMap(poses[f]), gates, matches, nullptr);
-  };
-  double shrink = 1.0;
-  for (int round = 0; round < options_.refinement_iterations; ++round) {
-    WindowProblem problem = window.joint;
-    int pairs = 0;
-    for (int f = 0; f < frames; ++f) {
-      match(f, options_.matcher.Shrunk(shrink), &out->matches[f]);
-      problem.frames[f].observations.clear();
-      AppendPairs(out->matches[f], 0, &problem.frames[f]);
-      pairs += static_cast<int>(out->matches[f].size());
-    }
-    if (out->matches[0].empty() || pairs < options_.min_pairs) return;
-    if (!OptimizeWindow(problem, optimizer, &poses).IsSolutionUsable()) return;
-    shrink *= options_.refinement_shrink;
-  }
-  MatcherOptions unbudgeted = options_.matcher;
-  unbudgeted.max_pairs = std::numeric_limits<int>::max();
-  std::vector<LineMatch> all;
-  out->score = 0;
-  for (int f = 0; f < frames; ++f) {
-    match(f, options_.matcher.Shrunk(shrink), &out->matches[f]);
-    MatchLines(*lines[f], visible, camera_, CamFromMap(poses[f]), unbudgeted, &all, nullptr);
-    out->score += FittingPairs(all, poses[f]);
-  }
-  out->poses = std::move(poses);
-  out->ok = true;
-}
-
-// Window hypotheses (RecoveryOptions::window_hypotheses): the window moved along the camera's
-// optical axis, re-matched and solved; the best replaces the window when its frames fit clearly
-// more pairs than the unmoved window re-matched the same way (docs/tracking.md, ninth pass).
-void Tracker::TryWindowHypotheses(const FrameInput& frame, FrameResult* result) const {
-  const RecoveryOptions& o = options_.recovery;
-  RecoveryAttempt& attempt = result->trace.recovery;
-  Reassociation base;  // not ok (no pairs where the window is): its score is 0
-  Reassociate(frame, result->map_from_body, Eigen::Vector3d::Zero(), &base);
-  const Eigen::Vector3d axis = (result->map_from_body * body_from_cam_).RotationMatrix().col(2);
-  Reassociation best;
-  double best_shift = 0.0;
-  for (int k = 1; k <= o.window_hypotheses; ++k) {
-    for (const double sign : {-1.0, 1.0}) {
-      const double shift = sign * k * o.window_hypothesis_step_m;
-      Reassociation candidate;
-      Reassociate(frame, result->map_from_body, shift * axis, &candidate);
-      if (candidate.ok && (!best.ok || candidate.score > best.score)) {
-        best = std::move(candidate);
-        best_shift = shift;
-      }
-    }
-  }
-  if (!best.ok) return;
-  attempt.window_shift_m = best_shift;
-  attempt.window_score = best.score;
-  attempt.window_base_score = base.score;
-  const double margin = o.window_accept_sigma * std::sqrt(double(best.score + base.score));
-  if (!(best.score >= o.window_accept_ratio * base.score && best.score >= base.score + margin &&
-        best.score > base.score)) {
-    return;
-  }
-  FrameResult candidate;
-  Verify(frame, best.poses[0], options_.matcher, &candidate);
-  if (candidate.trace.confidence == Confidence::kLost) return;
-  attempt.accepted = true;
-  attempt.window_accepted = true;
-  attempt.registered_map_from_body = best.poses[0];
-  attempt.evidence = candidate.trace.evidence;
-  attempt.jump_m = TranslationDistance(best.poses[0], result->map_from_body);
-  attempt.jump_deg = RotationDistanceDeg(best.poses[0], result->map_from_body);
-  char detail[160];
-  std::snprintf(detail, sizeof(detail),
-                "window moved %+.2f m along the optical axis: %d fitting pairs, unmoved %d",
-                best_shift, best.score, base.score);
-  attempt.detail = detail;
-  attempt.window_poses.assign(best.poses.begin() + 1, best.poses.end());
-  attempt.window_matches.assign(best.matches.begin() + 1, best.matches.end());
-  result->map_from_body = best.poses[0];
-  result->fallback = Fallback::kNone;
-  result->fallback_detail.clear();
-  result->trace.final_matches = best.matches[0];
-  result->trace.pairs_after_refinement = static_cast<int>(best.matches[0].size());
-  result->trace.confidence = candidate.trace.confidence;
-  result->trace.evidence = candidate.trace.evidence;
 }
 
 // Rounds of (match at the current estimate, solve); stops early when a round's re-matching
