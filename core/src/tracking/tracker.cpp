@@ -438,16 +438,12 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
       moved.map_from_body = recovery.window_poses[f];
       moved.matches = recovery.window_matches[f];
     }
-    const Rigid3d motion = state_.window.back().map_from_body.Inverse() * result.map_from_body;
-    if (dt > 0) {
-      state_.angular_rate = AxisAngleFromQuaternion(motion.rotation) / dt;
-      state_.linear_rate = motion.translation / dt;
-    }
-  } else if (recovery.accepted) {  // the window's poses and pairs belong to the lost track
+  }
+  if (recovery.accepted && !recovery.window_accepted) {  // the window belongs to the lost track
     state_.window.clear();
     state_.angular_rate.setZero();
     state_.linear_rate.setZero();
-  } else if (dt > 0) {
+  } else if (dt > 0) {  // `last` is the window's newest frame, moved if the window moved
     const Rigid3d motion = last.map_from_body.Inverse() * result.map_from_body;
     state_.angular_rate = AxisAngleFromQuaternion(motion.rotation) / dt;
     state_.linear_rate = motion.translation / dt;
