@@ -460,10 +460,11 @@ TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
 
 // Window hypotheses in the frame panel: a recovery attempt after one weak frame (no frame is
 // tracked when its matched directions must spread 0.99) whose registration is refused tries the
-// window moved along the optical axis; on the sample's well-tracked frame no shift fits clearly
-// more pairs than the unmoved window, so nothing is accepted and the panel says so. The "window
-// hypotheses" slider (clicked at its left end: 0) turns them off and the frame re-runs without
-// them.
+// window moved along the optical axis and onto the registered pose; on the sample's well-tracked
+// frame none fits clearly more pairs than the unmoved window, so nothing is accepted and the
+// panel says so. The "window hypotheses" slider (clicked at its left end: 0) leaves the
+// registered pose; the "+ registered" checkbox then turns that off too and the frame re-runs
+// without any.
 TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
   const auto run = RunScript("window_hypotheses",
                              "seek 3\n"
@@ -474,7 +475,7 @@ TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
                              "assert recovery_window_accepted == 0\n"
                              "assert recovery_window_base_score > 20\n"
                              "assert recovery_window_score > 20\n"
-                             "assert recovery_window_shift_m != 0\n"
+                             "assert recovery_window_tried == 1\n"
                              "click widget frame_header\n"
                              "click widget selection_header\n"
                              "click widget layers_header\n"
@@ -485,6 +486,13 @@ TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
                              "assert option.recovery.window_hypotheses == 0\n"
                              "assert recovery == refused\n"
                              "assert recovery_window_shift_m == 0\n"
+                             "assert recovery_window_tried == 1\n"
+                             "assert recovery_window_registered == 1\n"
+                             "assert option.recovery.window_registration == 1\n"
+                             "click widget window_registration\n"
+                             "assert option.recovery.window_registration == 0\n"
+                             "assert recovery == refused\n"
+                             "assert recovery_window_tried == 0\n"
                              "size 1000 650\n"
                              "assert layout_matches == 1\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;

@@ -1,6 +1,7 @@
-// `lineloc track --register-first`: a start 5 degrees / 20 cm off, which plain tracking does not
-// recover from in time (measured: 0.58 m RMSE over the 40 frames; from 3 degrees / 10 cm it now
-// recovers by itself, 0.062 m), is registered on the first frame (wide basin) and then tracks.
+// `lineloc track --register-first`: a start 5 degrees / 20 cm off is registered on the first
+// frame (wide basin) and then tracks. Plain tracking recovers from it only after its first frames
+// (since the tenth pass the window moved onto a refused registration catches it at frame 2:
+// 0.045 m RMSE over the 40 frames), and without recovery not at all (0.21 m, ending lost).
 #include "lineloc/core/io.h"
 
 #include "run_lineloc.h"
@@ -37,15 +38,27 @@ TEST(TrackRegisterFirst, RecoversARoughStart) {
   const std::string args =
       "track --dataset " + sequence + " --map " + lineloc::testing::SourceDir() +
       "/assets/sample/room_lines.txt --max-frames 40 --init tum:" + (dir / "start.tum").string();
+  {
+    std::FILE* f = std::fopen((dir / "no_recovery.yaml").c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("recovery:\n  enabled: false\n", f);
+    std::fclose(f);
+  }
+  const auto unrecovered =
+      lineloc::testing::RunLineloc(args + " --config " + (dir / "no_recovery.yaml").string());
   const auto plain = lineloc::testing::RunLineloc(args);
   const auto registered = lineloc::testing::RunLineloc(args + " --register-first");
+  ASSERT_EQ(unrecovered.exit_code, 0) << unrecovered.output;
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   ASSERT_EQ(registered.exit_code, 0) << registered.output;
   EXPECT_NE(registered.output.find("first frame registered"), std::string::npos)
       << registered.output;
+  const double unrecovered_rmse = RmseFromSummary(unrecovered.output);
   const double plain_rmse = RmseFromSummary(plain.output);
   const double registered_rmse = RmseFromSummary(registered.output);
-  EXPECT_GT(plain_rmse, 0.1) << plain.output;
+  EXPECT_GT(unrecovered_rmse, 0.1) << unrecovered.output;
+  EXPECT_NE(plain.output.find("recoveries 1 of"), std::string::npos) << plain.output;
+  EXPECT_GT(plain_rmse, registered_rmse) << plain.output;
   EXPECT_GT(registered_rmse, 0.0) << registered.output;
   EXPECT_LT(registered_rmse, 0.03) << registered.output;
 }

@@ -293,8 +293,10 @@ TEST(RobustTracker, ARegistrationNearTheVioDeadReckoningIsPlausible) {
   TrackerOptions options;
   options.matcher.max_distance_px = 6.0;  // the tracker alone does not capture 15 cm
   options.jump_floor_m = 0.01;
-  options.recovery.window_hypotheses = 0;  // the registration's plausibility alone (they would
-                                           // move the window back, see below)
+  // The registration's plausibility alone: window hypotheses (see below) would move the window
+  // back, onto the registered pose too.
+  options.recovery.window_hypotheses = 0;
+  options.recovery.window_registration = false;
   const FrameResult anchored = first_attempt(options);
   const RecoveryAttempt& a = anchored.trace.recovery;
   EXPECT_LT(a.max_jump_m, 0.13);
@@ -393,6 +395,7 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   options.matcher.max_distance_px = 3.0;
   options.jump_floor_m = 0.01;
   ASSERT_EQ(options.recovery.window_hypotheses, 4);  // the default
+  options.recovery.window_registration = false;      // the shifts alone first
   int window_frames = 0;
   const auto [k, moved] = first_attempt(options, &window_frames);
   ASSERT_GE(k, 0);
@@ -405,12 +408,64 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   EXPECT_NE(a.detail.find("window moved +0."), std::string::npos) << a.detail;
   EXPECT_LT(TranslationDistance(moved.map_from_body, sequence.groundtruth.poses[k].pose), 0.01);
   EXPECT_EQ(window_frames, options.window_size) << "the window is kept, not restarted";
+  EXPECT_FALSE(a.window_registered);
+  // The registered pose as the one hypothesis: the window moved onto it is judged on its frames.
   options.recovery.window_hypotheses = 0;
+  options.recovery.window_registration = true;
+  const auto [kr, onto] = first_attempt(options, &window_frames);
+  EXPECT_EQ(kr, k);
+  const RecoveryAttempt& r = onto.trace.recovery;
+  EXPECT_TRUE(r.accepted) << r.detail;
+  EXPECT_TRUE(r.window_registered);
+  EXPECT_EQ(r.window_shift_m, 0.0);
+  EXPECT_GT(r.window_score, 3 * r.window_base_score);
+  EXPECT_NE(r.detail.find("to the registered pose"), std::string::npos) << r.detail;
+  EXPECT_LT(TranslationDistance(onto.map_from_body, sequence.groundtruth.poses[k].pose), 0.01);
+  EXPECT_EQ(window_frames, options.window_size);
+  options.recovery.window_registration = false;
   const auto [k0, refused] = first_attempt(options, &window_frames);
   EXPECT_EQ(k0, k);
   EXPECT_FALSE(refused.trace.recovery.accepted) << refused.trace.recovery.detail;
+  EXPECT_FALSE(refused.trace.recovery.window_tried);
   EXPECT_EQ(refused.trace.recovery.window_shift_m, 0.0);
   EXPECT_GT(TranslationDistance(refused.map_from_body, sequence.groundtruth.poses[k].pose), 0.2);
+}
+
+// A hypothesis tried deep in a non-tracked run is judged on its evidence: with every frame weak
+// (no spread is enough) and lost after one of them, the window moved back is still accepted
+// (it was refused as "lost" by the run's length before the tenth pass).
+TEST(RobustTracker, WindowHypothesesAreJudgedOnEvidenceNotOnTheRunLength) {
+  const Sequence sequence(30);
+  TrackerOptions options;
+  options.matcher.max_distance_px = 3.0;
+  options.jump_floor_m = 0.01;
+  options.recovery.window_registration = false;
+  options.confidence.min_direction_spread = 0.99;  // never tracked: weak at best
+  options.confidence.lost_after_weak_frames = 1;   // so every frame is lost by the run
+  options.recovery.after_weak_frames = 1;
+  options.recovery.min_interval_frames = options.recovery.max_interval_frames = 1;  // every frame
+  Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+  for (int k = 1; k < 12; ++k) {
+    const FrameResult r = tracker.Track(sequence.frames[k]);
+    EXPECT_EQ(r.trace.confidence, Confidence::kLost) << k;
+    EXPECT_FALSE(r.trace.evidence.contradicted) << k << ": the evidence itself fits";
+  }
+  TrackerState state = tracker.SaveState();
+  ASSERT_EQ(static_cast<int>(state.window.size()), options.window_size);
+  const Rigid3d newest = state.window.back().map_from_body * sequence.body_from_cam;
+  const Eigen::Vector3d slide = -0.3 * newest.RotationMatrix().col(2);
+  for (WindowFrame& f : state.window) f.map_from_body.translation += slide;
+  state.last_tracked_map_from_body.translation += slide;
+  tracker.RestoreState(state);
+  bool moved = false;
+  for (int k = 12; k < 30 && !moved; ++k) {
+    const FrameResult r = tracker.Track(sequence.frames[k]);
+    if (!r.trace.recovery.window_accepted) continue;
+    moved = true;
+    EXPECT_EQ(r.trace.confidence, Confidence::kLost) << "still by the run's length";
+    EXPECT_LT(TranslationDistance(r.map_from_body, sequence.groundtruth.poses[k].pose), 0.01);
+  }
+  EXPECT_TRUE(moved) << "no window hypothesis accepted";
 }
 
 TEST(SimulationProfiles, StressDriftsMoreAndDefaultKeepsItsDraws) {

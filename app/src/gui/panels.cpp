@@ -138,6 +138,9 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   RememberItem(state, "recovery jump sigma");
   changed |= ImGui::SliderInt("window hypotheses", &o.recovery.window_hypotheses, 0, 8);
   RememberItem(state, "window hypotheses");
+  changed |=
+      ImGui::Checkbox("window hypothesis at the registered pose", &o.recovery.window_registration);
+  RememberItem(state, "window registration");
   int mode = o.solver == core::SolverMode::kReference ? 1 : 0;
   if (ImGui::Combo("solver", &mode, "fast\0reference\0")) {
     o.solver = mode == 1 ? core::SolverMode::kReference : core::SolverMode::kFast;
@@ -200,14 +203,19 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
         "registered %.3f m / %.2f deg from the tracker's pose, %s; limits %.3f m / "
         "%.2f deg (0: none)",
         a.jump_m, a.jump_deg, anchored, a.max_jump_m, a.max_jump_deg);
-    // Window hypotheses (tried when the registration was not accepted): the best shift of the
-    // whole window along the optical axis and its fitting pairs against the unmoved window's.
-    if (a.window_shift_m != 0.0) {
-      ImGui::TextWrapped(
-          "window hypotheses: best %+.2f m along the optical axis, %d fitting pairs, unmoved "
-          "%d (%s)",
-          a.window_shift_m, a.window_score, a.window_base_score,
-          a.window_accepted ? "accepted, the window moved" : "not enough");
+    // Window hypotheses (tried when the registration was not accepted): the best move of the
+    // whole window, a shift along the optical axis or onto the registered pose, and its fitting
+    // pairs against the unmoved window's.
+    if (a.window_tried) {
+      char best[64];
+      if (a.window_registered) {
+        std::snprintf(best, sizeof(best), "onto the registered pose");
+      } else {
+        std::snprintf(best, sizeof(best), "%+.2f m along the optical axis", a.window_shift_m);
+      }
+      ImGui::TextWrapped("window hypotheses: best %s: %d fitting pairs, unmoved %d (%s)", best,
+                         a.window_score, a.window_base_score,
+                         a.window_accepted ? "accepted, the window moved" : "not enough");
     }
   }
   if (result->is_fallback()) {

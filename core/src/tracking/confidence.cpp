@@ -112,14 +112,14 @@ void Tracker::Evaluate(const FrameInput& frame, FrameResult* result) const {
   const int min_pairs = options_.min_pairs;
   const double fitting_share =
       e.expected_pairs > 0 ? static_cast<double>(e.inliers) / e.expected_pairs : 0.0;
-  const bool contradicted = (e.expected_pairs >= min_pairs && fitting_share < o.lost_match_ratio) ||
-                            (e.pairs >= min_pairs && e.inlier_ratio < o.lost_inlier_ratio);
+  e.contradicted = (e.expected_pairs >= min_pairs && fitting_share < o.lost_match_ratio) ||
+                   (e.pairs >= min_pairs && e.inlier_ratio < o.lost_inlier_ratio);
   const bool supported =
       !fallback && e.pairs >= min_pairs && fitting_share >= o.tracked_match_ratio &&
       e.inlier_ratio >= o.tracked_inlier_ratio && e.direction_spread >= o.min_direction_spread;
-  trace.confidence = contradicted ? Confidence::kLost
-                     : supported  ? Confidence::kTracked
-                                  : Confidence::kWeak;
+  trace.confidence = e.contradicted ? Confidence::kLost
+                     : supported    ? Confidence::kTracked
+                                    : Confidence::kWeak;
   e.weak_run = trace.confidence == Confidence::kTracked ? 0 : state_.weak_run + 1;
   if (e.weak_run >= o.lost_after_weak_frames) trace.confidence = Confidence::kLost;
   const int recent = std::clamp(options_.recovery.recent_frames, 1, 64);

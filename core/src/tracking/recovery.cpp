@@ -75,6 +75,10 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
            "joint window, when the registration is not accepted: move the whole window along "
            "the optical axis by +-k x window_hypothesis_step_m (k = 1..this), re-match and "
            "solve each; 0: off");
+  v->Field("window_registration", &window_registration,
+           "joint window, when the registration is not accepted: also move the whole window so "
+           "the current frame lands on the registered pose, re-match and solve it, judged like "
+           "the window hypotheses");
   v->Field("window_hypothesis_step_m", &window_hypothesis_step_m,
            "spacing of those hypotheses, metres");
   v->Field("window_accept_ratio", &window_accept_ratio,
@@ -182,9 +186,11 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
     result->trace.confidence = Confidence::kTracked;
     result->trace.evidence = candidate.trace.evidence;
   }
-  if (!attempt.accepted && options_.recovery.window_hypotheses > 0 && JointWindow() &&
+  const RecoveryOptions& o = options_.recovery;
+  if (!attempt.accepted && (o.window_hypotheses > 0 || o.window_registration) && JointWindow() &&
       frame.prior_map_from_body) {
-    TryWindowHypotheses(frame, result);
+    TryWindowHypotheses(frame, registered && o.window_registration ? &registered_pose : nullptr,
+                        result);
   }
   attempt.ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

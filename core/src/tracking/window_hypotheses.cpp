@@ -41,7 +41,7 @@ struct Tracker::Reassociation {
 };
 
 void Tracker::Reassociate(const FrameInput& frame, const Rigid3d& current,
-                          const Eigen::Vector3d& shift, Reassociation* out) const {
+                          const Rigid3d& moved_from_map, Reassociation* out) const {
   Window window;
   BuildWindowProblem(frame, &window);
   const int frames = static_cast<int>(window.joint.frames.size());
@@ -51,7 +51,7 @@ void Tracker::Reassociate(const FrameInput& frame, const Rigid3d& current,
   for (int f = 1; f < frames; ++f) lines[f] = &state_.window[count - f].lines;
   std::vector<Rigid3d> poses = window.starts;
   poses[0] = current;
-  for (Rigid3d& pose : poses) pose.translation += shift;
+  for (Rigid3d& pose : poses) pose = moved_from_map * pose;
   out->matches.assign(frames, {});
   PoseOptimizerOptions optimizer = options_.optimizer;
   optimizer.mode = options_.solver;
@@ -87,30 +87,42 @@ void Tracker::Reassociate(const FrameInput& frame, const Rigid3d& current,
   out->ok = true;
 }
 
-// Window hypotheses (RecoveryOptions::window_hypotheses): the window moved along the camera's
-// optical axis, re-matched and solved; the best replaces the window when its frames fit clearly
-// more pairs than the unmoved window re-matched the same way (docs/tracking.md, ninth pass).
-void Tracker::TryWindowHypotheses(const FrameInput& frame, FrameResult* result) const {
+// Window hypotheses (RecoveryOptions::window_hypotheses, window_registration): the window moved
+// along the camera's optical axis, or so that the current frame lands on the registered pose,
+// re-matched and solved; the best replaces the window when its frames fit clearly more pairs than
+// the unmoved window re-matched the same way (docs/tracking.md, ninth and tenth passes).
+void Tracker::TryWindowHypotheses(const FrameInput& frame, const Rigid3d* registered,
+                                  FrameResult* result) const {
   const RecoveryOptions& o = options_.recovery;
+  if (o.window_hypotheses <= 0 && registered == nullptr) return;
   RecoveryAttempt& attempt = result->trace.recovery;
+  const Rigid3d& current = result->map_from_body;
   Reassociation base;  // not ok (no pairs where the window is): its score is 0
-  Reassociate(frame, result->map_from_body, Eigen::Vector3d::Zero(), &base);
-  const Eigen::Vector3d axis = (result->map_from_body * body_from_cam_).RotationMatrix().col(2);
+  Reassociate(frame, current, Rigid3d(), &base);
   Reassociation best;
   double best_shift = 0.0;
+  bool best_registered = false;
+  const auto consider = [&](const Rigid3d& moved_from_map, double shift, bool from_registration) {
+    Reassociation candidate;
+    Reassociate(frame, current, moved_from_map, &candidate);
+    if (candidate.ok && (!best.ok || candidate.score > best.score)) {
+      best = std::move(candidate);
+      best_shift = shift;
+      best_registered = from_registration;
+    }
+  };
+  const Eigen::Vector3d axis = (current * body_from_cam_).RotationMatrix().col(2);
   for (int k = 1; k <= o.window_hypotheses; ++k) {
     for (const double sign : {-1.0, 1.0}) {
       const double shift = sign * k * o.window_hypothesis_step_m;
-      Reassociation candidate;
-      Reassociate(frame, result->map_from_body, shift * axis, &candidate);
-      if (candidate.ok && (!best.ok || candidate.score > best.score)) {
-        best = std::move(candidate);
-        best_shift = shift;
-      }
+      consider(Rigid3d(Eigen::Quaterniond::Identity(), shift * axis), shift, false);
     }
   }
+  if (registered != nullptr) consider(*registered * current.Inverse(), 0.0, true);
+  attempt.window_tried = true;
   if (!best.ok) return;
   attempt.window_shift_m = best_shift;
+  attempt.window_registered = best_registered;
   attempt.window_score = best.score;
   attempt.window_base_score = base.score;
   const double margin = o.window_accept_sigma * std::sqrt(double(best.score + base.score));
@@ -120,7 +132,9 @@ void Tracker::TryWindowHypotheses(const FrameInput& frame, FrameResult* result) 
   }
   FrameResult candidate;
   Verify(frame, best.poses[0], options_.matcher, &candidate);
-  if (candidate.trace.confidence == Confidence::kLost) return;
+  // Judged on its evidence: a hypothesis tried in a long non-tracked run is lost by the run's
+  // length whatever it fits (lost_after_weak_frames), and that refused every one of them there.
+  if (candidate.trace.evidence.contradicted) return;
   attempt.accepted = true;
   attempt.window_accepted = true;
   attempt.registered_map_from_body = best.poses[0];
@@ -128,9 +142,15 @@ void Tracker::TryWindowHypotheses(const FrameInput& frame, FrameResult* result) 
   attempt.jump_m = TranslationDistance(best.poses[0], result->map_from_body);
   attempt.jump_deg = RotationDistanceDeg(best.poses[0], result->map_from_body);
   char detail[160];
-  std::snprintf(detail, sizeof(detail),
-                "window moved %+.2f m along the optical axis: %d fitting pairs, unmoved %d",
-                best_shift, best.score, base.score);
+  if (best_registered) {
+    std::snprintf(detail, sizeof(detail),
+                  "window moved %.2f m to the registered pose: %d fitting pairs, unmoved %d",
+                  attempt.jump_m, best.score, base.score);
+  } else {
+    std::snprintf(detail, sizeof(detail),
+                  "window moved %+.2f m along the optical axis: %d fitting pairs, unmoved %d",
+                  best_shift, best.score, base.score);
+  }
   attempt.detail = detail;
   attempt.window_poses.assign(best.poses.begin() + 1, best.poses.end());
   attempt.window_matches.assign(best.matches.begin() + 1, best.matches.end());

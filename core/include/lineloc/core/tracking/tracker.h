@@ -89,7 +89,14 @@ struct RecoveryOptions {
   // way, and window_accept_sigma x sqrt(sum of both) more. The window is kept (moved, with its
   // new pairs). A slow false lock onto near-parallel lines slides the whole window along the
   // depth, which the frame's own evidence and the VIO hardly see (docs/tracking.md, ninth pass).
+  // window_registration: one more such hypothesis, the window moved rigidly so the current
+  // frame lands on the registered pose (however far; the window's evidence judges it). A
+  // registration refused on its own frame's few pairs in a sparse view is often right: hard
+  // V2_01 seed 1 frame 1088, registered 0.055 m from the truth with the tracker 0.25 m off,
+  // fitted 17 pairs against the tracker's 6, short of the margin; the window there fits 167
+  // against 64 (docs/tracking.md, tenth pass).
   int window_hypotheses = 4;
+  bool window_registration = true;
   double window_hypothesis_step_m = 0.1;
   double window_accept_ratio = 1.2;
   double window_accept_sigma = 3.0;
@@ -178,6 +185,9 @@ struct ConfidenceEvidence {
   double inlier_ratio = 0.0;
   double residual_rms_px = 0.0;  // over the pairs
   double direction_spread = 0.0;
+  // Few of the expected pairs fit, or few of the pairs do: lost on this evidence alone (not
+  // only after lost_after_weak_frames non-tracked frames).
+  bool contradicted = false;
   int weak_run = 0;     // non-tracked frames in a row, this one included
   int recent_weak = 0;  // non-tracked frames among the last recovery.recent_frames, this one too
 };
@@ -199,9 +209,12 @@ struct RecoveryAttempt {
   double dead_reckoning_jump_m = -1.0, dead_reckoning_jump_deg = -1.0;
   int interval_frames = 0;  // the rate limit after this attempt
   std::string detail;       // why it was refused, or the registration's report
-  // Window hypotheses (RecoveryOptions::window_hypotheses): the best shift tried (metres along
-  // the optical axis; 0 when none was tried), the fitting pairs of the moved and the unmoved
-  // window, and, when accepted, the window's new poses and pairs (newest first).
+  // Window hypotheses (RecoveryOptions::window_hypotheses, window_registration): whether any
+  // was tried; the best one, a shift (metres along the optical axis) or the registered pose
+  // (window_registered, shift 0); the fitting pairs of the moved and the unmoved window; and,
+  // when accepted, the window's new poses and pairs (newest first).
+  bool window_tried = false;
+  bool window_registered = false;
   double window_shift_m = 0.0;
   int window_score = 0, window_base_score = 0;
   bool window_accepted = false;
@@ -313,9 +326,10 @@ class Tracker {
   void Verify(const FrameInput& frame, const Rigid3d& map_from_body, const MatcherOptions& gates,
               FrameResult* out) const;
   struct Reassociation;
-  void Reassociate(const FrameInput& frame, const Rigid3d& current, const Eigen::Vector3d& shift,
+  void Reassociate(const FrameInput& frame, const Rigid3d& current, const Rigid3d& moved_from_map,
                    Reassociation* out) const;
-  void TryWindowHypotheses(const FrameInput& frame, FrameResult* result) const;
+  void TryWindowHypotheses(const FrameInput& frame, const Rigid3d* registered,
+                           FrameResult* result) const;
   int FittingPairs(const std::vector<LineMatch>& matches, const Rigid3d& map_from_body) const;
   void Commit(const FrameInput& frame, const FrameResult& result);
   Rigid3d CamFromMap(const Rigid3d& map_from_body) const;
