@@ -460,11 +460,11 @@ TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
 
 // Window hypotheses in the frame panel: a recovery attempt after one weak frame (no frame is
 // tracked when its matched directions must spread 0.99) whose registration is refused tries the
-// window moved along the optical axis and onto the registered pose; on the sample's well-tracked
-// frame none fits clearly more pairs than the unmoved window, so nothing is accepted and the
-// panel says so. The "window hypotheses" slider (clicked at its left end: 0) leaves the
-// registered pose; the "+ registered" checkbox then turns that off too and the frame re-runs
-// without any.
+// window moved along the camera's axes and onto the registered pose; on the sample's
+// well-tracked frame none fits clearly more pairs than the unmoved window, so nothing is
+// accepted and the panel says so. The "window hypotheses" and "lateral hypotheses" sliders
+// (clicked at their left ends: 0) leave the registered pose; the "window hypothesis at the
+// registered pose" checkbox then turns that off too and the frame re-runs without any.
 TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
   const auto run = RunScript("window_hypotheses",
                              "seek 3\n"
@@ -484,6 +484,9 @@ TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
                              "assert option.recovery.window_hypotheses == 4\n"
                              "click widget window_hypotheses 0.0 0.5\n"
                              "assert option.recovery.window_hypotheses == 0\n"
+                             "assert option.recovery.window_lateral_hypotheses == 2\n"
+                             "click widget lateral_hypotheses 0.0 0.5\n"
+                             "assert option.recovery.window_lateral_hypotheses == 0\n"
                              "assert recovery == refused\n"
                              "assert recovery_window_shift_m == 0\n"
                              "assert recovery_window_tried == 1\n"

@@ -296,6 +296,7 @@ TEST(RobustTracker, ARegistrationNearTheVioDeadReckoningIsPlausible) {
   // The registration's plausibility alone: window hypotheses (see below) would move the window
   // back, onto the registered pose too.
   options.recovery.window_hypotheses = 0;
+  options.recovery.window_lateral_hypotheses = 0;
   options.recovery.window_registration = false;
   const FrameResult anchored = first_attempt(options);
   const RecoveryAttempt& a = anchored.trace.recovery;
@@ -368,14 +369,17 @@ TEST(RobustTracker, ARegistrationTurnedMoreThanTheVioAllowsIsRefused) {
 // the window is kept (moved, re-matched), not restarted. Without them the attempt is refused.
 TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   const Sequence sequence(30);
-  const auto first_attempt = [&](const TrackerOptions& options, int* window_frames) {
+  // The window slid by `slide_m` along the newest window frame's camera axis `axis` (2: back
+  // along the optical axis by default).
+  const auto first_attempt = [&](const TrackerOptions& options, int* window_frames,
+                                 double slide_m = -0.3, int axis = 2) {
     Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
     for (int k = 1; k < 12; ++k) {
       EXPECT_EQ(tracker.Track(sequence.frames[k]).trace.confidence, Confidence::kTracked) << k;
     }
     TrackerState state = tracker.SaveState();
     const Rigid3d newest = state.window.back().map_from_body * sequence.body_from_cam;
-    const Eigen::Vector3d slide = -0.3 * newest.RotationMatrix().col(2);  // 30 cm back
+    const Eigen::Vector3d slide = slide_m * newest.RotationMatrix().col(axis);
     for (WindowFrame& f : state.window) f.map_from_body.translation += slide;
     state.last_tracked_map_from_body.translation += slide;
     tracker.RestoreState(state);
@@ -404,13 +408,33 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   EXPECT_TRUE(a.window_accepted);
   EXPECT_GE(a.window_shift_m, 0.2);  // forward again, along the optical axis
   EXPECT_LE(a.window_shift_m, 0.4);
+  EXPECT_EQ(a.window_shift_axis, 2);
   EXPECT_GT(a.window_score, 3 * a.window_base_score);
   EXPECT_NE(a.detail.find("window moved +0."), std::string::npos) << a.detail;
   EXPECT_LT(TranslationDistance(moved.map_from_body, sequence.groundtruth.poses[k].pose), 0.01);
   EXPECT_EQ(window_frames, options.window_size) << "the window is kept, not restarted";
   EXPECT_FALSE(a.window_registered);
+  // Slid 20 cm sideways (the camera's -x): the lateral hypotheses move it back along +x.
+  {
+    TrackerOptions lateral = options;
+    lateral.recovery.window_hypotheses = 0;
+    ASSERT_EQ(lateral.recovery.window_lateral_hypotheses, 2);  // the default
+    const auto [kl, side] = first_attempt(lateral, &window_frames, -0.2, 0);
+    ASSERT_GE(kl, 0);
+    const RecoveryAttempt& l = side.trace.recovery;
+    EXPECT_TRUE(l.window_accepted) << l.detail;
+    EXPECT_EQ(l.window_shift_axis, 0);
+    EXPECT_NEAR(l.window_shift_m, 0.2, 1e-9);
+    EXPECT_NE(l.detail.find("along the camera's x axis"), std::string::npos) << l.detail;
+    EXPECT_LT(TranslationDistance(side.map_from_body, sequence.groundtruth.poses[kl].pose), 0.01);
+    lateral.recovery.window_lateral_hypotheses = 0;
+    const auto [kn, stays] = first_attempt(lateral, &window_frames, -0.2, 0);
+    ASSERT_GE(kn, 0);
+    EXPECT_FALSE(stays.trace.recovery.window_accepted) << stays.trace.recovery.detail;
+  }
   // The registered pose as the one hypothesis: the window moved onto it is judged on its frames.
   options.recovery.window_hypotheses = 0;
+  options.recovery.window_lateral_hypotheses = 0;
   options.recovery.window_registration = true;
   const auto [kr, onto] = first_attempt(options, &window_frames);
   EXPECT_EQ(kr, k);

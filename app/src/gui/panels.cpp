@@ -138,6 +138,8 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   RememberItem(state, "recovery jump sigma");
   changed |= ImGui::SliderInt("window hypotheses", &o.recovery.window_hypotheses, 0, 8);
   RememberItem(state, "window hypotheses");
+  changed |= ImGui::SliderInt("lateral hypotheses", &o.recovery.window_lateral_hypotheses, 0, 8);
+  RememberItem(state, "lateral hypotheses");
   changed |=
       ImGui::Checkbox("window hypothesis at the registered pose", &o.recovery.window_registration);
   RememberItem(state, "window registration");
@@ -211,7 +213,8 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
       if (a.window_registered) {
         std::snprintf(best, sizeof(best), "onto the registered pose");
       } else {
-        std::snprintf(best, sizeof(best), "%+.2f m along the optical axis", a.window_shift_m);
+        std::snprintf(best, sizeof(best), "%+.2f m along the %s", a.window_shift_m,
+                      core::CameraAxisName(a.window_shift_axis));
       }
       ImGui::TextWrapped("window hypotheses: best %s: %d fitting pairs, unmoved %d (%s)", best,
                          a.window_score, a.window_base_score,

@@ -28,11 +28,13 @@ bool RecoveryOptions::IsValid(std::string* error) const {
   if (!(max_jump_sigma >= 0 && max_jump_sigma <= 1e3)) {
     return fail("max_jump_sigma must be in [0, 1000]");
   }
-  if (window_hypotheses < 0 || window_hypotheses > 20 || !(window_hypothesis_step_m > 0) ||
+  if (window_hypotheses < 0 || window_hypotheses > 20 || window_lateral_hypotheses < 0 ||
+      window_lateral_hypotheses > 20 || !(window_hypothesis_step_m > 0) ||
       !(window_hypothesis_step_m <= 10) || !(window_accept_ratio >= 1) ||
       !(window_accept_sigma >= 0)) {
     return fail(
-        "window_hypotheses must be in [0, 20], window_hypothesis_step_m in (0, 10], "
+        "window_hypotheses and window_lateral_hypotheses must be in [0, 20], "
+        "window_hypothesis_step_m in (0, 10], "
         "window_accept_ratio >= 1, window_accept_sigma >= 0");
   }
   return registration.IsValid(error);
@@ -75,6 +77,9 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
            "joint window, when the registration is not accepted: move the whole window along "
            "the optical axis by +-k x window_hypothesis_step_m (k = 1..this), re-match and "
            "solve each; 0: off");
+  v->Field("window_lateral_hypotheses", &window_lateral_hypotheses,
+           "and along the camera's x and y axes by +-k x window_hypothesis_step_m (k = 1..this); "
+           "0: off");
   v->Field("window_registration", &window_registration,
            "joint window, when the registration is not accepted: also move the whole window so "
            "the current frame lands on the registered pose, re-match and solve it, judged like "
@@ -187,7 +192,8 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
     result->trace.evidence = candidate.trace.evidence;
   }
   const RecoveryOptions& o = options_.recovery;
-  if (!attempt.accepted && (o.window_hypotheses > 0 || o.window_registration) && JointWindow() &&
+  const bool shifts = o.window_hypotheses > 0 || o.window_lateral_hypotheses > 0;
+  if (!attempt.accepted && (shifts || o.window_registration) && JointWindow() &&
       frame.prior_map_from_body) {
     TryWindowHypotheses(frame, registered && o.window_registration ? &registered_pose : nullptr,
                         result);

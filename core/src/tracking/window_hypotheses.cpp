@@ -12,6 +12,10 @@
 
 namespace lineloc::core {
 
+const char* CameraAxisName(int axis) {
+  return axis == 0 ? "camera's x axis" : axis == 1 ? "camera's y axis" : "optical axis";
+}
+
 // The frames' fitting pairs of matches at map_from_body (residual RMS below inlier_px).
 int Tracker::FittingPairs(const std::vector<LineMatch>& matches,
                           const Rigid3d& map_from_body) const {
@@ -94,34 +98,45 @@ void Tracker::Reassociate(const FrameInput& frame, const Rigid3d& current,
 void Tracker::TryWindowHypotheses(const FrameInput& frame, const Rigid3d* registered,
                                   FrameResult* result) const {
   const RecoveryOptions& o = options_.recovery;
-  if (o.window_hypotheses <= 0 && registered == nullptr) return;
+  if (o.window_hypotheses <= 0 && o.window_lateral_hypotheses <= 0 && registered == nullptr) {
+    return;
+  }
   RecoveryAttempt& attempt = result->trace.recovery;
   const Rigid3d& current = result->map_from_body;
   Reassociation base;  // not ok (no pairs where the window is): its score is 0
   Reassociate(frame, current, Rigid3d(), &base);
   Reassociation best;
   double best_shift = 0.0;
+  int best_axis = 2;
   bool best_registered = false;
-  const auto consider = [&](const Rigid3d& moved_from_map, double shift, bool from_registration) {
+  const auto consider = [&](const Rigid3d& moved_from_map, double shift, int axis,
+                            bool from_registration) {
     Reassociation candidate;
     Reassociate(frame, current, moved_from_map, &candidate);
     if (candidate.ok && (!best.ok || candidate.score > best.score)) {
       best = std::move(candidate);
       best_shift = shift;
+      best_axis = axis;
       best_registered = from_registration;
     }
   };
-  const Eigen::Vector3d axis = (current * body_from_cam_).RotationMatrix().col(2);
-  for (int k = 1; k <= o.window_hypotheses; ++k) {
-    for (const double sign : {-1.0, 1.0}) {
-      const double shift = sign * k * o.window_hypothesis_step_m;
-      consider(Rigid3d(Eigen::Quaterniond::Identity(), shift * axis), shift, false);
+  // The camera's axes in the map: z (the optical axis) first, then x and y.
+  const Eigen::Matrix3d map_from_cam = (current * body_from_cam_).RotationMatrix();
+  for (const int axis : {2, 0, 1}) {
+    const int count = axis == 2 ? o.window_hypotheses : o.window_lateral_hypotheses;
+    for (int k = 1; k <= count; ++k) {
+      for (const double sign : {-1.0, 1.0}) {
+        const double shift = sign * k * o.window_hypothesis_step_m;
+        consider(Rigid3d(Eigen::Quaterniond::Identity(), shift * map_from_cam.col(axis)), shift,
+                 axis, false);
+      }
     }
   }
-  if (registered != nullptr) consider(*registered * current.Inverse(), 0.0, true);
+  if (registered != nullptr) consider(*registered * current.Inverse(), 0.0, 2, true);
   attempt.window_tried = true;
   if (!best.ok) return;
   attempt.window_shift_m = best_shift;
+  attempt.window_shift_axis = best_axis;
   attempt.window_registered = best_registered;
   attempt.window_score = best.score;
   attempt.window_base_score = base.score;
@@ -148,8 +163,8 @@ void Tracker::TryWindowHypotheses(const FrameInput& frame, const Rigid3d* regist
                   attempt.jump_m, best.score, base.score);
   } else {
     std::snprintf(detail, sizeof(detail),
-                  "window moved %+.2f m along the optical axis: %d fitting pairs, unmoved %d",
-                  best_shift, best.score, base.score);
+                  "window moved %+.2f m along the %s: %d fitting pairs, unmoved %d", best_shift,
+                  CameraAxisName(best_axis), best.score, base.score);
   }
   attempt.detail = detail;
   attempt.window_poses.assign(best.poses.begin() + 1, best.poses.end());
