@@ -462,9 +462,10 @@ TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
 // tracked when its matched directions must spread 0.99) whose registration is refused tries the
 // window moved along the camera's axes and onto the registered pose; on the sample's
 // well-tracked frame none fits clearly more pairs than the unmoved window, so nothing is
-// accepted and the panel says so. The "window hypotheses" and "lateral hypotheses" sliders
-// (clicked at their left ends: 0) leave the registered pose; the "window hypothesis at the
-// registered pose" checkbox then turns that off too and the frame re-runs without any.
+// accepted and the panel says so. The "window hypotheses", "lateral hypotheses" and "diagonal
+// hypotheses" sliders (clicked at their left ends: 0) leave the registered pose; the "window
+// hypothesis at the registered pose" checkbox then turns that off too and the frame re-runs without
+// any.
 TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
   const auto run = RunScript("window_hypotheses",
                              "seek 3\n"
@@ -487,6 +488,9 @@ TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
                              "assert option.recovery.window_lateral_hypotheses == 2\n"
                              "click widget lateral_hypotheses 0.0 0.5\n"
                              "assert option.recovery.window_lateral_hypotheses == 0\n"
+                             "assert option.recovery.window_diagonal_hypotheses == 2\n"
+                             "click widget diagonal_hypotheses 0.0 0.5\n"
+                             "assert option.recovery.window_diagonal_hypotheses == 0\n"
                              "assert recovery == refused\n"
                              "assert recovery_window_shift_m == 0\n"
                              "assert recovery_window_tried == 1\n"

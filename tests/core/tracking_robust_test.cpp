@@ -297,6 +297,7 @@ TEST(RobustTracker, ARegistrationNearTheVioDeadReckoningIsPlausible) {
   // back, onto the registered pose too.
   options.recovery.window_hypotheses = 0;
   options.recovery.window_lateral_hypotheses = 0;
+  options.recovery.window_diagonal_hypotheses = 0;
   options.recovery.window_registration = false;
   const FrameResult anchored = first_attempt(options);
   const RecoveryAttempt& a = anchored.trace.recovery;
@@ -369,17 +370,17 @@ TEST(RobustTracker, ARegistrationTurnedMoreThanTheVioAllowsIsRefused) {
 // the window is kept (moved, re-matched), not restarted. Without them the attempt is refused.
 TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   const Sequence sequence(30);
-  // The window slid by `slide_m` along the newest window frame's camera axis `axis` (2: back
-  // along the optical axis by default).
+  // The window slid by `slide_cam` in the newest window frame's camera frame (30 cm back along
+  // the optical axis by default).
   const auto first_attempt = [&](const TrackerOptions& options, int* window_frames,
-                                 double slide_m = -0.3, int axis = 2) {
+                                 const Eigen::Vector3d& slide_cam = Eigen::Vector3d(0, 0, -0.3)) {
     Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
     for (int k = 1; k < 12; ++k) {
       EXPECT_EQ(tracker.Track(sequence.frames[k]).trace.confidence, Confidence::kTracked) << k;
     }
     TrackerState state = tracker.SaveState();
     const Rigid3d newest = state.window.back().map_from_body * sequence.body_from_cam;
-    const Eigen::Vector3d slide = slide_m * newest.RotationMatrix().col(axis);
+    const Eigen::Vector3d slide = newest.RotationMatrix() * slide_cam;
     for (WindowFrame& f : state.window) f.map_from_body.translation += slide;
     state.last_tracked_map_from_body.translation += slide;
     tracker.RestoreState(state);
@@ -406,11 +407,12 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   const RecoveryAttempt& a = moved.trace.recovery;
   EXPECT_TRUE(a.accepted) << a.detail;
   EXPECT_TRUE(a.window_accepted);
-  EXPECT_GE(a.window_shift_m, 0.2);  // forward again, along the optical axis
-  EXPECT_LE(a.window_shift_m, 0.4);
-  EXPECT_EQ(a.window_shift_axis, 2);
+  EXPECT_GE(a.window_shift_cam.z(), 0.2);  // forward again, along the optical axis
+  EXPECT_LE(a.window_shift_cam.z(), 0.4);
+  EXPECT_EQ(a.window_shift_cam.x(), 0.0);
+  EXPECT_EQ(a.window_shift_cam.y(), 0.0);
   EXPECT_GT(a.window_score, 3 * a.window_base_score);
-  EXPECT_NE(a.detail.find("window moved +0."), std::string::npos) << a.detail;
+  EXPECT_NE(a.detail.find("window moved (+0.00, +0.00, +0."), std::string::npos) << a.detail;
   EXPECT_LT(TranslationDistance(moved.map_from_body, sequence.groundtruth.poses[k].pose), 0.01);
   EXPECT_EQ(window_frames, options.window_size) << "the window is kept, not restarted";
   EXPECT_FALSE(a.window_registered);
@@ -418,30 +420,50 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   {
     TrackerOptions lateral = options;
     lateral.recovery.window_hypotheses = 0;
+    lateral.recovery.window_diagonal_hypotheses = 0;
     ASSERT_EQ(lateral.recovery.window_lateral_hypotheses, 2);  // the default
-    const auto [kl, side] = first_attempt(lateral, &window_frames, -0.2, 0);
+    const auto [kl, side] = first_attempt(lateral, &window_frames, Eigen::Vector3d(-0.2, 0, 0));
     ASSERT_GE(kl, 0);
     const RecoveryAttempt& l = side.trace.recovery;
     EXPECT_TRUE(l.window_accepted) << l.detail;
-    EXPECT_EQ(l.window_shift_axis, 0);
-    EXPECT_NEAR(l.window_shift_m, 0.2, 1e-9);
-    EXPECT_NE(l.detail.find("along the camera's x axis"), std::string::npos) << l.detail;
+    EXPECT_NEAR(l.window_shift_cam.x(), 0.2, 1e-9);
+    EXPECT_EQ(l.window_shift_cam.z(), 0.0);
+    EXPECT_NE(l.detail.find("(+0.20, +0.00, +0.00) m"), std::string::npos) << l.detail;
     EXPECT_LT(TranslationDistance(side.map_from_body, sequence.groundtruth.poses[kl].pose), 0.01);
     lateral.recovery.window_lateral_hypotheses = 0;
-    const auto [kn, stays] = first_attempt(lateral, &window_frames, -0.2, 0);
+    const auto [kn, stays] = first_attempt(lateral, &window_frames, Eigen::Vector3d(-0.2, 0, 0));
     ASSERT_GE(kn, 0);
     EXPECT_FALSE(stays.trace.recovery.window_accepted) << stays.trace.recovery.detail;
+  }
+  // Slid 20 cm down the camera's y and 20 cm back along the optical axis together: the diagonal
+  // hypotheses move it back along both.
+  {
+    TrackerOptions diagonal = options;
+    ASSERT_EQ(diagonal.recovery.window_diagonal_hypotheses, 2);  // the default
+    const Eigen::Vector3d slide(0, -0.2, -0.2);
+    const auto [kd, both] = first_attempt(diagonal, &window_frames, slide);
+    ASSERT_GE(kd, 0);
+    const RecoveryAttempt& d = both.trace.recovery;
+    EXPECT_TRUE(d.window_accepted) << d.detail;
+    EXPECT_LT((d.window_shift_cam + slide).norm(), 1e-9) << d.detail;
+    EXPECT_LT(TranslationDistance(both.map_from_body, sequence.groundtruth.poses[kd].pose), 0.01);
+    diagonal.recovery.window_diagonal_hypotheses = 0;
+    const auto [kn, single] = first_attempt(diagonal, &window_frames, slide);
+    ASSERT_GE(kn, 0);
+    EXPECT_GT((single.trace.recovery.window_shift_cam + slide).norm(), 0.1)
+        << single.trace.recovery.detail;
   }
   // The registered pose as the one hypothesis: the window moved onto it is judged on its frames.
   options.recovery.window_hypotheses = 0;
   options.recovery.window_lateral_hypotheses = 0;
+  options.recovery.window_diagonal_hypotheses = 0;
   options.recovery.window_registration = true;
   const auto [kr, onto] = first_attempt(options, &window_frames);
   EXPECT_EQ(kr, k);
   const RecoveryAttempt& r = onto.trace.recovery;
   EXPECT_TRUE(r.accepted) << r.detail;
   EXPECT_TRUE(r.window_registered);
-  EXPECT_EQ(r.window_shift_m, 0.0);
+  EXPECT_EQ(r.window_shift_cam.norm(), 0.0);
   EXPECT_GT(r.window_score, 3 * r.window_base_score);
   EXPECT_NE(r.detail.find("to the registered pose"), std::string::npos) << r.detail;
   EXPECT_LT(TranslationDistance(onto.map_from_body, sequence.groundtruth.poses[k].pose), 0.01);
@@ -451,7 +473,7 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   EXPECT_EQ(k0, k);
   EXPECT_FALSE(refused.trace.recovery.accepted) << refused.trace.recovery.detail;
   EXPECT_FALSE(refused.trace.recovery.window_tried);
-  EXPECT_EQ(refused.trace.recovery.window_shift_m, 0.0);
+  EXPECT_EQ(refused.trace.recovery.window_shift_cam.norm(), 0.0);
   EXPECT_GT(TranslationDistance(refused.map_from_body, sequence.groundtruth.poses[k].pose), 0.2);
 }
 

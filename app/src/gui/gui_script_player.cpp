@@ -388,13 +388,16 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["recovery_max_jump_m"] = Num(attempt ? attempt->max_jump_m : -1);
   f["recovery_max_jump_deg"] = Num(attempt ? attempt->max_jump_deg : -1);
   f["recovery_dead_reckoning_m"] = Num(attempt ? attempt->dead_reckoning_jump_m : -1);
-  // Its window hypotheses (the panel's "window hypotheses" line): tried, the best one (a shift
-  // along the camera's axis 0 x / 1 y / 2 z, or the registered pose: shift 0, registered 1), the
+  // Its window hypotheses (the panel's "window hypotheses" line): tried, the best one (a shift:
+  // its length and camera-frame parts; or the registered pose: shift 0, registered 1), the
   // moved and the unmoved window's scores.
   f["recovery_window_tried"] = Num(attempt ? int(attempt->window_tried) : 0);
   f["recovery_window_registered"] = Num(attempt ? int(attempt->window_registered) : 0);
-  f["recovery_window_shift_m"] = Num(attempt ? attempt->window_shift_m : 0);
-  f["recovery_window_shift_axis"] = Num(attempt ? attempt->window_shift_axis : 2);
+  const Eigen::Vector3d shift = attempt ? attempt->window_shift_cam : Eigen::Vector3d::Zero();
+  f["recovery_window_shift_m"] = Num(shift.norm());
+  f["recovery_window_shift_x_m"] = Num(shift.x());
+  f["recovery_window_shift_y_m"] = Num(shift.y());
+  f["recovery_window_shift_z_m"] = Num(shift.z());
   f["recovery_window_score"] = Num(attempt ? attempt->window_score : -1);
   f["recovery_window_base_score"] = Num(attempt ? attempt->window_base_score : -1);
   f["recovery_window_accepted"] = Num(attempt ? int(attempt->window_accepted) : 0);

@@ -140,6 +140,8 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   RememberItem(state, "window hypotheses");
   changed |= ImGui::SliderInt("lateral hypotheses", &o.recovery.window_lateral_hypotheses, 0, 8);
   RememberItem(state, "lateral hypotheses");
+  changed |= ImGui::SliderInt("diagonal hypotheses", &o.recovery.window_diagonal_hypotheses, 0, 8);
+  RememberItem(state, "diagonal hypotheses");
   changed |=
       ImGui::Checkbox("window hypothesis at the registered pose", &o.recovery.window_registration);
   RememberItem(state, "window registration");
@@ -213,8 +215,9 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
       if (a.window_registered) {
         std::snprintf(best, sizeof(best), "onto the registered pose");
       } else {
-        std::snprintf(best, sizeof(best), "%+.2f m along the %s", a.window_shift_m,
-                      core::CameraAxisName(a.window_shift_axis));
+        const Eigen::Vector3d& d = a.window_shift_cam;
+        std::snprintf(best, sizeof(best), "(%+.2f, %+.2f, %+.2f) m (camera x, y, optical axis)",
+                      d.x(), d.y(), d.z());
       }
       ImGui::TextWrapped("window hypotheses: best %s: %d fitting pairs, unmoved %d (%s)", best,
                          a.window_score, a.window_base_score,

@@ -29,11 +29,13 @@ bool RecoveryOptions::IsValid(std::string* error) const {
     return fail("max_jump_sigma must be in [0, 1000]");
   }
   if (window_hypotheses < 0 || window_hypotheses > 20 || window_lateral_hypotheses < 0 ||
-      window_lateral_hypotheses > 20 || !(window_hypothesis_step_m > 0) ||
+      window_lateral_hypotheses > 20 || window_diagonal_hypotheses < 0 ||
+      window_diagonal_hypotheses > 20 || !(window_hypothesis_step_m > 0) ||
       !(window_hypothesis_step_m <= 10) || !(window_accept_ratio >= 1) ||
       !(window_accept_sigma >= 0)) {
     return fail(
-        "window_hypotheses and window_lateral_hypotheses must be in [0, 20], "
+        "window_hypotheses, window_lateral_hypotheses and window_diagonal_hypotheses must be in "
+        "[0, 20], "
         "window_hypothesis_step_m in (0, 10], "
         "window_accept_ratio >= 1, window_accept_sigma >= 0");
   }
@@ -80,6 +82,9 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
   v->Field("window_lateral_hypotheses", &window_lateral_hypotheses,
            "and along the camera's x and y axes by +-k x window_hypothesis_step_m (k = 1..this); "
            "0: off");
+  v->Field("window_diagonal_hypotheses", &window_diagonal_hypotheses,
+           "and diagonally: +-k x window_hypothesis_step_m along the optical axis together with "
+           "+-k x it along the camera's x or y axis (k = 1..this); 0: off");
   v->Field("window_registration", &window_registration,
            "joint window, when the registration is not accepted: also move the whole window so "
            "the current frame lands on the registered pose, re-match and solve it, judged like "
@@ -192,7 +197,8 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
     result->trace.evidence = candidate.trace.evidence;
   }
   const RecoveryOptions& o = options_.recovery;
-  const bool shifts = o.window_hypotheses > 0 || o.window_lateral_hypotheses > 0;
+  const bool shifts = o.window_hypotheses > 0 || o.window_lateral_hypotheses > 0 ||
+                      o.window_diagonal_hypotheses > 0;
   if (!attempt.accepted && (shifts || o.window_registration) && JointWindow() &&
       frame.prior_map_from_body) {
     TryWindowHypotheses(frame, registered && o.window_registration ? &registered_pose : nullptr,

@@ -12,10 +12,6 @@
 
 namespace lineloc::core {
 
-const char* CameraAxisName(int axis) {
-  return axis == 0 ? "camera's x axis" : axis == 1 ? "camera's y axis" : "optical axis";
-}
-
 // The frames' fitting pairs of matches at map_from_body (residual RMS below inlier_px).
 int Tracker::FittingPairs(const std::vector<LineMatch>& matches,
                           const Rigid3d& map_from_body) const {
@@ -91,14 +87,15 @@ void Tracker::Reassociate(const FrameInput& frame, const Rigid3d& current,
   out->ok = true;
 }
 
-// Window hypotheses (RecoveryOptions::window_hypotheses, window_registration): the window moved
-// along the camera's optical axis, or so that the current frame lands on the registered pose,
+// Window hypotheses (RecoveryOptions::window_*): the window moved along the camera's optical
+// axis, its x and y axes and diagonally, or so that the current frame lands on the registered pose,
 // re-matched and solved; the best replaces the window when its frames fit clearly more pairs than
 // the unmoved window re-matched the same way (docs/tracking.md, ninth and tenth passes).
 void Tracker::TryWindowHypotheses(const FrameInput& frame, const Rigid3d* registered,
                                   FrameResult* result) const {
   const RecoveryOptions& o = options_.recovery;
-  if (o.window_hypotheses <= 0 && o.window_lateral_hypotheses <= 0 && registered == nullptr) {
+  if (o.window_hypotheses <= 0 && o.window_lateral_hypotheses <= 0 &&
+      o.window_diagonal_hypotheses <= 0 && registered == nullptr) {
     return;
   }
   RecoveryAttempt& attempt = result->trace.recovery;
@@ -106,37 +103,46 @@ void Tracker::TryWindowHypotheses(const FrameInput& frame, const Rigid3d* regist
   Reassociation base;  // not ok (no pairs where the window is): its score is 0
   Reassociate(frame, current, Rigid3d(), &base);
   Reassociation best;
-  double best_shift = 0.0;
-  int best_axis = 2;
+  Eigen::Vector3d best_shift = Eigen::Vector3d::Zero();  // in the current camera's frame
   bool best_registered = false;
-  const auto consider = [&](const Rigid3d& moved_from_map, double shift, int axis,
+  const auto consider = [&](const Rigid3d& moved_from_map, const Eigen::Vector3d& shift_cam,
                             bool from_registration) {
     Reassociation candidate;
     Reassociate(frame, current, moved_from_map, &candidate);
     if (candidate.ok && (!best.ok || candidate.score > best.score)) {
       best = std::move(candidate);
-      best_shift = shift;
-      best_axis = axis;
+      best_shift = shift_cam;
       best_registered = from_registration;
     }
   };
-  // The camera's axes in the map: z (the optical axis) first, then x and y.
   const Eigen::Matrix3d map_from_cam = (current * body_from_cam_).RotationMatrix();
+  const auto shift = [&](const Eigen::Vector3d& shift_cam) {
+    consider(Rigid3d(Eigen::Quaterniond::Identity(), map_from_cam * shift_cam), shift_cam, false);
+  };
+  const double step = o.window_hypothesis_step_m;
+  // Along the optical axis first, then the camera's x and y, then diagonally (z with x, z with y).
   for (const int axis : {2, 0, 1}) {
     const int count = axis == 2 ? o.window_hypotheses : o.window_lateral_hypotheses;
     for (int k = 1; k <= count; ++k) {
-      for (const double sign : {-1.0, 1.0}) {
-        const double shift = sign * k * o.window_hypothesis_step_m;
-        consider(Rigid3d(Eigen::Quaterniond::Identity(), shift * map_from_cam.col(axis)), shift,
-                 axis, false);
+      for (const double sign : {-1.0, 1.0}) shift(sign * k * step * Eigen::Vector3d::Unit(axis));
+    }
+  }
+  for (const int other : {1, 0}) {
+    for (int k = 1; k <= o.window_diagonal_hypotheses; ++k) {
+      for (const double along : {-1.0, 1.0}) {
+        for (const double across : {-1.0, 1.0}) {
+          shift(k * step *
+                (along * Eigen::Vector3d::UnitZ() + across * Eigen::Vector3d::Unit(other)));
+        }
       }
     }
   }
-  if (registered != nullptr) consider(*registered * current.Inverse(), 0.0, 2, true);
+  if (registered != nullptr) {
+    consider(*registered * current.Inverse(), Eigen::Vector3d::Zero(), true);
+  }
   attempt.window_tried = true;
   if (!best.ok) return;
-  attempt.window_shift_m = best_shift;
-  attempt.window_shift_axis = best_axis;
+  attempt.window_shift_cam = best_shift;
   attempt.window_registered = best_registered;
   attempt.window_score = best.score;
   attempt.window_base_score = base.score;
@@ -163,8 +169,9 @@ void Tracker::TryWindowHypotheses(const FrameInput& frame, const Rigid3d* regist
                   attempt.jump_m, best.score, base.score);
   } else {
     std::snprintf(detail, sizeof(detail),
-                  "window moved %+.2f m along the %s: %d fitting pairs, unmoved %d", best_shift,
-                  CameraAxisName(best_axis), best.score, base.score);
+                  "window moved (%+.2f, %+.2f, %+.2f) m (camera x, y, optical axis): %d fitting "
+                  "pairs, unmoved %d",
+                  best_shift.x(), best_shift.y(), best_shift.z(), best.score, base.score);
   }
   attempt.detail = detail;
   attempt.window_poses.assign(best.poses.begin() + 1, best.poses.end());

@@ -25,9 +25,6 @@ class FieldVisitor;
 // or the matched ones do not fit), or too many weak frames in a row.
 enum class Confidence { kTracked, kWeak, kLost };
 const char* ConfidenceName(Confidence confidence);
-// A window hypothesis's shift axis (RecoveryAttempt::window_shift_axis): "camera's x axis",
-// "camera's y axis", "optical axis".
-const char* CameraAxisName(int axis);
 
 // Thresholds of the confidence (config section `confidence`).
 struct ConfidenceOptions {
@@ -101,8 +98,12 @@ struct RecoveryOptions {
   // window_lateral_hypotheses: the same shifts, +-k x window_hypothesis_step_m for k = 1..this,
   // along the camera's x and y axes (an excursion in a sparse view has a lateral part as large
   // as its depth one: hard V2_01 seed 1 frame 686, 0.43 m off, 0.34 m of it along z).
+  // window_diagonal_hypotheses: +-k x step along the optical axis together with +-k x step
+  // along the camera's x or y axis, k = 1..this (a false lock in a dense view drifts along y and
+  // z together: hard V2_01 seed 1 frames 659-712, body y -0.26 m and z -0.34 m at frame 686).
   int window_hypotheses = 4;
   int window_lateral_hypotheses = 2;
+  int window_diagonal_hypotheses = 2;
   bool window_registration = true;
   double window_hypothesis_step_m = 0.1;
   double window_accept_ratio = 1.2;
@@ -217,14 +218,13 @@ struct RecoveryAttempt {
   int interval_frames = 0;  // the rate limit after this attempt
   std::string detail;       // why it was refused, or the registration's report
   // Window hypotheses (RecoveryOptions::window_hypotheses, window_lateral_hypotheses,
-  // window_registration): whether any was tried; the best one, a shift (metres along the
-  // camera's axis window_shift_axis: 0 x, 1 y, 2 z the optical axis) or the registered pose
-  // (window_registered, shift 0); the fitting pairs of the moved and the unmoved window; and,
-  // when accepted, the window's new poses and pairs (newest first).
+  // window_diagonal_hypotheses, window_registration): whether any was tried; the best one, a
+  // shift (metres in the current camera's frame: x, y, z along the optical axis) or the
+  // registered pose (window_registered, shift zero); the fitting pairs of the moved and the
+  // unmoved window; and, when accepted, the window's new poses and pairs (newest first).
   bool window_tried = false;
   bool window_registered = false;
-  double window_shift_m = 0.0;
-  int window_shift_axis = 2;
+  Eigen::Vector3d window_shift_cam = Eigen::Vector3d::Zero();
   int window_score = 0, window_base_score = 0;
   bool window_accepted = false;
   std::vector<Rigid3d> window_poses;
