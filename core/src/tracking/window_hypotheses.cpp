@@ -120,7 +120,7 @@ void Tracker::TryWindowHypotheses(const FrameInput& frame, const Rigid3d* regist
     consider(Rigid3d(Eigen::Quaterniond::Identity(), map_from_cam * shift_cam), shift_cam, false);
   };
   const double step = o.window_hypothesis_step_m;
-  // Along the optical axis first, then the camera's x and y, then diagonally (z with x, z with y).
+  // Along the optical axis first, then the camera's x and y, then diagonally (z with y, z with x).
   for (const int axis : {2, 0, 1}) {
     const int count = axis == 2 ? o.window_hypotheses : o.window_lateral_hypotheses;
     for (int k = 1; k <= count; ++k) {
