@@ -208,7 +208,7 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
         "%.2f deg (0: none)",
         a.jump_m, a.jump_deg, anchored, a.max_jump_m, a.max_jump_deg);
     // Window hypotheses (tried when the registration was not accepted): the best move of the
-    // whole window, a shift along the optical axis or onto the registered pose, and its fitting
+    // whole window, a shift in the camera frame or onto the registered pose, and its fitting
     // pairs against the unmoved window's.
     if (a.window_tried) {
       char best[64];

@@ -35,9 +35,8 @@ bool RecoveryOptions::IsValid(std::string* error) const {
       !(window_accept_sigma >= 0)) {
     return fail(
         "window_hypotheses, window_lateral_hypotheses and window_diagonal_hypotheses must be in "
-        "[0, 20], "
-        "window_hypothesis_step_m in (0, 10], "
-        "window_accept_ratio >= 1, window_accept_sigma >= 0");
+        "[0, 20], window_hypothesis_step_m in (0, 10], window_accept_ratio >= 1, "
+        "window_accept_sigma >= 0");
   }
   return registration.IsValid(error);
 }
@@ -196,13 +195,10 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
     result->trace.confidence = Confidence::kTracked;
     result->trace.evidence = candidate.trace.evidence;
   }
-  const RecoveryOptions& o = options_.recovery;
-  const bool shifts = o.window_hypotheses > 0 || o.window_lateral_hypotheses > 0 ||
-                      o.window_diagonal_hypotheses > 0;
-  if (!attempt.accepted && (shifts || o.window_registration) && JointWindow() &&
-      frame.prior_map_from_body) {
-    TryWindowHypotheses(frame, registered && o.window_registration ? &registered_pose : nullptr,
-                        result);
+  // (TryWindowHypotheses returns at once when none is on.)
+  if (!attempt.accepted && JointWindow() && frame.prior_map_from_body) {
+    const bool onto_registered = registered && options_.recovery.window_registration;
+    TryWindowHypotheses(frame, onto_registered ? &registered_pose : nullptr, result);
   }
   attempt.ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
