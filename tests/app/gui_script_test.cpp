@@ -500,6 +500,17 @@ TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
                              "assert option.recovery.window_registration == 0\n"
                              "assert recovery == refused\n"
                              "assert recovery_window_tried == 0\n"
+                             "click widget window_registration\n"
+                             "assert option.recovery.window_registration == 1\n"
+                             "assert option.recovery.window_registration_max_deg == 5\n"
+                             "click widget registered_turn_limit 0.0 0.5\n"
+                             "assert option.recovery.window_registration_max_deg == 0\n"
+                             "assert recovery_window_tried == 1\n"
+                             "assert option.tracker.dead_reckoning_guard == 1\n"
+                             "click widget dead_reckoning_guard\n"
+                             "assert option.tracker.dead_reckoning_guard == 0\n"
+                             "click widget dead_reckoning_guard\n"
+                             "assert option.tracker.dead_reckoning_guard == 1\n"
                              "size 1000 650\n"
                              "assert layout_matches == 1\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace lineloc::core {
 namespace {
@@ -264,6 +265,71 @@ TEST(RobustTracker, TheRotationGuardRefusesATurnTheVioDoesNotSee) {
   EXPECT_GT(RotationDistanceDeg(followed.map_from_body, sequence.groundtruth.poses[10].pose), 1.0);
 }
 
+// The dead-reckoning guard (TrackerOptions::dead_reckoning_guard): from frame 10 on every frame
+// sees 10 of its lines from a pose walking 4 cm per frame away from the truth, among 40 random
+// segments (weak: few of the expected pairs fit), with no window pairs, as in a stretch of clutter.
+// Each step passes the per-frame guard, whose limit grows with the time since the last tracked
+// frame, and the track walks away with the lines; with the guard it stays within those limits of
+// the VIO dead reckoning (exact here: the truth), the frames beyond them refused.
+TEST(RobustTracker, TheDeadReckoningGuardStopsAWalkInAWeakStretch) {
+  const int count = 30;
+  const Sequence sequence(count);
+  Trajectory walked = sequence.groundtruth;
+  for (int k = 10; k < count; ++k) {
+    walked.poses[k].pose.translation += Eigen::Vector3d(0.04 * (k - 9), 0, 0);
+  }
+  SyntheticSequenceOptions scene;
+  scene.noise_px = 0.5;
+  const std::vector<FrameInput> seen =
+      MakeSyntheticFrames(sequence.map, sequence.camera, sequence.body_from_cam, walked, scene);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<FrameInput> frames = sequence.frames;
+  for (int k = 10; k < count; ++k) {
+    ASSERT_GE(seen[k].lines.size(), 10u) << k;
+    frames[k].lines.assign(seen[k].lines.begin(), seen[k].lines.begin() + 10);
+    for (int c = 0; c < 40; ++c) {
+      const Eigen::Vector2d a(u(random) * sequence.camera.width,
+                              u(random) * sequence.camera.height);
+      const double angle = u(random) * M_PI;
+      frames[k].lines.emplace_back(a, a + 80.0 * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    }
+  }
+  const auto track = [&](const TrackerOptions& options, int* refused) {
+    Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+    for (int k = 1; k < 10; ++k) {
+      EXPECT_EQ(tracker.Track(frames[k]).trace.confidence, Confidence::kTracked) << k;
+    }
+    *refused = 0;
+    FrameResult result;
+    for (int k = 10; k < count; ++k) {
+      TrackerState state = tracker.SaveState();
+      for (WindowFrame& f : state.window) f.matches.clear();
+      tracker.RestoreState(state);
+      result = tracker.Track(frames[k]);
+      EXPECT_NE(result.trace.confidence, Confidence::kTracked) << k;
+      const bool guard = result.fallback_detail.find("dead reckoning") != std::string::npos;
+      EXPECT_EQ(guard, result.fallback == Fallback::kJumpGuard && options.dead_reckoning_guard)
+          << k << ": " << result.fallback_detail;
+      *refused += guard;
+    }
+    return TranslationDistance(result.map_from_body, sequence.groundtruth.poses[count - 1].pose);
+  };
+  TrackerOptions options;
+  options.recovery.enabled = false;
+  // Weak, not tracked: 10 fitting pairs are a third of the expected ones in this small room.
+  options.confidence.tracked_match_ratio = 0.5;
+  int refused = 0;
+  const double guarded = track(options, &refused);
+  EXPECT_GT(refused, 0);
+  // The limit at the last frame: 3 x sqrt(0.05^2 + 0.1^2 x 1 s + (0.05 m/s x 1 s)^2) = 0.37 m.
+  EXPECT_LT(guarded, 0.4);
+  options.dead_reckoning_guard = false;
+  const double followed = track(options, &refused);
+  EXPECT_EQ(refused, 0);
+  EXPECT_GT(followed, 0.6);
+}
+
 // Weak frames' solves can carry the tracker's pose farther than the VIO drift since the last
 // tracked frame (hard V2_03 seed 2: a registration 7 cm from the truth refused as 0.63 m from the
 // tracker's pose). Here the window's poses are moved 15 cm (pairs dropped) right after a tracked
@@ -468,6 +534,14 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   EXPECT_NE(r.detail.find("to the registered pose"), std::string::npos) << r.detail;
   EXPECT_LT(TranslationDistance(onto.map_from_body, sequence.groundtruth.poses[k].pose), 0.01);
   EXPECT_EQ(window_frames, options.window_size);
+  // A registered pose turned farther from the tracker's than window_registration_max_deg is no
+  // window hypothesis (a tracker lost for a while is off by a few degrees, not by 7-17).
+  options.recovery.window_registration_max_deg = 0.5 * r.jump_deg;
+  const auto [kt, turned] = first_attempt(options, &window_frames);
+  EXPECT_EQ(kt, k);
+  EXPECT_FALSE(turned.trace.recovery.accepted) << turned.trace.recovery.detail;
+  EXPECT_FALSE(turned.trace.recovery.window_tried);
+  options.recovery.window_registration_max_deg = 5.0;
   options.recovery.window_registration = false;
   const auto [k0, refused] = first_attempt(options, &window_frames);
   EXPECT_EQ(k0, k);

@@ -128,6 +128,8 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   // The robust tracker's knobs (docs/tracking.md, fifth pass): 0 turns each off.
   changed |= SliderDouble("jump sigma", &o.max_jump_sigma, 0.0, 10.0, "%.1f");
   RememberItem(state, "jump sigma");
+  changed |= ImGui::Checkbox("dead-reckoning guard", &o.dead_reckoning_guard);
+  RememberItem(state, "dead reckoning guard");
   changed |= SliderDouble("motion prior (m/s^2)", &o.vio.acceleration_m_s2, 0.0, 3.0, "%.2f");
   RememberItem(state, "motion prior");
   changed |= ImGui::Checkbox("recovery", &o.recovery.enabled);
@@ -145,6 +147,9 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   changed |=
       ImGui::Checkbox("window hypothesis at the registered pose", &o.recovery.window_registration);
   RememberItem(state, "window registration");
+  changed |= SliderDouble("registered turn limit (deg)", &o.recovery.window_registration_max_deg,
+                          0.0, 30.0, "%.1f");
+  RememberItem(state, "registered turn limit");
   int mode = o.solver == core::SolverMode::kReference ? 1 : 0;
   if (ImGui::Combo("solver", &mode, "fast\0reference\0")) {
     o.solver = mode == 1 ? core::SolverMode::kReference : core::SolverMode::kFast;

@@ -38,6 +38,9 @@ bool RecoveryOptions::IsValid(std::string* error) const {
         "[0, 20], window_hypothesis_step_m in (0, 10], window_accept_ratio >= 1, "
         "window_accept_sigma >= 0");
   }
+  if (!(window_registration_max_deg >= 0 && window_registration_max_deg <= 180)) {
+    return fail("window_registration_max_deg must be in [0, 180]");
+  }
   return registration.IsValid(error);
 }
 
@@ -88,6 +91,9 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
            "joint window, when the registration is not accepted: also move the whole window so "
            "the current frame lands on the registered pose, re-match and solve it, judged like "
            "the window hypotheses");
+  v->Field("window_registration_max_deg", &window_registration_max_deg,
+           "that hypothesis only when the registered pose is turned at most this much from the "
+           "tracker's, degrees; 0: no limit");
   v->Field("window_hypothesis_step_m", &window_hypothesis_step_m,
            "spacing of those hypotheses, metres");
   v->Field("window_accept_ratio", &window_accept_ratio,
@@ -197,7 +203,10 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   }
   // (TryWindowHypotheses returns at once when none is on.)
   if (!attempt.accepted && JointWindow() && frame.prior_map_from_body) {
-    const bool onto_registered = registered && options_.recovery.window_registration;
+    // (A registered pose turned far from the tracker's is no window hypothesis: RecoveryOptions.)
+    const double max_deg = options_.recovery.window_registration_max_deg;
+    const bool onto_registered = registered && options_.recovery.window_registration &&
+                                 (max_deg <= 0 || attempt.jump_deg <= max_deg);
     TryWindowHypotheses(frame, onto_registered ? &registered_pose : nullptr, result);
   }
   attempt.ms =

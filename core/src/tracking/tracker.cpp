@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace lineloc::core {
 
@@ -89,6 +90,10 @@ void TrackerOptions::VisitFields(FieldVisitor* v) {
   v->Field("jump_floor_deg", &jump_floor_deg,
            "joint window guard on the rotation: at most max_jump_sigma times sqrt(jump_floor_deg^2 "
            "+ vio rotation sigma^2) from the predicted rotation, degrees; 0: max_jump_deg only");
+  v->Field("dead_reckoning_guard", &dead_reckoning_guard,
+           "joint window: a solve its own evidence does not call tracked is also refused when it "
+           "is beyond those limits of the VIO dead reckoning from the last tracked frame (or the "
+           "last accepted recovery)");
   v->Field("solver", &solver, kSolverModeNames,
            "fast: analytic LM, exact clipping; reference: the original configuration (Ceres, "
            "brute-force matching, 0.1-step clipping)");
@@ -393,6 +398,28 @@ FrameResult Tracker::Track(const FrameInput& frame) {
                   trace.jump_deg);
     result.fallback_detail = detail;
   }
+  // Dead-reckoning guard: a solve its own evidence does not call tracked stays within the same
+  // limits of the VIO dead reckoning from the last tracked frame (TrackerOptions).
+  if (!result.is_fallback() && sigma_guard && options_.dead_reckoning_guard) {
+    if (const std::optional<Rigid3d> dead_reckoning = DeadReckoning(frame)) {
+      const double off_m = TranslationDistance(result.map_from_body, *dead_reckoning);
+      const double off_deg = RotationDistanceDeg(result.map_from_body, *dead_reckoning);
+      const double limit_deg = options_.jump_floor_deg > 0
+                                   ? PlausibleJumpDeg(jump_sigma, frame.time_s)
+                                   : std::numeric_limits<double>::infinity();
+      if (off_m > PlausibleJumpM(jump_sigma, frame.time_s) || off_deg > limit_deg) {
+        Evaluate(frame, &result);
+        if (result.trace.confidence != Confidence::kTracked) {
+          result.fallback = Fallback::kJumpGuard;
+          char detail[112];
+          std::snprintf(detail, sizeof(detail),
+                        "%.3f m, %.2f deg from the VIO dead reckoning since the last tracked frame",
+                        off_m, off_deg);
+          result.fallback_detail = detail;
+        }
+      }
+    }
+  }
   if (result.is_fallback()) {
     result.map_from_body = prediction.map_from_body;
     trace.final_matches.clear();
@@ -457,7 +484,10 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   state_.weak_run = result.trace.evidence.weak_run;
   state_.recent_weak =
       (state_.recent_weak << 1) | std::uint64_t{result.trace.confidence != Confidence::kTracked};
-  if (result.trace.confidence == Confidence::kTracked) {
+  // The anchor of the limits and of the dead reckoning: the last tracked frame, or (with the
+  // dead-reckoning guard) the last accepted recovery, whose pose the track now follows.
+  if (result.trace.confidence == Confidence::kTracked ||
+      (options_.dead_reckoning_guard && recovery.accepted)) {
     state_.last_tracked_time_s = frame.time_s;
     state_.last_tracked_map_from_body = result.map_from_body;
     state_.last_tracked_prior = frame.prior_map_from_body;

@@ -95,6 +95,12 @@ struct RecoveryOptions {
   // V2_01 seed 1 frame 1088, registered 0.055 m from the truth with the tracker 0.25 m off,
   // fitted 17 pairs against the tracker's 6, short of the margin; the window there fits 167
   // against 64 (docs/tracking.md, tenth pass).
+  // window_registration_max_deg: that hypothesis only when the registered pose is turned at most
+  // this much from the tracker's (0: no limit). The VIO's rotation drifts a few tenths of a
+  // degree in 10 s, a tracker lost for a while is 1-5 degrees off; of the 49 accepted in hard
+  // V2_01 / V1_03 seeds 1-36, the 18 that turned the window more than 5 degrees all left the
+  // rotation worse (2 -> 12 degrees at V2_01 seed 13 frame 1092; docs/tracking.md, eleventh
+  // pass).
   // window_lateral_hypotheses: the same shifts, +-k x window_hypothesis_step_m for k = 1..this,
   // along the camera's x and y axes (an excursion in a sparse view has a lateral part as large
   // as its depth one: hard V2_01 seed 1 frame 686, 0.43 m off, 0.34 m of it along z).
@@ -105,6 +111,7 @@ struct RecoveryOptions {
   int window_lateral_hypotheses = 2;
   int window_diagonal_hypotheses = 2;
   bool window_registration = true;
+  double window_registration_max_deg = 5.0;
   double window_hypothesis_step_m = 0.1;
   double window_accept_ratio = 1.2;
   double window_accept_sigma = 3.0;
@@ -135,6 +142,16 @@ struct TrackerOptions {
   // VIO's own relative rotation is good to ~0.01 degree per frame); only when the VIO predicted
   // the frame. 0: max_jump_deg only.
   double jump_floor_deg = 0.33;
+  // Dead-reckoning guard (joint window, max_jump_sigma > 0): a solve its own evidence does not
+  // call tracked is also refused (the prediction taken) when it is farther from the VIO dead
+  // reckoning since the last tracked frame than the limits above allow (position and, with
+  // jump_floor_deg, rotation). The guard above measures each step against its own prediction
+  // with a limit that grows with the time lost, so in a lost stretch solves on clutter walk the
+  // pose away step by step (hard V2_01 seed 13, frames 1025-1090: 0.04 -> 1.1 m in 3 s). A
+  // solve its evidence calls tracked passes: the anchor itself can be wrong. The anchor is the
+  // last tracked frame or, with this guard, the last accepted recovery (docs/tracking.md,
+  // eleventh pass).
+  bool dead_reckoning_guard = true;
   SolverMode solver = SolverMode::kFast;  // kReference: the original configuration
   bool record_candidates = true;          // the trace keeps every candidate pair (for the GUI)
 
@@ -292,10 +309,12 @@ struct TrackerState {
   Eigen::Vector3d angular_rate = Eigen::Vector3d::Zero();
   Eigen::Vector3d linear_rate = Eigen::Vector3d::Zero();
   int frames_tracked = 0;
-  int weak_run = 0;                    // non-tracked frames in a row up to the last one
-  std::uint64_t recent_weak = 0;       // bit k set: the frame k + 1 frames back was not tracked
-  double last_tracked_time_s = 0.0;    // the last frame judged tracked (or the start)
-  Rigid3d last_tracked_map_from_body;  // its pose
+  int weak_run = 0;               // non-tracked frames in a row up to the last one
+  std::uint64_t recent_weak = 0;  // bit k set: the frame k + 1 frames back was not tracked
+  // The last frame judged tracked (or the start; with dead_reckoning_guard also the last
+  // accepted recovery): the anchor of the guard's limits and of the dead reckoning.
+  double last_tracked_time_s = 0.0;
+  Rigid3d last_tracked_map_from_body;                 // its pose
   std::optional<Rigid3d> last_tracked_prior;          // and its VIO prior
   Confidence last_confidence = Confidence::kTracked;  // of the last frame
   int frames_since_recovery = 1 << 20;                // frames since the last recovery attempt
