@@ -506,11 +506,11 @@ TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
                              "click widget registered_turn_limit 0.0 0.5\n"
                              "assert option.recovery.window_registration_max_deg == 0\n"
                              "assert recovery_window_tried == 1\n"
-                             "assert option.tracker.dead_reckoning_guard == 1\n"
-                             "click widget dead_reckoning_guard\n"
-                             "assert option.tracker.dead_reckoning_guard == 0\n"
-                             "click widget dead_reckoning_guard\n"
-                             "assert option.tracker.dead_reckoning_guard == 1\n"
+                             "assert option.tracker.dead_reckoning_sigma == 6\n"
+                             "click widget dead_reckoning_sigma 0.0 0.5\n"
+                             "assert option.tracker.dead_reckoning_sigma == 0\n"
+                             "click widget dead_reckoning_sigma 0.3 0.5\n"
+                             "assert option.tracker.dead_reckoning_sigma > 1\n"
                              "size 1000 650\n"
                              "assert layout_matches == 1\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;

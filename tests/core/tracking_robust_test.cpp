@@ -265,18 +265,21 @@ TEST(RobustTracker, TheRotationGuardRefusesATurnTheVioDoesNotSee) {
   EXPECT_GT(RotationDistanceDeg(followed.map_from_body, sequence.groundtruth.poses[10].pose), 1.0);
 }
 
-// The dead-reckoning guard (TrackerOptions::dead_reckoning_guard): from frame 10 on every frame
-// sees 10 of its lines from a pose walking 4 cm per frame away from the truth, among 40 random
-// segments (weak: few of the expected pairs fit), with no window pairs, as in a stretch of clutter.
-// Each step passes the per-frame guard, whose limit grows with the time since the last tracked
-// frame, and the track walks away with the lines; with the guard it stays within those limits of
-// the VIO dead reckoning (exact here: the truth), the frames beyond them refused.
+// The dead-reckoning guard (TrackerOptions::dead_reckoning_sigma): from frame 10 on every frame
+// sees 10 of its lines from a pose walking away from the truth (5 cm and 0.2 degrees more per
+// frame), among 40 random segments (weak: few of the expected pairs fit), with no window pairs,
+// as in a stretch of clutter. Each step passes the per-frame guard, whose limit grows with the
+// time since the last tracked frame, and the track walks away with the lines; with the guard it
+// stays within its limits of the VIO dead reckoning (exact here: the truth), the frames beyond
+// them refused.
 TEST(RobustTracker, TheDeadReckoningGuardStopsAWalkInAWeakStretch) {
   const int count = 30;
   const Sequence sequence(count);
   Trajectory walked = sequence.groundtruth;
   for (int k = 10; k < count; ++k) {
-    walked.poses[k].pose.translation += Eigen::Vector3d(0.04 * (k - 9), 0, 0);
+    Rigid3d& pose = walked.poses[k].pose;
+    pose.translation += Eigen::Vector3d(0.05 * (k - 9), 0, 0);
+    pose.rotation = pose.rotation * QuaternionFromAxisAngle({0, 0, 0.2 * (k - 9) * kDegToRad});
   }
   SyntheticSequenceOptions scene;
   scene.noise_px = 0.5;
@@ -309,25 +312,29 @@ TEST(RobustTracker, TheDeadReckoningGuardStopsAWalkInAWeakStretch) {
       result = tracker.Track(frames[k]);
       EXPECT_NE(result.trace.confidence, Confidence::kTracked) << k;
       const bool guard = result.fallback_detail.find("dead reckoning") != std::string::npos;
-      EXPECT_EQ(guard, result.fallback == Fallback::kJumpGuard && options.dead_reckoning_guard)
+      EXPECT_EQ(guard, result.fallback == Fallback::kJumpGuard && options.dead_reckoning_sigma > 0)
           << k << ": " << result.fallback_detail;
       *refused += guard;
     }
-    return TranslationDistance(result.map_from_body, sequence.groundtruth.poses[count - 1].pose);
+    return result;
   };
+  const Rigid3d& truth = sequence.groundtruth.poses[count - 1].pose;
   TrackerOptions options;
   options.recovery.enabled = false;
   // Weak, not tracked: 10 fitting pairs are a third of the expected ones in this small room.
   options.confidence.tracked_match_ratio = 0.5;
   int refused = 0;
-  const double guarded = track(options, &refused);
+  const FrameResult guarded = track(options, &refused);
   EXPECT_GT(refused, 0);
-  // The limit at the last frame: 3 x sqrt(0.05^2 + 0.1^2 x 1 s + (0.05 m/s x 1 s)^2) = 0.37 m.
-  EXPECT_LT(guarded, 0.4);
-  options.dead_reckoning_guard = false;
-  const double followed = track(options, &refused);
+  // The limits at the last frame: 6 x sqrt(0.05^2 + 0.1^2 x 1 s + (0.05 m/s x 1 s)^2) = 0.73 m,
+  // 6 x 0.33 = 2 degrees (the walk: 1 m, 4 degrees).
+  EXPECT_LT(TranslationDistance(guarded.map_from_body, truth), 0.6);
+  EXPECT_LT(RotationDistanceDeg(guarded.map_from_body, truth), 2.2);
+  options.dead_reckoning_sigma = 0.0;
+  const FrameResult followed = track(options, &refused);
   EXPECT_EQ(refused, 0);
-  EXPECT_GT(followed, 0.6);
+  EXPECT_GT(TranslationDistance(followed.map_from_body, truth), 0.9);
+  EXPECT_GT(RotationDistanceDeg(followed.map_from_body, truth), 3.0);
 }
 
 // Weak frames' solves can carry the tracker's pose farther than the VIO drift since the last

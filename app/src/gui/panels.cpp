@@ -128,8 +128,8 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   // The robust tracker's knobs (docs/tracking.md, fifth pass): 0 turns each off.
   changed |= SliderDouble("jump sigma", &o.max_jump_sigma, 0.0, 10.0, "%.1f");
   RememberItem(state, "jump sigma");
-  changed |= ImGui::Checkbox("dead-reckoning guard", &o.dead_reckoning_guard);
-  RememberItem(state, "dead reckoning guard");
+  changed |= SliderDouble("dead-reckoning sigma", &o.dead_reckoning_sigma, 0.0, 12.0, "%.1f");
+  RememberItem(state, "dead reckoning sigma");
   changed |= SliderDouble("motion prior (m/s^2)", &o.vio.acceleration_m_s2, 0.0, 3.0, "%.2f");
   RememberItem(state, "motion prior");
   changed |= ImGui::Checkbox("recovery", &o.recovery.enabled);

@@ -62,6 +62,9 @@ bool TrackerOptions::IsValid(std::string* error) const {
       !(jump_floor_deg >= 0 && jump_floor_deg <= 1e3)) {
     return fail("max_jump_sigma, jump_floor_m and jump_floor_deg must be in [0, 1000]");
   }
+  if (!(dead_reckoning_sigma >= 0 && dead_reckoning_sigma <= 1e3)) {
+    return fail("dead_reckoning_sigma must be in [0, 1000]");
+  }
   return visibility.IsValid(error) && matcher.IsValid(error) && optimizer.IsValid(error) &&
          vio.IsValid(error) && confidence.IsValid(error) && recovery.IsValid(error);
 }
@@ -90,10 +93,10 @@ void TrackerOptions::VisitFields(FieldVisitor* v) {
   v->Field("jump_floor_deg", &jump_floor_deg,
            "joint window guard on the rotation: at most max_jump_sigma times sqrt(jump_floor_deg^2 "
            "+ vio rotation sigma^2) from the predicted rotation, degrees; 0: max_jump_deg only");
-  v->Field("dead_reckoning_guard", &dead_reckoning_guard,
+  v->Field("dead_reckoning_sigma", &dead_reckoning_sigma,
            "joint window: a solve its own evidence does not call tracked is also refused when it "
-           "is beyond those limits of the VIO dead reckoning from the last tracked frame (or the "
-           "last accepted recovery)");
+           "is beyond those limits, with this sigma, of the VIO dead reckoning from the last "
+           "tracked frame (or the last accepted recovery); 0: off");
   v->Field("solver", &solver, kSolverModeNames,
            "fast: analytic LM, exact clipping; reference: the original configuration (Ceres, "
            "brute-force matching, 0.1-step clipping)");
@@ -398,25 +401,27 @@ FrameResult Tracker::Track(const FrameInput& frame) {
                   trace.jump_deg);
     result.fallback_detail = detail;
   }
-  // Dead-reckoning guard: a solve its own evidence does not call tracked stays within the same
-  // limits of the VIO dead reckoning from the last tracked frame (TrackerOptions).
-  if (!result.is_fallback() && sigma_guard && options_.dead_reckoning_guard) {
-    if (const std::optional<Rigid3d> dead_reckoning = DeadReckoning(frame)) {
-      const double off_m = TranslationDistance(result.map_from_body, *dead_reckoning);
-      const double off_deg = RotationDistanceDeg(result.map_from_body, *dead_reckoning);
-      const double limit_deg = options_.jump_floor_deg > 0
-                                   ? PlausibleJumpDeg(jump_sigma, frame.time_s)
-                                   : std::numeric_limits<double>::infinity();
-      if (off_m > PlausibleJumpM(jump_sigma, frame.time_s) || off_deg > limit_deg) {
-        Evaluate(frame, &result);
-        if (result.trace.confidence != Confidence::kTracked) {
-          result.fallback = Fallback::kJumpGuard;
-          char detail[112];
-          std::snprintf(detail, sizeof(detail),
-                        "%.3f m, %.2f deg from the VIO dead reckoning since the last tracked frame",
-                        off_m, off_deg);
-          result.fallback_detail = detail;
-        }
+  // Dead-reckoning guard: a solve its own evidence does not call tracked stays within the
+  // guard's limits, with dead_reckoning_sigma, of the VIO dead reckoning (TrackerOptions).
+  const double dead_reckoning_sigma = options_.dead_reckoning_sigma;
+  const std::optional<Rigid3d> dead_reckoning =
+      !result.is_fallback() && JointWindow() && dead_reckoning_sigma > 0 ? DeadReckoning(frame)
+                                                                         : std::nullopt;
+  if (dead_reckoning) {
+    const double off_m = TranslationDistance(result.map_from_body, *dead_reckoning);
+    const double off_deg = RotationDistanceDeg(result.map_from_body, *dead_reckoning);
+    const double limit_deg = options_.jump_floor_deg > 0
+                                 ? PlausibleJumpDeg(dead_reckoning_sigma, frame.time_s)
+                                 : std::numeric_limits<double>::infinity();
+    if (off_m > PlausibleJumpM(dead_reckoning_sigma, frame.time_s) || off_deg > limit_deg) {
+      Evaluate(frame, &result);
+      if (result.trace.confidence != Confidence::kTracked) {
+        result.fallback = Fallback::kJumpGuard;
+        char detail[112];
+        std::snprintf(detail, sizeof(detail),
+                      "%.3f m, %.2f deg from the VIO dead reckoning since the last tracked frame",
+                      off_m, off_deg);
+        result.fallback_detail = detail;
       }
     }
   }
@@ -487,7 +492,7 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   // The anchor of the limits and of the dead reckoning: the last tracked frame, or (with the
   // dead-reckoning guard) the last accepted recovery, whose pose the track now follows.
   if (result.trace.confidence == Confidence::kTracked ||
-      (options_.dead_reckoning_guard && recovery.accepted)) {
+      (options_.dead_reckoning_sigma > 0 && recovery.accepted)) {
     state_.last_tracked_time_s = frame.time_s;
     state_.last_tracked_map_from_body = result.map_from_body;
     state_.last_tracked_prior = frame.prior_map_from_body;

@@ -142,16 +142,18 @@ struct TrackerOptions {
   // VIO's own relative rotation is good to ~0.01 degree per frame); only when the VIO predicted
   // the frame. 0: max_jump_deg only.
   double jump_floor_deg = 0.33;
-  // Dead-reckoning guard (joint window, max_jump_sigma > 0): a solve its own evidence does not
-  // call tracked is also refused (the prediction taken) when it is farther from the VIO dead
-  // reckoning since the last tracked frame than the limits above allow (position and, with
-  // jump_floor_deg, rotation). The guard above measures each step against its own prediction
-  // with a limit that grows with the time lost, so in a lost stretch solves on clutter walk the
-  // pose away step by step (hard V2_01 seed 13, frames 1025-1090: 0.04 -> 1.1 m in 3 s). A
-  // solve its evidence calls tracked passes: the anchor itself can be wrong. The anchor is the
-  // last tracked frame or, with this guard, the last accepted recovery (docs/tracking.md,
-  // eleventh pass).
-  bool dead_reckoning_guard = true;
+  // Dead-reckoning guard (joint window; 0: off): a solve its own evidence does not call tracked
+  // is also refused (the prediction taken) when it is farther from the VIO dead reckoning since
+  // the last tracked frame than the limits above with dead_reckoning_sigma instead of
+  // max_jump_sigma (position and, with jump_floor_deg, rotation). The guard above measures each
+  // step against its own prediction with a limit that grows with the time lost, so in a lost
+  // stretch solves on clutter turn and walk the pose away step by step (hard V2_01 seed 13,
+  // frames 1025-1090: 0.04 -> 1.1 m and 2.4 degrees in 3 s, where the VIO's rotation drifts a
+  // few hundredths of a degree). A solve its evidence calls tracked passes: the anchor itself can
+  // be wrong. The anchor is the last tracked frame or, with this guard, the last accepted
+  // recovery. 6 (about 2 degrees): at 3 the guard refused right solves after a poor anchor, and
+  // its rotation limit is what matters (docs/tracking.md, eleventh pass).
+  double dead_reckoning_sigma = 6.0;
   SolverMode solver = SolverMode::kFast;  // kReference: the original configuration
   bool record_candidates = true;          // the trace keeps every candidate pair (for the GUI)
 
@@ -311,7 +313,7 @@ struct TrackerState {
   int frames_tracked = 0;
   int weak_run = 0;               // non-tracked frames in a row up to the last one
   std::uint64_t recent_weak = 0;  // bit k set: the frame k + 1 frames back was not tracked
-  // The last frame judged tracked (or the start; with dead_reckoning_guard also the last
+  // The last frame judged tracked (or the start; with the dead-reckoning guard also the last
   // accepted recovery): the anchor of the guard's limits and of the dead reckoning.
   double last_tracked_time_s = 0.0;
   Rigid3d last_tracked_map_from_body;                 // its pose
