@@ -147,7 +147,7 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   changed |=
       ImGui::Checkbox("window hypothesis at the registered pose", &o.recovery.window_registration);
   RememberItem(state, "window registration");
-  changed |= SliderDouble("registered turn limit (deg)", &o.recovery.window_registration_max_deg,
+  changed |= SliderDouble("registered turn (deg)", &o.recovery.window_registration_max_deg,
                           0.0, 30.0, "%.1f");
   RememberItem(state, "registered turn limit");
   int mode = o.solver == core::SolverMode::kReference ? 1 : 0;
