@@ -147,8 +147,8 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   changed |=
       ImGui::Checkbox("window hypothesis at the registered pose", &o.recovery.window_registration);
   RememberItem(state, "window registration");
-  changed |= SliderDouble("registered turn (deg)", &o.recovery.window_registration_max_deg,
-                          0.0, 30.0, "%.1f");
+  changed |= SliderDouble("registered turn (deg)", &o.recovery.window_registration_max_deg, 0.0,
+                          30.0, "%.1f");
   RememberItem(state, "registered turn limit");
   int mode = o.solver == core::SolverMode::kReference ? 1 : 0;
   if (ImGui::Combo("solver", &mode, "fast\0reference\0")) {
