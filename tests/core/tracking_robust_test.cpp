@@ -542,8 +542,9 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   EXPECT_LT(TranslationDistance(onto.map_from_body, sequence.groundtruth.poses[k].pose), 0.01);
   EXPECT_EQ(window_frames, options.window_size);
   // A registered pose turned farther from the tracker's than window_registration_max_deg is no
-  // window hypothesis (a tracker lost for a while is off by a few degrees, not by 7-17).
-  options.recovery.window_registration_max_deg = 0.5 * r.jump_deg;
+  // window hypothesis (a tracker lost for a while is off by a few degrees, not by 7-17). Here
+  // the limit is below any turn the registration makes (0 would mean no limit).
+  options.recovery.window_registration_max_deg = 1e-6;
   const auto [kt, turned] = first_attempt(options, &window_frames);
   EXPECT_EQ(kt, k);
   EXPECT_FALSE(turned.trace.recovery.accepted) << turned.trace.recovery.detail;
