@@ -388,6 +388,61 @@ TEST(RobustTracker, ARegistrationNearTheVioDeadReckoningIsPlausible) {
       << refused.trace.recovery.detail;
 }
 
+// A tracker carried far off in a lost stretch lies outside the registration's basin, where the
+// VIO dead reckoning since the last tracked frame may not (hard V2_01 seed 33). Here the window's
+// poses are moved 0.5 m and turned 25 degrees about the map's z (pairs dropped) right after a
+// tracked frame, the last tracked pose (and with it the dead reckoning) left true: the registration
+// from the tracker's pose does not reach the truth and the attempt is refused; with
+// recovery.dead_reckoning_start (the default) the frame is registered once more from the dead
+// reckoning, that one verifies and is accepted.
+TEST(RobustTracker, ASecondRegistrationStartsAtTheDeadReckoning) {
+  const Sequence sequence(30);
+  // (The synthetic room's basin is wide and not monotonic: from 0.5 m / 8 deg or 1 m / 20 deg the
+  // first registration converges; 0.3-0.6 m at 20-30 deg it does not.)
+  constexpr double kShiftM = 0.5, kTurnDeg = 25.0;
+  const auto first_attempt = [&](const TrackerOptions& options) {
+    Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+    for (int k = 1; k < 10; ++k) {
+      EXPECT_EQ(tracker.Track(sequence.frames[k]).trace.confidence, Confidence::kTracked) << k;
+    }
+    TrackerState state = tracker.SaveState();
+    const Vector6d moved = (Vector6d() << 0, 0, kTurnDeg * M_PI / 180.0, kShiftM, 0, 0).finished();
+    for (WindowFrame& f : state.window) {
+      f.map_from_body = Perturb(f.map_from_body, moved);
+      f.matches.clear();
+    }
+    tracker.RestoreState(state);
+    for (int k = 10; k < 30; ++k) {
+      FrameResult result = tracker.Track(sequence.frames[k]);
+      if (result.trace.recovery.attempted) return std::make_pair(k, result);
+    }
+    ADD_FAILURE() << "no recovery attempt";
+    return std::make_pair(0, FrameResult());
+  };
+  TrackerOptions options;
+  options.matcher.max_distance_px = 6.0;  // the tracker alone does not capture it
+  // The registrations alone: window hypotheses move the window (onto the registered pose too).
+  options.recovery.window_hypotheses = 0;
+  options.recovery.window_lateral_hypotheses = 0;
+  options.recovery.window_diagonal_hypotheses = 0;
+  options.recovery.window_registration = false;
+  const auto [k, second] = first_attempt(options);
+  const RecoveryAttempt& a = second.trace.recovery;
+  const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
+  EXPECT_EQ(a.starts, 2);
+  EXPECT_TRUE(a.from_dead_reckoning);
+  EXPECT_TRUE(a.accepted) << a.detail;
+  EXPECT_LT(TranslationDistance(second.map_from_body, truth), 0.02);
+  EXPECT_LT(RotationDistanceDeg(second.map_from_body, truth), 0.3);
+  options.recovery.dead_reckoning_start = false;
+  const auto [k_once, once] = first_attempt(options);
+  EXPECT_EQ(k_once, k);
+  EXPECT_EQ(once.trace.recovery.starts, 1);
+  EXPECT_FALSE(once.trace.recovery.from_dead_reckoning);
+  EXPECT_FALSE(once.trace.recovery.accepted);
+  EXPECT_GT(TranslationDistance(once.map_from_body, truth), 0.3);
+}
+
 // The recovery's rotation limit: from frame 10 on, the lines are seen from poses turned 2 degrees
 // from what the VIO says (with tight gates the tracker matches none of them: the frames go weak).
 // The registration follows the lines: turned 2 degrees from both the tracker's pose and the dead

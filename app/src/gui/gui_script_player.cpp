@@ -388,6 +388,9 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["recovery_max_jump_m"] = Num(attempt ? attempt->max_jump_m : -1);
   f["recovery_max_jump_deg"] = Num(attempt ? attempt->max_jump_deg : -1);
   f["recovery_dead_reckoning_m"] = Num(attempt ? attempt->dead_reckoning_jump_m : -1);
+  // Registrations run and whether the judged one started at the dead reckoning.
+  f["recovery_starts"] = Num(attempt ? attempt->starts : 0);
+  f["recovery_from_dead_reckoning"] = Num(attempt ? int(attempt->from_dead_reckoning) : 0);
   // Its window hypotheses (the panel's "window hypotheses" line): tried, the best one (a shift:
   // its length and camera-frame parts; or the registered pose: shift 0, registered 1), the
   // moved and the unmoved window's scores.

@@ -212,6 +212,12 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
         "registered %.3f m / %.2f deg from the tracker's pose, %s; limits %.3f m / "
         "%.2f deg (0: none)",
         a.jump_m, a.jump_deg, anchored, a.max_jump_m, a.max_jump_deg);
+    if (a.starts > 1) {
+      ImGui::TextWrapped(
+          "registered twice: from the tracker's pose and from the dead reckoning; "
+          "the %s start is judged",
+          a.from_dead_reckoning ? "dead reckoning's" : "tracker's");
+    }
     // Window hypotheses (tried when the registration was not accepted): the best move of the
     // whole window, a shift in the camera frame or onto the registered pose, and its fitting
     // pairs against the unmoved window's.

@@ -71,6 +71,10 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
            "a registered pose is also plausible within those limits of the VIO dead reckoning "
            "from the last tracked frame (the weak frames since can carry the tracker's pose "
            "farther than the VIO drift)");
+  v->Field("dead_reckoning_start", &dead_reckoning_start,
+           "when the registration from the tracker's pose is not accepted, register once more "
+           "from the VIO dead reckoning since the last tracked frame (when that is farther than "
+           "tracker.jump_floor_m / jump_floor_deg from the tracker's pose), keep the better");
   v->Field("check_rotation", &check_rotation,
            "refuse a registered pose turned more than max_jump_sigma x sqrt(tracker."
            "jump_floor_deg^2 + vio rotation sigma^2) from both anchors; false: translation only");
@@ -126,20 +130,60 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   RecoveryAttempt& attempt = result->trace.recovery;
   attempt.attempted = true;
   const auto start = std::chrono::steady_clock::now();
-  Rigid3d cam_from_map = CamFromMap(result->map_from_body);
-  RegistrationSummary summary;
   RegistrationOptions registration = options_.recovery.registration;
   if (!options_.recovery.translation_hypotheses) registration.chamfer.hypothesis_shift_m = 0.0;
-  const Status status =
-      RegisterFrame(map_, camera_, frame.lines, registration, &cam_from_map, &summary);
-  FrameResult candidate;
-  candidate.map_from_body = (body_from_cam_ * cam_from_map).Inverse();
-  const bool registered = status.ok() && candidate.map_from_body.translation.allFinite();
-  if (registered) Verify(frame, candidate.map_from_body, options_.matcher, &candidate);
+  // One registration from `from` (a body pose), verified at its result.
+  struct Registered {
+    Status status;
+    RegistrationSummary summary;
+    FrameResult candidate;
+    bool ok = false;
+  };
+  const auto register_from = [&](const Rigid3d& from) {
+    Registered r;
+    Rigid3d cam_from_map = CamFromMap(from);
+    r.status = RegisterFrame(map_, camera_, frame.lines, registration, &cam_from_map, &r.summary);
+    r.candidate.map_from_body = (body_from_cam_ * cam_from_map).Inverse();
+    r.ok = r.status.ok() && r.candidate.map_from_body.translation.allFinite();
+    if (r.ok) Verify(frame, r.candidate.map_from_body, options_.matcher, &r.candidate);
+    ++attempt.starts;
+    return r;
+  };
+  const auto tracked = [](const Registered& r) {
+    return r.ok && r.candidate.trace.confidence == Confidence::kTracked;
+  };
+  Registered best = register_from(result->map_from_body);
+  // A second start at the VIO dead reckoning since the last tracked frame, when the first did
+  // not verify as tracked with more fitting pairs than the tracker's and the dead reckoning is
+  // farther from the tracker's pose than the guards' floors (nearer, it is the same start): a
+  // tracker carried 0.2-0.4 m off by clutter in a lost stretch lies outside the registration's
+  // basin where the dead reckoning often does not (RecoveryOptions::dead_reckoning_start).
+  const std::optional<Rigid3d> dead_reckoning = DeadReckoning(frame);
+  const int tracker_inliers = result->trace.evidence.inliers;
+  if (options_.recovery.dead_reckoning_start && dead_reckoning &&
+      !(tracked(best) && best.candidate.trace.evidence.inliers > tracker_inliers) &&
+      (TranslationDistance(*dead_reckoning, result->map_from_body) > options_.jump_floor_m ||
+       RotationDistanceDeg(*dead_reckoning, result->map_from_body) > options_.jump_floor_deg)) {
+    Registered second = register_from(*dead_reckoning);
+    // The second replaces the first when it verifies as tracked and the first does not, or
+    // both do and it fits more pairs (or the first did not register at all).
+    const bool replaces =
+        second.ok && (!best.ok || (tracked(second) &&
+                                   (!tracked(best) || second.candidate.trace.evidence.inliers >
+                                                          best.candidate.trace.evidence.inliers)));
+    if (replaces) {
+      best = std::move(second);
+      attempt.from_dead_reckoning = true;
+    }
+  }
+  const Status& status = best.status;
+  const RegistrationSummary& summary = best.summary;
+  const FrameResult& candidate = best.candidate;
+  const bool registered = best.ok;
   const ConfidenceEvidence& e = candidate.trace.evidence;
   attempt.registered_map_from_body = candidate.map_from_body;
   attempt.evidence = e;
-  attempt.tracker_inliers = result->trace.evidence.inliers;
+  attempt.tracker_inliers = tracker_inliers;
   const double margin =
       options_.recovery.accept_sigma * std::sqrt(double(e.inliers + attempt.tracker_inliers));
   const bool better =
@@ -155,9 +199,7 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
     if (options_.recovery.check_rotation && options_.jump_floor_deg > 0)
       attempt.max_jump_deg = PlausibleJumpDeg(jump_sigma, frame.time_s);
   }
-  const std::optional<Rigid3d> dead_reckoning =
-      options_.recovery.dead_reckoning_anchor ? DeadReckoning(frame) : std::nullopt;
-  if (dead_reckoning) {
+  if (options_.recovery.dead_reckoning_anchor && dead_reckoning) {
     attempt.dead_reckoning_jump_m = TranslationDistance(registered_pose, *dead_reckoning);
     attempt.dead_reckoning_jump_deg = RotationDistanceDeg(registered_pose, *dead_reckoning);
   }

@@ -75,6 +75,14 @@ struct RecoveryOptions {
   // the truth refused as 0.63 m from the tracker's pose; docs/tracking.md, eighth pass).
   double max_jump_sigma = 3.0;
   bool dead_reckoning_anchor = true;
+  // dead_reckoning_start: when the registration from the tracker's pose does not verify as
+  // tracked with more fitting pairs than the tracker's, register a second time from the VIO dead
+  // reckoning since the last tracked frame (when that is farther from the tracker's pose than
+  // TrackerOptions::jump_floor_m / jump_floor_deg) and judge the better of the two. In a lost
+  // stretch the solves on clutter carry the tracker 0.2-0.4 m off, outside the registration's
+  // basin, while the dead reckoning drifts only with the VIO: hard V2_01 seed 33 3.79 -> 0.38 m,
+  // seed 6 0.21 -> 0.04 m (docs/tracking.md, twelfth pass).
+  bool dead_reckoning_start = true;
   bool check_rotation = true;  // the rotation limit above (false: the translation only)
   // The registration's translation hypotheses (on by default for `register` and the GUI) make
   // the wide basin wider but let recovery accept more wrong poses: with them hard V1_03 seed 1
@@ -234,6 +242,10 @@ struct RecoveryAttempt {
   // From the VIO dead reckoning since the last tracked frame (RecoveryOptions::
   // dead_reckoning_anchor; -1: not used).
   double dead_reckoning_jump_m = -1.0, dead_reckoning_jump_deg = -1.0;
+  // Registrations run (1, or 2 with RecoveryOptions::dead_reckoning_start) and whether the pose
+  // judged above came from the second one, started at the VIO dead reckoning.
+  int starts = 0;
+  bool from_dead_reckoning = false;
   int interval_frames = 0;  // the rate limit after this attempt
   std::string detail;       // why it was refused, or the registration's report
   // Window hypotheses (RecoveryOptions::window_hypotheses, window_lateral_hypotheses,
