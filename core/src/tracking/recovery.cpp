@@ -125,7 +125,9 @@ void Tracker::Verify(const FrameInput& frame, const Rigid3d& map_from_body,
 // fits more pairs than the tracker's result, by accept_sigma * sqrt(sum of both counts). A false
 // registration (e.g. 70 degrees off) fits few of the expected pairs. (Scoring both poses with the
 // final re-match's tighter gates refused most of the registrations that ended excursions: hard
-// V2_01 diverged, docs/tracking.md.)
+// V2_01 diverged, docs/tracking.md.) When the first registration does not verify, a second one
+// starts at the VIO dead reckoning (RecoveryOptions::dead_reckoning_start) and the better of
+// the two is judged; then, when none is accepted, the window hypotheses.
 void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   RecoveryAttempt& attempt = result->trace.recovery;
   attempt.attempted = true;
