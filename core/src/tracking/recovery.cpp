@@ -120,6 +120,59 @@ void Tracker::Verify(const FrameInput& frame, const Rigid3d& map_from_body,
   Evaluate(frame, out);
 }
 
+// The frame registered (RegisterFrame, the wide basin) from one start and verified at its result.
+struct Tracker::Registration {
+  Status status;
+  RegistrationSummary summary;
+  FrameResult candidate;  // the registered pose with its evidence (Verify)
+  bool ok = false;        // registered, finite
+
+  bool tracked() const { return ok && candidate.trace.confidence == Confidence::kTracked; }
+  int inliers() const { return candidate.trace.evidence.inliers; }
+};
+
+void Tracker::RegisterFrom(const FrameInput& frame, const Rigid3d& from_map_from_body,
+                           Registration* out) const {
+  RegistrationOptions registration = options_.recovery.registration;
+  if (!options_.recovery.translation_hypotheses) registration.chamfer.hypothesis_shift_m = 0.0;
+  Rigid3d cam_from_map = CamFromMap(from_map_from_body);
+  out->status =
+      RegisterFrame(map_, camera_, frame.lines, registration, &cam_from_map, &out->summary);
+  out->candidate.map_from_body = (body_from_cam_ * cam_from_map).Inverse();
+  out->ok = out->status.ok() && out->candidate.map_from_body.translation.allFinite();
+  if (out->ok) Verify(frame, out->candidate.map_from_body, options_.matcher, &out->candidate);
+}
+
+// From the tracker's pose; then, when that does not verify as tracked with more fitting pairs
+// than the tracker's and the dead reckoning is farther from the tracker's pose than the guards'
+// floors (nearer, it is the same start), once more from the VIO dead reckoning since the last
+// tracked frame: a tracker carried 0.2-0.4 m off by clutter in a lost stretch lies outside the
+// registration's basin where the dead reckoning often does not (RecoveryOptions::
+// dead_reckoning_start). The second replaces the first when it verifies as tracked and the
+// first does not, or both do and it fits more pairs (or the first did not register at all).
+void Tracker::RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracker_pose,
+                                  int tracker_inliers, const std::optional<Rigid3d>& dead_reckoning,
+                                  RecoveryAttempt* attempt, Registration* best) const {
+  RegisterFrom(frame, tracker_pose, best);
+  attempt->starts = 1;
+  const bool first_verified = best->tracked() && best->inliers() > tracker_inliers;
+  if (!options_.recovery.dead_reckoning_start || !dead_reckoning || first_verified) return;
+  if (TranslationDistance(*dead_reckoning, tracker_pose) <= options_.jump_floor_m &&
+      RotationDistanceDeg(*dead_reckoning, tracker_pose) <= options_.jump_floor_deg) {
+    return;
+  }
+  Registration second;
+  RegisterFrom(frame, *dead_reckoning, &second);
+  attempt->starts = 2;
+  const bool replaces =
+      second.ok &&
+      (!best->ok || (second.tracked() && (!best->tracked() || second.inliers() > best->inliers())));
+  if (replaces) {
+    *best = std::move(second);
+    attempt->from_dead_reckoning = true;
+  }
+}
+
 // Registers the frame from the tracker's pose, then verifies: at the registered pose the frame is
 // matched with the normal gates and judged like any frame; accepted when that says tracked and it
 // fits more pairs than the tracker's result, by accept_sigma * sqrt(sum of both counts). A false
@@ -132,52 +185,12 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   RecoveryAttempt& attempt = result->trace.recovery;
   attempt.attempted = true;
   const auto start = std::chrono::steady_clock::now();
-  RegistrationOptions registration = options_.recovery.registration;
-  if (!options_.recovery.translation_hypotheses) registration.chamfer.hypothesis_shift_m = 0.0;
-  // One registration from `from` (a body pose), verified at its result.
-  struct Registered {
-    Status status;
-    RegistrationSummary summary;
-    FrameResult candidate;
-    bool ok = false;
-  };
-  const auto register_from = [&](const Rigid3d& from) {
-    Registered r;
-    Rigid3d cam_from_map = CamFromMap(from);
-    r.status = RegisterFrame(map_, camera_, frame.lines, registration, &cam_from_map, &r.summary);
-    r.candidate.map_from_body = (body_from_cam_ * cam_from_map).Inverse();
-    r.ok = r.status.ok() && r.candidate.map_from_body.translation.allFinite();
-    if (r.ok) Verify(frame, r.candidate.map_from_body, options_.matcher, &r.candidate);
-    ++attempt.starts;
-    return r;
-  };
-  const auto tracked = [](const Registered& r) {
-    return r.ok && r.candidate.trace.confidence == Confidence::kTracked;
-  };
-  Registered best = register_from(result->map_from_body);
-  // A second start at the VIO dead reckoning since the last tracked frame, when the first did
-  // not verify as tracked with more fitting pairs than the tracker's and the dead reckoning is
-  // farther from the tracker's pose than the guards' floors (nearer, it is the same start): a
-  // tracker carried 0.2-0.4 m off by clutter in a lost stretch lies outside the registration's
-  // basin where the dead reckoning often does not (RecoveryOptions::dead_reckoning_start).
+  // The registration: from the tracker's pose, and perhaps from the VIO dead reckoning.
   const std::optional<Rigid3d> dead_reckoning = DeadReckoning(frame);
   const int tracker_inliers = result->trace.evidence.inliers;
-  if (options_.recovery.dead_reckoning_start && dead_reckoning &&
-      !(tracked(best) && best.candidate.trace.evidence.inliers > tracker_inliers) &&
-      (TranslationDistance(*dead_reckoning, result->map_from_body) > options_.jump_floor_m ||
-       RotationDistanceDeg(*dead_reckoning, result->map_from_body) > options_.jump_floor_deg)) {
-    Registered second = register_from(*dead_reckoning);
-    // The second replaces the first when it verifies as tracked and the first does not, or
-    // both do and it fits more pairs (or the first did not register at all).
-    const bool replaces =
-        second.ok && (!best.ok || (tracked(second) &&
-                                   (!tracked(best) || second.candidate.trace.evidence.inliers >
-                                                          best.candidate.trace.evidence.inliers)));
-    if (replaces) {
-      best = std::move(second);
-      attempt.from_dead_reckoning = true;
-    }
-  }
+  Registration best;
+  RegisterForRecovery(frame, result->map_from_body, tracker_inliers, dead_reckoning, &attempt,
+                      &best);
   const Status& status = best.status;
   const RegistrationSummary& summary = best.summary;
   const FrameResult& candidate = best.candidate;

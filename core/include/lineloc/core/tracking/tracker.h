@@ -365,6 +365,12 @@ class Tracker {
   bool SolveRound(const Window& window, RefinementRound* round, Rigid3d* estimate) const;
   void Evaluate(const FrameInput& frame, FrameResult* result) const;
   void Recover(const FrameInput& frame, FrameResult* result) const;
+  struct Registration;
+  void RegisterFrom(const FrameInput& frame, const Rigid3d& from_map_from_body,
+                    Registration* out) const;
+  void RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracker_pose,
+                           int tracker_inliers, const std::optional<Rigid3d>& dead_reckoning,
+                           RecoveryAttempt* attempt, Registration* best) const;
   void Verify(const FrameInput& frame, const Rigid3d& map_from_body, const MatcherOptions& gates,
               FrameResult* out) const;
   struct Reassociation;
