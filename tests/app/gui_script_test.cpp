@@ -438,7 +438,8 @@ TEST(GuiScript, CaptionSaysTheConfidenceAndTheRobustKnobsAreClickable) {
 // within 0.01 px, re-running the frame registers it and refuses the result (it fits nothing); the
 // panel's plausibility line has its numbers: the distance from the tracker's pose and from the
 // VIO dead reckoning (the last tracked frame is the one before), the limits (3 sigma of 5 cm /
-// 0.33 deg grown by the VIO drift over one frame), and how many registrations ran.
+// 0.33 deg grown by the VIO drift over one frame), the same from the solid anchor's dead
+// reckoning, and how many registrations ran.
 TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
   const auto run = RunScript("recovery_plausibility",
                              "seek 3\n"
@@ -453,13 +454,22 @@ TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
                              "assert recovery_max_jump_m < 0.2\n"
                              "assert recovery_max_jump_deg > 0.9\n"
                              "assert recovery_max_jump_deg < 1.1\n"
-                             // The dead reckoning is within the floors of the tracker's pose: one
-                             // registration; with floors near zero, a second from it.
+                             // The solid anchor is the start (three frames make no run of 11):
+                             // its dead reckoning is measured, its limits grown over 3 frames.
+                             "assert recovery_solid_anchor_m >= 0\n"
+                             "assert recovery_solid_anchor_max_m > 0.15\n"
+                             // The dead reckonings are within the floors of the tracker's pose:
+                             // one registration; with floors near zero, a second from the dead
+                             // reckoning and a third from the solid anchor's; without the solid
+                             // anchor, two.
                              "assert recovery_starts == 1\n"
                              "set tracker.jump_floor_m 0.000001\n"
                              "set tracker.jump_floor_deg 0.000001\n"
                              "assert recovery == refused\n"
+                             "assert recovery_starts == 3\n"
+                             "set recovery.solid_anchor_run 0\n"
                              "assert recovery_starts == 2\n"
+                             "assert recovery_solid_anchor_m == -1\n"
                              "size 1000 650\n"
                              "assert layout_matches == 1\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;

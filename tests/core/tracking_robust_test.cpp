@@ -342,7 +342,8 @@ TEST(RobustTracker, TheDeadReckoningGuardStopsAWalkInAWeakStretch) {
 // tracker's pose). Here the window's poses are moved 15 cm (pairs dropped) right after a tracked
 // frame: the registration finds the true pose, 14 cm from the tracker's where 0.12 m are
 // plausible. With recovery.dead_reckoning_anchor (the default) it is also measured from the VIO
-// dead reckoning from the last tracked frame (the true pose here) and accepted; without, refused.
+// dead reckoning from the last tracked frame (the true pose here) and accepted; without it and
+// without the solid anchor (RecoveryOptions::solid_anchor_run), refused.
 TEST(RobustTracker, ARegistrationNearTheVioDeadReckoningIsPlausible) {
   const Sequence sequence(30);
   const auto first_attempt = [&](const TrackerOptions& options) {
@@ -381,11 +382,60 @@ TEST(RobustTracker, ARegistrationNearTheVioDeadReckoningIsPlausible) {
   EXPECT_TRUE(a.accepted) << a.detail;
   EXPECT_EQ(anchored.trace.confidence, Confidence::kTracked);
   options.recovery.dead_reckoning_anchor = false;
+  // The solid anchor is one more (here the start: 9 tracked frames make no run of
+  // solid_anchor_run), true as well.
+  const FrameResult solid = first_attempt(options);
+  EXPECT_TRUE(solid.trace.recovery.accepted) << solid.trace.recovery.detail;
+  ASSERT_GE(solid.trace.recovery.solid_anchor_jump_m, 0.0);
+  EXPECT_LT(solid.trace.recovery.solid_anchor_jump_m, 0.02);
+  options.recovery.solid_anchor_run = 0;
   const FrameResult refused = first_attempt(options);
   EXPECT_FALSE(refused.trace.recovery.accepted);
   EXPECT_LT(refused.trace.recovery.dead_reckoning_jump_m, 0.0);
   EXPECT_NE(refused.trace.recovery.detail.find("m from the tracker's"), std::string::npos)
       << refused.trace.recovery.detail;
+}
+
+// Gates the tracker alone does not capture a moved window with (6 px), no window hypotheses
+// (they would move the window back, onto the registered pose too): the registrations alone.
+TrackerOptions RegistrationsOnly() {
+  TrackerOptions options;
+  options.matcher.max_distance_px = 6.0;
+  options.recovery.window_hypotheses = 0;
+  options.recovery.window_lateral_hypotheses = 0;
+  options.recovery.window_diagonal_hypotheses = 0;
+  options.recovery.window_registration = false;
+  return options;
+}
+
+// The window's poses moved by `moved` (Perturb), their pairs dropped.
+void MoveWindow(const Vector6d& moved, TrackerState* state) {
+  for (WindowFrame& f : state->window) {
+    f.map_from_body = Perturb(f.map_from_body, moved);
+    f.matches.clear();
+  }
+}
+
+// Tracks frames 1 .. tracked - 1 (each must be tracked), lets `edit` change the saved state (a
+// false lock the tracker did not see), restores it and tracks on: the first frame with a recovery
+// attempt, with its index (0 and a failure when there is none).
+template <typename Edit>
+std::pair<int, FrameResult> FirstAttemptAfter(const Sequence& sequence,
+                                              const TrackerOptions& options, int tracked,
+                                              Edit&& edit) {
+  Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+  for (int k = 1; k < tracked; ++k) {
+    EXPECT_EQ(tracker.Track(sequence.frames[k]).trace.confidence, Confidence::kTracked) << k;
+  }
+  TrackerState state = tracker.SaveState();
+  edit(&state);
+  tracker.RestoreState(state);
+  for (int k = tracked; k < static_cast<int>(sequence.frames.size()); ++k) {
+    FrameResult result = tracker.Track(sequence.frames[k]);
+    if (result.trace.recovery.attempted) return {k, result};
+  }
+  ADD_FAILURE() << "no recovery attempt";
+  return {0, FrameResult()};
 }
 
 // A tracker carried far off in a lost stretch lies outside the registration's basin, where the
@@ -401,31 +451,11 @@ TEST(RobustTracker, ASecondRegistrationStartsAtTheDeadReckoning) {
   // first registration converges; 0.3-0.6 m at 20-30 deg it does not.)
   constexpr double kShiftM = 0.5, kTurnDeg = 25.0;
   const auto first_attempt = [&](const TrackerOptions& options) {
-    Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
-    for (int k = 1; k < 10; ++k) {
-      EXPECT_EQ(tracker.Track(sequence.frames[k]).trace.confidence, Confidence::kTracked) << k;
-    }
-    TrackerState state = tracker.SaveState();
-    const Vector6d moved = (Vector6d() << 0, 0, kTurnDeg * M_PI / 180.0, kShiftM, 0, 0).finished();
-    for (WindowFrame& f : state.window) {
-      f.map_from_body = Perturb(f.map_from_body, moved);
-      f.matches.clear();
-    }
-    tracker.RestoreState(state);
-    for (int k = 10; k < 30; ++k) {
-      FrameResult result = tracker.Track(sequence.frames[k]);
-      if (result.trace.recovery.attempted) return std::make_pair(k, result);
-    }
-    ADD_FAILURE() << "no recovery attempt";
-    return std::make_pair(0, FrameResult());
+    return FirstAttemptAfter(sequence, options, 10, [&](TrackerState* state) {
+      MoveWindow((Vector6d() << 0, 0, kTurnDeg * M_PI / 180.0, kShiftM, 0, 0).finished(), state);
+    });
   };
-  TrackerOptions options;
-  options.matcher.max_distance_px = 6.0;  // the tracker alone does not capture it
-  // The registrations alone: window hypotheses move the window (onto the registered pose too).
-  options.recovery.window_hypotheses = 0;
-  options.recovery.window_lateral_hypotheses = 0;
-  options.recovery.window_diagonal_hypotheses = 0;
-  options.recovery.window_registration = false;
+  TrackerOptions options = RegistrationsOnly();
   const auto [k, second] = first_attempt(options);
   const RecoveryAttempt& a = second.trace.recovery;
   const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
@@ -441,6 +471,49 @@ TEST(RobustTracker, ASecondRegistrationStartsAtTheDeadReckoning) {
   EXPECT_FALSE(once.trace.recovery.from_dead_reckoning);
   EXPECT_FALSE(once.trace.recovery.accepted);
   EXPECT_GT(TranslationDistance(once.map_from_body, truth), 0.3);
+}
+
+// The third start (RecoveryOptions::solid_anchor_run): after 14 tracked frames the window, the
+// last tracked pose and with it the dead reckoning are moved 0.5 m and turned 25 degrees (a false
+// lock that looked tracked), the solid anchor left at frame 8's true pose: neither the tracker's
+// pose nor the dead reckoning reaches the truth, the dead reckoning from the solid anchor does,
+// and only that anchor's limits make the registered pose plausible.
+TEST(RobustTracker, AThirdRegistrationStartsAtTheSolidAnchor) {
+  const Sequence sequence(30);
+  const auto first_attempt = [&](const TrackerOptions& options) {
+    return FirstAttemptAfter(sequence, options, 15, [&](TrackerState* state) {
+      if (options.recovery.solid_anchor_run > 0) {  // a run of 14 tracked frames: the last one
+        EXPECT_EQ(state->solid_anchor_time_s, state->last_tracked_time_s);
+      }
+      const Vector6d moved = (Vector6d() << 0, 0, 25.0 * M_PI / 180.0, 0.5, 0, 0).finished();
+      MoveWindow(moved, state);
+      state->last_tracked_map_from_body = Perturb(state->last_tracked_map_from_body, moved);
+      state->solid_anchor_time_s = sequence.frames[8].time_s;
+      state->solid_anchor_map_from_body = sequence.groundtruth.poses[8].pose;
+      state->solid_anchor_prior = sequence.frames[8].prior_map_from_body;
+    });
+  };
+  TrackerOptions options = RegistrationsOnly();
+  const auto [k, third] = first_attempt(options);
+  const RecoveryAttempt& a = third.trace.recovery;
+  const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
+  EXPECT_GE(a.starts, 2);
+  EXPECT_TRUE(a.from_solid_anchor);
+  EXPECT_FALSE(a.from_dead_reckoning);
+  EXPECT_TRUE(a.accepted) << a.detail;
+  EXPECT_LT(TranslationDistance(third.map_from_body, truth), 0.02);
+  EXPECT_LT(RotationDistanceDeg(third.map_from_body, truth), 0.3);
+  EXPECT_NEAR(a.solid_anchor_age_s, sequence.frames[k].time_s - sequence.frames[8].time_s, 1e-9);
+  EXPECT_LT(a.solid_anchor_jump_m, a.solid_anchor_max_jump_m);
+  EXPECT_GT(a.jump_m, a.max_jump_m);                 // far from the tracker's pose
+  EXPECT_GT(a.dead_reckoning_jump_m, a.max_jump_m);  // and from the dead reckoning
+  options.recovery.solid_anchor_run = 0;
+  const auto [k_off, off] = first_attempt(options);
+  EXPECT_EQ(k_off, k);
+  EXPECT_FALSE(off.trace.recovery.from_solid_anchor);
+  EXPECT_EQ(off.trace.recovery.solid_anchor_jump_m, -1.0);
+  EXPECT_FALSE(off.trace.recovery.accepted);
+  EXPECT_GT(TranslationDistance(off.map_from_body, truth), 0.3);
 }
 
 // The recovery's rotation limit: from frame 10 on, the lines are seen from poses turned 2 degrees

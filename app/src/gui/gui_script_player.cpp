@@ -388,9 +388,13 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["recovery_max_jump_m"] = Num(attempt ? attempt->max_jump_m : -1);
   f["recovery_max_jump_deg"] = Num(attempt ? attempt->max_jump_deg : -1);
   f["recovery_dead_reckoning_m"] = Num(attempt ? attempt->dead_reckoning_jump_m : -1);
-  // Registrations run and whether the judged one started at the dead reckoning.
+  // Registrations run and whether the judged one started at the dead reckoning or at the one
+  // from the solid anchor (with that anchor's distance and limit, -1 / 0: not used).
   f["recovery_starts"] = Num(attempt ? attempt->starts : 0);
   f["recovery_from_dead_reckoning"] = Num(attempt ? int(attempt->from_dead_reckoning) : 0);
+  f["recovery_from_solid_anchor"] = Num(attempt ? int(attempt->from_solid_anchor) : 0);
+  f["recovery_solid_anchor_m"] = Num(attempt ? attempt->solid_anchor_jump_m : -1);
+  f["recovery_solid_anchor_max_m"] = Num(attempt ? attempt->solid_anchor_max_jump_m : 0);
   // Its window hypotheses (the panel's "window hypotheses" line): tried, the best one (a shift:
   // its length and camera-frame parts; or the registered pose: shift 0, registered 1), the
   // moved and the unmoved window's scores.

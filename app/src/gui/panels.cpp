@@ -150,6 +150,10 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   changed |= SliderDouble("registered turn (deg)", &o.recovery.window_registration_max_deg, 0.0,
                           30.0, "%.1f");
   RememberItem(state, "registered turn limit");
+  // The third registration start's anchor: the last frame ending this many tracked frames in a
+  // row (0: off; docs/tracking.md, thirteenth pass).
+  changed |= ImGui::SliderInt("solid anchor run", &o.recovery.solid_anchor_run, 0, 30);
+  RememberItem(state, "solid anchor run");
   int mode = o.solver == core::SolverMode::kReference ? 1 : 0;
   if (ImGui::Combo("solver", &mode, "fast\0reference\0")) {
     o.solver = mode == 1 ? core::SolverMode::kReference : core::SolverMode::kFast;
@@ -212,11 +216,21 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
         "registered %.3f m / %.2f deg from the tracker's pose, %s; limits %.3f m / "
         "%.2f deg (0: none)",
         a.jump_m, a.jump_deg, anchored, a.max_jump_m, a.max_jump_deg);
-    if (a.starts > 1) {
+    if (a.solid_anchor_jump_m >= 0) {
       ImGui::TextWrapped(
-          "registered twice: from the tracker's pose and from the dead reckoning; "
-          "the %s start is judged",
-          a.from_dead_reckoning ? "dead reckoning's" : "tracker's");
+          "%.3f m / %.2f deg from the dead reckoning since the solid anchor (%.1f s ago); its "
+          "limits %.3f m / %.2f deg",
+          a.solid_anchor_jump_m, a.solid_anchor_jump_deg, a.solid_anchor_age_s,
+          a.solid_anchor_max_jump_m, a.solid_anchor_max_jump_deg);
+    }
+    if (a.starts > 1) {
+      const char* judged = a.from_solid_anchor     ? "solid anchor's"
+                           : a.from_dead_reckoning ? "dead reckoning's"
+                                                   : "tracker's";
+      ImGui::TextWrapped(
+          "registered %d times (the tracker's pose, the dead reckoning%s); the %s "
+          "start is judged",
+          a.starts, a.starts > 2 ? ", the solid anchor's" : "", judged);
     }
     // Window hypotheses (tried when the registration was not accepted): the best move of the
     // whole window, a shift in the camera frame or onto the registered pose, and its fitting

@@ -38,6 +38,9 @@ bool RecoveryOptions::IsValid(std::string* error) const {
         "[0, 20], window_hypothesis_step_m in (0, 10], window_accept_ratio >= 1, "
         "window_accept_sigma >= 0");
   }
+  if (solid_anchor_run < 0 || solid_anchor_run > 64) {
+    return fail("solid_anchor_run must be in [0, 64]");
+  }
   if (!(window_registration_max_deg >= 0 && window_registration_max_deg <= 180)) {
     return fail("window_registration_max_deg must be in [0, 180]");
   }
@@ -75,6 +78,11 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
            "when the registration from the tracker's pose is not accepted, register once more "
            "from the VIO dead reckoning since the last tracked frame (when that is farther than "
            "tracker.jump_floor_m / jump_floor_deg from the tracker's pose), keep the better");
+  v->Field("solid_anchor_run", &solid_anchor_run,
+           "when neither of those registrations is accepted, register a third time from the VIO "
+           "dead reckoning since the last frame that ended a run of this many tracked frames (when "
+           "that is older than the last tracked frame), which is also a plausibility anchor; "
+           "0: off");
   v->Field("check_rotation", &check_rotation,
            "refuse a registered pose turned more than max_jump_sigma x sqrt(tracker."
            "jump_floor_deg^2 + vio rotation sigma^2) from both anchors; false: translation only");
@@ -152,24 +160,36 @@ void Tracker::RegisterFrom(const FrameInput& frame, const Rigid3d& from_map_from
 // first does not, or both do and it fits more pairs (or the first did not register at all).
 void Tracker::RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracker_pose,
                                   int tracker_inliers, const std::optional<Rigid3d>& dead_reckoning,
+                                  const std::optional<Rigid3d>& solid_dead_reckoning,
                                   RecoveryAttempt* attempt, Registration* best) const {
   RegisterFrom(frame, tracker_pose, best);
   attempt->starts = 1;
-  const bool first_verified = best->tracked() && best->inliers() > tracker_inliers;
-  if (!options_.recovery.dead_reckoning_start || !dead_reckoning || first_verified) return;
-  if (TranslationDistance(*dead_reckoning, tracker_pose) <= options_.jump_floor_m &&
-      RotationDistanceDeg(*dead_reckoning, tracker_pose) <= options_.jump_floor_deg) {
-    return;
+  const auto verified = [&] { return best->tracked() && best->inliers() > tracker_inliers; };
+  const auto same_start = [&](const Rigid3d& a, const Rigid3d& b) {
+    return TranslationDistance(a, b) <= options_.jump_floor_m &&
+           RotationDistanceDeg(a, b) <= options_.jump_floor_deg;
+  };
+  // Another start; its registration replaces the best when it verifies as tracked and the best
+  // does not, or both do and it fits more pairs (or the best did not register at all).
+  const auto register_again = [&](const Rigid3d& start) {
+    Registration again;
+    RegisterFrom(frame, start, &again);
+    ++attempt->starts;
+    const bool replaces =
+        again.ok &&
+        (!best->ok || (again.tracked() && (!best->tracked() || again.inliers() > best->inliers())));
+    if (replaces) *best = std::move(again);
+    return replaces;
+  };
+  if (options_.recovery.dead_reckoning_start && dead_reckoning && !verified() &&
+      !same_start(*dead_reckoning, tracker_pose)) {
+    attempt->from_dead_reckoning = register_again(*dead_reckoning);
   }
-  Registration second;
-  RegisterFrom(frame, *dead_reckoning, &second);
-  attempt->starts = 2;
-  const bool replaces =
-      second.ok &&
-      (!best->ok || (second.tracked() && (!best->tracked() || second.inliers() > best->inliers())));
-  if (replaces) {
-    *best = std::move(second);
-    attempt->from_dead_reckoning = true;
+  const Rigid3d& nearest = dead_reckoning ? *dead_reckoning : tracker_pose;
+  if (solid_dead_reckoning && !verified() && !same_start(*solid_dead_reckoning, nearest) &&
+      register_again(*solid_dead_reckoning)) {
+    attempt->from_dead_reckoning = false;
+    attempt->from_solid_anchor = true;
   }
 }
 
@@ -187,10 +207,11 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   const auto start = std::chrono::steady_clock::now();
   // The registration: from the tracker's pose, and perhaps from the VIO dead reckoning.
   const std::optional<Rigid3d> dead_reckoning = DeadReckoning(frame);
+  const std::optional<Rigid3d> solid_dead_reckoning = SolidAnchorDeadReckoning(frame);
   const int tracker_inliers = result->trace.evidence.inliers;
   Registration best;
-  RegisterForRecovery(frame, result->map_from_body, tracker_inliers, dead_reckoning, &attempt,
-                      &best);
+  RegisterForRecovery(frame, result->map_from_body, tracker_inliers, dead_reckoning,
+                      solid_dead_reckoning, &attempt, &best);
   const Status& status = best.status;
   const RegistrationSummary& summary = best.summary;
   const FrameResult& candidate = best.candidate;
@@ -218,6 +239,17 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
     attempt.dead_reckoning_jump_m = TranslationDistance(registered_pose, *dead_reckoning);
     attempt.dead_reckoning_jump_deg = RotationDistanceDeg(registered_pose, *dead_reckoning);
   }
+  if (jump_sigma > 0 && solid_dead_reckoning) {
+    attempt.solid_anchor_jump_m = TranslationDistance(registered_pose, *solid_dead_reckoning);
+    attempt.solid_anchor_jump_deg = RotationDistanceDeg(registered_pose, *solid_dead_reckoning);
+    attempt.solid_anchor_age_s = frame.time_s - state_.solid_anchor_time_s;
+    attempt.solid_anchor_max_jump_m =
+        PlausibleJumpMSince(jump_sigma, state_.solid_anchor_time_s, frame.time_s);
+    if (options_.recovery.check_rotation && options_.jump_floor_deg > 0) {
+      attempt.solid_anchor_max_jump_deg =
+          PlausibleJumpDegSince(jump_sigma, state_.solid_anchor_time_s, frame.time_s);
+    }
+  }
   const auto within = [](double jump, double limit) {
     return limit == 0.0 || (jump >= 0.0 && jump <= limit);  // jump -1: no such anchor
   };
@@ -225,7 +257,11 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
       within(attempt.jump_m, attempt.max_jump_m) && within(attempt.jump_deg, attempt.max_jump_deg);
   const bool near_dead_reckoning = within(attempt.dead_reckoning_jump_m, attempt.max_jump_m) &&
                                    within(attempt.dead_reckoning_jump_deg, attempt.max_jump_deg);
-  const bool plausible = near_tracker || near_dead_reckoning;
+  const bool near_solid_anchor =
+      attempt.solid_anchor_jump_m >= 0 &&
+      within(attempt.solid_anchor_jump_m, attempt.solid_anchor_max_jump_m) &&
+      within(attempt.solid_anchor_jump_deg, attempt.solid_anchor_max_jump_deg);
+  const bool plausible = near_tracker || near_dead_reckoning || near_solid_anchor;
   // For the message: the limit the tracker's pose missed (translation first).
   const bool plausible_m = within(attempt.jump_m, attempt.max_jump_m);
   attempt.accepted =

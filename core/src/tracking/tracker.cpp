@@ -120,22 +120,33 @@ void Tracker::Initialize(double time_s, const Rigid3d& map_from_body,
   state_.last_tracked_time_s = time_s;
   state_.last_tracked_map_from_body = map_from_body;
   state_.last_tracked_prior = prior_from_body;
+  state_.solid_anchor_time_s = time_s;
+  state_.solid_anchor_map_from_body = map_from_body;
+  state_.solid_anchor_prior = prior_from_body;
 }
 
 Rigid3d Tracker::CamFromMap(const Rigid3d& map_from_body) const {
   return cam_from_body_ * map_from_body.Inverse();
 }
 
-double Tracker::PlausibleJumpM(double sigma, double time_s) const {
-  const double drift = options_.vio.Sigma(time_s - state_.last_tracked_time_s)[3];
+double Tracker::PlausibleJumpMSince(double sigma, double anchor_time_s, double time_s) const {
+  const double drift = options_.vio.Sigma(time_s - anchor_time_s)[3];
   const double floor = options_.jump_floor_m;
   return sigma * std::sqrt(floor * floor + drift * drift);
 }
 
-double Tracker::PlausibleJumpDeg(double sigma, double time_s) const {
-  const double drift = options_.vio.Sigma(time_s - state_.last_tracked_time_s)[0] * 180.0 / M_PI;
+double Tracker::PlausibleJumpDegSince(double sigma, double anchor_time_s, double time_s) const {
+  const double drift = options_.vio.Sigma(time_s - anchor_time_s)[0] * 180.0 / M_PI;
   const double floor = options_.jump_floor_deg;
   return sigma * std::sqrt(floor * floor + drift * drift);
+}
+
+double Tracker::PlausibleJumpM(double sigma, double time_s) const {
+  return PlausibleJumpMSince(sigma, state_.last_tracked_time_s, time_s);
+}
+
+double Tracker::PlausibleJumpDeg(double sigma, double time_s) const {
+  return PlausibleJumpDegSince(sigma, state_.last_tracked_time_s, time_s);
 }
 
 // The last tracked pose moved by the VIO motion since: where the VIO alone puts the body, with
@@ -143,6 +154,15 @@ double Tracker::PlausibleJumpDeg(double sigma, double time_s) const {
 std::optional<Rigid3d> Tracker::DeadReckoning(const FrameInput& frame) const {
   if (!frame.prior_map_from_body || !state_.last_tracked_prior) return std::nullopt;
   return state_.last_tracked_map_from_body * state_.last_tracked_prior->Inverse() *
+         *frame.prior_map_from_body;
+}
+
+std::optional<Rigid3d> Tracker::SolidAnchorDeadReckoning(const FrameInput& frame) const {
+  if (options_.recovery.solid_anchor_run <= 0 || !frame.prior_map_from_body ||
+      !state_.solid_anchor_prior || !(state_.solid_anchor_time_s < state_.last_tracked_time_s)) {
+    return std::nullopt;
+  }
+  return state_.solid_anchor_map_from_body * state_.solid_anchor_prior->Inverse() *
          *frame.prior_map_from_body;
 }
 
@@ -498,6 +518,15 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
     state_.last_tracked_prior = frame.prior_map_from_body;
   }
   state_.last_confidence = result.trace.confidence;
+  // The solid anchor: this frame ends a run of solid_anchor_run tracked frames (recent_weak's
+  // bit 0 is this frame).
+  const int run = options_.recovery.solid_anchor_run;
+  if (run > 0 && state_.frames_tracked >= run &&
+      (state_.recent_weak & ((std::uint64_t{2} << (run - 1)) - 1)) == 0) {
+    state_.solid_anchor_time_s = frame.time_s;
+    state_.solid_anchor_map_from_body = result.map_from_body;
+    state_.solid_anchor_prior = frame.prior_map_from_body;
+  }
 }
 
 }  // namespace lineloc::core

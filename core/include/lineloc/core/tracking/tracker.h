@@ -83,6 +83,18 @@ struct RecoveryOptions {
   // basin, while the dead reckoning drifts only with the VIO: hard V2_01 seed 33 3.79 -> 0.38 m,
   // seed 6 0.21 -> 0.04 m (docs/tracking.md, twelfth pass).
   bool dead_reckoning_start = true;
+  // solid_anchor_run: the dead reckoning starts at the last frame called tracked, and in a long
+  // lost stretch single frames locked onto clutter look tracked 0.6-1.5 m off (hard V1_03 seed
+  // 27 frames 700-780): both starts above then lie outside the registration's basin and every
+  // later registration is refused as implausible (2.35 m at the end). The solid anchor is the
+  // last frame that ended a run of this many tracked frames in a row (this one included). When it
+  // is older than the last tracked frame and neither registration above verifies as tracked with
+  // more fitting pairs than the tracker's, a third one starts at the VIO dead reckoning from the
+  // solid anchor (when that is farther than the floors from the dead reckoning, or from the
+  // tracker's pose without one; judged as the second is), and a registered pose within the
+  // plausibility limits of that dead reckoning, grown by the VIO drift since the solid anchor,
+  // is plausible too. 0: off (docs/tracking.md, thirteenth pass).
+  int solid_anchor_run = 11;
   bool check_rotation = true;  // the rotation limit above (false: the translation only)
   // The registration's translation hypotheses (on by default for `register` and the GUI) make
   // the wide basin wider but let recovery accept more wrong poses: with them hard V1_03 seed 1
@@ -242,10 +254,17 @@ struct RecoveryAttempt {
   // From the VIO dead reckoning since the last tracked frame (RecoveryOptions::
   // dead_reckoning_anchor; -1: not used).
   double dead_reckoning_jump_m = -1.0, dead_reckoning_jump_deg = -1.0;
-  // Registrations run (1, or 2 with RecoveryOptions::dead_reckoning_start) and whether the pose
-  // judged above came from the second one, started at the VIO dead reckoning.
+  // From the VIO dead reckoning since the solid anchor (RecoveryOptions::solid_anchor_run; -1:
+  // not used), that anchor's age and its limits, grown with the time since it (0: none).
+  double solid_anchor_jump_m = -1.0, solid_anchor_jump_deg = -1.0;
+  double solid_anchor_age_s = 0.0;
+  double solid_anchor_max_jump_m = 0.0, solid_anchor_max_jump_deg = 0.0;
+  // Registrations run (1 to 3: RecoveryOptions::dead_reckoning_start, solid_anchor_run) and
+  // where the pose judged above started: the VIO dead reckoning, or the one from the solid anchor
+  // (neither: the tracker's pose).
   int starts = 0;
   bool from_dead_reckoning = false;
+  bool from_solid_anchor = false;
   int interval_frames = 0;  // the rate limit after this attempt
   std::string detail;       // why it was refused, or the registration's report
   // Window hypotheses (RecoveryOptions::window_hypotheses, window_lateral_hypotheses,
@@ -333,6 +352,11 @@ struct TrackerState {
   Confidence last_confidence = Confidence::kTracked;  // of the last frame
   int frames_since_recovery = 1 << 20;                // frames since the last recovery attempt
   int recovery_interval = 0;  // the current rate limit, frames (0: min_interval_frames)
+  // The last frame that ended a run of RecoveryOptions::solid_anchor_run tracked frames (or the
+  // start): the third registration start's anchor.
+  double solid_anchor_time_s = 0.0;
+  Rigid3d solid_anchor_map_from_body;
+  std::optional<Rigid3d> solid_anchor_prior;
 };
 
 class Tracker {
@@ -370,6 +394,7 @@ class Tracker {
                     Registration* out) const;
   void RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracker_pose,
                            int tracker_inliers, const std::optional<Rigid3d>& dead_reckoning,
+                           const std::optional<Rigid3d>& solid_dead_reckoning,
                            RecoveryAttempt* attempt, Registration* best) const;
   void Verify(const FrameInput& frame, const Rigid3d& map_from_body, const MatcherOptions& gates,
               FrameResult* out) const;
@@ -384,8 +409,14 @@ class Tracker {
   // sigma x the prediction's uncertainty at time_s (TrackerOptions::max_jump_sigma), metres.
   double PlausibleJumpM(double sigma, double time_s) const;
   double PlausibleJumpDeg(double sigma, double time_s) const;
+  // The same for the time since `anchor_time_s` instead of the last tracked frame.
+  double PlausibleJumpMSince(double sigma, double anchor_time_s, double time_s) const;
+  double PlausibleJumpDegSince(double sigma, double anchor_time_s, double time_s) const;
   bool RecentlyWeak(const FrameTrace& trace) const;
   std::optional<Rigid3d> DeadReckoning(const FrameInput& frame) const;
+  // From the solid anchor, when it is older than the last tracked frame (else none: it is the
+  // same as DeadReckoning) and the option is on.
+  std::optional<Rigid3d> SolidAnchorDeadReckoning(const FrameInput& frame) const;
   void Match(const FrameInput& frame, const std::vector<VisibleLine>& visible,
              const Rigid3d& map_from_body, const MatcherOptions& gates,
              std::vector<LineMatch>* matches, std::vector<CandidateRecord>* candidates) const;
