@@ -156,8 +156,12 @@ void Tracker::RegisterFrom(const FrameInput& frame, const Rigid3d& from_map_from
 // floors (nearer, it is the same start), once more from the VIO dead reckoning since the last
 // tracked frame: a tracker carried 0.2-0.4 m off by clutter in a lost stretch lies outside the
 // registration's basin where the dead reckoning often does not (RecoveryOptions::
-// dead_reckoning_start). The second replaces the first when it verifies as tracked and the
-// first does not, or both do and it fits more pairs (or the first did not register at all).
+// dead_reckoning_start). Then, when neither verifies, once more from the VIO dead reckoning since
+// the solid anchor, when there is one older than the last tracked frame and it is farther than
+// the floors from the dead reckoning: frames locked onto clutter that look tracked move the last
+// tracked frame with them (RecoveryOptions::solid_anchor_run). A later start replaces the best so
+// far when it verifies as tracked and the best does not, or both do and it fits more pairs (or
+// the best did not register at all).
 void Tracker::RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracker_pose,
                                   int tracker_inliers, const std::optional<Rigid3d>& dead_reckoning,
                                   const std::optional<Rigid3d>& solid_dead_reckoning,
@@ -199,13 +203,15 @@ void Tracker::RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracke
 // registration (e.g. 70 degrees off) fits few of the expected pairs. (Scoring both poses with the
 // final re-match's tighter gates refused most of the registrations that ended excursions: hard
 // V2_01 diverged, docs/tracking.md.) When the first registration does not verify, a second one
-// starts at the VIO dead reckoning (RecoveryOptions::dead_reckoning_start) and the better of
-// the two is judged; then, when none is accepted, the window hypotheses.
+// starts at the VIO dead reckoning (RecoveryOptions::dead_reckoning_start), a third at the one
+// from the solid anchor (solid_anchor_run), and the best is judged; the solid anchor's dead
+// reckoning is also a plausibility anchor. Then, when none is accepted, the window hypotheses.
 void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   RecoveryAttempt& attempt = result->trace.recovery;
   attempt.attempted = true;
   const auto start = std::chrono::steady_clock::now();
-  // The registration: from the tracker's pose, and perhaps from the VIO dead reckoning.
+  // The registration: from the tracker's pose, and perhaps from the VIO dead reckonings (since the
+  // last tracked frame, since the solid anchor).
   const std::optional<Rigid3d> dead_reckoning = DeadReckoning(frame);
   const std::optional<Rigid3d> solid_dead_reckoning = SolidAnchorDeadReckoning(frame);
   const int tracker_inliers = result->trace.evidence.inliers;
