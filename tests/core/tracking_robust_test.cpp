@@ -483,14 +483,13 @@ TEST(RobustTracker, AThirdRegistrationStartsAtTheSolidAnchor) {
   const auto first_attempt = [&](const TrackerOptions& options) {
     return FirstAttemptAfter(sequence, options, 15, [&](TrackerState* state) {
       if (options.recovery.solid_anchor_run > 0) {  // a run of 14 tracked frames: the last one
-        EXPECT_EQ(state->solid_anchor_time_s, state->last_tracked_time_s);
+        EXPECT_EQ(state->solid_anchor.time_s, state->last_tracked.time_s);
       }
       const Vector6d moved = (Vector6d() << 0, 0, 25.0 * M_PI / 180.0, 0.5, 0, 0).finished();
       MoveWindow(moved, state);
-      state->last_tracked_map_from_body = Perturb(state->last_tracked_map_from_body, moved);
-      state->solid_anchor_time_s = sequence.frames[8].time_s;
-      state->solid_anchor_map_from_body = sequence.groundtruth.poses[8].pose;
-      state->solid_anchor_prior = sequence.frames[8].prior_map_from_body;
+      state->last_tracked.map_from_body = Perturb(state->last_tracked.map_from_body, moved);
+      state->solid_anchor.Set(sequence.frames[8].time_s, sequence.groundtruth.poses[8].pose,
+                              sequence.frames[8].prior_map_from_body);
     });
   };
   TrackerOptions options = RegistrationsOnly();
@@ -583,7 +582,7 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
     const Rigid3d newest = state.window.back().map_from_body * sequence.body_from_cam;
     const Eigen::Vector3d slide = newest.RotationMatrix() * slide_cam;
     for (WindowFrame& f : state.window) f.map_from_body.translation += slide;
-    state.last_tracked_map_from_body.translation += slide;
+    state.last_tracked.map_from_body.translation += slide;
     tracker.RestoreState(state);
     for (int k = 12; k < 30; ++k) {
       FrameResult result = tracker.Track(sequence.frames[k]);
@@ -711,7 +710,7 @@ TEST(RobustTracker, WindowHypothesesAreJudgedOnEvidenceNotOnTheRunLength) {
   const Rigid3d newest = state.window.back().map_from_body * sequence.body_from_cam;
   const Eigen::Vector3d slide = -0.3 * newest.RotationMatrix().col(2);
   for (WindowFrame& f : state.window) f.map_from_body.translation += slide;
-  state.last_tracked_map_from_body.translation += slide;
+  state.last_tracked.map_from_body.translation += slide;
   tracker.RestoreState(state);
   bool moved = false;
   for (int k = 12; k < 30 && !moved; ++k) {

@@ -248,12 +248,12 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   if (jump_sigma > 0 && solid_dead_reckoning) {
     attempt.solid_anchor_jump_m = TranslationDistance(registered_pose, *solid_dead_reckoning);
     attempt.solid_anchor_jump_deg = RotationDistanceDeg(registered_pose, *solid_dead_reckoning);
-    attempt.solid_anchor_age_s = frame.time_s - state_.solid_anchor_time_s;
+    attempt.solid_anchor_age_s = frame.time_s - state_.solid_anchor.time_s;
     attempt.solid_anchor_max_jump_m =
-        PlausibleJumpMSince(jump_sigma, state_.solid_anchor_time_s, frame.time_s);
+        PlausibleJumpMSince(jump_sigma, state_.solid_anchor.time_s, frame.time_s);
     if (options_.recovery.check_rotation && options_.jump_floor_deg > 0) {
       attempt.solid_anchor_max_jump_deg =
-          PlausibleJumpDegSince(jump_sigma, state_.solid_anchor_time_s, frame.time_s);
+          PlausibleJumpDegSince(jump_sigma, state_.solid_anchor.time_s, frame.time_s);
     }
   }
   const auto within = [](double jump, double limit) {

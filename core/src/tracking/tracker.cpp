@@ -117,12 +117,8 @@ void Tracker::Initialize(double time_s, const Rigid3d& map_from_body,
   state_ = TrackerState();
   state_.initialized = true;
   state_.window.push_back({time_s, map_from_body, prior_from_body, {}, {}});
-  state_.last_tracked_time_s = time_s;
-  state_.last_tracked_map_from_body = map_from_body;
-  state_.last_tracked_prior = prior_from_body;
-  state_.solid_anchor_time_s = time_s;
-  state_.solid_anchor_map_from_body = map_from_body;
-  state_.solid_anchor_prior = prior_from_body;
+  state_.last_tracked.Set(time_s, map_from_body, prior_from_body);
+  state_.solid_anchor = state_.last_tracked;
 }
 
 Rigid3d Tracker::CamFromMap(const Rigid3d& map_from_body) const {
@@ -142,28 +138,31 @@ double Tracker::PlausibleJumpDegSince(double sigma, double anchor_time_s, double
 }
 
 double Tracker::PlausibleJumpM(double sigma, double time_s) const {
-  return PlausibleJumpMSince(sigma, state_.last_tracked_time_s, time_s);
+  return PlausibleJumpMSince(sigma, state_.last_tracked.time_s, time_s);
 }
 
 double Tracker::PlausibleJumpDeg(double sigma, double time_s) const {
-  return PlausibleJumpDegSince(sigma, state_.last_tracked_time_s, time_s);
+  return PlausibleJumpDegSince(sigma, state_.last_tracked.time_s, time_s);
+}
+
+std::optional<Rigid3d> Tracker::DeadReckoningFrom(const PoseAnchor& anchor,
+                                                  const FrameInput& frame) {
+  if (!frame.prior_map_from_body || !anchor.prior) return std::nullopt;
+  return anchor.map_from_body * anchor.prior->Inverse() * *frame.prior_map_from_body;
 }
 
 // The last tracked pose moved by the VIO motion since: where the VIO alone puts the body, with
 // the uncertainty PlausibleJumpM / Deg model. None without both priors.
 std::optional<Rigid3d> Tracker::DeadReckoning(const FrameInput& frame) const {
-  if (!frame.prior_map_from_body || !state_.last_tracked_prior) return std::nullopt;
-  return state_.last_tracked_map_from_body * state_.last_tracked_prior->Inverse() *
-         *frame.prior_map_from_body;
+  return DeadReckoningFrom(state_.last_tracked, frame);
 }
 
 std::optional<Rigid3d> Tracker::SolidAnchorDeadReckoning(const FrameInput& frame) const {
-  if (options_.recovery.solid_anchor_run <= 0 || !frame.prior_map_from_body ||
-      !state_.solid_anchor_prior || !(state_.solid_anchor_time_s < state_.last_tracked_time_s)) {
+  if (options_.recovery.solid_anchor_run <= 0 ||
+      !(state_.solid_anchor.time_s < state_.last_tracked.time_s)) {
     return std::nullopt;
   }
-  return state_.solid_anchor_map_from_body * state_.solid_anchor_prior->Inverse() *
-         *frame.prior_map_from_body;
+  return DeadReckoningFrom(state_.solid_anchor, frame);
 }
 
 // At least recovery.recent_weak_frames of the last recovery.recent_frames frames, this one
@@ -513,9 +512,7 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   // dead-reckoning guard) the last accepted recovery, whose pose the track now follows.
   if (result.trace.confidence == Confidence::kTracked ||
       (options_.dead_reckoning_sigma > 0 && recovery.accepted)) {
-    state_.last_tracked_time_s = frame.time_s;
-    state_.last_tracked_map_from_body = result.map_from_body;
-    state_.last_tracked_prior = frame.prior_map_from_body;
+    state_.last_tracked.Set(frame.time_s, result.map_from_body, frame.prior_map_from_body);
   }
   state_.last_confidence = result.trace.confidence;
   // The solid anchor: this frame ends a run of solid_anchor_run tracked frames (recent_weak's
@@ -523,9 +520,7 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   const int run = options_.recovery.solid_anchor_run;
   if (run > 0 && state_.frames_tracked >= run &&
       (state_.recent_weak & ((std::uint64_t{2} << (run - 1)) - 1)) == 0) {
-    state_.solid_anchor_time_s = frame.time_s;
-    state_.solid_anchor_map_from_body = result.map_from_body;
-    state_.solid_anchor_prior = frame.prior_map_from_body;
+    state_.solid_anchor.Set(frame.time_s, result.map_from_body, frame.prior_map_from_body);
   }
 }
 

@@ -333,6 +333,19 @@ struct WindowFrame {
   std::vector<Segment2d> lines;            // its 2D lines (re-matched by window hypotheses)
 };
 
+// A frame's pose the tracker trusts, with its VIO pose: where a dead reckoning starts.
+struct PoseAnchor {
+  double time_s = 0.0;
+  Rigid3d map_from_body;
+  std::optional<Rigid3d> prior;  // the VIO pose, in the VIO frame
+
+  void Set(double time, const Rigid3d& pose, const std::optional<Rigid3d>& vio_pose) {
+    time_s = time;
+    map_from_body = pose;
+    prior = vio_pose;
+  }
+};
+
 // What Track() depends on besides its input and options: copy it to re-run a frame.
 struct TrackerState {
   bool initialized = false;
@@ -346,17 +359,13 @@ struct TrackerState {
   std::uint64_t recent_weak = 0;  // bit k set: the frame k + 1 frames back was not tracked
   // The last frame judged tracked (or the start; with the dead-reckoning guard also the last
   // accepted recovery): the anchor of the guard's limits and of the dead reckoning.
-  double last_tracked_time_s = 0.0;
-  Rigid3d last_tracked_map_from_body;                 // its pose
-  std::optional<Rigid3d> last_tracked_prior;          // and its VIO prior
+  PoseAnchor last_tracked;
   Confidence last_confidence = Confidence::kTracked;  // of the last frame
   int frames_since_recovery = 1 << 20;                // frames since the last recovery attempt
   int recovery_interval = 0;  // the current rate limit, frames (0: min_interval_frames)
   // The last frame that ended a run of RecoveryOptions::solid_anchor_run tracked frames (or the
   // start): the third registration start's anchor.
-  double solid_anchor_time_s = 0.0;
-  Rigid3d solid_anchor_map_from_body;
-  std::optional<Rigid3d> solid_anchor_prior;
+  PoseAnchor solid_anchor;
 };
 
 class Tracker {
@@ -414,6 +423,9 @@ class Tracker {
   double PlausibleJumpDegSince(double sigma, double anchor_time_s, double time_s) const;
   bool RecentlyWeak(const FrameTrace& trace) const;
   std::optional<Rigid3d> DeadReckoning(const FrameInput& frame) const;
+  // `anchor` moved by the VIO motion since (none without both VIO poses).
+  static std::optional<Rigid3d> DeadReckoningFrom(const PoseAnchor& anchor,
+                                                  const FrameInput& frame);
   // From the solid anchor, when it is older than the last tracked frame (else none: it is the
   // same as DeadReckoning) and the option is on.
   std::optional<Rigid3d> SolidAnchorDeadReckoning(const FrameInput& frame) const;
