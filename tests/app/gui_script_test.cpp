@@ -533,10 +533,44 @@ TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
+// The ambiguity rules' sliders (fourteenth pass) set their options and re-run the frame: the
+// sample's frame 0 has one 2D line rejected by the map-side rule; collinear 0 turns both rules
+// off and it is matched again. The gate counts are script fields.
+TEST(GuiScript, TheAmbiguitySlidersTurnTheRulesOff) {
+  const auto run = RunScript("ambiguity",
+                             "frames 2\n"
+                             "click widget frame_header\n"
+                             "click widget selection_header\n"
+                             "click widget layers_header\n"
+                             "click widget options_header\n"
+                             "frames 2\n"
+                             "assert inspector_gates contains close-second\n"
+                             "assert gate.ambiguous == 1\n"
+                             "assert gate.close-second == 0\n"
+                             "assert pairs == 16\n"
+                             "assert option.matcher.second_best_margin_px == 10\n"
+                             "click widget second_best_margin 0.0 0.5\n"
+                             "assert option.matcher.second_best_margin_px == 0\n"
+                             "assert option.matcher.ambiguity_margin_px == 10\n"
+                             "click widget ambiguity_margin 0.0 0.5\n"
+                             "assert option.matcher.ambiguity_margin_px == 0\n"
+                             "assert gate.ambiguous == 1\n"
+                             "click widget collinear 0.0 0.5\n"
+                             "assert option.matcher.collinear_px == 0\n"
+                             "assert gate.ambiguous == 0\n"
+                             "assert pairs == 17\n"
+                             "click widget collinear 0.2 0.5\n"
+                             "assert option.matcher.collinear_px > 1\n"
+                             "assert gate.ambiguous == 1\n"
+                             "size 1000 650\n"
+                             "assert layout_matches == 1\n");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
 // The inspector's gate filter offers every gate the core names (a new gate shows up by itself).
 TEST(GuiScript, GateFilterListsEveryCoreGate) {
   std::string script = "frames 1\n";
-  for (int g = 0; g <= core::CandidateRecord::kOverBudget; ++g) {
+  for (int g = 0; g <= core::CandidateRecord::kCloseSecond; ++g) {
     script += std::string("assert inspector_gates contains ") +
               core::GateName(static_cast<core::CandidateRecord::Gate>(g)) + "\n";
   }

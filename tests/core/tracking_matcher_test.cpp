@@ -114,6 +114,55 @@ TEST_F(MatcherGates, NearParallelCopiesOfOneMapLineAreAmbiguous) {
             (std::vector<G::Gate>{G::kAccepted, G::kAccepted, G::kAccepted}));
 }
 
+// The image-side rule: a 2D line between two map lines that project clearly apart, nearly as
+// close to both, is left unmatched; a duplicate of the same edge is not a second line.
+TEST(Matcher, A2dLineNearlyAsCloseToTwoSeparateMapLinesIsLeftUnmatched) {
+  using G = CandidateRecord;
+  const Camera camera = MakeSyntheticCamera();
+  const auto lift = [&](double u, double v) {
+    const double z = 4.0;
+    return Eigen::Vector3d((u - camera.cx) / camera.fx * z, (v - camera.cy) / camera.fy * z, z);
+  };
+  const auto gates = [&](const LineMap& map, const Segment2d& line, const MatcherOptions& o,
+                         int* matched_id) {
+    std::vector<LineMatch> matches;
+    std::vector<CandidateRecord> candidates;
+    MatchLines({line}, Visible(map), camera, Rigid3d(), o, &matches, &candidates);
+    *matched_id = matches.empty() ? -1 : matches[0].map_id;
+    std::vector<G::Gate> out;
+    for (const CandidateRecord& c : candidates) out.push_back(c.gate);
+    return out;
+  };
+  // Map lines 0 and 1 project to v = 200 and v = 208 (8 px apart, > 2 collinear_px).
+  const LineMap two = MapOf({{lift(100, 200), lift(300, 200)}, {lift(100, 208), lift(300, 208)}});
+  MatcherOptions options;  // collinear_px 2, second_best_margin_px 10
+  int id = -2;
+  // At v = 201: d = 2 and 14 px, 12 px apart (>= the margin): line 0.
+  EXPECT_EQ(gates(two, {{120, 201}, {280, 201}}, options, &id),
+            (std::vector<G::Gate>{G::kAccepted, G::kNotBest}));
+  EXPECT_EQ(id, 0);
+  // At v = 203: d = 6 and 10 px, 4 px apart: which edge it is cannot be told, no match.
+  EXPECT_EQ(gates(two, {{120, 203}, {280, 203}}, options, &id),
+            (std::vector<G::Gate>{G::kCloseSecond, G::kCloseSecond}));
+  EXPECT_EQ(id, -1);
+  // The rule off (margin 0, or collinear_px 0: the paper's matcher): the closer one, line 0.
+  MatcherOptions off = options;
+  off.second_best_margin_px = 0.0;
+  EXPECT_EQ(gates(two, {{120, 203}, {280, 203}}, off, &id),
+            (std::vector<G::Gate>{G::kAccepted, G::kNotBest}));
+  EXPECT_EQ(id, 0);
+  off = options;
+  off.collinear_px = 0.0;
+  gates(two, {{120, 203}, {280, 203}}, off, &id);
+  EXPECT_EQ(id, 0);
+  // Line 1 a duplicate of line 0's edge (1 px off, a shorter piece of it): not a second line.
+  const LineMap duplicate =
+      MapOf({{lift(100, 200), lift(300, 200)}, {lift(140, 201), lift(260, 201)}});
+  EXPECT_EQ(gates(duplicate, {{120, 203}, {280, 203}}, options, &id),
+            (std::vector<G::Gate>{G::kNotBest, G::kAccepted}));
+  EXPECT_EQ(id, 1);
+}
+
 TEST(Matcher, BestCandidateAndBudget) {
   const Camera camera = MakeSyntheticCamera();
   const LineMap map = MakeSyntheticRoomMap(5);

@@ -376,6 +376,16 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["hover_y"] = Num(a.shown_.hover_image_px ? a.shown_.hover_image_px->y() : -1);
   const core::FrameResult* result = a.session_.Result(a.session_.current());
   f["pairs"] = Num(result ? result->trace.pairs_after_refinement : -1);
+  // The final re-match's candidates per gate, as the inspector's gate filter counts them
+  // (`gate.NAME`, e.g. gate.close-second).
+  for (int g = 0; g <= core::CandidateRecord::kCloseSecond; ++g) {
+    const auto gate = static_cast<core::CandidateRecord::Gate>(g);
+    int count = 0;
+    if (result) {
+      for (const core::CandidateRecord& c : result->trace.final_candidates) count += c.gate == gate;
+    }
+    f[std::string("gate.") + core::GateName(gate)] = Num(count);
+  }
   f["confidence"] = result ? core::ConfidenceName(result->trace.confidence) : "none";
   f["recent_weak"] = Num(result ? result->trace.evidence.recent_weak : -1);
   f["recovery"] = !result || !result->trace.recovery.attempted ? "none"

@@ -119,6 +119,16 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   changed |= SliderDouble("length ratio", &o.matcher.min_length_ratio, 0.0, 1.0, "%.2f");
   changed |= SliderDouble("overlap ratio", &o.matcher.min_overlap_ratio, 0.0, 1.0, "%.2f");
   changed |= ImGui::SliderInt("M0 max pairs", &o.matcher.max_pairs, 8, 200);
+  // The ambiguity rules (docs/tracking.md, "Near-parallel copies" and the fourteenth pass):
+  // collinear 0 turns both off (the paper's matcher).
+  changed |= SliderDouble("collinear (px)", &o.matcher.collinear_px, 0.0, 10.0, "%.1f");
+  RememberItem(state, "collinear");
+  changed |=
+      SliderDouble("ambiguity margin (px)", &o.matcher.ambiguity_margin_px, 0.0, 30.0, "%.1f");
+  RememberItem(state, "ambiguity margin");
+  changed |=
+      SliderDouble("second-best margin (px)", &o.matcher.second_best_margin_px, 0.0, 30.0, "%.1f");
+  RememberItem(state, "second best margin");
   ImGui::TextUnformatted("tracker");
   changed |= ImGui::SliderInt("window N", &o.window_size, 0, 20);
   changed |= ImGui::SliderInt("refinements", &o.refinement_iterations, 1, 5);

@@ -143,6 +143,34 @@ void RejectAmbiguous(const MatcherOptions& options, size_t lines2d, std::vector<
   }
 }
 
+// An accepted candidate's projection, for the image-side rule.
+struct Projection {
+  int j = -1;  // index into the visible lines
+  double distance_px = 0.0;
+  Eigen::Vector2d q1, q2;
+};
+
+// The image-side rule (MatcherOptions::second_best_margin_px): whether another accepted map line
+// whose projection lies clearly apart from the best's (its endpoints on average more than 2
+// collinear_px from the best's infinite line: a fragment of the same edge is not apart) has a d
+// within the margin of the best's.
+bool CloseSecond(const std::vector<Projection>& accepted, const Projection& best,
+                 const MatcherOptions& options) {
+  const Eigen::Vector2d dq = best.q2 - best.q1;
+  const double length = dq.norm();
+  if (!(length > 0)) return false;
+  const Eigen::Vector2d normal(-dq.y() / length, dq.x() / length);
+  for (const Projection& p : accepted) {
+    if (p.j == best.j || p.distance_px - best.distance_px >= options.second_best_margin_px) {
+      continue;
+    }
+    const double apart =
+        0.5 * (std::abs(normal.dot(p.q1 - best.q1)) + std::abs(normal.dot(p.q2 - best.q1)));
+    if (apart > 2.0 * options.collinear_px) return true;
+  }
+  return false;
+}
+
 // Shared by both matchers. `for_each_candidate(i, o, visit)` calls visit(j, q1, q2) for the
 // visible lines j worth testing against 2D line i (all of them, or an angle bucket); the best is
 // the smallest distance, ties to the smallest j, as a scan in map order gives.
@@ -154,17 +182,23 @@ void MatchWith(const std::vector<Segment2d>& lines2d, const std::vector<VisibleL
   matches->clear();
   if (candidates) candidates->clear();
   const double cos_max_angle = std::cos(options.max_angle_deg * kDegToRad);
+  const bool image_side_rule = options.collinear_px > 0 && options.second_best_margin_px > 0;
+  std::vector<Projection> accepted;  // this 2D line's accepted candidates (image-side rule)
   for (size_t i = 0; i < lines2d.size(); ++i) {
     const Observed o = MakeObserved(lines2d[i]);
     if (o.length <= 0 || o.length < options.min_line_length_px) continue;
     const size_t first_record = candidates ? candidates->size() : 0;
     int best = -1;
     CandidateRecord best_record;
+    accepted.clear();
     for_each_candidate(o, [&](size_t j, const Eigen::Vector2d& q1, const Eigen::Vector2d& q2) {
       CandidateRecord record;
       record.line2d_index = static_cast<int>(i);
       record.map_id = visible[j].map_id;
       EvaluatePair(o, q1, q2, cos_max_angle, options, always_angle, &record);
+      if (record.gate == CandidateRecord::kAccepted && image_side_rule) {
+        accepted.push_back({static_cast<int>(j), record.distance_px, q1, q2});
+      }
       if (record.gate == CandidateRecord::kAccepted &&
           (best < 0 || record.distance_px < best_record.distance_px ||
            (record.distance_px == best_record.distance_px && static_cast<int>(j) < best))) {
@@ -173,15 +207,24 @@ void MatchWith(const std::vector<Segment2d>& lines2d, const std::vector<VisibleL
       }
       if (candidates) candidates->push_back(record);
     });
+    const bool close_second =
+        best >= 0 && accepted.size() > 1 &&
+        CloseSecond(accepted,
+                    *std::find_if(accepted.begin(), accepted.end(),
+                                  [&](const Projection& p) { return p.j == best; }),
+                    options);
     if (candidates) {
       for (size_t k = first_record; k < candidates->size(); ++k) {
         CandidateRecord& r = (*candidates)[k];
-        if (r.gate == CandidateRecord::kAccepted && r.map_id != best_record.map_id) {
+        if (r.gate != CandidateRecord::kAccepted) continue;
+        if (close_second) {
+          r.gate = CandidateRecord::kCloseSecond;
+        } else if (r.map_id != best_record.map_id) {
           r.gate = CandidateRecord::kNotBest;
         }
       }
     }
-    if (best < 0) continue;
+    if (best < 0 || close_second) continue;
     matches->push_back({static_cast<int>(i), visible[best].map_id, lines2d[i],
                         visible[best].clipped_in_map, best_record.angle_deg,
                         best_record.distance_px, best_record.overlap_px});
@@ -248,6 +291,7 @@ bool MatcherOptions::IsValid(std::string* error) const {
   if (!(min_line_length_px >= 0)) return fail("min_line_length_px must be >= 0");
   if (!(collinear_px >= 0)) return fail("collinear_px must be >= 0 (0: off)");
   if (!(ambiguity_margin_px >= 0)) return fail("ambiguity_margin_px must be >= 0");
+  if (!(second_best_margin_px >= 0)) return fail("second_best_margin_px must be >= 0 (0: off)");
   return true;
 }
 
@@ -266,6 +310,9 @@ void MatcherOptions::VisitFields(FieldVisitor* v) {
            "(fragments); reject the others as ambiguous (near-parallel copies), px; 0: off");
   v->Field("ambiguity_margin_px", &ambiguity_margin_px,
            "a rejected copy within this of the kept line's d: reject the whole group, px");
+  v->Field("second_best_margin_px", &second_best_margin_px,
+           "a 2D line whose second-best map line, clearly apart from the best one (more than 2 "
+           "collinear_px), has a d within this of the best's is left unmatched, px; 0: off");
 }
 
 MatcherOptions MatcherOptions::Shrunk(double factor) const {
@@ -293,6 +340,8 @@ const char* GateName(CandidateRecord::Gate gate) {
       return "over-budget";
     case CandidateRecord::kAmbiguous:
       return "ambiguous";
+    case CandidateRecord::kCloseSecond:
+      return "close-second";
   }
   return "unknown";
 }

@@ -336,7 +336,11 @@ void Tracker::Solve(const FrameInput& frame, const Prediction& prediction,
   const int window_pairs = JointWindow() ? PreviousFramePairs(window.joint) : 0;
   for (int index = 0; index < options_.refinement_iterations; ++index) {
     RefinementRound& round = trace.rounds.emplace_back();
-    const MatcherOptions gates = options_.matcher.Shrunk(shrink);
+    MatcherOptions gates = options_.matcher.Shrunk(shrink);
+    // The image-side rule from the second round on: the first matches at the prediction, whose
+    // error can match the spacing of near-parallel map lines, and rejecting every line between
+    // two of them starved the solve (hard V1_03 s22 diverged; docs/tracking.md, fourteenth pass).
+    if (index == 0) gates.second_best_margin_px = 0.0;
     round.max_angle_deg = gates.max_angle_deg;
     round.max_distance_px = gates.max_distance_px;
     round.start_map_from_body = estimate;

@@ -29,6 +29,11 @@ struct MatcherOptions {
   // whole group is rejected (docs/tracking.md).
   double collinear_px = 2.0;
   double ambiguity_margin_px = 10.0;
+  // The image-side rule: a 2D line whose second-best map line projects clearly apart from its
+  // best one (more than 2 collinear_px between the two) with a d within second_best_margin_px
+  // of the best's is left unmatched (kCloseSecond): which of the two it shows cannot be told.
+  // 0: off; off too with collinear_px 0 (docs/tracking.md, fourteenth pass).
+  double second_best_margin_px = 10.0;
 
   bool IsValid(std::string* error) const;
   void VisitFields(FieldVisitor* v);
@@ -58,7 +63,9 @@ struct CandidateRecord {
     kOverlap,
     kNotBest,
     kOverBudget,
-    kAmbiguous  // another 2D line, not collinear with this one, matched the same map line better
+    kAmbiguous,   // another 2D line, not collinear with this one, matched the same map line better
+    kCloseSecond  // another map line, clearly apart from the best one, fits this 2D line nearly as
+                  // well (MatcherOptions::second_best_margin_px)
   };
   int line2d_index = -1;
   int map_id = -1;
@@ -69,9 +76,10 @@ struct CandidateRecord {
 };
 const char* GateName(CandidateRecord::Gate gate);
 
-// For each 2D line the visible 3D line of smallest d among those passing every gate; then the
-// map-side ambiguity rule (MatcherOptions::collinear_px); then the max_pairs pairs of largest
-// overlap (stable order: ties keep 2D line order). The 3D lines are projected with cam_from_map.
+// For each 2D line the visible 3D line of smallest d among those passing every gate, unless a
+// clearly separate second one is nearly as close (the image-side rule); then the map-side
+// ambiguity rule (MatcherOptions::collinear_px); then the max_pairs pairs of largest overlap
+// (stable order: ties keep 2D line order). The 3D lines are projected with cam_from_map.
 // `candidates` (optional) receives every pair looked at.
 void MatchLines(const std::vector<Segment2d>& lines2d, const std::vector<VisibleLine>& visible,
                 const Camera& camera, const Rigid3d& cam_from_map, const MatcherOptions& options,
