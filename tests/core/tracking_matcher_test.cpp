@@ -135,7 +135,8 @@ TEST(Matcher, A2dLineNearlyAsCloseToTwoSeparateMapLinesIsLeftUnmatched) {
   };
   // Map lines 0 and 1 project to v = 200 and v = 208 (8 px apart, > 2 collinear_px).
   const LineMap two = MapOf({{lift(100, 200), lift(300, 200)}, {lift(100, 208), lift(300, 208)}});
-  MatcherOptions options;  // collinear_px 2, second_best_margin_px 10
+  MatcherOptions options;             // collinear_px 2, second_best_margin_px 10
+  options.second_best_min_lines = 0;  // the rule in a frame of one line (see the end)
   int id = -2;
   // At v = 201: d = 2 and 14 px, 12 px apart (>= the margin): line 0.
   EXPECT_EQ(gates(two, {{120, 201}, {280, 201}}, options, &id),
@@ -161,6 +162,29 @@ TEST(Matcher, A2dLineNearlyAsCloseToTwoSeparateMapLinesIsLeftUnmatched) {
   EXPECT_EQ(gates(duplicate, {{120, 203}, {280, 203}}, options, &id),
             (std::vector<G::Gate>{G::kNotBest, G::kAccepted}));
   EXPECT_EQ(id, 1);
+  // A frame where fewer than second_best_min_lines (20) 2D lines find a map line: the rule
+  // stands down (a sparse view needs every line) and the ambiguous line takes the closer one.
+  EXPECT_EQ(gates(two, {{120, 203}, {280, 203}}, MatcherOptions(), &id),
+            (std::vector<G::Gate>{G::kAccepted, G::kNotBest}));
+  EXPECT_EQ(id, 0);
+  // The same line with 19 others that match uniquely (vertical, 16 px apart): 20 lines find a
+  // map line, so the rule holds and the ambiguous one is left unmatched; with 18 it stands down.
+  for (const int others : {19, 18}) {
+    std::vector<Segment3d> segments = {{lift(100, 200), lift(300, 200)},
+                                       {lift(100, 208), lift(300, 208)}};
+    std::vector<Segment2d> lines = {{{120, 203}, {280, 203}}};
+    for (int k = 0; k < others; ++k) {
+      const double u = 400 + 16 * k;
+      segments.push_back({lift(u, 250), lift(u, 400)});
+      lines.push_back({{u, 260}, {u, 390}});
+    }
+    std::vector<LineMatch> matches;
+    MatchLines(lines, Visible(MapOf(segments)), camera, Rigid3d(), MatcherOptions(), &matches,
+               nullptr);
+    const bool ambiguous_matched = !matches.empty() && matches[0].line2d_index == 0;
+    EXPECT_EQ(static_cast<int>(matches.size()), others + (ambiguous_matched ? 1 : 0));
+    EXPECT_EQ(ambiguous_matched, others == 18) << others << " other lines";
+  }
 }
 
 TEST(Matcher, BestCandidateAndBudget) {

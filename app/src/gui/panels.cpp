@@ -129,6 +129,8 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   changed |=
       SliderDouble("second-best margin (px)", &o.matcher.second_best_margin_px, 0.0, 30.0, "%.1f");
   RememberItem(state, "second best margin");
+  changed |= ImGui::SliderInt("second-best min lines", &o.matcher.second_best_min_lines, 0, 60);
+  RememberItem(state, "second best min lines");
   ImGui::TextUnformatted("tracker");
   changed |= ImGui::SliderInt("window N", &o.window_size, 0, 20);
   changed |= ImGui::SliderInt("refinements", &o.refinement_iterations, 1, 5);

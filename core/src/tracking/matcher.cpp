@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace lineloc::core {
 namespace {
@@ -184,6 +185,10 @@ void MatchWith(const std::vector<Segment2d>& lines2d, const std::vector<VisibleL
   const double cos_max_angle = std::cos(options.max_angle_deg * kDegToRad);
   const bool image_side_rule = options.collinear_px > 0 && options.second_best_margin_px > 0;
   std::vector<Projection> accepted;  // this 2D line's accepted candidates (image-side rule)
+  // The lines the image-side rule left unmatched, and their candidate records [first, end): put
+  // back when the frame is too sparse for the rule (second_best_min_lines).
+  std::vector<LineMatch> held;
+  std::vector<std::pair<size_t, size_t>> held_records;
   for (size_t i = 0; i < lines2d.size(); ++i) {
     const Observed o = MakeObserved(lines2d[i]);
     if (o.length <= 0 || o.length < options.min_line_length_px) continue;
@@ -224,10 +229,35 @@ void MatchWith(const std::vector<Segment2d>& lines2d, const std::vector<VisibleL
         }
       }
     }
-    if (best < 0 || close_second) continue;
-    matches->push_back({static_cast<int>(i), visible[best].map_id, lines2d[i],
-                        visible[best].clipped_in_map, best_record.angle_deg,
-                        best_record.distance_px, best_record.overlap_px});
+    if (best < 0) continue;
+    const LineMatch match{
+        static_cast<int>(i),          visible[best].map_id,  lines2d[i],
+        visible[best].clipped_in_map, best_record.angle_deg, best_record.distance_px,
+        best_record.overlap_px};
+    if (close_second) {
+      held.push_back(match);
+      held_records.emplace_back(first_record, candidates ? candidates->size() : 0);
+    } else {
+      matches->push_back(match);
+    }
+  }
+  if (!held.empty() &&
+      static_cast<int>(matches->size() + held.size()) < options.second_best_min_lines) {
+    // A sparse view needs every line: the rule stands down, each held line takes its best.
+    for (size_t h = 0; h < held.size(); ++h) {
+      for (size_t k = held_records[h].first; k < held_records[h].second; ++k) {
+        CandidateRecord& r = (*candidates)[k];
+        if (r.gate != CandidateRecord::kCloseSecond) continue;
+        r.gate =
+            r.map_id == held[h].map_id ? CandidateRecord::kAccepted : CandidateRecord::kNotBest;
+      }
+    }
+    std::vector<LineMatch> merged;
+    merged.reserve(matches->size() + held.size());
+    std::merge(
+        matches->begin(), matches->end(), held.begin(), held.end(), std::back_inserter(merged),
+        [](const LineMatch& a, const LineMatch& b) { return a.line2d_index < b.line2d_index; });
+    matches->swap(merged);
   }
   RejectAmbiguous(options, lines2d.size(), matches, candidates);
   ApplyBudget(options, matches, candidates);
@@ -292,6 +322,7 @@ bool MatcherOptions::IsValid(std::string* error) const {
   if (!(collinear_px >= 0)) return fail("collinear_px must be >= 0 (0: off)");
   if (!(ambiguity_margin_px >= 0)) return fail("ambiguity_margin_px must be >= 0");
   if (!(second_best_margin_px >= 0)) return fail("second_best_margin_px must be >= 0 (0: off)");
+  if (second_best_min_lines < 0) return fail("second_best_min_lines must be >= 0");
   return true;
 }
 
@@ -313,6 +344,9 @@ void MatcherOptions::VisitFields(FieldVisitor* v) {
   v->Field("second_best_margin_px", &second_best_margin_px,
            "a 2D line whose second-best map line, clearly apart from the best one (more than 2 "
            "collinear_px), has a d within this of the best's is left unmatched, px; 0: off");
+  v->Field("second_best_min_lines", &second_best_min_lines,
+           "the image-side rule stands down in a frame where fewer 2D lines than this find a map "
+           "line (a sparse view needs every line)");
 }
 
 MatcherOptions MatcherOptions::Shrunk(double factor) const {

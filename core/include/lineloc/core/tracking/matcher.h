@@ -34,6 +34,9 @@ struct MatcherOptions {
   // of the best's is left unmatched (kCloseSecond): which of the two it shows cannot be told.
   // 0: off; off too with collinear_px 0 (docs/tracking.md, fourteenth pass).
   double second_best_margin_px = 10.0;
+  // ... but only in a frame where at least this many 2D lines find a map line (the lines the rule
+  // would leave unmatched included): in a sparse view every line counts, and the rule stands down.
+  int second_best_min_lines = 20;
 
   bool IsValid(std::string* error) const;
   void VisitFields(FieldVisitor* v);
