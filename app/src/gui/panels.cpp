@@ -52,6 +52,9 @@ std::string ScriptName(std::string name) {
 void RememberItem(PanelState* state, const std::string& name) {
   if (!ImGui::IsItemVisible()) return;  // scrolled away or clipped: a script cannot click it
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  // Half cut off at the window's edge is not clickable either: its middle lies outside.
+  const float middle = 0.5f * (lo.y + hi.y), top = ImGui::GetWindowPos().y;
+  if (middle < top || middle > top + ImGui::GetWindowHeight()) return;
   state->widgets[ScriptName(name)] = Rect{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
 }
 
