@@ -196,6 +196,7 @@ void MatchWith(const std::vector<Segment2d>& lines2d, const std::vector<VisibleL
     int best = -1;
     CandidateRecord best_record;
     accepted.clear();
+    size_t best_accepted = 0;  // the best's entry in `accepted`
     for_each_candidate(o, [&](size_t j, const Eigen::Vector2d& q1, const Eigen::Vector2d& q2) {
       CandidateRecord record;
       record.line2d_index = static_cast<int>(i);
@@ -209,15 +210,12 @@ void MatchWith(const std::vector<Segment2d>& lines2d, const std::vector<VisibleL
            (record.distance_px == best_record.distance_px && static_cast<int>(j) < best))) {
         best = static_cast<int>(j);
         best_record = record;
+        best_accepted = accepted.empty() ? 0 : accepted.size() - 1;
       }
       if (candidates) candidates->push_back(record);
     });
     const bool close_second =
-        best >= 0 && accepted.size() > 1 &&
-        CloseSecond(accepted,
-                    *std::find_if(accepted.begin(), accepted.end(),
-                                  [&](const Projection& p) { return p.j == best; }),
-                    options);
+        best >= 0 && accepted.size() > 1 && CloseSecond(accepted, accepted[best_accepted], options);
     if (candidates) {
       for (size_t k = first_record; k < candidates->size(); ++k) {
         CandidateRecord& r = (*candidates)[k];
