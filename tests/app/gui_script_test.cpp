@@ -439,7 +439,8 @@ TEST(GuiScript, CaptionSaysTheConfidenceAndTheRobustKnobsAreClickable) {
 // panel's plausibility line has its numbers: the distance from the tracker's pose and from the
 // VIO dead reckoning (the last tracked frame is the one before), the limits (3 sigma of 5 cm /
 // 0.33 deg grown by the VIO drift over one frame), the same from the solid anchor's dead
-// reckoning, and how many registrations ran.
+// reckoning, how many registrations ran, and the position search (run once the limit exceeds its
+// 0.3 m; the options panel's `position search (m)` slider turns it off and on).
 TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
   const auto run = RunScript("recovery_plausibility",
                              "seek 3\n"
@@ -470,6 +471,35 @@ TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
                              "set recovery.solid_anchor_run 0\n"
                              "assert recovery_starts == 2\n"
                              "assert recovery_solid_anchor_m == -1\n"
+                             // The position search: not with limits below 0.3 m (here 0.07);
+                             // with a VIO of 2 m/sqrt(s) the limit is 1.34 m, the search runs
+                             // within its 1 m and registers from its best positions but the
+                             // centre (the dead reckoning itself), none verifying.
+                             "assert recovery_position_search_m == 0\n"
+                             "set vio.translation_m_sqrt_s 2\n"
+                             "assert recovery_max_jump_m > 1.3\n"
+                             "assert recovery_position_search_m == 1\n"
+                             "assert recovery_starts == 4\n"
+                             "assert recovery_from_position_search == 0\n"
+                             "assert recovery == refused\n"
+                             // Its slider at the left end (the options panel, the other
+                             // sections collapsed, scrolled down to the recovery's controls):
+                             // off, two registrations again.
+                             "click widget frame_header\n"
+                             "click widget selection_header\n"
+                             "click widget layers_header\n"
+                             "click widget options_header\n"
+                             "click widget sequence_header\n"
+                             "assert option.recovery.position_search_radius_m == 1\n"
+                             "wheel screen 200 330 -10\n"
+                             "click widget position_search 0.0 0.5\n"
+                             "assert option.recovery.position_search_radius_m == 0\n"
+                             "assert recovery_position_search_m == 0\n"
+                             "assert recovery_starts == 2\n"
+                             "click widget position_search 0.5 0.5\n"
+                             "assert option.recovery.position_search_radius_m > 0.9\n"
+                             "assert recovery_position_search_m > 0.9\n"
+                             "assert recovery_starts >= 3\n"
                              "size 1000 650\n"
                              "assert layout_matches == 1\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;

@@ -128,6 +128,47 @@ TEST(LineSupport, PeaksAtTheTruePose) {
             0.0);
 }
 
+// A start 0.6 m off with the rotation 1 degree off, far outside the registration's basin: the
+// position search about it ranks a position within a grid step or so of the truth among its
+// best, and the registration from there reaches the optimum (recovery after a long lost
+// stretch, RecoveryOptions::position_search_radius_m).
+TEST(PositionSearch, FindsTheCameraSixtyCentimetresOff) {
+  const Scene scene = MakeScene();
+  Rigid3d optimum = scene.cam_from_map;
+  ASSERT_TRUE(
+      RegisterFrame(scene.map, scene.camera, scene.lines, RegistrationOptions(), &optimum).ok());
+  const RegistrationOptions registration;
+  const LineDistanceField field(scene.camera, scene.lines, registration.chamfer);
+  PositionSearchOptions search;  // 1 m radius, 0.1 m steps
+  search.min_separation_m = 0.3;
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Rigid3d start = Perturb(scene.cam_from_map, 1.0, 0.6, &rng);
+    const std::vector<PositionCandidate> candidates =
+        SearchPositions(scene.map, scene.camera, field, registration.chamfer, search, start);
+    ASSERT_EQ(candidates.size(), 3u);
+    for (size_t i = 1; i < candidates.size(); ++i) {  // best first, apart
+      EXPECT_LE(candidates[i].score, candidates[i - 1].score);
+      EXPECT_GE(TranslationDistance(candidates[i].cam_from_map.Inverse(),
+                                    candidates[0].cam_from_map.Inverse()),
+                0.3 - 1e-9);
+      EXPECT_LT(RotationDistanceDeg(candidates[i].cam_from_map, start), 1e-9);  // rotation kept
+    }
+    // The best lies near the truth; registered from it, the optimum.
+    const Rigid3d best = candidates[0].cam_from_map;
+    EXPECT_LT(TranslationDistance(best.Inverse(), scene.cam_from_map.Inverse()), 0.15) << trial;
+    Rigid3d registered = best;
+    ASSERT_TRUE(
+        RegisterFrame(scene.map, scene.camera, scene.lines, registration, &registered).ok());
+    EXPECT_LT(TranslationDistance(registered.Inverse(), optimum.Inverse()), 0.001) << trial;
+  }
+  // Nothing to search with: no candidates.
+  search.keep = 0;
+  EXPECT_TRUE(SearchPositions(scene.map, scene.camera, field, registration.chamfer, search,
+                              scene.cam_from_map)
+                  .empty());
+}
+
 TEST(Registration, RejectsBadOptionsAndCameras) {
   const Scene scene = MakeScene();
   Rigid3d pose = scene.cam_from_map;

@@ -515,6 +515,46 @@ TEST(RobustTracker, AThirdRegistrationStartsAtTheSolidAnchor) {
   EXPECT_GT(TranslationDistance(off.map_from_body, truth), 0.3);
 }
 
+// The position search (RecoveryOptions::position_search_radius_m): a fast-drifting VIO (2
+// m/sqrt(s), so the limits allow a metre) and, after 9 tracked frames, the window, the last
+// tracked pose and with it the dead reckoning all moved 0.8 m (pairs dropped; no older solid
+// anchor): every start lies outside the registration's basin and the attempt is refused; with
+// the search the frame is registered from a position near the truth and accepted.
+TEST(RobustTracker, APositionSearchFindsTheTruthOutsideTheBasin) {
+  const Sequence sequence(30);
+  const Vector6d moved = (Vector6d() << 0, 0, 0, 0.6, -0.5, 0.1).finished();
+  const auto first_attempt = [&](const TrackerOptions& options) {
+    return FirstAttemptAfter(sequence, options, 10, [&](TrackerState* state) {
+      MoveWindow(moved, state);
+      state->last_tracked.map_from_body = Perturb(state->last_tracked.map_from_body, moved);
+      state->solid_anchor = state->last_tracked;
+    });
+  };
+  TrackerOptions options = RegistrationsOnly();
+  options.vio.translation_m_sqrt_s = 2.0;
+  options.recovery.position_search_radius_m = 0.0;
+  const auto [k, off] = first_attempt(options);
+  const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
+  EXPECT_FALSE(off.trace.recovery.accepted);
+  EXPECT_EQ(off.trace.recovery.position_search_radius_m, 0.0);
+  EXPECT_GT(TranslationDistance(off.map_from_body, truth), 0.3);
+  options.recovery.position_search_radius_m = 1.0;
+  const auto [k_on, on] = first_attempt(options);
+  const RecoveryAttempt& a = on.trace.recovery;
+  EXPECT_EQ(k_on, k);
+  EXPECT_GT(a.max_jump_m, 0.8);  // the search's radius: the smaller of 1 m and this limit
+  EXPECT_NEAR(a.position_search_radius_m, std::min(1.0, a.max_jump_m), 1e-9);
+  EXPECT_TRUE(a.from_position_search);
+  EXPECT_GT(a.starts, 1);
+  EXPECT_TRUE(a.accepted) << a.detail;
+  EXPECT_LT(TranslationDistance(on.map_from_body, truth), 0.02);
+  EXPECT_LT(RotationDistanceDeg(on.map_from_body, truth), 0.3);
+  // Within the registration's basin the search does not run: limits below position_search_min_m.
+  options.vio.translation_m_sqrt_s = 0.1;
+  options.recovery.position_search_min_m = 10.0;
+  EXPECT_EQ(first_attempt(options).second.trace.recovery.position_search_radius_m, 0.0);
+}
+
 // The recovery's rotation limit: from frame 10 on, the lines are seen from poses turned 2 degrees
 // from what the VIO says (with tight gates the tracker matches none of them: the frames go weak).
 // The registration follows the lines: turned 2 degrees from both the tracker's pose and the dead

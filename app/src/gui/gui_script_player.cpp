@@ -405,6 +405,9 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   f["recovery_from_solid_anchor"] = Num(attempt ? int(attempt->from_solid_anchor) : 0);
   f["recovery_solid_anchor_m"] = Num(attempt ? attempt->solid_anchor_jump_m : -1);
   f["recovery_solid_anchor_max_m"] = Num(attempt ? attempt->solid_anchor_max_jump_m : 0);
+  // The position search: its radius (0: not run) and whether the judged start came from it.
+  f["recovery_position_search_m"] = Num(attempt ? attempt->position_search_radius_m : 0);
+  f["recovery_from_position_search"] = Num(attempt ? int(attempt->from_position_search) : 0);
   // Its window hypotheses (the panel's "window hypotheses" line): tried, the best one (a shift:
   // its length and camera-frame parts; or the registered pose: shift 0, registered 1), the
   // moved and the unmoved window's scores.

@@ -169,6 +169,11 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   // row (0: off; docs/tracking.md, thirteenth pass).
   changed |= ImGui::SliderInt("solid anchor run", &o.recovery.solid_anchor_run, 0, 30);
   RememberItem(state, "solid anchor run");
+  // The position search about the dead reckoning when no registration verifies: its radius (0:
+  // off; docs/tracking.md, fifteenth pass).
+  changed |=
+      SliderDouble("position search (m)", &o.recovery.position_search_radius_m, 0.0, 2.0, "%.2f");
+  RememberItem(state, "position search");
   int mode = o.solver == core::SolverMode::kReference ? 1 : 0;
   if (ImGui::Combo("solver", &mode, "fast\0reference\0")) {
     o.solver = mode == 1 ? core::SolverMode::kReference : core::SolverMode::kFast;
@@ -239,13 +244,19 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
           a.solid_anchor_max_jump_m, a.solid_anchor_max_jump_deg);
     }
     if (a.starts > 1) {
-      const char* judged = a.from_solid_anchor     ? "solid anchor's"
+      const char* judged = a.from_position_search  ? "position search's"
+                           : a.from_solid_anchor   ? "solid anchor's"
                            : a.from_dead_reckoning ? "dead reckoning's"
                                                    : "tracker's";
+      char searched[64] = "";  // (the solid anchor's start may not have run then)
+      if (a.position_search_radius_m > 0) {
+        std::snprintf(searched, sizeof(searched), " or positions searched within %.2f m",
+                      a.position_search_radius_m);
+      }
       ImGui::TextWrapped(
-          "registered %d times (the tracker's pose, the dead reckoning%s); the %s "
+          "registered %d times (the tracker's pose, the dead reckoning%s%s); the %s "
           "start is judged",
-          a.starts, a.starts > 2 ? ", the solid anchor's" : "", judged);
+          a.starts, a.starts > 2 ? ", the solid anchor's" : "", searched, judged);
     }
     // Window hypotheses (tried when the registration was not accepted): the best move of the
     // whole window, a shift in the camera frame or onto the registered pose, and its fitting

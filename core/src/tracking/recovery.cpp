@@ -38,6 +38,18 @@ bool RecoveryOptions::IsValid(std::string* error) const {
         "[0, 20], window_hypothesis_step_m in (0, 10], window_accept_ratio >= 1, "
         "window_accept_sigma >= 0");
   }
+  if (!(position_search_radius_m >= 0 && position_search_radius_m <= 5)) {
+    return fail("position_search_radius_m must be in [0, 5]");
+  }
+  if (!(position_search_min_m >= 0) || !(position_search_step_m >= 0.02)) {
+    return fail("position_search_min_m must be >= 0 and position_search_step_m >= 0.02");
+  }
+  if (position_search_radius_m / std::max(0.02, position_search_step_m) > 20) {
+    return fail("position_search_radius_m / position_search_step_m must be at most 20");
+  }
+  if (position_search_starts < 1 || position_search_starts > 10) {
+    return fail("position_search_starts must be in [1, 10]");
+  }
   if (solid_anchor_run < 0 || solid_anchor_run > 64) {
     return fail("solid_anchor_run must be in [0, 64]");
   }
@@ -89,6 +101,16 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
   v->Field("translation_hypotheses", &translation_hypotheses,
            "register with the registration section's translation hypotheses (off: its "
            "hypothesis_shift_m is taken as 0 here; on, hard V1_03 diverged)");
+  v->Field("position_search_radius_m", &position_search_radius_m,
+           "when no registration verifies and the plausibility limit exceeds "
+           "position_search_min_m: score camera positions within this (and that limit) of the "
+           "VIO dead reckoning on the frame's lines and register from the best few; 0: off");
+  v->Field("position_search_min_m", &position_search_min_m,
+           "the position search only when the plausibility limit exceeds this, metres (nearer, "
+           "the registration's own basin covers it)");
+  v->Field("position_search_step_m", &position_search_step_m, "its grid step, metres");
+  v->Field("position_search_starts", &position_search_starts,
+           "registrations from its best positions (at least position_search_step_m x 3 apart)");
   v->Field("window_hypotheses", &window_hypotheses,
            "joint window, when the registration is not accepted: move the whole window along "
            "the optical axis by +-k x window_hypothesis_step_m (k = 1..this), re-match and "
@@ -194,6 +216,34 @@ void Tracker::RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracke
       register_again(*solid_dead_reckoning)) {
     attempt->from_dead_reckoning = false;
     attempt->from_solid_anchor = true;
+  }
+  // The position search about the dead reckoning, within the plausibility limit.
+  const RecoveryOptions& recovery = options_.recovery;
+  const double limit_m = recovery.max_jump_sigma > 0
+                             ? PlausibleJumpM(recovery.max_jump_sigma, frame.time_s)
+                             : recovery.position_search_radius_m;
+  if (recovery.position_search_radius_m > 0 && !verified() &&
+      limit_m > recovery.position_search_min_m) {
+    PositionSearchOptions search;
+    search.radius_m = std::min(recovery.position_search_radius_m, limit_m);
+    search.step_m = recovery.position_search_step_m;
+    search.keep = recovery.position_search_starts;
+    search.min_separation_m = 3.0 * search.step_m;
+    search.truncation_px = recovery.registration.chamfer.search_truncation_px;
+    attempt->position_search_radius_m = search.radius_m;
+    const LineDistanceField field(camera_, frame.lines, recovery.registration.chamfer);
+    const std::vector<PositionCandidate> candidates = SearchPositions(
+        map_, camera_, field, recovery.registration.chamfer, search, CamFromMap(nearest));
+    for (const PositionCandidate& c : candidates) {
+      const Rigid3d start = (body_from_cam_ * c.cam_from_map).Inverse();
+      if (same_start(start, nearest) || same_start(start, tracker_pose)) continue;
+      if (register_again(start)) {
+        attempt->from_dead_reckoning = false;
+        attempt->from_solid_anchor = false;
+        attempt->from_position_search = true;
+      }
+      if (verified()) break;
+    }
   }
 }
 

@@ -166,6 +166,32 @@ LineSupport ScoreLineSupport(const LineMap& map, const Camera& camera,
                              const std::vector<Segment2d>& lines, const Rigid3d& cam_from_map,
                              double tol_px, double max_angle_deg);
 
+// A coarse search over camera positions about a start, at the start's rotation: every point of
+// a cubic grid (step_m) within radius_m of the start's camera centre is scored by
+// sum(max(0, 1 - d / truncation_px)) over map samples taken at the start (the rotation search's
+// score, chamfer.search_sample_spacing_px apart); returned are the `keep` best, each at least
+// min_separation_m from the better ones, best first (the start itself competes). For a start
+// farther off than RegisterFrame's basin (about 20 cm) but with a good rotation: a tracker lost
+// in a sparse stretch comes out of it 0.5-1.5 m off, with the VIO's rotation within 1-2 degrees.
+struct PositionSearchOptions {
+  double radius_m = 1.0;
+  double step_m = 0.1;
+  double truncation_px = 12.0;
+  int keep = 3;
+  double min_separation_m = 0.3;
+  double chance_step_px = 16.0;
+  double chance_weight = 1.0;
+};
+struct PositionCandidate {
+  Rigid3d cam_from_map;
+  double score = 0.0;
+};
+std::vector<PositionCandidate> SearchPositions(const LineMap& map, const Camera& camera,
+                                               const LineDistanceField& field,
+                                               const ChamferAlignmentOptions& chamfer,
+                                               const PositionSearchOptions& options,
+                                               const Rigid3d& cam_from_map);
+
 // The fine stage: rounds of (visibility, the tracker's MatchLines, OptimizePose) at the current
 // pose, gates multiplied by gate_shrink after every round (the paper's scheme on one frame).
 struct LineRefinementOptions {

@@ -101,6 +101,20 @@ struct RecoveryOptions {
   // diverged (3.95 m, was 0.098) and V2_01 ended 0.78 m (was 0.088). Off: recovery registers
   // as before them.
   bool translation_hypotheses = false;
+  // Position search (position_search_radius_m > 0): when none of the registrations above
+  // verifies and the plausibility limit (max_jump_sigma x the tracker's uncertainty) exceeds
+  // position_search_min_m, camera positions on a grid (position_search_step_m) within the
+  // smaller of position_search_radius_m and that limit of the VIO dead reckoning since the last
+  // tracked frame (of the tracker's pose without one) are scored on the frame's line distance
+  // field at its rotation (SearchPositions), and the frame is registered from the
+  // position_search_starts best; each is judged as the starts above. A tracker lost in a sparse
+  // stretch comes out of it 0.5-1.5 m off, far outside the registration's basin (~0.2 m), where
+  // every start above stays (hard V2_01 seed 49 frames 1032-1460: 21 refused attempts in rich
+  // views, the registrations 0.5-1.8 m off; docs/tracking.md, fifteenth pass).
+  double position_search_radius_m = 1.0;
+  double position_search_min_m = 0.3;
+  double position_search_step_m = 0.1;
+  int position_search_starts = 3;
   // Window hypotheses (joint window only), tried when the registration is not accepted: the
   // whole window and the current frame moved along the camera's optical axis by +-k x
   // window_hypothesis_step_m (k = 1..window_hypotheses), every frame re-matched at its moved pose
@@ -265,6 +279,10 @@ struct RecoveryAttempt {
   int starts = 0;
   bool from_dead_reckoning = false;
   bool from_solid_anchor = false;
+  // The position search (RecoveryOptions::position_search_radius_m): its radius (0: not run) and
+  // whether the pose judged above started at one of its positions.
+  double position_search_radius_m = 0.0;
+  bool from_position_search = false;
   int interval_frames = 0;  // the rate limit after this attempt
   std::string detail;       // why it was refused, or the registration's report
   // Window hypotheses (RecoveryOptions::window_hypotheses, window_lateral_hypotheses,

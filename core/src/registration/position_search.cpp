@@ -1,0 +1,101 @@
+// A coarse grid search over camera positions at a fixed rotation, scored on the line distance
+// field.
+#include "lineloc/core/registration/registration.h"
+
+#include "map_samples.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lineloc::core {
+
+std::vector<PositionCandidate> SearchPositions(const LineMap& map, const Camera& camera,
+                                               const LineDistanceField& field,
+                                               const ChamferAlignmentOptions& chamfer,
+                                               const PositionSearchOptions& options,
+                                               const Rigid3d& cam_from_map) {
+  std::vector<PositionCandidate> kept;
+  if (!(options.step_m > 0) || !(options.radius_m >= 0) || options.keep < 1) return kept;
+  const std::vector<internal::MapSample> samples = internal::SampleMapLines(
+      map, camera, cam_from_map, chamfer.search_sample_spacing_px, chamfer);
+  if (samples.empty()) return kept;
+  // The samples in the camera frame at the start: a camera centre moved by `shift` (map frame)
+  // sees p - R shift, R the start's cam_from_map rotation.
+  const Eigen::Matrix3d r = cam_from_map.RotationMatrix();
+  std::vector<Eigen::Vector3d> points, dirs;
+  points.reserve(samples.size());
+  dirs.reserve(samples.size());
+  for (const internal::MapSample& s : samples) {
+    points.push_back(cam_from_map * s.p_in_map);
+    dirs.push_back(r * s.direction_in_map);
+  }
+  const double tau = options.truncation_px, near = chamfer.near_plane_m;
+  // The chance level: the mean of max(0, 1 - d / tau) over the image and the directions. A
+  // position that brings more samples into view (farther from the walls) meets more clutter by
+  // chance alone; each sample in view counts only what it scores above chance.
+  double chance = 0.0;
+  {
+    int count = 0;
+    const int bins = std::max(1, field.bins());
+    for (double y = 0.5 * options.chance_step_px; y < camera.height; y += options.chance_step_px) {
+      for (double x = 0.5 * options.chance_step_px; x < camera.width; x += options.chance_step_px) {
+        const Eigen::Vector2d u = camera.UndistortPixel(Eigen::Vector2d(x, y));
+        if (!field.InFootprint(u)) continue;
+        for (int b = 0; b < bins; ++b) {
+          double d = 0.0;
+          if (!field.Distance(u, (b + 0.5) * 180.0 / bins, &d)) continue;
+          chance += d < tau ? 1.0 - d / tau : 0.0;
+          ++count;
+        }
+      }
+    }
+    chance = count > 0 ? chance / count : 0.0;
+  }
+  const auto score_at = [&](const Eigen::Vector3d& shift_in_cam) {
+    double score = 0.0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      Eigen::Vector2d u;
+      double direction_deg = 0.0, d = 0.0;
+      if (!internal::ProjectSample(camera, points[i] - shift_in_cam, dirs[i], near, &u,
+                                   &direction_deg)) {
+        continue;
+      }
+      if (!field.InFootprint(u) || !field.Distance(u, direction_deg, &d)) continue;
+      score += (d < tau ? 1.0 - d / tau : 0.0) - options.chance_weight * chance;
+    }
+    return score;
+  };
+  struct Scored {
+    Eigen::Vector3d shift_in_map;
+    double score;
+  };
+  std::vector<Scored> grid;
+  const int n = static_cast<int>(std::floor(options.radius_m / options.step_m + 1e-9));
+  for (int ix = -n; ix <= n; ++ix) {
+    for (int iy = -n; iy <= n; ++iy) {
+      for (int iz = -n; iz <= n; ++iz) {
+        const Eigen::Vector3d shift = options.step_m * Eigen::Vector3d(ix, iy, iz);
+        if (shift.norm() > options.radius_m + 1e-9) continue;
+        grid.push_back({shift, score_at(r * shift)});
+      }
+    }
+  }
+  // Best first; ties keep the grid order (the start is not favoured, it is one point of many).
+  std::stable_sort(grid.begin(), grid.end(),
+                   [](const Scored& a, const Scored& b) { return a.score > b.score; });
+  std::vector<Eigen::Vector3d> taken;
+  for (const Scored& g : grid) {
+    if (static_cast<int>(kept.size()) >= options.keep) break;
+    const bool separate = std::all_of(taken.begin(), taken.end(), [&](const Eigen::Vector3d& t) {
+      return (t - g.shift_in_map).norm() >= options.min_separation_m;
+    });
+    if (!separate) continue;
+    taken.push_back(g.shift_in_map);
+    // Camera centre c' = c + shift: cam_from_map' = (R, t - R shift).
+    kept.push_back(
+        {Rigid3d(cam_from_map.rotation, cam_from_map.translation - r * g.shift_in_map), g.score});
+  }
+  return kept;
+}
+
+}  // namespace lineloc::core
