@@ -129,9 +129,9 @@ TEST(LineSupport, PeaksAtTheTruePose) {
 }
 
 // A start 0.6 m off with the rotation 1 degree off, far outside the registration's basin: the
-// position search about it ranks a position within a grid step or so of the truth among its
-// best, and the registration from there reaches the optimum (recovery after a long lost
-// stretch, RecoveryOptions::position_search_radius_m).
+// position search about it (the full grid, and coarse to fine) puts a position within a grid
+// step or so of the truth first, and the registration from there reaches the optimum (recovery
+// after a long lost stretch, RecoveryOptions::position_search_radius_m).
 TEST(PositionSearch, FindsTheCameraSixtyCentimetresOff) {
   const Scene scene = MakeScene();
   Rigid3d optimum = scene.cam_from_map;
@@ -142,7 +142,8 @@ TEST(PositionSearch, FindsTheCameraSixtyCentimetresOff) {
   PositionSearchOptions search;  // 1 m radius, 0.1 m steps
   search.min_separation_m = 0.3;
   std::mt19937 rng(3);
-  for (int trial = 0; trial < 3; ++trial) {
+  for (int trial = 0; trial < 6; ++trial) {
+    search.coarse = trial >= 3;  // the last three coarse to fine
     const Rigid3d start = Perturb(scene.cam_from_map, 1.0, 0.6, &rng);
     const std::vector<PositionCandidate> candidates =
         SearchPositions(scene.map, scene.camera, field, registration.chamfer, search, start);

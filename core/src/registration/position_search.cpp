@@ -29,12 +29,12 @@ std::vector<PositionCandidate> SearchPositions(const LineMap& map, const Camera&
     points.push_back(cam_from_map * s.p_in_map);
     dirs.push_back(r * s.direction_in_map);
   }
-  const double tau = options.truncation_px, near = chamfer.near_plane_m;
-  // The chance level: the mean of max(0, 1 - d / tau) over the image and the directions. A
-  // position that brings more samples into view (farther from the walls) meets more clutter by
-  // chance alone; each sample in view counts only what it scores above chance.
-  double chance = 0.0;
-  {
+  const double near = chamfer.near_plane_m;
+  // The chance level at truncation tau: the mean of max(0, 1 - d / tau) over the image and the
+  // directions. A position that brings more samples into view (farther from the walls) meets
+  // more clutter by chance alone; each sample in view counts only what it scores above chance.
+  const auto chance_at = [&](double tau) {
+    double chance = 0.0;
     int count = 0;
     const int bins = std::max(1, field.bins());
     for (double y = 0.5 * options.chance_step_px; y < camera.height; y += options.chance_step_px) {
@@ -49,9 +49,9 @@ std::vector<PositionCandidate> SearchPositions(const LineMap& map, const Camera&
         }
       }
     }
-    chance = count > 0 ? chance / count : 0.0;
-  }
-  const auto score_at = [&](const Eigen::Vector3d& shift_in_cam) {
+    return count > 0 ? chance / count : 0.0;
+  };
+  const auto score_at = [&](const Eigen::Vector3d& shift_in_cam, double tau, double chance) {
     double score = 0.0;
     for (size_t i = 0; i < points.size(); ++i) {
       Eigen::Vector2d u;
@@ -69,20 +69,55 @@ std::vector<PositionCandidate> SearchPositions(const LineMap& map, const Camera&
     Eigen::Vector3d shift_in_map;
     double score;
   };
-  std::vector<Scored> grid;
-  const int n = static_cast<int>(std::floor(options.radius_m / options.step_m + 1e-9));
-  for (int ix = -n; ix <= n; ++ix) {
-    for (int iy = -n; iy <= n; ++iy) {
-      for (int iz = -n; iz <= n; ++iz) {
-        const Eigen::Vector3d shift = options.step_m * Eigen::Vector3d(ix, iy, iz);
-        if (shift.norm() > options.radius_m + 1e-9) continue;
-        grid.push_back({shift, score_at(r * shift)});
+  // The grid points of spacing `step` within `radius` of `centre` (map frame shifts), scored.
+  const auto score_grid = [&](const Eigen::Vector3d& centre, double step, double radius, double tau,
+                              double chance, std::vector<Scored>* out) {
+    const int n = static_cast<int>(std::floor(radius / step + 1e-9));
+    for (int ix = -n; ix <= n; ++ix) {
+      for (int iy = -n; iy <= n; ++iy) {
+        for (int iz = -n; iz <= n; ++iz) {
+          const Eigen::Vector3d offset = step * Eigen::Vector3d(ix, iy, iz);
+          const Eigen::Vector3d shift = centre + offset;
+          if (offset.norm() > radius + 1e-9 || shift.norm() > options.radius_m + 1e-9) continue;
+          out->push_back({shift, score_at(r * shift, tau, chance)});
+        }
       }
     }
+  };
+  const auto best_first = [](std::vector<Scored>* v) {  // ties keep the grid order
+    std::stable_sort(v->begin(), v->end(),
+                     [](const Scored& a, const Scored& b) { return a.score > b.score; });
+  };
+  const double tau = options.truncation_px;
+  std::vector<Scored> grid;
+  if (options.coarse) {
+    // Coarse to fine: the grid at twice the step, scored at twice the truncation (its peaks are
+    // twice as wide); around each of the 4 x keep best coarse points (two coarse steps apart) the
+    // fine grid (the step, +-1 step on each axis) at the truncation. ~850 scored positions in a
+    // 1 m radius instead of 4,189.
+    std::vector<Scored> coarse;
+    score_grid(Eigen::Vector3d::Zero(), 2.0 * options.step_m, options.radius_m, 2.0 * tau,
+               chance_at(2.0 * tau), &coarse);
+    best_first(&coarse);
+    std::vector<Eigen::Vector3d> seeds;
+    for (const Scored& c : coarse) {
+      if (static_cast<int>(seeds.size()) >= 4 * options.keep) break;
+      if (std::all_of(seeds.begin(), seeds.end(), [&](const Eigen::Vector3d& t) {
+            return (t - c.shift_in_map).norm() >= 4.0 * options.step_m - 1e-9;
+          })) {
+        seeds.push_back(c.shift_in_map);
+      }
+    }
+    const double chance = chance_at(tau);
+    for (const Eigen::Vector3d& seed : seeds) {
+      score_grid(seed, options.step_m, std::sqrt(3.0) * options.step_m, tau, chance, &grid);
+    }
+  } else {
+    score_grid(Eigen::Vector3d::Zero(), options.step_m, options.radius_m, tau, chance_at(tau),
+               &grid);
   }
-  // Best first; ties keep the grid order (the start is not favoured, it is one point of many).
-  std::stable_sort(grid.begin(), grid.end(),
-                   [](const Scored& a, const Scored& b) { return a.score > b.score; });
+  // Best first (the start is not favoured, it is one point of many).
+  best_first(&grid);
   std::vector<Eigen::Vector3d> taken;
   for (const Scored& g : grid) {
     if (static_cast<int>(kept.size()) >= options.keep) break;

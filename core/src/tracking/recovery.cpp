@@ -111,6 +111,9 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
   v->Field("position_search_step_m", &position_search_step_m, "its grid step, metres");
   v->Field("position_search_starts", &position_search_starts,
            "registrations from its best positions (at least position_search_step_m x 3 apart)");
+  v->Field("position_search_coarse", &position_search_coarse,
+           "the position search coarse to fine: a grid at twice the step and truncation first, "
+           "the fine one around its best points only (~5x fewer positions in a 1 m radius)");
   v->Field("window_hypotheses", &window_hypotheses,
            "joint window, when the registration is not accepted: move the whole window along "
            "the optical axis by +-k x window_hypothesis_step_m (k = 1..this), re-match and "
@@ -230,6 +233,7 @@ void Tracker::RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracke
     search.keep = recovery.position_search_starts;
     search.min_separation_m = 3.0 * search.step_m;
     search.truncation_px = recovery.registration.chamfer.search_truncation_px;
+    search.coarse = recovery.position_search_coarse;
     attempt->position_search_radius_m = search.radius_m;
     const LineDistanceField field(camera_, frame.lines, recovery.registration.chamfer);
     const std::vector<PositionCandidate> candidates = SearchPositions(

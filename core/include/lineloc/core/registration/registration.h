@@ -181,6 +181,9 @@ struct PositionSearchOptions {
   double min_separation_m = 0.3;
   double chance_step_px = 16.0;
   double chance_weight = 1.0;
+  // Coarse to fine: the grid at twice the step and twice the truncation first, then the fine
+  // grid around its best points only (about 5x fewer positions scored in a 1 m radius).
+  bool coarse = false;
 };
 struct PositionCandidate {
   Rigid3d cam_from_map;

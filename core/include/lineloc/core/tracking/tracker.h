@@ -115,6 +115,7 @@ struct RecoveryOptions {
   double position_search_min_m = 0.3;
   double position_search_step_m = 0.1;
   int position_search_starts = 3;
+  bool position_search_coarse = true;  // coarse to fine (PositionSearchOptions::coarse)
   // Window hypotheses (joint window only), tried when the registration is not accepted: the
   // whole window and the current frame moved along the camera's optical axis by +-k x
   // window_hypothesis_step_m (k = 1..window_hypotheses), every frame re-matched at its moved pose
