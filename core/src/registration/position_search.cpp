@@ -84,9 +84,21 @@ std::vector<PositionCandidate> SearchPositions(const LineMap& map, const Camera&
       }
     }
   };
-  const auto best_first = [](std::vector<Scored>* v) {  // ties keep the grid order
+  // The best `count` shifts at least `separation` apart, best first (ties keep the grid order;
+  // the start is not favoured, it is one point of many).
+  const auto best_apart = [](std::vector<Scored>* v, int count, double separation) {
     std::stable_sort(v->begin(), v->end(),
                      [](const Scored& a, const Scored& b) { return a.score > b.score; });
+    std::vector<Scored> taken;
+    for (const Scored& g : *v) {
+      if (static_cast<int>(taken.size()) >= count) break;
+      if (std::all_of(taken.begin(), taken.end(), [&](const Scored& t) {
+            return (t.shift_in_map - g.shift_in_map).norm() >= separation;
+          })) {
+        taken.push_back(g);
+      }
+    }
+    return taken;
   };
   const double tau = options.truncation_px;
   std::vector<Scored> grid;
@@ -98,34 +110,16 @@ std::vector<PositionCandidate> SearchPositions(const LineMap& map, const Camera&
     std::vector<Scored> coarse;
     score_grid(Eigen::Vector3d::Zero(), 2.0 * options.step_m, options.radius_m, 2.0 * tau,
                chance_at(2.0 * tau), &coarse);
-    best_first(&coarse);
-    std::vector<Eigen::Vector3d> seeds;
-    for (const Scored& c : coarse) {
-      if (static_cast<int>(seeds.size()) >= 4 * options.keep) break;
-      if (std::all_of(seeds.begin(), seeds.end(), [&](const Eigen::Vector3d& t) {
-            return (t - c.shift_in_map).norm() >= 4.0 * options.step_m - 1e-9;
-          })) {
-        seeds.push_back(c.shift_in_map);
-      }
-    }
     const double chance = chance_at(tau);
-    for (const Eigen::Vector3d& seed : seeds) {
-      score_grid(seed, options.step_m, std::sqrt(3.0) * options.step_m, tau, chance, &grid);
+    for (const Scored& seed : best_apart(&coarse, 4 * options.keep, 4.0 * options.step_m - 1e-9)) {
+      score_grid(seed.shift_in_map, options.step_m, std::sqrt(3.0) * options.step_m, tau, chance,
+                 &grid);
     }
   } else {
     score_grid(Eigen::Vector3d::Zero(), options.step_m, options.radius_m, tau, chance_at(tau),
                &grid);
   }
-  // Best first (the start is not favoured, it is one point of many).
-  best_first(&grid);
-  std::vector<Eigen::Vector3d> taken;
-  for (const Scored& g : grid) {
-    if (static_cast<int>(kept.size()) >= options.keep) break;
-    const bool separate = std::all_of(taken.begin(), taken.end(), [&](const Eigen::Vector3d& t) {
-      return (t - g.shift_in_map).norm() >= options.min_separation_m;
-    });
-    if (!separate) continue;
-    taken.push_back(g.shift_in_map);
+  for (const Scored& g : best_apart(&grid, options.keep, options.min_separation_m)) {
     // Camera centre c' = c + shift: cam_from_map' = (R, t - R shift).
     kept.push_back(
         {Rigid3d(cam_from_map.rotation, cam_from_map.translation - r * g.shift_in_map), g.score});
