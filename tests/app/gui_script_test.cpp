@@ -549,7 +549,7 @@ TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
                              "assert recovery_window_tried == 0\n"
                              "click widget window_registration\n"
                              "assert option.recovery.window_registration == 1\n"
-                             "assert option.recovery.window_registration_max_deg == 5\n"
+                             "assert option.recovery.window_registration_max_deg == 2.5\n"
                              "click widget registered_turn_limit 0.0 0.5\n"
                              "assert option.recovery.window_registration_max_deg == 0\n"
                              "assert recovery_window_tried == 1\n"

@@ -612,8 +612,10 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   const Sequence sequence(30);
   // The window slid by `slide_cam` in the newest window frame's camera frame (30 cm back along
   // the optical axis by default).
+  // earned false: as if the track had not yet run solid_anchor_run tracked frames in a row.
   const auto first_attempt = [&](const TrackerOptions& options, int* window_frames,
-                                 const Eigen::Vector3d& slide_cam = Eigen::Vector3d(0, 0, -0.3)) {
+                                 const Eigen::Vector3d& slide_cam = Eigen::Vector3d(0, 0, -0.3),
+                                 bool earned = true) {
     Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
     for (int k = 1; k < 12; ++k) {
       EXPECT_EQ(tracker.Track(sequence.frames[k]).trace.confidence, Confidence::kTracked) << k;
@@ -623,6 +625,8 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
     const Eigen::Vector3d slide = newest.RotationMatrix() * slide_cam;
     for (WindowFrame& f : state.window) f.map_from_body.translation += slide;
     state.last_tracked.map_from_body.translation += slide;
+    EXPECT_TRUE(state.solid_anchor_earned);
+    state.solid_anchor_earned = earned;
     tracker.RestoreState(state);
     for (int k = 12; k < 30; ++k) {
       FrameResult result = tracker.Track(sequence.frames[k]);
@@ -708,15 +712,43 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   EXPECT_NE(r.detail.find("to the registered pose"), std::string::npos) << r.detail;
   EXPECT_LT(TranslationDistance(onto.map_from_body, sequence.groundtruth.poses[k].pose), 0.01);
   EXPECT_EQ(window_frames, options.window_size);
-  // A registered pose turned farther from the tracker's than window_registration_max_deg is no
-  // window hypothesis (a tracker lost for a while is off by a few degrees, not by 7-17). Here
-  // the limit is below any turn the registration makes (0 would mean no limit).
-  options.recovery.window_registration_max_deg = 1e-6;
+  // A registered pose turned farther than window_registration_max_deg from every anchor (the
+  // tracker's pose, the dead reckonings) is no window hypothesis (a tracker lost for a while is
+  // off by a few degrees, not by 7-17). The limit is measured to the nearest anchor; the turns
+  // are those of the attempt without the hypothesis (an accepted one reports its own).
+  options.recovery.window_registration = false;
+  const auto [ku, unmoved] = first_attempt(options, &window_frames);
+  EXPECT_EQ(ku, k);
+  const RecoveryAttempt& u = unmoved.trace.recovery;
+  double nearest_deg = u.jump_deg;
+  for (const double deg : {u.dead_reckoning_jump_deg, u.solid_anchor_jump_deg}) {
+    if (deg >= 0) nearest_deg = std::min(nearest_deg, deg);
+  }
+  ASSERT_GT(nearest_deg, 0.0);
+  EXPECT_LE(nearest_deg, 2.5);  // the default limit, which let the hypothesis in above
+  options.recovery.window_registration = true;
+  options.recovery.window_registration_max_deg = 0.99 * nearest_deg;
   const auto [kt, turned] = first_attempt(options, &window_frames);
   EXPECT_EQ(kt, k);
   EXPECT_FALSE(turned.trace.recovery.accepted) << turned.trace.recovery.detail;
   EXPECT_FALSE(turned.trace.recovery.window_tried);
-  options.recovery.window_registration_max_deg = 5.0;
+  options.recovery.window_registration_max_deg = 1.01 * nearest_deg;  // just above: tried
+  const auto [kj, just] = first_attempt(options, &window_frames);
+  EXPECT_EQ(kj, k);
+  EXPECT_TRUE(just.trace.recovery.window_registered) << just.trace.recovery.detail;
+  // Before the track has earned a solid anchor (solid_anchor_run tracked frames in a row) every
+  // anchor is the start and window_registration_start_max_deg is the limit.
+  options.recovery.window_registration_max_deg = 0.99 * nearest_deg;
+  const Eigen::Vector3d back(0, 0, -0.3);
+  const auto [ks, start_limit] = first_attempt(options, &window_frames, back, false);
+  EXPECT_EQ(ks, k);
+  EXPECT_TRUE(start_limit.trace.recovery.window_registered) << start_limit.trace.recovery.detail;
+  options.recovery.window_registration_start_max_deg = 0.99 * nearest_deg;
+  const auto [kn, none] = first_attempt(options, &window_frames, back, false);
+  EXPECT_EQ(kn, k);
+  EXPECT_FALSE(none.trace.recovery.window_tried) << none.trace.recovery.detail;
+  options.recovery.window_registration_max_deg = 2.5;
+  options.recovery.window_registration_start_max_deg = 5.0;
   options.recovery.window_registration = false;
   const auto [k0, refused] = first_attempt(options, &window_frames);
   EXPECT_EQ(k0, k);

@@ -53,8 +53,9 @@ bool RecoveryOptions::IsValid(std::string* error) const {
   if (solid_anchor_run < 0 || solid_anchor_run > 64) {
     return fail("solid_anchor_run must be in [0, 64]");
   }
-  if (!(window_registration_max_deg >= 0 && window_registration_max_deg <= 180)) {
-    return fail("window_registration_max_deg must be in [0, 180]");
+  if (!(window_registration_max_deg >= 0 && window_registration_max_deg <= 180) ||
+      !(window_registration_start_max_deg >= 0 && window_registration_start_max_deg <= 180)) {
+    return fail("window_registration_max_deg and _start_max_deg must be in [0, 180]");
   }
   return registration.IsValid(error);
 }
@@ -130,7 +131,10 @@ void RecoveryOptions::VisitFields(FieldVisitor* v) {
            "the window hypotheses");
   v->Field("window_registration_max_deg", &window_registration_max_deg,
            "that hypothesis only when the registered pose is turned at most this much from the "
-           "tracker's, degrees; 0: no limit");
+           "nearest anchor (the tracker's pose, the dead reckonings), degrees; 0: no limit");
+  v->Field("window_registration_start_max_deg", &window_registration_start_max_deg,
+           "the same limit until the track has earned a solid anchor (every anchor is then the "
+           "start, which a person gave and may be a few degrees off), degrees; 0: no limit");
   v->Field("window_hypothesis_step_m", &window_hypothesis_step_m,
            "spacing of those hypotheses, metres");
   v->Field("window_accept_ratio", &window_accept_ratio,
@@ -356,10 +360,16 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
   }
   // (TryWindowHypotheses returns at once when none is on.)
   if (!attempt.accepted && JointWindow() && frame.prior_map_from_body) {
-    // (A registered pose turned far from the tracker's is no window hypothesis: RecoveryOptions.)
-    const double max_deg = options_.recovery.window_registration_max_deg;
+    // (A registered pose turned far from every anchor is no window hypothesis: RecoveryOptions.)
+    const double max_deg = state_.solid_anchor_earned
+                               ? options_.recovery.window_registration_max_deg
+                               : options_.recovery.window_registration_start_max_deg;
+    double nearest_deg = attempt.jump_deg;
+    for (const double deg : {attempt.dead_reckoning_jump_deg, attempt.solid_anchor_jump_deg}) {
+      if (deg >= 0) nearest_deg = std::min(nearest_deg, deg);  // -1: no such anchor
+    }
     const bool onto_registered = registered && options_.recovery.window_registration &&
-                                 (max_deg <= 0 || attempt.jump_deg <= max_deg);
+                                 (max_deg <= 0 || nearest_deg <= max_deg);
     TryWindowHypotheses(frame, onto_registered ? &registered_pose : nullptr, result);
   }
   attempt.ms =

@@ -525,6 +525,7 @@ void Tracker::Commit(const FrameInput& frame, const FrameResult& result) {
   if (run > 0 && state_.frames_tracked >= run &&
       (state_.recent_weak & ((std::uint64_t{2} << (run - 1)) - 1)) == 0) {
     state_.solid_anchor.Set(frame.time_s, result.map_from_body, frame.prior_map_from_body);
+    state_.solid_anchor_earned = true;
   }
 }
 

@@ -131,11 +131,18 @@ struct RecoveryOptions {
   // fitted 17 pairs against the tracker's 6, short of the margin; the window there fits 167
   // against 64 (docs/tracking.md, tenth pass).
   // window_registration_max_deg: that hypothesis only when the registered pose is turned at most
-  // this much from the tracker's (0: no limit). The VIO's rotation drifts a few tenths of a
-  // degree in 10 s, a tracker lost for a while is 1-5 degrees off; of the 49 accepted in hard
-  // V2_01 / V1_03 seeds 1-36, the 18 that turned the window more than 5 degrees all left the
-  // rotation worse (2 -> 12 degrees at V2_01 seed 13 frame 1092; docs/tracking.md, eleventh
-  // pass).
+  // this much from the nearest of the anchors (the tracker's pose, the VIO dead reckonings since
+  // the last tracked frame and since the solid anchor; 0: no limit). The VIO's rotation drifts a
+  // few tenths of a degree in 10 s, a tracker lost for a while is 1-5 degrees off; of the 49
+  // accepted in hard V2_01 / V1_03 seeds 1-36, the 18 that turned the window more than 5 degrees
+  // from the tracker's all left the rotation worse (2 -> 12 degrees at V2_01 seed 13 frame 1092;
+  // docs/tracking.md, eleventh pass). The good ones of hard V2_01 seeds 1-54 were 1.2-2.3
+  // degrees from the nearest anchor; one 3.0 degrees from all three (hard V1_01 seed 10 frame
+  // 2847) took the track from 0.39 to 3.3 degrees off and the run ended lost (sixteenth pass).
+  // window_registration_start_max_deg: the same limit until the track has earned a solid anchor
+  // (solid_anchor_run tracked frames in a row): until then every anchor is the start, a pose a
+  // person gave, which can be a few degrees off (`lineloc track` from 5 degrees / 20 cm off
+  // recovers at frame 2 this way: tests/app/track_register_first_test.cpp).
   // window_lateral_hypotheses: the same shifts, +-k x window_hypothesis_step_m for k = 1..this,
   // along the camera's x and y axes (an excursion in a sparse view has a lateral part as large
   // as its depth one: hard V2_01 seed 1 frame 686, 0.43 m off, 0.34 m of it along z).
@@ -146,7 +153,8 @@ struct RecoveryOptions {
   int window_lateral_hypotheses = 2;
   int window_diagonal_hypotheses = 2;
   bool window_registration = true;
-  double window_registration_max_deg = 5.0;
+  double window_registration_max_deg = 2.5;
+  double window_registration_start_max_deg = 5.0;
   double window_hypothesis_step_m = 0.1;
   double window_accept_ratio = 1.2;
   double window_accept_sigma = 3.0;
@@ -385,6 +393,7 @@ struct TrackerState {
   // The last frame that ended a run of RecoveryOptions::solid_anchor_run tracked frames (or the
   // start): the third registration start's anchor.
   PoseAnchor solid_anchor;
+  bool solid_anchor_earned = false;  // set by such a run (not the start)
 };
 
 class Tracker {
