@@ -553,6 +553,26 @@ TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
                              "click widget registered_turn_limit 0.0 0.5\n"
                              "assert option.recovery.window_registration_max_deg == 0\n"
                              "assert recovery_window_tried == 1\n"
+                             "assert recovery_window_registration_turn_deg >= 0\n"
+                             // The sample's track has not yet earned a solid anchor here: the
+                             // limit from the start holds (5), until its slider goes to 0 too.
+                             "assert recovery_window_registration_limit_deg == 5\n"
+                             "assert option.recovery.window_registration_start_max_deg == 5\n"
+                             "click widget registered_start_turn_limit 0.0 0.5\n"
+                             "assert option.recovery.window_registration_start_max_deg == 0\n"
+                             "assert recovery_window_registration_limit_deg == 0\n"
+                             "assert recovery_window_tried == 1\n"
+                             // Held within a thousandth of a degree of the nearest anchor (and
+                             // from the start, before a solid anchor): not tried, and the
+                             // trace says why.
+                             "set recovery.window_registration_max_deg 0.001\n"
+                             "set recovery.window_registration_start_max_deg 0.001\n"
+                             "assert recovery_window_tried == 0\n"
+                             "assert recovery_window_registration_limit_deg == 0.001\n"
+                             "assert recovery_window_registration_turn_deg > 0.001\n"
+                             "set recovery.window_registration_max_deg 2.5\n"
+                             "set recovery.window_registration_start_max_deg 5\n"
+                             "assert recovery_window_tried == 1\n"
                              "assert option.tracker.dead_reckoning_sigma == 6\n"
                              "click widget dead_reckoning_sigma 0.0 0.5\n"
                              "assert option.tracker.dead_reckoning_sigma == 0\n"

@@ -412,6 +412,12 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   // its length and camera-frame parts; or the registered pose: shift 0, registered 1), the
   // moved and the unmoved window's scores.
   f["recovery_window_tried"] = Num(attempt ? int(attempt->window_tried) : 0);
+  // The hypothesis at the registered pose: the turn from the nearest anchor (-1: not considered)
+  // and the limit it was held to.
+  f["recovery_window_registration_turn_deg"] =
+      Num(attempt ? attempt->window_registration_turn_deg : -1);
+  f["recovery_window_registration_limit_deg"] =
+      Num(attempt ? attempt->window_registration_limit_deg : 0);
   f["recovery_window_registered"] = Num(attempt ? int(attempt->window_registered) : 0);
   const Eigen::Vector3d shift = attempt ? attempt->window_shift_cam : Eigen::Vector3d::Zero();
   f["recovery_window_shift_m"] = Num(shift.norm());

@@ -163,6 +163,10 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   changed |= SliderDouble("registered turn (deg)", &o.recovery.window_registration_max_deg, 0.0,
                           30.0, "%.1f");
   RememberItem(state, "registered turn limit");
+  // The same limit until the track has earned a solid anchor (every anchor is the start then).
+  changed |= SliderDouble("start turn (deg)", &o.recovery.window_registration_start_max_deg, 0.0,
+                          30.0, "%.1f");
+  RememberItem(state, "registered start turn limit");
   // The third registration start's anchor: the last frame ending this many tracked frames in a
   // row (0: off; docs/tracking.md, thirteenth pass).
   changed |= ImGui::SliderInt("solid anchor run", &o.recovery.solid_anchor_run, 0, 30);
@@ -271,6 +275,14 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
       ImGui::TextWrapped("window hypotheses: best %s: %d fitting pairs, unmoved %d (%s)", best,
                          a.window_score, a.window_base_score,
                          a.window_accepted ? "accepted, the window moved" : "not enough");
+    }
+    // The hypothesis at the registered pose, when its turn from the nearest anchor kept it out.
+    if (a.window_registration_turn_deg >= 0 && a.window_registration_limit_deg > 0 &&
+        a.window_registration_turn_deg > a.window_registration_limit_deg) {
+      ImGui::TextWrapped(
+          "the window was not moved onto the registered pose: turned %.2f deg from the nearest "
+          "anchor, more than the %.2f deg allowed",
+          a.window_registration_turn_deg, a.window_registration_limit_deg);
     }
   }
   if (result->is_fallback()) {

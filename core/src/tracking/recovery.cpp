@@ -370,6 +370,10 @@ void Tracker::Recover(const FrameInput& frame, FrameResult* result) const {
     }
     const bool onto_registered = registered && options_.recovery.window_registration &&
                                  (max_deg <= 0 || nearest_deg <= max_deg);
+    if (registered && options_.recovery.window_registration) {
+      attempt.window_registration_turn_deg = nearest_deg;
+      attempt.window_registration_limit_deg = max_deg;
+    }
     TryWindowHypotheses(frame, onto_registered ? &registered_pose : nullptr, result);
   }
   attempt.ms =

@@ -301,6 +301,11 @@ struct RecoveryAttempt {
   // unmoved window; and, when accepted, the window's new poses and pairs (newest first).
   bool window_tried = false;
   bool window_registered = false;
+  // The hypothesis at the registered pose: the registration's turn from the nearest anchor and
+  // the limit it was held to (RecoveryOptions::window_registration_max_deg, or _start_max_deg
+  // before the track earned a solid anchor; 0: no limit); turned farther, it was not tried.
+  double window_registration_turn_deg = -1.0;  // -1: not considered
+  double window_registration_limit_deg = 0.0;
   Eigen::Vector3d window_shift_cam = Eigen::Vector3d::Zero();
   int window_score = 0, window_base_score = 0;
   bool window_accepted = false;
