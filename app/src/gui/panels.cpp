@@ -280,8 +280,8 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
     if (a.window_registration_turn_deg >= 0 && a.window_registration_limit_deg > 0 &&
         a.window_registration_turn_deg > a.window_registration_limit_deg) {
       ImGui::TextWrapped(
-          "the window was not moved onto the registered pose: turned %.2f deg from the nearest "
-          "anchor, more than the %.2f deg allowed",
+          "the window was not moved onto the registered pose: turned %.3g deg from the nearest "
+          "anchor, more than the %.3g deg allowed",
           a.window_registration_turn_deg, a.window_registration_limit_deg);
     }
   }
