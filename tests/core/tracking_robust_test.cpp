@@ -714,24 +714,19 @@ TEST(RobustTracker, WindowHypothesesMoveASlidWindowBack) {
   EXPECT_EQ(window_frames, options.window_size);
   // A registered pose turned farther than window_registration_max_deg from every anchor (the
   // tracker's pose, the dead reckonings) is no window hypothesis (a tracker lost for a while is
-  // off by a few degrees, not by 7-17). The limit is measured to the nearest anchor; the turns
-  // are those of the attempt without the hypothesis (an accepted one reports its own).
-  options.recovery.window_registration = false;
-  const auto [ku, unmoved] = first_attempt(options, &window_frames);
-  EXPECT_EQ(ku, k);
-  const RecoveryAttempt& u = unmoved.trace.recovery;
-  double nearest_deg = u.jump_deg;
-  for (const double deg : {u.dead_reckoning_jump_deg, u.solid_anchor_jump_deg}) {
-    if (deg >= 0) nearest_deg = std::min(nearest_deg, deg);
-  }
+  // off by a few degrees, not by 7-17). The limit is measured to the nearest anchor, and the
+  // attempt records that turn and the limit it was held to (the accepted one above: 2.5 once the
+  // track has earned its solid anchor).
+  const double nearest_deg = r.window_registration_turn_deg;
   ASSERT_GT(nearest_deg, 0.0);
-  EXPECT_LE(nearest_deg, 2.5);  // the default limit, which let the hypothesis in above
-  options.recovery.window_registration = true;
+  EXPECT_EQ(r.window_registration_limit_deg, 2.5);
   options.recovery.window_registration_max_deg = 0.99 * nearest_deg;
   const auto [kt, turned] = first_attempt(options, &window_frames);
   EXPECT_EQ(kt, k);
   EXPECT_FALSE(turned.trace.recovery.accepted) << turned.trace.recovery.detail;
   EXPECT_FALSE(turned.trace.recovery.window_tried);
+  EXPECT_EQ(turned.trace.recovery.window_registration_turn_deg, nearest_deg);
+  EXPECT_LE(nearest_deg, turned.trace.recovery.jump_deg);  // never farther than the tracker's
   options.recovery.window_registration_max_deg = 1.01 * nearest_deg;  // just above: tried
   const auto [kj, just] = first_attempt(options, &window_frames);
   EXPECT_EQ(kj, k);
