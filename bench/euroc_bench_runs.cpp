@@ -126,7 +126,7 @@ constexpr const char* kFrameColumns =
     "recovery_solid_anchor_jump_m,recovery_solid_anchor_max_jump_m,recovery_position_search_m,"
     "recovery_from_position_search,recovery_inlier_ratio,recovery_dead_reckoning_jump_m,"
     "recovery_dead_reckoning_jump_deg,recovery_solid_anchor_jump_deg,"
-    "recovery_solid_anchor_max_jump_deg";
+    "recovery_solid_anchor_max_jump_deg,recovery_field_ms";
 
 // One row of --frames-dir's CSV: the frame's error against the simulated ground truth, its
 // evidence and confidence, its matches' truth and the stage times.
@@ -165,7 +165,7 @@ std::string FrameRow(size_t k, const core::Simulation& sim, const core::FrameRes
       row, sizeof(row),
       "%zu,%.6f,%.5f,%.4f,%s,%s,%d,%d,%d,%.3f,%.3f,%.3f,%.0f,%.0f,%d,%d,%s,%.4f,%.4f,"
       "%.4f,%.4f,%.4f,%.4f,%d,%.3g,%d,%d,%.5f,%.4f,%d,%d,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f,%."
-      "4f,%.5f,%.4f,%.2f,%d,%d,%d,%d,%.2f,%.2f,%d,%d,%d,%.4f,%.4f,%.2f,%d,%.3f,%.4f,%.3f,%.3f,%.3f",
+      "4f,%.5f,%.4f,%.2f,%d,%d,%d,%d,%.2f,%.2f,%d,%d,%d,%.4f,%.4f,%.2f,%d,%.3f,%.4f,%.3f,%.3f,%.3f,%.4f",
       k, t.time_s, core::TranslationDistance(r.map_from_body, gt),
       core::RotationDistanceDeg(r.map_from_body, gt), core::ConfidenceName(t.confidence),
       core::FallbackName(r.fallback), e.pairs, e.expected_pairs, e.inliers, e.inlier_ratio,
@@ -180,7 +180,7 @@ std::string FrameRow(size_t k, const core::Simulation& sim, const core::FrameRes
       int(a.from_solid_anchor), a.solid_anchor_jump_m, a.solid_anchor_max_jump_m,
       a.position_search_radius_m, int(a.from_position_search), a.evidence.inlier_ratio,
       a.dead_reckoning_jump_m, a.dead_reckoning_jump_deg, a.solid_anchor_jump_deg,
-      a.solid_anchor_max_jump_deg);
+      a.solid_anchor_max_jump_deg, a.field_ms);
   return row;
 }
 

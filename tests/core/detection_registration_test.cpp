@@ -102,6 +102,37 @@ TEST(Registration, ConvergesFromThreeDegreesAndTenCentimetres) {
   }
 }
 
+// One field built for the frame and shared by several starts (the tracker's recovery) registers
+// each start exactly as RegisterFrame building its own field does; the shared overload reports no
+// field time of its own, the other does.
+TEST(Registration, ASharedFieldRegistersEveryStartAsItsOwnFieldDoes) {
+  const Scene scene = MakeScene();
+  const RegistrationOptions options;
+  const LineDistanceField field(scene.camera, scene.lines, options.chamfer);
+  ASSERT_EQ(field.lines().size(), scene.lines.size());
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Rigid3d start = Perturb(scene.cam_from_map, 4.0, 0.15, &rng);
+    Rigid3d own = start, shared = start;
+    RegistrationSummary own_summary, shared_summary;
+    ASSERT_TRUE(
+        RegisterFrame(scene.map, scene.camera, scene.lines, options, &own, &own_summary).ok());
+    ASSERT_TRUE(
+        RegisterFrame(scene.map, scene.camera, field, options, &shared, &shared_summary).ok());
+    EXPECT_EQ(TranslationDistance(own, shared), 0.0) << trial;
+    EXPECT_EQ(RotationDistanceDeg(own, shared), 0.0) << trial;
+    EXPECT_EQ(own_summary.final_pairs, shared_summary.final_pairs);
+    EXPECT_EQ(own_summary.chamfer.iterations, shared_summary.chamfer.iterations);
+    EXPECT_GT(TranslationDistance(own, start), 0.01);  // it did register
+    EXPECT_GT(own_summary.chamfer.field_ms, 0.0);
+    EXPECT_EQ(shared_summary.chamfer.field_ms, 0.0);
+  }
+  RegistrationOptions bad;
+  bad.refinement.rounds = 0;
+  Rigid3d pose = scene.cam_from_map;
+  EXPECT_FALSE(RegisterFrame(scene.map, scene.camera, field, bad, &pose).ok());
+}
+
 // The line support at the true pose explains the observed lines (the clutter copies and random
 // segments are the rest of the detected length) and falls off at a few centimetres or degrees:
 // the score that chooses between translation hypotheses.

@@ -460,6 +460,9 @@ TEST(RobustTracker, ASecondRegistrationStartsAtTheDeadReckoning) {
   const RecoveryAttempt& a = second.trace.recovery;
   const Rigid3d& truth = sequence.groundtruth.poses[k].pose;
   EXPECT_EQ(a.starts, 2);
+  // Both starts registered on the one distance field the attempt built (part of its time).
+  EXPECT_GT(a.field_ms, 0.0);
+  EXPECT_LT(a.field_ms, a.ms);
   EXPECT_TRUE(a.from_dead_reckoning);
   EXPECT_TRUE(a.accepted) << a.detail;
   EXPECT_LT(TranslationDistance(second.map_from_body, truth), 0.02);

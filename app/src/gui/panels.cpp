@@ -224,8 +224,10 @@ void DrawFramePanel(const DebugSession& session, const PanelState& state, UiActi
       session.options().recovery.recent_frames);
   ImGui::PopStyleColor();
   if (t.recovery.attempted) {
-    ImGui::TextWrapped("recovery %s (%.0f ms): %s", t.recovery.accepted ? "accepted" : "refused",
-                       t.recovery.ms, t.recovery.detail.c_str());
+    ImGui::TextWrapped("recovery %s (%.0f ms; %d start%s on one %.0f ms distance field): %s",
+                       t.recovery.accepted ? "accepted" : "refused", t.recovery.ms,
+                       t.recovery.starts, t.recovery.starts == 1 ? "" : "s", t.recovery.field_ms,
+                       t.recovery.detail.c_str());
     // Its plausibility: how far the registered pose is from the tracker's and from the VIO dead
     // reckoning since the last tracked frame, against the limits (0: none).
     const core::RecoveryAttempt& a = t.recovery;

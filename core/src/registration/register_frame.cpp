@@ -4,6 +4,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace lineloc::core {
 
@@ -27,30 +30,59 @@ std::string RegistrationSummary::BriefReport() const {
   return text;
 }
 
-Status RegisterFrame(const LineMap& map, const Camera& camera, const std::vector<Segment2d>& lines,
-                     const RegistrationOptions& options, Rigid3d* cam_from_map,
-                     RegistrationSummary* summary) {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+Status CheckInputs(const Camera& camera, const RegistrationOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) return Status::InvalidArgument(error);
   if (!camera.IsValid(&error)) return Status::InvalidArgument("camera: " + error);
+  return Status::Ok();
+}
+
+// The chamfer alignment on `field` (when on and given), then the refinement on `lines`; the
+// summary's times from `start` (field_ms: the field's, 0 when it was built elsewhere).
+Status Register(const LineMap& map, const Camera& camera, const std::vector<Segment2d>& lines,
+                const LineDistanceField* field, double field_ms, Clock::time_point start,
+                const RegistrationOptions& options, Rigid3d* cam_from_map,
+                RegistrationSummary* summary) {
   RegistrationSummary local;
   RegistrationSummary& s = summary ? *summary : local;
-  const auto start = std::chrono::steady_clock::now();
-  if (options.chamfer.enabled) {
-    const auto field_start = std::chrono::steady_clock::now();
-    const LineDistanceField field(camera, lines, options.chamfer);
-    const double field_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - field_start)
-            .count();
-    s.chamfer = AlignToLineField(map, camera, field, options.chamfer, cam_from_map);
+  if (options.chamfer.enabled && field) {
+    s.chamfer = AlignToLineField(map, camera, *field, options.chamfer, cam_from_map);
     s.chamfer.field_ms = field_ms;
   }
   if (options.refinement.enabled) {
     RefineWithLineMatches(map, camera, lines, options.refinement, cam_from_map, &s);
   }
-  s.total_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  s.total_ms = MsSince(start);
   return Status::Ok();
+}
+
+}  // namespace
+
+Status RegisterFrame(const LineMap& map, const Camera& camera, const std::vector<Segment2d>& lines,
+                     const RegistrationOptions& options, Rigid3d* cam_from_map,
+                     RegistrationSummary* summary) {
+  LINELOC_RETURN_IF_ERROR(CheckInputs(camera, options));
+  const Clock::time_point start = Clock::now();
+  std::optional<LineDistanceField> field;
+  if (options.chamfer.enabled) field.emplace(camera, lines, options.chamfer);
+  return Register(map, camera, lines, field ? &*field : nullptr, MsSince(start), start, options,
+                  cam_from_map, summary);
+}
+
+Status RegisterFrame(const LineMap& map, const Camera& camera, const LineDistanceField& field,
+                     const RegistrationOptions& options, Rigid3d* cam_from_map,
+                     RegistrationSummary* summary) {
+  LINELOC_RETURN_IF_ERROR(CheckInputs(camera, options));
+  return Register(map, camera, field.lines(), &field, 0.0, Clock::now(), options, cam_from_map,
+                  summary);
 }
 
 }  // namespace lineloc::core

@@ -168,13 +168,12 @@ struct Tracker::Registration {
   int inliers() const { return candidate.trace.evidence.inliers; }
 };
 
-void Tracker::RegisterFrom(const FrameInput& frame, const Rigid3d& from_map_from_body,
-                           Registration* out) const {
+void Tracker::RegisterFrom(const FrameInput& frame, const LineDistanceField& field,
+                           const Rigid3d& from_map_from_body, Registration* out) const {
   RegistrationOptions registration = options_.recovery.registration;
   if (!options_.recovery.translation_hypotheses) registration.chamfer.hypothesis_shift_m = 0.0;
   Rigid3d cam_from_map = CamFromMap(from_map_from_body);
-  out->status =
-      RegisterFrame(map_, camera_, frame.lines, registration, &cam_from_map, &out->summary);
+  out->status = RegisterFrame(map_, camera_, field, registration, &cam_from_map, &out->summary);
   out->candidate.map_from_body = (body_from_cam_ * cam_from_map).Inverse();
   out->ok = out->status.ok() && out->candidate.map_from_body.translation.allFinite();
   if (out->ok) Verify(frame, out->candidate.map_from_body, options_.matcher, &out->candidate);
@@ -195,7 +194,14 @@ void Tracker::RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracke
                                   int tracker_inliers, const std::optional<Rigid3d>& dead_reckoning,
                                   const std::optional<Rigid3d>& solid_dead_reckoning,
                                   RecoveryAttempt* attempt, Registration* best) const {
-  RegisterFrom(frame, tracker_pose, best);
+  // One distance field of the frame's lines for every start and the position search (each
+  // registration built its own before: 2-7 per attempt, ~20 ms each).
+  const auto field_start = std::chrono::steady_clock::now();
+  const LineDistanceField field(camera_, frame.lines, options_.recovery.registration.chamfer);
+  attempt->field_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - field_start)
+          .count();
+  RegisterFrom(frame, field, tracker_pose, best);
   attempt->starts = 1;
   const auto verified = [&] { return best->tracked() && best->inliers() > tracker_inliers; };
   const auto same_start = [&](const Rigid3d& a, const Rigid3d& b) {
@@ -206,7 +212,7 @@ void Tracker::RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracke
   // does not, or both do and it fits more pairs (or the best did not register at all).
   const auto register_again = [&](const Rigid3d& start) {
     Registration again;
-    RegisterFrom(frame, start, &again);
+    RegisterFrom(frame, field, start, &again);
     ++attempt->starts;
     const bool replaces =
         again.ok &&
@@ -239,7 +245,6 @@ void Tracker::RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracke
     search.truncation_px = recovery.registration.chamfer.search_truncation_px;
     search.coarse = recovery.position_search_coarse;
     attempt->position_search_radius_m = search.radius_m;
-    const LineDistanceField field(camera_, frame.lines, recovery.registration.chamfer);
     const std::vector<PositionCandidate> candidates = SearchPositions(
         map_, camera_, field, recovery.registration.chamfer, search, CamFromMap(nearest));
     for (const PositionCandidate& c : candidates) {

@@ -249,4 +249,12 @@ Status RegisterFrame(const LineMap& map, const Camera& camera, const std::vector
                      const RegistrationOptions& options, Rigid3d* cam_from_map,
                      RegistrationSummary* summary = nullptr);
 
+// The same with the frame's distance field already built (of its lines, with options.chamfer's
+// field settings): one frame registered from several starts builds the field once (the
+// tracker's recovery; the field's eight distance transforms are about a quarter of a
+// registration). The refinement matches field.lines(); summary->chamfer.field_ms is 0.
+Status RegisterFrame(const LineMap& map, const Camera& camera, const LineDistanceField& field,
+                     const RegistrationOptions& options, Rigid3d* cam_from_map,
+                     RegistrationSummary* summary = nullptr);
+
 }  // namespace lineloc::core

@@ -267,6 +267,7 @@ struct RecoveryAttempt {
   bool attempted = false;
   bool accepted = false;  // the frame's result is the registered pose; the window restarts
   double ms = 0.0;        // registration and verification
+  double field_ms = 0.0;  // of ms: the frame's distance field, built once for every start
   Rigid3d registered_map_from_body;
   ConfidenceEvidence evidence;  // of the registered pose (the verification)
   int tracker_inliers = 0;      // the tracker's result's fitting pairs (its evidence)
@@ -432,8 +433,8 @@ class Tracker {
   void Evaluate(const FrameInput& frame, FrameResult* result) const;
   void Recover(const FrameInput& frame, FrameResult* result) const;
   struct Registration;
-  void RegisterFrom(const FrameInput& frame, const Rigid3d& from_map_from_body,
-                    Registration* out) const;
+  void RegisterFrom(const FrameInput& frame, const LineDistanceField& field,
+                    const Rigid3d& from_map_from_body, Registration* out) const;
   void RegisterForRecovery(const FrameInput& frame, const Rigid3d& tracker_pose,
                            int tracker_inliers, const std::optional<Rigid3d>& dead_reckoning,
                            const std::optional<Rigid3d>& solid_dead_reckoning,
