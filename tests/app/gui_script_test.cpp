@@ -464,6 +464,7 @@ TEST(GuiScript, ARefusedRecoverySaysHowFarTheRegistrationMoved) {
                              // reckoning and a third from the solid anchor's; without the solid
                              // anchor, two.
                              "assert recovery_starts == 1\n"
+                             "assert recovery_field_ms > 0\n"
                              "set tracker.jump_floor_m 0.000001\n"
                              "set tracker.jump_floor_deg 0.000001\n"
                              "assert recovery == refused\n"

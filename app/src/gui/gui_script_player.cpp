@@ -401,6 +401,8 @@ std::map<std::string, std::string> ScriptPlayer::StateFields(const GuiApp& a) {
   // Registrations run and whether the judged one started at the dead reckoning or at the one
   // from the solid anchor (with that anchor's distance and limit, -1 / 0: not used).
   f["recovery_starts"] = Num(attempt ? attempt->starts : 0);
+  // The one distance field the attempt built for all its starts (0: no attempt).
+  f["recovery_field_ms"] = Num(attempt ? attempt->field_ms : 0);
   f["recovery_from_dead_reckoning"] = Num(attempt ? int(attempt->from_dead_reckoning) : 0);
   f["recovery_from_solid_anchor"] = Num(attempt ? int(attempt->from_solid_anchor) : 0);
   f["recovery_solid_anchor_m"] = Num(attempt ? attempt->solid_anchor_jump_m : -1);
