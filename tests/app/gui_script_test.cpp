@@ -579,6 +579,12 @@ TEST(GuiScript, WindowHypothesesShowTheirBestShiftAndCanBeTurnedOff) {
                              "assert option.tracker.dead_reckoning_sigma == 0\n"
                              "click widget dead_reckoning_sigma 0.3 0.5\n"
                              "assert option.tracker.dead_reckoning_sigma > 1\n"
+                             // The guard's position sigma (seventeenth pass), just below it.
+                             "assert option.tracker.dead_reckoning_position_sigma == 3\n"
+                             "click widget dead_reckoning_position_sigma 0.0 0.5\n"
+                             "assert option.tracker.dead_reckoning_position_sigma == 0\n"
+                             "click widget dead_reckoning_position_sigma 0.5 0.5\n"
+                             "assert option.tracker.dead_reckoning_position_sigma > 5\n"
                              "size 1000 650\n"
                              "assert layout_matches == 1\n");
   EXPECT_EQ(run.exit_code, 0) << run.output;

@@ -265,21 +265,17 @@ TEST(RobustTracker, TheRotationGuardRefusesATurnTheVioDoesNotSee) {
   EXPECT_GT(RotationDistanceDeg(followed.map_from_body, sequence.groundtruth.poses[10].pose), 1.0);
 }
 
-// The dead-reckoning guard (TrackerOptions::dead_reckoning_sigma): from frame 10 on every frame
-// sees 10 of its lines from a pose walking away from the truth (5 cm and 0.2 degrees more per
-// frame), among 40 random segments (weak: few of the expected pairs fit), with no window pairs,
-// as in a stretch of clutter. Each step passes the per-frame guard, whose limit grows with the
-// time since the last tracked frame, and the track walks away with the lines; with the guard it
-// stays within its limits of the VIO dead reckoning (exact here: the truth), the frames beyond
-// them refused.
-TEST(RobustTracker, TheDeadReckoningGuardStopsAWalkInAWeakStretch) {
-  const int count = 30;
-  const Sequence sequence(count);
+// From frame 10 on every frame sees 10 of its lines from a pose walking away from the truth
+// (step_m along the map's x and step_deg about its z more per frame), among 40 random segments,
+// as in a stretch of clutter.
+std::vector<FrameInput> WalkedFrames(const Sequence& sequence, int count, double step_m,
+                                     double step_deg) {
   Trajectory walked = sequence.groundtruth;
   for (int k = 10; k < count; ++k) {
     Rigid3d& pose = walked.poses[k].pose;
-    pose.translation += Eigen::Vector3d(0.05 * (k - 9), 0, 0);
-    pose.rotation = pose.rotation * QuaternionFromAxisAngle({0, 0, 0.2 * (k - 9) * kDegToRad});
+    pose.translation += Eigen::Vector3d(step_m * (k - 9), 0, 0);
+    pose.rotation =
+        pose.rotation * QuaternionFromAxisAngle({0, 0, step_deg * (k - 9) * kDegToRad});
   }
   SyntheticSequenceOptions scene;
   scene.noise_px = 0.5;
@@ -289,8 +285,9 @@ TEST(RobustTracker, TheDeadReckoningGuardStopsAWalkInAWeakStretch) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<FrameInput> frames = sequence.frames;
   for (int k = 10; k < count; ++k) {
-    ASSERT_GE(seen[k].lines.size(), 10u) << k;
-    frames[k].lines.assign(seen[k].lines.begin(), seen[k].lines.begin() + 10);
+    EXPECT_GE(seen[k].lines.size(), 10u) << k;
+    frames[k].lines.assign(seen[k].lines.begin(),
+                           seen[k].lines.begin() + std::min<size_t>(10, seen[k].lines.size()));
     for (int c = 0; c < 40; ++c) {
       const Eigen::Vector2d a(u(random) * sequence.camera.width,
                               u(random) * sequence.camera.height);
@@ -298,43 +295,94 @@ TEST(RobustTracker, TheDeadReckoningGuardStopsAWalkInAWeakStretch) {
       frames[k].lines.emplace_back(a, a + 80.0 * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
     }
   }
-  const auto track = [&](const TrackerOptions& options, int* refused) {
-    Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
-    for (int k = 1; k < 10; ++k) {
-      EXPECT_EQ(tracker.Track(frames[k]).trace.confidence, Confidence::kTracked) << k;
-    }
-    *refused = 0;
-    FrameResult result;
-    for (int k = 10; k < count; ++k) {
-      TrackerState state = tracker.SaveState();
-      for (WindowFrame& f : state.window) f.matches.clear();
-      tracker.RestoreState(state);
-      result = tracker.Track(frames[k]);
-      EXPECT_NE(result.trace.confidence, Confidence::kTracked) << k;
-      const bool guard = result.fallback_detail.find("dead reckoning") != std::string::npos;
-      EXPECT_EQ(guard, result.fallback == Fallback::kJumpGuard && options.dead_reckoning_sigma > 0)
-          << k << ": " << result.fallback_detail;
-      *refused += guard;
-    }
-    return result;
-  };
-  const Rigid3d& truth = sequence.groundtruth.poses[count - 1].pose;
+  return frames;
+}
+
+// Tracks `frames` (WalkedFrames) with no window pairs from frame 10 on; every frame from there
+// is not tracked; *refused counts the dead-reckoning guard's refusals. The last frame's result.
+FrameResult TrackWalk(const Sequence& sequence, const std::vector<FrameInput>& frames,
+                      const TrackerOptions& options, int* refused) {
+  Tracker tracker = sequence.Start(sequence.groundtruth.poses[0].pose, options);
+  for (int k = 1; k < 10; ++k) {
+    EXPECT_EQ(tracker.Track(frames[k]).trace.confidence, Confidence::kTracked) << k;
+  }
+  *refused = 0;
+  FrameResult result;
+  for (int k = 10; k < static_cast<int>(frames.size()); ++k) {
+    TrackerState state = tracker.SaveState();
+    for (WindowFrame& f : state.window) f.matches.clear();
+    tracker.RestoreState(state);
+    result = tracker.Track(frames[k]);
+    EXPECT_NE(result.trace.confidence, Confidence::kTracked) << k;
+    const bool guard = result.fallback_detail.find("dead reckoning") != std::string::npos;
+    EXPECT_EQ(guard, result.fallback == Fallback::kJumpGuard && options.dead_reckoning_sigma > 0)
+        << k << ": " << result.fallback_detail;
+    *refused += guard;
+  }
+  return result;
+}
+
+// Weak, not tracked: 10 fitting pairs are a third of the expected ones in this small room.
+TrackerOptions WalkOptions() {
   TrackerOptions options;
   options.recovery.enabled = false;
-  // Weak, not tracked: 10 fitting pairs are a third of the expected ones in this small room.
   options.confidence.tracked_match_ratio = 0.5;
+  return options;
+}
+
+// The dead-reckoning guard (TrackerOptions::dead_reckoning_sigma): the walk of 5 cm and 0.2
+// degrees per frame (WalkedFrames). Each step passes the per-frame guard, whose limit grows with
+// the time since the last tracked frame, and the track walks away with the lines; with the guard
+// it stays within its limits of the VIO dead reckoning (exact here: the truth), the frames beyond
+// them refused.
+TEST(RobustTracker, TheDeadReckoningGuardStopsAWalkInAWeakStretch) {
+  const int count = 30;
+  const Sequence sequence(count);
+  const std::vector<FrameInput> frames = WalkedFrames(sequence, count, 0.05, 0.2);
+  const Rigid3d& truth = sequence.groundtruth.poses[count - 1].pose;
+  TrackerOptions options = WalkOptions();
   int refused = 0;
-  const FrameResult guarded = track(options, &refused);
+  const FrameResult guarded = TrackWalk(sequence, frames, options, &refused);
   EXPECT_GT(refused, 0);
-  // The limits at the last frame: 6 x sqrt(0.05^2 + 0.1^2 x 1 s + (0.05 m/s x 1 s)^2) = 0.73 m,
-  // 6 x 0.33 = 2 degrees (the walk: 1 m, 4 degrees).
-  EXPECT_LT(TranslationDistance(guarded.map_from_body, truth), 0.6);
+  // The limits at the last frame: 3 x sqrt(0.05^2 + 0.1^2 x 1 s + (0.05 m/s x 1 s)^2) = 0.37 m
+  // (dead_reckoning_position_sigma), 6 x 0.33 = 2 degrees (the walk: 1 m, 4 degrees).
+  EXPECT_LT(TranslationDistance(guarded.map_from_body, truth), 0.45);
   EXPECT_LT(RotationDistanceDeg(guarded.map_from_body, truth), 2.2);
   options.dead_reckoning_sigma = 0.0;
-  const FrameResult followed = track(options, &refused);
+  const FrameResult followed = TrackWalk(sequence, frames, options, &refused);
   EXPECT_EQ(refused, 0);
   EXPECT_GT(TranslationDistance(followed.map_from_body, truth), 0.9);
   EXPECT_GT(RotationDistanceDeg(followed.map_from_body, truth), 3.0);
+}
+
+// The guard's position limit has its own sigma (TrackerOptions::dead_reckoning_position_sigma,
+// 3): a walk in position alone (5 cm per frame, no turn, as a slow false lock along re-matched
+// lines) is held within 3 sigma of the dead reckoning, where the rotation's 6 sigma would let it
+// go twice as far; 0 takes dead_reckoning_sigma (6) for the position too.
+TEST(RobustTracker, TheDeadReckoningGuardHoldsThePositionAtItsOwnSigma) {
+  const int count = 30;
+  const Sequence sequence(count);
+  const std::vector<FrameInput> frames = WalkedFrames(sequence, count, 0.05, 0.0);
+  const Rigid3d& truth = sequence.groundtruth.poses[count - 1].pose;
+  TrackerOptions options = WalkOptions();
+  ASSERT_EQ(options.dead_reckoning_position_sigma, 3.0);
+  int refused = 0;
+  const FrameResult held = TrackWalk(sequence, frames, options, &refused);
+  EXPECT_GT(refused, 0);
+  // 3 x 0.122 m = 0.37 m at the last frame (1 s after the last tracked one); the walk is 1 m.
+  const double held_m = TranslationDistance(held.map_from_body, truth);
+  EXPECT_LT(held_m, 0.37);
+  options.dead_reckoning_position_sigma = 0.0;  // dead_reckoning_sigma, 6: 0.73 m
+  int refused_wide = 0;
+  const FrameResult wide = TrackWalk(sequence, frames, options, &refused_wide);
+  EXPECT_LT(refused_wide, refused);
+  EXPECT_GT(TranslationDistance(wide.map_from_body, truth), held_m + 0.2);
+  EXPECT_LT(TranslationDistance(wide.map_from_body, truth), 0.8);
+  TrackerOptions invalid;
+  invalid.dead_reckoning_position_sigma = -1.0;
+  std::string error;
+  EXPECT_FALSE(invalid.IsValid(&error));
+  EXPECT_NE(error.find("dead_reckoning_position_sigma"), std::string::npos) << error;
 }
 
 // Weak frames' solves can carry the tracker's pose farther than the VIO drift since the last

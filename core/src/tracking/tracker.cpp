@@ -65,6 +65,9 @@ bool TrackerOptions::IsValid(std::string* error) const {
   if (!(dead_reckoning_sigma >= 0 && dead_reckoning_sigma <= 1e3)) {
     return fail("dead_reckoning_sigma must be in [0, 1000]");
   }
+  if (!(dead_reckoning_position_sigma >= 0 && dead_reckoning_position_sigma <= 1e3)) {
+    return fail("dead_reckoning_position_sigma must be in [0, 1000]");
+  }
   return visibility.IsValid(error) && matcher.IsValid(error) && optimizer.IsValid(error) &&
          vio.IsValid(error) && confidence.IsValid(error) && recovery.IsValid(error);
 }
@@ -97,6 +100,9 @@ void TrackerOptions::VisitFields(FieldVisitor* v) {
            "joint window: a solve its own evidence does not call tracked is also refused when it "
            "is beyond those limits, with this sigma, of the VIO dead reckoning from the last "
            "tracked frame (or the last accepted recovery); 0: off");
+  v->Field("dead_reckoning_position_sigma", &dead_reckoning_position_sigma,
+           "that guard's position limit with this sigma instead (the rotation keeps "
+           "dead_reckoning_sigma); 0: dead_reckoning_sigma");
   v->Field("solver", &solver, kSolverModeNames,
            "fast: analytic LM, exact clipping; reference: the original configuration (Ceres, "
            "brute-force matching, 0.1-step clipping)");
@@ -436,7 +442,10 @@ FrameResult Tracker::Track(const FrameInput& frame) {
     const double limit_deg = options_.jump_floor_deg > 0
                                  ? PlausibleJumpDeg(dead_reckoning_sigma, frame.time_s)
                                  : std::numeric_limits<double>::infinity();
-    if (off_m > PlausibleJumpM(dead_reckoning_sigma, frame.time_s) || off_deg > limit_deg) {
+    const double position_sigma = options_.dead_reckoning_position_sigma > 0
+                                      ? options_.dead_reckoning_position_sigma
+                                      : dead_reckoning_sigma;
+    if (off_m > PlausibleJumpM(position_sigma, frame.time_s) || off_deg > limit_deg) {
       Evaluate(frame, &result);
       if (result.trace.confidence != Confidence::kTracked) {
         result.fallback = Fallback::kJumpGuard;

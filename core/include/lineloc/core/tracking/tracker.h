@@ -197,6 +197,12 @@ struct TrackerOptions {
   // recovery. 6 (about 2 degrees): at 3 the guard refused right solves after a poor anchor, and
   // its rotation limit is what matters (docs/tracking.md, eleventh pass).
   double dead_reckoning_sigma = 6.0;
+  // The same guard's position limit with this sigma instead (0: dead_reckoning_sigma). 3: a
+  // weak stretch can be a slow false lock that walks the window off along lines it re-matches at
+  // each shifted pose (hard V2_01 seed 61, frames 1128-1170: weak frames 0.09 -> 1.3 m off in 2 s,
+  // within the 6 sigma limit, and a 4.8 m divergence after); the rotation keeps 6 (at 3 it refused
+  // right solves after a poor anchor; docs/tracking.md, eleventh and seventeenth passes).
+  double dead_reckoning_position_sigma = 3.0;
   SolverMode solver = SolverMode::kFast;  // kReference: the original configuration
   bool record_candidates = true;          // the trace keeps every candidate pair (for the GUI)
 
