@@ -410,7 +410,7 @@ TEST(GuiScript, CaptionSaysTheConfidenceAndTheRobustKnobsAreClickable) {
                              "click widget selection_header\n"
                              "click widget layers_header\n"
                              "click widget options_header\n"
-                             "wheel widget options_header -10\n"  // the knobs are below the fold
+                             "wheel widget options_header -6\n"  // the knobs are below the fold
                              "assert option.vio.acceleration_m_s2 == 0.7\n"
                              "click widget motion_prior 0.0 0.5\n"
                              "assert option.vio.acceleration_m_s2 < 0.05\n"
