@@ -161,26 +161,27 @@ std::string FrameRow(size_t k, const core::Simulation& sim, const core::FrameRes
   const Eigen::Vector3d pb =
       gt.rotation.conjugate() * (t.predicted_map_from_body.translation - gt.translation);
   char row[768];
-  std::snprintf(
-      row, sizeof(row),
-      "%zu,%.6f,%.5f,%.4f,%s,%s,%d,%d,%d,%.3f,%.3f,%.3f,%.0f,%.0f,%d,%d,%s,%.4f,%.4f,"
-      "%.4f,%.4f,%.4f,%.4f,%d,%.3g,%d,%d,%.5f,%.4f,%d,%d,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f,%."
-      "4f,%.5f,%.4f,%.2f,%d,%d,%d,%d,%.2f,%.2f,%d,%d,%d,%.4f,%.4f,%.2f,%d,%.3f,%.4f,%.3f,%.3f,%.3f,%.4f",
-      k, t.time_s, core::TranslationDistance(r.map_from_body, gt),
-      core::RotationDistanceDeg(r.map_from_body, gt), core::ConfidenceName(t.confidence),
-      core::FallbackName(r.fallback), e.pairs, e.expected_pairs, e.inliers, e.inlier_ratio,
-      e.residual_rms_px, e.direction_spread, correct, clutter, t.window_frames, window_pairs,
-      recovery, ms.visibility_ms, ms.matching_ms, ms.solve_ms, ms.evaluate_ms, ms.recovery_ms,
-      ms.total_ms, iterations, excess, sim.frames[k].visible_lines, sim.frames[k].observed_lines,
-      rec_m, rec_deg, a.evidence.inliers, a.tracker_inliers, a.jump_m, a.max_jump_m, a.jump_deg,
-      a.max_jump_deg, eb.x(), eb.y(), eb.z(),
-      core::TranslationDistance(t.predicted_map_from_body, gt), pb.z(), a.window_shift_cam.z(),
-      a.window_score, a.window_base_score, int(a.window_accepted), int(a.window_registered),
-      a.window_shift_cam.x(), a.window_shift_cam.y(), a.starts, int(a.from_dead_reckoning),
-      int(a.from_solid_anchor), a.solid_anchor_jump_m, a.solid_anchor_max_jump_m,
-      a.position_search_radius_m, int(a.from_position_search), a.evidence.inlier_ratio,
-      a.dead_reckoning_jump_m, a.dead_reckoning_jump_deg, a.solid_anchor_jump_deg,
-      a.solid_anchor_max_jump_deg, a.field_ms);
+  std::snprintf(row, sizeof(row),
+                "%zu,%.6f,%.5f,%.4f,%s,%s,%d,%d,%d,%.3f,%.3f,%.3f,%.0f,%.0f,%d,%d,%s,%.4f,%.4f,"
+                "%.4f,%.4f,%.4f,%.4f,%d,%.3g,%d,%d,%.5f,%.4f,%d,%d,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f,%."
+                "4f,%.5f,%.4f,%.2f,%d,%d,%d,%d,%.2f,%.2f,%d,%d,%d,%.4f,%.4f,%.2f,%d,%.3f,%.4f,%.3f,"
+                "%.3f,%.3f,%.4f",
+                k, t.time_s, core::TranslationDistance(r.map_from_body, gt),
+                core::RotationDistanceDeg(r.map_from_body, gt), core::ConfidenceName(t.confidence),
+                core::FallbackName(r.fallback), e.pairs, e.expected_pairs, e.inliers,
+                e.inlier_ratio, e.residual_rms_px, e.direction_spread, correct, clutter,
+                t.window_frames, window_pairs, recovery, ms.visibility_ms, ms.matching_ms,
+                ms.solve_ms, ms.evaluate_ms, ms.recovery_ms, ms.total_ms, iterations, excess,
+                sim.frames[k].visible_lines, sim.frames[k].observed_lines, rec_m, rec_deg,
+                a.evidence.inliers, a.tracker_inliers, a.jump_m, a.max_jump_m, a.jump_deg,
+                a.max_jump_deg, eb.x(), eb.y(), eb.z(),
+                core::TranslationDistance(t.predicted_map_from_body, gt), pb.z(),
+                a.window_shift_cam.z(), a.window_score, a.window_base_score, int(a.window_accepted),
+                int(a.window_registered), a.window_shift_cam.x(), a.window_shift_cam.y(), a.starts,
+                int(a.from_dead_reckoning), int(a.from_solid_anchor), a.solid_anchor_jump_m,
+                a.solid_anchor_max_jump_m, a.position_search_radius_m, int(a.from_position_search),
+                a.evidence.inlier_ratio, a.dead_reckoning_jump_m, a.dead_reckoning_jump_deg,
+                a.solid_anchor_jump_deg, a.solid_anchor_max_jump_deg, a.field_ms);
   return row;
 }
 

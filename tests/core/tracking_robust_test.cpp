@@ -274,8 +274,7 @@ std::vector<FrameInput> WalkedFrames(const Sequence& sequence, int count, double
   for (int k = 10; k < count; ++k) {
     Rigid3d& pose = walked.poses[k].pose;
     pose.translation += Eigen::Vector3d(step_m * (k - 9), 0, 0);
-    pose.rotation =
-        pose.rotation * QuaternionFromAxisAngle({0, 0, step_deg * (k - 9) * kDegToRad});
+    pose.rotation = pose.rotation * QuaternionFromAxisAngle({0, 0, step_deg * (k - 9) * kDegToRad});
   }
   SyntheticSequenceOptions scene;
   scene.noise_px = 0.5;

@@ -143,8 +143,8 @@ void DrawOptionsPanel(PanelState* state, UiActions* actions) {
   RememberItem(state, "jump sigma");
   changed |= SliderDouble("dead-reckoning sigma", &o.dead_reckoning_sigma, 0.0, 12.0, "%.1f");
   RememberItem(state, "dead reckoning sigma");
-  changed |= SliderDouble("dead-reckoning pos sigma", &o.dead_reckoning_position_sigma, 0.0,
-                          12.0, "%.1f");
+  changed |=
+      SliderDouble("dead-reckoning pos sigma", &o.dead_reckoning_position_sigma, 0.0, 12.0, "%.1f");
   RememberItem(state, "dead reckoning position sigma");
   changed |= SliderDouble("motion prior (m/s^2)", &o.vio.acceleration_m_s2, 0.0, 3.0, "%.2f");
   RememberItem(state, "motion prior");
