@@ -99,7 +99,8 @@ void TrackerOptions::VisitFields(FieldVisitor* v) {
   v->Field("dead_reckoning_sigma", &dead_reckoning_sigma,
            "joint window: a solve its own evidence does not call tracked is also refused when it "
            "is beyond those limits, with this sigma, of the VIO dead reckoning from the last "
-           "tracked frame (or the last accepted recovery); 0: off");
+           "tracked frame (or the last accepted recovery; the position limit: "
+           "dead_reckoning_position_sigma); 0: off");
   v->Field("dead_reckoning_position_sigma", &dead_reckoning_position_sigma,
            "that guard's position limit with this sigma instead (the rotation keeps "
            "dead_reckoning_sigma); 0: dead_reckoning_sigma");

@@ -188,7 +188,8 @@ struct TrackerOptions {
   // Dead-reckoning guard (joint window; 0: off): a solve its own evidence does not call tracked
   // is also refused (the prediction taken) when it is farther from the VIO dead reckoning since
   // the last tracked frame than the limits above with dead_reckoning_sigma instead of
-  // max_jump_sigma (position and, with jump_floor_deg, rotation). The guard above measures each
+  // max_jump_sigma (the rotation, with jump_floor_deg; the position with
+  // dead_reckoning_position_sigma below, when that is not 0). The guard above measures each
   // step against its own prediction with a limit that grows with the time lost, so in a lost
   // stretch solves on clutter turn and walk the pose away step by step (hard V2_01 seed 13,
   // frames 1025-1090: 0.04 -> 1.1 m and 2.4 degrees in 3 s, where the VIO's rotation drifts a
